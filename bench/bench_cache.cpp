@@ -9,7 +9,7 @@
 
 #include "io/cache_key.hpp"
 #include "io/transfer_cache.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/presets.hpp"
 
 namespace fs = std::filesystem;
 using namespace robotour;

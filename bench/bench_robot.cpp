@@ -8,10 +8,10 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
-#include "solvers/dynamics.hpp"
-#include "solvers/ik.hpp"
-#include "solvers/kinematics.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/ik.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/presets.hpp"
 
 using namespace robotour;
 

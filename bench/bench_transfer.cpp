@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "solvers/hermite_path.hpp"
-#include "solvers/path_grid.hpp"
-#include "solvers/presets.hpp"
-#include "solvers/toppra.hpp"
-#include "solvers/transfer_solver.hpp"
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/path/path_grid.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/toppra/toppra.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
 #include "tests/paper8_fixture.hpp"
 
 using namespace robotour;

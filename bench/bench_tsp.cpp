@@ -19,8 +19,8 @@
 #include <string>
 
 #include "io/tsplib.hpp"
-#include "solvers/baseline_tours.hpp"
-#include "solvers/ga.hpp"
+#include "solvers/tour/baseline_tours.hpp"
+#include "solvers/tour/ga/ga.hpp"
 #include "tests/tsplib_optima.hpp"
 
 using namespace robotour;

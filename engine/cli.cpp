@@ -8,7 +8,7 @@
 #include "engine/commands.hpp"
 #include "io/input_error.hpp"
 #include "robotour/version.hpp"
-#include "solvers/robot_model.hpp"
+#include "solvers/robot/robot_model.hpp"
 
 namespace robotour {
 

@@ -13,8 +13,8 @@
 #include "engine/commands.hpp"
 #include "engine/transfer_from_job.hpp"
 #include "io/input_error.hpp"
-#include "solvers/presets.hpp"
-#include "solvers/transfer_solver.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour {
 

@@ -12,7 +12,7 @@
 #include "engine/cli.hpp"
 #include "engine/commands.hpp"
 #include "io/tsplib.hpp"
-#include "solvers/ga.hpp"
+#include "solvers/tour/ga/ga.hpp"
 
 namespace robotour {
 

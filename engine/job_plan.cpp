@@ -6,7 +6,7 @@
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
 #include "io/urdf_loader.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/presets.hpp"
 
 namespace robotour {
 

@@ -7,7 +7,7 @@
 
 #include "engine/progress.hpp"
 #include "engine/sequencing.hpp"
-#include "solvers/transfer_types.hpp"
+#include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
 

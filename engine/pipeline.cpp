@@ -17,9 +17,9 @@
 #include "engine/signals.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
-#include "solvers/dynamics.hpp"
-#include "solvers/ik.hpp"
-#include "solvers/kinematics.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/ik.hpp"
+#include "solvers/robot/kinematics.hpp"
 
 namespace robotour {
 

@@ -6,7 +6,7 @@
 
 #include "engine/sequencing.hpp"
 #include "engine/transfer_matrix.hpp"
-#include "solvers/trajectory_sampler.hpp"
+#include "solvers/transfer/trajectory_sampler.hpp"
 
 namespace robotour {
 

@@ -11,7 +11,7 @@
 #include "engine/signals.hpp"
 #include "io/cache_key.hpp"
 #include "io/transfer_cache.hpp"
-#include "solvers/transfer_solver.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "engine/commands.hpp"
-#include "solvers/baseline_tours.hpp"
-#include "solvers/cluster_decoder.hpp"
+#include "solvers/tour/baseline_tours.hpp"
+#include "solvers/tour/cluster_decoder.hpp"
 
 namespace robotour {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/transfer_matrix.hpp"
-#include "solvers/ga.hpp"
+#include "solvers/tour/ga/ga.hpp"
 
 namespace robotour {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "solvers/robot_model.hpp"
-#include "solvers/transfer_types.hpp"
+#include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "solvers/transfer_types.hpp"
+#include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
 

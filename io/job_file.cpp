@@ -16,7 +16,7 @@
 
 #include "io/input_error.hpp"
 #include "io/points_csv.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/presets.hpp"
 
 namespace robotour {
 

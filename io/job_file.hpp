@@ -2,7 +2,7 @@
 // The job file (DESIGN §6): a YAML description of one planning job, parsed strictly (unknown
 // keys, wrong types, out-of-range values are InputErrors naming the key path and line) into a
 // JobConfig with every default filled in. The defaults live in one place: the member
-// initialisers below (and TransferSettings' in solvers/transfer_types.hpp). describe_job()
+// initialisers below (and TransferSettings' in solvers/transfer/transfer_types.hpp). describe_job()
 // renders the effective configuration back as YAML for `robotour validate`.
 //
 // Paths: every path in a JobConfig is absolute. Paths in the file are relative to the job file;
@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "solvers/robot_model.hpp"
-#include "solvers/transfer_types.hpp"
+#include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
 

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "io/cache_key.hpp"
-#include "solvers/transfer_types.hpp"
+#include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/tour_problem.hpp"
+#include "solvers/tour/tour_problem.hpp"
 
 namespace robotour {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/robot_model.hpp"
+#include "solvers/robot/robot_model.hpp"
 
 namespace robotour {
 

@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "solvers/ik.hpp"
-#include "solvers/presets.hpp"
-#include "solvers/transfer_types.hpp"
+#include "solvers/robot/ik.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour::test_support {
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "solvers/tour_problem.hpp"
+#include "solvers/tour/tour_problem.hpp"
 
 namespace robotour::test_support {
 

@@ -22,7 +22,7 @@
 #include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/presets.hpp"
 
 namespace fs = std::filesystem;
 using namespace robotour;

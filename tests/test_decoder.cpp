@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "solvers/cluster_decoder.hpp"
+#include "solvers/tour/cluster_decoder.hpp"
 #include "tests/random_tour_problems.hpp"
 
 using namespace robotour;

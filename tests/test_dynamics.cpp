@@ -9,9 +9,9 @@
 #include <numbers>
 #include <random>
 
-#include "solvers/dynamics.hpp"
-#include "solvers/kinematics.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/presets.hpp"
 
 using namespace robotour;
 

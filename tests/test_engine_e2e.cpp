@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "io/hdf5_util.hpp"
-#include "solvers/dynamics.hpp"
-#include "solvers/kinematics.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/presets.hpp"
 
 using namespace robotour;
 namespace fs = std::filesystem;

@@ -13,13 +13,13 @@
 #include <string>
 
 #include "io/tsplib.hpp"
-#include "solvers/ga.hpp"
-#include "solvers/ga_eax.hpp"
-#include "solvers/ga_mutation.hpp"
-#include "solvers/ga_order_crossover.hpp"
-#include "solvers/ga_symmetric_tsp.hpp"
-#include "solvers/held_karp.hpp"
-#include "solvers/local_search.hpp"
+#include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/ga/ga_eax.hpp"
+#include "solvers/tour/ga/ga_mutation.hpp"
+#include "solvers/tour/ga/ga_order_crossover.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
+#include "solvers/tour/held_karp.hpp"
+#include "solvers/tour/local_search.hpp"
 #include "tests/random_tour_problems.hpp"
 
 using namespace robotour;

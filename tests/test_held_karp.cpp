@@ -9,8 +9,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "solvers/cluster_decoder.hpp"
-#include "solvers/held_karp.hpp"
+#include "solvers/tour/cluster_decoder.hpp"
+#include "solvers/tour/held_karp.hpp"
 #include "tests/random_tour_problems.hpp"
 
 using namespace robotour;

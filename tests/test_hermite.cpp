@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "solvers/hermite_path.hpp"
-#include "solvers/kinematics.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/presets.hpp"
 
 using namespace robotour;
 

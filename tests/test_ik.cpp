@@ -8,9 +8,9 @@
 #include <random>
 #include <set>
 
-#include "solvers/ik.hpp"
-#include "solvers/kinematics.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/ik.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/presets.hpp"
 
 using namespace robotour;
 

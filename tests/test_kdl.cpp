@@ -9,8 +9,8 @@
 #include <numbers>
 #include <random>
 
-#include "solvers/dynamics.hpp"
-#include "solvers/presets.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/presets.hpp"
 
 using namespace robotour;
 

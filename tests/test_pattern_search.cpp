@@ -6,7 +6,7 @@
 #include <functional>
 #include <limits>
 
-#include "solvers/pattern_search.hpp"
+#include "solvers/transfer/pattern_search.hpp"
 
 using namespace robotour;
 

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "solvers/dynamics.hpp"
-#include "solvers/kinematics.hpp"
-#include "solvers/presets.hpp"
-#include "solvers/trajectory_sampler.hpp"
-#include "solvers/transfer_solver.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/trajectory_sampler.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
 
 using namespace robotour;
 

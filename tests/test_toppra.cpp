@@ -10,12 +10,12 @@
 #include <random>
 #include <vector>
 
-#include "solvers/dynamics.hpp"
-#include "solvers/hermite_path.hpp"
-#include "solvers/path_grid.hpp"
-#include "solvers/presets.hpp"
-#include "solvers/toppra.hpp"
-#include "solvers/transfer_nlp.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/path/path_grid.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/toppra/toppra.hpp"
+#include "solvers/transfer/transfer_nlp.hpp"
 
 using namespace robotour;
 

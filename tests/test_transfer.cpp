@@ -11,13 +11,13 @@
 #include <thread>
 #include <vector>
 
-#include "solvers/dynamics.hpp"
-#include "solvers/hermite_path.hpp"
-#include "solvers/kinematics.hpp"
-#include "solvers/path_grid.hpp"
-#include "solvers/presets.hpp"
-#include "solvers/toppra.hpp"
-#include "solvers/transfer_solver.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/path/path_grid.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/toppra/toppra.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
 #include "tests/paper8_fixture.hpp"
 
 using namespace robotour;

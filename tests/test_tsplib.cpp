@@ -9,7 +9,7 @@
 
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"
-#include "solvers/held_karp.hpp"
+#include "solvers/tour/held_karp.hpp"
 #include "tests/tsplib_optima.hpp"
 
 using namespace robotour;

@@ -1,0 +1,34 @@
+#pragma once
+// Dynamics projected on a Hermite path, sampled on the uniform grid s_k = k/N (DESIGN §2):
+// τ(s_k) = m_k s̈ + c_k ṡ² + v_k ṡ + g_k. The grid object is a reusable workspace: computing
+// it again for another path or a smaller N does not allocate.
+#include <vector>
+
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/robot_model.hpp"
+
+namespace robotour {
+
+struct PathPoint {
+  Vec3 dq;  // q'(s_k), for the velocity bound (q'_k)² ṡ² ≤ q̇_b²
+  Vec3 m;   // M q'
+  Vec3 c;   // M q'' + C(q, q') q'
+  Vec3 v;   // viscous ∘ q'
+  Vec3 g;   // g(q) + coulomb ∘ sign(q')
+};
+
+class PathGrid {
+ public:
+  // Samples `path` at s_k = k / intervals, k = 0..intervals.
+  void compute(const RobotModel& model, const HermitePath& path, int intervals);
+
+  int intervals() const { return intervals_; }
+  double ds() const { return 1.0 / intervals_; }
+  const PathPoint& operator[](int k) const { return points_[k]; }
+
+ private:
+  std::vector<PathPoint> points_;
+  int intervals_ = 0;
+};
+
+}  // namespace robotour

@@ -1,0 +1,129 @@
+#pragma once
+// Recursive Newton–Euler inverse dynamics of the 3-joint chain, templated on the scalar type so
+// that Eigen's AutoDiffScalar can differentiate it. Everything is expressed in local joint frames;
+// nothing allocates.
+#include "solvers/robot/robot_model.hpp"
+
+namespace robotour {
+
+namespace detail {
+
+// Joint-frame rotations E_i (parent -> joint i, joint angle included). Computed once per q and
+// shared by every RNEA "channel" evaluated at that configuration.
+template <class S>
+std::array<Mat3T<S>, kDof> joint_rotations(const RobotModel& model, const Vec3T<S>& q) {
+  std::array<Mat3T<S>, kDof> e;
+  for (int i = 0; i < kDof; ++i)
+    e[i] = model.joints[i].rotation.template cast<S>() * axis_rotation<S>(model.joints[i].axis, q[i]);
+  return e;
+}
+
+// Which RNEA inputs are identically zero. The mass channel (q̇ = 0) and the gravity channel
+// (q̇ = q̈ = 0) of path_dynamics, gravity_torques and mass_matrix skip the terms that vanish; the
+// skipped terms are exact zeros, so the results are bit-identical to the full pass.
+enum class RneaTerms { kFull, kNoVelocity, kGravityOnly };
+
+// RNEA for given joint rotations: τ = M(q) qdd + C(q, qd) qd − (mass terms) · base_accel, where
+// base_accel is the linear acceleration imposed on the world frame (−gravity to include gravity).
+// With kNoVelocity qd is ignored (taken as zero), with kGravityOnly qd and qdd are.
+template <class S, RneaTerms kTerms = RneaTerms::kFull>
+Vec3T<S> rnea_terms(const RobotModel& model, const std::array<Mat3T<S>, kDof>& e, const Vec3T<S>& qd,
+                    const Vec3T<S>& qdd, const Vec3T<S>& base_accel) {
+  constexpr bool kVelocity = kTerms == RneaTerms::kFull;
+  constexpr bool kAcceleration = kTerms != RneaTerms::kGravityOnly;
+  std::array<Vec3T<S>, kDof> force, moment;
+  Vec3T<S> w = Vec3T<S>::Zero(), dw = Vec3T<S>::Zero(), a = base_accel;  // parent frame quantities
+  for (int i = 0; i < kDof; ++i) {
+    const JointModel& j = model.joints[i];
+    const Vec3T<S> p = j.origin.template cast<S>();
+    const Vec3T<S> z = j.axis.template cast<S>();
+    const Mat3T<S> et = e[i].transpose();
+    const Vec3T<S> c = j.link.com.template cast<S>();
+    const Mat3T<S> inertia = j.link.inertia.template cast<S>();
+    // Acceleration of joint i's origin, still in the parent frame, then rotated in.
+    Vec3T<S> a_origin = a;
+    if constexpr (kAcceleration) a_origin += dw.cross(p);
+    if constexpr (kVelocity) a_origin += w.cross(w.cross(p));
+    a = et * a_origin;
+    Vec3T<S> a_com = a;
+    if constexpr (kVelocity) {
+      const Vec3T<S> w_in = et * w;
+      w = w_in + z * qd[i];
+      dw = et * dw + z * qdd[i] + w_in.cross(z * qd[i]);
+      a_com += dw.cross(c);
+      a_com += w.cross(w.cross(c));
+    } else if constexpr (kAcceleration) {
+      dw = et * dw + z * qdd[i];
+      a_com += dw.cross(c);
+    }
+    force[i] = S(j.link.mass) * a_com;
+    if constexpr (kVelocity) {
+      moment[i] = inertia * dw + w.cross(inertia * w) + c.cross(force[i]);
+    } else if constexpr (kAcceleration) {
+      moment[i] = inertia * dw + c.cross(force[i]);
+    } else {
+      moment[i] = c.cross(force[i]);
+    }
+  }
+  Vec3T<S> tau;
+  Vec3T<S> f_child = Vec3T<S>::Zero(), n_child = Vec3T<S>::Zero();
+  for (int i = kDof - 1; i >= 0; --i) {
+    Vec3T<S> f = force[i], n = moment[i];
+    if (i + 1 < kDof) {
+      const Vec3T<S> f_in = e[i + 1] * f_child;  // child's wrench in this frame
+      f += f_in;
+      n += e[i + 1] * n_child + model.joints[i + 1].origin.template cast<S>().cross(f_in);
+    }
+    tau[i] = n.dot(model.joints[i].axis.template cast<S>());
+    f_child = f;
+    n_child = n;
+  }
+  return tau;
+}
+
+template <class S>
+Vec3T<S> rnea_with_rotations(const RobotModel& model, const std::array<Mat3T<S>, kDof>& e,
+                             const Vec3T<S>& qd, const Vec3T<S>& qdd, const Vec3T<S>& base_accel) {
+  return rnea_terms<S, RneaTerms::kFull>(model, e, qd, qdd, base_accel);
+}
+
+}  // namespace detail
+
+// Rigid-body torques M(q) qdd + C(q, qd) qd + g(q), without friction.
+template <class S>
+Vec3T<S> rnea(const RobotModel& model, const Vec3T<S>& q, const Vec3T<S>& qd, const Vec3T<S>& qdd) {
+  const auto e = detail::joint_rotations<S>(model, q);
+  return detail::rnea_with_rotations<S>(model, e, qd, qdd, (-model.gravity).template cast<S>());
+}
+
+// Joint friction torques viscous ∘ qd + coulomb ∘ sign(qd).
+template <class S>
+Vec3T<S> friction_torques(const RobotModel& model, const Vec3T<S>& qd) {
+  Vec3T<S> tau;
+  for (int i = 0; i < kDof; ++i) {
+    const S sign = qd[i] > S(0) ? S(1) : (qd[i] < S(0) ? S(-1) : S(0));
+    tau[i] = S(model.viscous[i]) * qd[i] + S(model.coulomb[i]) * sign;
+  }
+  return tau;
+}
+
+// Full inverse dynamics τ = M q̈ + C q̇ + g + friction: what the motors must deliver.
+template <class S>
+Vec3T<S> inverse_dynamics(const RobotModel& model, const Vec3T<S>& q, const Vec3T<S>& qd, const Vec3T<S>& qdd) {
+  return rnea<S>(model, q, qd, qdd) + friction_torques<S>(model, qd);
+}
+
+Vec3 gravity_torques(const RobotModel& model, const Vec3& q);
+Mat3 mass_matrix(const RobotModel& model, const Vec3& q);
+// Coriolis and centrifugal torques C(q, qd) qd.
+Vec3 coriolis_torques(const RobotModel& model, const Vec3& q, const Vec3& qd);
+
+// Dynamics projected on a path q(s) at one point (DESIGN §2), for ṡ > 0:
+//   τ = m s̈ + c ṡ² + v ṡ + g,  m = M q',  c = M q'' + C(q, q') q',  g = g(q) + coulomb ∘ sign(q'),
+//   v = viscous ∘ q'. One set of joint rotations serves the three RNEA channels.
+struct PathDynamicsPoint {
+  Vec3 m, c, v, g;
+};
+PathDynamicsPoint path_dynamics(const RobotModel& model, const Vec3& q, const Vec3& dq, const Vec3& ddq);
+
+}  // namespace robotour

@@ -1,0 +1,85 @@
+#pragma once
+// Time-optimal parameterisation of a fixed path by reachability analysis (TOPP-RA, Pham & Pham,
+// IEEE T-RO 2018) on the two-sided "interpolation" discretisation of DESIGN §2:
+//   unknowns x_k = ṡ²(s_k), k = 0..N, with x_0 = x_N = 0 and constant s̈ = a_k on [s_k, s_k+1],
+//   torque bounds at BOTH ends of every interval, velocity bounds (q'_k)² x_k ≤ q̇_b² at every node.
+// Writing each interval in (x, y) = (x_k, x_k+1), every constraint is a half-plane p·y + q·x ≤ r, so
+// a stage of the backward pass (controllable sets K_k) is the projection of a polygon onto x. It
+// is computed exactly by Fourier–Motzkin elimination of y (every pair of a lower and an upper
+// bound on y), closed form, no LP solver, no iteration. The greedy forward pass then takes the
+// largest x_k+1 ∈ K_k+1 reachable from x_k. That greedy profile is the optimum whenever it is the
+// pointwise maximum of all feasible profiles, which the forward pass certifies node by node; on
+// the two-sided scheme a row can couple x_k and x_k+1 like a bound on their sum (where |m_j| is
+// small against c_j), the greedy choice is then slightly slow, and an exact log-barrier Newton
+// polish (tridiagonal, O(N) per step) from the greedy profile finds the true optimum.
+//
+// Viscous friction adds v·ṡ = v·√x, which is not linear in x. The solver first solves without it,
+// then re-solves (kViscousPasses times) with √x replaced by a bound that keeps every constraint
+// conservative: the tangent of √x at the previous profile (an upper bound, √ being concave) where
+// friction pushes τ towards the bound, and 0 where friction pulls τ away from it. Every profile of
+// these linearised passes is feasible for the exact friction model; if one is infeasible, the
+// last profile found is kept and the verification stretch α (transfer_solver) makes it exact.
+#include <span>
+#include <vector>
+
+#include "solvers/path/path_grid.hpp"
+#include "solvers/robot/robot_model.hpp"
+
+namespace robotour {
+
+enum class ToppraStatus {
+  ok,
+  not_startable,   // x_0 = 0 is not controllable: the path cannot start from rest
+  empty_set,       // the controllable set of a stage is empty (no admissible speed)
+  stalled,         // the profile drops to zero speed over a whole interior interval
+  unbounded,       // no constraint bounds the speed somewhere (a degenerate, stationary path)
+};
+const char* to_string(ToppraStatus s);
+
+struct ToppraResult {
+  ToppraStatus status = ToppraStatus::empty_set;
+  int stage = -1;  // the stage (interval index) where a failure was detected
+  double time = 0.0;  // T = Σ 2Δs / (√x_k + √x_k+1), valid when ok
+  bool polished = false;  // the greedy profile was not certified optimal and was polished
+  bool ok() const { return status == ToppraStatus::ok; }
+};
+
+// T = Σ 2Δs / (√x_k + √x_k+1) for a profile on a uniform grid of x.size() − 1 intervals.
+double profile_time(std::span<const double> x);
+
+class Toppra {
+ public:
+  static constexpr int kViscousPasses = 2;
+
+  // Solves on the grid's N intervals with the model's torque and velocity bounds. Reuses buffers.
+  // exact = false skips the polish: the greedy profile is then feasible but, where it is not
+  // certified, up to ~1e-4 slower than the optimum (cheap objective for the path optimiser).
+  ToppraResult solve(const RobotModel& model, const PathGrid& grid, bool exact = true);
+
+  // Profile of the last successful solve: x_k (N + 1 values) and a_k (N values).
+  std::span<const double> x() const { return {x_.data(), static_cast<std::size_t>(n_ + 1)}; }
+  std::span<const double> a() const { return {a_.data(), static_cast<std::size_t>(n_)}; }
+
+ private:
+  struct Row {
+    double p, q, r;  // p·y + q·x ≤ r
+  };
+  static constexpr int kRowsPerStage = 4 * kDof;  // 3 joints × 2 ends × 2 sides
+
+  ToppraResult solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact);
+  bool polish(int n);
+  void build_rows(const RobotModel& model, const PathGrid& grid, int k, bool with_viscous, Row* rows) const;
+
+  int n_ = 0;
+  std::vector<double> lo_, hi_;        // controllable sets K_k = [lo_k, hi_k]
+  std::vector<double> x_, a_;          // the profile
+  std::vector<double> x_vel_;          // velocity bound on x per node
+  std::vector<double> tan0_, tan1_;    // √x ≤ tan0 + tan1·x per node (viscous passes)
+  std::vector<double> saved_x_, saved_a_;  // previous viscous pass, kept if the next one fails
+  std::vector<Row> up_rows_;           // per stage: the rows bounding y from above (forward pass)
+  std::vector<int> up_count_;
+  std::vector<Row> all_rows_;          // per stage: every row (the exact polish needs them all)
+  std::vector<double> grad_, diag_, off_, step_, trial_, greedy_;  // polish workspace
+};
+
+}  // namespace robotour

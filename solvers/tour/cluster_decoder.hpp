@@ -1,0 +1,33 @@
+#pragma once
+// Optimal configurations for a fixed point order: dynamic programming over the layered graph whose
+// layer t holds the nodes of the t-th cluster of the order (DESIGN §4). A closed tour runs the DP
+// once per node of its smallest cluster, so the cost is O(n · k³) for clusters of k nodes.
+#include <vector>
+
+#include "solvers/tour/tour_problem.hpp"
+
+namespace robotour {
+
+// The cheapest node choice for `order` (a permutation of the clusters, see check_cluster_order).
+// Returns the tour with order as given, the chosen nodes and their cost (+inf if every choice
+// uses a forbidden transfer).
+Tour decode_nodes(const TourProblem& problem, const std::vector<int>& order);
+
+// The same DP with the per-cluster node lists prepared once, for solvers that decode many orders.
+class ClusterDecoder {
+ public:
+  explicit ClusterDecoder(const TourProblem& problem);
+  // Writes the best node of every position of order[0..m) into nodes_out and returns the cost.
+  double decode(const std::vector<int>& order, std::vector<int>& nodes_out);
+
+ private:
+  double layered_dp(const std::vector<int>& order, int shift, int start_node, std::vector<int>* nodes_out);
+
+  const TourProblem& problem_;
+  std::vector<std::vector<int>> nodes_of_;
+  std::vector<double> best_, next_best_;   // DP values of the current and the next layer
+  std::vector<std::vector<int>> parent_;   // parent_[t][i]: index in layer t−1 of node i's predecessor
+  std::vector<int> candidate_;             // node choice of the current start node
+};
+
+}  // namespace robotour

@@ -1,0 +1,194 @@
+// solve_tour: exact shortcut, reduction to cycles, island set-up, epochs with ring migration and
+// the stopping rules, and the final exact decode in the original problem.
+#include "solvers/tour/ga/ga.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "solvers/tour/baseline_tours.hpp"
+#include "solvers/tour/ga/ga_cluster_island.hpp"
+#include "solvers/tour/ga/ga_eax_island.hpp"
+#include "solvers/tour/ga/ga_reduction.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
+#include "solvers/tour/held_karp.hpp"
+
+namespace robotour {
+
+namespace {
+
+constexpr int kNeighbours = 10;
+// Held–Karp is used instead of the GA when it costs fewer DP transitions than this.
+constexpr double kExactWork = 2e7;
+
+using Clock = std::chrono::steady_clock;
+
+void check_settings(const GaSettings& s) {
+  if (s.islands < 1 || s.population < 2 || s.generations < 0 || s.stall_generations < 1 ||
+      s.migration_interval < 1 || s.migrants < 0 || s.children < 1 || !(s.time_limit >= 0.0))
+    throw std::invalid_argument(
+        "GA settings: need islands ≥ 1, population ≥ 2, generations ≥ 0, stall_generations ≥ 1, "
+        "migration_interval ≥ 1, migrants ≥ 0, children ≥ 1, time_limit ≥ 0");
+}
+
+// The cluster-level matrix of a problem with one node per cluster.
+std::vector<double> cluster_matrix(const TourProblem& p) {
+  const int m = p.n_clusters();
+  std::vector<int> node_of(static_cast<std::size_t>(m));
+  for (int v = 0; v < p.n_nodes(); ++v) node_of[static_cast<std::size_t>(p.cluster_of(v))] = v;
+  std::vector<double> c(static_cast<std::size_t>(m) * static_cast<std::size_t>(m), 0.0);
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b)
+      if (a != b)
+        c[static_cast<std::size_t>(a) * static_cast<std::size_t>(m) + static_cast<std::size_t>(b)] =
+            p.cost(node_of[static_cast<std::size_t>(a)], node_of[static_cast<std::size_t>(b)]);
+  return c;
+}
+
+// Decodes an original-problem cluster order exactly; an open path that does not begin at the
+// fixed start (possible only for infeasible reductions) is rotated to it first.
+Tour exact_tour(const TourProblem& problem, std::vector<int> order) {
+  if (!problem.closed && problem.start_cluster >= 0 && !order.empty() && order.front() != problem.start_cluster) {
+    const auto it = std::find(order.begin(), order.end(), problem.start_cluster);
+    std::rotate(order.begin(), it, order.end());
+  }
+  Tour t = decode_nodes(problem, order);
+  rotate_to_canonical_start(problem, t);
+  return t;
+}
+
+}  // namespace
+
+GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds) {
+  const auto t0 = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  problem.validate();
+  check_settings(settings);
+  for (const Tour& s : seeds) check_cluster_order(problem, s.order);
+  const int m = problem.n_clusters();
+
+  GaResult result;
+  if (m <= 3 || (m <= settings.exact_max_clusters && m <= kHeldKarpMaxClusters && held_karp_work(problem) <= kExactWork)) {
+    result.best = held_karp(problem);
+    result.stop_reason = "exact";
+    result.seconds = elapsed();
+    result.convergence.assign(static_cast<std::size_t>(settings.islands), std::vector<double>{result.best.cost});
+    return result;
+  }
+
+  const ClosedReduction reduction = reduce_to_closed(problem);
+  const TourProblem& reduced = reduction.closed;
+  const bool plain = reduced.one_node_per_cluster();
+  std::vector<std::vector<int>> seed_cycles;
+  const int first = problem.start_cluster >= 0 ? problem.start_cluster : 0;
+  seed_cycles.push_back(reduced_cycle(reduction, nearest_neighbour_order(problem, first)));
+  for (const Tour& s : seeds) seed_cycles.push_back(reduced_cycle(reduction, s.order));
+
+  SymmetricTsp tsp;
+  if (plain) tsp = make_symmetric_tsp(cluster_matrix(reduced), reduced.n_clusters(), {kNeighbours});
+
+  const int n_islands = settings.islands;
+  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(n_islands));
+  tbb::parallel_for(0, n_islands, [&](int i) {
+    // Island 0 holds the seeds; the others start from random local optima.
+    const std::vector<std::vector<int>> none;
+    const auto& own = i == 0 ? seed_cycles : none;
+    if (plain)
+      islands[static_cast<std::size_t>(i)] =
+          std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, own);
+    else
+      islands[static_cast<std::size_t>(i)] =
+          std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own);
+  });
+
+  // Costs inside the islands are in reduced units; the reported ones in the original's.
+  const double offset = reduction.offset;
+  const double target = settings.target_cost;
+  const double target_tol = 1e-9 * std::max(1.0, std::abs(target));
+  std::atomic<bool> target_hit{false};
+  result.convergence.assign(static_cast<std::size_t>(n_islands), {});
+  for (int i = 0; i < n_islands; ++i) {
+    const double c = islands[static_cast<std::size_t>(i)]->best_cost() + offset;
+    result.convergence[static_cast<std::size_t>(i)].push_back(c);
+    if (c <= target + target_tol) target_hit = true;
+  }
+
+  double global_best = std::numeric_limits<double>::infinity();
+  int last_improvement = 0;
+  const double improve_tol = 1e-12 * std::max(1.0, std::abs(result.convergence[0][0]));
+  const auto account = [&](int from_generation) {
+    std::size_t longest = 0;
+    for (const auto& c : result.convergence) longest = std::max(longest, c.size());
+    for (std::size_t g = static_cast<std::size_t>(from_generation); g < longest; ++g) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& c : result.convergence) best = std::min(best, c[std::min(g, c.size() - 1)]);
+      if (best < global_best - improve_tol) {
+        global_best = best;
+        last_improvement = static_cast<int>(g);
+      }
+    }
+    return static_cast<int>(longest) - 1;
+  };
+  int generation = account(0);
+  while (true) {
+    if (target_hit) {
+      result.stop_reason = "target";
+      break;
+    }
+    if (generation >= settings.generations) {
+      result.stop_reason = "generations";
+      break;
+    }
+    if (generation - last_improvement >= settings.stall_generations) {
+      result.stop_reason = "stall";
+      break;
+    }
+    if (elapsed() >= settings.time_limit) {
+      result.stop_reason = "time_limit";
+      break;
+    }
+    if (settings.stop && settings.stop->load(std::memory_order_relaxed)) {
+      result.stop_reason = "interrupted";
+      break;
+    }
+    const int epoch = std::min(settings.migration_interval, settings.generations - generation);
+    tbb::parallel_for(0, n_islands, [&](int i) {
+      Island& island = *islands[static_cast<std::size_t>(i)];
+      auto& history = result.convergence[static_cast<std::size_t>(i)];
+      for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed); ++g) {
+        island.evolve();
+        history.push_back(island.best_cost() + offset);
+        if (history.back() <= target + target_tol) target_hit = true;
+      }
+    });
+    generation = account(generation + 1);
+    if (n_islands > 1 && settings.migrants > 0 && !target_hit) {
+      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_islands));
+      for (int i = 0; i < n_islands; ++i)
+        outgoing[static_cast<std::size_t>(i)] = islands[static_cast<std::size_t>(i)]->best_genomes(settings.migrants);
+      for (int i = 0; i < n_islands; ++i)
+        islands[static_cast<std::size_t>((i + 1) % n_islands)]->receive(outgoing[static_cast<std::size_t>(i)]);
+    }
+  }
+  result.generations = generation;
+
+  int best_island = 0;
+  for (int i = 1; i < n_islands; ++i)
+    if (islands[static_cast<std::size_t>(i)]->best_cost() < islands[static_cast<std::size_t>(best_island)]->best_cost())
+      best_island = i;
+  result.best = exact_tour(problem, original_order(reduction, problem, islands[static_cast<std::size_t>(best_island)]->best_cycle()));
+  // Never worse than a supplied seed: compare with each seed's exact decode.
+  for (const Tour& s : seeds) {
+    Tour t = exact_tour(problem, s.order);
+    if (t.cost < result.best.cost) result.best = std::move(t);
+  }
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace robotour

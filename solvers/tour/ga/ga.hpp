@@ -1,0 +1,59 @@
+#pragma once
+// The sequencer of DESIGN §4: an island-model memetic GA over cluster orders.
+//  - Islands evolve in parallel on the TBB pool (the caller sets the thread count with
+//    tbb::global_control) in epochs of `migration_interval` generations; between epochs the best
+//    `migrants` of island i replace the worst of island i+1 (ring). Each island has its own RNG
+//    seeded from (seed, island), so a run stopped by generations or stall is bit-identical for any
+//    thread count. The time limit and the target are checked at epoch boundaries and inside an
+//    epoch respectively, so runs they stop depend on timing.
+//  - Plain TSP (one node per cluster): edge assembly crossover (EAX) on the symmetric working
+//    problem (asymmetric matrices through the 2n-node embedding), population made of 2-opt +
+//    Or-opt local optima; a converged island keeps its best and restarts from fresh local optima.
+//  - Generalised TSP: chromosome = cluster order, nodes decoded exactly by the layered DP; EAX
+//    (on the parents' node choice) or order crossover, then local search on the chosen nodes and
+//    re-decoding until neither improves; double-bridge mutation.
+//  - Seeded with the nearest-neighbour tour and the supplied tours: the result is never worse
+//    than a supplied seed. Tiny problems are solved exactly by Held–Karp (stop_reason "exact").
+#include <atomic>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "solvers/tour/cluster_decoder.hpp"
+#include "solvers/tour/tour_problem.hpp"
+
+namespace robotour {
+
+struct GaSettings {
+  int islands = 4;
+  int population = 64;            // per island
+  int generations = 2000;
+  int stall_generations = 300;    // stop when the global best has not improved for this many
+  int migration_interval = 50;
+  int migrants = 2;
+  double time_limit = 60;         // seconds, checked between epochs
+  std::uint64_t seed = 1;
+  int children = 30;              // EAX children tried per pair of parents
+  // Held–Karp instead of the GA up to this many clusters when its DP is cheap (≤ 2·10⁷
+  // transitions); 0 = always run the GA (≤ 3 clusters are always solved exactly).
+  int exact_max_clusters = 12;
+  // Stop (stop_reason "target") as soon as an island holds a tour this good (benchmarks).
+  double target_cost = -std::numeric_limits<double>::infinity();
+  // Set by the caller (e.g. on SIGINT) to stop at the next epoch boundary: stop_reason "interrupted".
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct GaResult {
+  Tour best;
+  std::string stop_reason;  // "generations" | "stall" | "time_limit" | "target" | "exact" | "interrupted"
+  int generations = 0;
+  double seconds = 0.0;
+  // [island][g]: island's best cost after g generations (g = 0: initial population). Exact for
+  // tours without forbidden transfers (those count a large finite penalty here).
+  std::vector<std::vector<double>> convergence;
+};
+
+GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds = {});
+
+}  // namespace robotour

@@ -1,0 +1,83 @@
+// Plain-TSP island: EAX generations, local-search initialisation, restarts of converged islands.
+#include "solvers/tour/ga/ga_eax_island.hpp"
+
+#include <numeric>
+
+
+namespace robotour {
+
+namespace {
+// Generations without any improvement after which the population counts as converged.
+constexpr int kIdleBeforeRestart = 8;
+}  // namespace
+
+EaxIsland::EaxIsland(const SymmetricTsp& tsp, int population, int children, std::uint64_t seed, int island,
+                     const std::vector<std::vector<int>>& seed_cities)
+    : PopulationIsland(tsp.epsilon),
+      tsp_(tsp),
+      children_(children),
+      rng_(seed, static_cast<std::uint64_t>(island)),
+      local_search_(tsp),
+      eax_(tsp) {
+  for (const auto& cities : seed_cities) {
+    if (static_cast<int>(population_.size()) >= population) break;
+    population_.push_back(local_optimum(to_symmetric_tour(tsp_, cities)));
+  }
+  std::vector<int> cities(static_cast<std::size_t>(tsp_.n_cities));
+  while (static_cast<int>(population_.size()) < population) {
+    std::iota(cities.begin(), cities.end(), 0);
+    rng_.shuffle(cities);
+    population_.push_back(local_optimum(to_symmetric_tour(tsp_, cities)));
+  }
+  order_.resize(population_.size());
+}
+
+Genome EaxIsland::local_optimum(std::vector<int> tour) {
+  local_search_.optimize(tour);
+  Genome g;
+  g.cost = tsp_.tour_length(tour) + tsp_.offset;
+  g.tour = std::move(tour);
+  return g;
+}
+
+void EaxIsland::evolve() {
+  const int p = static_cast<int>(population_.size());
+  std::iota(order_.begin(), order_.end(), 0);
+  rng_.shuffle(order_);
+  bool improved = false;
+  for (int i = 0; i < p && p > 1; ++i) {
+    Genome& a = population_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
+    const Genome& b = population_[static_cast<std::size_t>(order_[static_cast<std::size_t>((i + 1) % p)])];
+    const double delta = eax_.cross(a.tour, b.tour, children_, rng_, child_);
+    if (delta < -epsilon_) {
+      a.tour.swap(child_);
+      a.cost = tsp_.tour_length(a.tour) + tsp_.offset;
+      improved = true;
+    }
+  }
+  idle_generations_ = improved ? 0 : idle_generations_ + 1;
+  if (idle_generations_ >= kIdleBeforeRestart) {
+    restart_keeping_best();
+    idle_generations_ = 0;
+  }
+}
+
+// A converged island keeps its best tour and refills the rest with fresh random local optima:
+// on the TSPLIB set this escapes near-optimal traps (ft70's 38675) far more often than kicks
+// around the best, which EAX quickly pulls back into the same basin.
+void EaxIsland::restart_keeping_best() {
+  const int best = best_index();
+  std::vector<int> cities(static_cast<std::size_t>(tsp_.n_cities));
+  for (int i = 0; i < static_cast<int>(population_.size()); ++i) {
+    if (i == best) continue;
+    std::iota(cities.begin(), cities.end(), 0);
+    rng_.shuffle(cities);
+    population_[static_cast<std::size_t>(i)] = local_optimum(to_symmetric_tour(tsp_, cities));
+  }
+}
+
+std::vector<int> EaxIsland::best_cycle() const {
+  return to_city_tour(tsp_, population_[static_cast<std::size_t>(best_index())].tour);
+}
+
+}  // namespace robotour

@@ -1,0 +1,39 @@
+#pragma once
+// An island of the plain-TSP GA: a population of 2-opt + Or-opt local optima on the symmetric
+// working problem, evolved by EAX with greedy replacement of the receiving parent (Nagata's
+// generation scheme: parents paired along a random permutation). When a generation brings no
+// improvement for a while (a converged population), the island keeps its best tour and restarts
+// the rest from fresh random local optima.
+#include <cstdint>
+#include <vector>
+
+#include "solvers/tour/ga/ga_eax.hpp"
+#include "solvers/tour/ga/ga_island.hpp"
+#include "solvers/tour/ga/ga_rng.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
+#include "solvers/tour/local_search.hpp"
+
+namespace robotour {
+
+class EaxIsland : public PopulationIsland {
+ public:
+  // `seed_cities`: city tours placed in the population first (after local search).
+  EaxIsland(const SymmetricTsp& tsp, int population, int children, std::uint64_t seed, int island,
+            const std::vector<std::vector<int>>& seed_cities);
+  void evolve() override;
+  std::vector<int> best_cycle() const override;
+
+ private:
+  Genome local_optimum(std::vector<int> tour);
+  void restart_keeping_best();
+
+  const SymmetricTsp& tsp_;
+  int children_;
+  GaRng rng_;
+  LocalSearch local_search_;
+  EaxCrossover eax_;
+  std::vector<int> order_, child_;
+  int idle_generations_ = 0;
+};
+
+}  // namespace robotour

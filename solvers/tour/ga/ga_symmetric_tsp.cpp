@@ -1,0 +1,127 @@
+// Construction of the symmetric working problem (direct or 2n-node embedding) and its neighbour
+// lists, and the conversions between city tours and symmetric tours.
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace robotour {
+
+double SymmetricTsp::tour_length(const std::vector<int>& tour) const {
+  double total = 0.0;
+  for (std::size_t i = 0; i < tour.size(); ++i) total += dist(tour[i], tour[(i + 1) % tour.size()]);
+  return total;
+}
+
+void SymmetricTsp::set_source_cost(int i, int j, double cost) {
+  const double v = std::isfinite(cost) ? cost : forbidden;
+  const std::size_t nn = static_cast<std::size_t>(n);
+  const auto at = [&](int a, int b) -> double& { return d[static_cast<std::size_t>(a) * nn + static_cast<std::size_t>(b)]; };
+  if (doubled) {
+    at(i + n_cities, j) = v;  // out-node of i to in-node of j
+    at(j, i + n_cities) = v;
+  } else {
+    at(i, j) = v;
+    at(j, i) = v;
+  }
+}
+
+namespace {
+
+// Writes every entry of the working matrix from the source matrix with the constants already in s.
+void fill_costs(SymmetricTsp& s, const std::vector<double>& cost) {
+  const int n = s.n_cities;
+  const auto c = [&](int i, int j) {
+    const double v = cost[static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)];
+    return std::isfinite(v) ? v : s.forbidden;
+  };
+  const std::size_t nn = static_cast<std::size_t>(s.n);
+  if (!s.doubled) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) s.d[static_cast<std::size_t>(i) * nn + static_cast<std::size_t>(j)] = i == j ? 0.0 : c(i, j);
+    return;
+  }
+  for (int a = 0; a < s.n; ++a)
+    for (int b = 0; b < s.n; ++b) {
+      const bool a_out = a >= n, b_out = b >= n;
+      const int ca = a % n, cb = b % n;
+      double v;
+      if (a == b) v = 0.0;
+      else if (ca == cb) v = -s.big;
+      else if (a_out == b_out) v = s.big;
+      else v = a_out ? c(ca, cb) : c(cb, ca);
+      s.d[static_cast<std::size_t>(a) * nn + static_cast<std::size_t>(b)] = v;
+    }
+}
+
+}  // namespace
+
+SymmetricTsp make_symmetric_tsp(const std::vector<double>& cost, int n, const SymmetricTspOptions& options) {
+  SymmetricTsp s;
+  s.n_cities = n;
+  const auto c = [&](int i, int j) { return cost[static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)]; };
+  double largest = options.min_largest;
+  bool symmetric = true;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (i == j) continue;
+      if (std::isfinite(c(i, j))) largest = std::max(largest, std::abs(c(i, j)));
+      if (c(i, j) != c(j, i)) symmetric = false;
+    }
+  if (largest == 0.0) largest = 1.0;  // an all-zero matrix: any scale will do
+  s.largest = largest;
+  s.forbidden = 2.0 * (n + 1) * largest + largest;
+  s.doubled = !symmetric || options.force_doubled;
+  s.n = s.doubled ? 2 * n : n;
+  // M must exceed the cost of any 2n edges of the source, so that dropping a partner edge never pays.
+  s.big = s.doubled ? 4.0 * (2 * n + 2) * s.forbidden : 0.0;
+  s.offset = n * s.big;
+  const std::size_t nn = static_cast<std::size_t>(s.n);
+  s.d.assign(nn * nn, 0.0);
+  fill_costs(s, cost);
+  // Gains are sums of a few entries; rounding stays far below this threshold.
+  s.epsilon = 1e-12 * std::max(s.forbidden, s.big) + 1e-9 * largest;
+  s.k = std::min(options.neighbours + (s.doubled ? 1 : 0), s.n - 1);
+  s.neighbours.assign(nn * static_cast<std::size_t>(std::max(s.k, 0)), 0);
+  std::vector<int> others(nn);
+  for (int a = 0; a < s.n; ++a) {
+    std::iota(others.begin(), others.end(), 0);
+    std::swap(others[static_cast<std::size_t>(a)], others.back());
+    others.pop_back();
+    std::partial_sort(others.begin(), others.begin() + s.k, others.end(),
+                      [&](int x, int y) { return s.dist(a, x) < s.dist(a, y) || (s.dist(a, x) == s.dist(a, y) && x < y); });
+    std::copy(others.begin(), others.begin() + s.k, s.neighbours.begin() + static_cast<std::ptrdiff_t>(a) * s.k);
+    others.resize(nn);
+  }
+  return s;
+}
+
+std::vector<int> to_symmetric_tour(const SymmetricTsp& tsp, const std::vector<int>& cities) {
+  if (!tsp.doubled) return cities;
+  std::vector<int> tour;
+  tour.reserve(static_cast<std::size_t>(tsp.n));
+  for (int c : cities) {
+    tour.push_back(c);
+    tour.push_back(c + tsp.n_cities);
+  }
+  return tour;
+}
+
+std::vector<int> to_city_tour(const SymmetricTsp& tsp, const std::vector<int>& tour) {
+  if (!tsp.doubled) return tour;
+  const int n = tsp.n;
+  int p = 0;
+  while (tour[static_cast<std::size_t>(p)] >= tsp.n_cities) ++p;
+  // Direction in which an in-node is followed by its own out-node.
+  const int step = tour[static_cast<std::size_t>((p + 1) % n)] == tour[static_cast<std::size_t>(p)] + tsp.n_cities ? 1 : n - 1;
+  std::vector<int> cities;
+  cities.reserve(static_cast<std::size_t>(tsp.n_cities));
+  for (int t = 0; t < n; ++t) {
+    const int v = tour[static_cast<std::size_t>((p + t * step) % n)];
+    if (v < tsp.n_cities) cities.push_back(v);
+  }
+  return cities;
+}
+
+}  // namespace robotour

@@ -1,0 +1,95 @@
+#include "solvers/transfer/trajectory_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/path/path_grid.hpp"
+#include "solvers/toppra/toppra.hpp"
+
+namespace robotour {
+
+namespace {
+
+// A sample at rest at a transfer's end. Coulomb friction is set-valued at q̇ = 0; its sign is taken
+// from the direction of motion just inside the segment (the path tangent), as the verification
+// does, so the torque is continuous at both ends of a transfer.
+TrajectorySample at_rest(const RobotModel& model, double t, const Vec3& q, const Vec3& qdd, const Vec3& tangent) {
+  TrajectorySample s;
+  s.t = t;
+  s.q = q;
+  s.qd = Vec3::Zero();
+  s.qdd = qdd;
+  s.tau = rnea<double>(model, q, Vec3::Zero(), qdd);
+  for (int j = 0; j < kDof; ++j)
+    s.tau[j] += model.coulomb[j] * (tangent[j] > 0.0 ? 1.0 : (tangent[j] < 0.0 ? -1.0 : 0.0));
+  s.tip = tip_position(model, q);
+  return s;
+}
+
+}  // namespace
+
+std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const Vec3& qa, const Vec3& qb,
+                                              const TransferResult& r, const TransferSettings& settings,
+                                              double rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw std::invalid_argument("trajectory rate must be > 0 Hz");
+  if (r.status == TransferStatus::degenerate) return {at_rest(model, 0.0, qa, Vec3::Zero(), Vec3::Zero())};
+  if (!is_feasible(r.status) || !std::isfinite(r.time))
+    throw std::invalid_argument("cannot sample an infeasible transfer");
+
+  const HermitePath path(qa, qb, r.slopes);
+  PathGrid grid;
+  grid.compute(model, path, settings.grid);
+  Toppra toppra;
+  const ToppraResult solved = toppra.solve(model, grid);
+  if (!solved.ok()) throw std::logic_error("transfer result does not match its path: no time law found");
+  const double alpha = r.time / solved.time;  // the verified stretch, so that the end is exactly r.time
+  if (!(alpha >= 1.0 - 1e-9) || std::abs(alpha - r.alpha) > 1e-6 * r.alpha)
+    throw std::logic_error("transfer result does not match its path: inconsistent time");
+
+  const auto x = toppra.x();
+  const auto a = toppra.a();
+  const int n = settings.grid;
+  const double ds = 1.0 / n;
+  std::vector<TrajectorySample> out;
+  out.reserve(static_cast<std::size_t>(r.time * rate_hz) + 2);
+  const Vec3 start_tangent = path.first_derivative(0.0), end_tangent = path.first_derivative(1.0);
+  out.push_back(at_rest(model, 0.0, qa, start_tangent * (a[0] / (alpha * alpha)), start_tangent));
+
+  // Walk the intervals in unscaled time u = t/α: s(u) = s_k + √x_k (u − u_k) + a_k (u − u_k)²/2.
+  int k = 0;
+  double u_k = 0.0;  // unscaled time at node k
+  auto interval_time = [&](int i) { return 2.0 * ds / (std::sqrt(x[i]) + std::sqrt(x[i + 1])); };
+  double u_next = interval_time(0);
+  for (long i = 1;; ++i) {
+    const double t = static_cast<double>(i) / rate_hz;
+    if (t >= r.time - 1e-9 / rate_hz) break;
+    const double u = t / alpha;
+    while (u > u_next && k + 1 < n) {
+      ++k;
+      u_k = u_next;
+      u_next += interval_time(k);
+    }
+    const double tau = u - u_k;
+    const double root = std::sqrt(x[k]);
+    const double s = std::clamp(k * ds + root * tau + 0.5 * a[k] * tau * tau, k * ds, (k + 1) * ds);
+    const double sd = std::max(0.0, root + a[k] * tau) / alpha;
+    const double sdd = a[k] / (alpha * alpha);
+    TrajectorySample sample;
+    sample.t = t;
+    Vec3 dq, ddq;
+    path.evaluate(s, sample.q, dq, ddq);
+    sample.qd = dq * sd;
+    sample.qdd = dq * sdd + ddq * (sd * sd);
+    sample.tau = inverse_dynamics<double>(model, sample.q, sample.qd, sample.qdd);
+    sample.tip = tip_position(model, sample.q);
+    out.push_back(sample);
+  }
+  out.push_back(at_rest(model, r.time, qb, end_tangent * (a[n - 1] / (alpha * alpha)), end_tangent));
+  return out;
+}
+
+}  // namespace robotour

@@ -1,0 +1,39 @@
+#include "solvers/transfer/transfer_types.hpp"
+
+#include <stdexcept>
+
+namespace robotour {
+
+const char* to_string(TransferStatus s) {
+  switch (s) {
+    case TransferStatus::optimal: return "optimal";
+    case TransferStatus::straight: return "straight";
+    case TransferStatus::fallback: return "fallback";
+    case TransferStatus::infeasible: return "infeasible";
+    case TransferStatus::degenerate: return "degenerate";
+  }
+  return "unknown";
+}
+
+TransferStatus transfer_status_from_string(const std::string& s) {
+  for (TransferStatus t : {TransferStatus::optimal, TransferStatus::straight, TransferStatus::fallback,
+                           TransferStatus::infeasible, TransferStatus::degenerate})
+    if (s == to_string(t)) return t;
+  throw std::invalid_argument("unknown transfer status '" + s + "'");
+}
+
+const char* to_string(PathOptimizer o) {
+  switch (o) {
+    case PathOptimizer::pattern: return "pattern";
+    case PathOptimizer::ipopt: return "ipopt";
+  }
+  return "unknown";
+}
+
+PathOptimizer path_optimizer_from_string(const std::string& s) {
+  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt})
+    if (s == to_string(o)) return o;
+  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected pattern or ipopt)");
+}
+
+}  // namespace robotour

@@ -1,0 +1,69 @@
+#pragma once
+// Plain data shared by the transfer solver, the cache and the engine: what a pair problem is and
+// what its solution records. No behaviour lives here.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "solvers/robot/robot_model.hpp"
+
+namespace robotour {
+
+// Bump when a change to the transfer solver can change any result: it is part of every cache key.
+inline constexpr const char* kTransferSolverVersion = "transfer/3";
+
+// Keeps the tool tip on the non-normal side of a plane: n·(tip(s) − p) ≤ −clearance·4s(1−s).
+struct PlaneObstacle {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitX();  // unit
+  double clearance = 0.0;       // metres, >= 0
+};
+
+// The outer optimiser over the six Hermite end slopes (DESIGN §2, issue 3). `pattern` is the
+// derivative-free pattern search (solvers/transfer/pattern_search.hpp), the default because it is ~50×
+// faster at nearly the same gain (bench/RESULTS.md); `ipopt` is the interior-point reference.
+enum class PathOptimizer { pattern, ipopt };
+const char* to_string(PathOptimizer o);
+// Throws std::invalid_argument for an unknown name.
+PathOptimizer path_optimizer_from_string(const std::string& s);
+
+struct TransferSettings {
+  int grid = 50;               // N: TOPP-RA stages on s ∈ [0, 1]
+  bool optimize_path = true;   // optimise the Hermite end slopes; false: straight joint line only
+  int starts = 3;              // optimiser starts (the straight line is always the first)
+  int check_factor = 10;       // verification grid = check_factor × grid
+  double tolerance = 1e-6;     // relative, on T
+  int max_iterations = 100;    // per optimiser start (pattern search: polls' worth of evaluations)
+  PathOptimizer optimizer = PathOptimizer::pattern;
+};
+
+enum class TransferStatus {
+  optimal,        // path optimiser converged (or straight line was already optimal)
+  straight,       // fixed straight joint line was requested (optimize_path = false)
+  fallback,       // optimiser failed; the best verified path found is reported
+  infeasible,     // gravity alone breaks a bound on every path tried: time = +inf
+  degenerate,     // qa == qb: time 0
+};
+const char* to_string(TransferStatus s);
+// Throws std::invalid_argument for an unknown name.
+TransferStatus transfer_status_from_string(const std::string& s);
+inline bool is_feasible(TransferStatus s) { return s != TransferStatus::infeasible; }
+
+struct TransferResult {
+  double time = std::numeric_limits<double>::infinity();           // verified α·T, seconds
+  double straight_time = std::numeric_limits<double>::infinity();  // verified straight-line time
+  std::array<double, 6> slopes{};  // Hermite end slopes (ra, rb) of the reported path
+  TransferStatus status = TransferStatus::infeasible;
+  int iterations = 0;        // optimiser iterations, all starts
+  int evaluations = 0;       // TOPP-RA solves, all starts
+  double solve_seconds = 0;  // wall time of this solve (not of a cache hit)
+  double path_length = 0;    // tool-tip path length in task space, metres
+  double angular_travel = 0; // Σ_j ∫ |dq_j/ds| ds, radians
+  double alpha = 1.0;        // verification stretch (≥ 1) applied to the TOPP-RA time
+  double max_torque_ratio = 0;    // max |τ|/τ_b on the verification grid, after α
+  double max_velocity_ratio = 0;  // max |q̇|/q̇_b on the verification grid, after α
+  std::string message;       // why infeasible / why the optimiser fell back (empty when optimal)
+};
+
+}  // namespace robotour
