@@ -7,12 +7,15 @@
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/robot/kinematics.hpp"
-#include "solvers/path/path_grid.hpp"
-#include "solvers/toppra/toppra.hpp"
 
 namespace robotour {
 
 namespace {
+
+// Relative difference between a stored result's time and its path's verified time above which
+// the result does not belong to the path (a cache hit re-verifies to the same bits; 1e-9 leaves
+// room for a result carried over from another build).
+constexpr double kConsistentTime = 1e-9;
 
 // A sample at rest at a transfer's end. Coulomb friction is set-valued at q̇ = 0; its sign is taken
 // from the direction of motion just inside the segment (the path tangent), as the verification
@@ -39,23 +42,30 @@ std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const Vec
   if (r.status == TransferStatus::degenerate) return {at_rest(model, 0.0, qa, Vec3::Zero(), Vec3::Zero())};
   if (!is_feasible(r.status) || !std::isfinite(r.time))
     throw std::invalid_argument("cannot sample an infeasible transfer");
-
+  // The time law does not depend on the obstacles (the solve already certified the geometry).
+  const PathGeometry free_space(model, {});
+  Verifier verifier(model, free_space, settings.grid, settings.check_factor);
   const HermitePath path(qa, qb, r.slopes);
-  PathGrid grid;
-  grid.compute(model, path, settings.grid);
-  Toppra toppra;
-  const ToppraResult solved = toppra.solve(model, grid);
-  if (!solved.ok()) throw std::logic_error("transfer result does not match its path: no time law found");
-  const double alpha = r.time / solved.time;  // the verified stretch, so that the end is exactly r.time
-  if (!(alpha >= 1.0 - 1e-9) || std::abs(alpha - r.alpha) > 1e-6 * r.alpha)
+  const VerifiedProfile profile = verifier.verify(path);
+  if (!profile.feasible) throw std::logic_error("transfer result does not match its path: no time law found");
+  if (std::abs(profile.time - r.time) > kConsistentTime * r.time)
     throw std::logic_error("transfer result does not match its path: inconsistent time");
+  return sample_profile(model, path, profile, rate_hz);
+}
 
-  const auto x = toppra.x();
-  const auto a = toppra.a();
-  const int n = settings.grid;
+std::vector<TrajectorySample> sample_profile(const RobotModel& model, const HermitePath& path,
+                                             const VerifiedProfile& profile, double rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw std::invalid_argument("trajectory rate must be > 0 Hz");
+  if (!profile.feasible) throw std::invalid_argument("cannot sample an infeasible profile");
+  const double alpha = profile.alpha, total = profile.time;
+  const Vec3& qa = path.start();
+  const Vec3& qb = path.end();
+  const std::vector<double>& x = profile.x;
+  const std::vector<double>& a = profile.a;
+  const int n = static_cast<int>(a.size());
   const double ds = 1.0 / n;
   std::vector<TrajectorySample> out;
-  out.reserve(static_cast<std::size_t>(r.time * rate_hz) + 2);
+  out.reserve(static_cast<std::size_t>(total * rate_hz) + 2);
   const Vec3 start_tangent = path.first_derivative(0.0), end_tangent = path.first_derivative(1.0);
   out.push_back(at_rest(model, 0.0, qa, start_tangent * (a[0] / (alpha * alpha)), start_tangent));
 
@@ -66,7 +76,7 @@ std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const Vec
   double u_next = interval_time(0);
   for (long i = 1;; ++i) {
     const double t = static_cast<double>(i) / rate_hz;
-    if (t >= r.time - 1e-9 / rate_hz) break;
+    if (t >= total - 1e-9 / rate_hz) break;
     const double u = t / alpha;
     while (u > u_next && k + 1 < n) {
       ++k;
@@ -88,7 +98,7 @@ std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const Vec
     sample.tip = tip_position(model, sample.q);
     out.push_back(sample);
   }
-  out.push_back(at_rest(model, r.time, qb, end_tangent * (a[n - 1] / (alpha * alpha)), end_tangent));
+  out.push_back(at_rest(model, total, qb, end_tangent * (a[n - 1] / (alpha * alpha)), end_tangent));
   return out;
 }
 

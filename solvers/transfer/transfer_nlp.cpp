@@ -4,12 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "solvers/robot/kinematics.hpp"
 
 namespace robotour {
 
 namespace {
-constexpr double kIpoptInf = 1e20;  // Ipopt treats |bound| ≥ 1e19 as no bound
 
 // Inside a callback the calling thread holds ipopt_mutex() (taken around OptimizeTNLP); give it
 // up while our own code runs.
@@ -26,165 +24,11 @@ std::mutex& ipopt_mutex() {
   return m;
 }
 
-PathConstraints::PathConstraints(const RobotModel& model, std::vector<PlaneObstacle> obstacles, int samples)
-    : model_(model), obstacles_(std::move(obstacles)), samples_(std::max(1, samples)) {
-  const int n_obs = static_cast<int>(obstacles_.size());
-  const int rows = samples_ * kDof + n_obs * (samples_ + 2);
-  lower_.assign(rows, -kIpoptInf);
-  upper_.assign(rows, kIpoptInf);
-  int row = 0;
-  for (int i = 0; i < samples_; ++i)
-    for (int j = 0; j < kDof; ++j, ++row) {
-      lower_[row] = model_.lower[j];
-      upper_[row] = model_.upper[j];
-      jac_row_.insert(jac_row_.end(), {row, row});
-      jac_col_.insert(jac_col_.end(), {j, kDof + j});
-    }
-  for (int o = 0; o < n_obs; ++o) {
-    for (int i = 0; i < samples_; ++i, ++row) {
-      upper_[row] = 0.0;
-      for (int c = 0; c < 2 * kDof; ++c) {
-        jac_row_.push_back(row);
-        jac_col_.push_back(c);
-      }
-    }
-    for (int end = 0; end < 2; ++end, ++row)  // bounds set per pair in set_endpoints
-      for (int j = 0; j < kDof; ++j) {
-        jac_row_.push_back(row);
-        jac_col_.push_back(end * kDof + j);
-      }
-  }
-}
-
-double PathConstraints::plane_value(const PlaneObstacle& o, const Vec3& q, double s) const {
-  return o.normal.dot(tip_position(model_, q) - o.point) + 4.0 * o.clearance * s * (1.0 - s);
-}
-
-void PathConstraints::set_endpoints(const Vec3& qa, const Vec3& qb) {
-  qa_ = qa;
-  qb_ = qb;
-  int row = samples_ * kDof;
-  for (const PlaneObstacle& o : obstacles_) {
-    row += samples_;
-    // An end point strictly inside the free side needs no slope condition.
-    upper_[row] = std::abs(plane_value(o, qa, 0.0)) <= kGeometryTolerance ? 0.0 : kIpoptInf;
-    upper_[row + 1] = std::abs(plane_value(o, qb, 1.0)) <= kGeometryTolerance ? 0.0 : kIpoptInf;
-    row += 2;
-  }
-}
-
-void PathConstraints::evaluate(const Slopes& u, double* g) const {
-  const HermitePath path(qa_, qb_, u);
-  int row = 0;
-  for (int i = 0; i < samples_; ++i) {
-    const Vec3 q = path.position(static_cast<double>(i + 1) / (samples_ + 1));
-    for (int j = 0; j < kDof; ++j) g[row++] = q[j];
-  }
-  RobotData data;
-  for (const PlaneObstacle& o : obstacles_) {
-    for (int i = 0; i < samples_; ++i) {
-      const double s = static_cast<double>(i + 1) / (samples_ + 1);
-      g[row++] = plane_value(o, path.position(s), s);
-    }
-    const Vec3 wa = o.normal.transpose() * tip_jacobian(model_, data, qa_);
-    const Vec3 wb = o.normal.transpose() * tip_jacobian(model_, data, qb_);
-    g[row++] = wa.dot(Vec3(u[0], u[1], u[2])) + 4.0 * o.clearance;
-    g[row++] = -wb.dot(Vec3(u[3], u[4], u[5])) + 4.0 * o.clearance;
-  }
-}
-
-void PathConstraints::jacobian(const Slopes& u, double* values) const {
-  const HermitePath path(qa_, qb_, u);
-  int v = 0;
-  for (int i = 0; i < samples_; ++i) {
-    const HermiteBasis b = hermite_basis(static_cast<double>(i + 1) / (samples_ + 1));
-    for (int j = 0; j < kDof; ++j) {
-      values[v++] = b.h10;
-      values[v++] = b.h11;
-    }
-  }
-  RobotData data;
-  for (const PlaneObstacle& o : obstacles_) {
-    for (int i = 0; i < samples_; ++i) {
-      const double s = static_cast<double>(i + 1) / (samples_ + 1);
-      const HermiteBasis b = hermite_basis(s);
-      const Vec3 w = o.normal.transpose() * tip_jacobian(model_, data, path.position(s));
-      for (int j = 0; j < kDof; ++j) values[v++] = w[j] * b.h10;
-      for (int j = 0; j < kDof; ++j) values[v++] = w[j] * b.h11;
-    }
-    const Vec3 wa = o.normal.transpose() * tip_jacobian(model_, data, qa_);
-    const Vec3 wb = o.normal.transpose() * tip_jacobian(model_, data, qb_);
-    for (int j = 0; j < kDof; ++j) values[v++] = wa[j];
-    for (int j = 0; j < kDof; ++j) values[v++] = -wb[j];
-  }
-}
-
-double PathConstraints::fine_violation(const HermitePath& path, int intervals, std::string* why) const {
-  Vec3 lowest, highest;
-  path.joint_range(lowest, highest);
-  double worst = -kIpoptInf;
-  char buf[160];
-  for (int j = 0; j < kDof; ++j) {
-    const double v = std::max(model_.lower[j] - lowest[j], highest[j] - model_.upper[j]);
-    if (v > worst) {
-      worst = v;
-      if (why && v > kGeometryTolerance) {
-        std::snprintf(buf, sizeof buf, "joint %d leaves its position limits by %.3g rad", j + 1, v);
-        *why = buf;
-      }
-    }
-  }
-  for (std::size_t o = 0; o < obstacles_.size(); ++o)
-    for (int k = 0; k <= intervals; ++k) {
-      const double s = static_cast<double>(k) / intervals;
-      const double v = plane_value(obstacles_[o], path.position(s), s);
-      if (v > worst) {
-        worst = v;
-        if (why && v > kGeometryTolerance) {
-          std::snprintf(buf, sizeof buf, "tool crosses obstacle plane %zu by %.3g m at s = %.4f", o + 1, v, s);
-          *why = buf;
-        }
-      }
-    }
-  return worst;
-}
-
-double PathConstraints::endpoint_violation(std::string* why) const {
-  double worst = -kIpoptInf;
-  char buf[160];
-  for (int e = 0; e < 2; ++e) {
-    const Vec3& q = e == 0 ? qa_ : qb_;
-    const char* name = e == 0 ? "qa" : "qb";
-    for (int j = 0; j < kDof; ++j) {
-      const double v = std::max(model_.lower[j] - q[j], q[j] - model_.upper[j]);
-      if (v > worst) {
-        worst = v;
-        if (why && v > kGeometryTolerance) {
-          std::snprintf(buf, sizeof buf, "%s is outside the position limits of joint %d", name, j + 1);
-          *why = buf;
-        }
-      }
-    }
-    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-      const double v = plane_value(obstacles_[o], q, 0.0);
-      if (v > worst) {
-        worst = v;
-        if (why && v > kGeometryTolerance) {
-          std::snprintf(buf, sizeof buf, "%s puts the tool %.3g m beyond obstacle plane %zu", name, v, o + 1);
-          *why = buf;
-        }
-      }
-    }
-  }
-  return worst;
-}
-
-TransferNlp::TransferNlp(SlopeObjective& objective, const PathConstraints& constraints)
+TransferNlp::TransferNlp(SlopeEvaluator& objective, const SampledConstraints& constraints)
     : objective_(objective), constraints_(constraints) {}
 
-void TransferNlp::reset(const Slopes& start, const Slopes& half_width, double time_scale, int check_intervals) {
+void TransferNlp::reset(const Slopes& start, const Slopes& half_width, double time_scale) {
   start_ = start;
-  check_intervals_ = std::max(1, check_intervals);
   half_width_ = half_width;
   time_scale_ = time_scale > 0.0 && std::isfinite(time_scale) ? time_scale : 1.0;
   cache_valid_ = false;
@@ -203,8 +47,7 @@ Slopes TransferNlp::unscale(const Ipopt::Number* y) const {
 double TransferNlp::timed(const Slopes& u) {
   const double t = objective_.time(u);
   ++evaluations_;
-  if (std::isfinite(t) && t < best_time_ &&
-      constraints_.fine_violation(u, check_intervals_) <= PathConstraints::kGeometryTolerance) {
+  if (std::isfinite(t) && t < best_time_ && objective_.certified(u)) {
     best_time_ = t;
     best_u_ = u;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The path-shape optimisation of one transfer as an Ipopt problem (DESIGN §2): minimise the
+// The path-shape optimisation of one transfer as an Ipopt problem (docs/path_optimisers.md): minimise the
 // TOPP-RA time T*(u) over the six Hermite end slopes u, inside a box, subject to path-geometry
 // constraints sampled along s (joint limits, obstacle planes). T*(u) is an exact inner solve with
 // kinks where the active set changes, so its gradient is taken by finite differences and the
@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
-#include "solvers/robot/robot_model.hpp"
-#include "solvers/transfer/transfer_types.hpp"
+#include "solvers/transfer/sampled_constraints.hpp"
+#include "solvers/transfer/slope_evaluator.hpp"
 
 namespace robotour {
 
@@ -22,66 +22,15 @@ namespace robotour {
 // callbacks) runs in parallel across solver objects while Ipopt's own code is serialised.
 std::mutex& ipopt_mutex();
 
-// The inner problem the optimiser calls: T*(u), +inf when the path has no feasible time law.
-class SlopeObjective {
- public:
-  virtual ~SlopeObjective() = default;
-  virtual double time(const Slopes& u) = 0;
-};
-
-// Geometry constraints g_l ≤ g(u) ≤ g_u of a Hermite path with fixed end points:
-//   joint limits at `samples` interior points s_i = i / (samples + 1) (q(s) is linear in u),
-//   each obstacle plane n·(tip(s_i) − p) + 4c·s_i(1 − s_i) ≤ 0 at the same points, and, when an end
-//   point lies on the plane, the end-slope conditions d/ds[n·tip] ≤ −4c at s = 0 and ≥ 4c at s = 1
-//   (without them a path can dip through the plane between s = 0 and the first sample).
-class PathConstraints {
- public:
-  static constexpr double kGeometryTolerance = 1e-9;  // metres / radians
-
-  PathConstraints(const RobotModel& model, std::vector<PlaneObstacle> obstacles, int samples);
-  void set_endpoints(const Vec3& qa, const Vec3& qb);
-
-  const std::vector<PlaneObstacle>& obstacles() const { return obstacles_; }
-  int count() const { return static_cast<int>(lower_.size()); }
-  int jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
-  const std::vector<double>& lower() const { return lower_; }
-  const std::vector<double>& upper() const { return upper_; }
-  // Sparsity (row, column in u) of the Jacobian, in the order jacobian() fills it.
-  const std::vector<int>& jacobian_rows() const { return jac_row_; }
-  const std::vector<int>& jacobian_cols() const { return jac_col_; }
-
-  void evaluate(const Slopes& u, double* g) const;
-  void jacobian(const Slopes& u, double* values) const;
-
-  // Exact joint-limit check and plane check at `intervals` + 1 points of the path; returns the
-  // largest violation and (when positive) says what is violated in `why`.
-  double fine_violation(const HermitePath& path, int intervals, std::string* why) const;
-  double fine_violation(const Slopes& u, int intervals) const {
-    return fine_violation(HermitePath(qa_, qb_, u), intervals, nullptr);
-  }
-  // Violation at the end points themselves (no path can fix it).
-  double endpoint_violation(std::string* why) const;
-
- private:
-  double plane_value(const PlaneObstacle& o, const Vec3& q, double s) const;
-
-  RobotModel model_;
-  std::vector<PlaneObstacle> obstacles_;
-  int samples_;
-  Vec3 qa_ = Vec3::Zero(), qb_ = Vec3::Zero();
-  std::vector<double> lower_, upper_;
-  std::vector<int> jac_row_, jac_col_;
-};
-
 // One Ipopt run: reset() before each start; the object is reused for every start and pair.
 class TransferNlp : public Ipopt::TNLP {
  public:
-  TransferNlp(SlopeObjective& objective, const PathConstraints& constraints);
+  TransferNlp(SlopeEvaluator& objective, const SampledConstraints& constraints);
 
   // Starts from u = `start` (inside the box |u_i| ≤ half_width_i); objective = T / time_scale.
-  // Candidates for best() must pass the geometry check on `check_intervals` + 1 points, the same
-  // check the verification applies, so a best point is never lost between constraint samples.
-  void reset(const Slopes& start, const Slopes& half_width, double time_scale, int check_intervals);
+  // Candidates for best() must pass the verification's certified geometry check, so a best point
+  // is never lost between constraint samples.
+  void reset(const Slopes& start, const Slopes& half_width, double time_scale);
 
   // Best point evaluated during the run whose geometry holds on the check grid.
   bool has_best() const { return best_time_ < kNoTime; }
@@ -114,11 +63,10 @@ class TransferNlp : public Ipopt::TNLP {
   double timed(const Slopes& u);  // T*(u), counted, best point tracked
   double objective_at(const Ipopt::Number* y);  // cached per point
 
-  SlopeObjective& objective_;
-  const PathConstraints& constraints_;
+  SlopeEvaluator& objective_;
+  const SampledConstraints& constraints_;
   Slopes start_{}, half_width_{};
   double time_scale_ = 1.0;
-  int check_intervals_ = 1;
   Slopes cached_y_{};
   double cached_time_ = 0.0;
   bool cache_valid_ = false;

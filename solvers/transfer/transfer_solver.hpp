@@ -1,45 +1,32 @@
 #pragma once
-// The minimum-time transfer between two configurations at rest (DESIGN §2): straight joint line
-// first, then the outer optimiser over the Hermite end slopes (settings.optimizer: the pattern
-// search of solvers/transfer/pattern_search.hpp by default, or Ipopt) from several deterministic starts; every
-// candidate is verified on a grid check_factor × finer than N and stretched by the smallest
-// α ≥ 1 that makes it feasible there; the best verified result is reported, never a NaN.
-#include <array>
+// The minimum-time transfer between two configurations at rest (docs/transfer.md): the straight
+// joint line first, then the path optimiser (settings.optimizer) over the Hermite end slopes from
+// each deterministic start (start_slopes.hpp); every optimised candidate is verified
+// (verification.hpp) and the best verified one is reported, never a NaN.
+//
+// Properties that hold by construction and are tested:
+//   - more effort is never worse: start i does not depend on `starts`, and every start's
+//     verified result competes for the best;
+//   - for a model without friction T(a→b) = T(b→a) exactly: the solver works in the canonical
+//     direction and mirrors the result.
 #include <memory>
-#include <span>
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
-#include "solvers/path/path_grid.hpp"
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/path_geometry.hpp"
+#include "solvers/transfer/path_optimizer.hpp"
+#include "solvers/transfer/slope_evaluator.hpp"
+#include "solvers/transfer/start_slopes.hpp"
 #include "solvers/transfer/transfer_types.hpp"
+#include "solvers/transfer/verification.hpp"
 
 namespace robotour {
 
-// How much the TOPP-RA profile must be slowed down to respect every bound on a fine grid.
-struct TimeStretch {
-  bool feasible = false;   // false: gravity (and Coulomb friction) alone breaks a torque bound
-  double alpha = 1.0;      // time scale ≥ 1
-  double max_torque_ratio = 0.0;    // max |τ_j| / τ_b,j over the fine grid, after α
-  double max_velocity_ratio = 0.0;  // max |q̇_j| / q̇_b,j, after α
-  int joint = -1;          // when infeasible: the joint and the path parameter where it happens
-  double s = 0.0;
-};
-
-// Evaluates the trajectory given by the coarse profile (x on N + 1 nodes, constant s̈ = a_k per
-// interval) at every point of `fine` (N·F intervals: both ends of each coarse interval are checked
-// with that interval's s̈) and returns the smallest α ≥ 1 such that the time-scaled trajectory
-// s(t/α) satisfies |τ| ≤ τ_b and |q̇| ≤ q̇_b at every checked sample. Under the stretch the inertial
-// terms scale by 1/α², viscous friction by 1/α, gravity and Coulomb friction not at all.
-// Where a sample leaves the bounds and re-enters as α grows (only possible with viscous
-// friction), α is the smallest value with every larger stretch feasible too.
-TimeStretch stretch_to_bounds(const RobotModel& model, const PathGrid& fine, std::span<const double> x,
-                              std::span<const double> a);
-
 class TransferSolver {
  public:
+  // Throws std::invalid_argument for settings out of range.
   TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings);
-  ~TransferSolver();
   TransferSolver(const TransferSolver&) = delete;
   TransferSolver& operator=(const TransferSolver&) = delete;
 
@@ -47,21 +34,34 @@ class TransferSolver {
   TransferResult solve(const Vec3& qa, const Vec3& qb);
   // One fixed path, verified exactly like a candidate of solve(); status straight when feasible.
   TransferResult evaluate_path(const Vec3& qa, const Vec3& qb, const Slopes& slopes);
+  // The verified profile of a path (what the trajectory sampler samples).
+  VerifiedProfile verify(const Vec3& qa, const Vec3& qb, const Slopes& slopes);
 
-  // The deterministic start slopes solve() begins from for this pair (straight line first, then
-  // the task-space starts when there are obstacles); seeded perturbations are taken around the
-  // straight line here, whereas solve() centres every second one on its best path so far.
+  // The start slopes solve() would use if no start improved on the straight line (the
+  // perturbations of "the best path so far" are then taken around the straight line).
   std::vector<Slopes> start_slopes(const Vec3& qa, const Vec3& qb);
 
-  const TransferSettings& settings() const;
+  const TransferSettings& settings() const { return settings_; }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  TransferResult solve_canonical(const Vec3& qa, const Vec3& qb);
+  bool degenerate(const Vec3& qa, const Vec3& qb, TransferResult& out) const;
+  bool endpoints_infeasible(const Vec3& qa, const Vec3& qb, TransferResult& out) const;
+  void optimise(const Vec3& qa, const Vec3& qb, TransferResult& out);
+  void fill(const Vec3& qa, const Vec3& qb, const Slopes& u, const VerifiedProfile& v, TransferResult& out) const;
+
+  RobotModel model_;
+  PathGeometry geometry_;
+  TransferSettings settings_;
+  Verifier verifier_;
+  SlopeEvaluator evaluator_;
+  StartSlopes starts_;
+  std::unique_ptr<PathShapeOptimizer> optimizer_;
+  int verifications_ = 0;
 };
 
-// The qb → qa result of a model without velocity-dependent friction, from the qa → qb one:
-// the same trajectory run backwards, slopes (−rb, −ra), every time and measure unchanged.
+// The qb → qa result of a model without friction, from the qa → qb one: the same trajectory run
+// backwards, slopes (−rb, −ra), every time and measure unchanged.
 TransferResult mirror_result(const TransferResult& r);
 
 }  // namespace robotour

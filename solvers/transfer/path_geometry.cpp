@@ -1,0 +1,140 @@
+#include "solvers/transfer/path_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "solvers/robot/kinematics.hpp"
+
+namespace robotour {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A sampled maximum of the plane function more than this far inside (m) cannot reach the plane
+// between two samples of the verification grid: at 500 intervals that would need a second
+// derivative of n·tip(s) above 2e4 m per unit s², far beyond any arm.
+constexpr double kRefineAbove = -1e-3;
+// Golden-section steps of the refinement: 0.618^30 ≈ 5e-7 of two intervals, where the plane
+// function is flat to ~1e-13 m.
+constexpr int kGoldenSteps = 30;
+}  // namespace
+
+PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles)
+    : model_(model), obstacles_(std::move(obstacles)) {}
+
+double PathGeometry::plane_value(const PlaneObstacle& o, const Vec3& q, double s) const {
+  return o.normal.dot(tip_position(model_, q) - o.point) + 4.0 * o.clearance * s * (1.0 - s);
+}
+
+bool PathGeometry::touches(const PlaneObstacle& o, const Vec3& q) const {
+  return std::abs(plane_value(o, q, 0.0)) <= kTolerance;
+}
+
+double PathGeometry::endpoint_violation(const Vec3& qa, const Vec3& qb, std::string* why) const {
+  double worst = -kInf;
+  char buf[160];
+  for (int e = 0; e < 2; ++e) {
+    const Vec3& q = e == 0 ? qa : qb;
+    const char* name = e == 0 ? "qa" : "qb";
+    for (int j = 0; j < kDof; ++j) {
+      const double v = std::max(model_.lower[j] - q[j], q[j] - model_.upper[j]);
+      if (v > worst) {
+        worst = v;
+        if (why && v > kTolerance) {
+          std::snprintf(buf, sizeof buf, "%s is outside the position limits of joint %d", name, j + 1);
+          *why = buf;
+        }
+      }
+    }
+    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+      const double v = plane_value(obstacles_[o], q, 0.0);
+      if (v > worst) {
+        worst = v;
+        if (why && v > kTolerance) {
+          std::snprintf(buf, sizeof buf, "%s puts the tool %.3g m beyond obstacle plane %zu", name, v, o + 1);
+          *why = buf;
+        }
+      }
+    }
+  }
+  return worst;
+}
+
+double PathGeometry::sampled_violation(const HermitePath& path, int intervals) const {
+  Vec3 lowest, highest;
+  path.joint_range(lowest, highest);
+  double worst = std::max((model_.lower - lowest).maxCoeff(), (highest - model_.upper).maxCoeff());
+  for (const PlaneObstacle& o : obstacles_)
+    for (int k = 0; k <= intervals; ++k) {
+      const double s = static_cast<double>(k) / intervals;
+      worst = std::max(worst, plane_value(o, path.position(s), s));
+    }
+  return worst;
+}
+
+double PathGeometry::refined_plane_maximum(const PlaneObstacle& o, const HermitePath& path, double lo,
+                                           double hi) const {
+  const double inv_phi = (std::sqrt(5.0) - 1.0) / 2.0;
+  auto value = [&](double s) { return plane_value(o, path.position(s), s); };
+  double a = hi - inv_phi * (hi - lo), b = lo + inv_phi * (hi - lo);
+  double fa = value(a), fb = value(b);
+  for (int i = 0; i < kGoldenSteps; ++i) {
+    if (fa > fb) {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - inv_phi * (hi - lo);
+      fa = value(a);
+    } else {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + inv_phi * (hi - lo);
+      fb = value(b);
+    }
+  }
+  return std::max(fa, fb);
+}
+
+double PathGeometry::certified_violation(const HermitePath& path, int intervals, std::string* why) const {
+  Vec3 lowest, highest;
+  path.joint_range(lowest, highest);
+  double worst = -kInf;
+  char buf[160];
+  for (int j = 0; j < kDof; ++j) {
+    const double v = std::max(model_.lower[j] - lowest[j], highest[j] - model_.upper[j]);
+    if (v > worst) {
+      worst = v;
+      if (why && v > kTolerance) {
+        std::snprintf(buf, sizeof buf, "joint %d leaves its position limits by %.3g rad", j + 1, v);
+        *why = buf;
+      }
+    }
+  }
+  const double ds = 1.0 / intervals;
+  for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+    const PlaneObstacle& plane = obstacles_[o];
+    auto note = [&](double v, double s) {
+      if (v <= worst) return;
+      worst = v;
+      if (why && v > kTolerance) {
+        std::snprintf(buf, sizeof buf, "tool crosses obstacle plane %zu by %.3g m at s = %.4f", o + 1, v, s);
+        *why = buf;
+      }
+    };
+    double previous = -kInf, current = plane_value(plane, path.position(0.0), 0.0);
+    for (int k = 0; k <= intervals; ++k) {
+      const double s_next = (k + 1) * ds;
+      const double next = k < intervals ? plane_value(plane, path.position(s_next), s_next) : -kInf;
+      note(current, k * ds);
+      if (current >= previous && current >= next && current > kRefineAbove)
+        note(refined_plane_maximum(plane, path, std::max(0.0, (k - 1) * ds), std::min(1.0, (k + 1) * ds)), k * ds);
+      previous = current;
+      current = next;
+    }
+  }
+  return worst;
+}
+
+}  // namespace robotour

@@ -1,0 +1,54 @@
+#pragma once
+// The geometric side of a transfer: joint position limits and obstacle planes, checked on a
+// Hermite path. This is the one implementation of those checks; the optimisers' cheap pre-checks,
+// Ipopt's sampled constraint rows and the verification all call it (docs/transfer.md).
+//
+// A plane keeps the tool tip on its non-normal side with a clearance that grows away from the
+// end points: n·(tip(s) − p) + 4c·s(1 − s) ≤ 0. The end points themselves may lie on the plane
+// (drilling points do), so the clearance is zero there and c in the middle of the path.
+#include <string>
+#include <vector>
+
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/transfer_types.hpp"
+
+namespace robotour {
+
+class PathGeometry {
+ public:
+  // Metres or radians: a violation up to this size counts as none. It absorbs the rounding of
+  // forward kinematics (~1e-15 m) and of an end point projected onto its plane, far below any
+  // machining tolerance.
+  static constexpr double kTolerance = 1e-9;
+
+  PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles);
+
+  const std::vector<PlaneObstacle>& obstacles() const { return obstacles_; }
+  bool has_obstacles() const { return !obstacles_.empty(); }
+
+  // n·(tip(q) − p) + 4c·s(1 − s) for the path point q at parameter s: > 0 means inside the
+  // obstacle (or its clearance band).
+  double plane_value(const PlaneObstacle& o, const Vec3& q, double s) const;
+  // Whether the configuration q puts the tool on plane o (within kTolerance).
+  bool touches(const PlaneObstacle& o, const Vec3& q) const;
+
+  // Largest violation of the end configurations alone (joint limits, planes); no path can fix it.
+  double endpoint_violation(const Vec3& qa, const Vec3& qb, std::string* why) const;
+  // Exact joint-range check and the planes at `intervals` + 1 uniform samples: every sampled
+  // violation is a true one, so this is the cheap rejection test of the optimisers.
+  double sampled_violation(const HermitePath& path, int intervals) const;
+  // The certified check of a candidate path: the exact joint range, every plane at `intervals`
+  // + 1 samples, and each sampled local maximum near the plane refined by a golden-section search
+  // over its two neighbouring intervals (a path pressed against the plane can dip through between
+  // samples). Returns the largest violation; `why` (when given) says what is violated.
+  double certified_violation(const HermitePath& path, int intervals, std::string* why) const;
+
+ private:
+  double refined_plane_maximum(const PlaneObstacle& o, const HermitePath& path, double lo, double hi) const;
+
+  RobotModel model_;
+  std::vector<PlaneObstacle> obstacles_;
+};
+
+}  // namespace robotour

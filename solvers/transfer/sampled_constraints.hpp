@@ -1,0 +1,45 @@
+#pragma once
+// The path geometry as smooth constraint rows g_l ≤ g(u) ≤ g_u for gradient-based optimisers
+// (Ipopt): joint limits at `samples` interior points s_i = i / (samples + 1) (q(s) is linear in
+// u), each obstacle plane at the same points, and, when an end point lies on the plane, the
+// end-slope conditions d/ds[n·tip] ≤ −4c at s = 0 and ≥ 4c at s = 1 (without them a path can dip
+// through the plane between s = 0 and the first sample). The plane function itself is
+// PathGeometry's; the verification still certifies every candidate on its fine grid.
+#include <vector>
+
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/transfer/path_geometry.hpp"
+
+namespace robotour {
+
+class SampledConstraints {
+ public:
+  // A bound at least this large is no bound (Ipopt treats |bound| ≥ 1e19 as none).
+  static constexpr double kNoBound = 1e20;
+
+  SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples);
+  void set_endpoints(const Vec3& qa, const Vec3& qb);
+
+  int count() const { return static_cast<int>(lower_.size()); }
+  int jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
+  const std::vector<double>& lower() const { return lower_; }
+  const std::vector<double>& upper() const { return upper_; }
+  // Sparsity (row, column in u) of the Jacobian, in the order jacobian() fills it.
+  const std::vector<int>& jacobian_rows() const { return jac_row_; }
+  const std::vector<int>& jacobian_cols() const { return jac_col_; }
+
+  void evaluate(const Slopes& u, double* g) const;
+  void jacobian(const Slopes& u, double* values) const;
+
+ private:
+  double sample(int i) const { return static_cast<double>(i + 1) / (samples_ + 1); }
+
+  const RobotModel& model_;
+  const PathGeometry& geometry_;
+  int samples_;
+  Vec3 qa_ = Vec3::Zero(), qb_ = Vec3::Zero();
+  std::vector<double> lower_, upper_;
+  std::vector<int> jac_row_, jac_col_;
+};
+
+}  // namespace robotour

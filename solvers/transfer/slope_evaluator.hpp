@@ -1,0 +1,51 @@
+#pragma once
+// The function every path optimiser minimises: the TOPP-RA time T*(u) of the Hermite path with end
+// slopes u between a fixed pair of configurations, on the coarse grid, with the greedy profile
+// (feasible, and within ~1e-4 of the exact time where it is not certified; the verification of
+// the chosen path is exact). Geometry enters as an extreme barrier: +inf for a path that leaves
+// the joint limits or crosses a plane, so that any finite value belongs to a path that passes the
+// verification's geometry check.
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/path/path_grid.hpp"
+#include "solvers/robot/robot_model.hpp"
+#include "solvers/toppra/toppra.hpp"
+#include "solvers/transfer/path_geometry.hpp"
+
+namespace robotour {
+
+class SlopeEvaluator {
+ public:
+  SlopeEvaluator(const RobotModel& model, const PathGeometry& geometry, int grid, int check_intervals);
+
+  void set_pair(const Vec3& qa, const Vec3& qb);
+  const Vec3& qa() const { return qa_; }
+  const Vec3& qb() const { return qb_; }
+  const PathGeometry& geometry() const { return geometry_; }
+  const RobotModel& model() const { return model_; }
+
+  // T*(u) on the coarse grid, ignoring geometry; +inf when the path has no feasible time law.
+  double time(const Slopes& u);
+  // The barrier objective. A value that is not below `incumbent` cannot be accepted by the
+  // caller, so for such points the expensive certified plane check is skipped (the value
+  // returned is then still ≥ incumbent). Cheapest test first: the exact joint range and the
+  // planes at a few samples, then TOPP-RA, then the certified check for an improving point.
+  double value(const Slopes& u, double incumbent);
+  // Whether the path passes the verification's geometry check.
+  bool certified(const Slopes& u) const;
+  // Largest joint-limit or plane violation, sampled finely (< 0: strictly inside): the objective
+  // of the repair phase that moves an infeasible start into the free space.
+  double violation(const Slopes& u) const;
+
+  int evaluations() const { return evaluations_; }  // TOPP-RA solves since set_pair
+
+ private:
+  const RobotModel& model_;
+  const PathGeometry& geometry_;
+  int grid_, check_intervals_;
+  Vec3 qa_ = Vec3::Zero(), qb_ = Vec3::Zero();
+  PathGrid path_grid_;
+  Toppra toppra_;
+  int evaluations_ = 0;
+};
+
+}  // namespace robotour
