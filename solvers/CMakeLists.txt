@@ -3,4 +3,5 @@
 file(GLOB_RECURSE SOLVERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(robotour_solvers STATIC ${SOLVERS_SOURCES})
 target_include_directories(robotour_solvers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(robotour_solvers PUBLIC Eigen3::Eigen TBB::tbb PkgConfig::IPOPT)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+target_link_libraries(robotour_solvers PUBLIC Eigen3::Eigen TBB::tbb PkgConfig::IPOPT PkgConfig::NLOPT)

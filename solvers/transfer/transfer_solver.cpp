@@ -7,6 +7,7 @@
 #include <string>
 
 #include "solvers/transfer/ipopt_optimizer.hpp"
+#include "solvers/transfer/nlopt_optimizer.hpp"
 #include "solvers/transfer/pattern_optimizer.hpp"
 
 namespace robotour {
@@ -24,6 +25,11 @@ std::unique_ptr<PathShapeOptimizer> make_path_optimizer(PathOptimizer kind) {
   switch (kind) {
     case PathOptimizer::pattern: return std::make_unique<PatternPathOptimizer>();
     case PathOptimizer::ipopt: return std::make_unique<IpoptPathOptimizer>();
+    case PathOptimizer::slsqp: return std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP);
+    case PathOptimizer::cobyla: return std::make_unique<NloptPathOptimizer>(nlopt::LN_COBYLA);
+    case PathOptimizer::pattern_slsqp:
+      return std::make_unique<ChainedPathOptimizer>(std::make_unique<PatternPathOptimizer>(),
+                                                    std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP));
   }
   throw std::invalid_argument("unknown path optimizer");
 }

@@ -26,14 +26,17 @@ const char* to_string(PathOptimizer o) {
   switch (o) {
     case PathOptimizer::pattern: return "pattern";
     case PathOptimizer::ipopt: return "ipopt";
+    case PathOptimizer::slsqp: return "slsqp";
+    case PathOptimizer::cobyla: return "cobyla";
+    case PathOptimizer::pattern_slsqp: return "pattern+slsqp";
   }
   return "unknown";
 }
 
 PathOptimizer path_optimizer_from_string(const std::string& s) {
-  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt})
+  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::cobyla, PathOptimizer::pattern_slsqp})
     if (s == to_string(o)) return o;
-  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected pattern or ipopt)");
+  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected pattern, ipopt, slsqp, cobyla or pattern+slsqp)");
 }
 
 }  // namespace robotour

@@ -1,0 +1,211 @@
+// Quality of the default path optimiser against the best verified time any robotour
+// configuration finds for the same pair (the acceptance table, bench/RESULTS.md).
+//
+//   bench_transfer_quality [--sets paper8,task25,random200,tilted20] [--heavy] [--ipopt]
+//                          [--best-known FILE] [--update] [--threads N] [--starts S ...]
+//
+// Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
+// x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
+// tilted 15° about z with a 2 cm clearance (380 pairs). "Best known" is the minimum over the
+// default result, the stored table (--best-known, one line per pair: set, a, b, time) and, with
+// --heavy, 32 pattern starts of 400 iterations each and, with --ipopt, 6 Ipopt starts. --update
+// writes the improved table back. Prints, per set, the gap of the default (or of --starts /
+// --max-iterations / --optimizer given here) to the best known: median, p95, worst, and the
+// median solve time and TOPP-RA evaluations per pair.
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/job_plan.hpp"
+#include "engine/pipeline.hpp"
+#include "solvers/robot/ik.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
+
+using namespace robotour;
+
+namespace {
+
+struct PairSet {
+  std::string name;
+  RobotModel model;
+  std::vector<PlaneObstacle> obstacles;
+  std::vector<Vec3> configs;              // the pairs are all ordered pairs of these...
+  std::vector<std::pair<int, int>> pairs;  // ...or these, when given
+};
+
+void all_ordered_pairs(PairSet& s) {
+  for (int a = 0; a < static_cast<int>(s.configs.size()); ++a)
+    for (int b = 0; b < static_cast<int>(s.configs.size()); ++b)
+      if (a != b) s.pairs.emplace_back(a, b);
+}
+
+PairSet from_job(const std::string& name) {
+  const JobPlan plan = load_job_plan(std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/" + name + ".yaml", {});
+  PairSet s{name, plan.model, plan.obstacles, {}, {}};
+  for (const Configuration& c : compute_configurations(plan)) s.configs.push_back(c.q);
+  all_ordered_pairs(s);
+  return s;
+}
+
+// Points on the plane through `origin` with unit normal n, in the (u, v) rectangle, with their
+// front_up configurations (points without one are redrawn).
+std::vector<Vec3> plane_configurations(const RobotModel& model, int count, unsigned seed, const Vec3& origin,
+                                       const Vec3& n, const Vec3& u, const Vec3& v) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> du(-0.6, 0.6), dv(0.1, 1.1);
+  std::vector<Vec3> out;
+  while (static_cast<int>(out.size()) < count) {
+    const Vec3 p = origin + du(rng) * u + dv(rng) * v;
+    (void)n;
+    for (const IkSolution& s : solve_ik(model, p))
+      if (s.branch == "front_up") {
+        out.push_back(s.q);
+        break;
+      }
+  }
+  return out;
+}
+
+PairSet random_plane_pairs(int count) {
+  PairSet s{"random200", make_elbow3(), {}, {}, {}};
+  PlaneObstacle plane;
+  plane.point = Vec3(1.0, 0.0, 0.0);
+  plane.normal = Vec3::UnitX();
+  s.obstacles = {plane};
+  s.configs = plane_configurations(s.model, 2 * count, 200, plane.point, plane.normal, Vec3::UnitY(), Vec3::UnitZ());
+  for (int i = 0; i < count; ++i) s.pairs.emplace_back(2 * i, 2 * i + 1);
+  return s;
+}
+
+PairSet tilted_plane_task() {
+  PairSet s{"tilted20", make_elbow3(), {}, {}, {}};
+  const double tilt = 15.0 * M_PI / 180.0;
+  PlaneObstacle plane;
+  plane.point = Vec3(1.0, 0.0, 0.0);
+  plane.normal = Vec3(std::cos(tilt), std::sin(tilt), 0.0);  // tilted 15° about z
+  plane.clearance = 0.02;
+  s.obstacles = {plane};
+  const Vec3 along(-std::sin(tilt), std::cos(tilt), 0.0);
+  s.configs = plane_configurations(s.model, 20, 15, plane.point, plane.normal, along, Vec3::UnitZ());
+  all_ordered_pairs(s);
+  return s;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = p * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+std::vector<TransferResult> solve_all(const PairSet& s, const TransferSettings& settings) {
+  std::vector<TransferResult> out(s.pairs.size());
+  tbb::parallel_for(std::size_t{0}, s.pairs.size(), [&](std::size_t i) {
+    TransferSolver solver(s.model, s.obstacles, settings);
+    out[i] = solver.solve(s.configs[s.pairs[i].first], s.configs[s.pairs[i].second]);
+  });
+  return out;
+}
+
+using BestKnown = std::map<std::string, double>;  // "set a b" → time
+std::string key(const PairSet& s, std::size_t i) {
+  return s.name + " " + std::to_string(s.pairs[i].first) + " " + std::to_string(s.pairs[i].second);
+}
+
+BestKnown read_best(const std::string& file) {
+  BestKnown b;
+  std::ifstream in(file);
+  std::string set;
+  int a, c;
+  double t;
+  while (in >> set >> a >> c >> t) b[set + " " + std::to_string(a) + " " + std::to_string(c)] = t;
+  return b;
+}
+
+void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult>& r) {
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!std::isfinite(r[i].time)) continue;
+    auto [it, inserted] = best.emplace(key(s, i), r[i].time);
+    if (!inserted) it->second = std::min(it->second, r[i].time);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string sets = "paper8,task25,random200,tilted20", best_file;
+  bool heavy = false, ipopt = false, update = false;
+  int threads = 2;
+  TransferSettings tested;  // the default unless overridden
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
+    if (a == "--sets") sets = next();
+    else if (a == "--heavy") heavy = true;
+    else if (a == "--ipopt") ipopt = true;
+    else if (a == "--update") update = true;
+    else if (a == "--best-known") best_file = next();
+    else if (a == "--threads") threads = std::stoi(next());
+    else if (a == "--starts") tested.starts = std::stoi(next());
+    else if (a == "--max-iterations") tested.max_iterations = std::stoi(next());
+    else if (a == "--optimizer") tested.optimizer = path_optimizer_from_string(next());
+    else if (a == "--tolerance") tested.tolerance = std::stod(next());
+    else {
+      std::fprintf(stderr, "unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  tbb::global_control threads_limit(tbb::global_control::max_allowed_parallelism, threads);
+  BestKnown best = best_file.empty() ? BestKnown{} : read_best(best_file);
+  std::printf("| set | pairs | median gap | p95 gap | worst gap | median ms/pair | median evaluations |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  std::stringstream names(sets);
+  for (std::string name; std::getline(names, name, ',');) {
+    PairSet s = name == "random200" ? random_plane_pairs(200) : name == "tilted20" ? tilted_plane_task() : from_job(name);
+    TransferSettings base;
+    base.grid = 50;
+    tested.grid = base.grid;
+    const std::vector<TransferResult> r = solve_all(s, tested);
+    improve(best, s, r);
+    if (heavy) {
+      TransferSettings h = base;
+      h.starts = 32;
+      h.max_iterations = 400;
+      improve(best, s, solve_all(s, h));
+    }
+    if (ipopt) {
+      TransferSettings h = base;
+      h.optimizer = PathOptimizer::ipopt;
+      h.starts = 6;
+      improve(best, s, solve_all(s, h));
+    }
+    std::vector<double> gaps, ms, evals;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (!std::isfinite(r[i].time)) continue;
+      gaps.push_back(100.0 * (r[i].time / best[key(s, i)] - 1.0));
+      ms.push_back(1e3 * r[i].solve_seconds);
+      evals.push_back(r[i].evaluations);
+    }
+    std::printf("| %s | %zu (%zu feasible) | %.3f %% | %.3f %% | %.3f %% | %.2f | %.0f |\n", s.name.c_str(), r.size(),
+                gaps.size(), percentile(gaps, 0.5), percentile(gaps, 0.95), percentile(gaps, 1.0), percentile(ms, 0.5),
+                percentile(evals, 0.5));
+    std::fflush(stdout);
+  }
+  if (update && !best_file.empty()) {
+    std::ofstream out(best_file);
+    out.precision(17);
+    for (const auto& [k, t] : best) out << k << " " << t << "\n";
+  }
+  return 0;
+}

@@ -1,0 +1,135 @@
+#include "solvers/transfer/nlopt_optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "solvers/transfer/sampled_constraints.hpp"
+
+namespace robotour {
+
+namespace {
+// Interior samples of the geometry rows (as for Ipopt).
+constexpr int kGeometrySamples = 20;
+// Forward-difference step of the gradient, in scaled variables (box half-width 1): T*(u) is
+// smooth between kinks to about 1e-12 relative, so 1e-6 balances rounding against curvature.
+constexpr double kDifferenceStep = 1e-6;
+// T is scaled by this objective value at the start so that NLopt sees O(1) numbers; a path
+// without a time law gets this many start times (a wall the optimiser backs off from).
+constexpr double kNoTimeLaw = 10.0;
+// COBYLA's first trust region, in scaled units.
+constexpr double kInitialStep = 0.1;
+
+struct Problem {
+  SlopeEvaluator& f;
+  SampledConstraints& rows;
+  const Slopes& w;
+  double scale;
+  std::vector<int> index;  // constraint row, sign (+1: g ≤ upper, −1: g ≥ lower) in `sign`
+  std::vector<double> sign, bound;
+  std::vector<double> g, jac;
+  Slopes best_u{};
+  double best = std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+
+  Slopes unscale(const double* y) const {
+    Slopes u;
+    for (int i = 0; i < 6; ++i) u[i] = y[i] * w[i];
+    return u;
+  }
+  double time_at(const double* y) {
+    for (int i = 0; i < 6; ++i)
+      if (!std::isfinite(y[i])) return kNoTimeLaw;
+    const Slopes u = unscale(y);
+    const double t = f.time(u);
+    ++evaluations;
+    if (t < best && f.certified(u)) {
+      best = t;
+      best_u = u;
+    }
+    return std::isfinite(t) ? t / scale : kNoTimeLaw;
+  }
+};
+
+double objective(unsigned n, const double* y, double* grad, void* data) {
+  Problem& p = *static_cast<Problem*>(data);
+  const double t0 = p.time_at(y);
+  if (grad) {
+    std::vector<double> z(y, y + n);
+    for (unsigned i = 0; i < n; ++i) {
+      const double h = z[i] + kDifferenceStep <= 1.0 ? kDifferenceStep : -kDifferenceStep;
+      z[i] += h;
+      grad[i] = (p.time_at(z.data()) - t0) / h;
+      z[i] = y[i];
+    }
+  }
+  return t0;
+}
+
+void constraints(unsigned m, double* result, unsigned n, const double* y, double* grad, void* data) {
+  Problem& p = *static_cast<Problem*>(data);
+  const Slopes u = p.unscale(y);
+  p.rows.evaluate(u, p.g.data());
+  for (unsigned c = 0; c < m; ++c) result[c] = p.sign[c] * (p.g[p.index[c]] - p.bound[c]);
+  if (!grad) return;
+  p.rows.jacobian(u, p.jac.data());
+  std::fill(grad, grad + m * n, 0.0);
+  // Row-major m × n: d result_c / d y_i = sign · d g / d u_i · w_i.
+  const std::vector<int>& jr = p.rows.jacobian_rows();
+  const std::vector<int>& jc = p.rows.jacobian_cols();
+  for (std::size_t e = 0; e < jr.size(); ++e)
+    for (unsigned c = 0; c < m; ++c)
+      if (p.index[c] == jr[e]) grad[c * n + jc[e]] += p.sign[c] * p.jac[e] * p.w[jc[e]];
+}
+}  // namespace
+
+OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, const OptimizerLimits& limits) {
+  OptimizerRun out;
+  SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples);
+  rows.set_endpoints(f.qa(), f.qb());
+  const double t_start = f.time(start);
+  Problem p{f, rows, limits.half_width, std::isfinite(t_start) ? t_start : 1.0, {}, {}, {}, {}, {}};
+  for (int r = 0; r < rows.count(); ++r) {
+    if (rows.upper()[r] < SampledConstraints::kNoBound) {
+      p.index.push_back(r);
+      p.sign.push_back(1.0);
+      p.bound.push_back(rows.upper()[r]);
+    }
+    if (rows.lower()[r] > -SampledConstraints::kNoBound) {
+      p.index.push_back(r);
+      p.sign.push_back(-1.0);
+      p.bound.push_back(rows.lower()[r]);
+    }
+  }
+  p.g.resize(rows.count());
+  p.jac.resize(rows.jacobian_nonzeros());
+  nlopt::opt opt(algorithm_, 6);
+  opt.set_lower_bounds(std::vector<double>(6, -1.0));
+  opt.set_upper_bounds(std::vector<double>(6, 1.0));
+  opt.set_min_objective(objective, &p);
+  if (!p.index.empty())
+    opt.add_inequality_mconstraint(constraints, &p, std::vector<double>(p.index.size(), PathGeometry::kTolerance));
+  opt.set_ftol_rel(limits.tolerance);
+  opt.set_maxeval(limits.max_iterations * 7);
+  opt.set_initial_step(kInitialStep);
+  std::vector<double> y(6);
+  for (int i = 0; i < 6; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
+  double value = 0.0;
+  try {
+    const nlopt::result r = opt.optimize(y, value);
+    out.converged = r == nlopt::FTOL_REACHED || r == nlopt::XTOL_REACHED || r == nlopt::SUCCESS;
+    // get_errmsg() is null unless NLopt set a message: name the result code instead.
+    if (!out.converged) out.failure = "nlopt: stopped with result code " + std::to_string(static_cast<int>(r));
+  } catch (const std::exception& e) {
+    out.failure = std::string("nlopt: ") + e.what();
+  }
+  out.iterations = p.evaluations;
+  if (std::isfinite(p.best)) {
+    out.found = true;
+    out.slopes = p.best_u;
+    out.value = p.best;
+  }
+  return out;
+}
+
+}  // namespace robotour
