@@ -145,7 +145,7 @@ void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult
 
 int main(int argc, char** argv) {
   std::string sets = "paper8,task25,random200,tilted20", best_file;
-  bool heavy = false, ipopt = false, update = false;
+  bool heavy = false, ipopt = false, update = false, free_space = false;  // --free: drop the obstacles
   int threads = 2;
   TransferSettings tested;  // the default unless overridden
   for (int i = 1; i < argc; ++i) {
@@ -161,6 +161,7 @@ int main(int argc, char** argv) {
     else if (a == "--max-iterations") tested.max_iterations = std::stoi(next());
     else if (a == "--optimizer") tested.optimizer = path_optimizer_from_string(next());
     else if (a == "--tolerance") tested.tolerance = std::stod(next());
+    else if (a == "--free") free_space = true;
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -173,6 +174,10 @@ int main(int argc, char** argv) {
   std::stringstream names(sets);
   for (std::string name; std::getline(names, name, ',');) {
     PairSet s = name == "random200" ? random_plane_pairs(200) : name == "tilted20" ? tilted_plane_task() : from_job(name);
+    if (free_space) {
+      s.obstacles.clear();
+      s.name += "-free";
+    }
     TransferSettings base;
     base.grid = 50;
     tested.grid = base.grid;
