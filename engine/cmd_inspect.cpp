@@ -14,6 +14,8 @@
 #include "engine/cli.hpp"
 #include "engine/commands.hpp"
 #include "io/transfer_cache.hpp"
+#include "io/transfer_json.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
 
 namespace robotour {
 
@@ -65,9 +67,7 @@ nlohmann::json summarise(const TransferCache& cache) {
 
   std::map<std::uint64_t, std::size_t> per_fingerprint;
   std::map<std::string, std::size_t> per_status;
-  for (TransferStatus s : {TransferStatus::optimal, TransferStatus::straight, TransferStatus::fallback,
-                           TransferStatus::infeasible, TransferStatus::degenerate})
-    per_status[to_string(s)] = 0;
+  for (TransferStatus s : kAllTransferStatuses) per_status[to_string(s)] = 0;
   std::vector<double> times, gains, seconds;
   nlohmann::json failures = nlohmann::json::array();
   std::size_t failure_count = 0;
@@ -82,12 +82,11 @@ nlohmann::json summarise(const TransferCache& cache) {
         gains.push_back((t.straight_time - t.time) / t.straight_time);
     }
     if (is_failure(t.status)) {
-      if (failures.size() < kFailuresShown)
-        failures.push_back(
-            {{"key", r.key.to_hex()},
-             {"status", to_string(t.status)},
-             {"time", std::isfinite(t.time) ? nlohmann::json(t.time) : nlohmann::json(nullptr)},
-             {"message", t.message}});
+      if (failures.size() < kFailuresShown) {
+        nlohmann::json f = {{"key", r.key.to_hex()}};
+        f.update(transfer_result_json(t));  // every field of the record (the field table)
+        failures.push_back(std::move(f));
+      }
       ++failure_count;
     }
   }

@@ -13,6 +13,7 @@
 #include "engine/commands.hpp"
 #include "engine/transfer_from_job.hpp"
 #include "io/input_error.hpp"
+#include "io/transfer_json.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
@@ -54,9 +55,6 @@ Vec3 parse_configuration(const std::string& text, const std::string& option) {
   return q;
 }
 
-// JSON cannot hold +inf: infeasible times are written as null.
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 int run_transfer(const TransferOptions& opts) {
   RobotModel model;
   std::vector<PlaneObstacle> obstacles;
@@ -93,26 +91,10 @@ int run_transfer(const TransferOptions& opts) {
   const TransferResult r = solver.solve(qa, qb);
 
   if (opts.json) {
-    nlohmann::json j;
-    j["robot"] = model.name;
-    j["qa"] = {qa[0], qa[1], qa[2]};
-    j["qb"] = {qb[0], qb[1], qb[2]};
-    j["time"] = finite_or_null(r.time);
-    j["straight_time"] = finite_or_null(r.straight_time);
-    j["status"] = to_string(r.status);
-    j["iterations"] = r.iterations;
-    j["evaluations"] = r.evaluations;
-    j["solve_ms"] = r.solve_seconds * 1e3;
-    j["max_torque_ratio"] = r.max_torque_ratio;
-    j["max_velocity_ratio"] = r.max_velocity_ratio;
-    j["alpha"] = r.alpha;
-    j["slopes"] = r.slopes;
-    j["grid"] = settings.grid;
-    j["check_factor"] = settings.check_factor;
-    j["optimizer"] = to_string(settings.optimizer);
-    j["path_length"] = r.path_length;
-    j["angular_travel"] = r.angular_travel;
-    j["message"] = r.message;
+    // The pair, then every TransferResult field and every setting used (the field tables).
+    nlohmann::json j = {{"robot", model.name}, {"qa", {qa[0], qa[1], qa[2]}}, {"qb", {qb[0], qb[1], qb[2]}}};
+    j.update(transfer_result_json(r));
+    j.update(transfer_settings_json(settings));
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "robot " << model.name << ", grid " << settings.grid << " (checked at " << settings.grid * settings.check_factor

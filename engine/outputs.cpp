@@ -11,9 +11,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "io/hdf5_util.hpp"
+#include "io/transfer_columns.hpp"
 #include "engine/commands.hpp"
 #include "engine/signals.hpp"
 #include "io/input_error.hpp"
@@ -143,36 +145,25 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   cfg.write("point", point_of);
   cfg.write("branch", branch);
 
+  // One dataset per TransferResult field (the field table), each [k, k] (slopes [k, k, 6]).
+  // Cells without a result (pairs within one point, an unfinished matrix) hold TransferResult{}'s
+  // values (time +inf) and the status "missing"; the diagonal is the degenerate transfer (time 0).
   h5::Group mat = file.create_group("matrix");
-  std::vector<double> time(k * k), straight(k * k), slopes(k * k * 6), secs(k * k), len(k * k), ang(k * k), alpha(k * k);
-  std::vector<std::int32_t> iters(k * k);
-  std::vector<std::int8_t> cached(k * k);
+  std::vector<TransferResult> cells(k * k);
   std::vector<std::string> status(k * k);
-  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::int8_t> cached(k * k);
   for (std::size_t i = 0; i < k * k; ++i) {
     const bool diag = i / k == i % k;
     const bool have = run.matrix.solved[i] != 0;
-    const TransferResult& r = run.matrix.results[i];
-    time[i] = diag ? 0.0 : (have ? r.time : inf);
-    straight[i] = diag ? 0.0 : (have ? r.straight_time : inf);
-    for (int j = 0; j < 6; ++j) slopes[6 * i + j] = have ? r.slopes[j] : 0.0;
-    secs[i] = have ? r.solve_seconds : 0.0;
-    len[i] = have ? r.path_length : 0.0;
-    ang[i] = have ? r.angular_travel : 0.0;
-    alpha[i] = have ? r.alpha : 1.0;
-    iters[i] = have ? r.iterations : 0;
-    cached[i] = run.matrix.from_cache[i];
-    status[i] = diag ? "degenerate" : (have ? to_string(r.status) : "missing");
+    if (have) cells[i] = run.matrix.results[i];
+    if (diag) {
+      cells[i].time = cells[i].straight_time = 0.0;
+      cells[i].status = TransferStatus::degenerate;
+    }
+    status[i] = diag || have ? to_string(cells[i].status) : "missing";
+    cached[i] = static_cast<std::int8_t>(run.matrix.from_cache[i]);
   }
-  mat.write("time", time, {k, k});
-  mat.write("straight_time", straight, {k, k});
-  mat.write("status", status, {k, k});
-  mat.write("slopes", slopes, {k, k, 6});
-  mat.write("iterations", iters, {k, k});
-  mat.write("solve_seconds", secs, {k, k});
-  mat.write("path_length", len, {k, k});
-  mat.write("angular_travel", ang, {k, k});
-  mat.write("alpha", alpha, {k, k});
+  write_transfer_columns(mat, cells, ColumnOptions{{k, k}, StatusEncoding::names, std::move(status), true});
   mat.write("from_cache", cached, {k, k});
 
   h5::Group tours = file.create_group("tours");
@@ -230,6 +221,7 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
 
   h5::Group ga = file.create_group("ga");
   const auto& conv = run.tours.ga.convergence;
+  const double inf = std::numeric_limits<double>::infinity();  // an island that never ran
   std::size_t gens = 0;
   for (const auto& island : conv) gens = std::max(gens, island.size());
   std::vector<double> flat;

@@ -9,6 +9,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <type_traits>
+
+#include "solvers/transfer/transfer_fields.hpp"
 
 namespace robotour {
 
@@ -35,15 +38,44 @@ void put_string(std::string& out, const std::string& s) {
 
 void put_int(std::string& out, long long v) { put_u64(out, static_cast<std::uint64_t>(v)); }
 
+// Every setting, by the field table: integers and booleans as 64-bit integers, reals as exact
+// bit patterns, enums by name (so reordering an enum cannot alias keys).
+void put_settings(std::string& out, const TransferSettings& s) {
+  for_each_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    const T& v = s.*field.member;
+    if constexpr (std::is_same_v<T, double>)
+      put_double(out, v);
+    else if constexpr (std::is_enum_v<T>)
+      put_string(out, to_string(v));
+    else if constexpr (std::is_same_v<T, bool>)
+      put_int(out, v ? 1 : 0);
+    else
+      put_int(out, v);
+  });
+}
+
 std::string describe(const std::string& robot_name, const std::vector<PlaneObstacle>& obstacles,
                      const TransferSettings& s) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "%s; grid %d, optimize_path %s, starts %d, check_factor %d, tolerance %g, "
-                "max_iterations %d, optimizer %s, %zu obstacle plane(s); %s",
-                robot_name.c_str(), s.grid, s.optimize_path ? "true" : "false", s.starts, s.check_factor,
-                s.tolerance, s.max_iterations, to_string(s.optimizer), obstacles.size(), kTransferSolverVersion);
-  return buf;
+  std::string out = robot_name + ";";
+  const char* separator = " ";
+  char buf[64];
+  for_each_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    const T& v = s.*field.member;
+    if constexpr (std::is_same_v<T, double>)
+      std::snprintf(buf, sizeof buf, "%g", v);
+    else if constexpr (std::is_enum_v<T>)
+      std::snprintf(buf, sizeof buf, "%s", to_string(v));
+    else if constexpr (std::is_same_v<T, bool>)
+      std::snprintf(buf, sizeof buf, "%s", v ? "true" : "false");
+    else
+      std::snprintf(buf, sizeof buf, "%d", v);
+    out += separator + std::string(field.name) + " " + buf;
+    separator = ", ";
+  });
+  std::snprintf(buf, sizeof buf, ", %zu obstacle plane(s); ", obstacles.size());
+  return out + buf + kTransferSolverVersion;
 }
 
 }  // namespace
@@ -89,13 +121,7 @@ CacheContext make_cache_context(const std::string& robot_name, const std::string
     put_vec3(b, o.normal);
     put_double(b, o.clearance);
   }
-  put_int(b, settings.grid);
-  put_int(b, settings.optimize_path ? 1 : 0);
-  put_int(b, settings.starts);
-  put_int(b, settings.check_factor);
-  put_double(b, settings.tolerance);
-  put_int(b, settings.max_iterations);
-  put_string(b, to_string(settings.optimizer));  // by name: reordering the enum cannot alias keys
+  put_settings(b, settings);
   c.fingerprint = XXH3_64bits(b.data(), b.size());
   c.description = describe(robot_name, obstacles, settings);
   return c;

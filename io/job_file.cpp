@@ -13,16 +13,28 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "io/input_error.hpp"
 #include "io/points_csv.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
 
 namespace robotour {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+template <class>
+inline constexpr bool kUnhandledKind = false;
+
+// Shortest text that reads back as the same double.
+std::string exact_text(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
 
 // Minimum distance between two task points; closer ones are the same point entered twice.
 constexpr double kDuplicatePointDistance = 1e-9;
@@ -378,24 +390,38 @@ std::vector<PlaneObstacle> parse_obstacles(const Reader& r, const YAML::Node& n)
   return out;
 }
 
+// Every key and bound comes from the TransferSettings field table, so a new setting is a job key.
 void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t) {
-  r.check_map(n, "transfer",
-              {"grid", "optimize_path", "starts", "check_factor", "tolerance", "max_iterations", "optimizer"});
-  if (n["grid"]) t.grid = r.small_integer(n["grid"], "transfer.grid", 2, 10000);
-  if (n["optimize_path"]) t.optimize_path = r.boolean(n["optimize_path"], "transfer.optimize_path");
-  if (n["starts"]) t.starts = r.small_integer(n["starts"], "transfer.starts", 1, 100);
-  if (n["check_factor"]) t.check_factor = r.small_integer(n["check_factor"], "transfer.check_factor", 1, 1000);
-  if (n["tolerance"]) t.tolerance = r.positive(n["tolerance"], "transfer.tolerance");
-  if (n["max_iterations"])
-    t.max_iterations = r.small_integer(n["max_iterations"], "transfer.max_iterations", 1, 100000);
-  if (n["optimizer"]) {
-    const std::string name = r.text(n["optimizer"], "transfer.optimizer");
-    try {
-      t.optimizer = path_optimizer_from_string(name);
-    } catch (const std::invalid_argument&) {
-      r.fail("transfer.optimizer", n["optimizer"], "expected pattern or ipopt, found '" + name + "'");
+  std::vector<std::string> keys;
+  for_each_setting_field([&](const auto& field) { keys.emplace_back(field.name); });
+  r.check_map(n, "transfer", keys);
+  for_each_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    const YAML::Node v = n[field.name];
+    if (!v) return;
+    const std::string key = std::string("transfer.") + field.name;
+    T& out = t.*field.member;
+    if constexpr (std::is_same_v<T, bool>) {
+      out = r.boolean(v, key);
+    } else if constexpr (std::is_same_v<T, int>) {
+      out = r.small_integer(v, key, field.min, field.max);
+    } else if constexpr (std::is_same_v<T, double>) {
+      out = r.number(v, key);
+      if (!(out > field.min) || !(out <= field.max))
+        r.fail(key, v, "expected a number > " + exact_text(field.min) +
+                           (std::isfinite(field.max) ? " and <= " + exact_text(field.max) : std::string()) +
+                           ", found " + v.Scalar());
+    } else if constexpr (std::is_same_v<T, PathOptimizer>) {
+      const std::string name = r.text(v, key);
+      try {
+        out = path_optimizer_from_string(name);
+      } catch (const std::invalid_argument& e) {
+        r.fail(key, v, e.what());
+      }
+    } else {
+      static_assert(kUnhandledKind<T>, "parse_transfer: a TransferSettings field of a new kind");
     }
-  }
+  });
 }
 
 void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
@@ -519,15 +545,9 @@ JobConfig parse_job_file(const std::string& path) {
 
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string exact(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 void emit_vec3(YAML::Emitter& e, const Vec3& v) {
-  e << YAML::Flow << YAML::BeginSeq << exact(v.x()) << exact(v.y()) << exact(v.z()) << YAML::EndSeq;
+  e << YAML::Flow << YAML::BeginSeq << exact_text(v.x()) << exact_text(v.y()) << exact_text(v.z()) << YAML::EndSeq;
 }
 
 }  // namespace
@@ -547,7 +567,7 @@ std::string describe_job(const JobConfig& job) {
   if (!r.joints.empty()) e << YAML::Key << "joints" << YAML::Value << YAML::Flow << r.joints;
   if (!r.locked.empty()) {
     e << YAML::Key << "locked" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    for (const auto& [joint, value] : r.locked) e << YAML::Key << joint << YAML::Value << exact(value);
+    for (const auto& [joint, value] : r.locked) e << YAML::Key << joint << YAML::Value << exact_text(value);
     e << YAML::EndMap;
   }
   if (r.torque_limits) {
@@ -561,7 +581,7 @@ std::string describe_job(const JobConfig& job) {
   if (r.position_limits) {
     e << YAML::Key << "position_limits" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const auto& lh : *r.position_limits)
-      e << YAML::Flow << YAML::BeginSeq << exact(lh[0]) << exact(lh[1]) << YAML::EndSeq;
+      e << YAML::Flow << YAML::BeginSeq << exact_text(lh[0]) << exact_text(lh[1]) << YAML::EndSeq;
     e << YAML::EndSeq;
   }
   if (r.viscous || r.coulomb) {
@@ -576,7 +596,7 @@ std::string describe_job(const JobConfig& job) {
     }
     e << YAML::EndMap;
   }
-  e << YAML::Key << "payload" << YAML::Value << exact(r.payload);
+  e << YAML::Key << "payload" << YAML::Value << exact_text(r.payload);
   e << YAML::EndMap;
 
   const TaskConfig& t = job.task;
@@ -608,20 +628,26 @@ std::string describe_job(const JobConfig& job) {
     emit_vec3(e, o.point);
     e << YAML::Key << "normal" << YAML::Value;
     emit_vec3(e, o.normal);
-    e << YAML::Key << "clearance" << YAML::Value << exact(o.clearance);
+    e << YAML::Key << "clearance" << YAML::Value << exact_text(o.clearance);
     e << YAML::EndMap << YAML::EndMap;
   }
   e << YAML::EndSeq;
 
   const TransferSettings& x = job.transfer;
   e << YAML::Key << "transfer" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "grid" << YAML::Value << x.grid;
-  e << YAML::Key << "optimize_path" << YAML::Value << (x.optimize_path ? "true" : "false");
-  e << YAML::Key << "starts" << YAML::Value << x.starts;
-  e << YAML::Key << "check_factor" << YAML::Value << x.check_factor;
-  e << YAML::Key << "tolerance" << YAML::Value << exact(x.tolerance);
-  e << YAML::Key << "max_iterations" << YAML::Value << x.max_iterations;
-  e << YAML::Key << "optimizer" << YAML::Value << to_string(x.optimizer);
+  for_each_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    const T& v = x.*field.member;
+    e << YAML::Key << field.name << YAML::Value;
+    if constexpr (std::is_same_v<T, bool>)
+      e << (v ? "true" : "false");
+    else if constexpr (std::is_same_v<T, double>)
+      e << exact_text(v);
+    else if constexpr (std::is_enum_v<T>)
+      e << to_string(v);
+    else
+      e << v;
+  });
   e << YAML::EndMap;
 
   const SequenceConfig& s = job.sequence;
@@ -632,7 +658,7 @@ std::string describe_job(const JobConfig& job) {
   e << YAML::Key << "stall_generations" << YAML::Value << s.stall_generations;
   e << YAML::Key << "migration_interval" << YAML::Value << s.migration_interval;
   e << YAML::Key << "migrants" << YAML::Value << s.migrants;
-  e << YAML::Key << "time_limit" << YAML::Value << exact(s.time_limit);
+  e << YAML::Key << "time_limit" << YAML::Value << exact_text(s.time_limit);
   e << YAML::Key << "seed" << YAML::Value << std::to_string(s.seed);
   e << YAML::EndMap;
 
@@ -640,7 +666,7 @@ std::string describe_job(const JobConfig& job) {
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "dir" << YAML::Value << o.dir;
   e << YAML::Key << "cache" << YAML::Value << (o.cache_enabled() ? o.cache : std::string("none"));
-  e << YAML::Key << "trajectory_rate" << YAML::Value << exact(o.trajectory_rate);
+  e << YAML::Key << "trajectory_rate" << YAML::Value << exact_text(o.trajectory_rate);
   e << YAML::EndMap;
 
   e << YAML::EndMap;

@@ -22,10 +22,13 @@
 #include <stdexcept>
 #include <system_error>
 #include <tuple>
+#include <type_traits>
 #include <unordered_map>
 
 #include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"
+#include "io/transfer_columns.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
 
 namespace robotour {
 
@@ -33,9 +36,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr TransferStatus kAllStatuses[] = {TransferStatus::optimal, TransferStatus::straight,
-                                           TransferStatus::fallback, TransferStatus::infeasible,
-                                           TransferStatus::degenerate};
+template <class>
+inline constexpr bool kUnhandledKind = false;
 
 // ---- the records of one file -----------------------------------------------------------------
 
@@ -53,20 +55,30 @@ std::string records_checksum(const std::vector<CacheRecord>& records) {
   auto put_u64 = [&](std::uint64_t v) { put(&v, sizeof v); };
   auto put_d = [&](double v) { put_u64(std::bit_cast<std::uint64_t>(v)); };
   for (const CacheRecord& r : records) {
-    const TransferResult& t = r.result;
     put_u64(r.key.hi);
     put_u64(r.key.lo);
     put_u64(r.context);
-    for (double v : {t.time, t.straight_time, t.solve_seconds, t.path_length, t.angular_travel, t.alpha,
-                     t.max_torque_ratio, t.max_velocity_ratio})
-      put_d(v);
-    for (double v : t.slopes) put_d(v);
-    const char* status = to_string(t.status);
-    put(status, std::strlen(status) + 1);
-    put_u64(static_cast<std::uint64_t>(t.iterations));
-    put_u64(static_cast<std::uint64_t>(t.evaluations));
-    put_u64(t.message.size());
-    put(t.message.data(), t.message.size());
+    // In table order; the encoding of each kind is that of robotour.cache/1, so files written
+    // before the field table existed still verify.
+    for_each_transfer_field([&](const auto& field) {
+      using T = typename std::decay_t<decltype(field)>::type;
+      const T& v = r.result.*field.member;
+      if constexpr (std::is_same_v<T, double>) {
+        put_d(v);
+      } else if constexpr (std::is_same_v<T, TransferSlopes>) {
+        for (double x : v) put_d(x);
+      } else if constexpr (std::is_same_v<T, TransferStatus>) {
+        const char* name = to_string(v);
+        put(name, std::strlen(name) + 1);
+      } else if constexpr (std::is_same_v<T, int>) {
+        put_u64(static_cast<std::uint64_t>(v));
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        put_u64(v.size());
+        put(v.data(), v.size());
+      } else {
+        static_assert(kUnhandledKind<T>, "records_checksum: a TransferResult field of a new kind");
+      }
+    });
   }
   const XXH64_hash_t h = XXH3_64bits_digest(st);
   XXH3_freeState(st);
@@ -78,36 +90,15 @@ std::string records_checksum(const std::vector<CacheRecord>& records) {
 void write_cache_file(const std::string& path, const char* kind, const FileContents& c) {
   const std::size_t n = c.records.size();
   std::vector<std::uint64_t> key, context;
-  std::vector<double> time, straight, seconds, length, travel, alpha, torque, velocity, slopes;
-  std::vector<std::int8_t> status;
-  std::vector<std::int32_t> iterations, evaluations;
-  std::vector<std::string> message;
+  std::vector<TransferResult> results;
   key.reserve(2 * n);
-  slopes.reserve(6 * n);
+  context.reserve(n);
+  results.reserve(n);
   for (const CacheRecord& r : c.records) {
-    const TransferResult& t = r.result;
     key.push_back(r.key.hi);
     key.push_back(r.key.lo);
     context.push_back(r.context);
-    time.push_back(t.time);
-    straight.push_back(t.straight_time);
-    seconds.push_back(t.solve_seconds);
-    length.push_back(t.path_length);
-    travel.push_back(t.angular_travel);
-    alpha.push_back(t.alpha);
-    torque.push_back(t.max_torque_ratio);
-    velocity.push_back(t.max_velocity_ratio);
-    slopes.insert(slopes.end(), t.slopes.begin(), t.slopes.end());
-    status.push_back(static_cast<std::int8_t>(t.status));
-    iterations.push_back(t.iterations);
-    evaluations.push_back(t.evaluations);
-    message.push_back(t.message);
-  }
-  std::vector<std::string> status_names;
-  for (TransferStatus s : kAllStatuses) {
-    if (static_cast<std::size_t>(s) != status_names.size())
-      throw std::logic_error("TransferStatus values must be 0, 1, 2, ... for the cache encoding");
-    status_names.emplace_back(to_string(s));
+    results.push_back(r.result);
   }
   std::vector<std::uint64_t> fingerprints;
   std::vector<std::string> descriptions;
@@ -126,20 +117,7 @@ void write_cache_file(const std::string& path, const char* kind, const FileConte
     h5::Group g = f.create_group("records");
     g.write("key", key, {n, 2});
     g.write("context", context);
-    g.write("time", time);
-    g.write("straight_time", straight);
-    g.write("solve_seconds", seconds);
-    g.write("path_length", length);
-    g.write("angular_travel", travel);
-    g.write("alpha", alpha);
-    g.write("max_torque_ratio", torque);
-    g.write("max_velocity_ratio", velocity);
-    g.write("slopes", slopes, {n, 6});
-    g.write("status", status);
-    g.write("status_names", status_names);
-    g.write("iterations", iterations);
-    g.write("evaluations", evaluations);
-    g.write("message", message);
+    write_transfer_columns(g, results, ColumnOptions{{n}, StatusEncoding::codes, {}, false});
     h5::Group ctx = f.create_group("contexts");
     ctx.write("fingerprint", fingerprints);
     ctx.write("description", descriptions);
@@ -162,34 +140,11 @@ FileContents read_cache_file(const std::string& path) {
   const std::size_t n = static_cast<std::size_t>(count);
 
   const h5::Group g = f.open_group("records");
-  auto doubles = [&](const char* name, std::size_t per_record) {
-    h5::Array<double> a = g.read_double(name);
-    if (a.data.size() != n * per_record)
-      throw std::runtime_error(std::string("records/") + name + " has the wrong length");
-    return a.data;
-  };
   const auto key = g.read_uint64("key").data;
   const auto context = g.read_uint64("context").data;
-  const auto status = g.read_int8("status").data;
-  const auto iterations = g.read_int("iterations").data;
-  const auto evaluations = g.read_int("evaluations").data;
-  const auto message = g.read_string("message").data;
-  if (key.size() != 2 * n || context.size() != n || status.size() != n || iterations.size() != n ||
-      evaluations.size() != n || message.size() != n)
+  if (key.size() != 2 * n || context.size() != n)
     throw std::runtime_error("record datasets disagree with the record count");
-  const auto time = doubles("time", 1), straight = doubles("straight_time", 1),
-             seconds = doubles("solve_seconds", 1), length = doubles("path_length", 1),
-             travel = doubles("angular_travel", 1), alpha = doubles("alpha", 1),
-             torque = doubles("max_torque_ratio", 1), velocity = doubles("max_velocity_ratio", 1),
-             slopes = doubles("slopes", 6);
-  std::vector<TransferStatus> status_of_code;
-  for (const std::string& name : g.read_string("status_names").data) {
-    try {
-      status_of_code.push_back(transfer_status_from_string(name));
-    } catch (const std::invalid_argument&) {
-      throw std::runtime_error("unknown transfer status '" + name + "'");
-    }
-  }
+  std::vector<TransferResult> results = read_transfer_columns(g, n, StatusEncoding::codes);
 
   FileContents c;
   c.records.resize(n);
@@ -197,22 +152,7 @@ FileContents read_cache_file(const std::string& path) {
     CacheRecord& r = c.records[i];
     r.key = CacheKey{key[2 * i], key[2 * i + 1]};
     r.context = context[i];
-    TransferResult& t = r.result;
-    t.time = time[i];
-    t.straight_time = straight[i];
-    t.solve_seconds = seconds[i];
-    t.path_length = length[i];
-    t.angular_travel = travel[i];
-    t.alpha = alpha[i];
-    t.max_torque_ratio = torque[i];
-    t.max_velocity_ratio = velocity[i];
-    std::copy_n(slopes.begin() + static_cast<std::ptrdiff_t>(6 * i), 6, t.slopes.begin());
-    if (status[i] < 0 || static_cast<std::size_t>(status[i]) >= status_of_code.size())
-      throw std::runtime_error("status code out of range");
-    t.status = status_of_code[static_cast<std::size_t>(status[i])];
-    t.iterations = iterations[i];
-    t.evaluations = evaluations[i];
-    t.message = message[i];
+    r.result = std::move(results[i]);
   }
   if (records_checksum(c.records) != checksum)
     throw std::runtime_error("checksum mismatch (damaged records)");

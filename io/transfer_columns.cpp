@@ -1,0 +1,140 @@
+// Table-driven HDF5 columns of TransferResult fields (see transfer_columns.hpp).
+#include "io/transfer_columns.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <type_traits>
+
+#include "solvers/transfer/transfer_fields.hpp"
+
+namespace robotour {
+
+namespace {
+
+template <class>
+inline constexpr bool kUnhandledKind = false;
+
+constexpr std::size_t kSlopeCount = std::tuple_size_v<TransferSlopes>;
+
+h5::Shape with_trailing(h5::Shape shape, std::size_t last) {
+  shape.push_back(last);
+  return shape;
+}
+
+void check_length(const std::string& name, std::size_t found, std::size_t expected) {
+  if (found != expected)
+    throw std::runtime_error(name + " has " + std::to_string(found) + " values, expected " + std::to_string(expected));
+}
+
+}  // namespace
+
+void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>& results,
+                            const ColumnOptions& options) {
+  const std::size_t n = results.size();
+  if (!options.status_labels.empty() && options.status_labels.size() != n)
+    throw std::invalid_argument("write_transfer_columns: one status label per result expected");
+  for_each_transfer_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    h5::Dataset written = [&] {
+      if constexpr (std::is_same_v<T, double>) {
+        std::vector<double> column(n);
+        for (std::size_t i = 0; i < n; ++i) column[i] = results[i].*field.member;
+        return group.write(field.name, column, options.shape);
+      } else if constexpr (std::is_same_v<T, int>) {
+        std::vector<std::int32_t> column(n);
+        for (std::size_t i = 0; i < n; ++i) column[i] = results[i].*field.member;
+        return group.write(field.name, column, options.shape);
+      } else if constexpr (std::is_same_v<T, TransferSlopes>) {
+        std::vector<double> column;
+        column.reserve(kSlopeCount * n);
+        for (const TransferResult& r : results) column.insert(column.end(), (r.*field.member).begin(), (r.*field.member).end());
+        return group.write(field.name, column, with_trailing(options.shape, kSlopeCount));
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        std::vector<std::string> column(n);
+        for (std::size_t i = 0; i < n; ++i) column[i] = results[i].*field.member;
+        return group.write(field.name, column, options.shape);
+      } else if constexpr (std::is_same_v<T, TransferStatus>) {
+        if (options.status == StatusEncoding::names) {
+          std::vector<std::string> column = options.status_labels;
+          if (column.empty())
+            for (const TransferResult& r : results) column.emplace_back(to_string(r.*field.member));
+          return group.write(field.name, column, options.shape);
+        }
+        std::vector<std::string> names;
+        for (TransferStatus s : kAllTransferStatuses) {
+          if (static_cast<std::size_t>(s) != names.size())
+            throw std::logic_error("TransferStatus values must be 0, 1, 2, ... for the status codes");
+          names.emplace_back(to_string(s));
+        }
+        group.write(std::string(field.name) + "_names", names);
+        std::vector<std::int8_t> column(n);
+        for (std::size_t i = 0; i < n; ++i) column[i] = static_cast<std::int8_t>(results[i].*field.member);
+        return group.write(field.name, column, options.shape);
+      } else {
+        static_assert(kUnhandledKind<T>, "write_transfer_columns: a TransferResult field of a new kind");
+      }
+    }();
+    if (options.describe) {
+      written.set_attribute("unit", field.unit);
+      written.set_attribute("description", field.description);
+    }
+  });
+}
+
+std::vector<TransferResult> read_transfer_columns(const h5::Group& group, std::size_t n, StatusEncoding status) {
+  std::vector<TransferResult> results(n);
+  for_each_transfer_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    const std::string name = field.name;
+    if (!group.has(name)) throw std::runtime_error("dataset " + name + " is missing");
+    if constexpr (std::is_same_v<T, double>) {
+      const std::vector<double> column = group.read_double(name).data;
+      check_length(name, column.size(), n);
+      for (std::size_t i = 0; i < n; ++i) results[i].*field.member = column[i];
+    } else if constexpr (std::is_same_v<T, int>) {
+      const std::vector<std::int32_t> column = group.read_int(name).data;
+      check_length(name, column.size(), n);
+      for (std::size_t i = 0; i < n; ++i) results[i].*field.member = column[i];
+    } else if constexpr (std::is_same_v<T, TransferSlopes>) {
+      const std::vector<double> column = group.read_double(name).data;
+      check_length(name, column.size(), kSlopeCount * n);
+      for (std::size_t i = 0; i < n; ++i)
+        std::copy_n(column.begin() + static_cast<std::ptrdiff_t>(kSlopeCount * i), kSlopeCount,
+                    (results[i].*field.member).begin());
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      std::vector<std::string> column = group.read_string(name).data;
+      check_length(name, column.size(), n);
+      for (std::size_t i = 0; i < n; ++i) results[i].*field.member = std::move(column[i]);
+    } else if constexpr (std::is_same_v<T, TransferStatus>) {
+      auto parse = [&](const std::string& label) {
+        try {
+          return transfer_status_from_string(label);
+        } catch (const std::invalid_argument&) {
+          throw std::runtime_error(name + " holds the unknown transfer status '" + label + "'");
+        }
+      };
+      if (status == StatusEncoding::names) {
+        const std::vector<std::string> column = group.read_string(name).data;
+        check_length(name, column.size(), n);
+        for (std::size_t i = 0; i < n; ++i) results[i].*field.member = parse(column[i]);
+      } else {
+        // The file's own code → name list, so a reordered enum still reads old files correctly.
+        std::vector<TransferStatus> of_code;
+        for (const std::string& label : group.read_string(name + "_names").data) of_code.push_back(parse(label));
+        const std::vector<std::int8_t> column = group.read_int8(name).data;
+        check_length(name, column.size(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (column[i] < 0 || static_cast<std::size_t>(column[i]) >= of_code.size())
+            throw std::runtime_error(name + " code out of range");
+          results[i].*field.member = of_code[static_cast<std::size_t>(column[i])];
+        }
+      }
+    } else {
+      static_assert(kUnhandledKind<T>, "read_transfer_columns: a TransferResult field of a new kind");
+    }
+  });
+  return results;
+}
+
+}  // namespace robotour
