@@ -6,6 +6,7 @@
 #include <xxhash.h>
 
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -64,7 +65,7 @@ std::string describe(const std::string& robot_name, const std::vector<PlaneObsta
     using T = typename std::decay_t<decltype(field)>::type;
     const T& v = s.*field.member;
     if constexpr (std::is_same_v<T, double>)
-      std::snprintf(buf, sizeof buf, "%g", v);
+      *std::to_chars(buf, buf + sizeof buf - 1, v).ptr = '\0';  // shortest exact text: keys differ, so do labels
     else if constexpr (std::is_enum_v<T>)
       std::snprintf(buf, sizeof buf, "%s", to_string(v));
     else if constexpr (std::is_same_v<T, bool>)

@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <type_traits>
 
 #include "engine/cli.hpp"
 #include "engine/commands.hpp"
@@ -23,6 +24,8 @@
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
+#include "tests/transfer_result_testing.hpp"
 
 namespace fs = std::filesystem;
 using namespace robotour;
@@ -175,18 +178,107 @@ TEST(CacheKey, EveryInputChangesTheKey) {
   EXPECT_EQ(seen.size(), variants.size() + 1);
 }
 
-TEST(CacheKey, TransferSettingsLayoutIsCovered) {
-  // A field added to TransferSettings must also be added to make_cache_context (io/cache_key.cpp);
-  // this size check is the reminder.
-  struct Expected {
-    int grid;
-    bool optimize_path;
-    int starts, check_factor;
-    double tolerance;
-    int max_iterations;
-    PathOptimizer optimizer;
+// Every TransferSettings field, by the same table make_cache_context hashes (a setting missing
+// from the table fails the static_assert in transfer_fields.hpp): changed alone, each one gives a
+// key of its own.
+TEST(CacheKey, EveryTransferSettingChangesTheKey) {
+  const KeyInputs base;
+  std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.key().hi, base.key().lo}};
+  std::size_t changed = 0;
+  for_each_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    KeyInputs v;
+    T& x = v.settings.*field.member;
+    if constexpr (std::is_same_v<T, bool>) {
+      x = !x;
+    } else if constexpr (std::is_enum_v<T>) {
+      const T next = static_cast<T>(static_cast<int>(x) + 1);
+      x = std::string(to_string(next)) != "unknown" ? next : static_cast<T>(static_cast<int>(x) - 1);
+    } else if constexpr (std::is_same_v<T, double>) {
+      x = std::nextafter(x, 2 * x);  // the smallest change: keys hash exact bits
+    } else {
+      x += 1;
+    }
+    const CacheKey k = v.key();
+    EXPECT_NE(k, base.key()) << field.name;
+    EXPECT_TRUE(seen.insert({k.hi, k.lo}).second) << field.name << " collides with another setting";
+    EXPECT_NE(make_cache_context("r", base.robot, base.obstacles, v.settings).description,
+              make_cache_context("r", base.robot, base.obstacles, base.settings).description)
+        << field.name << " is missing from the context description";
+    ++changed;
+  });
+  EXPECT_EQ(changed, aggregate_arity<TransferSettings>());
+}
+
+// Every robot parameter that can change a transfer time, component by component, through the
+// robot fingerprint. The arity checks make a new RobotModel / JointModel / LinkInertia member a
+// compile error here until it is perturbed below (or listed as not affecting the time).
+TEST(CacheKey, EveryRobotParameterChangesTheKey) {
+  // name and JointModel::name are labels; payload records a mass already lumped into joint 3's
+  // link (LinkInertia), which is perturbed. None of them changes a transfer time.
+  static_assert(aggregate_arity<RobotModel>() == 11, "perturb the new RobotModel member below");
+  static_assert(aggregate_arity<JointModel>() == 5, "perturb the new JointModel member below");
+  static_assert(aggregate_arity<LinkInertia>() == 3, "perturb the new LinkInertia member below");
+  const RobotModel model = make_elbow3();
+  const KeyInputs in;
+  auto key_of = [&](const RobotModel& m) {
+    return transfer_cache_key(m.fingerprint(), in.obstacles, in.settings, in.qa, in.qb);
   };
-  EXPECT_EQ(sizeof(TransferSettings), sizeof(Expected));
+  const CacheKey base = key_of(model);
+  std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.hi, base.lo}};
+  std::size_t perturbations = 0;
+  auto expect_changes = [&](const std::string& what, auto&& perturb) {
+    RobotModel m = model;
+    perturb(m);
+    const CacheKey k = key_of(m);
+    EXPECT_TRUE(seen.insert({k.hi, k.lo}).second) << what << " does not change the cache key";
+    ++perturbations;
+  };
+  auto bump = [](double& v) { v = v == 0.0 ? 1e-7 : v * (1.0 + 1e-12); };
+  for (int j = 0; j < kDof; ++j) {
+    const std::string joint = "joint " + std::to_string(j + 1) + " ";
+    for (int c = 0; c < 9; ++c) {
+      expect_changes(joint + "rotation " + std::to_string(c), [&](RobotModel& m) { bump(m.joints[j].rotation(c / 3, c % 3)); });
+      expect_changes(joint + "inertia " + std::to_string(c), [&](RobotModel& m) { bump(m.joints[j].link.inertia(c / 3, c % 3)); });
+    }
+    for (int c = 0; c < 3; ++c) {
+      expect_changes(joint + "origin", [&](RobotModel& m) { bump(m.joints[j].origin[c]); });
+      expect_changes(joint + "axis", [&](RobotModel& m) { bump(m.joints[j].axis[c]); });
+      expect_changes(joint + "com", [&](RobotModel& m) { bump(m.joints[j].link.com[c]); });
+    }
+    expect_changes(joint + "mass", [&](RobotModel& m) { bump(m.joints[j].link.mass); });
+  }
+  for (Vec3 RobotModel::*v : {&RobotModel::tip, &RobotModel::gravity, &RobotModel::torque_limits,
+                              &RobotModel::velocity_limits, &RobotModel::lower, &RobotModel::upper,
+                              &RobotModel::viscous, &RobotModel::coulomb})
+    for (int c = 0; c < 3; ++c) expect_changes("a bound, friction, tip or gravity component", [&](RobotModel& m) { bump((m.*v)[c]); });
+  EXPECT_EQ(perturbations, 3u * (9 + 9 + 3 + 3 + 3 + 1) + 8u * 3);
+  // The payload as a whole (what a job's robot.payload does).
+  RobotModel loaded = model;
+  loaded.add_payload(2.0);
+  EXPECT_NE(key_of(loaded), base);
+}
+
+// Every obstacle parameter, component by component, and the number and order of the planes.
+TEST(CacheKey, EveryObstacleParameterChangesTheKey) {
+  KeyInputs base;
+  base.obstacles.push_back(PlaneObstacle{Vec3(0, 0, -0.5), Vec3(0, 0, -1), 0.02});
+  std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.key().hi, base.key().lo}};
+  auto expect_changes = [&](const std::string& what, auto&& perturb) {
+    KeyInputs v = base;
+    perturb(v.obstacles);
+    const CacheKey k = v.key();
+    EXPECT_TRUE(seen.insert({k.hi, k.lo}).second) << what;
+  };
+  for (std::size_t o = 0; o < base.obstacles.size(); ++o) {
+    for (int c = 0; c < 3; ++c) {
+      expect_changes("point", [&](auto& obs) { obs[o].point[c] += 1e-9; });
+      expect_changes("normal", [&](auto& obs) { obs[o].normal[c] += 1e-9; });
+    }
+    expect_changes("clearance", [&](auto& obs) { obs[o].clearance += 1e-9; });
+  }
+  expect_changes("order", [](auto& obs) { std::swap(obs[0], obs[1]); });
+  expect_changes("count", [](auto& obs) { obs.pop_back(); });
 }
 
 // ---- the cache -------------------------------------------------------------------------------
@@ -222,30 +314,12 @@ std::vector<std::pair<CacheKey, TransferResult>> synthetic_batch(std::uint64_t b
   return out;
 }
 
+// Field by field through the field table; names the first field that differs.
 void expect_same(const TransferResult& a, const TransferResult& b) {
-  EXPECT_EQ(a.time, b.time);
-  EXPECT_EQ(a.straight_time, b.straight_time);
-  EXPECT_EQ(a.slopes, b.slopes);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(a.solve_seconds, b.solve_seconds);
-  EXPECT_EQ(a.path_length, b.path_length);
-  EXPECT_EQ(a.angular_travel, b.angular_travel);
-  EXPECT_EQ(a.alpha, b.alpha);
-  EXPECT_EQ(a.max_torque_ratio, b.max_torque_ratio);
-  EXPECT_EQ(a.max_velocity_ratio, b.max_velocity_ratio);
-  EXPECT_EQ(a.message, b.message);
+  EXPECT_EQ(test_support::first_difference(a, b), "");
 }
 
-bool same_result(const TransferResult& a, const TransferResult& b) {
-  return a.time == b.time && a.straight_time == b.straight_time && a.slopes == b.slopes &&
-         a.status == b.status && a.iterations == b.iterations && a.evaluations == b.evaluations &&
-         a.solve_seconds == b.solve_seconds && a.path_length == b.path_length &&
-         a.angular_travel == b.angular_travel && a.alpha == b.alpha &&
-         a.max_torque_ratio == b.max_torque_ratio && a.max_velocity_ratio == b.max_velocity_ratio &&
-         a.message == b.message;
-}
+bool same_result(const TransferResult& a, const TransferResult& b) { return test_support::first_difference(a, b).empty(); }
 
 std::string read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -1,0 +1,217 @@
+// The TransferResult field table (solvers/transfer/transfer_fields.hpp) and everything built on it:
+// a result with every field set to a distinct value survives the cache, results.h5 and JSON
+// unchanged, and the table cannot silently miss a member of the struct.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <string>
+#include <type_traits>
+
+#include "engine/outputs.hpp"
+#include "io/hdf5_util.hpp"
+#include "io/transfer_cache.hpp"
+#include "io/transfer_columns.hpp"
+#include "io/transfer_json.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
+#include "tests/transfer_result_testing.hpp"
+
+namespace fs = std::filesystem;
+using namespace robotour;
+using robotour::test_support::distinct_result;
+using robotour::test_support::first_difference;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("robotour-test-fields-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+}  // namespace
+
+// ---- the table itself --------------------------------------------------------------------------
+
+TEST(FieldTable, AggregateArityCatchesAMemberInPadding) {
+  struct Before {
+    int count;
+    double value;
+  };
+  struct After {  // one member added where Before had padding: sizeof cannot tell
+    int count;
+    int added;
+    double value;
+  };
+  static_assert(sizeof(Before) == sizeof(After));
+  static_assert(aggregate_arity<Before>() == 2);
+  static_assert(aggregate_arity<After>() == 3);
+  // Class-type members (std::array, std::string, Eigen) count once each.
+  static_assert(aggregate_arity<PlaneObstacle>() == 3);
+  static_assert(aggregate_arity<TransferResult>() == kTransferResultFieldCount);
+  static_assert(aggregate_arity<TransferSettings>() == kTransferSettingFieldCount);
+  SUCCEED();
+}
+
+TEST(FieldTable, NamesAndMembersAreUnique) {
+  // Together with the arity check this makes the table a bijection onto the struct's members:
+  // a duplicated entry cannot stand in for a forgotten one.
+  std::set<std::string> names;
+  std::set<std::size_t> offsets;
+  const TransferResult probe;
+  for_each_transfer_field([&](const auto& field) {
+    EXPECT_TRUE(names.insert(field.name).second) << field.name;
+    const auto offset = static_cast<std::size_t>(reinterpret_cast<const char*>(&(probe.*field.member)) -
+                                                 reinterpret_cast<const char*>(&probe));
+    EXPECT_TRUE(offsets.insert(offset).second) << field.name;
+    EXPECT_NE(std::string(field.description), "") << field.name;
+  });
+  EXPECT_EQ(names.size(), kTransferResultFieldCount);
+  std::set<std::string> setting_names;
+  for_each_setting_field([&](const auto& field) { EXPECT_TRUE(setting_names.insert(field.name).second); });
+  EXPECT_EQ(setting_names.size(), kTransferSettingFieldCount);
+}
+
+TEST(FieldTable, DistinctResultsReallyDifferInEveryField) {
+  // The round trips below are only as strong as their data: every field must differ from the
+  // default and between the two results, or a dropped field could go unnoticed.
+  const TransferResult a = distinct_result(1), b = distinct_result(2), d;
+  for_each_transfer_field([&](const auto& field) {
+    EXPECT_FALSE(a.*field.member == d.*field.member) << field.name;
+    EXPECT_FALSE(a.*field.member == b.*field.member) << field.name;
+  });
+}
+
+// ---- round trips -------------------------------------------------------------------------------
+
+TEST(FieldTable, CacheRoundTripKeepsEveryField) {
+  TempDir dir;
+  const std::string file = (dir.path / "c.h5").string();
+  std::vector<std::pair<CacheKey, TransferResult>> batch;
+  for (int i = 1; i <= 3; ++i) batch.emplace_back(CacheKey{7, static_cast<std::uint64_t>(i)}, distinct_result(i));
+  batch[2].second.time = std::numeric_limits<double>::infinity();  // infeasible pairs are cached too
+  batch[2].second.alpha = -0.0;
+  TransferCache::open(file).append_batch(batch);
+  {
+    TransferCache cache = TransferCache::open(file);
+    cache.compact();  // the main file, not only the segment
+  }
+  const TransferCache cache = TransferCache::open_read_only(file);
+  ASSERT_EQ(cache.size(), batch.size());
+  EXPECT_EQ(cache.segment_count(), 0u);
+  for (const auto& [key, result] : batch) {
+    const auto found = cache.find(key);
+    ASSERT_TRUE(found);
+    EXPECT_EQ(first_difference(*found, result), "");
+  }
+}
+
+TEST(FieldTable, ColumnsRoundTripInAnyShapeAndStatusEncoding) {
+  TempDir dir;
+  const std::string file = (dir.path / "cols.h5").string();
+  std::vector<TransferResult> results;
+  for (int i = 1; i <= 6; ++i) results.push_back(distinct_result(i));
+  {
+    h5::File f = h5::File::create(file);
+    {
+      h5::Group codes = f.create_group("codes");
+      write_transfer_columns(codes, results, ColumnOptions{{6}, StatusEncoding::codes, {}, false});
+      h5::Group names = f.create_group("names");
+      write_transfer_columns(names, results, ColumnOptions{{2, 3}, StatusEncoding::names, {}, true});
+    }
+    f.close();
+  }
+  const h5::File f = h5::File::open_read(file);
+  for (const auto& [group, encoding] : {std::pair{"codes", StatusEncoding::codes}, std::pair{"names", StatusEncoding::names}}) {
+    const std::vector<TransferResult> back = read_transfer_columns(f.open_group(group), results.size(), encoding);
+    ASSERT_EQ(back.size(), results.size());
+    for (std::size_t i = 0; i < results.size(); ++i) EXPECT_EQ(first_difference(back[i], results[i]), "") << group << i;
+  }
+  EXPECT_EQ(f.open_group("names").read_double("slopes").shape, (h5::Shape{2, 3, 6}));
+  EXPECT_EQ(f.open_group("names").open_dataset("path_length").string_attribute("unit"), "m");
+  EXPECT_THROW(read_transfer_columns(f.open_group("codes"), 5, StatusEncoding::codes), std::runtime_error);
+}
+
+TEST(FieldTable, ResultsH5MatrixHoldsEveryFieldOfEveryPair) {
+  TempDir dir;
+  constexpr int k = 3;
+  RunRecord run;
+  run.job = "fields";
+  run.model = make_elbow3();
+  run.robot = run.model.name;
+  for (int i = 0; i < k; ++i) {
+    run.points.emplace_back(1.0, 0.1 * i, 0.5);
+    run.configs.push_back({i, "front_up", Vec3(0.1 * i, 0.2, 0.3)});
+  }
+  run.matrix = TransferMatrix(k);
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b)
+      if (a != b) {
+        run.matrix.at(a, b) = distinct_result(10 * a + b + 1);
+        run.matrix.solved[run.matrix.index(a, b)] = 1;
+      }
+  write_outputs((dir.path / "out").string(), run, false);
+
+  const h5::File f = h5::File::open_read((dir.path / "out" / "results.h5").string());
+  const h5::Group mat = f.open_group("matrix");
+  const std::vector<TransferResult> back = read_transfer_columns(mat, k * k, StatusEncoding::names);
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b) {
+      const TransferResult& got = back[run.matrix.index(a, b)];
+      if (a == b) {
+        EXPECT_EQ(got.time, 0.0);
+        EXPECT_EQ(got.status, TransferStatus::degenerate);
+      } else {
+        EXPECT_EQ(first_difference(got, run.matrix.at(a, b)), "") << a << "→" << b;
+      }
+    }
+  for_each_transfer_field([&](const auto& field) {
+    EXPECT_TRUE(mat.has(field.name)) << field.name;
+    EXPECT_EQ(mat.open_dataset(field.name).string_attribute("unit"), field.unit) << field.name;
+  });
+  EXPECT_TRUE(mat.has("from_cache"));
+}
+
+TEST(FieldTable, UnsolvedMatrixCellsAreMarkedMissing) {
+  TempDir dir;
+  RunRecord run;
+  run.model = make_elbow3();
+  run.points = {Vec3(1, 0, 0.5), Vec3(1, 0.2, 0.5)};
+  run.configs = {{0, "front_up", Vec3::Zero()}, {1, "front_up", Vec3(0.1, 0, 0)}};
+  run.matrix = TransferMatrix(2);
+  run.matrix.at(0, 1) = distinct_result(2);  // status fallback
+  run.matrix.solved[run.matrix.index(0, 1)] = 1;
+  write_outputs((dir.path / "out").string(), run, false);
+  const h5::File f = h5::File::open_read((dir.path / "out" / "results.h5").string());
+  const auto status = f.open_group("matrix").read_string("status").data;
+  EXPECT_EQ(status, (std::vector<std::string>{"degenerate", "fallback", "missing", "degenerate"}));
+  EXPECT_TRUE(std::isinf(f.open_group("matrix").read_double("time").data[2]));
+}
+
+TEST(FieldTable, JsonHasEveryFieldOnceWithNullForInfinity) {
+  TransferResult r = distinct_result(3);
+  r.straight_time = std::numeric_limits<double>::infinity();
+  const nlohmann::json j = transfer_result_json(r);
+  EXPECT_EQ(j.size(), kTransferResultFieldCount);
+  EXPECT_TRUE(j["straight_time"].is_null());
+  EXPECT_EQ(j["time"].get<double>(), r.time);
+  EXPECT_EQ(j["slopes"].get<std::vector<double>>(), std::vector<double>(r.slopes.begin(), r.slopes.end()));
+  EXPECT_EQ(j["status"], to_string(r.status));
+  EXPECT_EQ(j["evaluations"].get<int>(), r.evaluations);
+  EXPECT_EQ(j["message"], r.message);
+  const nlohmann::json s = transfer_settings_json(TransferSettings{});
+  EXPECT_EQ(s.size(), kTransferSettingFieldCount);
+  EXPECT_EQ(s["grid"], TransferSettings{}.grid);
+  EXPECT_EQ(s["optimizer"], to_string(TransferSettings{}.optimizer));
+}
