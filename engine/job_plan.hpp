@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/points_on_planes.hpp"
 #include "engine/progress.hpp"
 #include "engine/sequencing.hpp"
 #include "solvers/transfer/transfer_types.hpp"
@@ -17,7 +18,9 @@ struct JobPlan {
   std::string job_file;                 // for messages
   std::string name;
   RobotModel model;
-  std::vector<Vec3> points;
+  std::vector<Vec3> points;             // projected onto the planes they lie on (points_on_planes.hpp)
+  double plane_tolerance = 0;           // task.plane_tolerance, m
+  std::vector<PlaneOffset> moved_onto_planes;  // the projections made, for `validate`
   std::vector<std::string> ik_branches; // allowed branch names; empty = all
   TourOptions tour;
   bool start_home = false;              // tour starts (and, closed, ends) at q = 0
@@ -41,7 +44,9 @@ struct RunOverrides {
 };
 
 // Parses and checks the job file, builds the robot model and applies the overrides.
-// Throws InputError (bad file) or ModelError (bad robot).
+// Throws InputError (bad file) or ModelError (bad robot). A task point beyond an obstacle plane
+// by more than task.plane_tolerance is an InputError (exit 2) that names every such point, the
+// plane and the distance: no transfer can start or end there, so neither validate nor run goes on.
 JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides);
 
 // The robot a job describes: preset or URDF, then the job's bounds, friction and payload.

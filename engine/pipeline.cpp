@@ -120,6 +120,13 @@ void print_validation(const std::string& job_file, const JobPlan& plan, const st
   for (const Configuration& c : configs)
     std::cout << fmt::format("#   P{} {:<10} q = ({:+.6f}, {:+.6f}, {:+.6f}) rad\n", c.point + 1, c.branch, c.q[0], c.q[1],
                              c.q[2]);
+  if (!plan.moved_onto_planes.empty()) {
+    std::cout << fmt::format("# {} point(s) lay within task.plane_tolerance = {:g} m of an obstacle plane and were projected "
+                             "onto it (distance > 0: beyond the plane):\n",
+                             plan.moved_onto_planes.size(), plan.plane_tolerance);
+    for (const PlaneOffset& m : plan.moved_onto_planes)
+      std::cout << fmt::format("#   P{} {:+.3e} m from obstacles[{}]\n", m.point + 1, m.distance, m.plane);
+  }
 }
 
 // The job's cache, or none. `sequence` only reads: it never creates, appends to or compacts one.

@@ -304,7 +304,7 @@ IkSelection parse_ik(const Reader& r, const YAML::Node& n) {
 }
 
 void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, TaskConfig& task) {
-  r.check_map(n, "task", {"points", "tour", "start", "ik"});
+  r.check_map(n, "task", {"points", "tour", "start", "ik", "plane_tolerance"});
   const YAML::Node pts = n["points"];
   if (!pts)
     r.fail("task.points", n, "missing required key: a CSV file (header x,y,z) or a list of [x, y, z]");
@@ -358,6 +358,13 @@ void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, T
     }
   }
   if (n["ik"]) task.ik = parse_ik(r, n["ik"]);
+  if (n["plane_tolerance"]) {
+    task.plane_tolerance = r.nonnegative(n["plane_tolerance"], "task.plane_tolerance");
+    if (task.plane_tolerance > kMaxPlaneTolerance)
+      r.fail("task.plane_tolerance", n["plane_tolerance"],
+             "expected a distance <= " + exact_text(kMaxPlaneTolerance) + " m (a larger one would move task points "
+             "visibly; fix the points instead), found " + n["plane_tolerance"].Scalar());
+  }
 }
 
 std::vector<PlaneObstacle> parse_obstacles(const Reader& r, const YAML::Node& n) {
@@ -619,6 +626,7 @@ std::string describe_job(const JobConfig& job) {
     e << t.ik.branches.front();
   else
     e << YAML::Flow << t.ik.branches;
+  e << YAML::Key << "plane_tolerance" << YAML::Value << exact_text(t.plane_tolerance);
   e << YAML::EndMap;
 
   e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;

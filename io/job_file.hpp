@@ -58,8 +58,18 @@ struct IkSelection {
   bool allows(const std::string& branch) const;
 };
 
+// Default task.plane_tolerance: CAD exports round coordinates to micrometres, which puts a point
+// meant to lie on a plane up to ~1e-6 m off it; ten times that still reads as "on the plane" and
+// is far below any drilling or welding accuracy.
+inline constexpr double kDefaultPlaneTolerance = 1e-5;  // m
+// Its upper bound: a larger "tolerance" would silently move task points by a visible amount.
+inline constexpr double kMaxPlaneTolerance = 1e-3;  // m
+
 struct TaskConfig {
   std::vector<Vec3> points;  // metres, world frame; at least 2, pairwise ≥ 1e-9 m apart
+  // A point within this distance of an obstacle plane (either side) counts as on it and is
+  // projected onto it before IK; one beyond a plane by more is an input error (engine/job_plan).
+  double plane_tolerance = kDefaultPlaneTolerance;
   std::string points_file;   // absolute path of the CSV, empty when inline
   TourKind tour = TourKind::closed;
   TourStart start;

@@ -33,6 +33,12 @@ task:
   ik: front_up                     # all, one branch, or a list of branches among front_up,
                                    # front_down, back_up, back_down (front: waist facing the point;
                                    # up: elbow above the shoulder-target line)
+  plane_tolerance: 1.0e-5          # m (0 .. 0.001). A point within this distance of an obstacle
+                                   # plane (either side) counts as on it and is projected onto it
+                                   # before IK, so CAD coordinates rounded to micrometres still plan
+                                   # from the plane. A point beyond a plane by more is an error
+                                   # (exit 2) that validate and run report with its number P1.. and
+                                   # distance
 
 obstacles:                         # default: none. The tool tip stays on the non-normal side:
   - plane:                         # n·(tip − point) <= −clearance·4s(1−s) along every transfer

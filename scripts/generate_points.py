@@ -4,7 +4,14 @@
 Points are drawn uniformly on a plane x = const over a y–z rectangle with numpy's
 default_rng(seed); a candidate closer than --min-distance to an accepted point is rejected and
 redrawn, so the set is reproducible from (seed, bounds, n) alone. Coordinates are written with
-four decimals and the spacing is re-checked after rounding.
+--decimals decimals (default four) and the spacing is re-checked after rounding.
+
+--tilt-deg T tilts that plane by T degrees about the line y-axis-parallel through
+(plane_x, 0, --pivot-z): a point drawn at height z lies at in-plane distance z − pivot_z along
+u = (−sin T, 0, cos T) from the pivot, and the plane's normal (towards the forbidden side, away
+from the robot) is n = (cos T, 0, sin T); the script prints that plane for the job file. The
+rounded coordinates then lie off the plane by up to ~1e-6 m at six decimals, like a CAD export:
+the points robotour's task.plane_tolerance is for.
 
 --check-reach ROBOT verifies with the closed-form inverse kinematics of the elbow family that
 every point has a configuration on the requested branch inside the joint limits, and exits
@@ -17,6 +24,8 @@ The committed sets were made with (run from the repository root):
   scripts/generate_points.py --n 100 --seed 100 --check-reach elbow3 --out jobs/points/task100.csv
   scripts/generate_points.py --n 10 --seed 560 --plane-x 0.5 --y-range -0.3 0.3 \
       --z-range -0.2 0.3 --check-reach puma560 --out jobs/points/puma560_demo.csv
+  scripts/generate_points.py --n 20 --seed 20 --tilt-deg 15 --decimals 6 --y-range -0.5 0.5 \
+      --check-reach elbow3 --out jobs/points/tilted20.csv
 Run it with /usr/bin/python3 (Debian's, which has numpy).
 """
 import argparse
@@ -168,13 +177,27 @@ def puma_ik(p):
 IK_SOLVERS = {"elbow3": elbow3_ik, "puma560": puma_ik}
 
 
-def draw_points(n, seed, plane_x, y_range, z_range, min_distance, max_draws=100000):
+def plane_frame(plane_x, tilt_deg, pivot_z):
+    """(point, normal, up) of the work plane: x = plane_x tilted by tilt_deg about y at pivot_z."""
+    t = math.radians(tilt_deg)
+    point = np.array([plane_x, 0.0, pivot_z if tilt_deg else 0.0])
+    return point, np.array([math.cos(t), 0.0, math.sin(t)]), np.array([-math.sin(t), 0.0, math.cos(t)])
+
+
+def draw_points(n, seed, plane_x, y_range, z_range, min_distance, decimals=4, tilt_deg=0.0, pivot_z=0.6,
+                max_draws=100000):
     rng = np.random.default_rng(seed)
+    centre, _, up = plane_frame(plane_x, tilt_deg, pivot_z)
     points = []
     for _ in range(max_draws):
         if len(points) == n:
             break
-        p = np.array([plane_x, rng.uniform(*y_range), rng.uniform(*z_range)]).round(4)
+        y, z = rng.uniform(*y_range), rng.uniform(*z_range)
+        if tilt_deg:
+            p = centre + np.array([0.0, y, 0.0]) + (z - pivot_z) * up
+        else:
+            p = np.array([plane_x, y, z])
+        p = p.round(decimals)
         if all(np.linalg.norm(p - other) >= min_distance for other in points):
             points.append(p)
     if len(points) < n:
@@ -193,11 +216,11 @@ def check_reach(points, robot, branch):
     return problems
 
 
-def write_csv(path, points):
+def write_csv(path, points, decimals=4):
     with open(path, "w", encoding="utf-8") as f:
         f.write("x,y,z\n")
         for p in points:
-            f.write(f"{p[0]:.4f},{p[1]:.4f},{p[2]:.4f}\n")
+            f.write(",".join(f"{c:.{decimals}f}" for c in p) + "\n")
 
 
 def main():
@@ -207,13 +230,17 @@ def main():
     ap.add_argument("--plane-x", type=float, default=1.0, help="work plane x (m), default 1.0")
     ap.add_argument("--y-range", type=float, nargs=2, default=(-0.6, 0.6), metavar=("MIN", "MAX"))
     ap.add_argument("--z-range", type=float, nargs=2, default=(0.1, 1.1), metavar=("MIN", "MAX"))
+    ap.add_argument("--tilt-deg", type=float, default=0.0, help="tilt of the plane about y (degrees)")
+    ap.add_argument("--pivot-z", type=float, default=0.6, help="height of the tilt axis (m), default 0.6")
+    ap.add_argument("--decimals", type=int, default=4, help="decimals written per coordinate, default 4")
     ap.add_argument("--min-distance", type=float, default=0.05, help="minimum spacing (m)")
     ap.add_argument("--check-reach", choices=sorted(IK_SOLVERS), help="verify IK reachability")
     ap.add_argument("--branch", default="front_up", help="IK branch required by --check-reach")
     ap.add_argument("--out", required=True, help="CSV file to write (header x,y,z)")
     args = ap.parse_args()
 
-    points = draw_points(args.n, args.seed, args.plane_x, args.y_range, args.z_range, args.min_distance)
+    points = draw_points(args.n, args.seed, args.plane_x, args.y_range, args.z_range, args.min_distance,
+                         args.decimals, args.tilt_deg, args.pivot_z)
     if args.check_reach:
         problems = check_reach(points, args.check_reach, args.branch)
         if problems:
@@ -222,8 +249,13 @@ def main():
             for msg in problems:
                 print("  " + msg, file=sys.stderr)
             return 1
-    write_csv(args.out, points)
+    write_csv(args.out, points, args.decimals)
     print(f"generate_points: wrote {len(points)} points to {args.out}")
+    if args.tilt_deg:
+        point, normal, _ = plane_frame(args.plane_x, args.tilt_deg, args.pivot_z)
+        offsets = [float(normal @ (p - point)) for p in points]
+        print(f"generate_points: plane point {point.tolist()}, normal {[repr(float(c)) for c in normal]}; "
+              f"rounding puts the points {min(offsets):.3g} .. {max(offsets):.3g} m off it")
     return 0
 
 

@@ -11,6 +11,7 @@
 
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
 
 namespace fs = std::filesystem;
 using namespace robotour;
@@ -91,6 +92,18 @@ TEST(JobFile, AnnotatedExampleParsesWithItsStatedValues) {
   EXPECT_EQ(job.output.trajectory_rate, d.output.trajectory_rate);
   EXPECT_EQ(job.output.cache, d.output.cache);
   EXPECT_EQ(job.robot.payload, d.robot.payload);
+  EXPECT_EQ(job.task.plane_tolerance, d.task.plane_tolerance);
+}
+
+// The annotated example documents every transfer setting: a setting added to the field table
+// (and so to the job file) must be added there too.
+TEST(JobFile, AnnotatedExampleDocumentsEveryTransferSetting) {
+  std::ifstream in(kJobs / "example_annotated.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  for_each_setting_field([&](const auto& field) {
+    EXPECT_NE(text.find(std::string("\n  ") + field.name + ":"), std::string::npos) << field.name;
+  });
+  EXPECT_NE(text.find("\n  plane_tolerance:"), std::string::npos);
 }
 
 TEST(JobFile, EveryBundledJobParses) {
@@ -123,6 +136,7 @@ TEST(JobFile, DefaultsMatchDesign) {
   EXPECT_EQ(d.transfer.check_factor, 10);
   EXPECT_EQ(d.transfer.tolerance, 1e-6);
   EXPECT_EQ(d.transfer.max_iterations, 100);
+  EXPECT_EQ(d.task.plane_tolerance, 1e-5);
   EXPECT_EQ(d.sequence.islands, 4);
   EXPECT_EQ(d.sequence.population, 64);
   EXPECT_EQ(d.sequence.generations, 2000);
@@ -254,7 +268,7 @@ TEST(JobFile, DescribeRoundTrips) {
        {"grid: 50", "optimize_path: true", "starts: 3", "check_factor: 10", "tolerance: 1e-06",
         "max_iterations: 100", "optimizer: pattern", "islands: 4", "population: 64", "generations: 2000", "stall_generations: 300",
         "migration_interval: 50", "migrants: 2", "time_limit: 60", "seed: 1", "trajectory_rate: 500",
-        "tour: closed", "ik: front_up", "3 points"})
+        "tour: closed", "ik: front_up", "3 points", "plane_tolerance: 1e-05"})
     EXPECT_NE(d.find(key), std::string::npos) << key << "\n" << d;
 }
 
@@ -346,6 +360,11 @@ TEST(JobFile, TaskErrors) {
   expect_error(head + "task: {points: data/pts.csv, ik: [front_up, all]}\n", "task.ik[1]", "found 'all'");
   expect_error(head + "task: {points: data/pts.csv, ik: [front_up, front_up]}\n", "task.ik[1]", "twice");
   expect_error(head + "task: {points: data/pts.csv, ik: []}\n", "task.ik", "expected all");
+  expect_error(head + "task: {points: data/pts.csv, plane_tolerance: -1e-6}\n", "task.plane_tolerance", ">= 0");
+  expect_error(head + "task: {points: data/pts.csv, plane_tolerance: 0.01}\n", "task.plane_tolerance",
+               "expected a distance <= 0.001 m");
+  expect_error(head + "task: {points: data/pts.csv, plane_tolerance: tiny}\n", "task.plane_tolerance",
+               "expected a number");
   JobDir dir;
   std::ofstream(dir.path / "bad.csv") << "x,y,z\n1,2\n";
   EXPECT_THROW(parse_job_file(dir.write(head + "task: {points: bad.csv}\n")), InputError);

@@ -1,0 +1,31 @@
+#pragma once
+// Task points against the obstacle planes, within the job's task.plane_tolerance: a point that
+// lies within the tolerance of a plane (on either side) counts as on it and is projected onto it,
+// so its transfers are planned from the plane itself — CAD exports round coordinates to
+// micrometres, and a point 2e-7 m beyond a plane would otherwise make every transfer from it
+// infeasible. A point beyond a plane by more than the tolerance is reported, never moved.
+#include <cstddef>
+#include <vector>
+
+#include "solvers/transfer/transfer_types.hpp"
+
+namespace robotour {
+
+struct PlaneOffset {
+  std::size_t point = 0;  // 0-based task point
+  std::size_t plane = 0;  // 0-based obstacle (obstacles[plane] in the job file)
+  double distance = 0;    // signed n·(x − p) before projection, m; > 0 is the forbidden side
+};
+
+struct PointsOnPlanes {
+  std::vector<Vec3> points;          // the task points, projected where they were within tolerance
+  std::vector<PlaneOffset> moved;    // every projection that moved a point (distance ≠ 0)
+  std::vector<PlaneOffset> beyond;   // every point beyond a plane by more than the tolerance
+};
+
+// A point within `tolerance` of several planes (an edge) goes to the nearest point on all of
+// them (minimum-norm correction). Planes' normals must be unit.
+PointsOnPlanes place_points_on_planes(const std::vector<Vec3>& points, const std::vector<PlaneObstacle>& planes,
+                                      double tolerance);
+
+}  // namespace robotour
