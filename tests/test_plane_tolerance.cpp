@@ -58,14 +58,15 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-// jobs/tilted20.yaml with its points in `csv` and extra YAML appended to the task / at the end.
-std::string tilted_job(const fs::path& dir, const fs::path& csv, const std::string& task_extra,
-                       const std::string& tail) {
+// jobs/tilted20.yaml with its points in `csv` and task.plane_tolerance set to `tolerance`.
+std::string tilted_job(const fs::path& dir, const fs::path& csv, const std::string& tolerance = "1.0e-5") {
   std::ifstream in(kJobs / "tilted20.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), {});
-  text = std::regex_replace(text, std::regex("points: points/tilted20.csv"), "points: " + csv.string() + task_extra);
+  text = std::regex_replace(text, std::regex("points: points/tilted20.csv"), "points: " + csv.string());
+  text = std::regex_replace(text, std::regex("plane_tolerance: 1.0e-5"), "plane_tolerance: " + tolerance);
+  EXPECT_NE(text.find("plane_tolerance: " + tolerance), std::string::npos) << "jobs/tilted20.yaml changed";
   const fs::path job = dir / "job.yaml";
-  std::ofstream(job) << text << tail;
+  std::ofstream(job) << text;
   return job.string();
 }
 
@@ -165,7 +166,7 @@ TEST(PlaneTolerance, PointsBeyondThePlaneAreNamedByValidateAndRun) {
   csv << "x,y,z\n";
   for (const Vec3& p : pts) csv << p.x() << "," << p.y() << "," << p.z() << "\n";
   csv.close();
-  const std::string job = tilted_job(dir.path, dir.path / "pts.csv", "", "");
+  const std::string job = tilted_job(dir.path, dir.path / "pts.csv");
   for (const std::string& command :
        {"validate " + job, "run " + job + " --cache none --progress never --out " + (dir.path / "out").string()}) {
     const CliRun r = run_robotour(command);
@@ -180,7 +181,7 @@ TEST(PlaneTolerance, PointsBeyondThePlaneAreNamedByValidateAndRun) {
     EXPECT_EQ(r.output.find("P1 ("), std::string::npos) << "only the points beyond are named\n" << r.output;
   }
   // A tolerance of 0.05 mm takes P17 onto the plane; P7 alone is still named.
-  const std::string lenient = tilted_job(dir.path, dir.path / "pts.csv", "\n  plane_tolerance: 5.0e-5", "");
+  const std::string lenient = tilted_job(dir.path, dir.path / "pts.csv", "5.0e-5");
   const CliRun v = run_robotour("validate " + lenient);
   EXPECT_EQ(v.exit_code, 2) << v.output;
   EXPECT_NE(v.output.find("1 task point lies beyond an obstacle plane by more than task.plane_tolerance = 5e-05 m"),
@@ -193,7 +194,7 @@ TEST(PlaneTolerance, Tilted20RunsEndToEndWithFiniteTourTimes) {
   // The committed job with a smaller budget (grid 20, a short GA) so the test stays a few
   // seconds; the tolerance, the plane, the clearance and the starts are the job's own.
   TempDir dir;
-  const std::string job = tilted_job(dir.path, kJobs / "points" / "tilted20.csv", "", "");
+  const std::string job = tilted_job(dir.path, kJobs / "points" / "tilted20.csv");
   std::ifstream in(job);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   in.close();
