@@ -12,10 +12,14 @@
 //
 // Layout of a cache file (main or segment), schema "robotour.cache/1":
 //   / attrs schema, kind ("main"|"segment"), solver_version, count, checksum (XXH3-64, hex)
-//   /records/key uint64[n,2] (hi, lo), context uint64[n], time, straight_time, solve_seconds,
-//            path_length, angular_travel, alpha, max_torque_ratio, max_velocity_ratio float64[n],
+//   /records/key uint64[n,2] (hi, lo), context uint64[n], and one dataset per TransferResult
+//            field of kTransferResultFields (solvers/transfer/transfer_fields.hpp, written by
+//            io/transfer_columns.*): time, straight_time, solve_seconds, path_length,
+//            angular_travel, alpha, max_torque_ratio, max_velocity_ratio float64[n],
 //            slopes float64[n,6], status int8[n] (index into status_names str[k]),
 //            iterations, evaluations int32[n], message str[n]
+//   The checksum hashes the fields in table order, each kind as robotour.cache/1 always did, so
+//   files written before the table existed still verify. A new field means a new schema.
 //   /contexts/fingerprint uint64[m], description str[m]   (CacheContext labels for inspect)
 #include <cstddef>
 #include <cstdint>
