@@ -48,7 +48,10 @@ void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>&
       } else if constexpr (std::is_same_v<T, TransferSlopes>) {
         std::vector<double> column;
         column.reserve(kSlopeCount * n);
-        for (const TransferResult& r : results) column.insert(column.end(), (r.*field.member).begin(), (r.*field.member).end());
+        for (const TransferResult& r : results) {
+          const TransferSlopes& v = r.*field.member;
+          column.insert(column.end(), v.begin(), v.end());
+        }
         return group.write(field.name, column, with_trailing(options.shape, kSlopeCount));
       } else if constexpr (std::is_same_v<T, std::string>) {
         std::vector<std::string> column(n);

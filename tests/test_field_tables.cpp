@@ -133,7 +133,8 @@ TEST(FieldTable, ColumnsRoundTripInAnyShapeAndStatusEncoding) {
     f.close();
   }
   const h5::File f = h5::File::open_read(file);
-  for (const auto& [group, encoding] : {std::pair{"codes", StatusEncoding::codes}, std::pair{"names", StatusEncoding::names}}) {
+  for (const auto& [group, encoding] :
+       {std::pair{"codes", StatusEncoding::codes}, std::pair{"names", StatusEncoding::names}}) {
     const std::vector<TransferResult> back = read_transfer_columns(f.open_group(group), results.size(), encoding);
     ASSERT_EQ(back.size(), results.size());
     for (std::size_t i = 0; i < results.size(); ++i) EXPECT_EQ(first_difference(back[i], results[i]), "") << group << i;
