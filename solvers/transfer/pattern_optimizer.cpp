@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace robotour {
 
@@ -36,12 +37,13 @@ struct RepairObjective final : SearchObjective {
   double value(const SearchPoint& y, double) override { return std::max(f.violation(unscale(y, w)), -kRepairMargin); }
 };
 
+double expansion_override() { const char* e = std::getenv("RT_EXPANSION"); return e ? std::atof(e) : 1.0; }
 PatternSearchSettings search_settings(double tolerance) {
   PatternSearchSettings ps;
   // Where T*(u) is smooth (quadratic near the optimum) a relative change of T of the tolerance
   // corresponds to a step of about its square root (bench/RESULTS.md, "pattern").
   ps.min_step = std::clamp(std::sqrt(tolerance), 1e-6, 0.05);
-  ps.expansion = 1.0;  // the speculative step already lengthens successful moves
+  ps.expansion = expansion_override();
   ps.failed_polls_per_halving = 1;
   return ps;
 }
