@@ -166,6 +166,33 @@ void BM_ToppraFixedPath(benchmark::State& state) {
 }
 BENCHMARK(BM_ToppraFixedPath)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
 
+// The same with the reference path dynamics (RNEA path_dynamics point by point): the before/after
+// ratio of the fused kernel within one run.
+void BM_ToppraFixedPathReference(benchmark::State& state) {
+  const FixedPath f;
+  const int n = static_cast<int>(state.range(0));
+  PathGrid grid;
+  Toppra toppra;
+  for (auto _ : state) {
+    grid.compute_reference(f.model, f.path, n);
+    benchmark::DoNotOptimize(toppra.solve(f.model, grid).time);
+  }
+}
+BENCHMARK(BM_ToppraFixedPathReference)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+void BM_PathGrid(benchmark::State& state) {  // the path dynamics alone: fused (0) or reference (1)
+  const FixedPath f;
+  PathGrid grid;
+  const bool reference = state.range(1) != 0;
+  for (auto _ : state) {
+    if (reference) grid.compute_reference(f.model, f.path, static_cast<int>(state.range(0)));
+    else grid.compute(f.model, f.path, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(grid[0].c[0]);
+  }
+  state.SetLabel(reference ? "reference RNEA" : "fused");
+}
+BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrosecond);
+
 void BM_ToppraOnly(benchmark::State& state) {  // the reachability passes alone, grid precomputed
   const FixedPath f;
   PathGrid grid;

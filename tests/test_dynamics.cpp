@@ -7,9 +7,14 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <cmath>
 #include <numbers>
+#include <cstdio>
 #include <random>
+#include <vector>
 
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/path/path_grid.hpp"
 #include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/lane_math.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
 
@@ -181,4 +186,79 @@ TEST(Dynamics, PathDynamicsWithFrictionReassemblesInverseDynamics) {
       EXPECT_LT((p.m * sdd + p.c * sd * sd + p.v * sd + p.g - tau).norm(), 1e-10 * (1.0 + tau.norm())) << m.name;
     }
   }
+}
+
+// The lane sincos of the fused kernel against libm: every quadrant, both signs, multiples of π/2,
+// tiny and large arguments, and the libm fallback beyond the reduction range (inf and NaN too).
+TEST(LaneMath, SincosMatchesLibm) {
+  std::mt19937 rng(8);
+  std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-20, kPi / 4, -kPi / 4, kPi / 2, kPi, 3 * kPi / 2, 2 * kPi,
+                            99999.9, -99999.9, 1e5 + 1.0, 1e12, -3e7, INFINITY, -INFINITY, NAN};
+  for (int k = -40; k <= 40; ++k) xs.push_back(k * kPi / 4 * (1.0 + 1e-15));
+  std::uniform_real_distribution<double> wide(-400.0, 400.0), narrow(-4.0, 4.0);
+  for (int k = 0; k < 20000; ++k) xs.push_back(k % 2 ? wide(rng) : narrow(rng));
+  while (xs.size() % lanes::kLanes) xs.push_back(0.5);
+  std::vector<double> s(xs.size()), c(xs.size());
+  lanes::sincos_array(xs.data(), s.data(), c.data(), static_cast<int>(xs.size()));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double x = xs[i];
+    if (!std::isfinite(x)) {
+      EXPECT_TRUE(std::isnan(s[i]) && std::isnan(c[i])) << x;
+      continue;
+    }
+    // Error in units of 2^-53 (the rounding of a value of size 1), so values near zero count too.
+    worst = std::max({worst, std::abs(s[i] - std::sin(x)) * 0x1p53, std::abs(c[i] - std::cos(x)) * 0x1p53});
+    EXPECT_LE(std::abs(s[i] - std::sin(x)), 0x1p-51) << x;
+    EXPECT_LE(std::abs(c[i] - std::cos(x)), 0x1p-51) << x;
+  }
+  EXPECT_LT(worst, 4.0);
+}
+
+// PathGrid::compute (fused batched kernel) against compute_reference (RNEA path_dynamics point
+// by point): m, c, g, v and q' at every node to 1e-12 relative, on both presets, with payload and
+// friction, many random paths and grid sizes that leave every padding remainder.
+TEST(FusedPathDynamics, MatchesReferenceRnea) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<RobotModel> models;
+  for (RobotModel m : both_presets()) {
+    models.push_back(m);
+    m.add_payload(2.5);
+    m.viscous = Vec3(0.5, 0.4, 0.3);
+    m.coulomb = Vec3(1.0, 2.0, 0.5);
+    models.push_back(m);
+  }
+  RobotModel skewed = make_elbow3();  // a chain with oblique axes and a rotated, off-axis joint frame
+  skewed.joints[1].axis = Vec3(0.3, -0.8, 0.52).normalized();
+  skewed.joints[2].rotation = Eigen::AngleAxisd(0.7, Vec3(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
+  skewed.joints[2].origin = Vec3(0.8, 0.1, -0.05);
+  skewed.gravity = Vec3(0.5, -1.0, -9.7);
+  models.push_back(skewed);
+  PathGrid fused, reference;
+  double worst = 0.0;
+  for (const RobotModel& model : models) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const Vec3 qa = 3.0 * uniform3(rng, -1, 1), qb = 3.0 * uniform3(rng, -1, 1);
+      Slopes s;
+      for (double& v : s) v = 4.0 * u(rng);
+      if (trial % 5 == 0) s = {0, 0, 0, 0, 0, 0};  // q' = 0 at both ends: exact zeros must stay zeros
+      const HermitePath path(qa, qb, s);
+      const int n = 1 + trial * 7 % 103;
+      fused.compute(model, path, n);
+      reference.compute_reference(model, path, n);
+      ASSERT_EQ(fused.intervals(), n);
+      for (int k = 0; k <= n; ++k) {
+        const PathPoint &f = fused[k], &r = reference[k];
+        EXPECT_EQ(f.dq, r.dq);
+        EXPECT_EQ(f.v, r.v);
+        for (const auto& [a, b] : {std::pair{f.m, r.m}, {f.c, r.c}, {f.g, r.g}}) {
+          const double err = (a - b).norm(), scale = b.norm();
+          EXPECT_LE(err, 1e-12 * scale) << model.name << " trial " << trial << " node " << k;
+          if (scale > 0.0) worst = std::max(worst, err / scale);
+        }
+      }
+    }
+  }
+  std::printf("worst relative difference fused vs reference: %.3g\n", worst);
 }

@@ -411,3 +411,42 @@ TEST(Toppra, ExtremePathsNeverCrashOrReturnNaN) {
     }
   }
 }
+
+// The fused path-dynamics kernel (PathGrid::compute) leaves TOPP-RA where the reference RNEA grid
+// (compute_reference) puts it: same status, T to 1e-12 relative, on both presets with payload and
+// friction, greedy and exact.
+TEST(Toppra, FusedGridGivesTheReferenceTime) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<RobotModel> models = {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1))};
+  for (int i = 0; i < 2; ++i) {
+    RobotModel m = models[i];
+    m.add_payload(1.5);
+    m.viscous = Vec3(2.0, 3.0, 1.0);
+    m.coulomb = Vec3(1.0, 2.0, 0.5);
+    models.push_back(m);
+  }
+  PathGrid fused, reference;
+  Toppra toppra;
+  int solved = 0;
+  for (const RobotModel& model : models)
+    for (int trial = 0; trial < 60; ++trial) {
+      const Vec3 qa(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
+      const Vec3 qb(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
+      Slopes s = HermitePath::straight_slopes(qa, qb);
+      for (double& v : s) v = v * (1.0 + 0.8 * u(rng)) + 0.5 * u(rng);
+      const HermitePath path(qa, qb, s);
+      const int n = 20 + trial % 90;
+      fused.compute(model, path, n);
+      reference.compute_reference(model, path, n);
+      for (bool exact : {false, true}) {
+        const ToppraResult a = toppra.solve(model, fused, exact);
+        const ToppraResult b = toppra.solve(model, reference, exact);
+        ASSERT_EQ(a.status, b.status) << model.name << " trial " << trial;
+        if (!a.ok()) continue;
+        EXPECT_NEAR(a.time / b.time, 1.0, 1e-12) << model.name << " trial " << trial << " exact " << exact;
+        ++solved;
+      }
+    }
+  EXPECT_GE(solved, 200);
+}

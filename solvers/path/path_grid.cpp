@@ -1,15 +1,67 @@
 #include "solvers/path/path_grid.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/fused_path_dynamics.hpp"
 
 namespace robotour {
 
-void PathGrid::compute(const RobotModel& model, const HermitePath& path, int intervals) {
+namespace {
+enum SoaRow { kQ, kDq, kDdq, kM, kC, kG, kSoaRows };
+}  // namespace
+
+void PathGrid::resize(int intervals) {
   if (intervals < 1) throw std::invalid_argument("path grid needs at least one interval");
   if (points_.size() < static_cast<std::size_t>(intervals) + 1) points_.resize(intervals + 1);
   intervals_ = intervals;
+}
+
+void PathGrid::compute(const RobotModel& model, const HermitePath& path, int intervals) {
+  resize(intervals);
+  constexpr int kBatch = FusedPathDynamics::kBatch;
+  const int count = (intervals + 1 + kBatch - 1) / kBatch * kBatch;
+  if (count > stride_) {
+    stride_ = count;
+    soa_.assign(static_cast<std::size_t>(kSoaRows) * kDof * stride_, 0.0);
+  }
+  auto row = [&](int j, SoaRow what) { return soa_.data() + static_cast<std::size_t>(kSoaRows * j + what) * stride_; };
+  const double ds = 1.0 / intervals;
+  for (int k = 0; k < count; ++k) {
+    Vec3 q, dq, ddq;
+    path.evaluate(std::min(k, intervals) * ds, q, dq, ddq);  // padding repeats the last point
+    for (int j = 0; j < kDof; ++j) {
+      row(j, kQ)[k] = q[j];
+      row(j, kDq)[k] = dq[j];
+      row(j, kDdq)[k] = ddq[j];
+    }
+  }
+  PathSamplesSoa in;
+  PathTermsSoa out;
+  for (int j = 0; j < kDof; ++j) {
+    in.q[j] = row(j, kQ);
+    in.dq[j] = row(j, kDq);
+    in.ddq[j] = row(j, kDdq);
+    out.m[j] = row(j, kM);
+    out.c[j] = row(j, kC);
+    out.g[j] = row(j, kG);
+  }
+  FusedPathDynamics(model).evaluate(in, count, out);
+  for (int k = 0; k <= intervals; ++k) {
+    PathPoint& p = points_[k];
+    for (int j = 0; j < kDof; ++j) {
+      p.dq[j] = in.dq[j][k];
+      p.m[j] = out.m[j][k];
+      p.c[j] = out.c[j][k];
+      p.g[j] = out.g[j][k];
+      p.v[j] = model.viscous[j] * p.dq[j];
+    }
+  }
+}
+
+void PathGrid::compute_reference(const RobotModel& model, const HermitePath& path, int intervals) {
+  resize(intervals);
   const double ds = 1.0 / intervals;
   for (int k = 0; k <= intervals; ++k) {
     Vec3 q, dq, ddq;

@@ -19,16 +19,25 @@ struct PathPoint {
 
 class PathGrid {
  public:
-  // Samples `path` at s_k = k / intervals, k = 0..intervals.
+  // Samples `path` at s_k = k / intervals, k = 0..intervals, with the fused batched kernel
+  // (FusedPathDynamics: all points, one sweep over the chain per batch of points).
   void compute(const RobotModel& model, const HermitePath& path, int intervals);
+  // The same with the reference RNEA path_dynamics() point by point (tests and benchmarks).
+  void compute_reference(const RobotModel& model, const HermitePath& path, int intervals);
 
   int intervals() const { return intervals_; }
   double ds() const { return 1.0 / intervals_; }
   const PathPoint& operator[](int k) const { return points_[k]; }
 
  private:
+  void resize(int intervals);
+
   std::vector<PathPoint> points_;
   int intervals_ = 0;
+  // Struct-of-arrays workspace of the fused kernel, padded to whole batches: per joint j,
+  // soa_[(6·j + what)·stride + k] for what = q, q', q'', m, c, g.
+  std::vector<double> soa_;
+  int stride_ = 0;
 };
 
 }  // namespace robotour

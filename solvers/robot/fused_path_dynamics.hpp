@@ -1,0 +1,52 @@
+#pragma once
+// Path dynamics m = M q', c = M q'' + C(q, q') q', g = g(q) + coulomb ∘ sign(q') at many path
+// points at once: ONE forward/backward sweep over the chain carries the three RNEA channels of
+// path_dynamics() (mass, full, gravity) side by side, on kBatch points per register (lane_math).
+//
+// Each joint frame is re-expressed in a constant basis whose z is the joint axis, so a joint
+// rotation is Rz(q) after a fixed matrix, ω += q̇·e_z and τ_i is a z component: fewer operations
+// than the general axis of the reference RNEA. The results agree with path_dynamics() to rounding
+// (tests/test_dynamics.cpp checks 1e-12 relative on both presets with payload and friction).
+#include <array>
+
+#include "solvers/robot/robot_model.hpp"
+
+namespace robotour {
+
+// Inputs and outputs in struct-of-arrays form: q[j][k] is joint j at point k.
+struct PathSamplesSoa {
+  const double* q[kDof];
+  const double* dq[kDof];
+  const double* ddq[kDof];
+};
+struct PathTermsSoa {
+  double* m[kDof];
+  double* c[kDof];
+  double* g[kDof];  // including coulomb ∘ sign(q')
+};
+
+class FusedPathDynamics {
+ public:
+  static constexpr int kBatch = 4;  // points per register; evaluate() takes a multiple of it
+
+  explicit FusedPathDynamics(const RobotModel& model);
+
+  // Points 0..count−1; count must be a multiple of kBatch (pad the inputs).
+  void evaluate(const PathSamplesSoa& in, int count, const PathTermsSoa& out) const;
+
+  // Model constants in the axis-aligned joint frames (x_parent = rotation · Rz(q) · x_joint).
+  struct Joint {
+    double rotation[3][3];
+    double origin[3];  // in the parent's frame
+    double com[3];
+    double inertia[3][3];
+    double mass;
+  };
+
+ private:
+  std::array<Joint, kDof> joints_{};
+  double minus_gravity_[3];  // base acceleration of the gravity channel, in joint 0's parent frame
+  double coulomb_[kDof];
+};
+
+}  // namespace robotour
