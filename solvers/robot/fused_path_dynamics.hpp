@@ -27,7 +27,7 @@ struct PathTermsSoa {
 
 class FusedPathDynamics {
  public:
-  static constexpr int kBatch = 4;  // points per register; evaluate() takes a multiple of it
+  static constexpr int kBatch = 8;  // points per register; evaluate() takes a multiple of it
 
   explicit FusedPathDynamics(const RobotModel& model);
 

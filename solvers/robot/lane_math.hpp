@@ -1,8 +1,9 @@
 #pragma once
 // Lane-parallel double arithmetic for the batched kernels (GCC vector extensions): a Pack holds
-// kLanes independent evaluations, written like scalar code. Compiled for the default x86-64 target
-// it runs as SSE2 pairs, in a target_clones("avx2") clone as one AVX2 register; no FMA is enabled
-// in either, so both clones round identically and results do not depend on the machine.
+// kLanes independent evaluations, written like scalar code. The kernels are multi-versioned with
+// target_clones("avx512f", "avx2", "default"): one zmm, two ymm or four xmm registers per Pack,
+// picked at load time, so the binary runs on any x86-64. They are compiled with fp-contract=off
+// (AVX-512 has FMA), so every clone rounds identically and results do not depend on the machine.
 //
 // Everything here must be inlined into its (possibly multi-versioned) caller: a Pack passed by
 // value across a real call would have a target-dependent ABI.
@@ -17,7 +18,7 @@
 
 namespace robotour::lanes {
 
-inline constexpr int kLanes = 4;
+inline constexpr int kLanes = 8;
 using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
 using Mask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));  // lane true = all ones
 

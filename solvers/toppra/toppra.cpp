@@ -147,15 +147,14 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
 ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact) {
   const int n = grid.intervals();
   ToppraResult result;
-  Row rows[kRowsPerStage];
   Row lower[kRowsPerStage + 1], upper[kRowsPerStage + 1];
 
   // Backward pass: K_N = {0}; K_k = {x ∈ [0, x_vel_k] : ∃ y ∈ K_k+1 satisfying stage k's rows}.
   lo_[n] = 0.0;
   hi_[n] = 0.0;
   for (int k = n - 1; k >= 0; --k) {
+    Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];  // built in place, kept for the polish
     build_rows(model, grid, k, with_viscous, rows);
-    std::copy(rows, rows + kRowsPerStage, &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage]);
     const double ylo = lo_[k + 1], yhi = hi_[k + 1];
     const bool y_bounded = std::isfinite(yhi);
     double xl = 0.0, xu = x_vel_[k];
@@ -168,7 +167,8 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     int nl = 0, nu = 0;
     Row* up = &up_rows_[static_cast<std::size_t>(k) * (kRowsPerStage + 1)];
     int n_up = 0;
-    for (const Row& row : rows) {
+    for (int i = 0; i < kRowsPerStage; ++i) {
+      const Row& row = rows[i];
       const bool pure = row.p == 0.0 ||
                         (y_bounded && std::abs(row.p) * yhi <= kPureRow * (std::abs(row.r) + std::abs(row.q) * yhi));
       if (pure) {
