@@ -193,6 +193,25 @@ void BM_PathGrid(benchmark::State& state) {  // the path dynamics alone: fused (
 }
 BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrosecond);
 
+// The issue-9 path whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
+// (exact = false) against the exact polish (exact = true), grid precomputed.
+void BM_ToppraPolishPath(benchmark::State& state) {
+  const RobotModel model = make_elbow3();
+  const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), {1.99, 1.73, -1.49, 2.0, -1.06, -0.41});
+  PathGrid grid;
+  grid.compute(model, path, static_cast<int>(state.range(0)));
+  const bool exact = state.range(1) != 0;
+  Toppra toppra;
+  for (auto _ : state) benchmark::DoNotOptimize(toppra.solve(model, grid, exact).time);
+  const ToppraResult r = toppra.solve(model, grid, exact);
+  state.counters["T"] = r.ok() ? r.time : -1.0;
+  state.counters["polished"] = r.polished ? 1.0 : 0.0;
+  state.SetLabel(exact ? "exact" : "greedy");
+}
+BENCHMARK(BM_ToppraPolishPath)
+    ->Args({50, 0})->Args({50, 1})->Args({100, 0})->Args({100, 1})->Args({200, 0})->Args({200, 1})
+    ->Unit(benchmark::kMicrosecond);
+
 void BM_ToppraOnly(benchmark::State& state) {  // the reachability passes alone, grid precomputed
   const FixedPath f;
   PathGrid grid;

@@ -450,3 +450,67 @@ TEST(Toppra, FusedGridGivesTheReferenceTime) {
     }
   EXPECT_GE(solved, 200);
 }
+
+// The issue-9 path, whose greedy profile is not certified optimal: the primal–dual polish (the
+// default) gives the same time as the original barrier polish (1e-9) and as Ipopt on the whole
+// velocity profile (1e-6), and it beats the greedy profile.
+TEST(Toppra, PrimalDualPolishMatchesBarrierAndIpopt) {
+  const RobotModel model = make_elbow3();
+  const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), {1.99, 1.73, -1.49, 2.0, -1.06, -0.41});
+  PathGrid grid;
+  for (int n : {50, 100, 200}) {
+    grid.compute(model, path, n);
+    Toppra toppra;
+    const ToppraResult greedy = toppra.solve(model, grid, false);
+    const ToppraResult pd = toppra.solve(model, grid, true);
+    const std::vector<double> pd_x(toppra.x().begin(), toppra.x().end());
+    toppra.set_polish_method(PolishMethod::barrier);
+    const ToppraResult barrier = toppra.solve(model, grid, true);
+    ASSERT_TRUE(greedy.ok() && pd.ok() && barrier.ok()) << "N = " << n;
+    EXPECT_TRUE(pd.polished && barrier.polished) << "N = " << n;
+    EXPECT_LT(pd.time, greedy.time) << "N = " << n;
+    if (n == 50) {
+      EXPECT_LT(pd.time, greedy.time * (1.0 - 1e-5));  // 3e-5 (issue 9)
+    }
+    EXPECT_NEAR(pd.time / barrier.time, 1.0, 1e-9) << "N = " << n;
+    for (int k = 0; k <= n; ++k) EXPECT_NEAR(pd_x[k], toppra.x()[k], 1e-6 * (1.0 + toppra.x()[k])) << "node " << k;
+    if (n == 50) {
+      const DiscreteProblem prob = discrete_problem(model, grid);
+      std::vector<double> start = pd_x;
+      for (double& v : start) v = 0.9 * v + 1e-3;
+      const std::vector<double> opt = ipopt_min_time_profile(prob, n, start);
+      EXPECT_NEAR(pd.time / profile_time(opt), 1.0, 1e-6);
+    }
+  }
+}
+
+// Wherever the polish triggers on random bent paths (both presets, with and without friction),
+// the primal–dual polish agrees with the barrier polish to 1e-9 in T.
+TEST(Toppra, PrimalDualPolishMatchesBarrierOnRandomPaths) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<RobotModel> models = {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1))};
+  RobotModel rough = make_elbow3();
+  rough.viscous = Vec3(2.0, 3.0, 1.0);
+  rough.coulomb = Vec3(1.0, 2.0, 0.5);
+  models.push_back(rough);
+  PathGrid grid;
+  Toppra pd, barrier;
+  barrier.set_polish_method(PolishMethod::barrier);
+  int polished = 0;
+  for (const RobotModel& model : models)
+    for (int trial = 0; trial < 150; ++trial) {
+      const Vec3 qa(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
+      const Vec3 qb(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
+      Slopes s;
+      for (double& v : s) v = 2.0 * u(rng);
+      grid.compute(model, HermitePath(qa, qb, s), 30 + trial % 40);
+      const ToppraResult a = pd.solve(model, grid), b = barrier.solve(model, grid);
+      ASSERT_EQ(a.status, b.status);
+      if (!a.ok() || !b.polished) continue;
+      EXPECT_NEAR(a.time / b.time, 1.0, 1e-9) << model.name << " trial " << trial;
+      ++polished;
+    }
+  EXPECT_GE(polished, 20);
+  std::printf("polished profiles compared: %d\n", polished);
+}

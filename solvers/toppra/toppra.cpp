@@ -1,6 +1,8 @@
 #include "solvers/toppra/toppra.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -98,6 +100,9 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
     step_.resize(nodes);
     trial_.resize(nodes);
     greedy_.resize(nodes);
+    start_.resize(nodes);
+    residual_.resize(nodes);
+    pivots_.resize(nodes);
     up_count_.resize(nodes);
   }
   for (int k = 0; k <= n; ++k) {
@@ -273,52 +278,348 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
 
 namespace robotour {
 
-// Exact minimiser of T(x) = Σ 2Δs/(√x_k + √x_k+1) over the stage rows, by a primal log-barrier
-// method started from the (feasible, nearly optimal) greedy profile. T is strictly convex and every
-// row couples two neighbouring nodes, so each Newton system is tridiagonal (O(N) per step). The
-// final duality gap is below 1e-11·T. Returns false (greedy profile kept) when no strictly feasible
-// start exists near the greedy profile, e.g. where gravity alone sits on a bound.
+namespace {
+// Exact polish (see Toppra::polish). The start: the greedy profile scaled by the first of these
+// factors that is strictly inside every row (the greedy profile itself sits on its bounds).
+constexpr double kStartShrink[] = {1.0 - 1e-3, 0.99, 0.9};
+// Initial duality gap, relative to T: about the start's distance to its bounds (1e-3 shrink).
+constexpr double kStartGap = 1e-3;
+// Converged when the duality gap (and, primal–dual, the stationarity error Σ|∇L_k|·x_k, a
+// first-order bound on what is left in T) is below this fraction of T.
+constexpr double kGapTolerance = 1e-11;
+// Fraction of the way to the nearest bound that a step may go (keeps slacks and multipliers > 0).
+constexpr double kToBoundary = 0.99;
+// Primal–dual iterations before giving up and falling back to the barrier method. Mehrotra's
+// method needs 10–25 from the warm start; 60 is a generous cap, never the normal exit.
+constexpr int kPrimalDualIterations = 60;
+// Newton decrement at which the warm start counts as centred enough to read multipliers off it.
+constexpr double kWarmCentred = 1e-2;
+// Barrier method: outer (centring) iterations, Newton steps per centring, the factor by which
+// the barrier weight t grows per outer iteration, the Newton decrement below which a point is
+// centred, the backtracking steps of the line search, Armijo's sufficient-decrease fraction, and
+// the relative resolution of the barrier value below which any non-increase is accepted.
+constexpr int kBarrierOuter = 40;
+constexpr int kBarrierNewton = 30;
+constexpr double kBarrierGrowth = 20.0;
+constexpr double kCentred = 1e-8;
+constexpr int kLineSearchSteps = 60;
+constexpr double kArmijo = 0.25;
+constexpr double kBarrierResolution = 1e-13;
+}  // namespace
+
+// Exact minimiser of T(x) = Σ 2Δs/(√x_k + √x_k+1) over the stage rows, started from the (feasible,
+// nearly optimal) greedy profile. T is strictly convex and every row couples two neighbouring
+// nodes, so each Newton system is tridiagonal (O(N) per step). The primal–dual method
+// (Mehrotra predictor–corrector) is tried first; the primal log-barrier method, slower but with
+// a line search on a merit function, is the fallback if it does not converge. Either ends with a
+// duality gap below kGapTolerance·T. Returns false (greedy profile kept) when no strictly
+// feasible start exists near the greedy profile, e.g. where gravity alone sits on a bound.
 bool Toppra::polish(int n) {
   const int m = n - 1;  // unknowns x_1..x_N−1
   if (m < 1) return true;
-  const double ds = 1.0 / n;
   double* x = x_.data();  // x[0] = x[n] = 0 stay fixed
-  auto row_slack = [&](const Row& r, int k, const double* v) { return r.r - r.p * v[k + 1] - r.q * v[k]; };
-  // Barrier value at profile v; +inf outside the strictly feasible set. Σ log(slack) is taken as
-  // the log of a running product renormalised with frexp: one log call instead of one per row.
-  auto barrier = [&](const double* v, double t) {
-    double time = 0.0, product = 1.0;
-    long exponent = 0;
-    auto take = [&](double slack) {
-      product *= slack;
+  const double greedy_time = profile_time({x, static_cast<std::size_t>(n + 1)});
+  std::copy(x, x + n + 1, greedy_.begin());
+  bool started = false;
+  for (double theta : kStartShrink) {
+    for (int k = 0; k <= n; ++k) trial_[k] = theta * greedy_[k];
+    if (strictly_feasible(n, trial_.data())) {
+      started = true;
+      break;
+    }
+  }
+  if (!started) return false;
+  std::copy(trial_.begin(), trial_.begin() + n + 1, start_.begin());
+  std::copy(start_.begin(), start_.begin() + n + 1, x);
+  bool done = polish_method_ == PolishMethod::primal_dual && polish_primal_dual(n, greedy_time);
+  if (!done) {
+    std::copy(start_.begin(), start_.begin() + n + 1, x);
+    polish_barrier(n, greedy_time);
+  }
+  if (profile_time({x, static_cast<std::size_t>(n + 1)}) > greedy_time) {  // never worse than greedy
+    std::copy(greedy_.begin(), greedy_.begin() + n + 1, x);
+    return false;
+  }
+  return true;
+}
+
+bool Toppra::strictly_feasible(int n, const double* v) const {
+  for (int k = 0; k < n; ++k) {
+    const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
+    for (int i = 0; i < kRowsPerStage; ++i)
+      if (!(rows[i].r - rows[i].p * v[k + 1] - rows[i].q * v[k] > 0.0)) return false;
+  }
+  for (int k = 1; k < n; ++k)
+    if (!(v[k] > 0.0) || (std::isfinite(x_vel_[k]) && !(x_vel_[k] - v[k] > 0.0))) return false;
+  return true;
+}
+
+// Gradient and tridiagonal Hessian of T at x (index i ↔ node i + 1), scaled by `weight`, added
+// to grad, diag, off.
+void Toppra::add_time_derivatives(int n, const double* x, double weight, double* grad, double* diag,
+                                  double* off) const {
+  const double ds = 1.0 / n;
+  for (int k = 0; k < n; ++k) {
+    const double u = std::sqrt(x[k]), w = std::sqrt(x[k + 1]), sum = u + w;
+    if (k > 0) {
+      grad[k - 1] += weight * (-ds / (u * sum * sum));
+      diag[k - 1] += weight * ds * (0.5 / (u * u * u * sum * sum) + 1.0 / (u * u * sum * sum * sum));
+    }
+    if (k + 1 < n) {
+      grad[k] += weight * (-ds / (w * sum * sum));
+      diag[k] += weight * ds * (0.5 / (w * w * w * sum * sum) + 1.0 / (w * w * sum * sum * sum));
+    }
+    if (k > 0 && k + 1 < n) off[k - 1] += weight * ds / (u * w * sum * sum * sum);
+  }
+}
+
+// Solves the tridiagonal SPD system (diag, off) d = rhs in place of rhs (LDLᵀ sweep; diag is
+// overwritten by the pivots).
+static void solve_tridiagonal(int m, double* diag, const double* off, double* rhs) {
+  for (int i = 1; i < m; ++i) {
+    const double l = off[i - 1] / diag[i - 1];
+    diag[i] -= l * off[i - 1];
+    rhs[i] -= l * rhs[i - 1];
+  }
+  rhs[m - 1] /= diag[m - 1];
+  for (int i = m - 2; i >= 0; --i) rhs[i] = (rhs[i] - off[i] * rhs[i + 1]) / diag[i];
+}
+
+// Primal–dual interior point (Mehrotra predictor–corrector) for min T(x) s.t. every stage row,
+// x_k ≥ 0 and x_k ≤ x_vel,k. Constraints a_i·x ≤ b_i with slack s_i > 0 and multiplier λ_i > 0;
+// Newton on ∇T + Aᵀλ = 0, λ_i s_i = σμ reduces to the tridiagonal system
+//   (∇²T + Aᵀ S⁻¹Λ A) dx = −∇T − Aᵀ (t / s)   with the complementarity target t (0 predicting),
+// then ds = −A dx and dλ = t/s − λ + (λ/s)(A dx); the primal step is backtracked on the barrier
+// merit function at the target gap. Started from the shrunk greedy profile, centred for the
+// barrier problem at the start's gap, with the multipliers λ = 1/(t s) of that central point:
+// 6–8 iterations reach a 1e-11 gap. Returns false if it does not converge.
+bool Toppra::polish_primal_dual(int n, double greedy_time) {
+  const int m = n - 1;
+  double* x = x_.data();
+  const int n_rows = n * kRowsPerStage;
+  // Constraint c: rows 0..n_rows−1 (stage k = c / kRowsPerStage), then x_k ≥ 0 (k = 1..N−1), then
+  // x_k ≤ x_vel,k (k = 1..N−1; an infinite bound gets λ = 0 and never enters).
+  const int count = n_rows + 2 * m;
+  if (slack_.size() < static_cast<std::size_t>(count)) {
+    slack_.resize(count);
+    lambda_.resize(count);
+    dslack_.resize(count);
+    dlambda_.resize(count);
+    corrector_.resize(count);
+    inv_slack_.resize(count);
+    exists_.resize(count);
+  }
+  int active = 0;  // constraints that exist (finite bounds)
+  auto slack_at = [&](int c, const double* v) {
+    if (c < n_rows) {
+      const int k = c / kRowsPerStage;
+      const Row& r = all_rows_[c];
+      return r.r - r.p * v[k + 1] - r.q * v[k];
+    }
+    if (c < n_rows + m) return v[c - n_rows + 1];
+    const int k = c - n_rows - m + 1;
+    return x_vel_[k] - v[k];
+  };
+  // A dx for constraint c (dx[i] ↔ node i + 1; nodes 0 and N fixed).
+  auto a_dot = [&](int c, const double* d) {
+    if (c < n_rows) {
+      const int k = c / kRowsPerStage;
+      const Row& r = all_rows_[c];
+      return (k + 1 < n ? r.p * d[k] : 0.0) + (k > 0 ? r.q * d[k - 1] : 0.0);
+    }
+    if (c < n_rows + m) return -d[c - n_rows];
+    return d[c - n_rows - m];
+  };
+  // rhs += coef · a_c
+  auto add_row = [&](int c, double coef, double* v) {
+    if (c < n_rows) {
+      const int k = c / kRowsPerStage;
+      const Row& r = all_rows_[c];
+      if (k + 1 < n) v[k] += coef * r.p;
+      if (k > 0) v[k - 1] += coef * r.q;
+    } else if (c < n_rows + m) {
+      v[c - n_rows] -= coef;
+    } else {
+      v[c - n_rows - m] += coef;
+    }
+  };
+  for (int c = 0; c < count; ++c) exists_[c] = c < n_rows + m || std::isfinite(x_vel_[c - n_rows - m + 1]);
+  auto exists = [&](int c) { return exists_[c] != 0; };
+  for (int c = 0; c < count; ++c) active += exists(c);
+  // Warm start on the central path: centre the barrier problem at the start's gap, where
+  // λ_i = 1/(t s_i) satisfy ∇T + Aᵀλ = 0 (multipliers guessed off it make the first steps overshoot).
+  const double t0 = active / (kStartGap * greedy_time);
+  centre(n, t0, kWarmCentred);
+  for (int c = 0; c < count; ++c) {
+    slack_[c] = exists(c) ? slack_at(c, x) : 1.0;
+    lambda_[c] = exists(c) ? 1.0 / (t0 * slack_[c]) : 0.0;
+  }
+  double* grad = grad_.data();
+  double* diag = diag_.data();
+  double* off = off_.data();
+  double* step = step_.data();
+  for (int iteration = 0; iteration < kPrimalDualIterations; ++iteration) {
+    // Residuals at the current point.
+    std::fill(grad, grad + m, 0.0);
+    std::fill(diag, diag + m, 0.0);
+    std::fill(off, off + m, 0.0);
+    add_time_derivatives(n, x, 1.0, grad, diag, off);  // ∇T, ∇²T
+    std::copy(grad, grad + m, residual_.begin());
+    double gap = 0.0;
+    for (int c = 0; c < count; ++c) {
+      if (!exists(c)) continue;
+      add_row(c, lambda_[c], residual_.data());  // ∇T + Aᵀλ
+      gap += slack_[c] * lambda_[c];
+    }
+    double stationarity = 0.0;
+    for (int i = 0; i < m; ++i) stationarity += std::abs(residual_[i]) * x[i + 1];
+    if (gap < kGapTolerance * greedy_time && stationarity < kGapTolerance * greedy_time) return true;
+    // Normal matrix ∇²T + Aᵀ S⁻¹Λ A (tridiagonal), factored once for both solves.
+    for (int c = 0; c < count; ++c) {
+      if (!exists(c)) continue;
+      inv_slack_[c] = 1.0 / slack_[c];
+      const double w = lambda_[c] * inv_slack_[c];
+      if (c < n_rows) {
+        const int k = c / kRowsPerStage;
+        const Row& r = all_rows_[c];
+        if (k > 0) diag[k - 1] += w * r.q * r.q;
+        if (k + 1 < n) diag[k] += w * r.p * r.p;
+        if (k > 0 && k + 1 < n) off[k - 1] += w * r.q * r.p;
+      } else {
+        diag[c < n_rows + m ? c - n_rows : c - n_rows - m] += w;
+      }
+    }
+    std::copy(diag, diag + m, pivots_.begin());
+    const double mu = gap / active;
+    // Direction for complementarity target `target(c)`; fills step (dx), dslack_, dlambda_.
+    auto direction = [&](auto target) {
+      for (int i = 0; i < m; ++i) step[i] = -grad[i];
+      for (int c = 0; c < count; ++c)
+        if (exists(c)) add_row(c, -target(c) * inv_slack_[c], step);
+      std::copy(pivots_.begin(), pivots_.begin() + m, diag);
+      solve_tridiagonal(m, diag, off, step);
+      for (int c = 0; c < count; ++c) {
+        if (!exists(c)) {
+          dslack_[c] = dlambda_[c] = 0.0;
+          continue;
+        }
+        const double adx = a_dot(c, step);
+        dslack_[c] = -adx;
+        dlambda_[c] = (target(c) + lambda_[c] * adx) * inv_slack_[c] - lambda_[c];
+      }
+    };
+    auto max_steps = [&](double& alpha_p, double& alpha_d) {
+      alpha_p = alpha_d = 1.0;
+      for (int c = 0; c < count; ++c) {
+        if (dslack_[c] < 0.0) alpha_p = std::min(alpha_p, -slack_[c] / dslack_[c]);
+        if (dlambda_[c] < 0.0) alpha_d = std::min(alpha_d, -lambda_[c] / dlambda_[c]);
+      }
+    };
+    // Predictor (affine scaling, target 0), then Mehrotra's centring σ = (μ_aff / μ)³.
+    direction([](int) { return 0.0; });
+    double alpha_p, alpha_d;
+    max_steps(alpha_p, alpha_d);
+    double gap_affine = 0.0;
+    for (int c = 0; c < count; ++c)
+      if (exists(c)) gap_affine += (slack_[c] + alpha_p * dslack_[c]) * (lambda_[c] + alpha_d * dlambda_[c]);
+    const double sigma = std::pow(gap_affine / gap, 3);
+    for (int c = 0; c < count; ++c) corrector_[c] = dslack_[c] * dlambda_[c];
+    // Corrector: target σμ − Δs_aff Δλ_aff.
+    direction([&](int c) { return sigma * mu - corrector_[c]; });
+    max_steps(alpha_p, alpha_d);
+    alpha_p = std::min(1.0, kToBoundary * alpha_p);
+    alpha_d = std::min(1.0, kToBoundary * alpha_d);
+    // Line search on the barrier merit function t·T − Σ log s at the target t = 1/(σμ): from a
+    // start off the central path a full Newton step on the KKT system can overshoot far.
+    const double t = 1.0 / (sigma * mu);
+    double slope = 0.0;  // d/dα of the merit function at α = 0
+    for (int i = 0; i < m; ++i) slope += t * grad[i] * step[i];
+    for (int c = 0; c < count; ++c)
+      if (exists(c)) slope -= dslack_[c] * inv_slack_[c];
+    if (!(slope < 0.0)) return false;  // not a descent direction: leave it to the barrier method
+    const double merit0 = barrier_value(n, x, t);
+    bool moved = false;
+    for (int ls = 0; ls < kLineSearchSteps; ++ls, alpha_p *= 0.5) {
+      trial_[0] = 0.0;
+      trial_[n] = 0.0;
+      for (int i = 0; i < m; ++i) trial_[i + 1] = x[i + 1] + alpha_p * step[i];
+      const double merit = barrier_value(n, trial_.data(), t);
+      if (merit <= merit0 + kArmijo * alpha_p * slope ||
+          (-alpha_p * slope < kBarrierResolution * std::abs(merit0) && merit <= merit0)) {
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) return false;
+    std::copy(trial_.begin() + 1, trial_.begin() + n, x + 1);
+    for (int c = 0; c < count; ++c) {
+      if (!exists(c)) continue;
+      slack_[c] = slack_at(c, x);  // recomputed from x: no drift between x and the slacks
+      lambda_[c] += alpha_d * dlambda_[c];
+      if (!(slack_[c] > 0.0) || !(lambda_[c] > 0.0)) return false;  // rounding at a bound: give up
+    }
+  }
+  return false;
+}
+
+// t·T(v) − Σ log(slack) at profile v; +inf outside the strictly feasible set. Σ log(slack) is
+// taken as the log of a running product: one log call instead of one per row.
+double Toppra::barrier_value(int n, const double* v, double t) const {
+  const double ds = 1.0 / n;
+  // Renormalised every kSpan factors by moving the binary exponent out of the product (bits, not
+  // a libm call); kSpan factors of any slack above 1e-75 cannot leave the normal range.
+  constexpr int kSpan = 4;
+  double time = 0.0, product = 1.0;
+  long exponent = 0;
+  int pending = 0;
+  auto take = [&](double slack) {
+    product *= slack;
+    if (++pending < kSpan) return;
+    pending = 0;
+    if (product >= std::numeric_limits<double>::min() && product < kInf) {
+      const auto bits = std::bit_cast<std::uint64_t>(product);
+      constexpr std::uint64_t kExponentMask = 0x7ffULL << 52, kHalfExponent = 1022ULL << 52;
+      exponent += static_cast<long>((bits & kExponentMask) >> 52) - 1022;
+      product = std::bit_cast<double>((bits & ~kExponentMask) | kHalfExponent);  // in [0.5, 1)
+    } else {
       int e;
       product = std::frexp(product, &e);
       exponent += e;
-    };
-    for (int k = 0; k < n; ++k) {
-      time += 2.0 * ds / (std::sqrt(v[k]) + std::sqrt(v[k + 1]));
-      const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
-      for (int i = 0; i < kRowsPerStage; ++i) {
-        const double sl = row_slack(rows[i], k, v);
-        if (!(sl > 0.0)) return kInf;
-        take(sl);
-      }
     }
-    for (int k = 1; k < n; ++k) {
-      if (!(v[k] > 0.0)) return kInf;
-      take(v[k]);
-      if (std::isfinite(x_vel_[k])) {
-        if (!(x_vel_[k] - v[k] > 0.0)) return kInf;
-        take(x_vel_[k] - v[k]);
-      }
-    }
-    return t * time - (std::log(product) + exponent * std::numbers::ln2);
   };
-  // Largest step along d (d[i] ↔ node i + 1) keeping every slack positive, times 0.99.
+  for (int k = 0; k < n; ++k) {
+    time += 2.0 * ds / (std::sqrt(v[k]) + std::sqrt(v[k + 1]));
+    const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
+    for (int i = 0; i < kRowsPerStage; ++i) {
+      const double sl = rows[i].r - rows[i].p * v[k + 1] - rows[i].q * v[k];
+      if (!(sl > 0.0)) return kInf;
+      take(sl);
+    }
+  }
+  for (int k = 1; k < n; ++k) {
+    if (!(v[k] > 0.0)) return kInf;
+    take(v[k]);
+    if (std::isfinite(x_vel_[k])) {
+      if (!(x_vel_[k] - v[k] > 0.0)) return kInf;
+      take(x_vel_[k] - v[k]);
+    }
+  }
+  return t * time - (std::log(product) + exponent * std::numbers::ln2);
+}
+
+// Newton steps on t·T − Σ log(slack) at fixed t from the current profile until the Newton
+// decrement is below `tolerance` (or kBarrierNewton steps), with a backtracking line search on
+// the barrier value (+inf outside the domain).
+void Toppra::centre(int n, double t, double tolerance) {
+  const int m = n - 1;
+  double* x = x_.data();
+  auto row_slack = [&](const Row& r, int k, const double* v) { return r.r - r.p * v[k + 1] - r.q * v[k]; };
+  auto barrier = [&](const double* v, double weight) { return barrier_value(n, v, weight); };
+  // Largest step along d (d[i] ↔ node i + 1) keeping every slack positive, times kToBoundary.
   auto max_step = [&](const double* d) {
     double alpha = 1.0;
     auto limit = [&](double slack, double decrease) {
-      if (decrease > 0.0) alpha = std::min(alpha, 0.99 * slack / decrease);
+      if (decrease > 0.0) alpha = std::min(alpha, kToBoundary * slack / decrease);
     };
     for (int k = 0; k < n; ++k) {
       const double dk = k > 0 ? d[k - 1] : 0.0, dk1 = k + 1 < n ? d[k] : 0.0;
@@ -331,102 +632,75 @@ bool Toppra::polish(int n) {
     }
     return alpha;
   };
-  // Strictly feasible start: the greedy profile pulled slightly towards x = 0.
-  const double greedy_time = profile_time({x, static_cast<std::size_t>(n + 1)});
-  std::copy(x, x + n + 1, greedy_.begin());
-  bool started = false;
-  for (double theta : {1.0 - 1e-3, 0.99, 0.9}) {
-    for (int k = 0; k <= n; ++k) trial_[k] = theta * greedy_[k];
-    if (std::isfinite(barrier(trial_.data(), 1.0))) {
-      started = true;
-      break;
-    }
-  }
-  if (!started) return false;
-  std::copy(trial_.begin(), trial_.begin() + n + 1, x);
-  const int constraints = n * kRowsPerStage + 2 * m;
-  double t = constraints / (1e-3 * greedy_time);  // duality gap ≈ the start's distance to the bounds
-  for (int outer = 0; outer < 40; ++outer) {
-    for (int newton = 0; newton < 30; ++newton) {
-      // Gradient and tridiagonal Hessian of t·T − Σ log(slack); index i ↔ node i + 1.
-      std::fill(grad_.begin(), grad_.begin() + m, 0.0);
-      std::fill(diag_.begin(), diag_.begin() + m, 0.0);
-      std::fill(off_.begin(), off_.begin() + m, 0.0);
-      for (int k = 0; k < n; ++k) {
-        const double u = std::sqrt(x[k]), w = std::sqrt(x[k + 1]), sum = u + w;
+  for (int newton = 0; newton < kBarrierNewton; ++newton) {
+    // Gradient and tridiagonal Hessian of t·T − Σ log(slack); index i ↔ node i + 1.
+    std::fill(grad_.begin(), grad_.begin() + m, 0.0);
+    std::fill(diag_.begin(), diag_.begin() + m, 0.0);
+    std::fill(off_.begin(), off_.begin() + m, 0.0);
+    add_time_derivatives(n, x, t, grad_.data(), diag_.data(), off_.data());
+    for (int k = 0; k < n; ++k) {
+      const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
+      for (int i = 0; i < kRowsPerStage; ++i) {
+        const double inv = 1.0 / row_slack(rows[i], k, x);
+        const double cq = k > 0 ? rows[i].q * inv : 0.0, cp = k + 1 < n ? rows[i].p * inv : 0.0;
         if (k > 0) {
-          grad_[k - 1] += t * (-ds / (u * sum * sum));
-          diag_[k - 1] += t * ds * (0.5 / (u * u * u * sum * sum) + 1.0 / (u * u * sum * sum * sum));
+          grad_[k - 1] += cq;
+          diag_[k - 1] += cq * cq;
         }
         if (k + 1 < n) {
-          grad_[k] += t * (-ds / (w * sum * sum));
-          diag_[k] += t * ds * (0.5 / (w * w * w * sum * sum) + 1.0 / (w * w * sum * sum * sum));
+          grad_[k] += cp;
+          diag_[k] += cp * cp;
         }
-        if (k > 0 && k + 1 < n) off_[k - 1] += t * ds / (u * w * sum * sum * sum);
-        const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
-        for (int i = 0; i < kRowsPerStage; ++i) {
-          const double inv = 1.0 / row_slack(rows[i], k, x);
-          const double cq = k > 0 ? rows[i].q * inv : 0.0, cp = k + 1 < n ? rows[i].p * inv : 0.0;
-          if (k > 0) {
-            grad_[k - 1] += cq;
-            diag_[k - 1] += cq * cq;
-          }
-          if (k + 1 < n) {
-            grad_[k] += cp;
-            diag_[k] += cp * cp;
-          }
-          if (k > 0 && k + 1 < n) off_[k - 1] += cq * cp;
-        }
+        if (k > 0 && k + 1 < n) off_[k - 1] += cq * cp;
       }
-      for (int k = 1; k < n; ++k) {
-        grad_[k - 1] -= 1.0 / x[k];
-        diag_[k - 1] += 1.0 / (x[k] * x[k]);
-        if (std::isfinite(x_vel_[k])) {
-          const double inv = 1.0 / (x_vel_[k] - x[k]);
-          grad_[k - 1] += inv;
-          diag_[k - 1] += inv * inv;
-        }
-      }
-      // Solve H d = −g (tridiagonal SPD: LDLᵀ sweep).
-      for (int i = 0; i < m; ++i) step_[i] = -grad_[i];
-      for (int i = 1; i < m; ++i) {
-        const double l = off_[i - 1] / diag_[i - 1];
-        diag_[i] -= l * off_[i - 1];
-        step_[i] -= l * step_[i - 1];
-      }
-      step_[m - 1] /= diag_[m - 1];
-      for (int i = m - 2; i >= 0; --i) step_[i] = (step_[i] - off_[i] * step_[i + 1]) / diag_[i];
-      double decrement = 0.0;
-      for (int i = 0; i < m; ++i) decrement -= grad_[i] * step_[i];
-      if (!(decrement > 1e-8)) break;  // centred: the remaining error is ~decrement / t in T
-      // Backtracking line search on the barrier function (it is +inf outside the domain).
-      const double b0 = barrier(x, t);
-      double alpha = max_step(step_.data());
-      bool moved = false;
-      for (int ls = 0; ls < 60; ++ls, alpha *= 0.5) {
-        trial_[0] = 0.0;
-        trial_[n] = 0.0;
-        for (int i = 0; i < m; ++i) trial_[i + 1] = x[i + 1] + alpha * step_[i];
-        // Armijo; below the resolution of b0 (t·T is large near the end) any non-increase will do.
-        const double expected = 0.25 * alpha * decrement;
-        const double b1 = barrier(trial_.data(), t);
-        if (b1 <= b0 - expected || (expected < 1e-13 * std::abs(b0) && b1 <= b0)) {
-          moved = true;
-          break;
-        }
-      }
-      if (!moved) break;
-      std::copy(trial_.begin() + 1, trial_.begin() + n, x + 1);
-      if (decrement < 1e-8) break;
     }
-    if (constraints / t < 1e-11 * greedy_time) break;
-    t *= 20.0;
+    for (int k = 1; k < n; ++k) {
+      grad_[k - 1] -= 1.0 / x[k];
+      diag_[k - 1] += 1.0 / (x[k] * x[k]);
+      if (std::isfinite(x_vel_[k])) {
+        const double inv = 1.0 / (x_vel_[k] - x[k]);
+        grad_[k - 1] += inv;
+        diag_[k - 1] += inv * inv;
+      }
+    }
+    // Solve H d = −g.
+    for (int i = 0; i < m; ++i) step_[i] = -grad_[i];
+    solve_tridiagonal(m, diag_.data(), off_.data(), step_.data());
+    double decrement = 0.0;
+    for (int i = 0; i < m; ++i) decrement -= grad_[i] * step_[i];
+    if (!(decrement > tolerance)) break;  // centred: the remaining error is ~decrement / t in T
+    // Backtracking line search on the barrier function (it is +inf outside the domain).
+    const double b0 = barrier(x, t);
+    double alpha = max_step(step_.data());
+    bool moved = false;
+    for (int ls = 0; ls < kLineSearchSteps; ++ls, alpha *= 0.5) {
+      trial_[0] = 0.0;
+      trial_[n] = 0.0;
+      for (int i = 0; i < m; ++i) trial_[i + 1] = x[i + 1] + alpha * step_[i];
+      // Armijo; below the resolution of b0 (t·T is large near the end) any non-increase will do.
+      const double expected = kArmijo * alpha * decrement;
+      const double b1 = barrier(trial_.data(), t);
+      if (b1 <= b0 - expected || (expected < kBarrierResolution * std::abs(b0) && b1 <= b0)) {
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+    std::copy(trial_.begin() + 1, trial_.begin() + n, x + 1);
+    if (decrement < tolerance) break;
   }
-  if (profile_time({x, static_cast<std::size_t>(n + 1)}) > greedy_time) {  // never worse than greedy
-    std::copy(greedy_.begin(), greedy_.begin() + n + 1, x);
-    return false;
+}
+
+// Primal log-barrier method: centres on t·T − Σ log(slack) for t growing by kBarrierGrowth per
+// outer iteration until the duality gap (constraints / t) is below kGapTolerance·T.
+void Toppra::polish_barrier(int n, double greedy_time) {
+  const int constraints = n * kRowsPerStage + 2 * (n - 1);
+  double t = constraints / (kStartGap * greedy_time);  // duality gap ≈ the start's distance to the bounds
+  for (int outer = 0; outer < kBarrierOuter; ++outer) {
+    centre(n, t, kCentred);
+    if (constraints / t < kGapTolerance * greedy_time) break;
+    t *= kBarrierGrowth;
   }
-  return true;
 }
 
 }  // namespace robotour

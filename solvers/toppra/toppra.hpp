@@ -47,9 +47,16 @@ struct ToppraResult {
 // T = Σ 2Δs / (√x_k + √x_k+1) for a profile on a uniform grid of x.size() − 1 intervals.
 double profile_time(std::span<const double> x);
 
+// How the exact polish minimises T: primal–dual interior point (default, tens of microseconds),
+// or the primal log-barrier method alone (the slower original, kept as the reference and as the
+// fallback when the primal–dual method does not converge).
+enum class PolishMethod { primal_dual, barrier };
+
 class Toppra {
  public:
   static constexpr int kViscousPasses = 2;
+
+  void set_polish_method(PolishMethod method) { polish_method_ = method; }
 
   // Solves on the grid's N intervals with the model's torque and velocity bounds. Reuses buffers.
   // exact = false skips the polish: the greedy profile is then feasible but, where it is not
@@ -68,6 +75,12 @@ class Toppra {
 
   ToppraResult solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact);
   bool polish(int n);
+  bool polish_primal_dual(int n, double greedy_time);
+  void polish_barrier(int n, double greedy_time);
+  void centre(int n, double t, double tolerance);
+  bool strictly_feasible(int n, const double* v) const;
+  double barrier_value(int n, const double* v, double t) const;
+  void add_time_derivatives(int n, const double* x, double weight, double* grad, double* diag, double* off) const;
   void build_rows(const RobotModel& model, const PathGrid& grid, int k, bool with_viscous, Row* rows) const;
 
   int n_ = 0;
@@ -79,7 +92,11 @@ class Toppra {
   std::vector<Row> up_rows_;           // per stage: the rows bounding y from above (forward pass)
   std::vector<int> up_count_;
   std::vector<Row> all_rows_;          // per stage: every row (the exact polish needs them all)
-  std::vector<double> grad_, diag_, off_, step_, trial_, greedy_;  // polish workspace
+  std::vector<double> grad_, diag_, off_, step_, trial_, greedy_, start_;  // polish workspace
+  std::vector<double> residual_, pivots_;                                  // primal–dual, per node
+  std::vector<double> slack_, lambda_, dslack_, dlambda_, corrector_, inv_slack_;  // primal–dual, per constraint
+  std::vector<unsigned char> exists_;  // primal–dual: the constraint is there (finite velocity bound)
+  PolishMethod polish_method_ = PolishMethod::primal_dual;
 };
 
 }  // namespace robotour
