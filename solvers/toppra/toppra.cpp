@@ -19,6 +19,13 @@ constexpr double kPureRow = 1e-12;
 constexpr double kSetSlack = 1e-9;
 // An interval whose mean √x is below this fraction of the peak √x is a stall (zero speed).
 constexpr double kStall = 1e-6;
+// Viscous passes: √x is linearised around max(x̄, kTangentFloor·peak x̄). Near x̄ = 0 the tangent
+// x/(2√x̄) would be infinitely steep and forbid any motion; the floor keeps the bound finite while
+// staying tight where the speed matters (the bound is conservative for every floor).
+constexpr double kTangentFloor = 1e-4;
+// Forward pass: two bounds on x_k+1 within this relative distance are a tie (rounding of the
+// rows), so a monotone row that ties with the binding one still certifies the node.
+constexpr double kTieTolerance = 1e-12;
 }  // namespace
 
 const char* to_string(ToppraStatus s) {
@@ -128,7 +135,7 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
   for (int pass = 0; pass < kViscousPasses; ++pass) {
     double peak = 0.0;
     for (int k = 0; k <= n; ++k) peak = std::max(peak, x_[k]);
-    const double floor = 1e-4 * peak;
+    const double floor = kTangentFloor * peak;
     for (int k = 0; k <= n; ++k) {
       const double xb = std::max(x_[k], floor);
       const double root = std::sqrt(xb);
@@ -181,7 +188,7 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
         bound_x(row.q, row.r - y_term, std::abs(row.r));
       } else if (row.p > 0.0) {
         upper[nu++] = row;
-        up[n_up++] = row;
+        up[n_up++] = {1.0, row.q / row.p, row.r / row.p};  // y ≤ r − q·x: no division on the forward chain
       } else {
         lower[nl++] = row;
       }
@@ -230,11 +237,11 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     bool monotone = true;
     const Row* up = &up_rows_[static_cast<std::size_t>(k) * (kRowsPerStage + 1)];
     for (int i = 0; i < up_count_[k]; ++i) {
-      const double bound = (up[i].r - up[i].q * x) / up[i].p;
+      const double bound = up[i].r - up[i].q * x;  // rows stored divided by p (> 0)
       if (bound < y) {
-        monotone = up[i].q <= 0.0 || bound >= y - 1e-12 * std::abs(y);
+        monotone = up[i].q <= 0.0 || bound >= y - kTieTolerance * std::abs(y);
         y = bound;
-      } else if (up[i].q <= 0.0 && bound <= y + 1e-12 * std::abs(y)) {
+      } else if (up[i].q <= 0.0 && bound <= y + kTieTolerance * std::abs(y)) {
         monotone = true;  // a tie with a monotone row certifies the node just as well
       }
     }
@@ -290,7 +297,7 @@ constexpr double kGapTolerance = 1e-11;
 // Fraction of the way to the nearest bound that a step may go (keeps slacks and multipliers > 0).
 constexpr double kToBoundary = 0.99;
 // Primal–dual iterations before giving up and falling back to the barrier method. Mehrotra's
-// method needs 10–25 from the warm start; 60 is a generous cap, never the normal exit.
+// method needs 6–8 from the warm start (issue-9 path, N = 50–200); 60 is a generous cap.
 constexpr int kPrimalDualIterations = 60;
 // Newton decrement at which the warm start counts as centred enough to read multipliers off it.
 constexpr double kWarmCentred = 1e-2;

@@ -89,7 +89,7 @@ class Toppra {
   std::vector<double> x_vel_;          // velocity bound on x per node
   std::vector<double> tan0_, tan1_;    // √x ≤ tan0 + tan1·x per node (viscous passes)
   std::vector<double> saved_x_, saved_a_;  // previous viscous pass, kept if the next one fails
-  std::vector<Row> up_rows_;           // per stage: the rows bounding y from above (forward pass)
+  std::vector<Row> up_rows_;           // per stage: the rows bounding y from above, divided by p (forward pass)
   std::vector<int> up_count_;
   std::vector<Row> all_rows_;          // per stage: every row (the exact polish needs them all)
   std::vector<double> grad_, diag_, off_, step_, trial_, greedy_, start_;  // polish workspace
