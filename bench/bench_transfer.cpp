@@ -166,13 +166,14 @@ void BM_ToppraFixedPath(benchmark::State& state) {
 }
 BENCHMARK(BM_ToppraFixedPath)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
 
-// The same with the reference path dynamics (RNEA path_dynamics point by point): the before/after
-// ratio of the fused kernel within one run.
+// The same with the reference kernels (RNEA path_dynamics point by point, Fourier–Motzkin
+// elimination of every row pair): the before/after ratio within one run.
 void BM_ToppraFixedPathReference(benchmark::State& state) {
   const FixedPath f;
   const int n = static_cast<int>(state.range(0));
   PathGrid grid;
   Toppra toppra;
+  toppra.set_elimination(Elimination::fourier_motzkin);
   for (auto _ : state) {
     grid.compute_reference(f.model, f.path, n);
     benchmark::DoNotOptimize(toppra.solve(f.model, grid).time);
@@ -220,6 +221,17 @@ void BM_ToppraOnly(benchmark::State& state) {  // the reachability passes alone,
   for (auto _ : state) benchmark::DoNotOptimize(toppra.solve(f.model, grid).time);
 }
 BENCHMARK(BM_ToppraOnly)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// The passes with the reference Fourier–Motzkin elimination of every row pair per stage.
+void BM_ToppraOnlyFourierMotzkin(benchmark::State& state) {
+  const FixedPath f;
+  PathGrid grid;
+  grid.compute(f.model, f.path, static_cast<int>(state.range(0)));
+  Toppra toppra;
+  toppra.set_elimination(Elimination::fourier_motzkin);
+  for (auto _ : state) benchmark::DoNotOptimize(toppra.solve(f.model, grid).time);
+}
+BENCHMARK(BM_ToppraOnlyFourierMotzkin)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 void BM_VerifiedStraight(benchmark::State& state) {
   TransferSettings settings;

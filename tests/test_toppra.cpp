@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -513,4 +514,67 @@ TEST(Toppra, PrimalDualPolishMatchesBarrierOnRandomPaths) {
     }
   EXPECT_GE(polished, 20);
   std::printf("polished profiles compared: %d\n", polished);
+}
+
+// The envelope (Newton) elimination of the backward pass gives Fourier–Motzkin's controllable
+// sets: same status and failing stage, T to 1e-12, on ordinary and extreme random paths, both
+// presets, with friction and payload, greedy and exact.
+TEST(Toppra, EnvelopeEliminationMatchesFourierMotzkin) {
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<RobotModel> models = {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1))};
+  for (int i = 0; i < 2; ++i) {
+    RobotModel m = models[i];
+    m.add_payload(3.0);
+    m.viscous = Vec3(4.0, 6.0, 2.0);
+    m.coulomb = Vec3(2.0, 3.0, 1.0);
+    models.push_back(m);
+  }
+  PathGrid grid;
+  Toppra envelope, pairs;
+  pairs.set_elimination(Elimination::fourier_motzkin);
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  int solved = 0, failed = 0, near_stall = 0;
+  for (const RobotModel& model : models)
+    for (int trial = 0; trial < 150; ++trial) {
+      const bool extreme = trial % 3 == 0;
+      const Vec3 qa = extreme ? Vec3(u(rng) * 2.5, u(rng) * 1.5, u(rng) * 2.5)
+                              : Vec3(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
+      const Vec3 qb = extreme ? Vec3(u(rng) * 2.5, u(rng) * 1.5, u(rng) * 2.5)
+                              : Vec3(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
+      Slopes s;
+      for (double& v : s) v = (extreme ? 12.0 : 2.0) * u(rng);
+      if (trial % 10 == 1) s = {0, 0, 0, 0, 0, 0};
+      grid.compute(model, HermitePath(qa, qb, s), 20 + trial % 90);
+      bool stalls = false;
+      for (bool exact : {false, true}) {
+        const ToppraResult a = envelope.solve(model, grid, exact), b = pairs.solve(model, grid, exact);
+        ASSERT_EQ(a.status, b.status) << model.name << " trial " << trial;
+        ASSERT_EQ(a.stage, b.stage) << model.name << " trial " << trial;
+        if (!a.ok()) {
+          ++failed;
+          continue;
+        }
+        // A profile that touches zero speed inside the path (gravity or Coulomb friction right at
+        // a torque bound) is ill-conditioned: x_k = 0 or 1e-18 is rounding, √x_k is not, and the
+        // polish cannot start from x_k = 0 exactly. Such profiles are compared at 1e-8 greedy.
+        if (!exact) {  // judged on the greedy profile (the polish may lift the stall)
+          double peak = 0.0, lowest = kInfinity;
+          for (int k = 0; k <= grid.intervals(); ++k) peak = std::max(peak, pairs.x()[k]);
+          for (int k = 1; k < grid.intervals(); ++k) lowest = std::min(lowest, pairs.x()[k]);
+          stalls = lowest < 1e-12 * peak;
+        }
+        if (stalls) {
+          if (!exact) {
+            EXPECT_NEAR(a.time / b.time, 1.0, 1e-8) << model.name << " trial " << trial;
+          }
+          ++near_stall;
+          continue;
+        }
+        EXPECT_NEAR(a.time / b.time, 1.0, 1e-12) << model.name << " trial " << trial << " exact " << exact;
+        ++solved;
+      }
+    }
+  EXPECT_GE(solved, 400);
+  std::printf("envelope vs Fourier-Motzkin: %d solved, %d failed alike, %d near-stall\n", solved, failed, near_stall);
 }

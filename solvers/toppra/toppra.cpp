@@ -156,6 +156,105 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
   return result;
 }
 
+// The projection onto x of {(x, y) : lr_i − lq_i·x ≤ y ≤ ur_j − uq_j·x for all i, j} within
+// [xl, xu] (the bounds from x-only rows): the set where F(x) = max_i(lr_i − lq_i x) −
+// min_j(ur_j − uq_j x) ≤ 0. F is convex and piecewise linear, so Newton's method from xu
+// (leftwards) and from xl (rightwards) lands on the roots piece by piece, each step the crossing
+// of the currently active lower and upper lines, in a few steps. The result equals Fourier–Motzkin's
+// min/max over all pairs up to rounding (it is the same crossing). F ≤ kSetSlack·(size of the
+// terms) counts as 0, as FM's tolerance on parallel pairs does. Returns false (undecided: use FM)
+// for an unbounded xu or if the steps do not settle.
+bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const double* lr, const double* lq, int nl,
+                              double& xl, double& xu, bool& empty) {
+  if (!std::isfinite(xu)) return false;
+  struct Gap {
+    double f, scale;
+    int lower, upper;
+  };
+  auto gap = [&](double x) {
+    Gap g{-kInf, 0.0, 0, 0};
+    double lo = -kInf, hi = kInf;
+    for (int i = 0; i < nl; ++i) {
+      const double v = lr[i] - lq[i] * x;
+      if (v > lo) {
+        lo = v;
+        g.lower = i;
+      }
+    }
+    for (int j = 0; j < nu; ++j) {
+      const double v = ur[j] - uq[j] * x;
+      if (v < hi) {
+        hi = v;
+        g.upper = j;
+      }
+    }
+    g.f = lo - hi;
+    g.scale = std::abs(lr[g.lower]) + std::abs(ur[g.upper]) + (std::abs(lq[g.lower]) + std::abs(uq[g.upper])) * std::abs(x);
+    return g;
+  };
+  const int max_steps = nl + nu + 2;  // each step moves to another piece of F
+  // Upper end: from xu leftwards.
+  double x = xu;
+  bool settled = false;
+  for (int step = 0; step < max_steps; ++step) {
+    const Gap g = gap(x);
+    if (!(g.f > 0.0)) {
+      settled = true;
+      break;
+    }
+    const double slope = uq[g.upper] - lq[g.lower];
+    if (!(slope > 0.0)) {  // F does not fall leftwards: no root to the left
+      if (g.f <= kSetSlack * g.scale) settled = true;
+      else empty = true;
+      break;
+    }
+    const double root = (ur[g.upper] - lr[g.lower]) / slope;
+    if (!(root < x)) {  // the active crossing is x itself (rounding): it is the root
+      settled = true;
+      break;
+    }
+    x = root;
+    if (x < xl) {  // the largest root lies below xl: xl > xu, decided by the caller's slack test
+      settled = true;
+      break;
+    }
+  }
+  if (empty) return true;
+  if (!settled) return false;
+  xu = x;
+  if (xu < xl) return true;
+  // Lower end: from xl rightwards.
+  x = xl;
+  settled = false;
+  for (int step = 0; step < max_steps; ++step) {
+    const Gap g = gap(x);
+    if (!(g.f > 0.0)) {
+      settled = true;
+      break;
+    }
+    const double slope = uq[g.upper] - lq[g.lower];
+    if (!(slope < 0.0)) {
+      if (g.f <= kSetSlack * g.scale) settled = true;
+      else empty = true;
+      break;
+    }
+    const double root = (ur[g.upper] - lr[g.lower]) / slope;
+    if (!(root > x)) {
+      settled = true;
+      break;
+    }
+    x = root;
+    if (x > xu) {
+      settled = true;
+      break;
+    }
+  }
+  if (empty) return true;
+  if (!settled) return false;
+  xl = x;
+  return true;
+}
+
 ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact) {
   const int n = grid.intervals();
   ToppraResult result;
@@ -179,6 +278,8 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     int nl = 0, nu = 0;
     Row* up = &up_rows_[static_cast<std::size_t>(k) * (kRowsPerStage + 1)];
     int n_up = 0;
+    // Non-pure rows as lines in y: upper y ≤ ur − uq·x (p > 0), lower y ≥ lr − lq·x (p < 0).
+    double ur[kRowsPerStage + 1], uq[kRowsPerStage + 1], lr[kRowsPerStage + 1], lq[kRowsPerStage + 1];
     for (int i = 0; i < kRowsPerStage; ++i) {
       const Row& row = rows[i];
       const bool pure = row.p == 0.0 ||
@@ -186,24 +287,43 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
       if (pure) {
         const double y_term = row.p == 0.0 ? 0.0 : std::max(row.p * ylo, row.p * yhi);
         bound_x(row.q, row.r - y_term, std::abs(row.r));
-      } else if (row.p > 0.0) {
-        upper[nu++] = row;
-        up[n_up++] = {1.0, row.q / row.p, row.r / row.p};  // y ≤ r − q·x: no division on the forward chain
+        continue;
+      }
+      const double inv_p = 1.0 / row.p;
+      if (row.p > 0.0) {
+        upper[nu] = row;
+        ur[nu] = row.r * inv_p;
+        uq[nu] = row.q * inv_p;
+        up[n_up++] = {1.0, uq[nu], ur[nu]};  // y ≤ r − q·x for the forward pass: no division on its chain
+        ++nu;
       } else {
-        lower[nl++] = row;
+        lower[nl] = row;
+        lr[nl] = row.r * inv_p;
+        lq[nl] = row.q * inv_p;
+        ++nl;
       }
     }
-    if (y_bounded) upper[nu++] = {1.0, 0.0, yhi};
-    lower[nl++] = {-1.0, 0.0, -ylo};
-    // Eliminate y: p_u·(lower row) − p_l·(upper row), both multipliers positive.
-    for (int i = 0; i < nl; ++i)
-      for (int j = 0; j < nu; ++j) {
-        const Row& l = lower[i];
-        const Row& u = upper[j];
-        const double e = u.p * l.q - l.p * u.q;
-        const double r = u.p * l.r - l.p * u.r;
-        bound_x(e, r, std::abs(u.p * l.r) + std::abs(l.p * u.r));
-      }
+    if (y_bounded) {
+      upper[nu] = {1.0, 0.0, yhi};
+      ur[nu] = yhi;
+      uq[nu++] = 0.0;
+    }
+    lower[nl] = {-1.0, 0.0, -ylo};
+    lr[nl] = ylo;
+    lq[nl++] = 0.0;
+    // Eliminate y: the projection of the stage polygon onto x, by Newton's method on the convex
+    // piecewise-linear gap F(x) = max lower line − min upper line (project_envelope); every pair of
+    // a lower and an upper row (Fourier–Motzkin) only where that cannot decide.
+    if (!empty && (elimination_ == Elimination::fourier_motzkin || !project_envelope(ur, uq, nu, lr, lq, nl, xl, xu, empty))) {
+      for (int i = 0; i < nl; ++i)
+        for (int j = 0; j < nu; ++j) {
+          const Row& l = lower[i];
+          const Row& u = upper[j];
+          const double e = u.p * l.q - l.p * u.q;
+          const double r = u.p * l.r - l.p * u.r;
+          bound_x(e, r, std::abs(u.p * l.r) + std::abs(l.p * u.r));
+        }
+    }
     up_count_[k] = n_up;
     if (!empty && xl > xu) {
       if (xl - xu <= kSetSlack * std::max(std::abs(xl), std::abs(xu))) xl = xu;

@@ -52,11 +52,16 @@ double profile_time(std::span<const double> x);
 // fallback when the primal–dual method does not converge).
 enum class PolishMethod { primal_dual, barrier };
 
+// How a stage of the backward pass eliminates y: Newton on the envelope gap (default), or every
+// pair of rows by Fourier–Motzkin (the original; reference in tests and benchmarks).
+enum class Elimination { envelope, fourier_motzkin };
+
 class Toppra {
  public:
   static constexpr int kViscousPasses = 2;
 
   void set_polish_method(PolishMethod method) { polish_method_ = method; }
+  void set_elimination(Elimination elimination) { elimination_ = elimination; }
 
   // Solves on the grid's N intervals with the model's torque and velocity bounds. Reuses buffers.
   // exact = false skips the polish: the greedy profile is then feasible but, where it is not
@@ -74,6 +79,8 @@ class Toppra {
   static constexpr int kRowsPerStage = 4 * kDof;  // 3 joints × 2 ends × 2 sides
 
   ToppraResult solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact);
+  static bool project_envelope(const double* ur, const double* uq, int nu, const double* lr, const double* lq, int nl,
+                               double& xl, double& xu, bool& empty);
   bool polish(int n);
   bool polish_primal_dual(int n, double greedy_time);
   void polish_barrier(int n, double greedy_time);
@@ -97,6 +104,7 @@ class Toppra {
   std::vector<double> slack_, lambda_, dslack_, dlambda_, corrector_, inv_slack_;  // primal–dual, per constraint
   std::vector<unsigned char> exists_;  // primal–dual: the constraint is there (finite velocity bound)
   PolishMethod polish_method_ = PolishMethod::primal_dual;
+  Elimination elimination_ = Elimination::envelope;
 };
 
 }  // namespace robotour
