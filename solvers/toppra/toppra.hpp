@@ -100,9 +100,18 @@ class Toppra {
   std::vector<int> up_count_;
   std::vector<Row> all_rows_;          // per stage: every row (the exact polish needs them all)
   std::vector<double> grad_, diag_, off_, step_, trial_, greedy_, start_;  // polish workspace
-  std::vector<double> residual_, pivots_;                                  // primal–dual, per node
-  std::vector<double> slack_, lambda_, dslack_, dlambda_, corrector_, inv_slack_;  // primal–dual, per constraint
-  std::vector<unsigned char> exists_;  // primal–dual: the constraint is there (finite velocity bound)
+  std::vector<double> pivots_;                                             // primal–dual normal matrix
+  struct PdRow {  // primal–dual state of one stage row: slack, multiplier, steps, target, 1/slack
+    double s, lambda, ds, dl, target, inv_s;
+  };
+  struct PdNode {  // ... and of one node's bounds x ≥ 0 (lo) and x ≤ x_vel (hi)
+    double s_lo, l_lo, ds_lo, dl_lo, t_lo, inv_lo;
+    double s_hi, l_hi, ds_hi, dl_hi, t_hi, inv_hi;
+    bool has_hi;
+  };
+  std::vector<PdRow> pd_rows_;
+  std::vector<PdNode> pd_nodes_;
+  std::vector<double> node_rhs_, node_diag_, node_off_, node_step_;  // primal–dual, by node
   PolishMethod polish_method_ = PolishMethod::primal_dual;
   Elimination elimination_ = Elimination::envelope;
 };
