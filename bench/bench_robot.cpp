@@ -1,6 +1,7 @@
 // Robot-layer kernels for both presets: RNEA (double and forward-mode AutoDiff over q and q̇),
-// path dynamics (three RNEA channels sharing one set of rotations), the mass matrix, and inverse
-// kinematics (closed form; numerical on a chain outside the elbow family).
+// path dynamics (three RNEA channels sharing one set of rotations, and the fused batched kernel),
+// the mass matrix, and inverse kinematics (closed form; numerical on a chain outside the elbow
+// family).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/fused_path_dynamics.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
@@ -92,6 +94,40 @@ static void BM_PathDynamics(benchmark::State& state) {
   label(state);
 }
 BENCHMARK(BM_PathDynamics)->Arg(0)->Arg(1);
+
+// The fused batched kernel on the same kind of states, all kStates points per call; the time is
+// reported per point (items/s inverted), comparable with BM_PathDynamics.
+static void BM_FusedPathDynamics(benchmark::State& state) {
+  const RobotModel m = preset(static_cast<int>(state.range(0)));
+  const States s = random_states(3);
+  std::vector<double> soa(9 * kStates);  // q, q', q'' in, m, c, g out: 3 joints each
+  std::vector<double> out(9 * kStates);
+  PathSamplesSoa in;
+  PathTermsSoa terms;
+  for (int j = 0; j < kDof; ++j) {
+    for (int k = 0; k < kStates; ++k) {
+      soa[(3 * j + 0) * kStates + k] = s.q[k][j];
+      soa[(3 * j + 1) * kStates + k] = s.qd[k][j];
+      soa[(3 * j + 2) * kStates + k] = s.qdd[k][j];
+    }
+    in.q[j] = &soa[(3 * j + 0) * kStates];
+    in.dq[j] = &soa[(3 * j + 1) * kStates];
+    in.ddq[j] = &soa[(3 * j + 2) * kStates];
+    terms.m[j] = &out[(3 * j + 0) * kStates];
+    terms.c[j] = &out[(3 * j + 1) * kStates];
+    terms.g[j] = &out[(3 * j + 2) * kStates];
+  }
+  const FusedPathDynamics kernel(m);
+  for (auto _ : state) {
+    kernel.evaluate(in, kStates, terms);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * kStates,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  label(state);
+}
+BENCHMARK(BM_FusedPathDynamics)->Arg(0)->Arg(1);
 
 static void BM_MassMatrix(benchmark::State& state) {
   const RobotModel m = preset(static_cast<int>(state.range(0)));

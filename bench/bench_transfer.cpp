@@ -1,5 +1,7 @@
 // Transfer solver benchmarks (record in bench/RESULTS.md, run pinned: taskset -c 1):
-//   BM_ToppraFixedPath/N   fixed-path TOPP-RA on elbow3, path evaluation and dynamics included;
+//   BM_ToppraFixedPath/N   fixed-path TOPP-RA on elbow3, path evaluation and dynamics included
+//                          (…Reference: the RNEA path dynamics and Fourier–Motzkin elimination);
+//   BM_PathGrid, BM_ToppraOnly[FourierMotzkin], BM_ToppraPolishPath: the kernels one by one;
 //   BM_VerifiedStraight/N  one verified straight-line transfer (TOPP-RA + check_factor 10 stretch);
 // and, before the Google Benchmark runs, the path-optimised transfer statistics for each outer
 // optimiser (pattern search, Ipopt): solve time per pair (median, p90, max), status counts,
@@ -195,7 +197,8 @@ void BM_PathGrid(benchmark::State& state) {  // the path dynamics alone: fused (
 BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrosecond);
 
 // The issue-9 path whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
-// (exact = false) against the exact polish (exact = true), grid precomputed.
+// (mode 0, exact = false) against the exact polish (exact = true) by the primal–dual method
+// (mode 1, the default) and by the original barrier method alone (mode 2), grid precomputed.
 void BM_ToppraPolishPath(benchmark::State& state) {
   const RobotModel model = make_elbow3();
   const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), {1.99, 1.73, -1.49, 2.0, -1.06, -0.41});
@@ -203,14 +206,15 @@ void BM_ToppraPolishPath(benchmark::State& state) {
   grid.compute(model, path, static_cast<int>(state.range(0)));
   const bool exact = state.range(1) != 0;
   Toppra toppra;
+  if (state.range(1) == 2) toppra.set_polish_method(PolishMethod::barrier);
   for (auto _ : state) benchmark::DoNotOptimize(toppra.solve(model, grid, exact).time);
   const ToppraResult r = toppra.solve(model, grid, exact);
   state.counters["T"] = r.ok() ? r.time : -1.0;
   state.counters["polished"] = r.polished ? 1.0 : 0.0;
-  state.SetLabel(exact ? "exact" : "greedy");
+  state.SetLabel(!exact ? "greedy" : state.range(1) == 1 ? "exact primal-dual" : "exact barrier (original)");
 }
 BENCHMARK(BM_ToppraPolishPath)
-    ->Args({50, 0})->Args({50, 1})->Args({100, 0})->Args({100, 1})->Args({200, 0})->Args({200, 1})
+    ->ArgsProduct({{50, 100, 200}, {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ToppraOnly(benchmark::State& state) {  // the reachability passes alone, grid precomputed
