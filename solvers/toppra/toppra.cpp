@@ -418,8 +418,9 @@ constexpr double kToBoundary = 0.99;
 // Primal–dual iterations before giving up and falling back to the barrier method. Mehrotra's
 // method needs 6–8 from the warm start (issue-9 path, N = 50–200); 60 is a generous cap.
 constexpr int kPrimalDualIterations = 60;
-// Newton decrement at which the warm start counts as centred enough to read multipliers off it.
-constexpr double kWarmCentred = 1e-2;
+// Newton decrement at which the warm start counts as centred enough to read multipliers off it
+// (below 1/4 Newton's method on a self-concordant barrier converges quadratically).
+constexpr double kWarmCentred = 0.25;
 // Barrier method: outer (centring) iterations, Newton steps per centring, the factor by which
 // the barrier weight t grows per outer iteration, the Newton decrement below which a point is
 // centred, the backtracking steps of the line search, Armijo's sufficient-decrease fraction, and
