@@ -5,13 +5,16 @@
 //   torque bounds at BOTH ends of every interval, velocity bounds (q'_k)² x_k ≤ q̇_b² at every node.
 // Writing each interval in (x, y) = (x_k, x_k+1), every constraint is a half-plane p·y + q·x ≤ r, so
 // a stage of the backward pass (controllable sets K_k) is the projection of a polygon onto x. It
-// is computed exactly by Fourier–Motzkin elimination of y (every pair of a lower and an upper
-// bound on y), closed form, no LP solver, no iteration. The greedy forward pass then takes the
+// is computed exactly by eliminating y: a few Newton steps on the convex, piecewise-linear gap
+// between the lower and upper envelopes of the rows (project_envelope), which lands on the same
+// crossing as Fourier–Motzkin elimination over every pair of a lower and an upper bound on y (kept
+// as fallback and reference); no LP solver. The greedy forward pass then takes the
 // largest x_k+1 ∈ K_k+1 reachable from x_k. That greedy profile is the optimum whenever it is the
 // pointwise maximum of all feasible profiles, which the forward pass certifies node by node; on
 // the two-sided scheme a row can couple x_k and x_k+1 like a bound on their sum (where |m_j| is
-// small against c_j), the greedy choice is then slightly slow, and an exact log-barrier Newton
-// polish (tridiagonal, O(N) per step) from the greedy profile finds the true optimum.
+// small against c_j), the greedy choice is then slightly slow, and an exact interior-point polish
+// (primal–dual, log-barrier as fallback; tridiagonal, O(N) per step) from the greedy profile finds
+// the true optimum.
 //
 // Viscous friction adds v·ṡ = v·√x, which is not linear in x. The solver first solves without it,
 // then re-solves (kViscousPasses times) with √x replaced by a bound that keeps every constraint
@@ -65,7 +68,8 @@ class Toppra {
 
   // Solves on the grid's N intervals with the model's torque and velocity bounds. Reuses buffers.
   // exact = false skips the polish: the greedy profile is then feasible but, where it is not
-  // certified, up to ~1e-4 slower than the optimum (cheap objective for the path optimiser).
+  // certified, slower than the optimum (typically ~1e-4 or less; a few percent seen on profiles
+  // that stall at zero speed inside the path), a cheap objective for the path optimiser.
   ToppraResult solve(const RobotModel& model, const PathGrid& grid, bool exact = true);
 
   // Profile of the last successful solve: x_k (N + 1 values) and a_k (N values).
