@@ -5,13 +5,16 @@
 //   torque bounds at BOTH ends of every interval, velocity bounds (q'_k)² x_k ≤ q̇_b² at every node.
 // Writing each interval in (x, y) = (x_k, x_k+1), every constraint is a half-plane p·y + q·x ≤ r, so
 // a stage of the backward pass (controllable sets K_k) is the projection of a polygon onto x. It
-// is computed exactly by Fourier–Motzkin elimination of y (every pair of a lower and an upper
-// bound on y), closed form, no LP solver, no iteration. The greedy forward pass then takes the
+// is computed exactly by eliminating y: a few Newton steps on the convex, piecewise-linear gap
+// between the lower and upper envelopes of the rows (project_envelope), which lands on the same
+// crossing as Fourier–Motzkin elimination over every pair of a lower and an upper bound on y (kept
+// as fallback and reference); no LP solver. The greedy forward pass then takes the
 // largest x_k+1 ∈ K_k+1 reachable from x_k. That greedy profile is the optimum whenever it is the
 // pointwise maximum of all feasible profiles, which the forward pass certifies node by node; on
 // the two-sided scheme a row can couple x_k and x_k+1 like a bound on their sum (where |m_j| is
-// small against c_j), the greedy choice is then slightly slow, and an exact log-barrier Newton
-// polish (tridiagonal, O(N) per step) from the greedy profile finds the true optimum.
+// small against c_j), the greedy choice is then slightly slow, and an exact interior-point polish
+// (primal–dual, log-barrier as fallback; tridiagonal, O(N) per step) from the greedy profile finds
+// the true optimum.
 //
 // Viscous friction adds v·ṡ = v·√x, which is not linear in x. The solver first solves without it,
 // then re-solves (kViscousPasses times) with √x replaced by a bound that keeps every constraint
@@ -47,13 +50,26 @@ struct ToppraResult {
 // T = Σ 2Δs / (√x_k + √x_k+1) for a profile on a uniform grid of x.size() − 1 intervals.
 double profile_time(std::span<const double> x);
 
+// How the exact polish minimises T: primal–dual interior point (default, tens of microseconds),
+// or the primal log-barrier method alone (the slower original, kept as the reference and as the
+// fallback when the primal–dual method does not converge).
+enum class PolishMethod { primal_dual, barrier };
+
+// How a stage of the backward pass eliminates y: Newton on the envelope gap (default), or every
+// pair of rows by Fourier–Motzkin (the original; reference in tests and benchmarks).
+enum class Elimination { envelope, fourier_motzkin };
+
 class Toppra {
  public:
   static constexpr int kViscousPasses = 2;
 
+  void set_polish_method(PolishMethod method) { polish_method_ = method; }
+  void set_elimination(Elimination elimination) { elimination_ = elimination; }
+
   // Solves on the grid's N intervals with the model's torque and velocity bounds. Reuses buffers.
   // exact = false skips the polish: the greedy profile is then feasible but, where it is not
-  // certified, up to ~1e-4 slower than the optimum (cheap objective for the path optimiser).
+  // certified, slower than the optimum (typically ~1e-4 or less; a few percent seen on profiles
+  // that stall at zero speed inside the path), a cheap objective for the path optimiser.
   ToppraResult solve(const RobotModel& model, const PathGrid& grid, bool exact = true);
 
   // Profile of the last successful solve: x_k (N + 1 values) and a_k (N values).
@@ -67,7 +83,15 @@ class Toppra {
   static constexpr int kRowsPerStage = 4 * kDof;  // 3 joints × 2 ends × 2 sides
 
   ToppraResult solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact);
+  static bool project_envelope(const double* ur, const double* uq, int nu, const double* lr, const double* lq, int nl,
+                               double& xl, double& xu, bool& empty);
   bool polish(int n);
+  bool polish_primal_dual(int n, double greedy_time);
+  void polish_barrier(int n, double greedy_time);
+  void centre(int n, double t, double tolerance);
+  bool strictly_feasible(int n, const double* v) const;
+  double barrier_value(int n, const double* v, double t) const;
+  void add_time_derivatives(int n, const double* x, double weight, double* grad, double* diag, double* off) const;
   void build_rows(const RobotModel& model, const PathGrid& grid, int k, bool with_viscous, Row* rows) const;
 
   int n_ = 0;
@@ -76,10 +100,24 @@ class Toppra {
   std::vector<double> x_vel_;          // velocity bound on x per node
   std::vector<double> tan0_, tan1_;    // √x ≤ tan0 + tan1·x per node (viscous passes)
   std::vector<double> saved_x_, saved_a_;  // previous viscous pass, kept if the next one fails
-  std::vector<Row> up_rows_;           // per stage: the rows bounding y from above (forward pass)
+  std::vector<Row> up_rows_;           // per stage: the rows bounding y from above, divided by p (forward pass)
   std::vector<int> up_count_;
   std::vector<Row> all_rows_;          // per stage: every row (the exact polish needs them all)
-  std::vector<double> grad_, diag_, off_, step_, trial_, greedy_;  // polish workspace
+  std::vector<double> grad_, diag_, off_, step_, trial_, greedy_, start_;  // polish workspace
+  std::vector<double> pivots_;                                             // primal–dual normal matrix
+  struct PdRow {  // primal–dual state of one stage row: slack, multiplier, steps, target, 1/slack
+    double s, lambda, ds, dl, target, inv_s;
+  };
+  struct PdNode {  // ... and of one node's bounds x ≥ 0 (lo) and x ≤ x_vel (hi)
+    double s_lo, l_lo, ds_lo, dl_lo, t_lo, inv_lo;
+    double s_hi, l_hi, ds_hi, dl_hi, t_hi, inv_hi;
+    bool has_hi;
+  };
+  std::vector<PdRow> pd_rows_;
+  std::vector<PdNode> pd_nodes_;
+  std::vector<double> node_rhs_, node_diag_, node_off_, node_step_;  // primal–dual, by node
+  PolishMethod polish_method_ = PolishMethod::primal_dual;
+  Elimination elimination_ = Elimination::envelope;
 };
 
 }  // namespace robotour
