@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace robotour {
 
@@ -37,13 +36,19 @@ struct RepairObjective final : SearchObjective {
   double value(const SearchPoint& y, double) override { return std::max(f.violation(unscale(y, w)), -kRepairMargin); }
 };
 
-double expansion_override() { const char* e = std::getenv("RT_EXPANSION"); return e ? std::atof(e) : 1.0; }
+// Where T*(u) is smooth (quadratic near the optimum) a relative change of T of the tolerance
+// corresponds to a step of about its square root; T*(u) is kinked and its valleys are narrow, so
+// the search continues to kMinStepPerRootTolerance·√tol (with 1.0 it stopped 0.3 % above the
+// best known on paper8, bench/RESULTS.md "Transfer solver v2").
+constexpr double kMinStepPerRootTolerance = 0.03;
+// A successful poll doubles the step: with a constant step the search shrank it to the minimum
+// before reaching the end of a long curved valley.
+constexpr double kExpansion = 2.0;
+
 PatternSearchSettings search_settings(double tolerance) {
   PatternSearchSettings ps;
-  // Where T*(u) is smooth (quadratic near the optimum) a relative change of T of the tolerance
-  // corresponds to a step of about its square root (bench/RESULTS.md, "pattern").
-  ps.min_step = std::clamp(std::sqrt(tolerance), 1e-6, 0.05);
-  ps.expansion = expansion_override();
+  ps.min_step = std::clamp(kMinStepPerRootTolerance * std::sqrt(tolerance), 1e-7, 0.05);
+  ps.expansion = kExpansion;
   ps.failed_polls_per_halving = 1;
   return ps;
 }
