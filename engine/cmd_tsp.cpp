@@ -1,8 +1,14 @@
-// `robotour tsp FILE.tsp|FILE.atsp`: runs the sequencer on a TSPLIB instance (a direct check of
-// the GA against published optima) and prints the tour length, the tour in 1-based TSPLIB node
-// ids, the time, the generations and why the GA stopped; --json prints one JSON object instead.
+// `robotour tsp FILE.tsp|FILE.atsp|FILE.gtsp`: runs the sequencer on a TSPLIB / GTSPLIB instance (a
+// direct check of the GA against published optima) and prints the tour length, the tour in 1-based
+// node ids, the time, the generations and why the GA stopped; --json prints one JSON object
+// instead, --tour-out writes the tour as a TSPLIB .tour file.
+// Large coordinate instances run sparse (--mode sparse, or auto above kAutoSparseCities): no n²
+// matrix, distances from the coordinates, local search and EAX on K-nearest candidate lists.
 #include <tbb/global_control.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -11,6 +17,7 @@
 
 #include "engine/cli.hpp"
 #include "engine/commands.hpp"
+#include "io/input_error.hpp"
 #include "io/tsplib.hpp"
 #include "solvers/tour/ga/ga.hpp"
 
@@ -18,29 +25,85 @@ namespace robotour {
 
 namespace {
 
+// Above this many cities `auto` goes sparse: the dense path holds several n² double matrices
+// (the problem, its working copy, the GA's), 640 MB at fnl4461, which would be ~3 GB at 10⁴.
+constexpr int kAutoSparseCities = 5000;
+// Candidate neighbours per city in sparse mode: the dense GA's neighbour-list length.
+constexpr int kDefaultCandidates = 10;
+
 struct TspOptions {
   std::string file;
   std::uint64_t seed = 1;
   int threads = 0;  // 0 = TBB's default (all cores)
   double time_limit = GaSettings{}.time_limit;
   bool json = false;
+  std::optional<double> target;  // stop as soon as a tour this short is found (benchmarks)
+  std::string mode = "auto";     // dense | sparse | auto
+  int candidates = kDefaultCandidates;
+  std::string tour_out;
 };
 
+// Writes the tour (1-based ids) as a TSPLIB .tour file, through a temporary file and a rename so
+// that an earlier file is never left half-written.
+void write_tour_file(const std::string& path, const std::string& name, const std::vector<int>& ids, double length) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(path, "", "cannot write the tour file");
+    out << "NAME : " << name << ".tour\nCOMMENT : length " << length << " (robotour)\nTYPE : TOUR\nDIMENSION : "
+        << ids.size() << "\nTOUR_SECTION\n";
+    for (int id : ids) out << id << "\n";
+    out << "-1\nEOF\n";
+    if (!out.flush()) throw InputError(path, "", "cannot write the tour file");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+bool use_sparse(const TspOptions& opt, const TsplibInstance& inst) {
+  const int n = static_cast<int>(inst.x.empty() ? inst.problem.n_nodes() : inst.x.size());
+  const bool can = inst.type == "TSP" && inst.metric && monotone_in_euclidean(*inst.metric);
+  if (opt.mode == "dense") return false;
+  if (opt.mode == "sparse") {
+    if (!can)
+      throw InputError(opt.file, "--mode sparse",
+                       "sparse mode needs a TYPE TSP instance with EUC_2D, CEIL_2D or ATT coordinates");
+    return true;
+  }
+  return can && n > kAutoSparseCities;
+}
+
 int run_tsp(const TspOptions& opt) {
-  const TsplibInstance instance = read_tsplib_instance(opt.file);
+  TsplibInstance instance = read_tsplib_instance(opt.file, TsplibMatrix::skip);
+  const bool sparse = use_sparse(opt, instance);
+  const int n = static_cast<int>(instance.x.empty() ? instance.problem.n_nodes() : instance.x.size());
+  if (sparse && (opt.candidates < 1 || opt.candidates >= n))
+    throw InputError(opt.file, "--candidates", "K = " + std::to_string(opt.candidates) + " must be in 1.." +
+                                                   std::to_string(n - 1) + " (fewer than the " + std::to_string(n) + " cities)");
   std::optional<tbb::global_control> threads;
   if (opt.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(opt.threads));
   GaSettings settings;
   settings.seed = opt.seed;
   settings.time_limit = opt.time_limit;
-  const GaResult r = solve_tour(instance.problem, settings);
+  if (opt.target) settings.target_cost = *opt.target;
+  GaResult r;
+  if (sparse) {
+    const SymmetricTsp tsp = make_planar_symmetric_tsp(std::move(instance.x), std::move(instance.y), *instance.metric, opt.candidates);
+    r = solve_symmetric_tsp(tsp, settings);
+  } else {
+    build_planar_matrix(instance);
+    r = solve_tour(instance.problem, settings);
+  }
   std::vector<int> tour_ids;
   for (int v : r.best.nodes) tour_ids.push_back(v + 1);
+  if (!opt.tour_out.empty()) write_tour_file(opt.tour_out, instance.name, tour_ids, r.best.cost);
   if (opt.json) {
     nlohmann::json j;
     j["name"] = instance.name;
     j["type"] = instance.type;
-    j["dimension"] = instance.problem.n_nodes();
+    j["dimension"] = n;
+    j["sets"] = instance.type == "GTSP" ? instance.problem.n_clusters() : n;
+    j["mode"] = sparse ? "sparse" : "dense";
+    if (sparse) j["candidates"] = opt.candidates;
     j["length"] = r.best.cost;
     j["tour"] = tour_ids;
     j["seconds"] = r.seconds;
@@ -50,7 +113,10 @@ int run_tsp(const TspOptions& opt) {
     std::cout << j.dump() << "\n";
     return kExitOk;
   }
-  std::cout << "instance:    " << instance.name << " (" << instance.type << ", " << instance.problem.n_nodes() << " nodes)\n";
+  std::cout << "instance:    " << instance.name << " (" << instance.type << ", " << n << " nodes";
+  if (instance.type == "GTSP") std::cout << ", " << instance.problem.n_clusters() << " sets";
+  std::cout << ")\n";
+  std::cout << "mode:        " << (sparse ? "sparse, K = " + std::to_string(opt.candidates) : std::string("dense")) << "\n";
   std::cout << "length:      " << r.best.cost << "\n";
   std::cout << "tour:       ";
   for (int id : tour_ids) std::cout << ' ' << id;
@@ -64,11 +130,17 @@ int run_tsp(const TspOptions& opt) {
 
 void add_tsp_command(CLI::App& app, CommandAction& action) {
   auto opts = std::make_shared<TspOptions>();
-  CLI::App* cmd = app.add_subcommand("tsp", "Solve a TSPLIB instance (.tsp/.atsp) with the sequencer");
+  CLI::App* cmd = app.add_subcommand("tsp", "Solve a TSPLIB / GTSPLIB instance (.tsp/.atsp/.gtsp) with the sequencer");
   cmd->add_option("file", opts->file, "TSPLIB file")->required();
   cmd->add_option("--seed", opts->seed, "GA seed");
   cmd->add_option("--threads", opts->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--time-limit", opts->time_limit, "GA time limit in seconds")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--target", opts->target, "stop as soon as a tour of at most this length is found");
+  cmd->add_option("--mode", opts->mode, "dense (n² matrix), sparse (candidate lists) or auto (sparse above " +
+                                            std::to_string(kAutoSparseCities) + " coordinate cities)")
+      ->check(CLI::IsMember({"dense", "sparse", "auto"}));
+  cmd->add_option("--candidates", opts->candidates, "sparse mode: candidate neighbours per city (K)");
+  cmd->add_option("--tour-out", opts->tour_out, "write the best tour as a TSPLIB .tour file");
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->callback([opts, &action] { action = [opts] { return run_tsp(*opts); }; });
 }

@@ -1,5 +1,6 @@
 // TSPLIB95 parsing: "KEY : value" specification lines, then data sections of whitespace-separated
-// numbers that may span lines. Every token remembers its line for the error messages.
+// numbers that may span lines. Every token remembers its line for the error messages. GTSPLIB
+// files add GTSP_SETS and a GTSP_SET_SECTION ("set node node … -1" per set).
 #include "io/tsplib.hpp"
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "io/input_error.hpp"
+#include "solvers/tour/planar_metric.hpp"
 
 namespace robotour {
 
@@ -85,40 +87,28 @@ class TokenStream {
   int last_line_ = 0;
 };
 
-double nint(double x) { return static_cast<double>(static_cast<long long>(x + 0.5)); }
-
-// TSPLIB95's GEO coordinates are DDD.MM (degrees, minutes); the integer part is truncated.
-double geo_radians(double x) {
-  constexpr double kPi = 3.141592;
-  const double deg = static_cast<double>(static_cast<long long>(x));
-  const double min = x - deg;
-  return kPi * (deg + 5.0 * min / 3.0) / 180.0;
-}
-
 }  // namespace
 
-double tsplib_euc_2d(double xi, double yi, double xj, double yj) { return nint(std::hypot(xi - xj, yi - yj)); }
+double tsplib_euc_2d(double xi, double yi, double xj, double yj) { return planar_distance(PlanarMetric::euc_2d, xi, yi, xj, yj); }
+double tsplib_ceil_2d(double xi, double yi, double xj, double yj) { return planar_distance(PlanarMetric::ceil_2d, xi, yi, xj, yj); }
+double tsplib_att(double xi, double yi, double xj, double yj) { return planar_distance(PlanarMetric::att, xi, yi, xj, yj); }
+double tsplib_geo(double xi, double yi, double xj, double yj) { return planar_distance(PlanarMetric::geo, xi, yi, xj, yj); }
 
-double tsplib_ceil_2d(double xi, double yi, double xj, double yj) { return std::ceil(std::hypot(xi - xj, yi - yj)); }
-
-double tsplib_att(double xi, double yi, double xj, double yj) {
-  const double xd = xi - xj, yd = yi - yj;
-  const double r = std::sqrt((xd * xd + yd * yd) / 10.0);
-  const double t = nint(r);
-  return t < r ? t + 1.0 : t;
+void build_planar_matrix(TsplibInstance& inst) {
+  if (!inst.metric) return;
+  const int n = static_cast<int>(inst.x.size());
+  Eigen::MatrixXd& c = inst.problem.cost;
+  c = Eigen::MatrixXd::Zero(n, n);
+  const auto& x = inst.x;
+  const auto& y = inst.y;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j)
+        c(i, j) = planar_distance(*inst.metric, x[static_cast<std::size_t>(i)], y[static_cast<std::size_t>(i)],
+                                  x[static_cast<std::size_t>(j)], y[static_cast<std::size_t>(j)]);
 }
 
-double tsplib_geo(double xi, double yi, double xj, double yj) {
-  constexpr double kRrr = 6378.388;
-  const double lat_i = geo_radians(xi), lon_i = geo_radians(yi);
-  const double lat_j = geo_radians(xj), lon_j = geo_radians(yj);
-  const double q1 = std::cos(lon_i - lon_j);
-  const double q2 = std::cos(lat_i - lat_j);
-  const double q3 = std::cos(lat_i + lat_j);
-  return static_cast<double>(static_cast<long long>(kRrr * std::acos(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3)) + 1.0));
-}
-
-TsplibInstance read_tsplib_instance(const std::string& path) {
+TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix) {
   TokenStream ts(path);
   TsplibInstance inst;
   int dimension = -1;
@@ -126,6 +116,9 @@ TsplibInstance read_tsplib_instance(const std::string& path) {
   int weight_type_line = 0;
   std::vector<double> x, y;
   std::vector<double> weights;
+  int n_sets = -1;
+  std::vector<int> set_of;  // node → 0-based set (GTSP)
+  int set_section_line = 0;
   const auto need_dimension = [&](int line) {
     if (dimension <= 0) ts.fail(line, "DIMENSION must come before the data sections");
   };
@@ -160,6 +153,37 @@ TsplibInstance read_tsplib_instance(const std::string& path) {
       for (auto& w : weights) w = ts.number("an edge weight");
       continue;
     }
+    if (key.text == "GTSP_SET_SECTION") {
+      need_dimension(key.line);
+      if (n_sets <= 0) ts.fail(key.line, "GTSP_SETS must come before GTSP_SET_SECTION");
+      if (n_sets > dimension)
+        ts.fail(key.line, "GTSP_SETS " + std::to_string(n_sets) + " exceeds DIMENSION " + std::to_string(dimension));
+      set_section_line = key.line;
+      set_of.assign(static_cast<std::size_t>(dimension), -1);
+      std::vector<char> set_seen(static_cast<std::size_t>(n_sets), 0);
+      for (int s = 0; s < n_sets; ++s) {
+        const Token set_token = ts.peek("a set number");
+        const int id = ts.integer("a set number");
+        if (id < 1 || id > n_sets || set_seen[static_cast<std::size_t>(id - 1)])
+          ts.fail(set_token.line, "expected a new set number in 1.." + std::to_string(n_sets) + ", found " + std::to_string(id));
+        set_seen[static_cast<std::size_t>(id - 1)] = 1;
+        int members = 0;
+        while (true) {
+          const Token node_token = ts.peek("a node number or -1");
+          const int node = ts.integer("a node number or -1");
+          if (node == -1) break;
+          if (node < 1 || node > dimension)
+            ts.fail(node_token.line, "node number " + std::to_string(node) + " out of range 1.." + std::to_string(dimension));
+          int& owner = set_of[static_cast<std::size_t>(node - 1)];
+          if (owner >= 0)
+            ts.fail(node_token.line, "node " + std::to_string(node) + " is already in set " + std::to_string(owner + 1));
+          owner = id - 1;
+          ++members;
+        }
+        if (members == 0) ts.fail(set_token.line, "set " + std::to_string(id) + " has no node");
+      }
+      continue;
+    }
     if (key.text == "DISPLAY_DATA_SECTION") {
       need_dimension(key.line);
       for (int i = 0; i < dimension; ++i) {
@@ -174,8 +198,11 @@ TsplibInstance read_tsplib_instance(const std::string& path) {
     const Token value = ts.take("a value");
     if (key.text == "NAME") inst.name = value.text;
     else if (key.text == "TYPE") {
-      if (value.text != "TSP" && value.text != "ATSP") ts.fail(key.line, "TYPE must be TSP or ATSP, found '" + value.text + "'");
-      inst.type = value.text;
+      // GTSPLIB writes e.g. "GTSP (M.~Hofmeister)": the first word is the type.
+      const std::string word = value.text.substr(0, value.text.find_first_of(" \t"));
+      if (word != "TSP" && word != "ATSP" && word != "GTSP")
+        ts.fail(key.line, "TYPE must be TSP, ATSP or GTSP, found '" + value.text + "'");
+      inst.type = word;
     } else if (key.text == "DIMENSION") {
       char* end = nullptr;
       const long v = std::strtol(value.text.c_str(), &end, 10);
@@ -186,6 +213,11 @@ TsplibInstance read_tsplib_instance(const std::string& path) {
         ts.fail(key.line, "EDGE_WEIGHT_TYPE must be EUC_2D, CEIL_2D, ATT, GEO or EXPLICIT, found '" + value.text + "'");
       weight_type = value.text;
       weight_type_line = key.line;
+    } else if (key.text == "GTSP_SETS") {
+      char* end = nullptr;
+      const long v = std::strtol(value.text.c_str(), &end, 10);
+      if (value.text.empty() || *end != '\0' || v < 1) ts.fail(key.line, "GTSP_SETS must be a positive integer, found '" + value.text + "'");
+      n_sets = static_cast<int>(v);
     } else if (key.text == "EDGE_WEIGHT_FORMAT") {
       weight_format = value.text;
     } else if (key.text == "COMMENT" || key.text == "NODE_COORD_TYPE" || key.text == "DISPLAY_DATA_TYPE") {
@@ -195,13 +227,23 @@ TsplibInstance read_tsplib_instance(const std::string& path) {
     }
   }
   const int end_line = ts.last_line();
-  if (inst.type.empty()) ts.fail(end_line, "missing TYPE (TSP or ATSP)");
+  if (inst.type.empty()) ts.fail(end_line, "missing TYPE (TSP, ATSP or GTSP)");
   if (dimension <= 0) ts.fail(end_line, "missing DIMENSION");
+  if (inst.type == "GTSP") {
+    if (n_sets <= 0) ts.fail(end_line, "missing GTSP_SETS for TYPE GTSP");
+    if (set_of.empty()) ts.fail(end_line, "missing GTSP_SET_SECTION for TYPE GTSP");
+    for (int v = 0; v < dimension; ++v)
+      if (set_of[static_cast<std::size_t>(v)] < 0)
+        ts.fail(set_section_line, "node " + std::to_string(v + 1) + " is in no set of GTSP_SET_SECTION");
+    inst.problem.cluster = set_of;
+  } else if (n_sets > 0 || !set_of.empty()) {
+    ts.fail(end_line, "GTSP_SETS / GTSP_SET_SECTION need TYPE GTSP");
+  }
   if (weight_type.empty()) ts.fail(end_line, "missing EDGE_WEIGHT_TYPE");
   const int n = dimension;
-  Eigen::MatrixXd& c = inst.problem.cost;
-  c = Eigen::MatrixXd::Zero(n, n);
   if (weight_type == "EXPLICIT") {
+    Eigen::MatrixXd& c = inst.problem.cost;
+    c = Eigen::MatrixXd::Zero(n, n);
     if (weights.empty()) ts.fail(end_line, "missing EDGE_WEIGHT_SECTION for EDGE_WEIGHT_TYPE EXPLICIT");
     std::size_t k = 0;
     const auto set = [&](int i, int j) {
@@ -228,15 +270,13 @@ TsplibInstance read_tsplib_instance(const std::string& path) {
     }
   } else {
     if (x.empty()) ts.fail(weight_type_line, "EDGE_WEIGHT_TYPE " + weight_type + " needs a NODE_COORD_SECTION");
-    double (*dist)(double, double, double, double) = tsplib_euc_2d;
-    if (weight_type == "CEIL_2D") dist = tsplib_ceil_2d;
-    else if (weight_type == "ATT") dist = tsplib_att;
-    else if (weight_type == "GEO") dist = tsplib_geo;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        if (i != j)
-          c(i, j) = dist(x[static_cast<std::size_t>(i)], y[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(j)],
-                         y[static_cast<std::size_t>(j)]);
+    inst.metric = weight_type == "CEIL_2D" ? PlanarMetric::ceil_2d
+                  : weight_type == "ATT"   ? PlanarMetric::att
+                  : weight_type == "GEO"   ? PlanarMetric::geo
+                                           : PlanarMetric::euc_2d;
+    inst.x = std::move(x);
+    inst.y = std::move(y);
+    if (matrix == TsplibMatrix::build) build_planar_matrix(inst);
   }
   return inst;
 }

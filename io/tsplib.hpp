@@ -1,9 +1,14 @@
 #pragma once
 // TSPLIB95 reader: TSP and ATSP instances (EUC_2D, CEIL_2D, ATT, GEO, and EXPLICIT matrices in
 // FULL_MATRIX, UPPER_ROW, LOWER_ROW, UPPER_DIAG_ROW, LOWER_DIAG_ROW), with TSPLIB95's integer
-// distance rules, and .tour files. A malformed file raises InputError naming the line.
+// distance rules, and .tour files; GTSPLIB instances (TYPE GTSP, GTSP_SETS, GTSP_SET_SECTION) give
+// a clustered problem (every node in exactly one set). A malformed file raises InputError naming
+// the line.
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "solvers/tour/planar_metric.hpp"
 
 #include "solvers/tour/tour_problem.hpp"
 
@@ -11,11 +16,21 @@ namespace robotour {
 
 struct TsplibInstance {
   std::string name;
-  std::string type;  // "TSP" or "ATSP"
-  TourProblem problem;
+  std::string type;  // "TSP", "ATSP" or "GTSP"
+  TourProblem problem;  // cost is empty for a coordinate instance read with TsplibMatrix::skip
+  // Coordinate instances (NODE_COORD_SECTION): the coordinates and their metric, so that a large
+  // instance can be priced edge by edge instead of through an n² matrix.
+  std::vector<double> x, y;
+  std::optional<PlanarMetric> metric;
 };
 
-TsplibInstance read_tsplib_instance(const std::string& path);
+// Whether a coordinate instance's n² cost matrix is built while reading (explicit matrices are
+// always stored, they come as n² numbers anyway).
+enum class TsplibMatrix { build, skip };
+
+TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix = TsplibMatrix::build);
+// Fills problem.cost from the coordinates (no-op for an explicit instance).
+void build_planar_matrix(TsplibInstance& instance);
 TourProblem read_tsplib(const std::string& path);
 
 // The TOUR_SECTION of a .tour file as 0-based node indices.

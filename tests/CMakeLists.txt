@@ -7,6 +7,7 @@ foreach(src ${TEST_SOURCES})
   target_link_libraries(${name} PRIVATE robotour_engine GTest::gtest_main orocos-kdl)
   target_compile_definitions(${name} PRIVATE
     ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/../shared/data/tsplib"
+    ROBOTOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ROBOTOUR_BINARY="$<TARGET_FILE:robotour>")
   add_dependencies(${name} robotour)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -62,52 +63,11 @@ Tour exact_tour(const TourProblem& problem, std::vector<int> order) {
   return t;
 }
 
-}  // namespace
-
-GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds) {
-  const auto t0 = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  problem.validate();
-  check_settings(settings);
-  for (const Tour& s : seeds) check_cluster_order(problem, s.order);
-  const int m = problem.n_clusters();
-
-  GaResult result;
-  if (m <= 3 || (m <= settings.exact_max_clusters && m <= kHeldKarpMaxClusters && held_karp_work(problem) <= kExactWork)) {
-    result.best = held_karp(problem);
-    result.stop_reason = "exact";
-    result.seconds = elapsed();
-    result.convergence.assign(static_cast<std::size_t>(settings.islands), std::vector<double>{result.best.cost});
-    return result;
-  }
-
-  const ClosedReduction reduction = reduce_to_closed(problem);
-  const TourProblem& reduced = reduction.closed;
-  const bool plain = reduced.one_node_per_cluster();
-  std::vector<std::vector<int>> seed_cycles;
-  const int first = problem.start_cluster >= 0 ? problem.start_cluster : 0;
-  seed_cycles.push_back(reduced_cycle(reduction, nearest_neighbour_order(problem, first)));
-  for (const Tour& s : seeds) seed_cycles.push_back(reduced_cycle(reduction, s.order));
-
-  SymmetricTsp tsp;
-  if (plain) tsp = make_symmetric_tsp(cluster_matrix(reduced), reduced.n_clusters(), {kNeighbours});
-
-  const int n_islands = settings.islands;
-  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(n_islands));
-  tbb::parallel_for(0, n_islands, [&](int i) {
-    // Island 0 holds the seeds; the others start from random local optima.
-    const std::vector<std::vector<int>> none;
-    const auto& own = i == 0 ? seed_cycles : none;
-    if (plain)
-      islands[static_cast<std::size_t>(i)] =
-          std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, own);
-    else
-      islands[static_cast<std::size_t>(i)] =
-          std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own);
-  });
-
-  // Costs inside the islands are in reduced units; the reported ones in the original's.
-  const double offset = reduction.offset;
+// Evolves the islands in epochs with ring migration until a stopping rule fires, recording the
+// convergence (costs + offset) in result; returns the index of the island holding the best genome.
+int run_island_model(std::vector<std::unique_ptr<Island>>& islands, const GaSettings& settings, double offset,
+                     const std::function<double()>& elapsed, GaResult& result) {
+  const int n_islands = static_cast<int>(islands.size());
   const double target = settings.target_cost;
   const double target_tol = 1e-9 * std::max(1.0, std::abs(target));
   std::atomic<bool> target_hit{false};
@@ -160,7 +120,9 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
     tbb::parallel_for(0, n_islands, [&](int i) {
       Island& island = *islands[static_cast<std::size_t>(i)];
       auto& history = result.convergence[static_cast<std::size_t>(i)];
-      for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed); ++g) {
+      // The time limit is also checked between generations: one epoch of a large instance can
+      // take far longer than the limit's resolution should be.
+      for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed) && elapsed() < settings.time_limit; ++g) {
         island.evolve();
         history.push_back(island.best_cost() + offset);
         if (history.back() <= target + target_tol) target_hit = true;
@@ -181,12 +143,93 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   for (int i = 1; i < n_islands; ++i)
     if (islands[static_cast<std::size_t>(i)]->best_cost() < islands[static_cast<std::size_t>(best_island)]->best_cost())
       best_island = i;
+  return best_island;
+}
+
+}  // namespace
+
+GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds) {
+  const auto t0 = Clock::now();
+  const std::function<double()> elapsed = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  problem.validate();
+  check_settings(settings);
+  for (const Tour& s : seeds) check_cluster_order(problem, s.order);
+  const int m = problem.n_clusters();
+
+  GaResult result;
+  if (m <= 3 || (m <= settings.exact_max_clusters && m <= kHeldKarpMaxClusters && held_karp_work(problem) <= kExactWork)) {
+    result.best = held_karp(problem);
+    result.stop_reason = "exact";
+    result.seconds = elapsed();
+    result.convergence.assign(static_cast<std::size_t>(settings.islands), std::vector<double>{result.best.cost});
+    return result;
+  }
+
+  const ClosedReduction reduction = reduce_to_closed(problem);
+  const TourProblem& reduced = reduction.closed;
+  const bool plain = reduced.one_node_per_cluster();
+  std::vector<std::vector<int>> seed_cycles;
+  const int first = problem.start_cluster >= 0 ? problem.start_cluster : 0;
+  seed_cycles.push_back(reduced_cycle(reduction, nearest_neighbour_order(problem, first)));
+  for (const Tour& s : seeds) seed_cycles.push_back(reduced_cycle(reduction, s.order));
+
+  SymmetricTsp tsp;
+  if (plain) tsp = make_symmetric_tsp(cluster_matrix(reduced), reduced.n_clusters(), {kNeighbours});
+
+  const int n_islands = settings.islands;
+  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(n_islands));
+  tbb::parallel_for(0, n_islands, [&](int i) {
+    // Island 0 holds the seeds; the others start from random local optima.
+    const std::vector<std::vector<int>> none;
+    const auto& own = i == 0 ? seed_cycles : none;
+    if (plain)
+      islands[static_cast<std::size_t>(i)] =
+          std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, own);
+    else
+      islands[static_cast<std::size_t>(i)] =
+          std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own);
+  });
+
+  // Costs inside the islands are in reduced units; the reported ones in the original's.
+  const int best_island = run_island_model(islands, settings, reduction.offset, elapsed, result);
   result.best = exact_tour(problem, original_order(reduction, problem, islands[static_cast<std::size_t>(best_island)]->best_cycle()));
   // Never worse than a supplied seed: compare with each seed's exact decode.
   for (const Tour& s : seeds) {
     Tour t = exact_tour(problem, s.order);
     if (t.cost < result.best.cost) result.best = std::move(t);
   }
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace robotour
+
+namespace robotour {
+
+GaResult solve_symmetric_tsp(const SymmetricTsp& tsp, const GaSettings& settings, const std::vector<std::vector<int>>& seeds) {
+  const auto t0 = Clock::now();
+  const std::function<double()> elapsed = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  check_settings(settings);
+  if (tsp.doubled) throw std::invalid_argument("solve_symmetric_tsp: the doubled embedding needs solve_tour");
+  for (const auto& s : seeds) {
+    std::vector<char> seen(static_cast<std::size_t>(tsp.n), 0);
+    bool ok = static_cast<int>(s.size()) == tsp.n;
+    for (int c : s) ok = ok && c >= 0 && c < tsp.n && !seen[static_cast<std::size_t>(c)]++;
+    if (!ok) throw std::invalid_argument("solve_symmetric_tsp: a seed is not a permutation of the cities");
+  }
+  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(settings.islands));
+  tbb::parallel_for(0, settings.islands, [&](int i) {
+    const std::vector<std::vector<int>> none;
+    islands[static_cast<std::size_t>(i)] =
+        std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, i == 0 ? seeds : none);
+  });
+  GaResult result;
+  const int best_island = run_island_model(islands, settings, tsp.offset, elapsed, result);
+  Tour& best = result.best;
+  best.order = islands[static_cast<std::size_t>(best_island)]->best_cycle();
+  std::rotate(best.order.begin(), std::find(best.order.begin(), best.order.end(), 0), best.order.end());
+  best.nodes = best.order;
+  best.cost = tsp.tour_length(best.order) + tsp.offset;
   result.seconds = elapsed();
   return result;
 }

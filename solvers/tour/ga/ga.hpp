@@ -4,8 +4,8 @@
 //    tbb::global_control) in epochs of `migration_interval` generations; between epochs the best
 //    `migrants` of island i replace the worst of island i+1 (ring). Each island has its own RNG
 //    seeded from (seed, island), so a run stopped by generations or stall is bit-identical for any
-//    thread count. The time limit and the target are checked at epoch boundaries and inside an
-//    epoch respectively, so runs they stop depend on timing.
+//    thread count. The time limit and the target are checked between generations (and the time
+//    limit at epoch boundaries), so runs they stop depend on timing.
 //  - Plain TSP (one node per cluster): edge assembly crossover (EAX) on the symmetric working
 //    problem (asymmetric matrices through the 2n-node embedding), population made of 2-opt +
 //    Or-opt local optima; a converged island keeps its best and restarts from fresh local optima.
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "solvers/tour/cluster_decoder.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 #include "solvers/tour/tour_problem.hpp"
 
 namespace robotour {
@@ -32,7 +33,7 @@ struct GaSettings {
   int stall_generations = 300;    // stop when the global best has not improved for this many
   int migration_interval = 50;
   int migrants = 2;
-  double time_limit = 60;         // seconds, checked between epochs
+  double time_limit = 60;         // seconds, checked between generations
   std::uint64_t seed = 1;
   int children = 30;              // EAX children tried per pair of parents
   // Held–Karp instead of the GA up to this many clusters when its DP is cheap (≤ 2·10⁷
@@ -55,5 +56,11 @@ struct GaResult {
 };
 
 GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds = {});
+
+// The plain-TSP GA directly on a symmetric working problem, e.g. the planar form of a large
+// instance that has no TourProblem matrix (ga_symmetric_tsp.hpp). Seeds are city tours. The
+// result's order and nodes are the city tour from city 0; Held–Karp is never used.
+GaResult solve_symmetric_tsp(const SymmetricTsp& tsp, const GaSettings& settings,
+                             const std::vector<std::vector<int>>& seeds = {});
 
 }  // namespace robotour

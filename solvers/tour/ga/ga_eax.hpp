@@ -3,7 +3,8 @@
 // the union of two parent tours minus their common edges splits into AB-cycles (alternating edges
 // of A and B); each child is A with one AB-cycle's A-edges replaced by its B-edges, and the
 // subtours this creates are merged greedily by the cheapest 2-opt-style reconnection found over
-// the neighbour lists. It works on the symmetric working problem (ga_symmetric_tsp.hpp).
+// the neighbour lists. A child costs time in the size of its AB-cycle and of its small subtours
+// (children are undone, not copied), not in n; only the parents' set-up is O(n). It works on the symmetric working problem (ga_symmetric_tsp.hpp).
 #include <vector>
 
 #include "solvers/tour/ga/ga_rng.hpp"
@@ -23,7 +24,9 @@ class EaxCrossover {
  private:
   void build_ab_cycles(GaRng& rng);
   double apply_cycle(int cycle);
-  double merge_subtours();
+  int label_subtours(int cycle);
+  double merge_subtours(int cycle);
+  void undo_child();
   void links_to_tour(const std::vector<int>& links, std::vector<int>& tour) const;
   double d(int x, int y) const { return tsp_.dist(x, y); }
 
@@ -34,7 +37,10 @@ class EaxCrossover {
   std::vector<int> n_rest_a_, n_rest_b_;
   std::vector<int> cycle_nodes_, cycle_start_;  // AB-cycles: nodes c0 c1 … ; edge (c_j, c_j+1) is A for even j
   std::vector<int> path_, pos_even_, pos_odd_, candidates_;
-  std::vector<int> comp_, member_next_, comp_head_, comp_tail_, comp_size_, best_links_;
+  std::vector<int> comp_, member_next_, comp_head_, comp_tail_, comp_size_;
+  const std::vector<int>* tour_a_ = nullptr;     // receiver A as an array tour, and its positions
+  std::vector<int> pos_a_, cuts_, seg_comp_;     // A's positions; cut positions; subtour of each segment
+  std::vector<int> labelled_, touched_;          // nodes to reset in comp_ / link_ after a child
 };
 
 }  // namespace robotour

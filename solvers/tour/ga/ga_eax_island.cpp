@@ -19,17 +19,21 @@ EaxIsland::EaxIsland(const SymmetricTsp& tsp, int population, int children, std:
       rng_(seed, static_cast<std::uint64_t>(island)),
       local_search_(tsp),
       eax_(tsp) {
+  if (tsp.planar()) planar_start_ = std::make_unique<PlanarStart>(tsp);
   for (const auto& cities : seed_cities) {
     if (static_cast<int>(population_.size()) >= population) break;
     population_.push_back(local_optimum(to_symmetric_tour(tsp_, cities)));
   }
-  std::vector<int> cities(static_cast<std::size_t>(tsp_.n_cities));
-  while (static_cast<int>(population_.size()) < population) {
-    std::iota(cities.begin(), cities.end(), 0);
-    rng_.shuffle(cities);
-    population_.push_back(local_optimum(to_symmetric_tour(tsp_, cities)));
-  }
+  while (static_cast<int>(population_.size()) < population) population_.push_back(fresh_local_optimum());
   order_.resize(population_.size());
+}
+
+Genome EaxIsland::fresh_local_optimum() {
+  if (planar_start_) return local_optimum(planar_start_->nearest_neighbour_tour(rng_.below(tsp_.n)));
+  std::vector<int> cities(static_cast<std::size_t>(tsp_.n_cities));
+  std::iota(cities.begin(), cities.end(), 0);
+  rng_.shuffle(cities);
+  return local_optimum(to_symmetric_tour(tsp_, cities));
 }
 
 Genome EaxIsland::local_optimum(std::vector<int> tour) {
@@ -67,13 +71,8 @@ void EaxIsland::evolve() {
 // around the best, which EAX quickly pulls back into the same basin.
 void EaxIsland::restart_keeping_best() {
   const int best = best_index();
-  std::vector<int> cities(static_cast<std::size_t>(tsp_.n_cities));
-  for (int i = 0; i < static_cast<int>(population_.size()); ++i) {
-    if (i == best) continue;
-    std::iota(cities.begin(), cities.end(), 0);
-    rng_.shuffle(cities);
-    population_[static_cast<std::size_t>(i)] = local_optimum(to_symmetric_tour(tsp_, cities));
-  }
+  for (int i = 0; i < static_cast<int>(population_.size()); ++i)
+    if (i != best) population_[static_cast<std::size_t>(i)] = fresh_local_optimum();
 }
 
 std::vector<int> EaxIsland::best_cycle() const {

@@ -3,12 +3,15 @@
 // working problem, evolved by EAX with greedy replacement of the receiving parent (Nagata's
 // generation scheme: parents paired along a random permutation). When a generation brings no
 // improvement for a while (a converged population), the island keeps its best tour and restarts
-// the rest from fresh random local optima.
+// the rest from fresh random local optima. On the planar form (large instances) the fresh tours
+// are nearest-neighbour tours from random cities instead of random permutations.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "solvers/tour/ga/ga_eax.hpp"
 #include "solvers/tour/ga/ga_island.hpp"
+#include "solvers/tour/ga/ga_planar_start.hpp"
 #include "solvers/tour/ga/ga_rng.hpp"
 #include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 #include "solvers/tour/local_search.hpp"
@@ -25,6 +28,7 @@ class EaxIsland : public PopulationIsland {
 
  private:
   Genome local_optimum(std::vector<int> tour);
+  Genome fresh_local_optimum();
   void restart_keeping_best();
 
   const SymmetricTsp& tsp_;
@@ -32,6 +36,7 @@ class EaxIsland : public PopulationIsland {
   GaRng rng_;
   LocalSearch local_search_;
   EaxCrossover eax_;
+  std::unique_ptr<PlanarStart> planar_start_;  // planar form only
   std::vector<int> order_, child_;
   int idle_generations_ = 0;
 };

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+
+#include "solvers/tour/candidates.hpp"
 
 namespace robotour {
 
@@ -15,6 +18,7 @@ double SymmetricTsp::tour_length(const std::vector<int>& tour) const {
 }
 
 void SymmetricTsp::set_source_cost(int i, int j, double cost) {
+  if (d.empty()) throw std::logic_error("SymmetricTsp::set_source_cost on the planar form (no matrix)");
   const double v = std::isfinite(cost) ? cost : forbidden;
   const std::size_t nn = static_cast<std::size_t>(n);
   const auto at = [&](int a, int b) -> double& { return d[static_cast<std::size_t>(a) * nn + static_cast<std::size_t>(b)]; };
@@ -94,6 +98,27 @@ SymmetricTsp make_symmetric_tsp(const std::vector<double>& cost, int n, const Sy
     std::copy(others.begin(), others.begin() + s.k, s.neighbours.begin() + static_cast<std::ptrdiff_t>(a) * s.k);
     others.resize(nn);
   }
+  return s;
+}
+
+SymmetricTsp make_planar_symmetric_tsp(std::vector<double> x, std::vector<double> y, PlanarMetric metric, int k) {
+  const int n = static_cast<int>(x.size());
+  if (n < 2 || y.size() != x.size()) throw std::invalid_argument("planar TSP: need ≥ 2 cities with x and y each");
+  if (!monotone_in_euclidean(metric)) throw std::invalid_argument("planar TSP: the metric must follow Euclidean order");
+  if (k < 1 || k >= n) throw std::invalid_argument("planar TSP: need 1 ≤ k < n neighbours");
+  SymmetricTsp s;
+  s.n = s.n_cities = n;
+  s.metric = metric;
+  // The largest finite distance is at most the bounding box's diagonal (rounded up by the metric).
+  const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
+  const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
+  s.largest = std::max(1.0, planar_distance(metric, *xmin, *ymin, *xmax, *ymax) + 1.0);
+  s.forbidden = 2.0 * (n + 1) * s.largest + s.largest;  // as make_symmetric_tsp (no forbidden edges here)
+  s.epsilon = 1e-12 * s.forbidden + 1e-9 * s.largest;
+  s.k = k;
+  s.neighbours = nearest_neighbour_lists(x, y, k);
+  s.x = std::move(x);
+  s.y = std::move(y);
   return s;
 }
 

@@ -1,0 +1,32 @@
+// Nearest-neighbour tours on the planar form.
+#include "solvers/tour/ga/ga_planar_start.hpp"
+
+#include <algorithm>
+
+namespace robotour {
+
+PlanarStart::PlanarStart(const SymmetricTsp& tsp) : tsp_(tsp), grid_(tsp.x, tsp.y), used_(static_cast<std::size_t>(tsp.n), 0) {}
+
+std::vector<int> PlanarStart::nearest_neighbour_tour(int start) {
+  const int n = tsp_.n;
+  std::fill(used_.begin(), used_.end(), 0);
+  grid_.restore_all();
+  std::vector<int> tour;
+  tour.reserve(static_cast<std::size_t>(n));
+  int cur = start;
+  while (true) {
+    tour.push_back(cur);
+    used_[static_cast<std::size_t>(cur)] = 1;
+    grid_.remove(cur);
+    if (static_cast<int>(tour.size()) == n) break;
+    int next = -1;
+    const int* nb = tsp_.neighbours_of(cur);  // sorted by distance: the first unused is the nearest
+    for (int t = 0; t < tsp_.k && next < 0; ++t)
+      if (!used_[static_cast<std::size_t>(nb[t])]) next = nb[t];
+    if (next < 0) next = grid_.nearest_remaining(cur);
+    cur = next;
+  }
+  return tour;
+}
+
+}  // namespace robotour

@@ -1,0 +1,24 @@
+#pragma once
+// Starting tours for the planar (large) form: a nearest-neighbour tour from a given city, using
+// the neighbour lists first and the grid's nearest remaining city when every listed one is used.
+// Random-order starts cost the local search O(n²) or worse at 10⁴ cities; these cost O(n) and
+// leave it little to do, and different start cities keep the population diverse.
+#include <vector>
+
+#include "solvers/tour/candidates.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
+
+namespace robotour {
+
+class PlanarStart {
+ public:
+  explicit PlanarStart(const SymmetricTsp& tsp);
+  std::vector<int> nearest_neighbour_tour(int start);
+
+ private:
+  const SymmetricTsp& tsp_;
+  PointGrid grid_;
+  std::vector<char> used_;
+};
+
+}  // namespace robotour
