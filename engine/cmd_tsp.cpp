@@ -41,6 +41,9 @@ struct TspOptions {
   std::string mode = "auto";     // dense | sparse | auto
   int candidates = kDefaultCandidates;
   std::string tour_out;
+  bool progress = false;
+  int generations = GaSettings{}.generations;
+  int stall_generations = GaSettings{}.stall_generations;
 };
 
 // Writes the tour (1-based ids) as a TSPLIB .tour file, through a temporary file and a rename so
@@ -84,7 +87,13 @@ int run_tsp(const TspOptions& opt) {
   GaSettings settings;
   settings.seed = opt.seed;
   settings.time_limit = opt.time_limit;
+  settings.generations = opt.generations;
+  settings.stall_generations = opt.stall_generations;
   if (opt.target) settings.target_cost = *opt.target;
+  if (opt.progress)
+    settings.on_epoch = [](int generation, double seconds, double best) {
+      std::fprintf(stderr, "tsp: generation %d  %.1f s  best %.17g\n", generation, seconds, best);
+    };
   GaResult r;
   if (sparse) {
     const SymmetricTsp tsp = make_planar_symmetric_tsp(std::move(instance.x), std::move(instance.y), *instance.metric, opt.candidates);
@@ -135,6 +144,9 @@ void add_tsp_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--seed", opts->seed, "GA seed");
   cmd->add_option("--threads", opts->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--time-limit", opts->time_limit, "GA time limit in seconds")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--generations", opts->generations, "GA generation limit")->check(CLI::Range(0, 100000000));
+  cmd->add_option("--stall-generations", opts->stall_generations, "stop after this many generations without improvement")
+      ->check(CLI::Range(1, 100000000));
   cmd->add_option("--target", opts->target, "stop as soon as a tour of at most this length is found");
   cmd->add_option("--mode", opts->mode, "dense (n² matrix), sparse (candidate lists) or auto (sparse above " +
                                             std::to_string(kAutoSparseCities) + " coordinate cities)")
@@ -142,6 +154,7 @@ void add_tsp_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--candidates", opts->candidates, "sparse mode: candidate neighbours per city (K)");
   cmd->add_option("--tour-out", opts->tour_out, "write the best tour as a TSPLIB .tour file");
   cmd->add_flag("--json", opts->json, "print one JSON object");
+  cmd->add_flag("--progress", opts->progress, "print the best length after every epoch to stderr");
   cmd->callback([opts, &action] { action = [opts] { return run_tsp(*opts); }; });
 }
 

@@ -95,6 +95,7 @@ int run_island_model(std::vector<std::unique_ptr<Island>>& islands, const GaSett
     return static_cast<int>(longest) - 1;
   };
   int generation = account(0);
+  if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
   while (true) {
     if (target_hit) {
       result.stop_reason = "target";
@@ -129,6 +130,7 @@ int run_island_model(std::vector<std::unique_ptr<Island>>& islands, const GaSett
       }
     });
     generation = account(generation + 1);
+    if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
     if (n_islands > 1 && settings.migrants > 0 && !target_hit) {
       std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_islands));
       for (int i = 0; i < n_islands; ++i)

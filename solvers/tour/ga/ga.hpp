@@ -16,6 +16,7 @@
 //    than a supplied seed. Tiny problems are solved exactly by Held–Karp (stop_reason "exact").
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ struct GaSettings {
   double target_cost = -std::numeric_limits<double>::infinity();
   // Set by the caller (e.g. on SIGINT) to stop at the next epoch boundary: stop_reason "interrupted".
   const std::atomic<bool>* stop = nullptr;
+  // Called after the initial populations and after every epoch with the generation, the seconds
+  // since the start and the best cost so far (progress lines, gap-against-time benchmarks).
+  std::function<void(int generation, double seconds, double best)> on_epoch;
 };
 
 struct GaResult {
