@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -62,11 +63,96 @@ Tour exact_tour(const TourProblem& problem, std::vector<int> order) {
   return t;
 }
 
+// Evolves the islands in epochs with ring migration until a stopping rule fires, recording the
+// convergence (costs + offset) in result; returns the index of the island holding the best genome.
+int run_island_model(std::vector<std::unique_ptr<Island>>& islands, const GaSettings& settings, double offset,
+                     const std::function<double()>& elapsed, GaResult& result) {
+  const int n_islands = static_cast<int>(islands.size());
+  const double target = settings.target_cost;
+  const double target_tol = 1e-9 * std::max(1.0, std::abs(target));
+  std::atomic<bool> target_hit{false};
+  result.convergence.assign(static_cast<std::size_t>(n_islands), {});
+  for (int i = 0; i < n_islands; ++i) {
+    const double c = islands[static_cast<std::size_t>(i)]->best_cost() + offset;
+    result.convergence[static_cast<std::size_t>(i)].push_back(c);
+    if (c <= target + target_tol) target_hit = true;
+  }
+
+  double global_best = std::numeric_limits<double>::infinity();
+  int last_improvement = 0;
+  const double improve_tol = 1e-12 * std::max(1.0, std::abs(result.convergence[0][0]));
+  const auto account = [&](int from_generation) {
+    std::size_t longest = 0;
+    for (const auto& c : result.convergence) longest = std::max(longest, c.size());
+    for (std::size_t g = static_cast<std::size_t>(from_generation); g < longest; ++g) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& c : result.convergence) best = std::min(best, c[std::min(g, c.size() - 1)]);
+      if (best < global_best - improve_tol) {
+        global_best = best;
+        last_improvement = static_cast<int>(g);
+      }
+    }
+    return static_cast<int>(longest) - 1;
+  };
+  int generation = account(0);
+  if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
+  while (true) {
+    if (target_hit) {
+      result.stop_reason = "target";
+      break;
+    }
+    if (generation >= settings.generations) {
+      result.stop_reason = "generations";
+      break;
+    }
+    if (generation - last_improvement >= settings.stall_generations) {
+      result.stop_reason = "stall";
+      break;
+    }
+    if (elapsed() >= settings.time_limit) {
+      result.stop_reason = "time_limit";
+      break;
+    }
+    if (settings.stop && settings.stop->load(std::memory_order_relaxed)) {
+      result.stop_reason = "interrupted";
+      break;
+    }
+    const int epoch = std::min(settings.migration_interval, settings.generations - generation);
+    tbb::parallel_for(0, n_islands, [&](int i) {
+      Island& island = *islands[static_cast<std::size_t>(i)];
+      auto& history = result.convergence[static_cast<std::size_t>(i)];
+      // The time limit is also checked between generations: one epoch of a large instance can
+      // take far longer than the limit's resolution should be.
+      for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed) && elapsed() < settings.time_limit; ++g) {
+        island.evolve();
+        history.push_back(island.best_cost() + offset);
+        if (history.back() <= target + target_tol) target_hit = true;
+      }
+    });
+    generation = account(generation + 1);
+    if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
+    if (n_islands > 1 && settings.migrants > 0 && !target_hit) {
+      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_islands));
+      for (int i = 0; i < n_islands; ++i)
+        outgoing[static_cast<std::size_t>(i)] = islands[static_cast<std::size_t>(i)]->best_genomes(settings.migrants);
+      for (int i = 0; i < n_islands; ++i)
+        islands[static_cast<std::size_t>((i + 1) % n_islands)]->receive(outgoing[static_cast<std::size_t>(i)]);
+    }
+  }
+  result.generations = generation;
+
+  int best_island = 0;
+  for (int i = 1; i < n_islands; ++i)
+    if (islands[static_cast<std::size_t>(i)]->best_cost() < islands[static_cast<std::size_t>(best_island)]->best_cost())
+      best_island = i;
+  return best_island;
+}
+
 }  // namespace
 
 GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds) {
   const auto t0 = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const std::function<double()> elapsed = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   problem.validate();
   check_settings(settings);
   for (const Tour& s : seeds) check_cluster_order(problem, s.order);
@@ -107,86 +193,45 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   });
 
   // Costs inside the islands are in reduced units; the reported ones in the original's.
-  const double offset = reduction.offset;
-  const double target = settings.target_cost;
-  const double target_tol = 1e-9 * std::max(1.0, std::abs(target));
-  std::atomic<bool> target_hit{false};
-  result.convergence.assign(static_cast<std::size_t>(n_islands), {});
-  for (int i = 0; i < n_islands; ++i) {
-    const double c = islands[static_cast<std::size_t>(i)]->best_cost() + offset;
-    result.convergence[static_cast<std::size_t>(i)].push_back(c);
-    if (c <= target + target_tol) target_hit = true;
-  }
-
-  double global_best = std::numeric_limits<double>::infinity();
-  int last_improvement = 0;
-  const double improve_tol = 1e-12 * std::max(1.0, std::abs(result.convergence[0][0]));
-  const auto account = [&](int from_generation) {
-    std::size_t longest = 0;
-    for (const auto& c : result.convergence) longest = std::max(longest, c.size());
-    for (std::size_t g = static_cast<std::size_t>(from_generation); g < longest; ++g) {
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& c : result.convergence) best = std::min(best, c[std::min(g, c.size() - 1)]);
-      if (best < global_best - improve_tol) {
-        global_best = best;
-        last_improvement = static_cast<int>(g);
-      }
-    }
-    return static_cast<int>(longest) - 1;
-  };
-  int generation = account(0);
-  while (true) {
-    if (target_hit) {
-      result.stop_reason = "target";
-      break;
-    }
-    if (generation >= settings.generations) {
-      result.stop_reason = "generations";
-      break;
-    }
-    if (generation - last_improvement >= settings.stall_generations) {
-      result.stop_reason = "stall";
-      break;
-    }
-    if (elapsed() >= settings.time_limit) {
-      result.stop_reason = "time_limit";
-      break;
-    }
-    if (settings.stop && settings.stop->load(std::memory_order_relaxed)) {
-      result.stop_reason = "interrupted";
-      break;
-    }
-    const int epoch = std::min(settings.migration_interval, settings.generations - generation);
-    tbb::parallel_for(0, n_islands, [&](int i) {
-      Island& island = *islands[static_cast<std::size_t>(i)];
-      auto& history = result.convergence[static_cast<std::size_t>(i)];
-      for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed); ++g) {
-        island.evolve();
-        history.push_back(island.best_cost() + offset);
-        if (history.back() <= target + target_tol) target_hit = true;
-      }
-    });
-    generation = account(generation + 1);
-    if (n_islands > 1 && settings.migrants > 0 && !target_hit) {
-      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_islands));
-      for (int i = 0; i < n_islands; ++i)
-        outgoing[static_cast<std::size_t>(i)] = islands[static_cast<std::size_t>(i)]->best_genomes(settings.migrants);
-      for (int i = 0; i < n_islands; ++i)
-        islands[static_cast<std::size_t>((i + 1) % n_islands)]->receive(outgoing[static_cast<std::size_t>(i)]);
-    }
-  }
-  result.generations = generation;
-
-  int best_island = 0;
-  for (int i = 1; i < n_islands; ++i)
-    if (islands[static_cast<std::size_t>(i)]->best_cost() < islands[static_cast<std::size_t>(best_island)]->best_cost())
-      best_island = i;
+  const int best_island = run_island_model(islands, settings, reduction.offset, elapsed, result);
   result.best = exact_tour(problem, original_order(reduction, problem, islands[static_cast<std::size_t>(best_island)]->best_cycle()));
   // Never worse than a supplied seed: compare with each seed's exact decode.
   for (const Tour& s : seeds) {
     Tour t = exact_tour(problem, s.order);
     if (t.cost < result.best.cost) result.best = std::move(t);
   }
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace robotour
+
+namespace robotour {
+
+GaResult solve_symmetric_tsp(const SymmetricTsp& tsp, const GaSettings& settings, const std::vector<std::vector<int>>& seeds) {
+  const auto t0 = Clock::now();
+  const std::function<double()> elapsed = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  check_settings(settings);
+  if (tsp.doubled) throw std::invalid_argument("solve_symmetric_tsp: the doubled embedding needs solve_tour");
+  for (const auto& s : seeds) {
+    std::vector<char> seen(static_cast<std::size_t>(tsp.n), 0);
+    bool ok = static_cast<int>(s.size()) == tsp.n;
+    for (int c : s) ok = ok && c >= 0 && c < tsp.n && !seen[static_cast<std::size_t>(c)]++;
+    if (!ok) throw std::invalid_argument("solve_symmetric_tsp: a seed is not a permutation of the cities");
+  }
+  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(settings.islands));
+  tbb::parallel_for(0, settings.islands, [&](int i) {
+    const std::vector<std::vector<int>> none;
+    islands[static_cast<std::size_t>(i)] =
+        std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, i == 0 ? seeds : none);
+  });
+  GaResult result;
+  const int best_island = run_island_model(islands, settings, tsp.offset, elapsed, result);
+  Tour& best = result.best;
+  best.order = islands[static_cast<std::size_t>(best_island)]->best_cycle();
+  std::rotate(best.order.begin(), std::find(best.order.begin(), best.order.end(), 0), best.order.end());
+  best.nodes = best.order;
+  best.cost = tsp.tour_length(best.order) + tsp.offset;
   result.seconds = elapsed();
   return result;
 }
