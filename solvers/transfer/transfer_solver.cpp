@@ -1,6 +1,7 @@
 #include "solvers/transfer/transfer_solver.hpp"
 
 #include <chrono>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>

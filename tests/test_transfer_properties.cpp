@@ -1,0 +1,90 @@
+// Properties of the transfer solver that hold by construction and must stay so:
+//   - more effort is never worse: a larger `starts` or `max_iterations` never gives a slower
+//     verified time (the starts of a smaller setting are a prefix of a larger one's, and every
+//     start's result competes);
+//   - without friction T(a→b) = T(b→a), in the solver and in `robotour transfer`.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
+#include "tests/paper8_fixture.hpp"
+
+using namespace robotour;
+
+namespace {
+
+// Pairs of the paper8 task on its work plane (the plane is active on every one of them).
+std::vector<std::pair<Vec3, Vec3>> plane_pairs() {
+  const auto q = test_support::paper8_configurations();
+  return {{q[0], q[3]}, {q[3], q[0]}, {q[1], q[6]}, {q[2], q[4]}, {q[5], q[7]}, {q[7], q[1]}};
+}
+
+TransferResult solve_with(int starts, int max_iterations, const Vec3& qa, const Vec3& qb) {
+  TransferSettings s;
+  s.starts = starts;
+  s.max_iterations = max_iterations;
+  TransferSolver solver(make_elbow3(), {test_support::paper8_work_plane()}, s);
+  return solver.solve(qa, qb);
+}
+
+std::string run_command(const std::string& command) {
+  std::string out;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return out;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
+  return out;
+}
+
+double json_time(const std::string& json) {
+  const auto at = json.find("\"time\":");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(json.substr(at + 7));
+}
+
+}  // namespace
+
+TEST(TransferProperties, MoreStartsAreNeverSlower) {
+  const TransferSettings defaults;
+  for (const auto& [qa, qb] : plane_pairs()) {
+    double previous = solve_with(1, defaults.max_iterations, qa, qb).time;
+    for (int starts = 2; starts <= defaults.starts + 3; ++starts) {
+      const double t = solve_with(starts, defaults.max_iterations, qa, qb).time;
+      EXPECT_LE(t, previous) << starts << " starts";
+      previous = t;
+    }
+  }
+}
+
+TEST(TransferProperties, MoreIterationsAreNeverSlower) {
+  const TransferSettings defaults;
+  for (const auto& [qa, qb] : plane_pairs()) {
+    const double base = solve_with(defaults.starts, defaults.max_iterations, qa, qb).time;
+    for (int factor : {2, 4}) EXPECT_LE(solve_with(defaults.starts, factor * defaults.max_iterations, qa, qb).time, base);
+  }
+}
+
+TEST(TransferProperties, FrictionlessTransfersAreSymmetricInBothDirections) {
+  TransferSolver solver(make_elbow3(), {test_support::paper8_work_plane()}, TransferSettings{});
+  for (const auto& [qa, qb] : plane_pairs()) {
+    const TransferResult fwd = solver.solve(qa, qb), back = solver.solve(qb, qa);
+    ASSERT_TRUE(is_feasible(fwd.status)) << fwd.message;
+    EXPECT_NEAR(back.time / fwd.time, 1.0, 1e-9);
+    EXPECT_EQ(back.slopes, HermitePath::reversed_slopes(fwd.slopes));
+  }
+}
+
+// The case of the issue that reported 0.53060 s against 0.52456 s for the two directions.
+TEST(TransferProperties, CommandLineTransferIsSymmetric) {
+  const std::string bin = ROBOTOUR_BINARY;
+  const std::string a = "0.1,-0.4,0.9", b = "0.9,0.3,-0.2";
+  const double fwd = json_time(run_command(bin + " transfer --robot elbow3 --qa " + a + " --qb " + b + " --grid 100 --json"));
+  const double back = json_time(run_command(bin + " transfer --robot elbow3 --qa " + b + " --qb " + a + " --grid 100 --json"));
+  ASSERT_GT(fwd, 0.0);
+  EXPECT_NEAR(back / fwd, 1.0, 1e-9) << fwd << " vs " << back;
+}
