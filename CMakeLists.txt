@@ -29,6 +29,13 @@ find_package(nlohmann_json REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Cluster runs under mpirun / srun (engine/cluster.hpp, docs/mpi.md): on when an MPI is found.
+find_package(MPI COMPONENTS C QUIET)
+option(ROBOTOUR_MPI "Run under mpirun/srun across ranks (needs MPI, e.g. Debian's libopenmpi-dev)" ${MPI_C_FOUND})
+if(ROBOTOUR_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "ROBOTOUR_MPI is ON but no MPI was found: install libopenmpi-dev or pass -DROBOTOUR_MPI=OFF")
+endif()
+message(STATUS "robotour: MPI cluster runs ${ROBOTOUR_MPI}")
 
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/engine/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/robotour/version.hpp @ONLY)

@@ -1,10 +1,21 @@
 # The batch engine: pipeline stages, TBB scheduler, progress, signals, and the robotour CLI.
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# With MPI, engine/mpi/ implements engine/cluster.hpp; without, cluster_single.cpp (one rank).
+if(ROBOTOUR_MPI)
+  file(GLOB ENGINE_MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
+  list(REMOVE_ITEM ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cluster_single.cpp)
+  list(APPEND ENGINE_SOURCES ${ENGINE_MPI_SOURCES})
+endif()
 add_library(robotour_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(robotour_engine PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(robotour_engine PUBLIC robotour_io robotour_solvers spdlog::spdlog CLI11::CLI11 TBB::tbb)
 target_compile_definitions(robotour_engine PUBLIC ROBOTOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(ROBOTOUR_MPI)
+  target_link_libraries(robotour_engine PUBLIC MPI::MPI_C)
+  # The C API only: without these, mpi.h drags in the deprecated C++ bindings (and their library).
+  target_compile_definitions(robotour_engine PUBLIC ROBOTOUR_WITH_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
 
 add_executable(robotour main.cpp)
 target_link_libraries(robotour PRIVATE robotour_engine)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/cli.hpp"
+#include "engine/cluster.hpp"
 #include "engine/commands.hpp"
 #include "io/tsplib.hpp"
 #include "solvers/tour/ga/ga.hpp"
@@ -33,7 +34,7 @@ int run_tsp(const TspOptions& opt) {
   GaSettings settings;
   settings.seed = opt.seed;
   settings.time_limit = opt.time_limit;
-  const GaResult r = solve_tour(instance.problem, settings);
+  const GaResult r = solve_tour_on_cluster(instance.problem, settings, {}, opt.threads);
   std::vector<int> tour_ids;
   for (int v : r.best.nodes) tour_ids.push_back(v + 1);
   if (opt.json) {

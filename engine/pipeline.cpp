@@ -179,6 +179,7 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   options.cache = cache ? &*cache : nullptr;
   options.progress = overrides.progress;
   options.solve_missing = stage != Stage::sequence;
+  options.threads = plan.threads;
   MatrixOutcome matrix = solve_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, options);
   const MatrixStats& st = matrix.stats;
   if (matrix.interrupted) {
@@ -209,7 +210,7 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   run.seed = plan.ga.seed;
   run.stats = st;
   run.matrix = std::move(matrix.matrix);
-  run.tours = sequence_tours(points, configs, run.matrix, tour, plan.ga);
+  run.tours = sequence_tours(points, configs, run.matrix, tour, plan.ga, plan.threads);
   if (interrupt_requested())
     throw InterruptedError("interrupted during sequencing; no output was written. The transfer matrix is " +
                            std::string(cache ? "cached: rerun the same command to resume." : "not cached (--cache none)."));

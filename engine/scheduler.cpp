@@ -1,14 +1,11 @@
 #include "engine/scheduler.hpp"
 
 #include <spdlog/spdlog.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-
 #include <chrono>
-#include <memory>
 #include <optional>
 
-#include "engine/signals.hpp"
+#include "engine/cluster.hpp"
+#include "engine/pair_batch.hpp"
 #include "io/cache_key.hpp"
 #include "io/transfer_cache.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
@@ -79,34 +76,15 @@ MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<P
   if (!pending.empty())
     spdlog::info("transfer matrix: {} configurations, {} directed pairs, {} from cache, {} subproblems to solve{}", k,
                  out.stats.total, out.stats.from_cache, pending.size(), mirror ? " (each mirrored)" : "");
-  // One solver (and its workspaces) per worker thread, created on first use.
-  tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> solvers(
-      [&] { return std::make_unique<TransferSolver>(model, obstacles, settings); });
-  std::vector<TransferResult> batch_results;
-  std::vector<std::uint8_t> batch_done;
-  Progress progress("transfers", pending.size(), options.progress);
-  for (std::size_t begin = 0; begin < pending.size() && !out.interrupted; begin += options.batch_size) {
-    const std::size_t end = std::min(pending.size(), begin + options.batch_size);
-    batch_results.assign(end - begin, TransferResult{});
-    batch_done.assign(end - begin, 0);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      TransferSolver& solver = *solvers.local();
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        if (interrupt_requested()) return;  // leave the rest of the batch for the resumed run
-        const PairTask& t = pending[i];
-        batch_results[i - begin] = solver.solve(configs[t.a].q, configs[t.b].q);
-        batch_done[i - begin] = 1;
-        progress.advance();
-      }
-    });
+  std::vector<PairQuery> queries;
+  queries.reserve(pending.size());
+  for (const PairTask& t : pending) queries.push_back({configs[t.a].q, configs[t.b].q});
+  // The single writer: runs on the calling thread for every finished batch, whichever rank solved it.
+  const PairSink deliver = [&](const std::vector<std::size_t>& indices, const std::vector<TransferResult>& results) {
     std::vector<std::pair<CacheKey, TransferResult>> records;
-    for (std::size_t i = begin; i < end; ++i) {
-      if (!batch_done[i - begin]) {
-        out.interrupted = true;
-        continue;
-      }
-      const PairTask& t = pending[i];
-      const TransferResult& r = batch_results[i - begin];
+    for (std::size_t n = 0; n < indices.size(); ++n) {
+      const PairTask& t = pending[indices[n]];
+      const TransferResult& r = results[n];
       store(t.a, t.b, r, false);
       records.emplace_back(t.key, r);
       ++out.stats.solved;
@@ -118,8 +96,13 @@ MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<P
       }
     }
     if (options.cache && !records.empty()) options.cache->append_batch(records, context);
-    if (interrupt_requested()) out.interrupted = true;
-  }
+  };
+  Progress progress("transfers", pending.size(), options.progress);
+  const PairSolveOptions solve{options.batch_size, options.threads, &progress};
+  const bool complete = cluster_size() > 1
+                            ? solve_pairs_on_cluster(model, obstacles, settings, queries, solve, deliver)
+                            : solve_pairs_locally(model, obstacles, settings, queries, solve, deliver);
+  out.interrupted = !complete;
   progress.finish();
   std::size_t available = 0;
   for (int a = 0; a < k; ++a)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "engine/cluster.hpp"
 #include "engine/commands.hpp"
 #include "solvers/tour/baseline_tours.hpp"
 #include "solvers/tour/cluster_decoder.hpp"
@@ -56,7 +57,8 @@ MethodTour evaluate_tour(const std::string& method, const std::vector<int>& orde
 }
 
 SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
-                                 const TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga) {
+                                 const TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                 int threads) {
   const auto start = std::chrono::steady_clock::now();
   SequencingOutcome out;
   std::vector<Vec3> qs;
@@ -76,10 +78,10 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
   distance_problem.cost = euclidean_matrix(points);
   distance_problem.closed = tour.closed;
   distance_problem.start_cluster = tour.start_point;
-  const GaResult by_distance = solve_tour(distance_problem, ga);
+  const GaResult by_distance = solve_tour_on_cluster(distance_problem, ga, {}, threads);
   const Tour distance_tour = decode_nodes(angle_problem, by_distance.best.order);
   // Baseline 2: least total joint travel Σ|Δq| over configurations.
-  const GaResult by_angle = solve_tour(angle_problem, ga);
+  const GaResult by_angle = solve_tour_on_cluster(angle_problem, ga, {}, threads);
 
   std::vector<Tour> seeds;
   for (const Tour* t : {&distance_tour, &by_angle.best}) {
@@ -87,7 +89,7 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
     s.cost = tour_cost(time_problem, s.nodes);
     seeds.push_back(std::move(s));
   }
-  out.ga = solve_tour(time_problem, ga, seeds);
+  out.ga = solve_tour_on_cluster(time_problem, ga, seeds, threads);
   if (!std::isfinite(out.ga.best.cost))
     throw InfeasibleError("no tour with finite motion time exists: some task points cannot be connected "
                           "(see the infeasible pairs with `robotour inspect`)");

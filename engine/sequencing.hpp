@@ -30,9 +30,11 @@ struct SequencingOutcome {
   double seconds = 0;
 };
 
-// Throws InfeasibleError when no tour with finite time exists.
+// Throws InfeasibleError when no tour with finite time exists. Under mpirun the GA islands are
+// spread over the ranks, each using `threads` TBB threads (0 = all its cores).
 SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
-                                 const TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga);
+                                 const TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                 int threads = 0);
 
 // Times a fixed tour (order + configurations) on the matrix.
 MethodTour evaluate_tour(const std::string& method, const std::vector<int>& order, const std::vector<int>& configs,

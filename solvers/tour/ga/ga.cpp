@@ -93,8 +93,13 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   if (plain) tsp = make_symmetric_tsp(cluster_matrix(reduced), reduced.n_clusters(), {kNeighbours});
 
   const int n_islands = settings.islands;
-  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(n_islands));
-  tbb::parallel_for(0, n_islands, [&](int i) {
+  LocalIslandExchange in_process;
+  IslandExchange& exchange = settings.exchange ? *settings.exchange : in_process;
+  const std::vector<int> owned = exchange.owned_islands(n_islands);
+  const int n_owned = static_cast<int>(owned.size());
+  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(n_islands));  // owned ones only
+  tbb::parallel_for(0, n_owned, [&](int j) {
+    const int i = owned[static_cast<std::size_t>(j)];
     // Island 0 holds the seeds; the others start from random local optima.
     const std::vector<std::vector<int>> none;
     const auto& own = i == 0 ? seed_cycles : none;
@@ -105,6 +110,7 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
       islands[static_cast<std::size_t>(i)] =
           std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own);
   });
+  const auto island = [&](int j) -> Island& { return *islands[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])]; };
 
   // Costs inside the islands are in reduced units; the reported ones in the original's.
   const double offset = reduction.offset;
@@ -112,11 +118,32 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   const double target_tol = 1e-9 * std::max(1.0, std::abs(target));
   std::atomic<bool> target_hit{false};
   result.convergence.assign(static_cast<std::size_t>(n_islands), {});
-  for (int i = 0; i < n_islands; ++i) {
-    const double c = islands[static_cast<std::size_t>(i)]->best_cost() + offset;
-    result.convergence[static_cast<std::size_t>(i)].push_back(c);
+  // Meets the other processes' islands at an epoch boundary: hands over the owned islands'
+  // convergence entries from `from[j]` on, takes in everybody else's, and agrees on the votes.
+  const auto meet = [&](const std::vector<std::size_t>& from) {
+    EpochReport mine;
+    for (int j = 0; j < n_owned; ++j) {
+      const auto& h = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])];
+      mine.history.emplace_back(h.begin() + static_cast<std::ptrdiff_t>(from[static_cast<std::size_t>(j)]), h.end());
+      mine.best_costs.push_back(island(j).best_cost());
+    }
+    mine.votes = {target_hit.load(), elapsed() >= settings.time_limit,
+                  settings.stop != nullptr && settings.stop->load(std::memory_order_relaxed)};
+    EpochView view = exchange.gather(mine);
+    for (int i = 0; i < n_islands; ++i)
+      if (!std::binary_search(owned.begin(), owned.end(), i)) {
+        auto& h = result.convergence[static_cast<std::size_t>(i)];
+        h.insert(h.end(), view.history[static_cast<std::size_t>(i)].begin(), view.history[static_cast<std::size_t>(i)].end());
+      }
+    return view;
+  };
+  std::vector<std::size_t> history_from(static_cast<std::size_t>(n_owned), 0);
+  for (int j = 0; j < n_owned; ++j) {
+    const double c = island(j).best_cost() + offset;
+    result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].push_back(c);
     if (c <= target + target_tol) target_hit = true;
   }
+  EpochView view = meet(history_from);
 
   double global_best = std::numeric_limits<double>::infinity();
   int last_improvement = 0;
@@ -136,7 +163,7 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   };
   int generation = account(0);
   while (true) {
-    if (target_hit) {
+    if (view.votes.target_hit) {
       result.stop_reason = "target";
       break;
     }
@@ -148,40 +175,47 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
       result.stop_reason = "stall";
       break;
     }
-    if (elapsed() >= settings.time_limit) {
+    if (view.votes.time_up) {
       result.stop_reason = "time_limit";
       break;
     }
-    if (settings.stop && settings.stop->load(std::memory_order_relaxed)) {
+    if (view.votes.stop) {
       result.stop_reason = "interrupted";
       break;
     }
     const int epoch = std::min(settings.migration_interval, settings.generations - generation);
-    tbb::parallel_for(0, n_islands, [&](int i) {
-      Island& island = *islands[static_cast<std::size_t>(i)];
-      auto& history = result.convergence[static_cast<std::size_t>(i)];
+    for (int j = 0; j < n_owned; ++j)
+      history_from[static_cast<std::size_t>(j)] = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].size();
+    tbb::parallel_for(0, n_owned, [&](int j) {
+      auto& history = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])];
       for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed); ++g) {
-        island.evolve();
-        history.push_back(island.best_cost() + offset);
+        island(j).evolve();
+        history.push_back(island(j).best_cost() + offset);
         if (history.back() <= target + target_tol) target_hit = true;
       }
     });
+    view = meet(history_from);
     generation = account(generation + 1);
-    if (n_islands > 1 && settings.migrants > 0 && !target_hit) {
-      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_islands));
-      for (int i = 0; i < n_islands; ++i)
-        outgoing[static_cast<std::size_t>(i)] = islands[static_cast<std::size_t>(i)]->best_genomes(settings.migrants);
-      for (int i = 0; i < n_islands; ++i)
-        islands[static_cast<std::size_t>((i + 1) % n_islands)]->receive(outgoing[static_cast<std::size_t>(i)]);
+    if (n_islands > 1 && settings.migrants > 0 && !view.votes.target_hit) {
+      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_owned));
+      for (int j = 0; j < n_owned; ++j) outgoing[static_cast<std::size_t>(j)] = island(j).best_genomes(settings.migrants);
+      const std::vector<std::vector<Genome>> incoming = exchange.migrate(outgoing);
+      for (int j = 0; j < n_owned; ++j) island(j).receive(incoming[static_cast<std::size_t>(j)]);
     }
   }
   result.generations = generation;
 
+  // Migration may have changed the islands' bests since the last boundary: gather them once more.
+  for (int j = 0; j < n_owned; ++j)
+    history_from[static_cast<std::size_t>(j)] = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].size();
+  view = meet(history_from);
   int best_island = 0;
   for (int i = 1; i < n_islands; ++i)
-    if (islands[static_cast<std::size_t>(i)]->best_cost() < islands[static_cast<std::size_t>(best_island)]->best_cost())
-      best_island = i;
-  result.best = exact_tour(problem, original_order(reduction, problem, islands[static_cast<std::size_t>(best_island)]->best_cycle()));
+    if (view.best_costs[static_cast<std::size_t>(i)] < view.best_costs[static_cast<std::size_t>(best_island)]) best_island = i;
+  const bool own_best = std::binary_search(owned.begin(), owned.end(), best_island);
+  const std::vector<int> best_cycle =
+      exchange.share_cycle(best_island, own_best ? islands[static_cast<std::size_t>(best_island)]->best_cycle() : std::vector<int>{});
+  result.best = exact_tour(problem, original_order(reduction, problem, best_cycle));
   // Never worse than a supplied seed: compare with each seed's exact decode.
   for (const Tour& s : seeds) {
     Tour t = exact_tour(problem, s.order);

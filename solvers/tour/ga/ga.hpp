@@ -4,7 +4,8 @@
 //    tbb::global_control) in epochs of `migration_interval` generations; between epochs the best
 //    `migrants` of island i replace the worst of island i+1 (ring). Each island has its own RNG
 //    seeded from (seed, island), so a run stopped by generations or stall is bit-identical for any
-//    thread count. The time limit and the target are checked at epoch boundaries and inside an
+//    thread count, and for any spread of the islands over processes (GaSettings::exchange). The
+//    time limit and the target are checked at epoch boundaries and inside an
 //    epoch respectively, so runs they stop depend on timing.
 //  - Plain TSP (one node per cluster): edge assembly crossover (EAX) on the symmetric working
 //    problem (asymmetric matrices through the 2n-node embedding), population made of 2-opt +
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "solvers/tour/cluster_decoder.hpp"
+#include "solvers/tour/ga/ga_migration.hpp"
 #include "solvers/tour/tour_problem.hpp"
 
 namespace robotour {
@@ -42,6 +44,9 @@ struct GaSettings {
   double target_cost = -std::numeric_limits<double>::infinity();
   // Set by the caller (e.g. on SIGINT) to stop at the next epoch boundary: stop_reason "interrupted".
   const std::atomic<bool>* stop = nullptr;
+  // Which islands this process evolves and how they meet other processes' at epoch boundaries
+  // (engine/mpi/ spreads them over MPI ranks); nullptr: all islands here.
+  IslandExchange* exchange = nullptr;
 };
 
 struct GaResult {
