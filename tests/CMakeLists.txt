@@ -13,6 +13,9 @@ foreach(src ${TEST_SOURCES})
 endforeach()
 # Scripted end-to-end tests (shell) registered here as plain ctest cases.
 file(GLOB SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/script_*.sh)
+if(NOT ROBOTOUR_MPI)  # cluster runs under mpirun need the MPI build
+  list(REMOVE_ITEM SCRIPT_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/script_mpi.sh)
+endif()
 foreach(script ${SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:robotour> ${PROJECT_SOURCE_DIR})

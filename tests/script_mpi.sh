@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# Cluster runs under Open MPI's mpirun (docs/mpi.md), end to end through the CLI:
+#  1. `run` on 1 (no mpirun), 2 and 3 ranks: identical summary.json (timing aside) and an
+#     identical results.h5 matrix; the GA runs (20 clusters, 5 islands spread over the ranks);
+#  2. kill -9 of a worker rank mid-matrix: mpirun exits non-zero with a message naming the dead
+#     rank, the batches rank 0 received are cached, and a rerun without MPI gives the reference;
+#  3. SIGUSR1 to mpirun (what it forwards to every rank) stops with exit 4 and a rerun of the same
+#     command resumes to the reference;
+#  4. `tsp` on 2 ranks matches its 1-rank result.
+# Invoked by ctest as: bash script_mpi.sh <robotour-binary> <source-dir>
+set -euo pipefail
+bin="$1"; src="$2"
+py=/usr/bin/python3
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+# CI runs as root; --oversubscribe: more ranks than the machine's cores; no binding, so that
+# oversubscribed ranks are not pinned to one core.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mpi=(mpirun --oversubscribe --bind-to none)
+# No report rendering (matplotlib takes longer than the runs): this test reads summary.json and results.h5.
+export ROBOTOUR_SCRIPTS_DIR="$tmp/no-report-scripts"
+job="$tmp/job.yaml"
+# 20 points (380 directed pairs, 190 mirrored subproblems): enough clusters for the GA (Held-Karp
+# takes <= 12), few enough for about a second of matrix per run on one thread a rank.
+"$py" - "$src/jobs/points/task50.csv" "$job" <<'PY'
+import sys
+rows = open(sys.argv[1]).read().split("\n")
+pts = [r for r in rows[1:] if r.strip()][:20]
+open(sys.argv[2], "w").write(
+  "name: mpi\nrobot: {model: elbow3}\ntask:\n  points: [" + ", ".join("[" + p + "]" for p in pts) + "]\n"
+  "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
+  "sequence: {generations: 150, stall_generations: 60, migration_interval: 10, islands: 5}\n")
+PY
+common=(--threads 1 --progress never --log-level error)
+
+"$bin" run "$job" --out "$tmp/r1" --cache "$tmp/c1.h5" "${common[@]}" > "$tmp/r1.log"
+"${mpi[@]}" -n 2 "$bin" run "$job" --out "$tmp/r2" --cache "$tmp/c2.h5" "${common[@]}" > "$tmp/r2.log"
+"${mpi[@]}" -n 3 "$bin" run "$job" --out "$tmp/r3" --cache "$tmp/c3.h5" "${common[@]}" > "$tmp/r3.log"
+
+# Same summaries (timing aside) and the same matrix, field by field (solve_seconds is wall time).
+compare() {
+  "$py" - "$@" <<'PY'
+import re, sys, h5py, numpy as np
+ref, *others = sys.argv[1:]
+def summary(d):  # the file's bytes with the timing block blanked
+    text = open(f"{d}/summary.json").read()
+    blanked, n = re.subn(r'"timing": \{[^}]*\}', '"timing": {}', text)
+    assert n == 1, f"{d}/summary.json: no timing block"
+    return blanked
+def matrix(d):
+    with h5py.File(f"{d}/results.h5", "r") as f:
+        g = f["matrix"]
+        return {k: g[k][()] for k in g if k != "solve_seconds"}
+s0, m0 = summary(ref), matrix(ref)
+for d in others:
+    assert summary(d) == s0, f"{d}/summary.json differs from {ref}"
+    m = matrix(d)
+    assert m.keys() == m0.keys(), (m.keys(), m0.keys())
+    for k in m0:
+        a, b = m0[k], m[k]
+        same = np.array_equal(a, b, equal_nan=True) if a.dtype.kind == "f" else np.array_equal(a, b)
+        assert same, f"{d}/results.h5 matrix/{k} differs from {ref}"
+print("identical:", ref, "and", " ".join(others))
+PY
+}
+compare "$tmp/r1" "$tmp/r2" "$tmp/r3"
+"$py" - "$tmp/r1/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["stop_reason"] in ("stall", "generations"), f"the GA did not run ({s['stop_reason']}): the island spread is untested"
+PY
+
+# kill -9 of rank 1 once rank 0 has written two batches.
+"${mpi[@]}" -n 3 "$bin" matrix "$job" --cache "$tmp/k.h5" "${common[@]}" > "$tmp/k.log" 2>&1 &
+launcher=$!
+n=0
+for _ in $(seq 1 3000); do
+  n=$(ls "$tmp" | grep -c '^k\.h5\.seg-' || true)
+  [ "$n" -ge 2 ] && break
+  kill -0 "$launcher" 2>/dev/null || break
+  sleep 0.01
+done
+victim=""
+for p in $(pgrep -P "$launcher" || true); do
+  tr '\0' '\n' < "/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && victim=$p
+done
+[ -n "$victim" ] && [ "$n" -ge 2 ] || { echo "no worker to kill mid-matrix (segments: $n)"; cat "$tmp/k.log"; exit 1; }
+kill -9 "$victim"
+set +e; wait "$launcher"; rc=$?; set -e
+[ "$rc" -ne 0 ] || { echo "mpirun exited 0 after a rank was killed"; cat "$tmp/k.log"; exit 1; }
+grep -qi "rank 1" "$tmp/k.log" && grep -qi "signal 9\|killed" "$tmp/k.log" ||
+  { echo "no clear message about the killed rank:"; cat "$tmp/k.log"; exit 1; }
+"$bin" inspect "$tmp/k.h5" > /dev/null || { echo "cache unreadable after a rank was killed"; exit 1; }
+"$bin" run "$job" --out "$tmp/k" --cache "$tmp/k.h5" "${common[@]}" > "$tmp/k2.log"
+"$py" - "$tmp/k/summary.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))["pairs"]
+assert 0 < p["from_cache"] < p["total"], f"the kill did not land mid-matrix, or nothing was kept: {p}"
+print(f"kill -9 of rank 1: mpirun failed, {p['from_cache']} pairs survived in the cache, {p['solved']} solved on the rerun")
+PY
+strip_pairs() { "$py" -c "
+import json, sys
+for f in sys.argv[1:]:
+    s = json.load(open(f)); [s.pop(k) for k in ('timing', 'pairs')]
+    json.dump(s, open(f + '.cmp', 'w'), sort_keys=True)" "$@"; }
+strip_pairs "$tmp/r1/summary.json" "$tmp/k/summary.json"
+cmp -s "$tmp/r1/summary.json.cmp" "$tmp/k/summary.json.cmp" || { echo "the rerun after the kill differs from the reference"; exit 1; }
+
+# SIGUSR1 to mpirun: exit 4, resumable; the same command then completes to the reference.
+"${mpi[@]}" -n 2 "$bin" run "$job" --out "$tmp/u" --cache "$tmp/u.h5" "${common[@]}" > "$tmp/u.log" 2>&1 &
+launcher=$!
+for _ in $(seq 1 3000); do
+  [ "$(ls "$tmp" | grep -c '^u\.h5\.seg-' || true)" -ge 1 ] && break
+  sleep 0.01
+done
+kill -USR1 "$launcher"
+set +e; wait "$launcher"; rc=$?; set -e
+[ "$rc" -eq 4 ] || { echo "SIGUSR1 to mpirun gave exit code $rc"; cat "$tmp/u.log"; exit 1; }
+grep -q "Rerun the same command to resume" "$tmp/u.log" || { cat "$tmp/u.log"; exit 1; }
+[ ! -e "$tmp/u" ] || { echo "an interrupted run left an output directory"; exit 1; }
+"${mpi[@]}" -n 2 "$bin" run "$job" --out "$tmp/u" --cache "$tmp/u.h5" "${common[@]}" > "$tmp/u2.log"
+strip_pairs "$tmp/u/summary.json"
+cmp -s "$tmp/r1/summary.json.cmp" "$tmp/u/summary.json.cmp" || { echo "the resumed MPI run differs from the reference"; exit 1; }
+echo "SIGUSR1 to mpirun: exit 4, resumed to the reference"
+
+# tsp: 2 ranks = 1 rank (random 60-city Euclidean instance, 4 islands over 2 ranks).
+"$py" - "$tmp/r60.tsp" <<'PY'
+import random, sys
+rng = random.Random(12)
+with open(sys.argv[1], "w") as f:
+    f.write("NAME: r60\nTYPE: TSP\nDIMENSION: 60\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n")
+    for i in range(60):
+        f.write(f"{i + 1} {rng.randint(0, 1000)} {rng.randint(0, 1000)}\n")
+    f.write("EOF\n")
+PY
+"$bin" tsp "$tmp/r60.tsp" --seed 5 --threads 1 --json > "$tmp/t1.json"
+"${mpi[@]}" -n 2 "$bin" tsp "$tmp/r60.tsp" --seed 5 --threads 1 --json > "$tmp/t2.json"
+"$py" - "$tmp/t1.json" "$tmp/t2.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+for k in ("seconds",):
+    a.pop(k); b.pop(k)
+assert a == b, f"tsp on 2 ranks differs from 1 rank:\n{a}\n{b}"
+assert a["stop_reason"] in ("stall", "generations"), a["stop_reason"]
+print(f"tsp: 2 ranks = 1 rank (length {a['length']}, {a['generations']} generations)")
+PY
+echo "mpi ok"
