@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libxxhash-dev
   liburdfdom-dev liborocos-kdl-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-h5py python3-numpy
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -156,7 +156,10 @@ bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObst
       flush_local();
       std::size_t in_flight = 0;
       for (const WorkerState& w : workers) in_flight += w.held.size();
-      spdlog::info("interrupt: no new batches; waiting for the {} batches other ranks are solving", in_flight);
+      // Under mpirun a signal here usually means the whole job is being stopped (Ctrl-C, SIGTERM
+      // or a dead rank: mpirun then kills every rank a second later), so say now what is kept.
+      spdlog::warn("interrupted: {} of {} subproblems solved and stored (rerun the same command to resume); no new "
+                   "batches, waiting for the {} that other ranks hold", delivered, n, in_flight);
     }
     if (!interrupted && next < n) {
       const std::size_t first = next, last = std::min(n, next + chunk);
