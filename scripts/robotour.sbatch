@@ -20,9 +20,10 @@ ranks="${SLURM_NTASKS:-${ROBOTOUR_RANKS:-2}}"
 threads="${SLURM_CPUS_PER_TASK:-1}"
 robotour="${ROBOTOUR:-$(dirname "$0")/../build/robotour}"
 
-# Inside an allocation mpirun takes the nodes from Slurm; --bind-to none leaves each rank's TBB
-# pool free to use every core of its node.
-mpirun -n "$ranks" --map-by ppr:1:node --bind-to none "$robotour" run "$job" --threads "$threads" --progress never "$@" &
+# Inside an allocation mpirun takes the nodes from Slurm and places one rank per node; outside,
+# all ranks share this machine. --bind-to none leaves each rank's TBB pool free to use its cores.
+if [ -n "${SLURM_JOB_ID:-}" ]; then placement=(--map-by ppr:1:node); else placement=(--oversubscribe); fi
+mpirun -n "$ranks" "${placement[@]}" --bind-to none "$robotour" run "$job" --threads "$threads" --progress never "$@" &
 launcher=$!
 # On SIGINT/SIGTERM mpirun kills every rank itself and exits 1; on SIGUSR1 it forwards the signal,
 # robotour finishes its batches and exits 4. So turn this script's signals into SIGUSR1
