@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <deque>
 #include <optional>
 
@@ -24,6 +25,11 @@ namespace {
 // Rank 0 solves this many pairs per thread between two looks at its messages: long enough to
 // keep its threads busy, short next to a worker's batch so no worker runs dry.
 constexpr std::size_t kLocalChunkPerThread = 4;
+// Near the end batches shrink (guided self-scheduling) so that no rank is left idle while another
+// still holds up to kPrefetch full batches: a batch is at most the remaining work over this many
+// batches per rank, and at least kMinBatch pairs (each received batch costs rank 0 one fsync).
+constexpr std::size_t kTailBatchesPerRank = mpi::kPrefetch + 1;
+constexpr std::size_t kMinBatch = 4;
 
 struct Span {
   std::uint64_t first = 0, last = 0;
@@ -86,7 +92,8 @@ bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObst
   const auto reply = [&](int w) {
     Span s{next, next};
     if (!interrupted && next < n) {
-      s.last = std::min(n, next + options.batch_size);
+      const std::size_t guided = (n - next) / (kTailBatchesPerRank * static_cast<std::size_t>(ranks));
+      s.last = std::min(n, next + std::clamp(guided, kMinBatch, std::max(kMinBatch, options.batch_size)));
       next = s.last;
       workers[static_cast<std::size_t>(w)].held.push_back(s);
     }
