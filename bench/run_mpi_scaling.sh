@@ -37,9 +37,11 @@ for r in range(1, reps + 1):
     ratios.append(walls["mpi"][-1] / walls["local"][-1])
 print(f"\nMPI overhead (wall, 2 ranks × 1 thread vs 1 rank × 2 threads, per repetition): "
       + ", ".join(f"{100 * (x - 1):+.1f} %" for x in ratios) + f"; median {100 * (statistics.median(ratios) - 1):+.1f} %")
-m = re.search(r"over 2 ranks: (\d+) pairs, (\d+) messages, (\d+) bytes", open(f"{d}/mpi.1.log").read())
-pairs, msgs, nbytes = map(int, m.groups())
-print(f"messages: {msgs} for {pairs} subproblems ({msgs / pairs:.4f} per subproblem), {nbytes} bytes ({nbytes / pairs:.1f} per subproblem)")
+m = re.search(r"over 2 ranks: (\d+) subproblems, (\d+) solved by other ranks; (\d+) messages, (\d+) bytes",
+              open(f"{d}/mpi.1.log").read())
+pairs, remote, msgs, nbytes = map(int, m.groups())
+print(f"messages: {msgs} for {remote} of {pairs} subproblems solved on rank 1 ({msgs / remote:.4f} per subproblem sent "
+      f"out), {nbytes} bytes ({nbytes / remote:.1f} per subproblem sent out, both directions)")
 a, b = (json.load(open(f"{d}/{k}.1/summary.json")) for k in ("local", "mpi"))
 for s in (a, b):
     s.pop("timing"); s.pop("threads")

@@ -87,6 +87,7 @@ bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObst
   std::vector<WorkerState> workers(static_cast<std::size_t>(ranks));
   mpi::PendingSends sends;
   std::size_t messages = 0, bytes = 0;  // both directions, for the log line
+  std::size_t remote = 0;               // pairs solved by other ranks
   bool interrupted = false;
 
   const auto reply = [&](int w) {
@@ -118,6 +119,7 @@ bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObst
       }
     if (!indices.empty()) sink(indices, results);
     delivered += indices.size();
+    remote += indices.size();
     if (options.progress) options.progress->advance(indices.size());
   };
 
@@ -191,9 +193,10 @@ bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObst
     else backoff.pause();
   }
   sends.finish();
-  spdlog::info("transfer matrix over {} ranks: {} pairs, {} messages, {} bytes ({:.3f} messages and {:.1f} bytes per pair)",
-               ranks, delivered, messages, bytes, delivered ? double(messages) / delivered : 0.0,
-               delivered ? double(bytes) / delivered : 0.0);
+  spdlog::info("transfer matrix over {} ranks: {} subproblems, {} solved by other ranks; {} messages, {} bytes ({:.4f} "
+               "messages and {:.1f} bytes per subproblem sent out)",
+               ranks, delivered, remote, messages, bytes, remote ? double(messages) / remote : 0.0,
+               remote ? double(bytes) / remote : 0.0);
   return !interrupted && delivered == n;
 }
 
