@@ -4,8 +4,8 @@
 #     identical results.h5 matrix; the GA runs (20 clusters, 5 islands spread over the ranks);
 #  2. kill -9 of a worker rank mid-matrix: mpirun exits non-zero with a message naming the dead
 #     rank, the batches rank 0 received are cached, and a rerun without MPI gives the reference;
-#  3. SIGUSR1 to mpirun (what it forwards to every rank) stops with exit 4 and a rerun of the same
-#     command resumes to the reference;
+#  3. SIGTERM to scripts/robotour.sbatch, i.e. SIGUSR1 to mpirun (which it forwards to every rank),
+#     stops with exit 4 and a rerun of the same command resumes to the reference;
 #  4. `tsp` on 2 ranks matches its 1-rank result.
 # Invoked by ctest as: bash script_mpi.sh <robotour-binary> <source-dir>
 set -euo pipefail
@@ -105,22 +105,26 @@ for f in sys.argv[1:]:
 strip_pairs "$tmp/r1/summary.json" "$tmp/k/summary.json"
 cmp -s "$tmp/r1/summary.json.cmp" "$tmp/k/summary.json.cmp" || { echo "the rerun after the kill differs from the reference"; exit 1; }
 
-# SIGUSR1 to mpirun: exit 4, resumable; the same command then completes to the reference.
-"${mpi[@]}" -n 2 "$bin" run "$job" --out "$tmp/u" --cache "$tmp/u.h5" "${common[@]}" > "$tmp/u.log" 2>&1 &
+# SIGTERM to scripts/robotour.sbatch (outside Slurm: 2 ranks here), which turns it into SIGUSR1
+# for mpirun (mpirun forwards SIGUSR1 to every rank, whereas it kills them on SIGTERM): exit 4,
+# resumable; the same command then completes to the reference.
+sbatch_run=(env ROBOTOUR="$bin" ROBOTOUR_RANKS=2 bash "$src/scripts/robotour.sbatch" "$job" --out "$tmp/u" --cache "$tmp/u.h5"
+            --log-level error)
+"${sbatch_run[@]}" > "$tmp/u.log" 2>&1 &
 launcher=$!
 for _ in $(seq 1 3000); do
   [ "$(ls "$tmp" | grep -c '^u\.h5\.seg-' || true)" -ge 1 ] && break
   sleep 0.01
 done
-kill -USR1 "$launcher"
+kill -TERM "$launcher"
 set +e; wait "$launcher"; rc=$?; set -e
-[ "$rc" -eq 4 ] || { echo "SIGUSR1 to mpirun gave exit code $rc"; cat "$tmp/u.log"; exit 1; }
+[ "$rc" -eq 4 ] || { echo "SIGTERM to the sbatch script gave exit code $rc"; cat "$tmp/u.log"; exit 1; }
 grep -q "Rerun the same command to resume" "$tmp/u.log" || { cat "$tmp/u.log"; exit 1; }
 [ ! -e "$tmp/u" ] || { echo "an interrupted run left an output directory"; exit 1; }
-"${mpi[@]}" -n 2 "$bin" run "$job" --out "$tmp/u" --cache "$tmp/u.h5" "${common[@]}" > "$tmp/u2.log"
+"${sbatch_run[@]}" > "$tmp/u2.log" 2>&1
 strip_pairs "$tmp/u/summary.json"
 cmp -s "$tmp/r1/summary.json.cmp" "$tmp/u/summary.json.cmp" || { echo "the resumed MPI run differs from the reference"; exit 1; }
-echo "SIGUSR1 to mpirun: exit 4, resumed to the reference"
+echo "SIGTERM to the sbatch script (SIGUSR1 to mpirun): exit 4, resumed to the reference"
 
 # tsp: 2 ranks = 1 rank (random 60-city Euclidean instance, 4 islands over 2 ranks).
 "$py" - "$tmp/r60.tsp" <<'PY'
