@@ -16,6 +16,7 @@
 #include <string>
 
 #include "engine/cli.hpp"
+#include "engine/cluster.hpp"
 #include "engine/commands.hpp"
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"
@@ -100,7 +101,7 @@ int run_tsp(const TspOptions& opt) {
     r = solve_symmetric_tsp(tsp, settings);
   } else {
     build_planar_matrix(instance);
-    r = solve_tour(instance.problem, settings);
+    r = solve_tour_on_cluster(instance.problem, settings, {}, opt.threads);
   }
   std::vector<int> tour_ids;
   for (int v : r.best.nodes) tour_ids.push_back(v + 1);

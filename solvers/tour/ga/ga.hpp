@@ -4,8 +4,9 @@
 //    tbb::global_control) in epochs of `migration_interval` generations; between epochs the best
 //    `migrants` of island i replace the worst of island i+1 (ring). Each island has its own RNG
 //    seeded from (seed, island), so a run stopped by generations or stall is bit-identical for any
-//    thread count. The time limit and the target are checked between generations (and the time
-//    limit at epoch boundaries), so runs they stop depend on timing.
+//    thread count, and for any spread of the islands over processes (GaSettings::exchange). The
+//    time limit and the target are checked between generations (and the time limit at epoch
+//    boundaries), so runs they stop depend on timing.
 //  - Plain TSP (one node per cluster): edge assembly crossover (EAX) on the symmetric working
 //    problem (asymmetric matrices through the 2n-node embedding), population made of 2-opt +
 //    Or-opt local optima; a converged island keeps its best and restarts from fresh local optima.
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "solvers/tour/cluster_decoder.hpp"
+#include "solvers/tour/ga/ga_migration.hpp"
 #include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 #include "solvers/tour/tour_problem.hpp"
 
@@ -47,6 +49,9 @@ struct GaSettings {
   // Called after the initial populations and after every epoch with the generation, the seconds
   // since the start and the best cost so far (progress lines, gap-against-time benchmarks).
   std::function<void(int generation, double seconds, double best)> on_epoch;
+  // Which islands this process evolves and how they meet other processes' at epoch boundaries
+  // (engine/mpi/ spreads them over MPI ranks); nullptr: all islands here.
+  IslandExchange* exchange = nullptr;
 };
 
 struct GaResult {
