@@ -54,7 +54,9 @@ transfer:                          # the point-to-point minimum-time transfers
   tolerance: 1.0e-6                # optimiser tolerance, relative on T (> 0)
   max_iterations: 100              # optimiser iterations per start (>= 1); pattern: 12 evaluations each
   optimizer: pattern               # outer optimiser over the end slopes: pattern (derivative-free
-                                   # pattern search, fast) or ipopt (interior point, ~50x slower reference)
+                                   # pattern search, fast), ipopt (interior point, the most accurate,
+                                   # ~50x slower), slsqp or cobyla (NLopt, the plane as sampled
+                                   # constraints), or pattern+slsqp (pattern search, then SLSQP)
 
 sequence:                          # the island-model genetic algorithm
   islands: 4                       # islands evolved in parallel (>= 1)
