@@ -52,7 +52,7 @@ transfer:                          # the point-to-point minimum-time transfers
   starts: 3                        # optimiser starts, the straight line first (>= 1)
   check_factor: 10                 # verification grid = check_factor × grid (>= 1)
   tolerance: 1.0e-6                # optimiser tolerance, relative on T (> 0)
-  max_iterations: 100              # optimiser iterations per start (>= 1); pattern: 12 evaluations each
+  max_iterations: 200              # optimiser iterations per start (>= 1); pattern: 12 evaluations each
   optimizer: pattern               # outer optimiser over the end slopes: pattern (derivative-free
                                    # pattern search, fast), ipopt (interior point, the most accurate,
                                    # ~50x slower), slsqp or cobyla (NLopt, the plane as sampled

@@ -135,7 +135,7 @@ TEST(JobFile, DefaultsMatchDesign) {
   EXPECT_EQ(d.transfer.starts, 3);
   EXPECT_EQ(d.transfer.check_factor, 10);
   EXPECT_EQ(d.transfer.tolerance, 1e-6);
-  EXPECT_EQ(d.transfer.max_iterations, 100);
+  EXPECT_EQ(d.transfer.max_iterations, 200);
   EXPECT_EQ(d.task.plane_tolerance, 1e-5);
   EXPECT_EQ(d.sequence.islands, 4);
   EXPECT_EQ(d.sequence.population, 64);
@@ -266,7 +266,7 @@ TEST(JobFile, DescribeRoundTrips) {
   const std::string d = describe_job(parse_job_file(dir.write(kMinimal)));
   for (const char* key :
        {"grid: 50", "optimize_path: true", "starts: 3", "check_factor: 10", "tolerance: 1e-06",
-        "max_iterations: 100", "optimizer: pattern", "islands: 4", "population: 64", "generations: 2000", "stall_generations: 300",
+        "max_iterations: 200", "optimizer: pattern", "islands: 4", "population: 64", "generations: 2000", "stall_generations: 300",
         "migration_interval: 50", "migrants: 2", "time_limit: 60", "seed: 1", "trajectory_rate: 500",
         "tour: closed", "ik: front_up", "3 points", "plane_tolerance: 1e-05"})
     EXPECT_NE(d.find(key), std::string::npos) << key << "\n" << d;
@@ -383,7 +383,7 @@ TEST(JobFile, ObstacleTransferSequenceOutputErrors) {
   expect_error(kMinimal + "transfer: {check_factor: 0}\n", "transfer.check_factor", ">= 1");
   expect_error(kMinimal + "transfer: {tolerance: 0}\n", "transfer.tolerance", "> 0");
   expect_error(kMinimal + "transfer: {max_iterations: -5}\n", "transfer.max_iterations", ">= 1");
-  expect_error(kMinimal + "transfer: {optimizer: newton}\n", "transfer.optimizer", "pattern or ipopt");
+  expect_error(kMinimal + "transfer: {optimizer: newton}\n", "transfer.optimizer", "cobyla or pattern+slsqp");
   expect_error(kMinimal + "transfer: {optimizer: [pattern]}\n", "transfer.optimizer", "expected a string");
   expect_error(kMinimal + "sequence: {islands: 0}\n", "sequence.islands", ">= 1");
   expect_error(kMinimal + "sequence: {population: 1}\n", "sequence.population", ">= 2");

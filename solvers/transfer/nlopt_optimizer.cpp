@@ -19,9 +19,6 @@ constexpr double kDifferenceStep = 1e-6;
 constexpr double kNoTimeLaw = 10.0;
 // COBYLA's first trust region, in scaled units.
 constexpr double kInitialStep = 0.1;
-// Exact-penalty weight for algorithms without constraints, per metre or radian of violation in
-// units of the start time: large against the slope of T.
-constexpr double kPenalty = 100.0;
 
 struct Problem {
   SlopeEvaluator& f;
@@ -34,7 +31,6 @@ struct Problem {
   Slopes best_u{};
   double best = std::numeric_limits<double>::infinity();
   int evaluations = 0;
-  bool penalised = false;  // geometry as an exact penalty (algorithms without constraints)
 
   Slopes unscale(const double* y) const {
     Slopes u;
@@ -51,9 +47,7 @@ struct Problem {
       best = t;
       best_u = u;
     }
-    double value = std::isfinite(t) ? t / scale : kNoTimeLaw;
-    if (penalised) value += kPenalty * std::max(0.0, f.violation(u));
-    return value;
+    return std::isfinite(t) ? t / scale : kNoTimeLaw;
   }
 };
 
@@ -113,8 +107,7 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   opt.set_lower_bounds(std::vector<double>(6, -1.0));
   opt.set_upper_bounds(std::vector<double>(6, 1.0));
   opt.set_min_objective(objective, &p);
-  p.penalised = algorithm_ == nlopt::LN_BOBYQA;
-  if (!p.index.empty() && !p.penalised)
+  if (!p.index.empty())
     opt.add_inequality_mconstraint(constraints, &p, std::vector<double>(p.index.size(), PathGeometry::kTolerance));
   opt.set_ftol_rel(limits.tolerance);
   opt.set_maxeval(limits.max_iterations * 7);

@@ -28,10 +28,6 @@ std::unique_ptr<PathShapeOptimizer> make_path_optimizer(PathOptimizer kind) {
     case PathOptimizer::ipopt: return std::make_unique<IpoptPathOptimizer>();
     case PathOptimizer::slsqp: return std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP);
     case PathOptimizer::cobyla: return std::make_unique<NloptPathOptimizer>(nlopt::LN_COBYLA);
-    case PathOptimizer::bobyqa: return std::make_unique<NloptPathOptimizer>(nlopt::LN_BOBYQA);
-    case PathOptimizer::pattern_ipopt:
-      return std::make_unique<ChainedPathOptimizer>(std::make_unique<PatternPathOptimizer>(),
-                                                    std::make_unique<IpoptPathOptimizer>());
     case PathOptimizer::pattern_slsqp:
       return std::make_unique<ChainedPathOptimizer>(std::make_unique<PatternPathOptimizer>(),
                                                     std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP));

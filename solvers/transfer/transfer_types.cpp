@@ -29,14 +29,12 @@ const char* to_string(PathOptimizer o) {
     case PathOptimizer::slsqp: return "slsqp";
     case PathOptimizer::cobyla: return "cobyla";
     case PathOptimizer::pattern_slsqp: return "pattern+slsqp";
-    case PathOptimizer::bobyqa: return "bobyqa";
-    case PathOptimizer::pattern_ipopt: return "pattern+ipopt";
   }
   return "unknown";
 }
 
 PathOptimizer path_optimizer_from_string(const std::string& s) {
-  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::cobyla, PathOptimizer::pattern_slsqp, PathOptimizer::bobyqa, PathOptimizer::pattern_ipopt})
+  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::cobyla, PathOptimizer::pattern_slsqp})
     if (s == to_string(o)) return o;
   throw std::invalid_argument("unknown path optimizer '" + s + "' (expected pattern, ipopt, slsqp, cobyla or pattern+slsqp)");
 }

@@ -23,7 +23,7 @@ struct PlaneObstacle {
 // The outer optimiser over the six Hermite end slopes (DESIGN §2, issue 3). `pattern` is the
 // derivative-free pattern search (solvers/transfer/pattern_search.hpp), the default because it is ~50×
 // faster at nearly the same gain (bench/RESULTS.md); `ipopt` is the interior-point reference.
-enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, bobyqa, pattern_ipopt };
+enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp };
 const char* to_string(PathOptimizer o);
 // Throws std::invalid_argument for an unknown name.
 PathOptimizer path_optimizer_from_string(const std::string& s);
@@ -34,7 +34,7 @@ struct TransferSettings {
   int starts = 3;              // optimiser starts (the straight line is always the first)
   int check_factor = 10;       // verification grid = check_factor × grid
   double tolerance = 1e-6;     // relative, on T
-  int max_iterations = 100;    // per optimiser start (pattern search: polls' worth of evaluations)
+  int max_iterations = 200;    // per optimiser start (pattern search: polls' worth of evaluations)
   PathOptimizer optimizer = PathOptimizer::pattern;
 };
 
