@@ -19,6 +19,32 @@ if(ROBOTOUR_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Sanitizer builds (scripts/sanitize.sh builds them into build-asan/ and build-tsan/):
+#   ROBOTOUR_SANITIZE=address,undefined  AddressSanitizer + UndefinedBehaviorSanitizer
+#   ROBOTOUR_SANITIZE=thread             ThreadSanitizer
+# UB is fatal (-fno-sanitize-recover) so a finding fails the test that triggered it.
+set(ROBOTOUR_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined | thread | empty")
+if(ROBOTOUR_SANITIZE)
+  if(ROBOTOUR_SANITIZE MATCHES "thread" AND ROBOTOUR_SANITIZE MATCHES "address")
+    message(FATAL_ERROR "ROBOTOUR_SANITIZE: thread cannot be combined with address")
+  endif()
+  add_compile_options(-fsanitize=${ROBOTOUR_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${ROBOTOUR_SANITIZE})
+endif()
+
+# libFuzzer harnesses (tests/fuzz/, scripts/fuzz.sh): needs clang; every library is instrumented
+# for coverage and built with ASan + UBSan so a harness finds memory errors, not only crashes.
+option(ROBOTOUR_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only)" OFF)
+if(ROBOTOUR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROBOTOUR_FUZZ needs clang (configure with CC=clang-14 CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -42,6 +68,9 @@ if(ROBOTOUR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(orocos_kdl REQUIRED)
   add_subdirectory(tests)
+endif()
+if(ROBOTOUR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(ROBOTOUR_BUILD_BENCH)
   find_package(benchmark REQUIRED)

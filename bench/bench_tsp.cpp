@@ -1,5 +1,5 @@
 // Sequencer benchmarks.
-//  BM_TsplibTimeToOptimum/<instance>: every instance of the shared TSPLIB set, 10 seeds on 2
+//  BM_TsplibTimeToOptimum/<instance>: every instance of the bundled TSPLIB set (tests/data/tsplib), 10 seeds on 2
 //    threads with default GA settings and target_cost = the proven optimum (stop as soon as it is
 //    hit, 30 s cap). Counters: success = fraction of seeds reaching the optimum; mean_s,
 //    median_s, max_s = wall time per seed (to the optimum, or to the stop when missed); gap_max =

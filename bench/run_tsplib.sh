@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Runs `robotour tsp` on every instance of the shared TSPLIB set for a few seeds and compares the
+# Runs `robotour tsp` on every instance of the bundled TSPLIB set (tests/data/tsplib) for a few seeds and compares the
 # tour lengths with OPTIMA.tsv (an end-to-end check of the CLI path; bench_tsp measures the
 # solver itself). Usage: bench/run_tsplib.sh ROBOTOUR_BINARY [SEEDS=3] [THREADS=2]
 set -euo pipefail
 bin=${1:?usage: run_tsplib.sh ROBOTOUR_BINARY [SEEDS] [THREADS]}
 seeds=${2:-3}
 threads=${3:-2}
-dir=$(cd "$(dirname "$0")/../../shared/data/tsplib" && pwd)
+dir=$(cd "$(dirname "$0")/../tests/data/tsplib" && pwd)
 printf '%-10s %6s %10s %10s %8s  %s\n' instance seed length optimum seconds stop
 tail -n +2 "$dir/OPTIMA.tsv" | while read -r name type dim optimum; do
   ext=tsp; [ "$type" = ATSP ] && ext=atsp

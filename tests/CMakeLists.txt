@@ -6,7 +6,7 @@ foreach(src ${TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE robotour_engine GTest::gtest_main orocos-kdl)
   target_compile_definitions(${name} PRIVATE
-    ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/../shared/data/tsplib"
+    ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/tsplib"
     ROBOTOUR_BINARY="$<TARGET_FILE:robotour>")
   add_dependencies(${name} robotour)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -1,5 +1,5 @@
 #pragma once
-// The proven optima of ../shared/data/tsplib (OPTIMA.tsv: name, type, dimension, optimal_length),
+// The proven optima of tests/data/tsplib (OPTIMA.tsv: name, type, dimension, optimal_length),
 // shared by tests/test_tsplib.cpp and bench/bench_tsp.cpp.
 #include <fstream>
 #include <sstream>
