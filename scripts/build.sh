@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
-# Configures and builds robotour (Release) into build/. Extra arguments go to cmake's configure.
+# Configures and builds robotour (Release) into build/ (or $ROBOTOUR_BUILD_DIR). Extra arguments go
+# to cmake's configure; ROBOTOUR_TARGETS="robotour ..." builds only those targets (default: all).
+# run_example.sh and test.sh pass the same flags so that the tests reuse what the example built.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${ROBOTOUR_BUILD_DIR:-$root/build}"
 jobs="$(nproc 2>/dev/null || echo 2)"
+# ccache speeds up rebuilds when it is installed; it is never required.
+if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&1; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
+fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build "$build" -j "$jobs"
+targets=()
+for t in ${ROBOTOUR_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$build" -j "$jobs" "${targets[@]}"

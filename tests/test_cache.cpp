@@ -1,5 +1,6 @@
 // Tests of the HDF5 helpers, cache keys, the crash-safe transfer cache and `robotour inspect`.
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -508,28 +509,51 @@ TEST(TransferCache, FailedCompactionKeepsTheCacheUsable) {
 // The DESIGN §5 property, for real: a writer killed by SIGKILL at random instants (inside HDF5
 // writes, fsyncs, renames and compactions alike) never leaves the cache unreadable, and what
 // survives is exactly a prefix of the batches it completed, every record intact.
+// The kill instants are measured in units of the writer's own batch time, so the test exercises
+// the same phases (segment write, rename, compaction) in a Release, a sanitizer or a debug build:
+// the child reports every durable batch through a pipe, the parent waits for the first one, then
+// kills at a random instant within the next few batches.
 TEST(TransferCache, SurvivesKillNineAtRandomInstants) {
   TempDir dir;
   const std::string file = (dir.path / "transfers.h5").string();
   constexpr std::uint64_t kBatchSize = 40;
   constexpr int kRounds = 16;
+  // Kills land up to this many batch times after the first durable batch of a round.
+  constexpr double kMaxBatchesAfterFirst = 3.0;
+  // A writer that has not finished one batch in this long is stuck, not slow.
+  constexpr int kFirstBatchTimeoutMs = 120000;
   std::mt19937 rng(20261212);
-  std::uniform_int_distribution<int> delay_us(5000, 120000);
+  std::uniform_real_distribution<double> delay_in_batches(0.0, kMaxBatchesAfterFirst);
   for (int round = 0; round < kRounds; ++round) {
+    int done_pipe[2];
+    ASSERT_EQ(::pipe(done_pipe), 0);
+    const auto started = std::chrono::steady_clock::now();
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      ::alarm(20);  // never outlive a crashed parent
+      ::close(done_pipe[0]);
+      ::alarm(kFirstBatchTimeoutMs / 1000 * 2);  // never outlive a crashed parent
       try {
         TransferCache cache = TransferCache::open(file);
-        for (std::uint64_t k = 0;; ++k)
+        for (std::uint64_t k = 0;; ++k) {
           cache.append_batch(synthetic_batch(static_cast<std::uint64_t>(round) * 100000 + k, kBatchSize));
+          const char durable = 'b';
+          if (::write(done_pipe[1], &durable, 1) != 1) ::_exit(4);
+        }
       } catch (...) {
         ::_exit(3);
       }
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+    ::close(done_pipe[1]);
+    pollfd first_batch{done_pipe[0], POLLIN, 0};
+    const int ready = ::poll(&first_batch, 1, kFirstBatchTimeoutMs);
+    const auto batch_time = std::chrono::steady_clock::now() - started;
+    if (ready != 1) ::kill(child, SIGKILL);
+    ASSERT_EQ(ready, 1) << "round " << round << ": no batch became durable in " << kFirstBatchTimeoutMs << " ms";
+    std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::microseconds>(
+        batch_time * delay_in_batches(rng)));
     ::kill(child, SIGKILL);
+    ::close(done_pipe[0]);
     int status = 0;
     ::waitpid(child, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status)) << "the writer failed on its own (exit " << WEXITSTATUS(status) << ")";

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Builds robotour with sanitizers and runs the tests under them (docs/testing.md):
+#   asan  AddressSanitizer + UndefinedBehaviorSanitizer into build-asan/, the whole ctest suite
+#   tsan  ThreadSanitizer into build-tsan/, the multi-threaded tests (scheduler, cache, GA, end to end)
+# Usage: scripts/sanitize.sh [asan|tsan|all] [extra ctest arguments, e.g. -R Ga]
+# ROBOTOUR_ASAN_TESTS / ROBOTOUR_TSAN_TESTS override the ctest -R pattern of each (CI's reduced set).
+# Any finding makes the test that triggered it fail (halt_on_error), so ctest's verdict is the verdict.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+which="${1:-all}"; shift || true
+jobs="$(nproc 2>/dev/null || echo 2)"
+if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&1; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
+fi
+supp="$root/tests/sanitizers"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:report_signal_unsafe=0"
+
+build_and_test() {  # name sanitizers test-pattern [ctest args]
+  local name="$1" sanitizers="$2" pattern="$3"; shift 3
+  local dir="$root/build-$name"
+  echo "== $name: -fsanitize=$sanitizers into $dir"
+  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DROBOTOUR_WERROR=ON \
+        -DROBOTOUR_SANITIZE="$sanitizers" -DROBOTOUR_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$dir" -j "$jobs"
+  local filter=()
+  [ -n "$pattern" ] && filter=(-R "$pattern")
+  (cd "$dir" && ctest --output-on-failure -j "$jobs" "${filter[@]}" "$@")
+}
+
+case "$which" in
+  asan|all) build_and_test asan address,undefined "${ROBOTOUR_ASAN_TESTS:-}" "$@" ;;&
+  tsan|all) build_and_test tsan thread \
+              "${ROBOTOUR_TSAN_TESTS:-^(TransferCache|Ga|GaParts|EngineE2E|InspectCommand|CliCacheErrors)\.|script_resume}" "$@" ;;
+  asan|tsan|all) ;;
+  *) echo "usage: $0 [asan|tsan|all] [ctest args]" >&2; exit 2 ;;
+esac

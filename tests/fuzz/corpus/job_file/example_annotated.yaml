@@ -1,0 +1,67 @@
+# An annotated robotour job file: every key, with its default value and what it means.
+# Run it with `robotour run jobs/example_annotated.yaml`; `robotour validate` echoes the effective
+# configuration. Paths are relative to this file. Unknown keys are errors. Units are SI (m, rad,
+# s, N·m, kg). Keys marked "required" have no default; every other key below may be left out.
+
+name: example_annotated            # required; the default output directory is out/<name>
+
+robot:
+  model: elbow3                    # required; a preset (elbow3, puma560) or a path to a .urdf file
+  # Only for URDF models (presets define their own chain):
+  # base_link: base_link           # first link of the chain (default: the URDF root)
+  # tip_link: tool0                # the tool point's link (default: the URDF's single leaf)
+  # joints: [joint_1, joint_2, joint_3]   # the three positioning joints, base to tip
+  # locked: {joint_4: 0.0, joint_5: 0.0, joint_6: 0.0}   # every other joint, fixed (default 0)
+  # Overrides of the model's own values; left out, the model's values are used:
+  torque_limits: [140, 140, 50]    # |tau| bound per joint, N·m (> 0); elbow3: [140, 140, 50]
+  velocity_limits: [3.0, 3.0, 3.5] # |qdot| bound per joint, rad/s (> 0); elbow3: [3.0, 3.0, 3.5]
+  position_limits:                 # [lower, upper] per joint, rad (lower < upper)
+    - [-2.9670597283903604, 2.9670597283903604]   # q1 ±170°
+    - [-1.5707963267948966, 2.6179938779914944]   # q2 −90°..150°
+    - [-2.8797932657906435, 2.8797932657906435]   # q3 ±165°
+  friction:                        # tau_friction = viscous*qdot + coulomb*sign(qdot); default none
+    viscous: [0.0, 0.0, 0.0]       # N·m·s/rad (>= 0); nonzero friction makes T asymmetric
+    coulomb: [0.0, 0.0, 0.0]       # N·m (>= 0)
+  payload: 0.0                     # extra point mass at the tool tip, kg (>= 0)
+
+task:
+  points: points.csv        # required; a CSV with header x,y,z, or an inline list such as
+                                   # [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15], ...] (>= 2 distinct points)
+  tour: closed                     # closed (return to the first point) or open
+  # start: 0                       # default: free. A 0-based point index (an open tour starts
+                                   # there; a closed one is listed from there), or home (q = 0)
+  ik: front_up                     # all, one branch, or a list of branches among front_up,
+                                   # front_down, back_up, back_down (front: waist facing the point;
+                                   # up: elbow above the shoulder-target line)
+
+obstacles:                         # default: none. The tool tip stays on the non-normal side:
+  - plane:                         # n·(tip − point) <= −clearance·4s(1−s) along every transfer
+      point: [1.0, 0.0, 0.0]       # a point of the plane, m
+      normal: [1.0, 0.0, 0.0]      # normalised on reading; must not be zero
+      clearance: 0.0               # bulge of the keep-out margin mid-transfer, m (>= 0)
+
+transfer:                          # the point-to-point minimum-time transfers
+  grid: 50                         # TOPP-RA stages N on s in [0, 1] (>= 2)
+  optimize_path: true              # optimise the Hermite end slopes; false: straight joint line
+  starts: 3                        # optimiser starts, the straight line first (>= 1)
+  check_factor: 10                 # verification grid = check_factor × grid (>= 1)
+  tolerance: 1.0e-6                # optimiser tolerance, relative on T (> 0)
+  max_iterations: 100              # optimiser iterations per start (>= 1); pattern: 12 evaluations each
+  optimizer: pattern               # outer optimiser over the end slopes: pattern (derivative-free
+                                   # pattern search, fast) or ipopt (interior point, ~50x slower reference)
+
+sequence:                          # the island-model genetic algorithm
+  islands: 4                       # islands evolved in parallel (>= 1)
+  population: 64                   # individuals per island (>= 2)
+  generations: 2000                # stop after this many generations (>= 1)
+  stall_generations: 300           # ... or this many without improvement (>= 1)
+  migration_interval: 50           # ring migration every K generations (>= 1)
+  migrants: 2                      # best individuals sent per migration (0 <= migrants < population)
+  time_limit: 60                   # ... or after this many seconds (> 0)
+  seed: 1                          # RNG seed; a run is bit-identical for any thread count
+
+output:
+  # dir: out/example_annotated     # default out/<name>, relative to the current directory
+  # cache: none                    # default $XDG_CACHE_HOME/robotour/transfers.h5 (~/.cache when
+                                   # unset); a path (relative to this file), or none to disable
+  trajectory_rate: 500             # trajectory.csv sample rate, Hz (> 0)

@@ -1,0 +1,3 @@
+name: minimal
+robot: {model: elbow3}
+task: {points: points.csv}

@@ -1,0 +1,37 @@
+// libFuzzer harness: the job-file parser (io/job_file) on arbitrary bytes. The job sits in a folder
+// with a points file and a URDF robot, so relative references in the input can resolve. A job that
+// parses must describe itself as YAML that parses again (robotour validate relies on it).
+#include <fstream>
+
+#include "io/job_file.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+
+namespace {
+
+void write_text(const std::string& name, const std::string& text) {
+  std::ofstream(robotour::fuzz::scratch_dir() / name) << text;
+}
+
+void write_neighbours() {
+  write_text("points.csv", "x,y,z\n1.0,0.2,0.3\n1.0,-0.2,0.3\n1.0,0.0,0.5\n");
+  std::ifstream urdf(ROBOTOUR_FUZZ_ROBOT_URDF);
+  write_text("robot.urdf", std::string(std::istreambuf_iterator<char>(urdf), {}));
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const bool ready = (write_neighbours(), true);
+  (void)ready;
+  const std::string path = robotour::fuzz::write_input("job.yaml", data, size);
+  robotour::JobConfig job;
+  try {
+    job = robotour::parse_job_file(path);
+  } catch (const robotour::InputError& e) {
+    robotour::fuzz::check_names_a_file(e);
+    return 0;
+  }
+  write_text("described.yaml", robotour::describe_job(job));
+  (void)robotour::parse_job_file((robotour::fuzz::scratch_dir() / "described.yaml").string());
+  return 0;
+}
