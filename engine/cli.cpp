@@ -4,6 +4,7 @@
 #include <exception>
 #include <new>
 #include <iostream>
+#include <system_error>
 
 #include "engine/commands.hpp"
 #include "io/input_error.hpp"
@@ -41,6 +42,10 @@ int run_cli(int argc, char** argv) {
   } catch (const InterruptedError& e) {
     std::cerr << "robotour: " << e.what() << "\n";
     return kExitInterrupted;
+  } catch (const std::system_error& e) {
+    // The environment, not a bug: a full disk, an I/O error, a permission (the message names the file).
+    std::cerr << "robotour: error: " << e.what() << "\n";
+    return kExitInternal;
   } catch (const std::bad_alloc&) {
     std::cerr << "robotour: out of memory (is a size in the job file, e.g. grid or trajectory_rate, far too large?)\n";
     return kExitInternal;

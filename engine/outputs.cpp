@@ -13,6 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/file_bytes.hpp"
 #include "io/hdf5_util.hpp"
 #include "engine/commands.hpp"
 #include "engine/signals.hpp"
@@ -79,12 +80,7 @@ nlohmann::json summary_json(const RunRecord& run) {
           {"stop_reason", run.tours.ga.stop_reason}};
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.flush();
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-}
+void write_text(const fs::path& path, const std::string& text) { write_file_bytes(path.string(), text); }
 
 void write_trajectory_csv(const fs::path& path, const RunRecord& run) {
   std::FILE* f = std::fopen(path.c_str(), "w");
@@ -98,7 +94,9 @@ void write_trajectory_csv(const fs::path& path, const RunRecord& run) {
     std::fputc('\n', f);
   }
   const bool ok = std::fflush(f) == 0 && fsync(fileno(f)) == 0;
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write " + path.string());
+  const int err = errno;
+  if (std::fclose(f) != 0 || !ok)
+    throw std::system_error(ok ? errno : err, std::generic_category(), "cannot write " + path.string());
 }
 
 void write_results_groups(h5::File& file, const RunRecord& run);
@@ -112,10 +110,14 @@ std::vector<double> flatten(const std::vector<Vec3>& v) {
 
 std::vector<double> as_vector(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
+// Built in memory and written with POSIX calls: a full disk is then a clean error (see
+// h5::File::create_in_memory), not a crash when the process exits.
 void write_results_h5(const fs::path& path, const RunRecord& run) {
-  h5::File file = h5::File::create(path.string());
+  h5::File file = h5::File::create_in_memory(path.string());
   write_results_groups(file, run);
+  const std::string image = file.image();
   file.close();  // every group and dataset handle is gone by now
+  write_file_bytes(path.string(), image);
 }
 
 void write_results_groups(h5::File& file, const RunRecord& run) {

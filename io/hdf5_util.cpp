@@ -4,7 +4,9 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstring>
+#include <system_error>
 #include <type_traits>
 #include <utility>
 
@@ -444,12 +446,39 @@ Array<std::string> Group::read_string(const std::string& child) const {
 
 File::File(Handle handle, std::string path) : Group(std::move(handle), "/"), path_(std::move(path)) {}
 
-File File::create(const std::string& path) {
+File File::create(const std::string& path, std::size_t user_block_bytes) {
   silence_error_stack();
-  return File(Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+  Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), "cannot create HDF5 file " + path), H5Pclose);
+  if (user_block_bytes > 0)
+    check_status(H5Pset_userblock(fcpl.id(), user_block_bytes), "invalid HDF5 user block size for " + path);
+  return File(Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT),
                            "cannot create HDF5 file " + path),
                      H5Fclose),
               path);
+}
+
+File File::create_in_memory(const std::string& name, std::size_t user_block_bytes) {
+  silence_error_stack();
+  // Memory grows in steps of this many bytes (HDF5 reallocates the image as it grows).
+  constexpr std::size_t kCoreIncrement = 1 << 16;
+  Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), "cannot create HDF5 file " + name), H5Pclose);
+  if (user_block_bytes > 0)
+    check_status(H5Pset_userblock(fcpl.id(), user_block_bytes), "invalid HDF5 user block size for " + name);
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "cannot create HDF5 file " + name), H5Pclose);
+  check_status(H5Pset_fapl_core(fapl.id(), kCoreIncrement, 0), "cannot create HDF5 file " + name);
+  return File(Handle(check(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()),
+                           "cannot create HDF5 file " + name),
+                     H5Fclose),
+              name);
+}
+
+std::string File::image() {
+  flush();
+  const ssize_t size = H5Fget_file_image(id(), nullptr, 0);
+  if (size < 0) fail("cannot take the image of " + path_);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(id(), bytes.data(), bytes.size()) != size) fail("cannot take the image of " + path_);
+  return bytes;
 }
 
 File File::open_read(const std::string& path) {

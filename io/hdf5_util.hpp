@@ -125,12 +125,22 @@ class Group : public Object {
 
 class File : public Group {
  public:
-  static File create(const std::string& path);  // truncates an existing file
+  // Truncates an existing file. user_block_bytes > 0 reserves that many bytes at the start that
+  // HDF5 never interprets (a power of two ≥ 512; io/file_seal.hpp keeps a checksum there).
+  static File create(const std::string& path, std::size_t user_block_bytes = 0);
+  // A file built in memory (HDF5's core driver, no backing store): nothing touches the disk.
+  // Write it with image() and write_file_bytes() (io/file_bytes.hpp). Files robotour writes are made this way because
+  // HDF5 1.10 crashes at process exit after an H5Fclose that failed to write (e.g. on a full disk);
+  // a plain POSIX write fails cleanly instead. `name` is used in messages only.
+  static File create_in_memory(const std::string& name, std::size_t user_block_bytes = 0);
   static File open_read(const std::string& path);
   static File open_readwrite(const std::string& path);
   static bool is_hdf5(const std::string& path);  // false for a missing or non-HDF5 file
   const std::string& path() const { return path_; }
   void flush();
+  // The file's bytes after its user block (flushed first), for a file from create_in_memory: the
+  // file on disk is user_block_bytes of user block followed by these.
+  std::string image();
   // Closes the file now (every object opened from it must be gone); errors surface here, not in a
   // destructor. The File is unusable afterwards.
   void close();

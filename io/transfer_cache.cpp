@@ -24,6 +24,8 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "io/file_bytes.hpp"
+#include "io/file_seal.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"
 
@@ -116,7 +118,7 @@ void write_cache_file(const std::string& path, const char* kind, const FileConte
     descriptions.push_back(text);
   }
 
-  h5::File f = h5::File::create(path);
+  h5::File f = h5::File::create_in_memory(path, kSealBytes);
   f.set_attribute("schema", kCacheSchema);
   f.set_attribute("kind", kind);
   f.set_attribute("solver_version", kTransferSolverVersion);
@@ -144,13 +146,18 @@ void write_cache_file(const std::string& path, const char* kind, const FileConte
     ctx.write("fingerprint", fingerprints);
     ctx.write("description", descriptions);
   }
+  std::string image(kSealBytes, '\0');  // the user block, then HDF5's bytes
+  image += f.image();
   f.close();
+  seal_image(image);
+  write_file_bytes(path, image);
 }
 
 // Throws h5::Error or std::runtime_error (with the reason) for anything but a complete, intact
 // robotour cache file.
 FileContents read_cache_file(const std::string& path) {
   if (!h5::File::is_hdf5(path)) throw std::runtime_error("not an HDF5 file");
+  check_seal(path);  // before HDF5 parses anything: it can crash on damaged structures
   const h5::File f = h5::File::open_read(path);
   if (!f.has_attribute("schema")) throw std::runtime_error("not a robotour cache (no schema attribute)");
   const std::string schema = f.string_attribute("schema");

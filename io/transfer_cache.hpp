@@ -10,7 +10,7 @@
 // cannot be read is ignored (and reported by warnings()), a main file that is not a robotour
 // cache or is damaged is an InputError and is never overwritten.
 //
-// Layout of a cache file (main or segment), schema "robotour.cache/1":
+// Layout of a cache file (main or segment), schema "robotour.cache/2", sealed (io/file_seal.hpp):
 //   / attrs schema, kind ("main"|"segment"), solver_version, count, checksum (XXH3-64, hex)
 //   /records/key uint64[n,2] (hi, lo), context uint64[n], time, straight_time, solve_seconds,
 //            path_length, angular_travel, alpha, max_torque_ratio, max_velocity_ratio float64[n],
@@ -31,7 +31,7 @@
 
 namespace robotour {
 
-inline constexpr const char* kCacheSchema = "robotour.cache/1";
+inline constexpr const char* kCacheSchema = "robotour.cache/2";
 
 struct CacheRecord {
   CacheKey key;

@@ -20,6 +20,7 @@
 #include "engine/cli.hpp"
 #include "engine/commands.hpp"
 #include "io/cache_key.hpp"
+#include "io/file_seal.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
@@ -393,6 +394,16 @@ namespace {
 
 // Opening `file` must fail with an InputError that names it and says how to get going again, and
 // the file must be left exactly as it was.
+// Re-seals a sealed file after it was modified through HDF5 (the user block is zeroed first, as
+// seal_file expects a fresh one), to test the checks behind the seal.
+void seal_file_again(const fs::path& file) {
+  std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+  const std::string zeros(kSealBytes, '\0');
+  f.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  f.close();
+  seal_file(file.string());
+}
+
 void expect_rejected(const fs::path& file, const std::string& reason) {
   const std::string before = read_bytes(file);
   try {
@@ -430,16 +441,28 @@ TEST(TransferCache, RejectsNonHdf5AndGarbageFiles) {
 
 TEST(TransferCache, RejectsOtherSchemasAndForeignHdf5) {
   TempDir dir;
+  // HDF5 files robotour did not seal are refused before HDF5 parses them (docs/damage.md).
   const fs::path results = dir.path / "results.h5";
   h5::File::create(results.string()).set_attribute("schema", "robotour.results/1");
-  expect_rejected(results, "schema is 'robotour.results/1'");
+  expect_rejected(results, "no robotour seal");
   const fs::path foreign = dir.path / "foreign.h5";
   h5::File::create(foreign.string()).write("data", std::vector<double>{1, 2});
-  expect_rejected(foreign, "no schema attribute");
+  expect_rejected(foreign, "no robotour seal");
+  // Sealed files are checked for their schema and contents.
+  const fs::path unlabelled = dir.path / "unlabelled.h5";
+  h5::File::create(unlabelled.string(), kSealBytes).write("data", std::vector<double>{1, 2});
+  seal_file(unlabelled.string());
+  expect_rejected(unlabelled, "no schema attribute");
   const fs::path future = dir.path / "future.h5";
   TransferCache::open(future.string()).compact();
-  h5::File::open_readwrite(future.string()).set_attribute("schema", "robotour.cache/2");
-  expect_rejected(future, "schema is 'robotour.cache/2'");
+  {
+    h5::File f = h5::File::open_readwrite(future.string());
+    f.set_attribute("schema", "robotour.cache/99");
+    f.close();
+  }
+  expect_rejected(future, "damaged");  // changed behind robotour's back
+  seal_file_again(future);
+  expect_rejected(future, "schema is 'robotour.cache/99'");
 }
 
 TEST(TransferCache, RejectsTruncatedAndTamperedFiles) {
@@ -452,8 +475,14 @@ TEST(TransferCache, RejectsTruncatedAndTamperedFiles) {
   }
   const fs::path tampered = dir.path / "tampered.h5";
   fs::copy_file(file, tampered);
-  h5::File::open_readwrite(tampered.string()).set_attribute("checksum", "0000000000000000");
-  expect_rejected(tampered, "checksum mismatch");
+  {
+    h5::File f = h5::File::open_readwrite(tampered.string());
+    f.set_attribute("checksum", "0000000000000000");
+    f.close();
+  }
+  expect_rejected(tampered, "damaged");
+  seal_file_again(tampered);  // the records checksum still catches it
+  expect_rejected(tampered, "checksum mismatch (damaged records)");
   const std::uintmax_t size = fs::file_size(file);
   for (std::uintmax_t keep : {size / 2, size - 100, std::uintmax_t{800}}) {
     fs::resize_file(file, keep);
