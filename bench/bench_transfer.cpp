@@ -5,7 +5,7 @@
 // optimiser (pattern search, Ipopt): solve time per pair (median, p90, max), status counts,
 // TOPP-RA solves, verified gain over the best verified start path and over the straight joint
 // line, the per-pair gap of the pattern search to Ipopt, and the discretisation error against
-// N = 1000, over the 56 ordered pairs of the DESIGN §7 task and 200 random plane-to-plane pairs,
+// N = 1000, over the 56 ordered pairs of the docs/problem.md task and 200 random plane-to-plane pairs,
 // with and without the work plane as an obstacle. `--stats=0` skips them, `--random-pairs=K`
 // changes their number, `--ipopt=0` runs only the pattern search.
 #include <benchmark/benchmark.h>
@@ -132,7 +132,7 @@ void run_statistics(int random_pairs, bool with_ipopt) {
     random.emplace_back(test_support::elbow3_front_up(pa), test_support::elbow3_front_up(pb));
   }
   for (bool plane : {true, false})
-    for (const auto& [name, pairs] : {std::pair<const char*, const Pairs*>{"DESIGN §7 task, 56 ordered pairs", &task},
+    for (const auto& [name, pairs] : {std::pair<const char*, const Pairs*>{"docs/problem.md task, 56 ordered pairs", &task},
                                       {"random plane-to-plane pairs", &random}}) {
       const Outcome pattern = report(name, *pairs, plane, PathOptimizer::pattern);
       if (!with_ipopt) continue;

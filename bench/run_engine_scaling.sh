@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Engine benchmark (issue 5): the 100-point elbow3 task end to end with --threads 1 and
+# Engine benchmark: the 100-point elbow3 task end to end with --threads 1 and
 # --threads 2 back to back in one invocation, no cache. Prints phase times (summary.json), pairs
 # per second, the 2-thread speed-up and peak memory (GNU time's maximum RSS), as a markdown table.
 #   bench/run_engine_scaling.sh [ROBOTOUR_BINARY] [JOB]

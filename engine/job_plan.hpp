@@ -31,7 +31,7 @@ struct JobPlan {
   std::string effective_config;         // the job with every default filled in (YAML), for `validate`
 };
 
-// Command-line options that override the job file (DESIGN §6).
+// Command-line options that override the job file (docs/formats.md).
 struct RunOverrides {
   std::optional<int> threads;
   std::optional<std::string> out_dir;

@@ -18,7 +18,7 @@ std::vector<Configuration> compute_configurations(const JobPlan& plan);
 
 enum class Stage { validate, matrix, sequence, run };
 
-// Returns the process exit code (DESIGN §6); throws the errors run_cli maps to exit codes.
+// Returns the process exit code (docs/cli.md); throws the errors run_cli maps to exit codes.
 int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides);
 
 }  // namespace robotour

@@ -1,5 +1,5 @@
 #pragma once
-// Content address of one transfer result (DESIGN §5): a 128-bit XXH3 hash of a canonical byte
+// Content address of one transfer result (docs/cache.md): a 128-bit XXH3 hash of a canonical byte
 // string of everything that can change the result — the robot fingerprint (geometry, inertia,
 // bounds, friction, payload), the obstacles, every TransferSettings field, the solver version and
 // the pair qa → qb as exact doubles. Jobs that share pairs therefore share cache records.

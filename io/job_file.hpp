@@ -1,5 +1,5 @@
 #pragma once
-// The job file (DESIGN §6): a YAML description of one planning job, parsed strictly (unknown
+// The job file (docs/formats.md): a YAML description of one planning job, parsed strictly (unknown
 // keys, wrong types, out-of-range values are InputErrors naming the key path and line) into a
 // JobConfig with every default filled in. The defaults live in one place: the member
 // initialisers below (and TransferSettings' in solvers/transfer/transfer_types.hpp). describe_job()

@@ -1,5 +1,5 @@
 #pragma once
-// The persistent, content-addressed transfer cache (DESIGN §5): TransferResult records keyed by
+// The persistent, content-addressed transfer cache (docs/cache.md): TransferResult records keyed by
 // CacheKey, kept in one HDF5 main file plus append-only segment files next to it.
 //
 // Crash safety: a batch is written to a temporary file, fsync'ed, renamed to a unique segment

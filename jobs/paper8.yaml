@@ -1,4 +1,4 @@
-# The source paper's 8-point drilling task (DESIGN §7): the elbow3 arm with the paper's torque
+# The source paper's 8-point drilling task (docs/problem.md): the elbow3 arm with the paper's torque
 # bounds drills 8 holes on the work plane x = 1.0 m, which is also an obstacle the tool may only
 # touch at the holes. One configuration per point (front_up), closed tour.
 name: paper8

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Generates the committed task point sets (DESIGN §7) and checks that a robot can reach them.
+"""Generates the committed task point sets (docs/problem.md) and checks that a robot can reach them.
 
 Points are drawn uniformly on a plane x = const over a y–z rectangle with numpy's
 default_rng(seed); a candidate closer than --min-distance to an accepted point is rejected and
@@ -25,7 +25,7 @@ import sys
 
 import numpy as np
 
-# --- elbow3 (DESIGN §3): waist about z, shoulder at height 0.5 m, two 0.8 m links. -----------
+# --- elbow3 (docs/robots.md): waist about z, shoulder at height 0.5 m, two 0.8 m links. -----------
 ELBOW3_D1 = 0.5
 ELBOW3_L2 = 0.8
 ELBOW3_L3 = 0.8
@@ -39,7 +39,7 @@ PUMA_DH = [  # (a, d, alpha) of links 1..3
     (PUMA_A2, 0.0, 0.0),
     (PUMA_A3, PUMA_D3, -math.pi / 2),
 ]
-# Joint limits of Corke's mdl_puma560 (the DESIGN gives none for the preset; these are the
+# Joint limits of Corke's mdl_puma560 (docs/robots.md gives none for the preset; these are the
 # published ones, so a point that passes here is reachable by the real arm).
 PUMA_LOWER = np.radians([-160.0, -45.0, -225.0])
 PUMA_UPPER = np.radians([160.0, 225.0, 45.0])
@@ -89,7 +89,7 @@ def puma_elbow(q):
 
 
 def classify(p, q, shoulder, elbow_fn):
-    """Names a configuration the DESIGN way: front/back of the point's azimuth, elbow up/down."""
+    """Names a configuration as docs/robots.md does: front/back of the point's azimuth, elbow up/down."""
     azimuth = math.atan2(p[1], p[0])
     side = "front" if abs(wrap_angle(q[0] - azimuth)) <= math.pi / 2 else "back"
     # Up: the elbow lies above the straight line from the shoulder to the target.

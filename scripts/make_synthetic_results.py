@@ -3,7 +3,7 @@
 
 This is not robotour's solver. It lets the report renderer (scripts/report.py) and its checker
 (scripts/check_report.py) be tested without the engine, against the documented output schemas
-"robotour.results/1" and "robotour.summary/1" (DESIGN §6).
+"robotour.results/1" and "robotour.summary/1" (docs/formats.md).
 
 The numbers are plausible rather than true: each transfer follows the straight joint line with a
 trapezoidal time scaling under per-joint velocity and (made-up) acceleration bounds, slowed by a
@@ -43,7 +43,7 @@ METHODS = ("min_time", "min_distance", "min_angle")
 
 
 def elbow3_gravity(q):
-    """Exact elbow3 gravity torques (DESIGN §3: 8 kg + 4 kg rods, 2 kg tool)."""
+    """Exact elbow3 gravity torques (docs/robots.md: 8 kg + 4 kg rods, 2 kg tool)."""
     g = 9.81
     c2, c23 = math.cos(q[1]), math.cos(q[1] + q[2])
     tau3 = g * (4.0 * 0.4 + 2.0 * 0.8) * c23

@@ -3,7 +3,7 @@
 
   /usr/bin/python3 scripts/report.py OUTDIR        (what `robotour report OUTDIR` runs)
 
-results.h5 (schema "robotour.results/1", DESIGN §6) is the only source of the numbers;
+results.h5 (schema "robotour.results/1", docs/formats.md) is the only source of the numbers;
 summary.json, when present, is compared with it and a disagreement is reported as a warning
 (it means the two files come from different runs). Figures:
   tours.png           the three tours in the work plane, numbered points (the paper's figure 2)

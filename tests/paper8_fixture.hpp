@@ -1,5 +1,5 @@
 #pragma once
-// The DESIGN §7 drilling task as solver inputs, shared by tests/test_transfer.cpp and
+// The docs/problem.md drilling task as solver inputs, shared by tests/test_transfer.cpp and
 // bench/bench_transfer.cpp: the 8 points' front_up configurations of elbow3 and the work plane.
 #include <stdexcept>
 #include <vector>

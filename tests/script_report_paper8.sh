@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ctest case (issue 6): the bundled 8-point job end to end through `robotour run`, then the
+# ctest case: the bundled 8-point job end to end through `robotour run`, then the
 # rendered report checked against summary.json (files, figures, every table value), the paper's
 # claim that min_time is never slower than either baseline, and `robotour report` re-rendering.
 #   bash tests/script_report_paper8.sh <robotour-binary> <source-dir>

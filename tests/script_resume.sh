@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Crash-safety and resume of the transfer matrix (DESIGN §5), end to end through the CLI:
+# Crash-safety and resume of the transfer matrix (docs/cache.md), end to end through the CLI:
 #  1. an uninterrupted reference run;
 #  2. `robotour matrix` killed with SIGKILL part-way, at an instant when some batches are on disk;
 #  3. the cache still opens, and a rerun solves only the missing pairs and ends with exactly the

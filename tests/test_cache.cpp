@@ -535,7 +535,7 @@ TEST(TransferCache, FailedCompactionKeepsTheCacheUsable) {
   EXPECT_EQ(count_files(dir.path, ".seg-"), TransferCache::kMaxSegments + 1);
 }
 
-// The DESIGN §5 property, for real: a writer killed by SIGKILL at random instants (inside HDF5
+// The docs/cache.md property, for real: a writer killed by SIGKILL at random instants (inside HDF5
 // writes, fsyncs, renames and compactions alike) never leaves the cache unreadable, and what
 // survives is exactly a prefix of the batches it completed, every record intact.
 // The kill instants are measured in units of the writer's own batch time, so the test exercises

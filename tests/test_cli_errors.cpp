@@ -1,4 +1,4 @@
-// Bad input through the CLI: every case must end with its documented exit code (DESIGN §6) and a
+// Bad input through the CLI: every case must end with its documented exit code (docs/cli.md) and a
 // message that names the file and the key or line, and must never crash, hang or change a cache
 // file it was given.
 #include <gtest/gtest.h>

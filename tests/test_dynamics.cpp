@@ -26,7 +26,7 @@ Vec3 uniform3(std::mt19937& rng, double lo, double hi) {
 std::vector<RobotModel> both_presets() { return {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1))}; }
 }  // namespace
 
-// Robotics Toolbox `gravload` with all six links (DESIGN §3); q4..q6 enter through the locked wrist.
+// Robotics Toolbox `gravload` with all six links (docs/robots.md); q4..q6 enter through the locked wrist.
 TEST(Puma560, PublishedGravityAtZero) {
   const Vec3 g = gravity_torques(make_puma560(Vec3::Zero()), Vec3::Zero());
   EXPECT_NEAR(g[0], 0.0, 1e-3);

@@ -1,4 +1,4 @@
-// Inverse kinematics: closed form on both presets (round trip, branch count against DESIGN's /
+// Inverse kinematics: closed form on both presets (round trip, branch count against docs/robots.md /
 // Corke's textbook formulas written out here), numerical IK on chains outside the elbow family,
 // and the failure reasons.
 #include <gtest/gtest.h>
@@ -40,7 +40,7 @@ bool same_angles(const Vec3& a, const Vec3& b, double tol) {
 }
 
 // Textbook candidates (up to four), not yet checked against the chain or the limits.
-std::vector<Vec3> elbow3_textbook(const Vec3& p) {  // DESIGN §3's closed form, inverted by hand
+std::vector<Vec3> elbow3_textbook(const Vec3& p) {  // docs/robots.md's closed form, inverted by hand
   std::vector<Vec3> out;
   const double rho = std::hypot(p.x(), p.y()), az = std::atan2(p.y(), p.x());
   for (const double sigma : {1.0, -1.0}) {
@@ -191,7 +191,7 @@ TEST(Ik, WellInsideTheWorkspaceAllFourBranches) {
   }
 }
 
-TEST(Ik, BundledDrillingPointsReachableFrontUp) {  // DESIGN §7: the 8 points on the plane x = 1 m
+TEST(Ik, BundledDrillingPointsReachableFrontUp) {  // docs/problem.md: the 8 points on the plane x = 1 m
   const double yz[8][2] = {{-0.55, 0.20}, {-0.05, 0.15}, {0.50, 0.25}, {-0.60, 0.75},
                            {0.55, 0.70}, {0.05, 0.65}, {-0.30, 1.10}, {0.35, 1.05}};
   for (const auto& p : yz) {

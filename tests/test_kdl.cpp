@@ -1,5 +1,5 @@
 // Inverse dynamics of both presets against Orocos KDL's recursive Newton–Euler solver. The KDL
-// chains are written here from DESIGN §3's numbers (DH table, link masses and inertias), not
+// chains are written here from docs/robots.md's numbers (DH table, link masses and inertias), not
 // from RobotModel, so a mistake in the preset or in our RNEA cannot cancel out.
 #include <gtest/gtest.h>
 

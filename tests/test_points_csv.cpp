@@ -53,7 +53,7 @@ TEST(PointsCsv, ReadsTheBundledPointSets) {
   const fs::path dir = fs::path(ROBOTOUR_SOURCE_DIR) / "jobs" / "points";
   const std::vector<Vec3> paper8 = read_points_csv((dir / "paper8.csv").string());
   ASSERT_EQ(paper8.size(), 8u);
-  EXPECT_EQ(paper8[0], Vec3(1.0, -0.55, 0.20));  // P1 of DESIGN §7
+  EXPECT_EQ(paper8[0], Vec3(1.0, -0.55, 0.20));  // P1 of docs/problem.md
   EXPECT_EQ(paper8[7], Vec3(1.0, 0.35, 1.05));   // P8
   EXPECT_EQ(read_points_csv((dir / "task100.csv").string()).size(), 100u);
 }

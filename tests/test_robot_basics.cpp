@@ -1,4 +1,4 @@
-// Sanity checks of the hand-written elbow3 preset against DESIGN §3's closed forms.
+// Sanity checks of the hand-written elbow3 preset against docs/robots.md's closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>

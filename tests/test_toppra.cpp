@@ -89,7 +89,7 @@ std::vector<double> simplex_maximise(const std::vector<std::vector<double>>& A, 
   return x;
 }
 
-// The constraints of the two-sided problem of DESIGN §2 as A x ≤ b in x_1..x_N−1 (x_0 = x_N = 0),
+// The constraints of the two-sided problem of docs/transfer.md as A x ≤ b in x_1..x_N−1 (x_0 = x_N = 0),
 // written from the definition: τ_k = m_k a_k + c_k x_k + g_k and τ_k+1 = m_k+1 a_k + c_k+1 x_k+1
 // + g_k+1 per interval, a_k = (x_k+1 − x_k)/(2Δs); velocity rows max_j (q'_j/q̇_b,j)² x_k ≤ 1.
 struct DiscreteProblem {

@@ -1,5 +1,5 @@
 // The transfer solver end to end: verification bounds, time-reversal symmetry and mirroring,
-// optimised ≤ straight, the DESIGN §7 work plane as an obstacle, joint limits, infeasible and
+// optimised ≤ straight, the docs/problem.md work plane as an obstacle, joint limits, infeasible and
 // degenerate pairs, determinism across solver objects and threads, and the default pattern
 // search against the Ipopt reference.
 #include <gtest/gtest.h>
@@ -245,7 +245,7 @@ TEST(TransferSolver, ResultsAreDeterministicAcrossObjectsOrderAndThreads) {
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(same(first[i], second[i])) << "pair " << i;
 }
 
-// The pattern search (default) against the Ipopt reference on DESIGN §7 pairs with the work
+// The pattern search (default) against the Ipopt reference on docs/problem.md pairs with the work
 // plane: never slower than the best start path, the plane never crossed on a grid 10× finer
 // than the verification's, and within a few % of Ipopt's verified time (bench/RESULTS.md
 // measures mean 0.5 %, max 3.4 % over all 56 ordered pairs; these are the pairs of the

@@ -127,7 +127,7 @@ TEST(Urdf, Puma560FileEqualsPreset) {
   spec.locked = {{"wrist_roll", 0.5}, {"wrist_bend", kPi / 4}, {"wrist_swivel", -1.0}};
   const RobotModel locked = load_urdf_model(spec);
   expect_same_robot(locked, make_puma560(Vec3(0.5, kPi / 4, -1.0)));
-  // And still the published gravity load (DESIGN §3, q5 = π/4).
+  // And still the published gravity load (docs/robots.md, q5 = π/4).
   const Vec3 g = gravity_torques(load_urdf_model([&] {
     UrdfChainSpec s = spec;
     s.locked = {{"wrist_bend", kPi / 4}};

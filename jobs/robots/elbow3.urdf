@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- robotour's paper-scale reference arm (DESIGN §3), the same robot as the built-in preset
+<!-- robotour's paper-scale reference arm (docs/robots.md), the same robot as the built-in preset
      `elbow3`. Waist about z at the origin, shoulder 0.5 m up, two 0.8 m rods; the shoulder and
      elbow turn about -y so that positive angles raise the arm. The 2 kg tool (a point mass at the
      tip) is lumped into the forearm's inertial: 4 kg rod (CoM 0.4 m, 0.2133 kg·m² transverse,

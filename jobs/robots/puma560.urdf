@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- PUMA 560, the same robot as the built-in preset `puma560`: Corke's standard-DH parameter set
-     (Robotics Toolbox mdl_puma560; Armstrong, Khatib & Burdick 1986; DESIGN §3).
+     (Robotics Toolbox mdl_puma560; Armstrong, Khatib & Burdick 1986; docs/robots.md).
      Layout: link i's frame is DH frame i-1 turned by q_i about its z, so joint i+1's <origin> is
      link i's fixed DH part Tz(d) Tx(a) Rx(alpha), and link i's <inertial> is Corke's CoM r_i and
      principal moments seen through that same transform (rpy = alpha_i).

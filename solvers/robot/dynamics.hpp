@@ -118,7 +118,7 @@ Mat3 mass_matrix(const RobotModel& model, const Vec3& q);
 // Coriolis and centrifugal torques C(q, qd) qd.
 Vec3 coriolis_torques(const RobotModel& model, const Vec3& q, const Vec3& qd);
 
-// Dynamics projected on a path q(s) at one point (DESIGN §2), for ṡ > 0:
+// Dynamics projected on a path q(s) at one point (docs/transfer.md), for ṡ > 0:
 //   τ = m s̈ + c ṡ² + v ṡ + g,  m = M q',  c = M q'' + C(q, q') q',  g = g(q) + coulomb ∘ sign(q'),
 //   v = viscous ∘ q'. One set of joint rotations serves the three RNEA channels.
 struct PathDynamicsPoint {

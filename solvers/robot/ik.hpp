@@ -10,7 +10,7 @@
 namespace robotour {
 
 // One configuration reaching the target. branch is front_up, front_down, back_up or back_down
-// (DESIGN §3: front = the waist angle within ±90° of the target's azimuth atan2(y, x); up = the
+// (docs/robots.md: front = the waist angle within ±90° of the target's azimuth atan2(y, x); up = the
 // elbow above the line from the shoulder to the target), or ik0, ik1, ... for a chain where those
 // words have no meaning (no vertical waist) or do not tell its solutions apart.
 struct IkSolution {

@@ -48,7 +48,7 @@ LinkInertia body_in(const DhLink& l, const Pose& frame_i) {
 }
 
 // Corke's PUMA 560 (Robotics Toolbox mdl_puma560, standard DH, after Armstrong, Khatib and
-// Burdick 1986 as reconciled in Corke & Armstrong-Hélouvry, ICRA 1994), exactly as DESIGN §3.
+// Burdick 1986 as reconciled in Corke & Armstrong-Hélouvry, ICRA 1994), exactly as docs/robots.md.
 const std::array<DhLink, 6> kPuma560 = {{
     {0.0, 0.0, std::numbers::pi / 2, 0.0, Vec3(0, 0, 0), Vec3(0.0, 0.35, 0.0)},
     {0.4318, 0.0, 0.0, 17.4, Vec3(-0.3638, 0.006, 0.2275), Vec3(0.13, 0.524, 0.539)},

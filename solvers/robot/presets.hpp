@@ -1,5 +1,5 @@
 #pragma once
-// Built-in reference robots of DESIGN §3. jobs/robots/ ships the same robots as URDF files.
+// Built-in reference robots of docs/robots.md. jobs/robots/ ships the same robots as URDF files.
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The source paper's comparison tours (DESIGN §4): the matrices of minimum Euclidean distance in
+// The source paper's comparison tours (docs/sequencer.md): the matrices of minimum Euclidean distance in
 // task space and minimum angular travel Σ|Δq| in joint space, which the engine sequences and then
 // times on the transfer-time matrix; and the nearest-neighbour construction that seeds the GA.
 #include <Eigen/Core>

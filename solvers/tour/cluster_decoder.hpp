@@ -1,6 +1,6 @@
 #pragma once
 // Optimal configurations for a fixed point order: dynamic programming over the layered graph whose
-// layer t holds the nodes of the t-th cluster of the order (DESIGN §4). A closed tour runs the DP
+// layer t holds the nodes of the t-th cluster of the order (docs/sequencer.md). A closed tour runs the DP
 // once per node of its smallest cluster, so the cost is O(n · k³) for clusters of k nodes.
 #include <vector>
 

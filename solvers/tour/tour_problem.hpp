@@ -1,5 +1,5 @@
 #pragma once
-// The sequencing problem of DESIGN §4 (a generalised TSP over a cost matrix) and its solution type.
+// The sequencing problem of docs/sequencer.md (a generalised TSP over a cost matrix) and its solution type.
 // Nodes are robot configurations, clusters are task points; a tour visits exactly one node of every
 // cluster. Plain TSP is the special case of one node per cluster (an empty `cluster` vector).
 #include <Eigen/Core>

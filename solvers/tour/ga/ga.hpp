@@ -1,5 +1,5 @@
 #pragma once
-// The sequencer of DESIGN §4: an island-model memetic GA over cluster orders.
+// The sequencer of docs/sequencer.md: an island-model memetic GA over cluster orders.
 //  - Islands evolve in parallel on the TBB pool (the caller sets the thread count with
 //    tbb::global_control) in epochs of `migration_interval` generations; between epochs the best
 //    `migrants` of island i replace the worst of island i+1 (ring). Each island has its own RNG

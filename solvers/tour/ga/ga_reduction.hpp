@@ -1,5 +1,5 @@
 #pragma once
-// Reduction of every sequencing variant to a closed tour without a fixed start (DESIGN §4: the
+// Reduction of every sequencing variant to a closed tour without a fixed start (docs/sequencer.md: the
 // usual dummy-node reduction), so the GA machinery only ever sees cycles.
 //  - closed tours: unchanged (a fixed start only decides how the cycle is listed);
 //  - open paths: one dummy cluster of one node, free transfers to and from it. A fixed start on a
