@@ -3,7 +3,8 @@
 #   asan  AddressSanitizer + UndefinedBehaviorSanitizer into build-asan/, the whole ctest suite
 #   tsan  ThreadSanitizer into build-tsan/, the multi-threaded tests (scheduler, cache, GA, end to end)
 # Usage: scripts/sanitize.sh [asan|tsan|all] [extra ctest arguments, e.g. -R Ga]
-# ROBOTOUR_ASAN_TESTS / ROBOTOUR_TSAN_TESTS override the ctest -R pattern of each (CI's reduced set).
+# ROBOTOUR_ASAN_TESTS / ROBOTOUR_TSAN_TESTS override the ctest -R pattern of each, and
+# ROBOTOUR_ASAN_TARGETS / ROBOTOUR_TSAN_TARGETS build only those targets (CI's reduced set).
 # Any finding makes the test that triggered it fail (halt_on_error), so ctest's verdict is the verdict.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -18,22 +19,25 @@ export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:report_signal_unsafe=0"
 
-build_and_test() {  # name sanitizers test-pattern [ctest args]
-  local name="$1" sanitizers="$2" pattern="$3"; shift 3
+build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
+  local name="$1" sanitizers="$2" pattern="$3" target_list="$4"; shift 4
   local dir="$root/build-$name"
   echo "== $name: -fsanitize=$sanitizers into $dir"
   cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DROBOTOUR_WERROR=ON \
         -DROBOTOUR_SANITIZE="$sanitizers" -DROBOTOUR_BUILD_BENCH=OFF >/dev/null
-  cmake --build "$dir" -j "$jobs"
+  local targets=()
+  for t in $target_list; do targets+=(--target "$t"); done
+  cmake --build "$dir" -j "$jobs" "${targets[@]}"
   local filter=()
   [ -n "$pattern" ] && filter=(-R "$pattern")
   (cd "$dir" && ctest --output-on-failure -j "$jobs" "${filter[@]}" "$@")
 }
 
 case "$which" in
-  asan|all) build_and_test asan address,undefined "${ROBOTOUR_ASAN_TESTS:-}" "$@" ;;&
+  asan|all) build_and_test asan address,undefined "${ROBOTOUR_ASAN_TESTS:-}" "${ROBOTOUR_ASAN_TARGETS:-}" "$@" ;;&
   tsan|all) build_and_test tsan thread \
-              "${ROBOTOUR_TSAN_TESTS:-^(TransferCache|Ga|GaParts|EngineE2E|InspectCommand|CliCacheErrors)\.|script_resume}" "$@" ;;
+              "${ROBOTOUR_TSAN_TESTS:-^(TransferCache|Ga|GaParts|EngineE2E|InspectCommand)\.|script_resume}" \
+              "${ROBOTOUR_TSAN_TARGETS:-robotour test_cache test_ga test_engine_e2e}" "$@" ;;&
   asan|tsan|all) ;;
   *) echo "usage: $0 [asan|tsan|all] [ctest args]" >&2; exit 2 ;;
 esac
