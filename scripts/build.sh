@@ -9,6 +9,8 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # ccache speeds up rebuilds when it is installed; it is never required.
 if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&1; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
+  # Paths relative to the checkout: a clone elsewhere (script_standalone_clone) hits the same entries.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 targets=()

@@ -14,6 +14,8 @@ bash "$root/scripts/setup_fuzz.sh"
 build="$root/build-fuzz"
 if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&1; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
+  # Paths relative to the checkout: a clone elsewhere (script_standalone_clone) hits the same entries.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 fi
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOTOUR_FUZZ=ON \
   -DROBOTOUR_BUILD_TESTS=OFF -DROBOTOUR_BUILD_BENCH=OFF >/dev/null

@@ -12,6 +12,8 @@ which="${1:-all}"; shift || true
 jobs="$(nproc 2>/dev/null || echo 2)"
 if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&1; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
+  # Paths relative to the checkout: a clone elsewhere (script_standalone_clone) hits the same entries.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 fi
 supp="$root/tests/sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
