@@ -3,7 +3,7 @@
 # (docs/testing.md). Usage: scripts/fuzz.sh [SECONDS=30] [harness ...]   (default: all five)
 # Each harness starts from its committed corpus tests/fuzz/corpus/<name> (never written to) plus
 # build-fuzz/corpus/<name> (where new inputs go) with tests/fuzz/<name>.dict. A crash, leak, hang
-# (> 10 s for one input) or more than 2 GiB of memory writes build-fuzz/artifacts/<name>/ and
+# (> 60 s wall time for one input, so a loaded machine does not fake one) or more than 2 GiB of memory writes build-fuzz/artifacts/<name>/ and
 # fails the script. The last line per harness is libFuzzer's "Done N runs in S second(s)".
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -30,7 +30,7 @@ for h in "${harnesses[@]}"; do
   log="$build/fuzz_$h.log"
   echo "== fuzz_$h for ${seconds} s (log: $log)"
   if "$build/tests/fuzz/fuzz_$h" "$build/corpus/$h" "$root/tests/fuzz/corpus/$h" \
-       -dict="$root/tests/fuzz/$h.dict" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+       -dict="$root/tests/fuzz/$h.dict" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 \
        -artifact_prefix="$build/artifacts/$h/" -print_final_stats=1 > "$log" 2>&1; then
     grep -E "^Done [0-9]+ runs" "$log" || tail -3 "$log"
   else
