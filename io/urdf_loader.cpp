@@ -64,6 +64,19 @@ class ErrorCapture : public console_bridge::OutputHandler {
 class Loader {
  public:
   explicit Loader(const UrdfChainSpec& spec) : spec_(spec) {}
+  Loader(const Loader&) = delete;
+  Loader& operator=(const Loader&) = delete;
+  // urdfdom links hold their children (and parent joints) by shared_ptr, so a joint loop in a
+  // malformed file (e.g. a joint whose parent is its own child) is a reference cycle that urdfdom
+  // never frees (found by fuzz_urdf). Dropping the links' pointers first frees every model.
+  ~Loader() {
+    if (!urdf_) return;
+    for (auto& [name, link] : urdf_->links_) {
+      link->child_links.clear();
+      link->child_joints.clear();
+      link->parent_joint.reset();
+    }
+  }
 
   RobotModel load() {
     parse();
@@ -94,6 +107,22 @@ class Loader {
     ErrorCapture capture;
     urdf_ = urdf::parseURDF(text.str());
     if (!urdf_) fail("", "not a valid URDF document" + (capture.messages.empty() ? "" : " (" + capture.messages + ")"));
+    for (const auto& [name, joint] : urdf_->joints_)
+      if (joint->parent_link_name == joint->child_link_name)
+        fail("joint '" + name + "'", "connects link '" + joint->child_link_name + "' to itself");
+    std::size_t reachable = 0;
+    count_links(urdf_->getRoot(), urdf_->links_.size(), reachable);
+    if (reachable != urdf_->links_.size())
+      fail("", "the joints form a loop: " + std::to_string(urdf_->links_.size() - reachable) +
+                   " link(s) cannot be reached from the root link '" + urdf_->getRoot()->name + "'");
+  }
+
+  // Counts the links of the tree below `link`, itself included; stops past `limit` (a walk that
+  // visits more links than the file has has gone round a loop).
+  static void count_links(const urdf::LinkConstSharedPtr& link, std::size_t limit, std::size_t& count) {
+    if (!link || count > limit) return;
+    ++count;
+    for (const auto& child : link->child_links) count_links(child, limit, count);
   }
 
   urdf::LinkConstSharedPtr link_named(const std::string& name, const std::string& field) const {

@@ -246,6 +246,9 @@ TEST(Urdf, BadInputNamesFileAndProblem) {
       {"lock_outside_limits", "", "", [](UrdfChainSpec& s) { s.locked["slide"] = 0.3; }, "outside its limits"},
       {"triangle_inequality", "iyy=\"0.15\" iyz=\"0\" izz=\"0.15\"", "iyy=\"0.15\" iyz=\"0\" izz=\"0.5\"", none,
        "triangle inequality"},
+      // Found by fuzz_urdf: a joint loop was accepted, and urdfdom leaked the model (a shared_ptr cycle).
+      {"self_loop_joint", R"(<parent link="l2"/><child link="camera"/>)", R"(<parent link="camera"/><child link="camera"/>)",
+       none, "joint 'camera_mount': connects link 'camera' to itself"},
   };
   for (const BadCase& c : cases) {
     std::string text = kArm;
