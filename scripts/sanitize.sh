@@ -25,7 +25,9 @@ build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
   local name="$1" sanitizers="$2" pattern="$3" target_list="$4"; shift 4
   local dir="$root/build-$name"
   echo "== $name: -fsanitize=$sanitizers into $dir"
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DROBOTOUR_WERROR=ON \
+  # No -Werror here: the instrumentation makes GCC 12 report false -Wmaybe-uninitialized (seen
+  # under TSan in engine/cmd_run.cpp); warnings are the Release build's job (scripts/test.sh).
+  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DROBOTOUR_WERROR=OFF \
         -DROBOTOUR_SANITIZE="$sanitizers" -DROBOTOUR_BUILD_BENCH=OFF >/dev/null
   local targets=()
   for t in $target_list; do targets+=(--target "$t"); done
