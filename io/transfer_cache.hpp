@@ -1,5 +1,5 @@
 #pragma once
-// The persistent, content-addressed transfer cache (DESIGN §5): TransferResult records keyed by
+// The persistent, content-addressed transfer cache (docs/cache.md): TransferResult records keyed by
 // CacheKey, kept in one HDF5 main file plus append-only segment files next to it.
 //
 // Crash safety: a batch is written to a temporary file, fsync'ed, renamed to a unique segment
@@ -10,7 +10,7 @@
 // cannot be read is ignored (and reported by warnings()), a main file that is not a robotour
 // cache or is damaged is an InputError and is never overwritten.
 //
-// Layout of a cache file (main or segment), schema "robotour.cache/1":
+// Layout of a cache file (main or segment), schema "robotour.cache/2", sealed (io/file_seal.hpp):
 //   / attrs schema, kind ("main"|"segment"), solver_version, count, checksum (XXH3-64, hex)
 //   /records/key uint64[n,2] (hi, lo), context uint64[n], and one dataset per TransferResult
 //            field of kTransferResultFields (solvers/transfer/transfer_fields.hpp, written by
@@ -35,7 +35,7 @@
 
 namespace robotour {
 
-inline constexpr const char* kCacheSchema = "robotour.cache/1";
+inline constexpr const char* kCacheSchema = "robotour.cache/2";
 
 struct CacheRecord {
   CacheKey key;

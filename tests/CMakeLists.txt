@@ -6,8 +6,7 @@ foreach(src ${TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE robotour_engine GTest::gtest_main orocos-kdl)
   target_compile_definitions(${name} PRIVATE
-    ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/../shared/data/tsplib"
-    ROBOTOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/tsplib"
     ROBOTOUR_BINARY="$<TARGET_FILE:robotour>")
   add_dependencies(${name} robotour)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
@@ -20,5 +19,6 @@ endif()
 foreach(script ${SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:robotour> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  # Exit 77: the machine lacks what the script needs (e.g. tmpfs mounts); ctest reports it skipped.
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()

@@ -1,5 +1,6 @@
 // Tests of the HDF5 helpers, cache keys, the crash-safe transfer cache and `robotour inspect`.
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include "engine/cli.hpp"
 #include "engine/commands.hpp"
 #include "io/cache_key.hpp"
+#include "io/file_seal.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
@@ -466,6 +468,16 @@ namespace {
 
 // Opening `file` must fail with an InputError that names it and says how to get going again, and
 // the file must be left exactly as it was.
+// Re-seals a sealed file after it was modified through HDF5 (the user block is zeroed first, as
+// seal_file expects a fresh one), to test the checks behind the seal.
+void seal_file_again(const fs::path& file) {
+  std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+  const std::string zeros(kSealBytes, '\0');
+  f.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  f.close();
+  seal_file(file.string());
+}
+
 void expect_rejected(const fs::path& file, const std::string& reason) {
   const std::string before = read_bytes(file);
   try {
@@ -503,16 +515,28 @@ TEST(TransferCache, RejectsNonHdf5AndGarbageFiles) {
 
 TEST(TransferCache, RejectsOtherSchemasAndForeignHdf5) {
   TempDir dir;
+  // HDF5 files robotour did not seal are refused before HDF5 parses them (docs/damage.md).
   const fs::path results = dir.path / "results.h5";
   h5::File::create(results.string()).set_attribute("schema", "robotour.results/1");
-  expect_rejected(results, "schema is 'robotour.results/1'");
+  expect_rejected(results, "no robotour seal");
   const fs::path foreign = dir.path / "foreign.h5";
   h5::File::create(foreign.string()).write("data", std::vector<double>{1, 2});
-  expect_rejected(foreign, "no schema attribute");
+  expect_rejected(foreign, "no robotour seal");
+  // Sealed files are checked for their schema and contents.
+  const fs::path unlabelled = dir.path / "unlabelled.h5";
+  h5::File::create(unlabelled.string(), kSealBytes).write("data", std::vector<double>{1, 2});
+  seal_file(unlabelled.string());
+  expect_rejected(unlabelled, "no schema attribute");
   const fs::path future = dir.path / "future.h5";
   TransferCache::open(future.string()).compact();
-  h5::File::open_readwrite(future.string()).set_attribute("schema", "robotour.cache/2");
-  expect_rejected(future, "schema is 'robotour.cache/2'");
+  {
+    h5::File f = h5::File::open_readwrite(future.string());
+    f.set_attribute("schema", "robotour.cache/99");
+    f.close();
+  }
+  expect_rejected(future, "damaged");  // changed behind robotour's back
+  seal_file_again(future);
+  expect_rejected(future, "schema is 'robotour.cache/99'");
 }
 
 TEST(TransferCache, RejectsTruncatedAndTamperedFiles) {
@@ -525,8 +549,14 @@ TEST(TransferCache, RejectsTruncatedAndTamperedFiles) {
   }
   const fs::path tampered = dir.path / "tampered.h5";
   fs::copy_file(file, tampered);
-  h5::File::open_readwrite(tampered.string()).set_attribute("checksum", "0000000000000000");
-  expect_rejected(tampered, "checksum mismatch");
+  {
+    h5::File f = h5::File::open_readwrite(tampered.string());
+    f.set_attribute("checksum", "0000000000000000");
+    f.close();
+  }
+  expect_rejected(tampered, "damaged");
+  seal_file_again(tampered);  // the records checksum still catches it
+  expect_rejected(tampered, "checksum mismatch (damaged records)");
   const std::uintmax_t size = fs::file_size(file);
   for (std::uintmax_t keep : {size / 2, size - 100, std::uintmax_t{800}}) {
     fs::resize_file(file, keep);
@@ -579,31 +609,54 @@ TEST(TransferCache, FailedCompactionKeepsTheCacheUsable) {
   EXPECT_EQ(count_files(dir.path, ".seg-"), TransferCache::kMaxSegments + 1);
 }
 
-// The DESIGN §5 property, for real: a writer killed by SIGKILL at random instants (inside HDF5
+// The docs/cache.md property, for real: a writer killed by SIGKILL at random instants (inside HDF5
 // writes, fsyncs, renames and compactions alike) never leaves the cache unreadable, and what
 // survives is exactly a prefix of the batches it completed, every record intact.
+// The kill instants are measured in units of the writer's own batch time, so the test exercises
+// the same phases (segment write, rename, compaction) in a Release, a sanitizer or a debug build:
+// the child reports every durable batch through a pipe, the parent waits for the first one, then
+// kills at a random instant within the next few batches.
 TEST(TransferCache, SurvivesKillNineAtRandomInstants) {
   TempDir dir;
   const std::string file = (dir.path / "transfers.h5").string();
   constexpr std::uint64_t kBatchSize = 40;
   constexpr int kRounds = 16;
+  // Kills land up to this many batch times after the first durable batch of a round.
+  constexpr double kMaxBatchesAfterFirst = 3.0;
+  // A writer that has not finished one batch in this long is stuck, not slow.
+  constexpr int kFirstBatchTimeoutMs = 120000;
   std::mt19937 rng(20261212);
-  std::uniform_int_distribution<int> delay_us(5000, 120000);
+  std::uniform_real_distribution<double> delay_in_batches(0.0, kMaxBatchesAfterFirst);
   for (int round = 0; round < kRounds; ++round) {
+    int done_pipe[2];
+    ASSERT_EQ(::pipe(done_pipe), 0);
+    const auto started = std::chrono::steady_clock::now();
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      ::alarm(20);  // never outlive a crashed parent
+      ::close(done_pipe[0]);
+      ::alarm(kFirstBatchTimeoutMs / 1000 * 2);  // never outlive a crashed parent
       try {
         TransferCache cache = TransferCache::open(file);
-        for (std::uint64_t k = 0;; ++k)
+        for (std::uint64_t k = 0;; ++k) {
           cache.append_batch(synthetic_batch(static_cast<std::uint64_t>(round) * 100000 + k, kBatchSize));
+          const char durable = 'b';
+          if (::write(done_pipe[1], &durable, 1) != 1) ::_exit(4);
+        }
       } catch (...) {
         ::_exit(3);
       }
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+    ::close(done_pipe[1]);
+    pollfd first_batch{done_pipe[0], POLLIN, 0};
+    const int ready = ::poll(&first_batch, 1, kFirstBatchTimeoutMs);
+    const auto batch_time = std::chrono::steady_clock::now() - started;
+    if (ready != 1) ::kill(child, SIGKILL);
+    ASSERT_EQ(ready, 1) << "round " << round << ": no batch became durable in " << kFirstBatchTimeoutMs << " ms";
+    std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::microseconds>(
+        batch_time * delay_in_batches(rng)));
     ::kill(child, SIGKILL);
+    ::close(done_pipe[0]);
     int status = 0;
     ::waitpid(child, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status)) << "the writer failed on its own (exit " << WEXITSTATUS(status) << ")";

@@ -127,7 +127,7 @@ TEST(Urdf, Puma560FileEqualsPreset) {
   spec.locked = {{"wrist_roll", 0.5}, {"wrist_bend", kPi / 4}, {"wrist_swivel", -1.0}};
   const RobotModel locked = load_urdf_model(spec);
   expect_same_robot(locked, make_puma560(Vec3(0.5, kPi / 4, -1.0)));
-  // And still the published gravity load (DESIGN §3, q5 = π/4).
+  // And still the published gravity load (docs/robots.md, q5 = π/4).
   const Vec3 g = gravity_torques(load_urdf_model([&] {
     UrdfChainSpec s = spec;
     s.locked = {{"wrist_bend", kPi / 4}};
@@ -246,6 +246,9 @@ TEST(Urdf, BadInputNamesFileAndProblem) {
       {"lock_outside_limits", "", "", [](UrdfChainSpec& s) { s.locked["slide"] = 0.3; }, "outside its limits"},
       {"triangle_inequality", "iyy=\"0.15\" iyz=\"0\" izz=\"0.15\"", "iyy=\"0.15\" iyz=\"0\" izz=\"0.5\"", none,
        "triangle inequality"},
+      // Found by fuzz_urdf: a joint loop was accepted, and urdfdom leaked the model (a shared_ptr cycle).
+      {"self_loop_joint", R"(<parent link="l2"/><child link="camera"/>)", R"(<parent link="camera"/><child link="camera"/>)",
+       none, "joint 'camera_mount': connects link 'camera' to itself"},
   };
   for (const BadCase& c : cases) {
     std::string text = kArm;
