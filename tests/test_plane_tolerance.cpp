@@ -1,4 +1,4 @@
-// task.plane_tolerance (issue 9 item 5): task points within the tolerance of an obstacle plane are
+// task.plane_tolerance (docs/formats.md): task points within the tolerance of an obstacle plane are
 // projected onto it before IK; points beyond a plane by more are named by `validate` and `run`
 // (exit 2). End to end on jobs/tilted20.yaml: 20 points on a plane tilted 15° with a 2 cm
 // clearance, written to 6 decimals — before the tolerance every one of its 380 transfers was

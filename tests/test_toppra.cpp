@@ -471,7 +471,7 @@ TEST(Toppra, PrimalDualPolishMatchesBarrierAndIpopt) {
     EXPECT_TRUE(pd.polished && barrier.polished) << "N = " << n;
     EXPECT_LT(pd.time, greedy.time) << "N = " << n;
     if (n == 50) {
-      EXPECT_LT(pd.time, greedy.time * (1.0 - 1e-5));  // 3e-5 (issue 9)
+      EXPECT_LT(pd.time, greedy.time * (1.0 - 1e-5));  // 3e-5 on this path
     }
     EXPECT_NEAR(pd.time / barrier.time, 1.0, 1e-9) << "N = " << n;
     for (int k = 0; k <= n; ++k) EXPECT_NEAR(pd_x[k], toppra.x()[k], 1e-6 * (1.0 + toppra.x()[k])) << "node " << k;

@@ -1,5 +1,5 @@
 #pragma once
-// The tilted-plane task with a clearance margin (jobs/tilted20.yaml, issue 9) as solver inputs, for
+// The tilted-plane task with a clearance margin (jobs/tilted20.yaml) as solver inputs, for
 // tests and benchmarks: 20 points on a work plane tilted 15° about y through (1, 0, 0.6) with a
 // 2 cm clearance, written to 6 decimals (jobs/points/tilted20.csv). The inputs come from the job
 // file through the engine's own job plan (task.plane_tolerance projection, robot, IK), so a

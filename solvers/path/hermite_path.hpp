@@ -1,5 +1,5 @@
 #pragma once
-// The cubic Hermite joint path of a transfer (DESIGN §2): q(s) for s ∈ [0, 1] from the end
+// The cubic Hermite joint path of a transfer (docs/transfer.md): q(s) for s ∈ [0, 1] from the end
 // configurations qa, qb and the free end slopes u = (ra, rb), with its derivatives and the
 // path measures reported per transfer (tool-tip path length, angular travel, joint range).
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// Dynamics projected on a Hermite path, sampled on the uniform grid s_k = k/N (DESIGN §2):
+// Dynamics projected on a Hermite path, sampled on the uniform grid s_k = k/N (docs/transfer.md):
 // τ(s_k) = m_k s̈ + c_k ṡ² + v_k ṡ + g_k. The grid object is a reusable workspace: computing
 // it again for another path or a smaller N does not allocate.
 #include <vector>

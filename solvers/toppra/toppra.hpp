@@ -1,6 +1,6 @@
 #pragma once
 // Time-optimal parameterisation of a fixed path by reachability analysis (TOPP-RA, Pham & Pham,
-// IEEE T-RO 2018) on the two-sided "interpolation" discretisation of DESIGN §2:
+// IEEE T-RO 2018) on the two-sided "interpolation" discretisation of docs/transfer.md:
 //   unknowns x_k = ṡ²(s_k), k = 0..N, with x_0 = x_N = 0 and constant s̈ = a_k on [s_k, s_k+1],
 //   torque bounds at BOTH ends of every interval, velocity bounds (q'_k)² x_k ≤ q̇_b² at every node.
 // Writing each interval in (x, y) = (x_k, x_k+1), every constraint is a half-plane p·y + q·x ≤ r, so

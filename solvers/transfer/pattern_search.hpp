@@ -1,5 +1,5 @@
 #pragma once
-// Deterministic derivative-free local search for the path-shape problem (issue 3): a generalised
+// Deterministic derivative-free local search for the path-shape problem (docs/path_optimisers.md): a generalised
 // pattern search over the six scaled Hermite end slopes y ∈ [−1, 1]⁶. T*(u) has kinks where the
 // active constraint set changes and its finite-difference gradients are unreliable there; a
 // pattern search needs only comparisons of values and stays cheap per step (one TOPP-RA solve per

@@ -20,9 +20,10 @@ struct PlaneObstacle {
   double clearance = 0.0;       // metres, >= 0
 };
 
-// The outer optimiser over the six Hermite end slopes (DESIGN §2, issue 3). `pattern` is the
-// derivative-free pattern search (solvers/transfer/pattern_search.hpp), the default because it is ~50×
-// faster at nearly the same gain (bench/RESULTS.md); `ipopt` is the interior-point reference.
+// The outer optimiser over the six Hermite end slopes (docs/path_optimisers.md). `pattern` is the
+// derivative-free pattern search (solvers/transfer/pattern_search.hpp), the default because it is
+// ~50× faster than `ipopt`, the interior-point reference that finds the best times; `slsqp` and
+// `cobyla` (NLopt) and `pattern_slsqp` were measured against both (bench/RESULTS.md).
 enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp };
 const char* to_string(PathOptimizer o);
 // Throws std::invalid_argument for an unknown name.
