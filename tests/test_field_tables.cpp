@@ -217,27 +217,22 @@ TEST(FieldTable, JsonHasEveryFieldOnceWithNullForInfinity) {
   EXPECT_EQ(s["optimizer"], to_string(TransferSettings{}.optimizer));
 }
 
-TEST(FieldTable, ReadsACacheFileWrittenBeforeTheTable) {
-  // tests/data/cache_v1_before_field_table.h5: a robotour.cache/1 segment written by the
-  // hand-written encoder (commit 086e3ef, 3 points of paper8, grid 20). Its datasets and its
-  // checksum must still verify, record for record.
+TEST(FieldTable, RefusesACacheFileWrittenBeforeTheSeal) {
+  // tests/data/cache_v1_before_field_table.h5: a robotour.cache/1 file written by the hand-written
+  // encoder (commit 086e3ef). Schema robotour.cache/2 seals every file with a whole-file checksum
+  // checked before HDF5 parses it, so such a file is refused with a message that names it and
+  // says what to do, and it is left untouched.
   TempDir dir;
   const fs::path main = dir.path / "old.h5";
   fs::copy_file(fs::path(ROBOTOUR_SOURCE_DIR) / "tests" / "data" / "cache_v1_before_field_table.h5", main);
-  const TransferCache cache = TransferCache::open_read_only(main.string());
-  EXPECT_TRUE(cache.warnings().empty());
-  const std::vector<CacheRecord> records = cache.records();
-  ASSERT_EQ(records.size(), 6u);
-  const double time[] = {0.28692284842961696, 0.46160931019739826, 0.30189618924497108};
-  const int iterations[] = {31, 32, 35}, evaluations[] = {246, 283, 273};
-  const double torque[] = {1.0, 0.99334074237972625, 0.99979060349205007};
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    const TransferResult& r = records[i].result;
-    EXPECT_EQ(r.time, time[i / 2]) << i;  // each pair and its mirror
-    EXPECT_EQ(r.iterations, iterations[i / 2]) << i;
-    EXPECT_EQ(r.evaluations, evaluations[i / 2]) << i;
-    EXPECT_EQ(r.max_torque_ratio, torque[i / 2]) << i;
-    EXPECT_EQ(r.status, TransferStatus::optimal) << i;
-    EXPECT_NE(records[i].context, 0u);
+  const auto size = fs::file_size(main);
+  try {
+    (void)TransferCache::open_read_only(main.string());
+    ADD_FAILURE() << "an unsealed cache file was accepted";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(main.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("robotour.cache/2"), std::string::npos) << what;
   }
+  EXPECT_EQ(fs::file_size(main), size);
 }
