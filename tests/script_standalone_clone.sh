@@ -2,7 +2,7 @@
 # The repository stands alone (docs/testing.md): a clone of the committed HEAD into a fresh temporary
 # folder with no sibling folders configures, builds and passes the tests that read bundled data
 # (TSPLIB instances in tests/data/tsplib, jobs/, robots) and runs the example job. Anything that
-# reaches outside the repository (e.g. ../shared) fails here. ccache is used when installed.
+# reaches outside the repository (a sibling folder of the checkout) fails here. ccache is used when installed.
 # Invoked by ctest as: bash script_standalone_clone.sh <robotour-binary> <source-dir>
 set -euo pipefail
 src="$2"

@@ -1,6 +1,6 @@
 #pragma once
 // aggregate_arity<T>(): the number of members of an aggregate struct, found at compile time by
-// brace-initialising T from ever more "convert-to-anything" placeholders until it stops working.
+// brace-initialising T from ever more "convert-to-anything" stand-in arguments until it stops working.
 // The field tables (transfer_fields.hpp) static_assert against it, so a member added to a struct
 // but not to its table is a compile error rather than a silently dropped field. Unlike a sizeof
 // check it also catches a member that happens to fit into padding.
@@ -25,7 +25,7 @@ constexpr bool brace_initializable(std::index_sequence<I...>) {
 }  // namespace detail
 
 // Members of T (an aggregate without base classes). A member of class type converts from the
-// placeholder as a whole, so std::array and Eigen members count once (no brace elision).
+// stand-in argument as a whole, so std::array and Eigen members count once (no brace elision).
 template <class T, std::size_t N = 0>
 constexpr std::size_t aggregate_arity() {
   if constexpr (detail::brace_initializable<T>(std::make_index_sequence<N + 1>{}))
