@@ -69,6 +69,7 @@ class Reader {
   std::string str();
   Vec3 vec3();
   bool at_end() const { return at_ == end_; }
+  std::size_t remaining() const { return static_cast<std::size_t>(end_ - at_); }
 
  private:
   const char* take(std::size_t n);
@@ -76,7 +77,7 @@ class Reader {
   const char* end_;
 };
 
-// Every TransferResult field, in one place (so that it can follow io's field table later).
+// Every TransferResult field, as its field table (solvers/transfer/transfer_fields.hpp) lists them.
 void put(Writer& w, const TransferResult& r);
 TransferResult get_transfer_result(Reader& r);
 

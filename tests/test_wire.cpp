@@ -1,0 +1,153 @@
+// The MPI message layout (engine/mpi/wire.*): every record a rank sends comes back bit for bit,
+// and a message cut short or with a damaged count is a WireError, never a crash or a huge
+// allocation. Only built into the MPI build, where engine/mpi/ is compiled.
+#include <gtest/gtest.h>
+
+#ifdef ROBOTOUR_WITH_MPI
+
+#include <cstring>
+
+#include "engine/mpi/wire.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/tour/ga/ga_island.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
+
+namespace robotour {
+namespace {
+
+// A result whose every field differs from its default, so that a field dropped by the wire
+// shows up as a mismatch.
+TransferResult distinct_result() {
+  TransferResult r;
+  r.time = 0.731;
+  r.straight_time = 0.912;
+  r.solve_seconds = 0.0042;
+  r.path_length = 1.25;
+  r.angular_travel = 2.5;
+  r.alpha = 1.000001;
+  r.max_torque_ratio = 0.99999;
+  r.max_velocity_ratio = 0.75;
+  r.slopes = {0.1, -0.2, 0.3, -0.4, 0.5, -0.6};
+  r.status = TransferStatus::fallback;
+  r.iterations = 17;
+  r.evaluations = 311;
+  r.message = "start 2 crossed plane 1";
+  return r;
+}
+
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+TEST(Wire, TransferResultRoundTripsEveryFieldOfItsTable) {
+  const TransferResult sent = distinct_result();
+  wire::Writer w;
+  wire::put(w, sent);
+  wire::Reader r(w.bytes());
+  const TransferResult got = wire::get_transfer_result(r);
+  EXPECT_TRUE(r.at_end());
+  const TransferResult defaults;
+  for_each_transfer_field([&](const auto& field) {
+    EXPECT_EQ(got.*field.member, sent.*field.member) << field.name;
+    EXPECT_NE(sent.*field.member, defaults.*field.member) << field.name << ": make the test value distinct";
+  });
+}
+
+TEST(Wire, RobotObstaclesSettingsAndTourProblemRoundTrip) {
+  RobotModel model = make_puma560(Vec3(0.1, 0.2, 0.3));
+  model.add_payload(1.5);
+  std::vector<PlaneObstacle> obstacles(2);
+  obstacles[1] = {Vec3(1, 2, 3), Vec3(0, 0, 1), 0.02};
+  TransferSettings settings;
+  settings.starts = 7;
+  settings.tolerance = 3e-7;
+  TourProblem problem;
+  problem.cost = Eigen::MatrixXd::Random(5, 5);
+  problem.cluster = {0, 0, 1, 2, 2};
+  problem.closed = false;
+  problem.start_cluster = 1;
+  GaSettings ga;
+  ga.islands = 3;
+  ga.seed = 99;
+  ga.target_cost = 12.5;
+
+  wire::Writer w;
+  wire::put(w, model);
+  wire::put(w, obstacles);
+  wire::put(w, settings);
+  wire::put(w, problem);
+  wire::put(w, ga);
+  wire::Reader r(w.bytes());
+  EXPECT_EQ(wire::get_robot_model(r).fingerprint(), model.fingerprint());
+  const std::vector<PlaneObstacle> o = wire::get_obstacles(r);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[1].point, obstacles[1].point);
+  EXPECT_EQ(o[1].normal, obstacles[1].normal);
+  EXPECT_EQ(o[1].clearance, obstacles[1].clearance);
+  EXPECT_TRUE(same_bits(wire::get_transfer_settings(r), settings));
+  const TourProblem p = wire::get_tour_problem(r);
+  EXPECT_EQ(p.cost, problem.cost);
+  EXPECT_EQ(p.cluster, problem.cluster);
+  EXPECT_EQ(p.closed, problem.closed);
+  EXPECT_EQ(p.start_cluster, problem.start_cluster);
+  const GaSettings g = wire::get_ga_settings(r);
+  EXPECT_EQ(g.islands, 3);
+  EXPECT_EQ(g.seed, 99u);
+  EXPECT_EQ(g.target_cost, 12.5);
+  EXPECT_EQ(g.population, ga.population);
+  EXPECT_TRUE(r.at_end());
+}
+
+TEST(Wire, ToursAndGenomesRoundTrip) {
+  const std::vector<Tour> tours = {{{2, 0, 1}, {5, 0, 3}, 4.25}, {{}, {}, 0.0}};
+  const std::vector<Genome> genomes = {{{1, 2, 3, 0}, 7.5}};
+  wire::Writer w;
+  wire::put(w, tours);
+  wire::put(w, genomes);
+  wire::Reader r(w.bytes());
+  const std::vector<Tour> t = wire::get_tours(r);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].order, tours[0].order);
+  EXPECT_EQ(t[0].nodes, tours[0].nodes);
+  EXPECT_EQ(t[0].cost, 4.25);
+  const std::vector<Genome> g = wire::get_genomes(r);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].tour, genomes[0].tour);
+  EXPECT_EQ(g[0].cost, 7.5);
+  EXPECT_TRUE(r.at_end());
+}
+
+TEST(Wire, EveryTruncationOfAMessageIsAWireError) {
+  wire::Writer w;
+  wire::put(w, distinct_result());
+  wire::put(w, std::vector<Tour>{{{2, 0, 1}, {5, 0, 3}, 4.25}});
+  const wire::Bytes whole = w.bytes();
+  for (std::size_t n = 0; n < whole.size(); ++n) {
+    const wire::Bytes cut(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(n));
+    wire::Reader r(cut);
+    EXPECT_THROW(
+        {
+          wire::get_transfer_result(r);
+          wire::get_tours(r);
+        },
+        wire::WireError)
+        << "cut at " << n << " of " << whole.size() << " bytes";
+  }
+}
+
+TEST(Wire, ADamagedListCountIsAWireErrorNotAnAllocation) {
+  wire::Writer w;
+  w.pod<std::uint64_t>(std::uint64_t{1} << 60);  // a list of 2^60 tours in a few bytes
+  wire::Reader r(w.bytes());
+  EXPECT_THROW(wire::get_tours(r), wire::WireError);
+}
+
+}  // namespace
+}  // namespace robotour
+
+#else
+
+TEST(Wire, NeedsTheMpiBuild) { GTEST_SKIP() << "engine/mpi/ is only compiled with ROBOTOUR_MPI"; }
+
+#endif
