@@ -8,10 +8,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/cli_run.hpp"
+
 using namespace std::string_literals;
 namespace fs = std::filesystem;
+using namespace robotour;
 
 namespace {
+
+// Bad input must be refused at once; a case still running after this long has hung.
+constexpr int kBadInputTimeoutSeconds = 120;
 
 struct Case {
   std::string name;
@@ -118,14 +124,9 @@ TEST_P(CliErrors, ExitCodeAndMessage) {
   for (const auto& [name, text] : c.files) before.emplace_back(dir / name, read_file(dir / name));
 
   std::string args = replace_all(replace_all(c.args, "{job}", (dir / "job.yaml").string()), "{dir}", dir.string());
-  const std::string cmd = "timeout 120 " + std::string(ROBOTOUR_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status)) << "crashed: " << out;
-  EXPECT_EQ(WEXITSTATUS(status), c.exit_code) << out;
+  const auto [exit_code, out] = test_support::run_robotour(args, kBadInputTimeoutSeconds);
+  ASSERT_NE(exit_code, -1) << "crashed: " << out;
+  EXPECT_EQ(exit_code, c.exit_code) << out;
   for (const std::string& s : c.expect) EXPECT_NE(out.find(s), std::string::npos) << "expected '" << s << "' in:\n" << out;
   EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
   for (const auto& [path, text] : before) EXPECT_EQ(read_file(path), text) << path << " was modified";
@@ -143,11 +144,9 @@ INSTANTIATE_TEST_SUITE_P(BadInput, CliErrors, ::testing::ValuesIn(cases()),
 namespace {
 
 int run_status(const std::string& args, std::string& out) {
-  FILE* p = popen(("timeout 120 " + std::string(ROBOTOUR_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test_support::CliRun r = test_support::run_robotour(args, kBadInputTimeoutSeconds);
+  out += r.output;
+  return r.exit_code;
 }
 
 // Caches that are HDF5 but not usable: another schema, and a real cache cut short.

@@ -15,38 +15,19 @@
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
+#include "tests/cli_run.hpp"
 
 using namespace robotour;
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test_support::CliRun;
+using test_support::run_robotour;
 
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string output;
-};
-
-CliRun run_robotour(const std::string& args) {
-  const std::string cmd = std::string(ROBOTOUR_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
 class EngineE2E : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("robotour-e2e-" + std::to_string(getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    write_job(140.0);
-  }
-  void TearDown() override { fs::remove_all(dir); }
+  void SetUp() override { write_job(140.0); }
 
   // Five of the paper's points, a short GA: a complete run takes well under a second.
   void write_job(double shoulder_torque) {
@@ -70,7 +51,8 @@ class EngineE2E : public ::testing::Test {
     std::ifstream(dir / out / "summary.json") >> j;
     return j;
   }
-  fs::path dir;
+  test_support::TempDir scratch{"robotour-e2e"};
+  const fs::path dir = scratch.path;
 };
 
 json without_timing(json j) {

@@ -11,6 +11,7 @@
 #include "io/tsplib.hpp"
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/held_karp.hpp"
+#include "tests/tsplib_error_line.hpp"
 
 using namespace robotour;
 
@@ -18,21 +19,9 @@ namespace {
 
 const std::string kGtsplibDir = ROBOTOUR_SOURCE_DIR "/tests/data/gtsplib";
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test_support::write_temp_file;
 
-int error_line(const std::string& name, const std::string& text) {
-  try {
-    read_tsplib(write_file(name, text));
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where.rfind("line ", 0), 0U) << e.what();
-    return std::stoi(e.where.substr(5));
-  }
-  return -1;
-}
+using test_support::tsplib_error_line;
 
 // A random EUC_2D GTSPLIB file: `sets` sets of 1–4 nodes each, nodes listed set by set in a
 // shuffled order so that set membership does not follow node numbers.
@@ -64,7 +53,7 @@ const std::string kHeader = "NAME : g\nTYPE : GTSP\nDIMENSION : 4\nGTSP_SETS : 2
 }  // namespace
 
 TEST(Gtsplib, ReadsSetsAsClusters) {
-  const TsplibInstance inst = read_tsplib_instance(write_file("g.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 3 -1\n2 2\n4 -1\nEOF\n"));
+  const TsplibInstance inst = read_tsplib_instance(write_temp_file("g.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 3 -1\n2 2\n4 -1\nEOF\n"));
   EXPECT_EQ(inst.type, "GTSP");
   EXPECT_EQ(inst.problem.n_clusters(), 2);
   EXPECT_EQ(inst.problem.cluster, (std::vector<int>{0, 1, 0, 1}));
@@ -85,23 +74,23 @@ TEST(Gtsplib, ShippedInstancesHaveTheirSets) {
 
 TEST(Gtsplib, MalformedSetsNameTheLine) {
   // Set number out of range / repeated, node out of range / in two sets, an empty set.
-  EXPECT_EQ(error_line("s1.gtsp", kHeader + "GTSP_SET_SECTION\n3 1 2 -1\n"), 12);
-  EXPECT_EQ(error_line("s2.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n1 3 4 -1\n"), 13);
-  EXPECT_EQ(error_line("s3.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 9 -1\n"), 12);
-  EXPECT_EQ(error_line("s4.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n2 2 3 4 -1\n"), 13);
-  EXPECT_EQ(error_line("s5.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 3 4 -1\n2 -1\n"), 13);
+  EXPECT_EQ(tsplib_error_line("s1.gtsp", kHeader + "GTSP_SET_SECTION\n3 1 2 -1\n"), 12);
+  EXPECT_EQ(tsplib_error_line("s2.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n1 3 4 -1\n"), 13);
+  EXPECT_EQ(tsplib_error_line("s3.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 9 -1\n"), 12);
+  EXPECT_EQ(tsplib_error_line("s4.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n2 2 3 4 -1\n"), 13);
+  EXPECT_EQ(tsplib_error_line("s5.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 3 4 -1\n2 -1\n"), 13);
   // A node in no set: the section's line.
-  EXPECT_EQ(error_line("s6.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n2 3 -1\nEOF\n"), 11);
+  EXPECT_EQ(tsplib_error_line("s6.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n2 3 -1\nEOF\n"), 11);
   // Missing -1 at the end of the file.
-  EXPECT_EQ(error_line("s7.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n2 3 4\n"), 13);
+  EXPECT_EQ(tsplib_error_line("s7.gtsp", kHeader + "GTSP_SET_SECTION\n1 1 2 -1\n2 3 4\n"), 13);
   // Sets without TYPE GTSP, GTSP without sets, sets before GTSP_SETS, more sets than nodes.
   const std::string tsp = "NAME : g\nTYPE : TSP\nDIMENSION : 2\nGTSP_SETS : 1\nEDGE_WEIGHT_TYPE : EUC_2D\n"
                           "NODE_COORD_SECTION\n1 0 0\n2 1 0\nGTSP_SET_SECTION\n1 1 2 -1\n";
-  EXPECT_EQ(error_line("s8.tsp", tsp), 10);
-  EXPECT_EQ(error_line("s9.gtsp", kHeader + "EOF\n"), 11);
-  EXPECT_EQ(error_line("s10.gtsp", "TYPE : GTSP\nDIMENSION : 2\nGTSP_SET_SECTION\n1 1 2 -1\n"), 3);
-  EXPECT_EQ(error_line("s11.gtsp", "TYPE : GTSP\nDIMENSION : 2\nGTSP_SETS : 3\nGTSP_SET_SECTION\n"), 4);
-  EXPECT_EQ(error_line("s12.gtsp", "TYPE : GTSP\nDIMENSION : 2\nGTSP_SETS : x\n"), 3);
+  EXPECT_EQ(tsplib_error_line("s8.tsp", tsp), 10);
+  EXPECT_EQ(tsplib_error_line("s9.gtsp", kHeader + "EOF\n"), 11);
+  EXPECT_EQ(tsplib_error_line("s10.gtsp", "TYPE : GTSP\nDIMENSION : 2\nGTSP_SET_SECTION\n1 1 2 -1\n"), 3);
+  EXPECT_EQ(tsplib_error_line("s11.gtsp", "TYPE : GTSP\nDIMENSION : 2\nGTSP_SETS : 3\nGTSP_SET_SECTION\n"), 4);
+  EXPECT_EQ(tsplib_error_line("s12.gtsp", "TYPE : GTSP\nDIMENSION : 2\nGTSP_SETS : x\n"), 3);
 }
 
 // The GA (Held–Karp shortcut off) reaches the exact optimum of small generated GTSPLIB files.
@@ -114,7 +103,7 @@ TEST(Gtsplib, ClusteredGaEqualsHeldKarpOnGeneratedFiles) {
   settings.stall_generations = 60;
   for (int trial = 0; trial < 20; ++trial) {
     const int sets = 6 + trial % 8;
-    const TourProblem p = read_tsplib(write_file("random.gtsp", random_gtsp(rng, sets)));
+    const TourProblem p = read_tsplib(write_temp_file("random.gtsp", random_gtsp(rng, sets)));
     ASSERT_EQ(p.n_clusters(), sets);
     const Tour exact = held_karp(p);
     settings.seed = static_cast<std::uint64_t>(trial + 1);

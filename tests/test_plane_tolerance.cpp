@@ -23,6 +23,7 @@
 #include "io/points_csv.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
+#include "tests/cli_run.hpp"
 #include "tests/tilted20_fixture.hpp"
 
 namespace fs = std::filesystem;
@@ -32,33 +33,13 @@ namespace {
 
 const fs::path kJobs = fs::path(ROBOTOUR_SOURCE_DIR) / "jobs";
 
-struct CliRun {
-  int exit_code;
-  std::string output;
+using test_support::CliRun;
+using test_support::run_robotour;
+
+struct TempDir : test_support::TempDir {
+  TempDir() : test_support::TempDir("robotour-test-plane") {}
 };
 
-CliRun run_robotour(const std::string& args) {
-  const std::string cmd = std::string(ROBOTOUR_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("robotour-test-plane-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
-
-// jobs/tilted20.yaml with its points in `csv` and task.plane_tolerance set to `tolerance`.
 std::string tilted_job(const fs::path& dir, const fs::path& csv, const std::string& tolerance = "1.0e-5") {
   std::ifstream in(kJobs / "tilted20.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), {});

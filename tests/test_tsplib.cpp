@@ -11,27 +11,15 @@
 #include "io/tsplib.hpp"
 #include "solvers/tour/held_karp.hpp"
 #include "tests/tsplib_optima.hpp"
+#include "tests/tsplib_error_line.hpp"
 
 using namespace robotour;
 
 namespace {
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test_support::write_temp_file;
 
-// Line of the InputError raised by reading `text` (or -1 when none is raised).
-int error_line(const std::string& name, const std::string& text) {
-  try {
-    read_tsplib(write_file(name, text));
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where.rfind("line ", 0), 0U) << e.what();
-    return std::stoi(e.where.substr(5));
-  }
-  return -1;
-}
+using test_support::tsplib_error_line;
 
 const std::string kTsplibDir = ROBOTOUR_TSPLIB_DIR;
 
@@ -40,7 +28,7 @@ double closed_length(const TourProblem& p, const std::vector<int>& tour) { retur
 }  // namespace
 
 TEST(Tsplib, Euc2dRoundsToNearest) {
-  const TourProblem p = read_tsplib(write_file("euc.tsp",
+  const TourProblem p = read_tsplib(write_temp_file("euc.tsp",
                                                "NAME : euc\nTYPE : TSP\nDIMENSION : 3\nEDGE_WEIGHT_TYPE : EUC_2D\n"
                                                "NODE_COORD_SECTION\n1 0 0\n2 3 4\n3 1.0 1.6\nEOF\n"));
   ASSERT_EQ(p.n_nodes(), 3);
@@ -53,7 +41,7 @@ TEST(Tsplib, Euc2dRoundsToNearest) {
 }
 
 TEST(Tsplib, Ceil2dRoundsUp) {
-  const TourProblem p = read_tsplib(write_file("ceil.tsp",
+  const TourProblem p = read_tsplib(write_temp_file("ceil.tsp",
                                                "NAME: ceil\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: CEIL_2D\n"
                                                "NODE_COORD_SECTION\n1 0 0\n2 1 1\n"));
   EXPECT_EQ(p.cost(0, 1), 2.0);
@@ -62,7 +50,7 @@ TEST(Tsplib, Ceil2dRoundsUp) {
 TEST(Tsplib, AttPseudoEuclidean) {
   EXPECT_EQ(tsplib_att(0, 0, 10, 0), 4.0);   // r = √10 = 3.16, nint 3 < r → 4
   EXPECT_EQ(tsplib_att(0, 0, 30, 40), 16.0); // r = √250 = 15.81, nint 16 ≥ r → 16
-  const TourProblem p = read_tsplib(write_file("att.tsp",
+  const TourProblem p = read_tsplib(write_temp_file("att.tsp",
                                                "NAME : att\nTYPE : TSP\nDIMENSION : 2\nEDGE_WEIGHT_TYPE : ATT\n"
                                                "NODE_COORD_SECTION\n1 0 0\n2 10 0\nEOF\n"));
   EXPECT_EQ(p.cost(0, 1), 4.0);
@@ -74,7 +62,7 @@ TEST(Tsplib, GeoBurma14HasItsPublishedOptimum) {
       "1 16.47 96.10\n2 16.47 94.44\n3 20.09 92.54\n4 22.39 93.37\n5 25.23 97.24\n6 22.00 96.05\n"
       "7 20.47 97.02\n8 17.20 96.29\n9 16.30 97.38\n10 14.05 98.12\n11 16.53 97.38\n12 21.52 95.59\n"
       "13 19.41 97.13\n14 20.09 94.55\n";
-  const TourProblem p = read_tsplib(write_file("burma14.tsp",
+  const TourProblem p = read_tsplib(write_temp_file("burma14.tsp",
                                                "NAME: burma14\nTYPE: TSP\nCOMMENT: 14-Staedte in Burma (Zaw Win)\n"
                                                "DIMENSION: 14\nEDGE_WEIGHT_TYPE: GEO\nEDGE_WEIGHT_FORMAT: FUNCTION\n"
                                                "DISPLAY_DATA_TYPE: COORD_DISPLAY\nNODE_COORD_SECTION\n" + coords + "EOF\n"));
@@ -94,7 +82,7 @@ TEST(Tsplib, ExplicitFormatsGiveTheSameSymmetricMatrix) {
       {"LOWER_DIAG_ROW", "0\n1 0\n2 4 0\n3 5 6 0\n"},
   };
   for (const auto& [format, data] : formats) {
-    const TourProblem p = read_tsplib(write_file(format + ".tsp", "NAME: x\n" + head + format + "\nEDGE_WEIGHT_SECTION\n" + data + "EOF\n"));
+    const TourProblem p = read_tsplib(write_temp_file(format + ".tsp", "NAME: x\n" + head + format + "\nEDGE_WEIGHT_SECTION\n" + data + "EOF\n"));
     ASSERT_EQ(p.n_nodes(), 4) << format;
     EXPECT_EQ(p.cost(0, 1), 1.0) << format;
     EXPECT_EQ(p.cost(2, 0), 2.0) << format;
@@ -105,7 +93,7 @@ TEST(Tsplib, ExplicitFormatsGiveTheSameSymmetricMatrix) {
 }
 
 TEST(Tsplib, ExplicitNumbersMaySpanLines) {
-  const TourProblem p = read_tsplib(write_file("span.tsp",
+  const TourProblem p = read_tsplib(write_temp_file("span.tsp",
                                                "TYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
                                                "EDGE_WEIGHT_FORMAT: UPPER_ROW\nEDGE_WEIGHT_SECTION\n1 2\n3 4 5 6\n"));
   EXPECT_EQ(p.cost(3, 2), 6.0);
@@ -113,7 +101,7 @@ TEST(Tsplib, ExplicitNumbersMaySpanLines) {
 }
 
 TEST(Tsplib, AtspFullMatrixKeepsDirectionAndIgnoresDiagonal) {
-  const TourProblem p = read_tsplib(write_file("small.atsp",
+  const TourProblem p = read_tsplib(write_temp_file("small.atsp",
                                                "NAME: small\nTYPE: ATSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
                                                "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEDGE_WEIGHT_SECTION\n"
                                                "9999 1 2\n3 9999 4\n5 6 9999\nEOF\n"));
@@ -129,24 +117,24 @@ TEST(Tsplib, AtspFullMatrixKeepsDirectionAndIgnoresDiagonal) {
 }
 
 TEST(Tsplib, MalformedFilesNameTheLine) {
-  EXPECT_EQ(error_line("bad1.tsp", "NAME: a\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 x 1\n"), 7);
-  EXPECT_EQ(error_line("bad2.tsp", "NAME: a\nTYPE: CVRP\n"), 2);
-  EXPECT_EQ(error_line("bad3.tsp", "NAME: a\nTYPE: TSP\nDIMENSION: -3\n"), 3);
-  EXPECT_EQ(error_line("bad4.tsp", "NAME: a\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nWEIRD_KEY: 1\n"), 5);
-  EXPECT_EQ(error_line("bad5.tsp", "TYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"), 6);
-  EXPECT_EQ(error_line("bad6.tsp", "TYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"), 3);
-  EXPECT_EQ(error_line("bad7.tsp", "TYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: MAN_3D\n"), 3);
-  EXPECT_EQ(error_line("bad8.tsp", "TYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n1 2 3\n"), 4);
-  EXPECT_EQ(error_line("bad9.tsp", "TYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n1 2 2\n"), 6);
-  EXPECT_EQ(error_line("bad10.tsp", "NAME: a\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"), 6);
+  EXPECT_EQ(tsplib_error_line("bad1.tsp", "NAME: a\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 x 1\n"), 7);
+  EXPECT_EQ(tsplib_error_line("bad2.tsp", "NAME: a\nTYPE: CVRP\n"), 2);
+  EXPECT_EQ(tsplib_error_line("bad3.tsp", "NAME: a\nTYPE: TSP\nDIMENSION: -3\n"), 3);
+  EXPECT_EQ(tsplib_error_line("bad4.tsp", "NAME: a\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nWEIRD_KEY: 1\n"), 5);
+  EXPECT_EQ(tsplib_error_line("bad5.tsp", "TYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"), 6);
+  EXPECT_EQ(tsplib_error_line("bad6.tsp", "TYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"), 3);
+  EXPECT_EQ(tsplib_error_line("bad7.tsp", "TYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: MAN_3D\n"), 3);
+  EXPECT_EQ(tsplib_error_line("bad8.tsp", "TYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n1 2 3\n"), 4);
+  EXPECT_EQ(tsplib_error_line("bad9.tsp", "TYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n1 2 2\n"), 6);
+  EXPECT_EQ(tsplib_error_line("bad10.tsp", "NAME: a\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"), 6);
   EXPECT_THROW(read_tsplib(::testing::TempDir() + "/does_not_exist.tsp"), InputError);
 }
 
 TEST(Tsplib, TourFiles) {
-  const std::vector<int> tour = read_tsplib_tour(write_file("t.tour", "NAME : t\nTYPE : TOUR\nDIMENSION : 3\nTOUR_SECTION\n2\n3\n1\n-1\nEOF\n"));
+  const std::vector<int> tour = read_tsplib_tour(write_temp_file("t.tour", "NAME : t\nTYPE : TOUR\nDIMENSION : 3\nTOUR_SECTION\n2\n3\n1\n-1\nEOF\n"));
   EXPECT_EQ(tour, (std::vector<int>{1, 2, 0}));
-  EXPECT_THROW(read_tsplib_tour(write_file("t2.tour", "TYPE : TOUR\nDIMENSION : 3\nTOUR_SECTION\n2\n2\n1\n-1\n")), InputError);
-  EXPECT_THROW(read_tsplib_tour(write_file("t3.tour", "TYPE : TOUR\nDIMENSION : 3\nTOUR_SECTION\n2\n1\n-1\n")), InputError);
+  EXPECT_THROW(read_tsplib_tour(write_temp_file("t2.tour", "TYPE : TOUR\nDIMENSION : 3\nTOUR_SECTION\n2\n2\n1\n-1\n")), InputError);
+  EXPECT_THROW(read_tsplib_tour(write_temp_file("t3.tour", "TYPE : TOUR\nDIMENSION : 3\nTOUR_SECTION\n2\n1\n-1\n")), InputError);
 }
 
 TEST(Tsplib, Berlin52OptimalTourHasLength7542) {
