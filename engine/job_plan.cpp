@@ -102,6 +102,8 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.ga.time_limit = s.time_limit;
   plan.ga.seed = s.seed;
   plan.ga.stop = &interrupt_flag();  // Ctrl-C ends the GA at its next epoch (then exit 4)
+  plan.matrix_mode = s.matrix;
+  plan.candidates = s.candidates;
   plan.out_dir = job.output.dir;
   plan.cache_path = job.output.cache;
   plan.trajectory_rate = job.output.trajectory_rate;

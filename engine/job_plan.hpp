@@ -8,11 +8,10 @@
 #include "engine/points_on_planes.hpp"
 #include "engine/progress.hpp"
 #include "engine/sequencing.hpp"
+#include "io/job_file.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
-
-struct JobConfig;
 
 struct JobPlan {
   std::string job_file;                 // for messages
@@ -27,6 +26,8 @@ struct JobPlan {
   std::vector<PlaneObstacle> obstacles;
   TransferSettings transfer;
   GaSettings ga;
+  MatrixMode matrix_mode = MatrixMode::automatic;  // sequence.matrix as written (matrix_plan.hpp resolves it)
+  int candidates = kDefaultCandidates;             // sequence.candidates (K)
   std::string out_dir;
   std::string cache_path;               // empty = no cache
   double trajectory_rate = 500;

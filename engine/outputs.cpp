@@ -75,7 +75,14 @@ nlohmann::json summary_json(const RunRecord& run) {
            {{"ik_s", run.timing.ik_s},
             {"matrix_s", run.timing.matrix_s},
             {"sequence_s", run.timing.sequence_s},
+            {"candidates_s", run.timing.candidates_s},
+            {"on_demand_s", run.timing.on_demand_s},
             {"total_s", run.timing.total_s}}},
+          {"matrix",
+           {{"layout", run.matrix.is_sparse() ? "sparse" : "dense"},
+            {"pairs_held", run.matrix.slots()},
+            {"candidates", run.candidates},
+            {"on_demand", run.stats.on_demand}}},
           {"threads", run.threads},
           {"seed", run.seed},
           {"generations", run.tours.ga.generations},
@@ -122,8 +129,59 @@ void write_results_h5(const fs::path& path, const RunRecord& run) {
   write_file_bytes(path.string(), image);
 }
 
+// One dataset per TransferResult field (the field table), each [k, k] (slopes [k, k, 6]).
+// Cells without a result (pairs within one point, an unfinished matrix) hold TransferResult{}'s
+// values (time +inf) and the status "missing"; the diagonal is the degenerate transfer (time 0).
+void write_dense_matrix(h5::Group& mat, const RunRecord& run) {
+  const std::size_t k = run.configs.size();
+  mat.set_attribute("layout", "dense");
+  std::vector<TransferResult> cells(k * k);
+  std::vector<std::string> status(k * k);
+  std::vector<std::int8_t> cached(k * k);
+  for (std::size_t i = 0; i < k * k; ++i) {
+    const bool diag = i / k == i % k;
+    const bool have = run.matrix.solved[i] != 0;
+    if (have) cells[i] = run.matrix.results[i];
+    if (diag) {
+      cells[i].time = cells[i].straight_time = 0.0;
+      cells[i].status = TransferStatus::degenerate;
+    }
+    status[i] = diag || have ? to_string(cells[i].status) : "missing";
+    cached[i] = static_cast<std::int8_t>(run.matrix.from_cache[i]);
+  }
+  write_transfer_columns(mat, cells, ColumnOptions{{k, k}, StatusEncoding::names, std::move(status), true});
+  mat.write("from_cache", cached, {k, k});
+}
+
+// The sparse layout (CSR): pair i is from[i] → to[i], rows sorted by (from, to), row a's pairs
+// are i in [row_start[a], row_start[a + 1]); one dataset per field of the field table, each
+// [nnz] (slopes [nnz, 6]); on_demand marks the pairs a tour needed outside the candidate set.
+void write_sparse_matrix(h5::Group& mat, const RunRecord& run) {
+  const TransferMatrix& m = run.matrix;
+  const std::size_t nnz = m.slots();
+  mat.set_attribute("layout", "sparse");
+  mat.set_attribute("candidates", run.candidates);
+  std::vector<std::int32_t> from(nnz), to(nnz);
+  std::vector<std::string> status(nnz);
+  std::vector<std::int8_t> cached(nnz), on_demand(nnz);
+  for (std::size_t i = 0; i < nnz; ++i) {
+    const auto [a, b] = m.pair_of(i);
+    from[i] = a;
+    to[i] = b;
+    status[i] = m.solved[i] ? to_string(m.results[i].status) : "missing";
+    cached[i] = static_cast<std::int8_t>(m.from_cache[i]);
+    on_demand[i] = static_cast<std::int8_t>(m.on_demand[i]);
+  }
+  mat.write("row_start", std::vector<std::uint64_t>(m.row_start.begin(), m.row_start.end()));
+  mat.write("from", from);
+  mat.write("to", to);
+  write_transfer_columns(mat, m.results, ColumnOptions{{nnz}, StatusEncoding::names, std::move(status), true});
+  mat.write("from_cache", cached);
+  mat.write("on_demand", on_demand);
+}
+
 void write_results_groups(h5::File& file, const RunRecord& run) {
-  file.set_attribute("schema", "robotour.results/1");
+  file.set_attribute("schema", kResultsSchema);
   file.set_attribute("version", kVersion);
   file.set_attribute("job", run.job);
   file.set_attribute("robot", run.robot);
@@ -147,26 +205,9 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   cfg.write("point", point_of);
   cfg.write("branch", branch);
 
-  // One dataset per TransferResult field (the field table), each [k, k] (slopes [k, k, 6]).
-  // Cells without a result (pairs within one point, an unfinished matrix) hold TransferResult{}'s
-  // values (time +inf) and the status "missing"; the diagonal is the degenerate transfer (time 0).
   h5::Group mat = file.create_group("matrix");
-  std::vector<TransferResult> cells(k * k);
-  std::vector<std::string> status(k * k);
-  std::vector<std::int8_t> cached(k * k);
-  for (std::size_t i = 0; i < k * k; ++i) {
-    const bool diag = i / k == i % k;
-    const bool have = run.matrix.solved[i] != 0;
-    if (have) cells[i] = run.matrix.results[i];
-    if (diag) {
-      cells[i].time = cells[i].straight_time = 0.0;
-      cells[i].status = TransferStatus::degenerate;
-    }
-    status[i] = diag || have ? to_string(cells[i].status) : "missing";
-    cached[i] = static_cast<std::int8_t>(run.matrix.from_cache[i]);
-  }
-  write_transfer_columns(mat, cells, ColumnOptions{{k, k}, StatusEncoding::names, std::move(status), true});
-  mat.write("from_cache", cached, {k, k});
+  if (run.matrix.is_sparse()) write_sparse_matrix(mat, run);
+  else write_dense_matrix(mat, run);
 
   h5::Group tours = file.create_group("tours");
   for (int i = 0; i < 3; ++i) {
@@ -235,12 +276,15 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   timing.set_attribute("ik_s", run.timing.ik_s);
   timing.set_attribute("matrix_s", run.timing.matrix_s);
   timing.set_attribute("sequence_s", run.timing.sequence_s);
+  timing.set_attribute("candidates_s", run.timing.candidates_s);
+  timing.set_attribute("on_demand_s", run.timing.on_demand_s);
   timing.set_attribute("total_s", run.timing.total_s);
   h5::Group pairs = file.create_group("pairs");
   pairs.set_attribute("total", static_cast<int>(run.stats.total));
   pairs.set_attribute("solved", static_cast<int>(run.stats.solved));
   pairs.set_attribute("from_cache", static_cast<int>(run.stats.from_cache));
   pairs.set_attribute("failed", static_cast<int>(run.stats.failed));
+  pairs.set_attribute("on_demand", static_cast<int>(run.stats.on_demand));
 }
 
 void fsync_path(const fs::path& p) {
@@ -317,7 +361,7 @@ void write_outputs(const std::string& dir, const RunRecord& run, bool with_repor
   fs::remove_all(staging);
   fs::create_directories(staging);
   try {
-    write_text(staging / kOutputMarker, "robotour.summary/1 robotour.results/1\n");
+    write_text(staging / kOutputMarker, std::string("robotour.summary/1 ") + kResultsSchema + "\n");
     write_text(staging / "summary.json", summary_json(run).dump(2) + "\n");
     write_trajectory_csv(staging / "trajectory.csv", run);
     write_results_h5(staging / "results.h5", run);

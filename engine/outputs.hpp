@@ -9,6 +9,10 @@
 
 namespace robotour {
 
+// results.h5's schema: /2 added the matrix group's `layout` (dense | sparse) and the sparse
+// layout (docs/formats.md); a dense /2 matrix is laid out exactly as in /1.
+inline constexpr const char* kResultsSchema = "robotour.results/2";
+
 // Every output directory holds this file; only such a directory (or an empty one) is replaced.
 inline constexpr const char* kOutputMarker = ".robotour-output";
 

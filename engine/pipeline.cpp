@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "engine/candidate_set.hpp"
 #include "engine/commands.hpp"
 #include "engine/cli.hpp"
+#include "engine/matrix_plan.hpp"
 #include "engine/outputs.hpp"
 #include "engine/scheduler.hpp"
 #include "engine/signals.hpp"
@@ -105,18 +107,20 @@ void add_home_start(const JobPlan& plan, std::vector<Vec3>& points, std::vector<
 }
 
 // What `robotour validate` prints: the effective job, the robot as used, the configurations.
-void print_validation(const std::string& job_file, const JobPlan& plan, const std::vector<Configuration>& configs) {
+void print_validation(const std::string& job_file, const JobPlan& plan, const std::vector<Configuration>& configs,
+                      const MatrixPlan& matrix) {
   std::cout << "# " << job_file << ": valid\n" << plan.effective_config;
   const RobotModel& m = plan.model;
   std::cout << fmt::format("# robot {} as used (preset/URDF values with the job's overrides):\n", m.name);
   for (int j = 0; j < kDof; ++j)
     std::cout << fmt::format("#   joint {} {:<9} |tau| <= {:g} N·m, |qd| <= {:g} rad/s, q in [{:.4f}, {:.4f}] rad\n", j + 1,
                              m.joints[j].name, m.torque_limits[j], m.velocity_limits[j], m.lower[j], m.upper[j]);
-  std::size_t transfers = 0;
-  for (const Configuration& a : configs)
-    for (const Configuration& b : configs) transfers += a.point != b.point;
-  std::cout << fmt::format("# {} points, {} configurations, {} directed transfers to solve\n", plan.points.size(),
-                           configs.size(), transfers);
+  if (matrix.sparse)
+    std::cout << fmt::format("# {} points, {} configurations\n", plan.points.size(), configs.size());
+  else
+    std::cout << fmt::format("# {} points, {} configurations, {} directed transfers to solve\n", plan.points.size(),
+                             configs.size(), matrix.directed_pairs);
+  std::cout << "# " << describe(matrix, plan) << "\n";
   for (const Configuration& c : configs)
     std::cout << fmt::format("#   P{} {:<10} q = ({:+.6f}, {:+.6f}, {:+.6f}) rad\n", c.point + 1, c.branch, c.q[0], c.q[1],
                              c.q[2]);
@@ -174,12 +178,14 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   TourOptions tour = plan.tour;
   if (plan.start_home) add_home_start(plan, points, configs, tour);
   const double ik_s = seconds_since(t_ik);
+  const MatrixPlan matrix_plan = plan_matrix(plan, configs, tour);  // the memory guard: before any transfer
   if (stage == Stage::validate) {
-    print_validation(job_file, plan, configs);
+    print_validation(job_file, plan, configs, matrix_plan);
     return kExitOk;
   }
+  spdlog::info("{}", describe(matrix_plan, plan));
 
-  // 2. Transfer matrix.
+  // 2. Transfer matrix: every pair (dense) or the candidate pairs (sparse).
   if (stage != Stage::matrix) check_output_dir(plan.out_dir);
   std::optional<TransferCache> cache = open_cache(job_file, plan, stage);
   MatrixRunOptions options;
@@ -187,7 +193,25 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   options.progress = overrides.progress;
   options.solve_missing = stage != Stage::sequence;
   options.threads = plan.threads;
-  MatrixOutcome matrix = solve_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, options);
+  const auto t_matrix = std::chrono::steady_clock::now();
+  CandidateSet candidates;
+  MatrixOutcome matrix;
+  if (matrix_plan.sparse) {
+    candidates = choose_candidates(plan.model, plan.obstacles, plan.transfer, configs, points, plan.candidates,
+                                   overrides.progress);
+    if (candidates.interrupted) {
+      std::cerr << "robotour: interrupted while choosing the candidate transfers; nothing was solved yet. Rerun the "
+                   "same command.\n";
+      clear_interrupt();
+      return kExitInterrupted;
+    }
+    matrix.matrix = TransferMatrix::sparse(static_cast<int>(configs.size()), candidates.pairs);
+    matrix.interrupted =
+        !fill_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, options, matrix.matrix, matrix.stats);
+    matrix.seconds = seconds_since(t_matrix);
+  } else {
+    matrix = solve_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, options);
+  }
   const MatrixStats& st = matrix.stats;
   if (matrix.interrupted) {
     std::cerr << fmt::format("robotour: interrupted: {} of {} transfers available ({} solved now, {} from cache); {}\n",
@@ -197,8 +221,12 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
     clear_interrupt();
     return kExitInterrupted;
   }
-  std::cout << fmt::format("transfers: {} total, {} solved, {} from cache, {} infeasible ({:.2f} s)\n", st.total, st.solved,
-                           st.from_cache, st.failed, matrix.seconds);
+  std::cout << fmt::format("transfers: {} total, {} solved, {} from cache, {} infeasible ({:.2f} s){}\n", st.total, st.solved,
+                           st.from_cache, st.failed, matrix.seconds,
+                           matrix_plan.sparse ? fmt::format(" [sparse: {} candidate pairs of {} configurations, "
+                                                            "{:.2f} s choosing them]",
+                                                            candidates.pairs.size(), configs.size(), candidates.seconds)
+                                              : std::string());
   if (stage == Stage::matrix) return kExitOk;
   if (st.missing > 0)
     throw InputError(plan.cache_path, "", fmt::format("the cached matrix is incomplete ({} of {} transfers missing); "
@@ -215,15 +243,37 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   run.closed = plan.tour.closed;
   run.threads = threads;
   run.seed = plan.ga.seed;
-  run.stats = st;
   run.matrix = std::move(matrix.matrix);
-  run.tours = sequence_tours(points, configs, run.matrix, tour, plan.ga, plan.threads);
+  run.stats = matrix.stats;
+  run.candidates = matrix_plan.sparse ? plan.candidates : 0;
+  // Sparse: a tour's transfer outside the candidate set is solved exactly here, then cached.
+  // `sequence` only looks them up: it never writes the cache.
+  double on_demand_s = 0;
+  const SolveOnDemand on_demand = [&](TransferMatrix& m, const std::vector<ConfigPair>& pairs) {
+    const auto t0 = std::chrono::steady_clock::now();
+    m.add_pairs(pairs);
+    MatrixRunOptions more = options;
+    more.label = "on-demand transfers";
+    const bool complete = fill_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, more, m, run.stats);
+    on_demand_s += seconds_since(t0);
+    if (!complete)
+      throw InterruptedError("interrupted while solving the transfers a tour needs outside the candidate set; " +
+                             std::string(cache ? "the finished ones are cached: rerun the same command to resume."
+                                               : "the cache is disabled (--cache none), so nothing was kept."));
+    if (run.stats.missing > 0)
+      throw InputError(plan.cache_path, "",
+                       fmt::format("the tours need {} transfers outside the candidate set that the cache does not hold; "
+                                   "`sequence` never solves: use `robotour run {}`", run.stats.missing, job_file));
+  };
+  run.tours = sequence_tours(points, configs, run.matrix, tour, plan.ga, plan.threads, on_demand);
   if (interrupt_requested())
     throw InterruptedError("interrupted during sequencing; no output was written. The transfer matrix is " +
                            std::string(cache ? "cached: rerun the same command to resume." : "not cached (--cache none)."));
   run.trajectory_rate = plan.trajectory_rate;
   run.trajectory = sample_tour(run, plan.transfer, plan.trajectory_rate);
-  run.timing = {ik_s, matrix.seconds, run.tours.seconds, seconds_since(t_start)};
+  run.timing = {ik_s, matrix.seconds, run.tours.seconds - on_demand_s, seconds_since(t_start)};
+  run.timing.candidates_s = candidates.seconds;
+  run.timing.on_demand_s = on_demand_s;
   print_tours(plan, run.tours);
   write_outputs(plan.out_dir, run, true);
   std::cout << "results: " << plan.out_dir << " (summary.json, trajectory.csv, results.h5, report.md)\n";

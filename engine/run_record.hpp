@@ -17,6 +17,9 @@ struct TourSample {
 
 struct PhaseTimes {
   double ik_s = 0, matrix_s = 0, sequence_s = 0, total_s = 0;
+  // Sparse only: choosing the candidates (part of matrix_s) and the on-demand transfers
+  // (solved during sequencing, not counted in sequence_s).
+  double candidates_s = 0, on_demand_s = 0;
 };
 
 struct RunRecord {
@@ -27,6 +30,7 @@ struct RunRecord {
   std::vector<PlaneObstacle> obstacles;
   TransferMatrix matrix;
   MatrixStats stats;
+  int candidates = 0;  // sparse: K (sequence.candidates); 0: dense
   SequencingOutcome tours;
   bool closed = true;
   std::vector<TourSample> trajectory;

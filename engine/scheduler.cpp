@@ -18,6 +18,7 @@ namespace {
 struct PairTask {
   int a, b;
   CacheKey key, mirror_key;
+  bool pair_back;  // the layout holds b → a too (always in the dense matrix)
 };
 
 }  // namespace
@@ -26,56 +27,83 @@ MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<P
                                     const TransferSettings& settings, const std::vector<Configuration>& configs,
                                     const MatrixRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const int k = static_cast<int>(configs.size());
+  MatrixOutcome out{TransferMatrix(static_cast<int>(configs.size())), {}, false, 0};
+  out.interrupted = !fill_transfer_matrix(model, obstacles, settings, configs, options, out.matrix, out.stats);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+bool fill_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+                          const TransferSettings& settings, const std::vector<Configuration>& configs,
+                          const MatrixRunOptions& options, TransferMatrix& m, MatrixStats& stats) {
   const bool mirror = !model.has_friction();
   const CacheContext context = make_cache_context(model.name, model.fingerprint(), obstacles, settings);
-  MatrixOutcome out{TransferMatrix(k), {}, false, 0};
-  TransferMatrix& m = out.matrix;
 
   auto key_of = [&](int a, int b) { return transfer_cache_key(context, configs[a].q, configs[b].q); };
   auto store = [&](int a, int b, const TransferResult& r, bool cached) {
-    m.at(a, b) = r;
-    m.solved[m.index(a, b)] = 1;
-    m.from_cache[m.index(a, b)] = cached ? 1 : 0;
+    const std::size_t s = m.index(a, b);
+    m.results[s] = r;
+    m.solved[s] = 1;
+    m.from_cache[s] = cached ? 1 : 0;
   };
 
-  // 1. Look everything up; collect what still has to be solved.
+  // 1. Look everything up; collect what still has to be solved. With a mirror, (a, b) and (b, a)
+  // are handled together at the first of them in slot order (a < b whenever both are held).
   std::vector<PairTask> pending;
-  for (int a = 0; a < k; ++a)
-    for (int b = 0; b < k; ++b) {
-      if (configs[a].point == configs[b].point) continue;
-      ++out.stats.total;
-      if (mirror && b < a) continue;  // handled together with (b, a)
-      const CacheKey key = key_of(a, b);
-      const CacheKey back = mirror ? key_of(b, a) : CacheKey{};
-      std::optional<TransferResult> hit = options.cache ? options.cache->find(key) : std::nullopt;
-      if (mirror) {
-        std::optional<TransferResult> hit_back = options.cache ? options.cache->find(back) : std::nullopt;
-        if (!hit && hit_back) hit = mirror_result(*hit_back);
-        if (hit) {
-          store(a, b, *hit, true);
-          store(b, a, hit_back ? *hit_back : mirror_result(*hit), true);
-          out.stats.from_cache += 2;
-          continue;
-        }
-      } else if (hit) {
+  std::size_t total = 0;
+  for (std::size_t slot = 0; slot < m.slots(); ++slot) {
+    const auto [a, b] = m.pair_of(slot);
+    if (configs[a].point == configs[b].point) continue;
+    ++total;
+    if (m.solved[slot]) continue;
+    const bool pair_back = mirror && m.contains(b, a);
+    if (pair_back && b < a) continue;  // handled together with (b, a)
+    const CacheKey key = key_of(a, b);
+    const CacheKey back = mirror ? key_of(b, a) : CacheKey{};
+    std::optional<TransferResult> hit = options.cache ? options.cache->find(key) : std::nullopt;
+    if (mirror) {
+      std::optional<TransferResult> hit_back = options.cache ? options.cache->find(back) : std::nullopt;
+      if (!hit && hit_back) hit = mirror_result(*hit_back);
+      if (hit) {
         store(a, b, *hit, true);
-        ++out.stats.from_cache;
+        ++stats.from_cache;
+        if (pair_back) {
+          store(b, a, hit_back ? *hit_back : mirror_result(*hit), true);
+          ++stats.from_cache;
+        }
         continue;
       }
-      pending.push_back({a, b, key, back});
+    } else if (hit) {
+      store(a, b, *hit, true);
+      ++stats.from_cache;
+      continue;
     }
+    pending.push_back({a, b, key, back, pair_back});
+  }
+  stats.total = total;
 
-  if (!options.solve_missing) {
-    out.stats.missing = out.stats.total - out.stats.from_cache;
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return out;
+  const auto recount = [&] {
+    std::size_t available = 0, failed = 0, on_demand = 0;
+    for (std::size_t slot = 0; slot < m.slots(); ++slot) {
+      const auto [a, b] = m.pair_of(slot);
+      if (configs[a].point == configs[b].point) continue;
+      if (m.is_sparse() && m.on_demand[slot]) ++on_demand;
+      if (!m.solved[slot]) continue;
+      ++available;
+      if (!is_feasible(m.results[slot].status)) ++failed;
+    }
+    stats.failed = failed;
+    stats.missing = stats.total - available;
+    stats.on_demand = on_demand;
+  };
+  if (!options.solve_missing || pending.empty()) {
+    recount();
+    return true;
   }
 
   // 2. Solve the rest in durable batches.
-  if (!pending.empty())
-    spdlog::info("transfer matrix: {} configurations, {} directed pairs, {} from cache, {} subproblems to solve{}", k,
-                 out.stats.total, out.stats.from_cache, pending.size(), mirror ? " (each mirrored)" : "");
+  spdlog::info("{}: {} configurations, {} directed pairs, {} from cache, {} subproblems to solve{}", options.label,
+               configs.size(), stats.total, stats.from_cache, pending.size(), mirror ? " (each mirrored)" : "");
   std::vector<PairQuery> queries;
   queries.reserve(pending.size());
   for (const PairTask& t : pending) queries.push_back({configs[t.a].q, configs[t.b].q});
@@ -87,33 +115,27 @@ MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<P
       const TransferResult& r = results[n];
       store(t.a, t.b, r, false);
       records.emplace_back(t.key, r);
-      ++out.stats.solved;
+      ++stats.solved;
       if (mirror) {
+        // The mirror is cached even when the layout does not hold b → a: a later tour may need it.
         const TransferResult back = mirror_result(r);
-        store(t.b, t.a, back, false);
+        if (t.pair_back) {
+          store(t.b, t.a, back, false);
+          ++stats.solved;
+        }
         records.emplace_back(t.mirror_key, back);
-        ++out.stats.solved;
       }
     }
     if (options.cache && !records.empty()) options.cache->append_batch(records, context);
   };
-  Progress progress("transfers", pending.size(), options.progress);
+  Progress progress(options.label, pending.size(), options.progress);
   const PairSolveOptions solve{options.batch_size, options.threads, &progress};
   const bool complete = cluster_size() > 1
                             ? solve_pairs_on_cluster(model, obstacles, settings, queries, solve, deliver)
                             : solve_pairs_locally(model, obstacles, settings, queries, solve, deliver);
-  out.interrupted = !complete;
   progress.finish();
-  std::size_t available = 0;
-  for (int a = 0; a < k; ++a)
-    for (int b = 0; b < k; ++b) {
-      if (configs[a].point == configs[b].point || !m.solved[m.index(a, b)]) continue;
-      ++available;
-      if (!is_feasible(m.at(a, b).status)) ++out.stats.failed;
-    }
-  out.stats.missing = out.stats.total - available;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  recount();
+  return complete;
 }
 
 }  // namespace robotour

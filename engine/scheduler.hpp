@@ -20,6 +20,7 @@ struct MatrixRunOptions {
   std::size_t batch_size = 64;     // subproblems per durable batch (an interruption loses at most one)
   bool solve_missing = true;       // false (`sequence`): only look pairs up, never solve
   int threads = 0;                 // TBB threads of every other rank under mpirun (0 = all its cores)
+  const char* label = "transfers"; // the progress line's name
 };
 
 struct MatrixOutcome {
@@ -29,8 +30,17 @@ struct MatrixOutcome {
   double seconds = 0;
 };
 
+// The dense matrix: every directed pair between configurations of different points.
 MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
                                     const TransferSettings& settings, const std::vector<Configuration>& configs,
                                     const MatrixRunOptions& options);
+
+// Fills every unsolved slot of `matrix` (either layout: the dense matrix, a sparse candidate set,
+// or the pairs a tour added on demand) from the cache or by solving, in slot order. `stats`
+// accumulates solved/from_cache; total, failed and missing are recounted over the whole matrix.
+// Returns false when an interrupt stopped it (the finished batches are cached).
+bool fill_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+                          const TransferSettings& settings, const std::vector<Configuration>& configs,
+                          const MatrixRunOptions& options, TransferMatrix& matrix, MatrixStats& stats);
 
 }  // namespace robotour

@@ -7,6 +7,7 @@
 
 #include "engine/cluster.hpp"
 #include "engine/commands.hpp"
+#include "engine/sparse_sequencing.hpp"
 #include "solvers/tour/baseline_tours.hpp"
 #include "solvers/tour/cluster_decoder.hpp"
 
@@ -24,18 +25,47 @@ TourProblem config_problem(Eigen::MatrixXd cost, const std::vector<Configuration
   return p;
 }
 
+// Times of the held pairs; +inf for infeasible ones and, in a sparse matrix, for pairs not held.
 Eigen::MatrixXd time_matrix(const TransferMatrix& m, const std::vector<Configuration>& configs) {
   const int k = m.size;
   Eigen::MatrixXd t = Eigen::MatrixXd::Constant(k, k, std::numeric_limits<double>::infinity());
   for (int a = 0; a < k; ++a)
     for (int b = 0; b < k; ++b) {
       if (a == b) t(a, b) = 0.0;
-      else if (configs[a].point != configs[b].point && m.solved[m.index(a, b)]) t(a, b) = m.at(a, b).time;
+      else if (configs[a].point != configs[b].point && m.contains(a, b) && m.solved[m.index(a, b)]) t(a, b) = m.at(a, b).time;
     }
   return t;
 }
 
+// True where the pair is known to be infeasible (solved, time +inf); unknown pairs are not.
+bool known_infeasible(const TransferMatrix& m, int a, int b) {
+  const std::size_t s = m.index(a, b);
+  return s != TransferMatrix::npos && m.solved[s] && !is_feasible(m.results[s].status);
+}
+
+// Solves the pairs `nodes` needs outside the matrix and copies their times into `cost`.
+// Returns whether any pair was added.
+bool complete_tour_pairs(TransferMatrix& matrix, const std::vector<int>& nodes, bool closed,
+                         const SolveOnDemand& solve_on_demand, Eigen::MatrixXd& cost) {
+  const std::vector<ConfigPair> need = missing_tour_pairs(matrix, nodes, closed);
+  if (need.empty() || !solve_on_demand) return false;
+  solve_on_demand(matrix, need);
+  for (const auto& [a, b] : need) cost(a, b) = matrix.at(a, b).time;
+  return true;
+}
+
 }  // namespace
+
+std::vector<ConfigPair> missing_tour_pairs(const TransferMatrix& matrix, const std::vector<int>& nodes, bool closed) {
+  std::vector<ConfigPair> need;
+  const std::size_t n = nodes.size();
+  const std::size_t transfers = closed ? n : (n ? n - 1 : 0);
+  for (std::size_t i = 0; i < transfers; ++i) {
+    const int a = nodes[i], b = nodes[(i + 1) % n];
+    if (a != b && !matrix.contains(a, b)) need.emplace_back(a, b);
+  }
+  return need;
+}
 
 MethodTour evaluate_tour(const std::string& method, const std::vector<int>& order, const std::vector<int>& configs,
                          const TransferMatrix& matrix, bool closed) {
@@ -46,7 +76,9 @@ MethodTour evaluate_tour(const std::string& method, const std::vector<int>& orde
   const std::size_t n = configs.size();
   const std::size_t transfers = closed ? n : (n ? n - 1 : 0);
   for (std::size_t i = 0; i < transfers; ++i) {
-    const TransferResult& r = matrix.at(configs[i], configs[(i + 1) % n]);
+    const std::size_t slot = matrix.index(configs[i], configs[(i + 1) % n]);
+    static const TransferResult unknown;  // a pair a sparse matrix does not hold: time +inf
+    const TransferResult& r = slot == TransferMatrix::npos ? unknown : matrix.results[slot];
     t.transfer_times.push_back(r.time);
     t.transfer_lengths.push_back(r.path_length);
     t.total_time += r.time;
@@ -57,19 +89,23 @@ MethodTour evaluate_tour(const std::string& method, const std::vector<int>& orde
 }
 
 SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
-                                 const TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
-                                 int threads) {
+                                 TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                 int threads, const SolveOnDemand& solve_on_demand) {
+  if (matrix.is_sparse() && sparse_plain_applies(configs, tour, matrix))
+    return sequence_sparse_plain(points, configs, matrix, tour, ga, solve_on_demand);
   const auto start = std::chrono::steady_clock::now();
   SequencingOutcome out;
   std::vector<Vec3> qs;
   for (const Configuration& c : configs) qs.push_back(c.q);
-  const TourProblem time_problem = config_problem(time_matrix(matrix, configs), configs, tour);
+  TourProblem time_problem = config_problem(time_matrix(matrix, configs), configs, tour);
   // The angular-travel baseline only uses transfers that exist: an infeasible pair is forbidden
-  // for it too, so a baseline is never "better" by way of a motion the robot cannot make.
+  // for it too, so a baseline is never "better" by way of a motion the robot cannot make. (A
+  // sparse matrix's unsolved pairs are not known to be infeasible: the baseline may use them.)
   Eigen::MatrixXd angle = angular_travel_matrix(qs);
   for (int a = 0; a < angle.rows(); ++a)
     for (int b = 0; b < angle.cols(); ++b)
-      if (!std::isfinite(time_problem.cost(a, b))) angle(a, b) = std::numeric_limits<double>::infinity();
+      if (a != b && (configs[a].point == configs[b].point || known_infeasible(matrix, a, b)))
+        angle(a, b) = std::numeric_limits<double>::infinity();
   const TourProblem angle_problem = config_problem(std::move(angle), configs, tour);
 
   // Baseline 1: shortest tour through the task points; its configurations are those with the
@@ -82,6 +118,9 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
   const Tour distance_tour = decode_nodes(angle_problem, by_distance.best.order);
   // Baseline 2: least total joint travel Σ|Δq| over configurations.
   const GaResult by_angle = solve_tour_on_cluster(angle_problem, ga, {}, threads);
+  // Sparse: the baselines are timed on exact transfers too.
+  complete_tour_pairs(matrix, distance_tour.nodes, tour.closed, solve_on_demand, time_problem.cost);
+  complete_tour_pairs(matrix, by_angle.best.nodes, tour.closed, solve_on_demand, time_problem.cost);
 
   std::vector<Tour> seeds;
   for (const Tour* t : {&distance_tour, &by_angle.best}) {
@@ -90,6 +129,14 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
     seeds.push_back(std::move(s));
   }
   out.ga = solve_tour_on_cluster(time_problem, ga, seeds, threads);
+  for (int round = 0; round < kOnDemandRounds &&
+                      complete_tour_pairs(matrix, out.ga.best.nodes, tour.closed, solve_on_demand, time_problem.cost);
+       ++round) {
+    Tour best = out.ga.best;
+    best.cost = tour_cost(time_problem, best.nodes);
+    seeds.push_back(std::move(best));
+    out.ga = solve_tour_on_cluster(time_problem, ga, seeds, threads);
+  }
   if (!std::isfinite(out.ga.best.cost))
     throw InfeasibleError("no tour with finite motion time exists: some task points cannot be connected "
                           "(see the infeasible pairs with `robotour inspect`)");

@@ -2,6 +2,7 @@
 // The sequencing stage: the minimum-time tour (island GA over the time matrix) and the source
 // paper's two baselines (minimum task-space distance, minimum joint-space angular travel), all
 // three timed on the same verified transfer matrix.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,25 @@ struct SequencingOutcome {
   double seconds = 0;
 };
 
+// Adds `pairs` to a sparse matrix and solves them exactly (verified, cached) before returning;
+// throws InterruptedError when interrupted. The sparse sequencer calls it for every transfer a
+// tour needs outside the candidate set, so no reported number is an estimate.
+using SolveOnDemand = std::function<void(TransferMatrix& matrix, const std::vector<ConfigPair>& pairs)>;
+
+// A GA tour uses a pair outside a sparse matrix only when the held pairs admit no better tour;
+// each on-demand round solves those pairs and reruns the GA from that tour. The reported tours
+// are timed on solved pairs only in any case (a pair still missing counts +inf).
+inline constexpr int kOnDemandRounds = 3;
+
 // Throws InfeasibleError when no tour with finite time exists. Under mpirun the GA islands are
-// spread over the ranks, each using `threads` TBB threads (0 = all its cores).
+// spread over the ranks, each using `threads` TBB threads (0 = all its cores). A dense matrix is
+// never changed; a sparse one grows by the pairs solved on demand (docs/sequencer.md).
 SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
-                                 const TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
-                                 int threads = 0);
+                                 TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                 int threads = 0, const SolveOnDemand& solve_on_demand = {});
+
+// The pairs of a tour (nodes in visiting order) that `matrix` does not hold yet.
+std::vector<ConfigPair> missing_tour_pairs(const TransferMatrix& matrix, const std::vector<int>& nodes, bool closed);
 
 // Times a fixed tour (order + configurations) on the matrix.
 MethodTour evaluate_tour(const std::string& method, const std::vector<int>& order, const std::vector<int>& configs,

@@ -433,8 +433,16 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t) {
 
 void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
   r.check_map(n, "sequence",
-              {"islands", "population", "generations", "stall_generations", "migration_interval", "migrants",
-               "time_limit", "seed"});
+              {"matrix", "candidates", "islands", "population", "generations", "stall_generations",
+               "migration_interval", "migrants", "time_limit", "seed"});
+  if (n["matrix"]) {
+    const std::string m = r.text(n["matrix"], "sequence.matrix");
+    if (m == "dense") s.matrix = MatrixMode::dense;
+    else if (m == "sparse") s.matrix = MatrixMode::sparse;
+    else if (m == "auto") s.matrix = MatrixMode::automatic;
+    else r.fail("sequence.matrix", n["matrix"], "expected dense, sparse or auto, found " + Reader::found(n["matrix"]));
+  }
+  if (n["candidates"]) s.candidates = r.small_integer(n["candidates"], "sequence.candidates", 1, 1000);
   if (n["islands"]) s.islands = r.small_integer(n["islands"], "sequence.islands", 1, 256);
   if (n["population"]) s.population = r.small_integer(n["population"], "sequence.population", 2, 100000);
   if (n["generations"]) s.generations = r.small_integer(n["generations"], "sequence.generations", 1);
@@ -488,6 +496,15 @@ std::string check_name(const Reader& r, const YAML::Node& n) {
 }  // namespace
 
 bool RobotConfig::is_urdf() const { return has_urdf_extension(model); }
+
+const char* to_string(MatrixMode m) {
+  return m == MatrixMode::dense ? "dense" : m == MatrixMode::sparse ? "sparse" : "auto";
+}
+
+MatrixMode resolve_matrix_mode(MatrixMode m, int points) {
+  if (m != MatrixMode::automatic) return m;
+  return points > kSparseAutoPoints ? MatrixMode::sparse : MatrixMode::dense;
+}
 
 const char* to_string(TourKind k) { return k == TourKind::open ? "open" : "closed"; }
 
@@ -543,6 +560,13 @@ JobConfig parse_job_file(const std::string& path) {
   if (root["transfer"]) parse_transfer(r, root["transfer"], job.transfer);
   if (root["sequence"]) parse_sequence(r, root["sequence"], job.sequence);
   if (root["output"]) parse_output(r, root["output"], job_dir, job.output);
+  const int n_points = static_cast<int>(job.task.points.size());
+  if (resolve_matrix_mode(job.sequence.matrix, n_points) == MatrixMode::sparse && job.sequence.candidates >= n_points) {
+    const YAML::Node seq = root["sequence"];
+    r.fail("sequence.candidates", seq && seq["candidates"] ? seq["candidates"] : seq,
+           "expected fewer candidate successors than task points (" + std::to_string(n_points) + "), found " +
+               std::to_string(job.sequence.candidates) + "; lower it or use sequence.matrix: dense");
+  }
   if (job.output.dir.empty())
     job.output.dir = fs::absolute(fs::path("out") / job.name).lexically_normal().string();
   return job;
@@ -660,6 +684,8 @@ std::string describe_job(const JobConfig& job) {
 
   const SequenceConfig& s = job.sequence;
   e << YAML::Key << "sequence" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "matrix" << YAML::Value << to_string(s.matrix);
+  e << YAML::Key << "candidates" << YAML::Value << s.candidates;
   e << YAML::Key << "islands" << YAML::Value << s.islands;
   e << YAML::Key << "population" << YAML::Value << s.population;
   e << YAML::Key << "generations" << YAML::Value << s.generations;

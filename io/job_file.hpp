@@ -76,7 +76,23 @@ struct TaskConfig {
   IkSelection ik;
 };
 
+// How many transfers a job solves (docs/sequencer.md): `dense` all n² directed pairs, `sparse` only
+// K candidate successors per configuration (plus the edges a tour still needs, on demand),
+// `automatic` sparse above kSparseAutoPoints points.
+enum class MatrixMode { dense, sparse, automatic };
+const char* to_string(MatrixMode m);
+// The mode a job of `points` task points runs in: `automatic` resolved by size, the others as given.
+MatrixMode resolve_matrix_mode(MatrixMode m, int points);
+// Above this many points `auto` goes sparse: 250 points are 62,250 directed pairs, about half an
+// hour of CPU at ~30 ms per pair, where the K-candidate matrix needs ~1/25 of that.
+inline constexpr int kSparseAutoPoints = 250;
+// Candidate successors per configuration in sparse mode: 8 keeps the min_time tours of the
+// 100/200-point plane tasks within 0.3 % of the dense ones (bench/RESULTS.md, "sparse matrix").
+inline constexpr int kDefaultCandidates = 8;
+
 struct SequenceConfig {
+  MatrixMode matrix = MatrixMode::automatic;
+  int candidates = kDefaultCandidates;  // K, sparse mode only; must be < the number of points
   int islands = 4;
   int population = 64;
   int generations = 2000;

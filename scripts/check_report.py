@@ -177,7 +177,15 @@ def check(outdir):
         if row is None:
             problems.append(f"Schedules: no row for {m}")
             continue
-        same(row.get("Schedule"), schedule_string(data["order"], closed), f"Schedules/{m}/schedule", problems)
+        full = schedule_string(data["order"], closed)
+        cell = row.get("Schedule") or ""
+        csv_name = f"transfers_{m}.csv"
+        if cell.endswith(f"full order in {csv_name})"):  # a long tour: its start here, the rest in the CSV
+            head = cell.split("-…")[0]
+            if not full.startswith(head + "-"):
+                problems.append(f"Schedules/{m}/schedule: report.md starts {head!r}, summary.json {full[:len(head)]!r}")
+        else:
+            same(cell, full, f"Schedules/{m}/schedule", problems)
         for column, key in (("Motion time (s)", "total_time"), ("Path length (m)", "path_length"),
                             ("Angular travel (rad)", "angular_travel")):
             matches(row.get(column), data.get(key), f"Schedules/{m}/{column}", problems)
@@ -208,7 +216,16 @@ def check(outdir):
 
     for m in METHODS:
         data, heading = methods[m], f"{m} transfers"
-        rows = rows_of(tables, heading, problems)
+        csv_path = os.path.join(outdir, f"transfers_{m}.csv")
+        if f"](transfers_{m}.csv)" in md:  # a long tour's table lives in the CSV report.md links
+            if not os.path.isfile(csv_path):
+                problems.append(f"{heading}: report.md links transfers_{m}.csv, which is missing")
+                continue
+            import csv
+            with open(csv_path, encoding="utf-8", newline="") as f:
+                rows = list(csv.DictReader(f))
+        else:
+            rows = rows_of(tables, heading, problems)
         order = data["order"]
         if len(rows) != len(data["transfer_times"]):
             problems.append(f"{heading}: {len(rows)} rows, "

@@ -3,7 +3,8 @@
 
   /usr/bin/python3 scripts/report.py OUTDIR        (what `robotour report OUTDIR` runs)
 
-results.h5 (schema "robotour.results/1", docs/formats.md) is the only source of the numbers;
+results.h5 (schema "robotour.results/2" or /1, docs/formats.md) is the only source of the numbers;
+its matrix is dense ([k, k] per field) or sparse (CSR: from/to arrays, one [nnz] array per field);
 summary.json, when present, is compared with it and a disagreement is reported as a warning
 (it means the two files come from different runs). Figures:
   tours.png           the three tours in the work plane, numbered points (the paper's figure 2)
@@ -11,7 +12,9 @@ summary.json, when present, is compared with it and a disagreement is reported a
   profiles.png        joint angle, velocity and torque of the longest min_time transfer, bounds dashed
   convergence.png     GA best tour time per generation and island
 Schedules are written the paper's way: 1-based point numbers, a closed tour repeats its first
-point at the end (7-6-5-3-2-1-4-8-7). The markdown tables are also read back by
+point at the end (7-6-5-3-2-1-4-8-7). A tour of more than MAX_TABLE_ROWS transfers gets its
+per-transfer table in OUTDIR/transfers_<method>.csv instead of report.md, and figures switch to
+plain lines and small markers. The markdown tables are also read back by
 scripts/check_report.py, so keep their headings and columns in step with it.
 Exit codes: 0 ok, 2 missing or unusable results.h5 (the message says why).
 """
@@ -22,7 +25,12 @@ import sys
 
 import numpy as np
 
-SCHEMA = "robotour.results/1"
+SCHEMA = "robotour.results/2"
+SCHEMAS = (SCHEMA, "robotour.results/1")  # /1: dense only, written by earlier versions
+# Above this many transfers per tour, report.md links a CSV instead of listing them (a 10,000-row
+# markdown table is unreadable), and the schedule cell shows its start only.
+MAX_TABLE_ROWS = 200
+SCHEDULE_HEAD = 12  # points of a long schedule shown in report.md
 METHODS = ("min_time", "min_distance", "min_angle")
 METHOD_TITLES = {"min_time": "minimum motion time", "min_distance": "minimum distance (baseline)",
                  "min_angle": "minimum angular travel (baseline)"}
@@ -73,7 +81,7 @@ def load_results(outdir):
         raise ReportError(f"{path} is not a readable HDF5 file ({e})") from e
     with f:
         schema = text(f.attrs["schema"]) if "schema" in f.attrs else None
-        if schema != SCHEMA:
+        if schema not in SCHEMAS:
             raise ReportError(f"{path} has schema {schema!r}, expected {SCHEMA!r}")
         missing = [name for name in REQUIRED if name not in f]
         if missing:
@@ -89,9 +97,21 @@ def load_results(outdir):
         r["q"] = f["configurations/q"][()]
         r["config_point"] = f["configurations/point"][()].astype(int)
         r["branch"] = text(f["configurations/branch"][()])
-        r["time"] = f["matrix/time"][()]
-        r["straight_time"] = f["matrix/straight_time"][()]
-        r["status"] = text(f["matrix/status"][()])
+        r["schema"] = schema
+        mat = f["matrix"]
+        r["layout"] = text(mat.attrs["layout"]) if "layout" in mat.attrs else "dense"
+        r["time"] = mat["time"][()]
+        r["straight_time"] = mat["straight_time"][()]
+        r["status"] = text(mat["status"][()])
+        if r["layout"] == "sparse":
+            for d in ("from", "to", "on_demand"):
+                if d not in mat:
+                    raise ReportError(f"{path} lacks matrix/{d} (sparse layout, schema {SCHEMA})")
+            r["pair_from"] = mat["from"][()].astype(int)
+            r["pair_to"] = mat["to"][()].astype(int)
+            r["on_demand"] = mat["on_demand"][()].astype(bool)
+            r["candidates"] = int(scalar(mat.attrs["candidates"])) if "candidates" in mat.attrs else None
+            r["pair_index"] = {(a, b): i for i, (a, b) in enumerate(zip(r["pair_from"], r["pair_to"]))}
         r["tours"] = {}
         for m in METHODS:
             g = f[f"tours/{m}"]
@@ -156,15 +176,69 @@ def percent(new, base):
     return 100.0 * (base - new) / base if base else float("nan")
 
 
+def pair_value(r, key, a, b):
+    """matrix/<key> of the transfer a → b in either layout (a sparse matrix holds every tour's pairs)."""
+    if r["layout"] == "sparse":
+        return r[key][r["pair_index"][(a, b)]]
+    return r[key][a, b]
+
+
+def between_points(r):
+    """Mask of the matrix entries that join two different points (every entry of a sparse one)."""
+    if r["layout"] == "sparse":
+        return np.ones(len(r["time"]), dtype=bool)
+    return np.not_equal.outer(r["config_point"], r["config_point"])
+
+
 def path_gain_summary(r):
     """Median and range of the path-shape gain over the straight joint line, solved pairs only."""
     t, st = r["time"], r["straight_time"]
-    different = np.not_equal.outer(r["config_point"], r["config_point"])
-    ok = different & np.isfinite(t) & np.isfinite(st) & (st > 0)
+    ok = between_points(r) & np.isfinite(t) & np.isfinite(st) & (st > 0)
     if not ok.any():
         return None
     gain = 100.0 * (st[ok] - t[ok]) / st[ok]
     return float(np.median(gain)), float(gain.min()), float(gain.max())
+
+
+def long_tour(r):
+    return len(r["tours"]["min_time"]["transfer_times"]) > MAX_TABLE_ROWS
+
+
+def schedule_cell(r, m):
+    """The full schedule, or for a long tour its first points and where the rest is."""
+    order, closed = r["tours"][m]["order"], r["closed"]
+    if not long_tour(r):
+        return schedule_string(order, closed)
+    return f"{schedule_string(order[:SCHEDULE_HEAD], False)}-… ({len(order)} points; full order in transfers_{m}.csv)"
+
+
+TRANSFER_COLUMNS = ["#", "From", "To", "Branches", "Time (s)", "Length (m)", "Status", "Gain vs straight (%)"]
+
+
+def transfer_rows(r, m):
+    tour = r["tours"][m]
+    rows = []
+    for i, (a, b) in enumerate(legs_of(tour, r["closed"])):
+        st = pair_value(r, "straight_time", a, b)
+        tt = float(tour["transfer_times"][i])
+        shape_gain = percent(tt, st) if math.isfinite(st) and st > 0 else float("nan")
+        rows.append([i + 1, r["config_point"][a] + 1, r["config_point"][b] + 1,
+                     f"{r['branch'][a]} → {r['branch'][b]}", fmt(tt, 4),
+                     fmt(float(tour["transfer_lengths"][i]), 4), pair_value(r, "status", a, b),
+                     "–" if math.isnan(shape_gain) else f"{shape_gain:.1f}"])
+    return rows
+
+
+def write_transfer_csvs(r, outdir):
+    """transfers_<method>.csv for a long tour: the table report.md would hold, one row per transfer."""
+    import csv
+    if not long_tour(r):
+        return
+    for m in METHODS:
+        with open(os.path.join(outdir, f"transfers_{m}.csv"), "w", encoding="utf-8", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(TRANSFER_COLUMNS)
+            w.writerows(transfer_rows(r, m))
 
 
 def markdown(r):
@@ -172,7 +246,7 @@ def markdown(r):
     n, k = len(r["points"]), len(r["q"])
     out = [f"# robotour report: {r['job']}", "",
            f"Rendered by scripts/report.py from `{os.path.basename(r['path'])}` "
-           f"(schema {SCHEMA}, robotour {r['version']}).", "", "## Run", ""]
+           f"(schema {r['schema']}, robotour {r['version']}).", "", "## Run", ""]
     out += table(["Field", "Value"], [
         ["Job", r["job"]], ["Robot", r["robot"]], ["Points", n], ["Configurations", k],
         ["Tour", "closed" if closed else "open"], ["Threads", r["threads"]], ["Seed", r["seed"]],
@@ -187,7 +261,7 @@ def markdown(r):
             "Point numbers are 1-based" + (", and the closed tour returns to its first point." if closed else ".")
             + " Motion time is the sum of the verified minimum transfer times.", ""]
     out += table(["Method", "Schedule", "Motion time (s)", "Path length (m)", "Angular travel (rad)"], [
-        [m, schedule_string(tours[m]["order"], closed), fmt(tours[m]["total_time"], 4),
+        [m, schedule_cell(r, m), fmt(tours[m]["total_time"], 4),
          fmt(tours[m]["path_length"], 4), fmt(tours[m]["angular_travel"], 4)] for m in METHODS])
 
     mt = tours["min_time"]
@@ -202,15 +276,22 @@ def markdown(r):
     out += ["", "## Computation time", ""]
     out += table(["Phase", "Wall time (s)"], [
         [label, fmt(timing[key], 3)] for key, label in
-        (("ik_s", "IK"), ("matrix_s", "Transfer matrix"), ("sequence_s", "Sequencing"), ("total_s", "Total"))
-        if key in timing])
+        (("ik_s", "IK"), ("candidates_s", "Choosing candidates (part of the matrix)"),
+         ("matrix_s", "Transfer matrix"), ("on_demand_s", "On-demand transfers"), ("sequence_s", "Sequencing"),
+         ("total_s", "Total"))
+        if key in timing and (r["layout"] == "sparse" or key not in ("candidates_s", "on_demand_s"))])
 
     p = r["pairs"]
     out += ["", "## Transfer pairs", ""]
     out += table(["Total", "Solved", "From cache", "Failed"],
                  [[p.get("total", "?"), p.get("solved", "?"), p.get("from_cache", "?"), p.get("failed", "?")]])
-    different = np.not_equal.outer(r["config_point"], r["config_point"])
-    statuses, counts = np.unique(r["status"][different].astype(str), return_counts=True)
+    if r["layout"] == "sparse":
+        held = len(r["time"])
+        out += ["", f"Sparse matrix (sequence.matrix: sparse, K = {r['candidates']} candidate successors per "
+                    f"configuration): {held} directed pairs held of {k * k - k} between configurations, "
+                    f"{int(r['on_demand'].sum())} of them solved on demand because a tour needed them. Every "
+                    "transfer of every tour is an exact, verified solve."]
+    statuses, counts = np.unique(r["status"][between_points(r)].astype(str), return_counts=True)
     out += ["", "Matrix entries between different points by solver status:", ""]
     out += table(["Status", "Entries"], [[s, int(c)] for s, c in zip(statuses, counts)])
     gain = path_gain_summary(r)
@@ -220,20 +301,14 @@ def markdown(r):
 
     for m in METHODS:
         tour = tours[m]
-        legs = legs_of(tour, closed)
-        rows = []
-        for i, (a, b) in enumerate(legs):
-            st = r["straight_time"][a, b]
-            tt = float(tour["transfer_times"][i])
-            shape_gain = percent(tt, st) if math.isfinite(st) and st > 0 else float("nan")
-            rows.append([i + 1, r["config_point"][a] + 1, r["config_point"][b] + 1,
-                         f"{r['branch'][a]} → {r['branch'][b]}", fmt(tt, 4),
-                         fmt(float(tour["transfer_lengths"][i]), 4), r["status"][a, b],
-                         "–" if math.isnan(shape_gain) else f"{shape_gain:.1f}"])
-        out += ["", f"### {m} transfers", "",
-                f"Tour of {METHOD_TITLES[m]}: {schedule_string(tour['order'], closed)}.", ""]
-        out += table(["#", "From", "To", "Branches", "Time (s)", "Length (m)", "Status",
-                      "Gain vs straight (%)"], rows)
+        out += ["", f"### {m} transfers", ""]
+        if long_tour(r):
+            out += [f"Tour of {METHOD_TITLES[m]}: {len(tour['transfer_times'])} transfers, listed in "
+                    f"[transfers_{m}.csv](transfers_{m}.csv) (columns as below for short tours: "
+                    + ", ".join(TRANSFER_COLUMNS) + ")."]
+            continue
+        out += [f"Tour of {METHOD_TITLES[m]}: {schedule_string(tour['order'], closed)}.", ""]
+        out += table(TRANSFER_COLUMNS, transfer_rows(r, m))
 
     out += ["", "## Figures", ""]
     captions = {"tours.png": "Tours in the work plane", "transfer_times.png": "Transfer times per method",
@@ -285,19 +360,22 @@ def plot_tours(r, plt, path):
         tour = r["tours"][m]
         order = [int(i) for i in tour["order"]]
         seq = order + ([order[0]] if r["closed"] and len(order) > 1 else [])
-        for a, b in zip(seq[:-1], seq[1:]):
-            ax.annotate("", xy=xy[b], xytext=xy[a],
-                        arrowprops=dict(arrowstyle="-|>", color="tab:blue", lw=1.4 if len(xy) <= 30 else 0.9,
-                                        shrinkA=5, shrinkB=5, mutation_scale=12 if len(xy) <= 30 else 7))
-        if m == "min_time" and "tip" in r["traj"] and len(r["traj"]["tip"]):
+        if len(xy) > MAX_TABLE_ROWS:  # thousands of arrows are a blur: one thin polyline instead
+            ax.plot(xy[seq, 0], xy[seq, 1], color="tab:blue", lw=0.4, zorder=2)
+        else:
+            for a, b in zip(seq[:-1], seq[1:]):
+                ax.annotate("", xy=xy[b], xytext=xy[a],
+                            arrowprops=dict(arrowstyle="-|>", color="tab:blue", lw=1.4 if len(xy) <= 30 else 0.9,
+                                            shrinkA=5, shrinkB=5, mutation_scale=12 if len(xy) <= 30 else 7))
+        if m == "min_time" and "tip" in r["traj"] and len(r["traj"]["tip"]) and len(xy) <= MAX_TABLE_ROWS:
             tip = project(r["traj"]["tip"])
             ax.plot(tip[:, 0], tip[:, 1], color="0.6", lw=0.8, ls="--", label="tool-tip path", zorder=1)
         for branch in branches:
             sel = [p for p, c in zip(order, tour["configs"]) if r["branch"][int(c)] == branch]
             if sel:
-                ax.scatter(xy[sel, 0], xy[sel, 1], s=60 if len(xy) <= 30 else 25, marker=markers[branch],
-                           color="tab:orange",
-                           edgecolor="k", zorder=3, label=branch if len(branches) > 1 else None)
+                ax.scatter(xy[sel, 0], xy[sel, 1], s=60 if len(xy) <= 30 else 25 if len(xy) <= MAX_TABLE_ROWS else 3,
+                           marker=markers[branch], linewidths=None if len(xy) <= MAX_TABLE_ROWS else 0,
+                           color="tab:orange", edgecolor="k", zorder=3, label=branch if len(branches) > 1 else None)
         ax.scatter(*xy[order[0]], s=220 if len(xy) <= 30 else 110, facecolor="none", edgecolor="tab:red", lw=2, zorder=4, label="start")
         # Numbered as in the paper's figure; the labels shrink with the point count to stay legible.
         label_size = 9 if len(xy) <= 30 else 6 if len(xy) <= 120 else 0
@@ -329,7 +407,11 @@ def plot_transfer_times(r, plt, path):
         legs = legs_of(tour, r["closed"])
         names = [f"{r['config_point'][a] + 1}→{r['config_point'][b] + 1}" for a, b in legs]
         x = np.arange(len(times))
-        ax.bar(x, times, color={"min_time": "tab:blue", "min_distance": "tab:green", "min_angle": "tab:purple"}[m])
+        color = {"min_time": "tab:blue", "min_distance": "tab:green", "min_angle": "tab:purple"}[m]
+        if len(times) > MAX_TABLE_ROWS:  # bars thinner than a pixel: a line of the same values
+            ax.plot(x, times, color=color, lw=0.5)
+        else:
+            ax.bar(x, times, color=color)
         ax.axhline(times.mean() if len(times) else 0.0, color="k", lw=0.8, ls=":", label="mean")
         step = max(1, int(math.ceil(len(x) / 30)))
         ax.set_xticks(x[::step])
@@ -430,6 +512,7 @@ def render(outdir):
 
     for name, plot in zip(FIGURES, (plot_tours, plot_transfer_times, plot_profiles, plot_convergence)):
         plot(r, plt, os.path.join(outdir, name))
+    write_transfer_csvs(r, outdir)
     with open(os.path.join(outdir, "report.md"), "w", encoding="utf-8") as f:
         f.write(markdown(r) + "\n")
 

@@ -19,7 +19,7 @@ EaxIsland::EaxIsland(const SymmetricTsp& tsp, int population, int children, std:
       rng_(seed, static_cast<std::uint64_t>(island)),
       local_search_(tsp),
       eax_(tsp) {
-  if (tsp.planar()) planar_start_ = std::make_unique<PlanarStart>(tsp);
+  if (tsp.planar() || tsp.sparse()) planar_start_ = std::make_unique<PlanarStart>(tsp);
   for (const auto& cities : seed_cities) {
     if (static_cast<int>(population_.size()) >= population) break;
     population_.push_back(local_optimum(to_symmetric_tour(tsp_, cities)));

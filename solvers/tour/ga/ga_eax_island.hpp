@@ -36,7 +36,7 @@ class EaxIsland : public PopulationIsland {
   GaRng rng_;
   LocalSearch local_search_;
   EaxCrossover eax_;
-  std::unique_ptr<PlanarStart> planar_start_;  // planar form only
+  std::unique_ptr<PlanarStart> planar_start_;  // planar and sparse forms only
   std::vector<int> order_, child_;
   int idle_generations_ = 0;
 };

@@ -1,4 +1,4 @@
-// Nearest-neighbour tours on the planar form.
+// Nearest-neighbour tours on the planar and the sparse form.
 #include "solvers/tour/ga/ga_planar_start.hpp"
 
 #include <algorithm>
@@ -14,6 +14,7 @@ std::vector<int> PlanarStart::nearest_neighbour_tour(int start) {
   std::vector<int> tour;
   tour.reserve(static_cast<std::size_t>(n));
   int cur = start;
+  int cursor = 0;
   while (true) {
     tour.push_back(cur);
     used_[static_cast<std::size_t>(cur)] = 1;
@@ -23,7 +24,10 @@ std::vector<int> PlanarStart::nearest_neighbour_tour(int start) {
     const int* nb = tsp_.neighbours_of(cur);  // sorted by distance: the first unused is the nearest
     for (int t = 0; t < tsp_.k && next < 0; ++t)
       if (!used_[static_cast<std::size_t>(nb[t])]) next = nb[t];
-    if (next < 0) next = grid_.nearest_remaining(cur);
+    if (next < 0 && tsp_.planar()) next = grid_.nearest_remaining(cur);
+    // Sparse form (no coordinates): the lowest-numbered unused city; the cursor only moves up.
+    while (next < 0 && used_[static_cast<std::size_t>(cursor)]) ++cursor;
+    if (next < 0) next = cursor;
     cur = next;
   }
   return tour;

@@ -1,6 +1,7 @@
 #pragma once
-// Starting tours for the planar (large) form: a nearest-neighbour tour from a given city, using
-// the neighbour lists first and the grid's nearest remaining city when every listed one is used.
+// Starting tours for the planar and the sparse (large) forms: a nearest-neighbour tour from a
+// given city, using the neighbour lists first and, when every listed one is used, the grid's
+// nearest remaining city (planar) or the lowest-numbered unused one (sparse: no coordinates).
 // Random-order starts cost the local search O(n²) or worse at 10⁴ cities; these cost O(n) and
 // leave it little to do, and different start cities keep the population diverse.
 #include <vector>

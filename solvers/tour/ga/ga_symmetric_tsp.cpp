@@ -122,6 +122,42 @@ SymmetricTsp make_planar_symmetric_tsp(std::vector<double> x, std::vector<double
   return s;
 }
 
+SymmetricTsp make_sparse_symmetric_tsp(int n, const std::vector<SparseEdge>& edges, std::vector<int> neighbours, int k,
+                                       std::function<double(int, int)> fallback, double largest) {
+  if (n < 2) throw std::invalid_argument("sparse TSP: need ≥ 2 cities");
+  if (k < 1 || k >= n || neighbours.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(k))
+    throw std::invalid_argument("sparse TSP: need n × k neighbour lists with 1 ≤ k < n");
+  SymmetricTsp s;
+  s.n = s.n_cities = n;
+  s.largest = std::max(largest, 1e-12);
+  s.forbidden = 2.0 * (n + 1) * s.largest + s.largest;  // as make_symmetric_tsp
+  s.epsilon = 1e-12 * s.forbidden + 1e-9 * s.largest;
+  s.k = k;
+  s.neighbours = std::move(neighbours);
+  s.fallback = std::move(fallback);
+  // Both directions of every edge, sorted by (from, to); the first listing of a pair wins.
+  std::vector<std::pair<std::pair<int, int>, double>> both;
+  both.reserve(2 * edges.size());
+  for (const SparseEdge& e : edges) {
+    if (e.a < 0 || e.b < 0 || e.a >= n || e.b >= n || e.a == e.b) throw std::invalid_argument("sparse TSP: edge out of range");
+    const double c = std::isfinite(e.cost) ? e.cost : s.forbidden;
+    both.push_back({{e.a, e.b}, c});
+    both.push_back({{e.b, e.a}, c});
+  }
+  std::stable_sort(both.begin(), both.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  both.erase(std::unique(both.begin(), both.end(), [](const auto& l, const auto& r) { return l.first == r.first; }), both.end());
+  s.edge_start.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (const auto& e : both) ++s.edge_start[static_cast<std::size_t>(e.first.first) + 1];
+  for (std::size_t a = 0; a < static_cast<std::size_t>(n); ++a) s.edge_start[a + 1] += s.edge_start[a];
+  s.edge_to.reserve(both.size());
+  s.edge_cost.reserve(both.size());
+  for (const auto& e : both) {
+    s.edge_to.push_back(e.first.second);
+    s.edge_cost.push_back(e.second);
+  }
+  return s;
+}
+
 std::vector<int> to_symmetric_tour(const SymmetricTsp& tsp, const std::vector<int>& cities) {
   if (!tsp.doubled) return cities;
   std::vector<int> tour;

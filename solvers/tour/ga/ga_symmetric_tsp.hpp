@@ -7,6 +7,12 @@
 // larger than any finite tour, so every move still has a well-defined gain.
 // Large planar instances use the planar form instead: no matrix, every distance computed from the
 // coordinates, and neighbour lists from a grid (candidates.hpp), so memory is O(n·k), not O(n²).
+// The sparse form (the engine's sparse transfer matrix) holds only listed edges, each with its
+// cost in both directions; any other edge is priced by `fallback` (a distance computed from
+// coordinates) or, without one, is the `forbidden` penalty, so tours stay on listed edges.
+#include <algorithm>
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "solvers/tour/planar_metric.hpp"
@@ -27,12 +33,33 @@ struct SymmetricTsp {
   std::vector<int> neighbours;    // n × k, each row sorted by increasing distance
   std::vector<double> x, y;       // planar form: coordinates of the n cities
   PlanarMetric metric = PlanarMetric::euc_2d;
+  // Sparse form: edges of node a are edge_to[edge_start[a] .. edge_start[a + 1]) (increasing),
+  // with their costs; everything else costs fallback(a, b), or `forbidden` without a fallback.
+  std::vector<std::size_t> edge_start;
+  std::vector<int> edge_to;
+  std::vector<double> edge_cost;
+  std::function<double(int, int)> fallback;
 
   bool planar() const { return d.empty() && !x.empty(); }
+  bool sparse() const { return d.empty() && x.empty(); }
   double dist(int a, int b) const {
-    if (d.empty()) return planar_distance(metric, x[static_cast<std::size_t>(a)], y[static_cast<std::size_t>(a)],
-                                          x[static_cast<std::size_t>(b)], y[static_cast<std::size_t>(b)]);
+    if (d.empty()) {
+      if (!x.empty())
+        return planar_distance(metric, x[static_cast<std::size_t>(a)], y[static_cast<std::size_t>(a)],
+                               x[static_cast<std::size_t>(b)], y[static_cast<std::size_t>(b)]);
+      return sparse_dist(a, b);
+    }
     return d[static_cast<std::size_t>(a) * static_cast<std::size_t>(n) + static_cast<std::size_t>(b)];
+  }
+  double sparse_dist(int a, int b) const {
+    if (a == b) return 0.0;
+    if (!edge_start.empty()) {
+      const auto first = edge_to.begin() + static_cast<std::ptrdiff_t>(edge_start[static_cast<std::size_t>(a)]);
+      const auto last = edge_to.begin() + static_cast<std::ptrdiff_t>(edge_start[static_cast<std::size_t>(a) + 1]);
+      const auto it = std::lower_bound(first, last, b);
+      if (it != last && *it == b) return edge_cost[static_cast<std::size_t>(it - edge_to.begin())];
+    }
+    return fallback ? fallback(a, b) : forbidden;
   }
   const int* neighbours_of(int a) const { return neighbours.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(k); }
   double tour_length(const std::vector<int>& tour) const;
@@ -53,6 +80,19 @@ SymmetricTsp make_symmetric_tsp(const std::vector<double>& cost, int n, const Sy
 // The planar form of a symmetric instance given by coordinates and a TSPLIB metric whose order
 // follows the Euclidean one (monotone_in_euclidean), with k-nearest neighbour lists (k < n).
 SymmetricTsp make_planar_symmetric_tsp(std::vector<double> x, std::vector<double> y, PlanarMetric metric, int k);
+
+// One listed edge of the sparse form: a ↔ b at `cost` (+inf allowed: forbidden).
+struct SparseEdge {
+  int a = 0, b = 0;
+  double cost = 0.0;
+};
+
+// The sparse form over n cities: `edges` (each listed once or both ways, with equal costs;
+// duplicates keep the first), `neighbours` n × k row-major (each row nearest first by dist),
+// `fallback` for unlisted edges (empty: the forbidden penalty) and `largest`, the largest finite
+// cost any edge can have (fallback included), which sizes the penalty. No n² storage.
+SymmetricTsp make_sparse_symmetric_tsp(int n, const std::vector<SparseEdge>& edges, std::vector<int> neighbours, int k,
+                                       std::function<double(int, int)> fallback, double largest);
 
 // City tour ↔ symmetric tour.
 std::vector<int> to_symmetric_tour(const SymmetricTsp& tsp, const std::vector<int>& cities);

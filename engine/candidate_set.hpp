@@ -1,0 +1,41 @@
+#pragma once
+// The candidate pairs of the sparse matrix (docs/sequencer.md): the pool from k-d trees in joint
+// and task space (solvers/tour/transfer_candidates.hpp), priced by a coarse straight-line TOPP-RA
+// time (no path optimisation, a kEstimateGrid-stage grid, a light verification), the K best per
+// configuration kept and closed under reversal. The estimates only rank; they are never reported.
+#include <cstddef>
+#include <vector>
+
+#include "engine/progress.hpp"
+#include "engine/transfer_matrix.hpp"
+
+namespace robotour {
+
+// TOPP-RA stages of the estimate: 12 ranks the pool like the exact times on the plane tasks
+// while costing ~1/40 of an exact solve (bench/RESULTS.md, "sparse matrix").
+inline constexpr int kEstimateGrid = 12;
+// Joint-space neighbours priced per configuration, per candidate kept: 3·K leaves room for
+// neighbours in joint space that are slow (a long wrist-free elbow swing) to be outranked.
+inline constexpr int kPreselectPerCandidate = 3;
+// Nearest task points whose best configuration always joins the candidates.
+inline constexpr int kTaskNeighbours = 4;
+
+struct CandidateSet {
+  std::vector<ConfigPair> pairs;  // sorted, unique, closed under reversal
+  std::size_t estimated = 0;      // pairs priced by the estimate
+  double seconds = 0;
+  bool interrupted = false;       // an interrupt stopped the estimates (pairs is then empty)
+};
+
+// The settings of the estimate: the job's transfer settings, straight line only, coarse grid.
+TransferSettings estimate_settings(const TransferSettings& exact);
+
+CandidateSet choose_candidates(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+                               const TransferSettings& exact, const std::vector<Configuration>& configs,
+                               const std::vector<Vec3>& points, int successors, ProgressMode progress);
+
+// The most directed pairs choose_candidates can return for this many configurations (what
+// `validate` prints before anything is priced): every pooled pair kept, in both directions.
+std::size_t candidate_pairs_bound(std::size_t configs, int successors);
+
+}  // namespace robotour

@@ -1,0 +1,157 @@
+#include "engine/sparse_sequencing.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "engine/commands.hpp"
+#include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/nearest_points.hpp"
+
+namespace robotour {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Neighbour-list length of the two baselines' forms: 10 is what the planar `robotour tsp` uses
+// (SymmetricTspOptions) and keeps EAX within 0.1 % of the optimum there.
+constexpr int kBaselineNeighbours = 10;
+
+std::size_t u(int i) { return static_cast<std::size_t>(i); }
+
+std::vector<int> flatten(const std::vector<std::vector<int>>& rows, int k) {
+  std::vector<int> flat;
+  flat.reserve(rows.size() * u(k));
+  for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.begin() + k);
+  return flat;
+}
+
+// The GA's closed city tour from city 0, listed from the fixed start (or city 0).
+std::vector<int> canonical(std::vector<int> order, const TourOptions& tour) {
+  const int first = tour.start_point >= 0 ? tour.start_point : 0;
+  std::rotate(order.begin(), std::find(order.begin(), order.end(), first), order.end());
+  return order;
+}
+
+// The time form of the held pairs: costs from the matrix (+inf: forbidden), unlisted pairs the
+// penalty, each node's neighbours its held successors by time.
+SymmetricTsp time_form(const TransferMatrix& m) {
+  const int n = m.size;
+  std::vector<SparseEdge> edges;
+  double largest = 0.0;
+  std::size_t shortest_row = std::numeric_limits<std::size_t>::max();
+  for (int a = 0; a < n; ++a) {
+    const std::size_t first = m.row_start[u(a)], last = m.row_start[u(a) + 1];
+    shortest_row = std::min(shortest_row, last - first);
+    for (std::size_t s = first; s < last; ++s) {
+      const double t = m.results[s].time;
+      if (std::isfinite(t)) largest = std::max(largest, t);
+      if (a < m.column[s]) edges.push_back({a, m.column[s], t});
+    }
+  }
+  const int k = static_cast<int>(std::clamp<std::size_t>(shortest_row, 1, u(n - 1)));
+  std::vector<int> neighbours;
+  neighbours.reserve(u(n) * u(k));
+  std::vector<std::pair<double, int>> row;
+  for (int a = 0; a < n; ++a) {
+    row.clear();
+    for (std::size_t s = m.row_start[u(a)]; s < m.row_start[u(a) + 1]; ++s) row.emplace_back(m.results[s].time, m.column[s]);
+    std::sort(row.begin(), row.end());
+    // k is the shortest row's length, so every row fills its list; a row of no pairs at all
+    // (shortest_row 0, k clamped to 1) lists the next node.
+    for (int t = 0; t < k; ++t) neighbours.push_back(t < static_cast<int>(row.size()) ? row[u(t)].second : (a + 1 + t) % n);
+  }
+  return make_sparse_symmetric_tsp(n, edges, std::move(neighbours), k, {}, largest);
+}
+
+}  // namespace
+
+bool sparse_plain_applies(const std::vector<Configuration>& configs, const TourOptions& tour, const TransferMatrix& m) {
+  if (!tour.closed || configs.size() < 3 || !m.is_sparse()) return false;
+  for (std::size_t c = 0; c < configs.size(); ++c)
+    if (configs[c].point != static_cast<int>(c)) return false;
+  for (std::size_t s = 0; s < m.slots(); ++s) {
+    const auto [a, b] = m.pair_of(s);
+    const std::size_t back = m.index(b, a);
+    if (!m.solved[s] || back == TransferMatrix::npos || !m.solved[back]) return false;
+    const double t = m.results[s].time, tb = m.results[back].time;
+    if (!(t == tb || (!std::isfinite(t) && !std::isfinite(tb)))) return false;
+  }
+  return true;
+}
+
+SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
+                                        TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                        const SolveOnDemand& solve_on_demand) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(configs.size());
+  const int kb = std::min(kBaselineNeighbours, n - 1);
+  SequencingOutcome out;
+
+  // Baseline 1: shortest tour through the task points (Euclidean distances computed on the fly).
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const SymmetricTsp by_distance_form = make_sparse_symmetric_tsp(
+      n, {}, flatten(nearest_other_points(points, kb), kb), kb,
+      [&points](int a, int b) { return (points[u(a)] - points[u(b)]).norm(); }, (hi - lo).norm());
+  const std::vector<int> distance_order = canonical(solve_symmetric_tsp(by_distance_form, ga).best.order, tour);
+
+  // Baseline 2: least joint travel Σ|Δq|; transfers known to be infeasible are forbidden for it.
+  std::vector<Vec3> qs;
+  for (const Configuration& c : configs) qs.push_back(c.q);
+  Eigen::Vector3d qlo = qs.front(), qhi = qs.front();
+  for (const Vec3& q : qs) qlo = qlo.cwiseMin(q), qhi = qhi.cwiseMax(q);
+  const auto travel = [&qs](int a, int b) { return (qs[u(a)] - qs[u(b)]).cwiseAbs().sum(); };
+  std::vector<std::vector<int>> joint = nearest_other_points(qs, kb);
+  for (std::size_t a = 0; a < joint.size(); ++a)  // the k-d tree ranks by L2; the baseline's metric is L1
+    std::stable_sort(joint[a].begin(), joint[a].end(),
+                     [&](int x, int y) { return travel(static_cast<int>(a), x) < travel(static_cast<int>(a), y); });
+  std::vector<SparseEdge> infeasible;
+  for (std::size_t s = 0; s < matrix.slots(); ++s)
+    if (matrix.solved[s] && !is_feasible(matrix.results[s].status)) {
+      const auto [a, b] = matrix.pair_of(s);
+      infeasible.push_back({a, b, kInf});
+    }
+  const SymmetricTsp by_angle_form =
+      make_sparse_symmetric_tsp(n, infeasible, flatten(joint, kb), kb, travel, (qhi - qlo).sum());
+  const std::vector<int> angle_order = canonical(solve_symmetric_tsp(by_angle_form, ga).best.order, tour);
+
+  // Both baselines are timed on exact transfers: solve what they need outside the matrix.
+  for (const std::vector<int>* order : {&distance_order, &angle_order}) {
+    const std::vector<ConfigPair> need = missing_tour_pairs(matrix, *order, true);
+    if (!need.empty() && solve_on_demand) solve_on_demand(matrix, need);
+  }
+
+  // The minimum-time tour, seeded with both baselines; then on-demand rounds (see kOnDemandRounds).
+  std::vector<std::vector<int>> seeds{distance_order, angle_order};
+  out.ga = solve_symmetric_tsp(time_form(matrix), ga, seeds);
+  for (int round = 0; round < kOnDemandRounds; ++round) {
+    const std::vector<ConfigPair> need = missing_tour_pairs(matrix, out.ga.best.order, true);
+    if (need.empty() || !solve_on_demand) break;
+    spdlog::info("sequencing: the tour needs {} transfers outside the candidate set; solving them", need.size());
+    solve_on_demand(matrix, need);
+    seeds.push_back(out.ga.best.order);
+    out.ga = solve_symmetric_tsp(time_form(matrix), ga, seeds);
+  }
+  Tour& best = out.ga.best;
+  best.order = canonical(best.order, tour);
+  best.nodes = best.order;
+  out.min_time = evaluate_tour("min_time", best.order, best.nodes, matrix, true);
+  best.cost = out.min_time.total_time;
+  if (!std::isfinite(best.cost))
+    throw InfeasibleError("no tour with finite motion time exists on the candidate transfers and the ones solved on "
+                          "demand: some task points cannot be connected (see the infeasible pairs with "
+                          "`robotour inspect`, or raise sequence.candidates)");
+  out.min_distance = evaluate_tour("min_distance", distance_order, distance_order, matrix, true);
+  out.min_angle = evaluate_tour("min_angle", angle_order, angle_order, matrix, true);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  spdlog::info("sequencing (sparse): min_time {:.4f} s, min_distance {:.4f} s, min_angle {:.4f} s ({} generations, {})",
+               out.min_time.total_time, out.min_distance.total_time, out.min_angle.total_time, out.ga.generations,
+               out.ga.stop_reason);
+  return out;
+}
+
+}  // namespace robotour

@@ -1,0 +1,23 @@
+#pragma once
+// The sequencing stage on a sparse transfer matrix without any n² storage (docs/sequencer.md):
+// one configuration per point, a closed tour and a model without friction, so that every held
+// pair's time is the same both ways and the plain-TSP GA (EAX, 2-opt, Or-opt on neighbour lists)
+// runs on the sparse symmetric form. The baselines are computed on their own sparse forms
+// (distance and angular travel from coordinates, neighbour lists from k-d trees); every transfer
+// any of the three tours needs outside the candidate set is solved on demand before it is timed.
+// Other sparse jobs (ik: all, open tours, friction) use sequence_tours' node-matrix path.
+#include <vector>
+
+#include "engine/sequencing.hpp"
+
+namespace robotour {
+
+// True when sequence_sparse_plain can sequence this job: one configuration per point (listed in
+// point order), a closed tour, and every held pair solved with the same time both ways.
+bool sparse_plain_applies(const std::vector<Configuration>& configs, const TourOptions& tour, const TransferMatrix& matrix);
+
+SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
+                                        TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                        const SolveOnDemand& solve_on_demand);
+
+}  // namespace robotour
