@@ -10,7 +10,7 @@ PlanarStart::PlanarStart(const SymmetricTsp& tsp) : tsp_(tsp), grid_(tsp.x, tsp.
 std::vector<int> PlanarStart::nearest_neighbour_tour(int start) {
   const int n = tsp_.n;
   std::fill(used_.begin(), used_.end(), 0);
-  grid_.restore_all();
+  if (tsp_.planar()) grid_.restore_all();
   std::vector<int> tour;
   tour.reserve(static_cast<std::size_t>(n));
   int cur = start;
@@ -18,7 +18,7 @@ std::vector<int> PlanarStart::nearest_neighbour_tour(int start) {
   while (true) {
     tour.push_back(cur);
     used_[static_cast<std::size_t>(cur)] = 1;
-    grid_.remove(cur);
+    if (tsp_.planar()) grid_.remove(cur);
     if (static_cast<int>(tour.size()) == n) break;
     int next = -1;
     const int* nb = tsp_.neighbours_of(cur);  // sorted by distance: the first unused is the nearest

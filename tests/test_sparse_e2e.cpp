@@ -1,0 +1,207 @@
+// End-to-end tests of sequence.matrix: sparse through the CLI: the tours use only exact, verified
+// transfers that the cache holds (results.h5's sparse layout read back and every leg looked up),
+// the min_time tour matches the dense one within 0.3 %, the run does not depend on the thread
+// count, the bad-input exits come before any work, and report.py renders a long sparse tour with
+// its per-transfer tables in CSV files (checked by scripts/check_report.py).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "engine/job_plan.hpp"
+#include "io/cache_key.hpp"
+#include "io/hdf5_util.hpp"
+#include "io/transfer_cache.hpp"
+
+using namespace robotour;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string output;
+};
+
+CliRun shell(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+CliRun robotour(const std::string& args) { return shell(std::string(ROBOTOUR_BINARY) + " " + args); }
+
+// Points on a jittered grid of the work plane x = 1 m, all reachable on front_up.
+std::string grid_points(int n) {
+  std::string s = "x,y,z\n";
+  const int cols = static_cast<int>(std::ceil(std::sqrt(n * 1.2)));
+  for (int i = 0; i < n; ++i) {
+    const int r = i / cols, c = i % cols;
+    const double jitter = 0.003 * std::sin(7.0 * i);
+    s += std::to_string(1.0) + "," + std::to_string(-0.55 + 1.1 * c / std::max(cols - 1, 1) + jitter) + "," +
+         std::to_string(0.15 + 0.9 * r / std::max((n + cols - 1) / cols - 1, 1) - jitter) + "\n";
+  }
+  return s;
+}
+
+class SparseE2E : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("robotour-sparse-" + std::to_string(getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  // `transfer` as YAML flow map; a short GA stopped by generations/stall: deterministic.
+  fs::path write_job(const std::string& name, int points, const std::string& matrix, int k,
+                     const std::string& transfer = "{grid: 30, starts: 2}") {
+    std::ofstream(dir / (name + ".csv")) << grid_points(points);
+    const fs::path job = dir / (name + ".yaml");
+    std::ofstream(job) << "name: " << name << "\nrobot: {model: elbow3}\n"
+                       << "task: {points: " << name << ".csv, ik: front_up}\n"
+                       << "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
+                       << "transfer: " << transfer << "\n"
+                       << "sequence: {matrix: " << matrix << ", candidates: " << k
+                       << ", generations: 200, stall_generations: 40, islands: 2, population: 16, time_limit: 600}\n"
+                       << "output: {trajectory_rate: 50}\n";
+    return job;
+  }
+  json summary(const std::string& out) {
+    json j;
+    std::ifstream(dir / out / "summary.json") >> j;
+    return j;
+  }
+  fs::path dir;
+};
+
+}  // namespace
+
+TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
+  const fs::path sparse_job = write_job("sparse", 14, "sparse", 4);
+  const fs::path dense_job = write_job("dense", 14, "dense", 4);
+  const std::string cache = (dir / "cache.h5").string();
+  const CliRun s = robotour("run " + sparse_job.string() + " --out " + (dir / "s").string() + " --cache " + cache +
+                            " --progress never --threads 2");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const CliRun d = robotour("run " + dense_job.string() + " --out " + (dir / "d").string() + " --cache " + cache +
+                            " --progress never --threads 2");
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  const json js = summary("s"), jd = summary("d");
+  EXPECT_EQ(js["matrix"]["layout"], "sparse");
+  EXPECT_EQ(jd["matrix"]["layout"], "dense");
+  EXPECT_LT(js["matrix"]["pairs_held"].get<int>(), jd["pairs"]["total"].get<int>());
+  const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
+  EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+
+  // results.h5: the sparse layout, read back; every leg of every tour is held, solved, feasible,
+  // has the summary's time and is in the cache under its content address.
+  const h5::File f = h5::File::open_read((dir / "s" / "results.h5").string());
+  EXPECT_EQ(f.string_attribute("schema"), "robotour.results/2");
+  const h5::Group m = f.open_group("matrix");
+  EXPECT_EQ(m.string_attribute("layout"), "sparse");
+  const auto from = m.read_int("from").data, to = m.read_int("to").data;
+  const auto time = m.read_double("time").data;
+  const auto status = m.read_string("status").data;
+  const auto row_start = m.read_uint64("row_start").data;
+  const auto q = f.open_group("configurations").read_double("q").data;
+  ASSERT_EQ(from.size(), js["matrix"]["pairs_held"].get<std::size_t>());
+  ASSERT_EQ(row_start.size(), 15u);
+  EXPECT_EQ(row_start.back(), from.size());
+  for (std::size_t i = 0; i + 1 < from.size(); ++i) EXPECT_LT(std::make_pair(from[i], to[i]), std::make_pair(from[i + 1], to[i + 1]));
+  const JobPlan plan = load_job_plan(sparse_job.string(), {});
+  const CacheContext context = make_cache_context(plan.model.name, plan.model.fingerprint(), plan.obstacles, plan.transfer);
+  const TransferCache c = TransferCache::open_read_only(cache);
+  const auto qv = [&](int i) { return Vec3(q[3 * i], q[3 * i + 1], q[3 * i + 2]); };
+  for (const char* method : {"min_time", "min_distance", "min_angle"}) {
+    const json& t = js["methods"][method];
+    const std::vector<int> cfg = t["configs"];
+    for (std::size_t i = 0; i < cfg.size(); ++i) {
+      const int a = cfg[i], b = cfg[(i + 1) % cfg.size()];
+      std::size_t slot = from.size();
+      for (std::size_t j = row_start[a]; j < row_start[a + 1]; ++j)
+        if (to[j] == b) slot = j;
+      ASSERT_LT(slot, from.size()) << method << ": leg " << a << "→" << b << " not in the sparse matrix";
+      EXPECT_NE(status[slot], "missing");
+      EXPECT_NE(status[slot], "infeasible");
+      EXPECT_EQ(time[slot], t["transfer_times"][i].get<double>());
+      const auto hit = c.find(transfer_cache_key(context, qv(a), qv(b)));
+      ASSERT_TRUE(hit.has_value()) << method << ": leg " << a << "→" << b << " not cached";
+      EXPECT_EQ(hit->time, time[slot]);
+    }
+  }
+  // The rendered report of the sparse run is faithful to summary.json.
+  const CliRun check = shell("/usr/bin/python3 " + std::string(ROBOTOUR_SOURCE_DIR) + "/scripts/check_report.py " +
+                             (dir / "s").string());
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+}
+
+TEST_F(SparseE2E, SameResultForOneAndTwoThreads) {
+  const fs::path job = write_job("threads", 16, "sparse", 4);
+  json a, b;
+  for (const char* t : {"1", "2"}) {
+    const CliRun r = robotour("run " + job.string() + " --out " + (dir / t).string() + " --cache none --progress never --threads " + t);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    (std::string(t) == "1" ? a : b) = summary(t);
+  }
+  for (json* j : {&a, &b}) j->erase("timing"), j->erase("threads");
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(SparseE2E, BadInputExitsBeforeAnyWork) {
+  // K not below the number of points: exit 2 naming the key, from validate and from run.
+  const fs::path job = write_job("k", 6, "sparse", 6);
+  for (const char* cmd : {"validate ", "run "}) {
+    const CliRun r = robotour(std::string(cmd) + job.string() + " --cache none --out " + (dir / "o").string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("sequence.candidates"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("fewer candidate successors than task points (6)"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  // A dense matrix of 4,000 configurations is beyond the memory guard: exit 2 naming
+  // sequence.matrix and the way out, before a single transfer is solved.
+  const fs::path big = write_job("big", 4000, "dense", 8);
+  const CliRun r = robotour("run " + big.string() + " --cache none --progress never --out " + (dir / "big").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("sequence.matrix"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("memory guard"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("use sequence.matrix: sparse"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("transfers:"), std::string::npos) << r.output;
+  // validate shows the choice and the work instead.
+  const fs::path auto_job = write_job("auto", 400, "auto", 8);
+  const CliRun v = robotour("validate " + auto_job.string());
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("transfer matrix: sparse (sequence.matrix: auto, 400 points > 250)"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("directed transfers to solve"), std::string::npos) << v.output;
+}
+
+TEST_F(SparseE2E, LongSparseTourReportListsTransfersInCsv) {
+  // 230 points, straight-line transfers only (fast): more than report.py's 200-row limit.
+  const fs::path job = write_job("long", 230, "sparse", 6, "{optimize_path: false, grid: 20}");
+  const CliRun r = robotour("run " + job.string() + " --out " + (dir / "long").string() + " --cache none --progress never");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* m : {"min_time", "min_distance", "min_angle"}) {
+    const fs::path csv = dir / "long" / (std::string("transfers_") + m + ".csv");
+    ASSERT_TRUE(fs::exists(csv)) << csv;
+    std::ifstream in(csv);
+    int lines = 0;
+    for (std::string line; std::getline(in, line);) ++lines;
+    EXPECT_EQ(lines, 231) << csv;  // header + one row per transfer of the closed tour
+  }
+  std::ifstream md(dir / "long" / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("](transfers_min_time.csv)"), std::string::npos);
+  EXPECT_LT(text.size(), 20000u) << "report.md should not list 230 transfers per method";
+  const CliRun check = shell("/usr/bin/python3 " + std::string(ROBOTOUR_SOURCE_DIR) + "/scripts/check_report.py " +
+                             (dir / "long").string());
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+}
