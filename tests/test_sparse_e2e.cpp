@@ -37,7 +37,7 @@ CliRun shell(const std::string& cmd) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-CliRun robotour(const std::string& args) { return shell(std::string(ROBOTOUR_BINARY) + " " + args); }
+CliRun run_cli_args(const std::string& args) { return shell(std::string(ROBOTOUR_BINARY) + " " + args); }
 
 // Points on a jittered grid of the work plane x = 1 m, all reachable on front_up.
 std::string grid_points(int n) {
@@ -63,13 +63,14 @@ class SparseE2E : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 
   // `transfer` as YAML flow map; a short GA stopped by generations/stall: deterministic.
+  // `obstacle` false: no work plane, so that straight joint lines (optimize_path: false) are feasible.
   fs::path write_job(const std::string& name, int points, const std::string& matrix, int k,
-                     const std::string& transfer = "{grid: 30, starts: 2}") {
+                     const std::string& transfer = "{grid: 30, starts: 2}", bool obstacle = true) {
     std::ofstream(dir / (name + ".csv")) << grid_points(points);
     const fs::path job = dir / (name + ".yaml");
     std::ofstream(job) << "name: " << name << "\nrobot: {model: elbow3}\n"
                        << "task: {points: " << name << ".csv, ik: front_up}\n"
-                       << "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
+                       << (obstacle ? "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n" : "")
                        << "transfer: " << transfer << "\n"
                        << "sequence: {matrix: " << matrix << ", candidates: " << k
                        << ", generations: 200, stall_generations: 40, islands: 2, population: 16, time_limit: 600}\n"
@@ -90,10 +91,10 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
   const fs::path sparse_job = write_job("sparse", 14, "sparse", 4);
   const fs::path dense_job = write_job("dense", 14, "dense", 4);
   const std::string cache = (dir / "cache.h5").string();
-  const CliRun s = robotour("run " + sparse_job.string() + " --out " + (dir / "s").string() + " --cache " + cache +
+  const CliRun s = run_cli_args("run " + sparse_job.string() + " --out " + (dir / "s").string() + " --cache " + cache +
                             " --progress never --threads 2");
   ASSERT_EQ(s.exit_code, 0) << s.output;
-  const CliRun d = robotour("run " + dense_job.string() + " --out " + (dir / "d").string() + " --cache " + cache +
+  const CliRun d = run_cli_args("run " + dense_job.string() + " --out " + (dir / "d").string() + " --cache " + cache +
                             " --progress never --threads 2");
   ASSERT_EQ(d.exit_code, 0) << d.output;
   const json js = summary("s"), jd = summary("d");
@@ -149,7 +150,7 @@ TEST_F(SparseE2E, SameResultForOneAndTwoThreads) {
   const fs::path job = write_job("threads", 16, "sparse", 4);
   json a, b;
   for (const char* t : {"1", "2"}) {
-    const CliRun r = robotour("run " + job.string() + " --out " + (dir / t).string() + " --cache none --progress never --threads " + t);
+    const CliRun r = run_cli_args("run " + job.string() + " --out " + (dir / t).string() + " --cache none --progress never --threads " + t);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     (std::string(t) == "1" ? a : b) = summary(t);
   }
@@ -161,7 +162,8 @@ TEST_F(SparseE2E, BadInputExitsBeforeAnyWork) {
   // K not below the number of points: exit 2 naming the key, from validate and from run.
   const fs::path job = write_job("k", 6, "sparse", 6);
   for (const char* cmd : {"validate ", "run "}) {
-    const CliRun r = robotour(std::string(cmd) + job.string() + " --cache none --out " + (dir / "o").string());
+    const std::string options = std::string(cmd) == "run " ? " --cache none --out " + (dir / "o").string() : "";
+    const CliRun r = run_cli_args(std::string(cmd) + job.string() + options);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("sequence.candidates"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("fewer candidate successors than task points (6)"), std::string::npos) << r.output;
@@ -170,7 +172,7 @@ TEST_F(SparseE2E, BadInputExitsBeforeAnyWork) {
   // A dense matrix of 4,000 configurations is beyond the memory guard: exit 2 naming
   // sequence.matrix and the way out, before a single transfer is solved.
   const fs::path big = write_job("big", 4000, "dense", 8);
-  const CliRun r = robotour("run " + big.string() + " --cache none --progress never --out " + (dir / "big").string());
+  const CliRun r = run_cli_args("run " + big.string() + " --cache none --progress never --out " + (dir / "big").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("sequence.matrix"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("memory guard"), std::string::npos) << r.output;
@@ -178,16 +180,17 @@ TEST_F(SparseE2E, BadInputExitsBeforeAnyWork) {
   EXPECT_EQ(r.output.find("transfers:"), std::string::npos) << r.output;
   // validate shows the choice and the work instead.
   const fs::path auto_job = write_job("auto", 400, "auto", 8);
-  const CliRun v = robotour("validate " + auto_job.string());
+  const CliRun v = run_cli_args("validate " + auto_job.string());
   EXPECT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NE(v.output.find("transfer matrix: sparse (sequence.matrix: auto, 400 points > 250)"), std::string::npos) << v.output;
   EXPECT_NE(v.output.find("directed transfers to solve"), std::string::npos) << v.output;
 }
 
 TEST_F(SparseE2E, LongSparseTourReportListsTransfersInCsv) {
-  // 230 points, straight-line transfers only (fast): more than report.py's 200-row limit.
-  const fs::path job = write_job("long", 230, "sparse", 6, "{optimize_path: false, grid: 20}");
-  const CliRun r = robotour("run " + job.string() + " --out " + (dir / "long").string() + " --cache none --progress never");
+  // 230 points, straight-line transfers only (fast; no plane to cross): more than report.py's
+  // 200-row limit.
+  const fs::path job = write_job("long", 230, "sparse", 6, "{optimize_path: false, grid: 20}", false);
+  const CliRun r = run_cli_args("run " + job.string() + " --out " + (dir / "long").string() + " --cache none --progress never");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* m : {"min_time", "min_distance", "min_angle"}) {
     const fs::path csv = dir / "long" / (std::string("transfers_") + m + ".csv");
