@@ -59,6 +59,10 @@ transfer:                          # the point-to-point minimum-time transfers
                                    # constraints), or pattern+slsqp (pattern search, then SLSQP)
 
 sequence:                          # the island-model genetic algorithm
+  matrix: auto                     # dense (all n² transfers), sparse (K candidate successors per
+                                   # configuration + the ones a tour needs, solved on demand), or
+                                   # auto: sparse above 250 points (docs/sequencer.md)
+  candidates: 8                    # K in sparse mode (< the number of points)
   islands: 4                       # islands evolved in parallel (>= 1)
   population: 64                   # individuals per island (>= 2)
   generations: 2000                # stop after this many generations (>= 1)
