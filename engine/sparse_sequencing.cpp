@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "engine/commands.hpp"
 #include "solvers/tour/ga/ga.hpp"
@@ -21,6 +22,24 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kBaselineNeighbours = 10;
 
 std::size_t u(int i) { return static_cast<std::size_t>(i); }
+
+// Seconds between the GA's progress lines: long runs (thousands of points) stay visible without
+// flooding the log.
+constexpr double kGaProgressInterval = 5.0;
+
+// The GA settings with a progress line per kGaProgressInterval: generation, best, elapsed and
+// the time limit's bound on what is left (the GA may stop earlier, by stall or generations).
+GaSettings with_progress(const GaSettings& ga, const char* label) {
+  GaSettings s = ga;
+  auto last = std::make_shared<double>(-kGaProgressInterval);
+  s.on_epoch = [label, last, limit = ga.time_limit, generations = ga.generations](int g, double seconds, double best) {
+    if (seconds - *last < kGaProgressInterval) return;
+    *last = seconds;
+    spdlog::info("{}: generation {}/{}, best {:.4f}, {:.0f} s elapsed, ETA at most {:.0f} s (time limit)", label, g,
+                 generations, best, seconds, std::max(0.0, limit - seconds));
+  };
+  return s;
+}
 
 std::vector<int> flatten(const std::vector<std::vector<int>>& rows, int k) {
   std::vector<int> flat;
@@ -97,7 +116,8 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
   const SymmetricTsp by_distance_form = make_sparse_symmetric_tsp(
       n, {}, flatten(nearest_other_points(points, kb), kb), kb,
       [&points](int a, int b) { return (points[u(a)] - points[u(b)]).norm(); }, (hi - lo).norm());
-  const std::vector<int> distance_order = canonical(solve_symmetric_tsp(by_distance_form, ga).best.order, tour);
+  const std::vector<int> distance_order =
+      canonical(solve_symmetric_tsp(by_distance_form, with_progress(ga, "min_distance GA")).best.order, tour);
 
   // Baseline 2: least joint travel Σ|Δq|; transfers known to be infeasible are forbidden for it.
   std::vector<Vec3> qs;
@@ -117,7 +137,8 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
     }
   const SymmetricTsp by_angle_form =
       make_sparse_symmetric_tsp(n, infeasible, flatten(joint, kb), kb, travel, (qhi - qlo).sum());
-  const std::vector<int> angle_order = canonical(solve_symmetric_tsp(by_angle_form, ga).best.order, tour);
+  const std::vector<int> angle_order =
+      canonical(solve_symmetric_tsp(by_angle_form, with_progress(ga, "min_angle GA")).best.order, tour);
 
   // Both baselines are timed on exact transfers: solve what they need outside the matrix.
   for (const std::vector<int>* order : {&distance_order, &angle_order}) {
@@ -127,14 +148,14 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
 
   // The minimum-time tour, seeded with both baselines; then on-demand rounds (see kOnDemandRounds).
   std::vector<std::vector<int>> seeds{distance_order, angle_order};
-  out.ga = solve_symmetric_tsp(time_form(matrix), ga, seeds);
+  out.ga = solve_symmetric_tsp(time_form(matrix), with_progress(ga, "min_time GA"), seeds);
   for (int round = 0; round < kOnDemandRounds; ++round) {
     const std::vector<ConfigPair> need = missing_tour_pairs(matrix, out.ga.best.order, true);
     if (need.empty() || !solve_on_demand) break;
     spdlog::info("sequencing: the tour needs {} transfers outside the candidate set; solving them", need.size());
     solve_on_demand(matrix, need);
     seeds.push_back(out.ga.best.order);
-    out.ga = solve_symmetric_tsp(time_form(matrix), ga, seeds);
+    out.ga = solve_symmetric_tsp(time_form(matrix), with_progress(ga, "min_time GA"), seeds);
   }
   Tour& best = out.ga.best;
   best.order = canonical(best.order, tour);
