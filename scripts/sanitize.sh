@@ -5,7 +5,10 @@
 # Usage: scripts/sanitize.sh [asan|tsan|all] [extra ctest arguments, e.g. -R Ga]
 # ROBOTOUR_ASAN_TESTS / ROBOTOUR_TSAN_TESTS override the ctest -R pattern of each, and
 # ROBOTOUR_ASAN_TARGETS / ROBOTOUR_TSAN_TARGETS build only those targets (CI's reduced set).
-# Any finding makes the test that triggered it fail (halt_on_error), so ctest's verdict is the verdict.
+# A finding fails the run: every sanitizer report of every process (test programs and the robotour
+# runs inside the scripted tests, whose stderr those scripts may swallow or whose exit code they
+# may expect to be non-zero) is written to build-NAME/sanitizer-reports/, printed at the end, and
+# any report is a failure even if ctest passed. A hung test is killed by ctest's per-test TIMEOUT.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 which="${1:-all}"; shift || true
@@ -16,14 +19,11 @@ if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 fi
 supp="$root/tests/sanitizers"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
-export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:report_signal_unsafe=0"
 
 build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
   local name="$1" sanitizers="$2" pattern="$3" target_list="$4"; shift 4
-  local dir="$root/build-$name"
+  local dir="$root/build-$name" start=$SECONDS
+  local reports="$dir/sanitizer-reports"
   echo "== $name: -fsanitize=$sanitizers into $dir"
   # No -Werror here: the instrumentation makes GCC 12 report false -Wmaybe-uninitialized (seen
   # under TSan in engine/cmd_run.cpp); warnings are the Release build's job (scripts/test.sh).
@@ -31,10 +31,25 @@ build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
         -DROBOTOUR_SANITIZE="$sanitizers" -DROBOTOUR_BUILD_BENCH=OFF >/dev/null
   local targets=()
   for t in $target_list; do targets+=(--target "$t"); done
+  rm -rf "$reports"; mkdir -p "$reports"
+  # log_path: one file per reporting process (prefix.PID), so no report is lost in a swallowed stderr.
+  local log="log_path=$reports/$name:log_exe_name=1"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:$log"
+  export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:$log"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:report_signal_unsafe=0:$log"
   cmake --build "$dir" -j "$jobs" "${targets[@]}"
-  local filter=()
+  echo "== $name: built in $((SECONDS - start)) s"
+  local filter=() status=0 test_start=$SECONDS
   [ -n "$pattern" ] && filter=(-R "$pattern")
-  (cd "$dir" && ctest --output-on-failure -j "$jobs" "${filter[@]}" "$@")
+  (cd "$dir" && ctest --output-on-failure --no-tests=error -j "$jobs" "${filter[@]}" "$@") || status=1
+  echo "== $name: tests ran in $((SECONDS - test_start)) s"
+  if [ -n "$(ls -A "$reports")" ]; then
+    status=1
+    for f in "$reports"/*; do echo "== $name: sanitizer report $f"; cat "$f"; done
+  fi
+  if [ $status -ne 0 ]; then echo "== $name: FAILED after $((SECONDS - start)) s"; return 1; fi
+  echo "== $name: passed with no sanitizer report in $((SECONDS - start)) s"
 }
 
 case "$which" in
