@@ -43,8 +43,9 @@ if(ROBOTOUR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "ROBOTOUR_FUZZ needs clang (configure with CC=clang-14 CXX=clang++-14)")
   endif()
+  # -O2 -g1 for the same reason as the sanitizer builds above: a cold CI build of build-fuzz/.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -O2 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
