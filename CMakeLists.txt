@@ -31,8 +31,10 @@ if(ROBOTOUR_SANITIZE)
   # -O2 -g1 instead of Release's -O3 -g: the instrumented build costs half the compile time (GCC 12
   # with ASan + UBSan on solvers/toppra/toppra.cpp: 10.4 s of CPU against 21.7 s) and the tests
   # run at nearly Release speed; -g1 keeps the line tables that the reports' stack traces need.
+  set(ROBOTOUR_SANITIZE_FLAGS "-O2 -g1" CACHE STRING "Optimisation and debug flags of sanitizer builds")
+  separate_arguments(sanitize_flags UNIX_COMMAND "${ROBOTOUR_SANITIZE_FLAGS}")
   add_compile_options(-fsanitize=${ROBOTOUR_SANITIZE} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O2 -g1)
+                      -fno-omit-frame-pointer ${sanitize_flags})
   add_link_options(-fsanitize=${ROBOTOUR_SANITIZE})
 endif()
 
