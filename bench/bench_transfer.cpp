@@ -2,6 +2,7 @@
 //   BM_ToppraFixedPath/N   fixed-path TOPP-RA on elbow3, path evaluation and dynamics included
 //                          (…Reference: the RNEA path dynamics and Fourier–Motzkin elimination);
 //   BM_PathGrid, BM_ToppraOnly[FourierMotzkin], BM_ToppraPolishPath: the kernels one by one;
+//   BM_ToppraGreedy[WithGradient]/N  the optimisers' objective, and with its exact slope gradient;
 //   BM_VerifiedStraight/N  one verified straight-line transfer (TOPP-RA + check_factor 10 stretch);
 // and, before the Google Benchmark runs, the path-optimised transfer statistics for each outer
 // optimiser (pattern search, Ipopt): solve time per pair (median, p90, max), status counts,
@@ -24,6 +25,7 @@
 #include "solvers/path/path_grid.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/toppra/toppra.hpp"
+#include "solvers/toppra/toppra_sensitivity.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 #include "tests/paper8_fixture.hpp"
 
@@ -167,6 +169,37 @@ void BM_ToppraFixedPath(benchmark::State& state) {
   state.counters["T"] = r.ok() ? r.time : -1.0;  // -1: the benchmark path lost its time law
 }
 BENCHMARK(BM_ToppraFixedPath)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// The greedy value (grid + TOPP-RA without the polish, what the path optimisers evaluate) and the
+// same with its exact slope gradient (ToppraSensitivity): the gradient's cost ratio within one run.
+void BM_ToppraGreedy(benchmark::State& state) {
+  const FixedPath f;
+  const int n = static_cast<int>(state.range(0));
+  PathGrid grid;
+  Toppra toppra;
+  for (auto _ : state) {
+    grid.compute(f.model, f.path, n);
+    benchmark::DoNotOptimize(toppra.solve(f.model, grid, false).time);
+  }
+}
+BENCHMARK(BM_ToppraGreedy)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+void BM_ToppraGreedyWithGradient(benchmark::State& state) {
+  const FixedPath f;
+  const int n = static_cast<int>(state.range(0));
+  PathGrid grid;
+  Toppra toppra;
+  ToppraSensitivity sensitivity;
+  double time = 0.0;
+  Slopes grad{};
+  for (auto _ : state) {
+    grid.compute(f.model, f.path, n);
+    toppra.solve(f.model, grid, false);
+    benchmark::DoNotOptimize(sensitivity.gradient(f.model, f.path, grid, toppra, time, grad));
+  }
+  state.counters["dT/du0"] = grad[0];
+}
+BENCHMARK(BM_ToppraGreedyWithGradient)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 // The same with the reference kernels (RNEA path_dynamics point by point, Fourier–Motzkin
 // elimination of every row pair): the before/after ratio within one run.

@@ -11,9 +11,11 @@
 // --heavy, 32 pattern starts of 400 iterations each and, with --ipopt, 6 Ipopt starts. --update
 // writes the improved table back. Prints, per set, the gap of the default (or of --starts /
 // --max-iterations / --optimizer given here) to the best known: median, p95, worst, and the
-// median solve time and TOPP-RA evaluations per pair.
+// median solve time (wall and thread CPU) and TOPP-RA evaluations per pair.
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+
+#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -109,11 +111,26 @@ double percentile(std::vector<double> v, double p) {
   return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
 }
 
-std::vector<TransferResult> solve_all(const PairSet& s, const TransferSettings& settings) {
-  std::vector<TransferResult> out(s.pairs.size());
+// CPU time of the calling thread: on a loaded machine wall time per pair includes waiting for a
+// core; a pair is solved start to end on one thread (one TBB task), so this is its own cost.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Solved {
+  std::vector<TransferResult> results;
+  std::vector<double> cpu_seconds;  // per pair, solver construction included
+};
+
+Solved solve_all(const PairSet& s, const TransferSettings& settings) {
+  Solved out{std::vector<TransferResult>(s.pairs.size()), std::vector<double>(s.pairs.size())};
   tbb::parallel_for(std::size_t{0}, s.pairs.size(), [&](std::size_t i) {
+    const double started = thread_cpu_seconds();
     TransferSolver solver(s.model, s.obstacles, settings);
-    out[i] = solver.solve(s.configs[s.pairs[i].first], s.configs[s.pairs[i].second]);
+    out.results[i] = solver.solve(s.configs[s.pairs[i].first], s.configs[s.pairs[i].second]);
+    out.cpu_seconds[i] = thread_cpu_seconds() - started;
   });
   return out;
 }
@@ -169,8 +186,8 @@ int main(int argc, char** argv) {
   }
   tbb::global_control threads_limit(tbb::global_control::max_allowed_parallelism, threads);
   BestKnown best = best_file.empty() ? BestKnown{} : read_best(best_file);
-  std::printf("| set | pairs | median gap | p95 gap | worst gap | median ms/pair | median evaluations |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("| set | pairs | median gap | p95 gap | worst gap | median ms/pair | median CPU ms/pair | median evaluations |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   std::stringstream names(sets);
   for (std::string name; std::getline(names, name, ',');) {
     PairSet s = name == "random200" ? random_plane_pairs(200) : name == "tilted20" ? tilted_plane_task() : from_job(name);
@@ -181,30 +198,32 @@ int main(int argc, char** argv) {
     TransferSettings base;
     base.grid = 50;
     tested.grid = base.grid;
-    const std::vector<TransferResult> r = solve_all(s, tested);
+    const Solved solved = solve_all(s, tested);
+    const std::vector<TransferResult>& r = solved.results;
     improve(best, s, r);
     if (heavy) {
       TransferSettings h = base;
       h.starts = 32;
       h.max_iterations = 400;
-      improve(best, s, solve_all(s, h));
+      improve(best, s, solve_all(s, h).results);
     }
     if (ipopt) {
       TransferSettings h = base;
       h.optimizer = PathOptimizer::ipopt;
       h.starts = 6;
-      improve(best, s, solve_all(s, h));
+      improve(best, s, solve_all(s, h).results);
     }
-    std::vector<double> gaps, ms, evals;
+    std::vector<double> gaps, ms, cpu_ms, evals;
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (!std::isfinite(r[i].time)) continue;
       gaps.push_back(100.0 * (r[i].time / best[key(s, i)] - 1.0));
       ms.push_back(1e3 * r[i].solve_seconds);
+      cpu_ms.push_back(1e3 * solved.cpu_seconds[i]);
       evals.push_back(r[i].evaluations);
     }
-    std::printf("| %s | %zu (%zu feasible) | %.3f %% | %.3f %% | %.3f %% | %.2f | %.0f |\n", s.name.c_str(), r.size(),
-                gaps.size(), percentile(gaps, 0.5), percentile(gaps, 0.95), percentile(gaps, 1.0), percentile(ms, 0.5),
-                percentile(evals, 0.5));
+    std::printf("| %s | %zu (%zu feasible) | %.3f %% | %.3f %% | %.3f %% | %.2f | %.2f | %.0f |\n", s.name.c_str(),
+                r.size(), gaps.size(), percentile(gaps, 0.5), percentile(gaps, 0.95), percentile(gaps, 1.0),
+                percentile(ms, 0.5), percentile(cpu_ms, 0.5), percentile(evals, 0.5));
     std::fflush(stdout);
   }
   if (update && !best_file.empty()) {

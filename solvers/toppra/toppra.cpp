@@ -1,5 +1,7 @@
 #include "solvers/toppra/toppra.hpp"
 
+#include "solvers/toppra/torque_rows.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -53,15 +55,13 @@ void Toppra::build_rows(const RobotModel& model, const PathGrid& grid, int k, bo
   const PathPoint& p1 = grid[k + 1];
   for (int j = 0; j < kDof; ++j) {
     const double tb = model.torque_limits[j];
-    // τ at s_k   = m0 a + c0 x + g0 + v0 √x  = (m0 h) y + (c0 − m0 h) x + g0 + v0 √x
-    // τ at s_k+1 = m1 a + c1 y + g1 + v1 √y  = (m1 h + c1) y − (m1 h) x + g1 + v1 √y
-    double py0 = p0.m[j] * h, qx0 = p0.c[j] - p0.m[j] * h;
-    double py1 = p1.m[j] * h + p1.c[j], qx1 = -p1.m[j] * h;
+    TorqueRow<double> base[4];
+    torque_rows(p0.m[j], p0.c[j], p0.g[j], p1.m[j], p1.c[j], p1.g[j], tb, h, base);
     // Upper rows (τ ≤ tb) and lower rows (−τ ≤ tb), viscous bound added per side.
-    double up_p0 = py0, up_q0 = qx0, up_r0 = tb - p0.g[j];
-    double lo_p0 = -py0, lo_q0 = -qx0, lo_r0 = tb + p0.g[j];
-    double up_p1 = py1, up_q1 = qx1, up_r1 = tb - p1.g[j];
-    double lo_p1 = -py1, lo_q1 = -qx1, lo_r1 = tb + p1.g[j];
+    double up_p0 = base[0].p, up_q0 = base[0].q, up_r0 = base[0].r;
+    double lo_p0 = base[1].p, lo_q0 = base[1].q, lo_r0 = base[1].r;
+    double up_p1 = base[2].p, up_q1 = base[2].q, up_r1 = base[2].r;
+    double lo_p1 = base[3].p, lo_q1 = base[3].q, lo_r1 = base[3].r;
     if (with_viscous) {
       const double v0 = p0.v[j], v1 = p1.v[j];
       if (v0 > 0.0) {  // friction raises τ: bound v0√x from above on the upper row
@@ -100,6 +100,7 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
     tan0_.resize(nodes);
     tan1_.resize(nodes);
     up_rows_.resize(nodes * (kRowsPerStage + 1));
+    up_index_.resize(nodes * (kRowsPerStage + 1));
     all_rows_.resize(nodes * kRowsPerStage);
     grad_.resize(nodes);
     diag_.resize(nodes);
@@ -110,6 +111,9 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
     start_.resize(nodes);
     pivots_.resize(nodes);
     up_count_.resize(nodes);
+    hi_src_.resize(nodes);
+    lo_src_.resize(nodes);
+    step_src_.resize(nodes);
   }
   for (int k = 0; k <= n; ++k) {
     double xv = kInf;
@@ -164,7 +168,7 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
 // terms) counts as 0, as FM's tolerance on parallel pairs does. Returns false (undecided: use FM)
 // for an unbounded xu or if the steps do not settle.
 bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const double* lr, const double* lq, int nl,
-                              double& xl, double& xu, bool& empty) {
+                              double& xl, double& xu, bool& empty, EnvelopeCrossings& crossings) {
   if (!std::isfinite(xu)) return false;
   struct Gap {
     double f, scale;
@@ -194,6 +198,7 @@ bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const 
   const int max_steps = nl + nu + 2;  // each step moves to another piece of F
   // Upper end: from xu leftwards.
   double x = xu;
+  int x_lower = -1, x_upper = -1;  // the lines whose crossing is x (−1: the caller's xu)
   bool settled = false;
   for (int step = 0; step < max_steps; ++step) {
     const Gap g = gap(x);
@@ -213,6 +218,8 @@ bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const 
       break;
     }
     x = root;
+    x_lower = g.lower;
+    x_upper = g.upper;
     if (x < xl) {  // the largest root lies below xl: xl > xu, decided by the caller's slack test
       settled = true;
       break;
@@ -221,9 +228,12 @@ bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const 
   if (empty) return true;
   if (!settled) return false;
   xu = x;
+  crossings.xu_lower = x_lower;
+  crossings.xu_upper = x_upper;
   if (xu < xl) return true;
   // Lower end: from xl rightwards.
   x = xl;
+  x_lower = x_upper = -1;
   settled = false;
   for (int step = 0; step < max_steps; ++step) {
     const Gap g = gap(x);
@@ -243,6 +253,8 @@ bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const 
       break;
     }
     x = root;
+    x_lower = g.lower;
+    x_upper = g.upper;
     if (x > xu) {
       settled = true;
       break;
@@ -251,6 +263,8 @@ bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const 
   if (empty) return true;
   if (!settled) return false;
   xl = x;
+  crossings.xl_lower = x_lower;
+  crossings.xl_upper = x_upper;
   return true;
 }
 
@@ -262,41 +276,58 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
   // Backward pass: K_N = {0}; K_k = {x ∈ [0, x_vel_k] : ∃ y ∈ K_k+1 satisfying stage k's rows}.
   lo_[n] = 0.0;
   hi_[n] = 0.0;
+  lo_src_[n] = hi_src_[n] = BoundSource{};
   for (int k = n - 1; k >= 0; --k) {
     Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];  // built in place, kept for the polish
     build_rows(model, grid, k, with_viscous, rows);
     const double ylo = lo_[k + 1], yhi = hi_[k + 1];
     const bool y_bounded = std::isfinite(yhi);
     double xl = 0.0, xu = x_vel_[k];
+    BoundSource xl_src, xu_src{BoundSource::Kind::velocity, -1, -1};
     bool empty = false;
-    auto bound_x = [&](double e, double r, double scale) {  // e·x ≤ r
-      if (e > 0.0) xu = std::min(xu, r / e);
-      else if (e < 0.0) xl = std::max(xl, r / e);
-      else if (r < -kSetSlack * scale) empty = true;
+    auto bound_x = [&](double e, double r, double scale, BoundSource src) {  // e·x ≤ r
+      if (e > 0.0) {
+        if (r / e < xu) {
+          xu = r / e;
+          xu_src = src;
+        }
+      } else if (e < 0.0) {
+        if (r / e > xl) {
+          xl = r / e;
+          xl_src = src;
+        }
+      } else if (r < -kSetSlack * scale) {
+        empty = true;
+      }
     };
     int nl = 0, nu = 0;
     Row* up = &up_rows_[static_cast<std::size_t>(k) * (kRowsPerStage + 1)];
     int n_up = 0;
     // Non-pure rows as lines in y: upper y ≤ ur − uq·x (p > 0), lower y ≥ lr − lq·x (p < 0).
     double ur[kRowsPerStage + 1], uq[kRowsPerStage + 1], lr[kRowsPerStage + 1], lq[kRowsPerStage + 1];
+    std::int8_t upper_row[kRowsPerStage + 1], lower_row[kRowsPerStage + 1];  // stage row of each line
     for (int i = 0; i < kRowsPerStage; ++i) {
       const Row& row = rows[i];
       const bool pure = row.p == 0.0 ||
                         (y_bounded && std::abs(row.p) * yhi <= kPureRow * (std::abs(row.r) + std::abs(row.q) * yhi));
       if (pure) {
         const double y_term = row.p == 0.0 ? 0.0 : std::max(row.p * ylo, row.p * yhi);
-        bound_x(row.q, row.r - y_term, std::abs(row.r));
+        bound_x(row.q, row.r - y_term, std::abs(row.r),
+                BoundSource{BoundSource::Kind::pure_row, static_cast<std::int8_t>(i), -1});
         continue;
       }
       const double inv_p = 1.0 / row.p;
       if (row.p > 0.0) {
         upper[nu] = row;
+        upper_row[nu] = static_cast<std::int8_t>(i);
         ur[nu] = row.r * inv_p;
         uq[nu] = row.q * inv_p;
+        up_index_[static_cast<std::size_t>(k) * (kRowsPerStage + 1) + n_up] = static_cast<std::int8_t>(i);
         up[n_up++] = {1.0, uq[nu], ur[nu]};  // y ≤ r − q·x for the forward pass: no division on its chain
         ++nu;
       } else {
         lower[nl] = row;
+        lower_row[nl] = static_cast<std::int8_t>(i);
         lr[nl] = row.r * inv_p;
         lq[nl] = row.q * inv_p;
         ++nl;
@@ -304,29 +335,43 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     }
     if (y_bounded) {
       upper[nu] = {1.0, 0.0, yhi};
+      upper_row[nu] = kRowsPerStage;
       ur[nu] = yhi;
       uq[nu++] = 0.0;
     }
     lower[nl] = {-1.0, 0.0, -ylo};
+    lower_row[nl] = kRowsPerStage;
     lr[nl] = ylo;
     lq[nl++] = 0.0;
     // Eliminate y: the projection of the stage polygon onto x, by Newton's method on the convex
     // piecewise-linear gap F(x) = max lower line − min upper line (project_envelope); every pair of
     // a lower and an upper row (Fourier–Motzkin) only where that cannot decide.
-    if (!empty && (elimination_ == Elimination::fourier_motzkin || !project_envelope(ur, uq, nu, lr, lq, nl, xl, xu, empty))) {
+    EnvelopeCrossings crossings;
+    if (!empty && (elimination_ == Elimination::fourier_motzkin ||
+                   !project_envelope(ur, uq, nu, lr, lq, nl, xl, xu, empty, crossings))) {
       for (int i = 0; i < nl; ++i)
         for (int j = 0; j < nu; ++j) {
           const Row& l = lower[i];
           const Row& u = upper[j];
           const double e = u.p * l.q - l.p * u.q;
           const double r = u.p * l.r - l.p * u.r;
-          bound_x(e, r, std::abs(u.p * l.r) + std::abs(l.p * u.r));
+          bound_x(e, r, std::abs(u.p * l.r) + std::abs(l.p * u.r),
+                  BoundSource{BoundSource::Kind::crossing, lower_row[i], upper_row[j]});
         }
+    } else {
+      if (crossings.xu_lower >= 0)
+        xu_src = {BoundSource::Kind::crossing, lower_row[crossings.xu_lower], upper_row[crossings.xu_upper]};
+      if (crossings.xl_lower >= 0)
+        xl_src = {BoundSource::Kind::crossing, lower_row[crossings.xl_lower], upper_row[crossings.xl_upper]};
     }
     up_count_[k] = n_up;
     if (!empty && xl > xu) {
-      if (xl - xu <= kSetSlack * std::max(std::abs(xl), std::abs(xu))) xl = xu;
-      else empty = true;
+      if (xl - xu <= kSetSlack * std::max(std::abs(xl), std::abs(xu))) {
+        xl = xu;
+        xl_src = xu_src;
+      } else {
+        empty = true;
+      }
     }
     if (empty) {
       result.status = ToppraStatus::empty_set;
@@ -335,6 +380,8 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     }
     lo_[k] = xl;
     hi_[k] = xu;
+    lo_src_[k] = xl_src;
+    hi_src_[k] = xu_src;
   }
   if (lo_[0] > kSetSlack * hi_[0]) {
     result.status = ToppraStatus::not_startable;
@@ -353,6 +400,7 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
   for (int k = 0; k < n; ++k) {
     const double x = x_[k];
     double y = hi_[k + 1];
+    int source = kFromHi;
     bool monotone = true;
     const Row* up = &up_rows_[static_cast<std::size_t>(k) * (kRowsPerStage + 1)];
     for (int i = 0; i < up_count_[k]; ++i) {
@@ -360,18 +408,23 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
       if (bound < y) {
         monotone = up[i].q <= 0.0 || bound >= y - kTieTolerance * std::abs(y);
         y = bound;
+        source = up_index_[static_cast<std::size_t>(k) * (kRowsPerStage + 1) + i];
       } else if (up[i].q <= 0.0 && bound <= y + kTieTolerance * std::abs(y)) {
         monotone = true;  // a tie with a monotone row certifies the node just as well
       }
     }
     pointwise_max = pointwise_max && monotone;
-    y = std::max(y, lo_[k + 1]);  // rounding only: K_k+1 is reachable from any x ∈ K_k
+    if (y < lo_[k + 1]) {  // rounding only: K_k+1 is reachable from any x ∈ K_k
+      y = lo_[k + 1];
+      source = kFromLo;
+    }
     if (!std::isfinite(y)) {
       result.status = ToppraStatus::unbounded;
       result.stage = k;
       return result;
     }
     x_[k + 1] = y;
+    step_src_[k] = static_cast<std::int8_t>(source);
     a_[k] = (y - x) * 0.5 * n;
     peak = std::max(peak, y);
   }

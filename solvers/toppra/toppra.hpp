@@ -22,6 +22,7 @@
 // friction pushes τ towards the bound, and 0 where friction pulls τ away from it. Every profile of
 // these linearised passes is feasible for the exact friction model; if one is infeasible, the
 // last profile found is kept and the verification stretch α (transfer_solver) makes it exact.
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -62,6 +63,21 @@ enum class Elimination { envelope, fourier_motzkin };
 class Toppra {
  public:
   static constexpr int kViscousPasses = 2;
+  static constexpr int kRowsPerStage = 4 * kDof;  // 3 joints × 2 ends × 2 sides (order: build_rows)
+
+  // Which constraint set a bound of the last solve_pass (toppra_sensitivity.hpp differentiates
+  // the greedy profile along these active branches). Row indices are stage rows 0..kRowsPerStage−1
+  // in build_rows' order; kRowsPerStage stands for the bound y ∈ K_k+1 itself (upper: y ≤ hi_k+1,
+  // lower: y ≥ lo_k+1).
+  struct BoundSource {
+    enum class Kind : std::int8_t { zero, velocity, pure_row, crossing };
+    Kind kind = Kind::zero;  // zero: the constant 0 (x ≥ 0, or K_N = {0})
+    std::int8_t lower = -1;  // pure_row: the row; crossing: the row bounding y from below
+    std::int8_t upper = -1;  // crossing: the row bounding y from above
+  };
+  // Where x_k+1 of the greedy forward pass comes from: a stage-k row (0..kRowsPerStage−1), or
+  // kFromHi / kFromLo (the ends of K_k+1).
+  static constexpr std::int8_t kFromHi = -1, kFromLo = -2;
 
   void set_polish_method(PolishMethod method) { polish_method_ = method; }
   void set_elimination(Elimination elimination) { elimination_ = elimination; }
@@ -75,16 +91,22 @@ class Toppra {
   // Profile of the last successful solve: x_k (N + 1 values) and a_k (N values).
   std::span<const double> x() const { return {x_.data(), static_cast<std::size_t>(n_ + 1)}; }
   std::span<const double> a() const { return {a_.data(), static_cast<std::size_t>(n_)}; }
+  // The active structure of the last pass: K_k's ends (N + 1 each) and the forward steps (N).
+  std::span<const BoundSource> hi_sources() const { return {hi_src_.data(), static_cast<std::size_t>(n_ + 1)}; }
+  std::span<const BoundSource> lo_sources() const { return {lo_src_.data(), static_cast<std::size_t>(n_ + 1)}; }
+  std::span<const std::int8_t> step_sources() const { return {step_src_.data(), static_cast<std::size_t>(n_)}; }
 
  private:
   struct Row {
     double p, q, r;  // p·y + q·x ≤ r
   };
-  static constexpr int kRowsPerStage = 4 * kDof;  // 3 joints × 2 ends × 2 sides
-
   ToppraResult solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact);
+  // Which lines set the ends: indices into (lr, lq) and (ur, uq), −1 where an end was not moved.
+  struct EnvelopeCrossings {
+    int xl_lower = -1, xl_upper = -1, xu_lower = -1, xu_upper = -1;
+  };
   static bool project_envelope(const double* ur, const double* uq, int nu, const double* lr, const double* lq, int nl,
-                               double& xl, double& xu, bool& empty);
+                               double& xl, double& xu, bool& empty, EnvelopeCrossings& crossings);
   bool polish(int n);
   bool polish_primal_dual(int n, double greedy_time);
   void polish_barrier(int n, double greedy_time);
@@ -102,7 +124,10 @@ class Toppra {
   std::vector<double> saved_x_, saved_a_;  // previous viscous pass, kept if the next one fails
   std::vector<Row> up_rows_;           // per stage: the rows bounding y from above, divided by p (forward pass)
   std::vector<int> up_count_;
+  std::vector<std::int8_t> up_index_;  // per stage: the stage row of each of up_rows_
   std::vector<Row> all_rows_;          // per stage: every row (the exact polish needs them all)
+  std::vector<BoundSource> hi_src_, lo_src_;  // active structure (see hi_sources)
+  std::vector<std::int8_t> step_src_;
   std::vector<double> grad_, diag_, off_, step_, trial_, greedy_, start_;  // polish workspace
   std::vector<double> pivots_;                                             // primal–dual normal matrix
   struct PdRow {  // primal–dual state of one stage row: slack, multiplier, steps, target, 1/slack

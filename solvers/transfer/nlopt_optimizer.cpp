@@ -11,9 +11,6 @@ namespace robotour {
 namespace {
 // Interior samples of the geometry rows (as for Ipopt).
 constexpr int kGeometrySamples = 20;
-// Forward-difference step of the gradient, in scaled variables (box half-width 1): T*(u) is
-// smooth between kinks to about 1e-12 relative, so 1e-6 balances rounding against curvature.
-constexpr double kDifferenceStep = 1e-6;
 // T is scaled by this objective value at the start so that NLopt sees O(1) numbers; a path
 // without a time law gets this many start times (a wall the optimiser backs off from).
 constexpr double kNoTimeLaw = 10.0;
@@ -37,33 +34,31 @@ struct Problem {
     for (int i = 0; i < 6; ++i) u[i] = y[i] * w[i];
     return u;
   }
-  double time_at(const double* y) {
+  // T/scale at y, with its gradient in y when `grad` is given (exact, SlopeEvaluator); every
+  // evaluated point competes for the best certified one.
+  double time_at(const double* y, double* grad) {
     for (int i = 0; i < 6; ++i)
       if (!std::isfinite(y[i])) return kNoTimeLaw;
     const Slopes u = unscale(y);
-    const double t = f.time(u);
+    Slopes du{};
+    const double t = grad ? f.time_and_gradient(u, du) : f.time(u);
     ++evaluations;
     if (t < best && f.certified(u)) {
       best = t;
       best_u = u;
     }
-    return std::isfinite(t) ? t / scale : kNoTimeLaw;
+    if (!std::isfinite(t)) {
+      if (grad) std::fill(grad, grad + 6, 0.0);
+      return kNoTimeLaw;
+    }
+    if (grad)
+      for (int i = 0; i < 6; ++i) grad[i] = du[i] * w[i] / scale;
+    return t / scale;
   }
 };
 
-double objective(unsigned n, const double* y, double* grad, void* data) {
-  Problem& p = *static_cast<Problem*>(data);
-  const double t0 = p.time_at(y);
-  if (grad) {
-    std::vector<double> z(y, y + n);
-    for (unsigned i = 0; i < n; ++i) {
-      const double h = z[i] + kDifferenceStep <= 1.0 ? kDifferenceStep : -kDifferenceStep;
-      z[i] += h;
-      grad[i] = (p.time_at(z.data()) - t0) / h;
-      z[i] = y[i];
-    }
-  }
-  return t0;
+double objective(unsigned, const double* y, double* grad, void* data) {
+  return static_cast<Problem*>(data)->time_at(y, grad);
 }
 
 void constraints(unsigned m, double* result, unsigned n, const double* y, double* grad, void* data) {

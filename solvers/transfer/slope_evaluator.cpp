@@ -1,5 +1,7 @@
 #include "solvers/transfer/slope_evaluator.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace robotour {
@@ -12,6 +14,10 @@ constexpr int kPrefilterIntervals = 10;
 // Samples of the repair objective: fine enough that a path this far inside at every sample
 // also passes the certified check between them (see kRepairMargin in the optimisers).
 constexpr int kRepairSamples = 100;
+// Central-difference step of the fallback gradient, relative to the largest slope (at least
+// 1 rad): T*(u) is smooth between kinks to ~1e-12 relative, so 1e-6 balances rounding (1e-6
+// relative error) against curvature.
+constexpr double kDifferenceStep = 1e-6;
 }  // namespace
 
 SlopeEvaluator::SlopeEvaluator(const RobotModel& model, const PathGeometry& geometry, int grid, int check_intervals)
@@ -21,6 +27,7 @@ void SlopeEvaluator::set_pair(const Vec3& qa, const Vec3& qb) {
   qa_ = qa;
   qb_ = qb;
   evaluations_ = 0;
+  gradients_ = 0;
 }
 
 double SlopeEvaluator::time(const Slopes& u) {
@@ -28,6 +35,29 @@ double SlopeEvaluator::time(const Slopes& u) {
   ++evaluations_;
   const ToppraResult r = toppra_.solve(model_, path_grid_, false);
   return r.ok() ? r.time : kInf;
+}
+
+double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
+  const HermitePath path(qa_, qb_, u);
+  path_grid_.compute(model_, path, grid_);
+  ++evaluations_;
+  const ToppraResult r = toppra_.solve(model_, path_grid_, false);
+  if (!r.ok()) return kInf;
+  double t = 0.0;
+  if (sensitivity_.gradient(model_, path, path_grid_, toppra_, t, grad)) {
+    ++gradients_;
+    return r.time;
+  }
+  double scale = 1.0;
+  for (double v : u) scale = std::max(scale, std::abs(v));
+  const double h = kDifferenceStep * scale;
+  for (int i = 0; i < 6; ++i) {
+    Slopes up = u, down = u;
+    up[i] += h;
+    down[i] -= h;
+    grad[i] = (time(up) - time(down)) / (2.0 * h);
+  }
+  return r.time;
 }
 
 double SlopeEvaluator::value(const Slopes& u, double incumbent) {

@@ -9,6 +9,7 @@
 #include "solvers/path/path_grid.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/toppra/toppra.hpp"
+#include "solvers/toppra/toppra_sensitivity.hpp"
 #include "solvers/transfer/path_geometry.hpp"
 
 namespace robotour {
@@ -25,6 +26,10 @@ class SlopeEvaluator {
 
   // T*(u) on the coarse grid, ignoring geometry; +inf when the path has no feasible time law.
   double time(const Slopes& u);
+  // T*(u) and dT*/du (ToppraSensitivity: exact along the greedy pass's active branches, one-sided
+  // at a kink). Where that does not apply (viscous friction) the gradient is taken by central
+  // differences of time(). grad is left unspecified when the time is +inf.
+  double time_and_gradient(const Slopes& u, Slopes& grad);
   // The barrier objective. A value that is not below `incumbent` cannot be accepted by the
   // caller, so for such points the expensive certified plane check is skipped (the value
   // returned is then still ≥ incumbent). Cheapest test first: the exact joint range and the
@@ -37,6 +42,7 @@ class SlopeEvaluator {
   double violation(const Slopes& u) const;
 
   int evaluations() const { return evaluations_; }  // TOPP-RA solves since set_pair
+  int gradients() const { return gradients_; }      // exact gradients since set_pair
 
  private:
   const RobotModel& model_;
@@ -45,7 +51,9 @@ class SlopeEvaluator {
   Vec3 qa_ = Vec3::Zero(), qb_ = Vec3::Zero();
   PathGrid path_grid_;
   Toppra toppra_;
+  ToppraSensitivity sensitivity_;
   int evaluations_ = 0;
+  int gradients_ = 0;
 };
 
 }  // namespace robotour

@@ -28,6 +28,8 @@ std::unique_ptr<PathShapeOptimizer> make_path_optimizer(PathOptimizer kind) {
     case PathOptimizer::ipopt: return std::make_unique<IpoptPathOptimizer>();
     case PathOptimizer::slsqp: return std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP);
     case PathOptimizer::cobyla: return std::make_unique<NloptPathOptimizer>(nlopt::LN_COBYLA);
+    case PathOptimizer::mma: return std::make_unique<NloptPathOptimizer>(nlopt::LD_MMA);
+    case PathOptimizer::ccsaq: return std::make_unique<NloptPathOptimizer>(nlopt::LD_CCSAQ);
     case PathOptimizer::pattern_slsqp:
       return std::make_unique<ChainedPathOptimizer>(std::make_unique<PatternPathOptimizer>(),
                                                     std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP));

@@ -29,14 +29,18 @@ const char* to_string(PathOptimizer o) {
     case PathOptimizer::slsqp: return "slsqp";
     case PathOptimizer::cobyla: return "cobyla";
     case PathOptimizer::pattern_slsqp: return "pattern+slsqp";
+    case PathOptimizer::mma: return "mma";
+    case PathOptimizer::ccsaq: return "ccsaq";
   }
   return "unknown";
 }
 
 PathOptimizer path_optimizer_from_string(const std::string& s) {
-  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::cobyla, PathOptimizer::pattern_slsqp})
+  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::cobyla,
+                          PathOptimizer::pattern_slsqp, PathOptimizer::mma, PathOptimizer::ccsaq})
     if (s == to_string(o)) return o;
-  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected pattern, ipopt, slsqp, cobyla or pattern+slsqp)");
+  throw std::invalid_argument("unknown path optimizer '" + s +
+                              "' (expected pattern, ipopt, slsqp, mma, ccsaq, cobyla or pattern+slsqp)");
 }
 
 }  // namespace robotour

@@ -23,8 +23,8 @@ struct PlaneObstacle {
 // The outer optimiser over the six Hermite end slopes (docs/path_optimisers.md). `pattern` is the
 // derivative-free pattern search (solvers/transfer/pattern_search.hpp), the default because it is
 // ~50× faster than `ipopt`, the interior-point reference that finds the best times; `slsqp` and
-// `cobyla` (NLopt) and `pattern_slsqp` were measured against both (bench/RESULTS.md).
-enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp };
+// `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured against both (bench/RESULTS.md).
+enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, mma, ccsaq };
 const char* to_string(PathOptimizer o);
 // Throws std::invalid_argument for an unknown name.
 PathOptimizer path_optimizer_from_string(const std::string& s);

@@ -1,0 +1,217 @@
+#include "solvers/toppra/toppra_sensitivity.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "solvers/robot/fused_path_dynamics.hpp"
+#include "solvers/toppra/torque_rows.hpp"
+
+namespace robotour {
+
+namespace {
+using Tangent = ToppraSensitivity::Tangent;
+using Source = Toppra::BoundSource;
+using Kind = Toppra::BoundSource::Kind;
+constexpr int kRows = Toppra::kRowsPerStage;
+constexpr int kSlopes = 6;
+// Central-difference step of the path dynamics along a basis direction (radians per unit slope;
+// the basis functions are at most 4/27 in q): RNEA is analytic, so the truncation error (~ε²)
+// and the rounding (~1e-16/ε) are both ~1e-10 relative.
+constexpr double kDynamicsStep = 1e-5;
+enum SoaRow { kQ, kDq, kDdq, kM, kC, kG, kSoaRows };
+struct Basis {
+  double h, dh, ddh;
+};
+
+// The four rows of `joint` on stage k (torque_rows, the value kernel's formula).
+void joint_rows(const RobotModel& model, const auto& p0, const auto& p1, int joint, double h, TorqueRow<Tangent>* rows) {
+  torque_rows<Tangent>(p0.m[joint], p0.c[joint], p0.g[joint], p1.m[joint], p1.c[joint], p1.g[joint],
+                       model.torque_limits[joint], h, rows);
+}
+
+// A row as a line in y: y ≤ r/p − (q/p)·x (p > 0) or y ≥ ... (p < 0); kRows is the bound of K_k+1.
+struct Line {
+  Tangent r, q;
+};
+Line line_of(const TorqueRow<Tangent>* rows, int index, const Tangent& bound) {
+  if (index == kRows) return {bound, Tangent(0.0)};
+  const TorqueRow<Tangent>& row = rows[index];
+  return {row.r / row.p, row.q / row.p};
+}
+}  // namespace
+
+// Values from `grid` (what Toppra solved on) and slope derivatives by central differences of the
+// fused kernel along each basis direction: lane i moves joint j = i mod 3 by ε·h(s) in q, ε·h'(s)
+// in q' and ε·h''(s) in q'', h = h10 for ra (i < 3) and h11 for rb. The kernel runs on a copy of
+// the model without Coulomb friction: its sign(q') term is constant along u (zero derivative) but
+// would jump between the ± samples where q'_j crosses 0.
+void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const HermitePath& path, const PathGrid& grid) {
+  const int n = grid.intervals();
+  constexpr int kBatch = FusedPathDynamics::kBatch;
+  constexpr int kPerNode = 2 * kSlopes;  // ± along each lane
+  const int count = ((n + 1) * kPerNode + kBatch - 1) / kBatch * kBatch;
+  if (count > stride_) {
+    stride_ = count;
+    soa_.assign(static_cast<std::size_t>(kSoaRows) * kDof * stride_, 0.0);
+  }
+  auto row = [&](int j, int what) { return soa_.data() + static_cast<std::size_t>(kSoaRows * j + what) * stride_; };
+  const double ds = 1.0 / n;
+  for (int k = 0; k <= n; ++k) {
+    const double s = k * ds, s2 = s * s;
+    Vec3 q, dq, ddq;
+    path.evaluate(s, q, dq, ddq);
+    const Basis b[2] = {{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
+                        {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
+    for (int i = 0; i < kSlopes; ++i)
+      for (int side = 0; side < 2; ++side) {
+        const int point = k * kPerNode + 2 * i + side;
+        const double e = side ? kDynamicsStep : -kDynamicsStep;
+        const Basis& h = b[i / kDof];
+        for (int j = 0; j < kDof; ++j) {
+          const bool moved = j == i % kDof;
+          row(j, kQ)[point] = q[j] + (moved ? e * h.h : 0.0);
+          row(j, kDq)[point] = dq[j] + (moved ? e * h.dh : 0.0);
+          row(j, kDdq)[point] = ddq[j] + (moved ? e * h.ddh : 0.0);
+        }
+      }
+    for (int j = 0; j < kDof; ++j) {  // q' with its exact derivative, for the velocity bound
+      Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
+      d[j] = b[0].dh;
+      d[kDof + j] = b[1].dh;
+      nodes_[k].dq[j] = Tangent(grid[k].dq[j], d);
+    }
+  }
+  const int last = (n + 1) * kPerNode - 1;
+  for (int point = last + 1; point < count; ++point)  // padding: repeat the last point
+    for (int j = 0; j < kDof; ++j)
+      for (int what : {kQ, kDq, kDdq}) row(j, what)[point] = row(j, what)[last];
+  PathSamplesSoa in;
+  PathTermsSoa out;
+  for (int j = 0; j < kDof; ++j) {
+    in.q[j] = row(j, kQ);
+    in.dq[j] = row(j, kDq);
+    in.ddq[j] = row(j, kDdq);
+    out.m[j] = row(j, kM);
+    out.c[j] = row(j, kC);
+    out.g[j] = row(j, kG);
+  }
+  RobotModel smooth = model;
+  smooth.coulomb = Vec3::Zero();
+  FusedPathDynamics(smooth).evaluate(in, count, out);
+  const double inv = 0.5 / kDynamicsStep;
+  for (int k = 0; k <= n; ++k) {
+    NodeTerms& t = nodes_[k];
+    for (int j = 0; j < kDof; ++j) {
+      Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
+      for (int i = 0; i < kSlopes; ++i) {
+        const int minus = k * kPerNode + 2 * i, plus = minus + 1;
+        dm[i] = (out.m[j][plus] - out.m[j][minus]) * inv;
+        dc[i] = (out.c[j][plus] - out.c[j][minus]) * inv;
+        dg[i] = (out.g[j][plus] - out.g[j][minus]) * inv;
+      }
+      t.m[j] = Tangent(grid[k].m[j], dm);
+      t.c[j] = Tangent(grid[k].c[j], dc);
+      t.g[j] = Tangent(grid[k].g[j], dg);
+    }
+    // The binding joint of x_vel = min_j q̇_b,j² / q'_j² (the value kernel's order: first minimum).
+    double best = std::numeric_limits<double>::infinity();
+    int joint = -1;
+    for (int j = 0; j < kDof; ++j) {
+      const double d = grid[k].dq[j];
+      if (d != 0.0) {
+        const double xv = model.velocity_limits[j] * model.velocity_limits[j] / (d * d);
+        if (xv < best) {
+          best = xv;
+          joint = j;
+        }
+      }
+    }
+    const double vb2 = joint < 0 ? 0.0 : model.velocity_limits[joint] * model.velocity_limits[joint];
+    t.x_vel = joint < 0 ? Tangent(best) : Tangent(vb2) / (t.dq[joint] * t.dq[joint]);
+  }
+}
+
+bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid,
+                                 const Toppra& toppra, double& time, Slopes& grad) {
+  if (model.viscous.any()) return false;
+  const auto steps = toppra.step_sources();
+  const auto his = toppra.hi_sources();
+  const auto los = toppra.lo_sources();
+  const int n = static_cast<int>(steps.size());
+  if (n < 1 || grid.intervals() != n) return false;
+  nodes_.resize(n + 1);
+  lo_.resize(n + 1);
+  hi_.resize(n + 1);
+  x_.resize(n + 1);
+
+  differentiate_dynamics(model, path, grid);
+  const double ds = 1.0 / n;
+
+  // Backward pass along the recorded branches.
+  const double h = 0.5 * n;
+  TorqueRow<Tangent> rows[kRows];
+  auto bound = [&](const Source& src, int k) -> Tangent {
+    switch (src.kind) {
+      case Kind::zero: return Tangent(0.0);
+      case Kind::velocity: return nodes_[k].x_vel;
+      case Kind::pure_row: {  // q·x ≤ r − max(p·ylo, p·yhi)
+        const TorqueRow<Tangent>& row = rows[src.lower];
+        Tangent y_term(0.0);
+        if (row.p.value() != 0.0) {
+          const Tangent at_lo = row.p * lo_[k + 1], at_hi = row.p * hi_[k + 1];
+          y_term = at_lo.value() < at_hi.value() ? at_hi : at_lo;
+        }
+        return (row.r - y_term) / row.q;
+      }
+      case Kind::crossing: {
+        const Line l = line_of(rows, src.lower, lo_[k + 1]);
+        const Line u = line_of(rows, src.upper, hi_[k + 1]);
+        return (u.r - l.r) / (u.q - l.q);
+      }
+    }
+    return Tangent(std::numeric_limits<double>::quiet_NaN());
+  };
+  lo_[n] = hi_[n] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
+  for (int k = n - 1; k >= 0; --k) {
+    for (int j = 0; j < kDof; ++j) joint_rows(model, nodes_[k], nodes_[k + 1], j, h, rows + 4 * j);
+    hi_[k] = bound(his[k], k);
+    lo_[k] = bound(los[k], k);
+  }
+
+  // Forward pass along the recorded steps, and T = Σ 2Δs / (√x_k + √x_k+1) with its derivative.
+  x_[0] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
+  for (int k = 0; k < n; ++k) {
+    const int src = steps[k];
+    if (src == Toppra::kFromHi) {
+      x_[k + 1] = hi_[k + 1];
+    } else if (src == Toppra::kFromLo) {
+      x_[k + 1] = lo_[k + 1];
+    } else {
+      const int joint = src / 4;
+      joint_rows(model, nodes_[k], nodes_[k + 1], joint, h, rows + 4 * joint);
+      const Line line = line_of(rows, src, Tangent(0.0));
+      x_[k + 1] = line.r - line.q * x_[k];
+    }
+  }
+  x_[n] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());  // K_N = {0}: exactly at rest
+  auto root = [](const Tangent& x) {  // √x, whose derivative at the ends (x ≡ 0) is 0
+    if (!(x.value() > 0.0)) return Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
+    const double r = std::sqrt(x.value());
+    return Tangent(r, x.derivatives() / (2.0 * r));
+  };
+  Tangent total(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
+  Tangent previous = root(x_[0]);
+  for (int k = 0; k < n; ++k) {
+    const Tangent next = root(x_[k + 1]);
+    total += Tangent(2.0 * ds) / (previous + next);
+    previous = next;
+  }
+  time = total.value();
+  for (int i = 0; i < kSlopes; ++i) grad[i] = total.derivatives()[i];
+  if (!std::isfinite(time)) return false;
+  for (double d : grad)
+    if (!std::isfinite(d)) return false;
+  return true;
+}
+
+}  // namespace robotour

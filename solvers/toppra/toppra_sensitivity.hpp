@@ -1,0 +1,56 @@
+#pragma once
+// Exact derivative of the greedy TOPP-RA time T*(u) with respect to the six Hermite end slopes u
+// (forward mode, six tangent lanes). The greedy profile is a composition of piecewise-smooth maps:
+// every end of a controllable set K_k and every forward step x_k+1 is, on an open set of paths,
+// given by one active branch (a velocity bound, a row on x alone, the crossing of two rows, a
+// stage row from x_k, or an end of K_k+1). Toppra records those branches in its value pass
+// (Toppra::hi_sources and friends); this pass re-evaluates exactly those branches on AutoDiff
+// scalars (Eigen), seeded with the slope derivatives of the path dynamics m, c, g and q' at every
+// node. Those inputs are smooth (analytic) functions of u: q(s) is linear in u through the
+// Hermite basis, and the dynamics are RNEA. Their derivatives are central differences along the
+// six basis directions, evaluated in one call of the fused path-dynamics kernel (~1e-10
+// relative; the templated RNEA on AutoDiff scalars, tried first, made the gradient 29× the
+// value); q' is exact. The kinks of T* all live in the TOPP-RA passes, and those are
+// differentiated exactly. The value kernels are not touched: the cost is paid only where a
+// gradient is asked for.
+//
+// At a point where two branches tie (a kink of T*) the result is the derivative of the branch the
+// value pass took: a one-sided derivative, which is what a gradient-based optimiser can use.
+#include <vector>
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/path/path_grid.hpp"
+#include "solvers/robot/robot_model.hpp"
+#include "solvers/toppra/toppra.hpp"
+
+namespace robotour {
+
+class ToppraSensitivity {
+ public:
+  using Tangent = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+
+  // The greedy time and its gradient for `path` after `toppra` solved it greedily
+  // (solve(model, grid, false) returned ok, with `grid` = PathGrid::compute of `path`).
+  // Returns false, leaving the outputs unspecified, when the branch structure does not apply: a
+  // model with viscous friction (its passes linearise √x around an earlier profile) or a
+  // non-finite intermediate.
+  bool gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid, const Toppra& toppra,
+                double& time, Slopes& grad);
+
+ private:
+  struct NodeTerms {
+    Vec3T<Tangent> dq, m, c, g;
+    Tangent x_vel;
+  };
+  void differentiate_dynamics(const RobotModel& model, const HermitePath& path, const PathGrid& grid);
+
+  std::vector<NodeTerms> nodes_;
+  std::vector<Tangent> lo_, hi_, x_;
+  std::vector<double> soa_;  // the fused kernel's perturbed samples and results (see .cpp)
+  int stride_ = 0;
+};
+
+}  // namespace robotour

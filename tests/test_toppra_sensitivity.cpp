@@ -1,0 +1,124 @@
+// The exact slope gradient of the greedy TOPP-RA time (toppra_sensitivity.hpp): its value equals
+// the greedy time of Toppra, and its gradient equals central finite differences of that time
+// wherever the active branch structure does not change within the difference step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "solvers/path/hermite_path.hpp"
+#include "solvers/path/path_grid.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/toppra/toppra.hpp"
+#include "solvers/toppra/toppra_sensitivity.hpp"
+
+using namespace robotour;
+
+namespace {
+
+struct Greedy {
+  bool ok = false;
+  double time = 0.0;
+  std::vector<Toppra::BoundSource> hi, lo;
+  std::vector<std::int8_t> steps;
+};
+
+Greedy greedy(const RobotModel& model, const Vec3& qa, const Vec3& qb, const Slopes& u, int n, Toppra& toppra) {
+  PathGrid grid;
+  grid.compute(model, HermitePath(qa, qb, u), n);
+  const ToppraResult r = toppra.solve(model, grid, false);
+  Greedy g;
+  g.ok = r.ok();
+  g.time = r.time;
+  g.hi.assign(toppra.hi_sources().begin(), toppra.hi_sources().end());
+  g.lo.assign(toppra.lo_sources().begin(), toppra.lo_sources().end());
+  g.steps.assign(toppra.step_sources().begin(), toppra.step_sources().end());
+  return g;
+}
+
+PathGrid grid_of(const RobotModel& model, const Vec3& qa, const Vec3& qb, const Slopes& u, int n) {
+  PathGrid grid;
+  grid.compute(model, HermitePath(qa, qb, u), n);
+  return grid;
+}
+
+bool same_structure(const Greedy& a, const Greedy& b) {
+  auto same = [](const Toppra::BoundSource& x, const Toppra::BoundSource& y) {
+    return x.kind == y.kind && x.lower == y.lower && x.upper == y.upper;
+  };
+  for (std::size_t k = 0; k < a.hi.size(); ++k)
+    if (!same(a.hi[k], b.hi[k]) || !same(a.lo[k], b.lo[k])) return false;
+  return a.steps == b.steps;
+}
+
+std::vector<RobotModel> models() {
+  RobotModel coulomb = make_elbow3();
+  coulomb.coulomb = Vec3(0.5, 0.3, 0.2);  // piecewise constant along a path: its derivative is 0
+  return {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1)), coulomb};
+}
+
+}  // namespace
+
+// The issue-9 path and random ones, on both presets and N = 24 / 100.
+TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  constexpr double kStep = 1e-6;  // relative to the slope scale: smooth T* is accurate to ~1e-10 there
+  int compared = 0, kinked = 0;
+  for (const RobotModel& model : models()) {
+    for (int trial = 0; trial < 12; ++trial) {
+      Vec3 qa(0.1, -0.4, 0.9), qb(0.9, 0.3, -0.2);
+      Slopes u{1.99, 1.73, -1.49, 2.0, -1.06, -0.41};
+      if (trial > 0) {
+        qa = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+        qb = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+        u = HermitePath::straight_slopes(qa, qb);
+        for (double& v : u) v *= 1.0 + 0.8 * uni(rng);
+        u[trial % 6] += 1.5 * uni(rng);
+      }
+      const int n = trial % 2 ? 24 : 100;
+      Toppra toppra;
+      const Greedy g = greedy(model, qa, qb, u, n, toppra);
+      if (!g.ok) continue;
+      ToppraSensitivity sensitivity;
+      double time = 0.0;
+      Slopes grad{};
+      ASSERT_TRUE(sensitivity.gradient(model, HermitePath(qa, qb, u), grid_of(model, qa, qb, u, n), toppra, time, grad)) << "trial " << trial;
+      EXPECT_NEAR(time / g.time, 1.0, 1e-12) << "trial " << trial;
+      double scale = 0.0;
+      for (double v : u) scale = std::max(scale, std::abs(v));
+      const double h = kStep * std::max(scale, 1.0);
+      for (int i = 0; i < 6; ++i) {
+        Slopes up = u, down = u;
+        up[i] += h;
+        down[i] -= h;
+        Toppra t_up, t_down;
+        const Greedy gu = greedy(model, qa, qb, up, n, t_up), gd = greedy(model, qa, qb, down, n, t_down);
+        if (!gu.ok || !gd.ok || !same_structure(g, gu) || !same_structure(g, gd)) {
+          ++kinked;  // a branch switches inside the step: T* is not differentiable there
+          continue;
+        }
+        const double fd = (gu.time - gd.time) / (2.0 * h);
+        EXPECT_NEAR(grad[i], fd, 1e-7 * (g.time + std::abs(fd)))
+            << "trial " << trial << " slope " << i;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 100) << kinked << " differences straddled a kink";
+}
+
+// A model with viscous friction has no branch-structure gradient: the call says so.
+TEST(ToppraSensitivity, ViscousFrictionIsDeclined) {
+  RobotModel model = make_elbow3();
+  model.viscous = Vec3(0.4, 0.3, 0.2);
+  const Vec3 qa(0.1, -0.4, 0.9), qb(0.9, 0.3, -0.2);
+  const Slopes u = HermitePath::straight_slopes(qa, qb);
+  Toppra toppra;
+  ASSERT_TRUE(greedy(model, qa, qb, u, 50, toppra).ok);
+  ToppraSensitivity sensitivity;
+  double time = 0.0;
+  Slopes grad{};
+  EXPECT_FALSE(sensitivity.gradient(model, HermitePath(qa, qb, u), grid_of(model, qa, qb, u, 50), toppra, time, grad));
+}
