@@ -130,8 +130,9 @@ void add_transfer_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--qb", opts->qb, "Goal configuration A,B,C (rad)");
   cmd->add_option("--grid", opts->grid, "TOPP-RA grid intervals N");
   cmd->add_flag("--straight-only", opts->straight_only, "Straight joint line only (no path optimisation)");
-  cmd->add_option("--optimizer", opts->optimizer, "Path-shape optimiser: pattern (default) or ipopt")
-      ->check(CLI::IsMember({to_string(PathOptimizer::pattern), to_string(PathOptimizer::ipopt)}));
+  cmd->add_option("--optimizer", opts->optimizer, "Path-shape optimiser: slsqp (default), pattern or ipopt")
+      ->check(CLI::IsMember({to_string(PathOptimizer::slsqp), to_string(PathOptimizer::pattern),
+                             to_string(PathOptimizer::ipopt)}));
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts, &action] { action = [opts] { return run_transfer(*opts); }; });
 }

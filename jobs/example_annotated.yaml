@@ -49,14 +49,15 @@ obstacles:                         # default: none. The tool tip stays on the no
 transfer:                          # the point-to-point minimum-time transfers
   grid: 50                         # TOPP-RA stages N on s in [0, 1] (>= 2)
   optimize_path: true              # optimise the Hermite end slopes; false: straight joint line
-  starts: 3                        # optimiser starts, the straight line first (>= 1)
+  starts: 8                        # optimiser starts, the straight line first (>= 1)
   check_factor: 10                 # verification grid = check_factor × grid (>= 1)
   tolerance: 1.0e-6                # optimiser tolerance, relative on T (> 0)
   max_iterations: 200              # optimiser iterations per start (>= 1); pattern: 12 evaluations each
-  optimizer: pattern               # outer optimiser over the end slopes: pattern (derivative-free
-                                   # pattern search, fast), ipopt (interior point, the most accurate,
-                                   # ~50x slower), slsqp or cobyla (NLopt, the plane as sampled
-                                   # constraints), or pattern+slsqp (pattern search, then SLSQP)
+  optimizer: slsqp                 # outer optimiser over the end slopes: slsqp (NLopt SQP with the
+                                   # exact gradient, the plane as sampled constraints; default),
+                                   # pattern (derivative-free pattern search), ipopt (interior point,
+                                   # the reference, ~50x slower), mma, ccsaq or cobyla (NLopt), or
+                                   # pattern+slsqp (pattern search, then SLSQP)
 
 sequence:                          # the island-model genetic algorithm
   islands: 4                       # islands evolved in parallel (>= 1)

@@ -14,7 +14,7 @@ obstacles:
 transfer:
   grid: 50
   optimize_path: true
-  starts: 3
+  starts: 8
 sequence:
   seed: 1
 output:

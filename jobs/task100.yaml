@@ -13,6 +13,6 @@ obstacles:
 transfer:
   grid: 50
   optimize_path: true
-  starts: 3
+  starts: 8
 sequence:
   seed: 1

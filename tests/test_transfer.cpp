@@ -245,18 +245,21 @@ TEST(TransferSolver, ResultsAreDeterministicAcrossObjectsOrderAndThreads) {
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(same(first[i], second[i])) << "pair " << i;
 }
 
-// The pattern search (default) against the Ipopt reference on docs/problem.md pairs with the work
-// plane: never slower than the best start path, the plane never crossed on a grid 10× finer
-// than the verification's, and within a few % of Ipopt's verified time (bench/RESULTS.md
-// measures mean 0.5 %, max 3.4 % over all 56 ordered pairs; these are the pairs of the
-// plane test above).
-TEST(TransferSolver, PatternSearchIsCloseToIpoptOnTheWorkPlane) {
+// The default (SLSQP with the exact gradient) and the pattern search against the Ipopt reference
+// on docs/problem.md pairs with the work plane: never slower than the best start path, the plane
+// never crossed on a grid 10× finer than the verification's, and within a few % of Ipopt's
+// verified time (bench/RESULTS.md "Transfer solver v3" measures the gaps over all 56 ordered
+// pairs; these are the pairs of the plane test above).
+class OptimizerCloseToIpopt : public ::testing::TestWithParam<PathOptimizer> {};
+
+TEST_P(OptimizerCloseToIpopt, OnTheWorkPlane) {
   const RobotModel model = make_elbow3();
   const PlaneObstacle plane = test_support::paper8_work_plane();
-  TransferSettings ipopt_settings;
+  TransferSettings ipopt_settings, tested;
   ipopt_settings.optimizer = PathOptimizer::ipopt;
-  TransferSolver pattern(model, {plane}, TransferSettings{}), ipopt(model, {plane}, ipopt_settings);
-  ASSERT_EQ(TransferSettings{}.optimizer, PathOptimizer::pattern);
+  tested.optimizer = GetParam();
+  TransferSolver pattern(model, {plane}, tested), ipopt(model, {plane}, ipopt_settings);
+  ASSERT_EQ(TransferSettings{}.optimizer, PathOptimizer::slsqp);
   const auto q = test_support::paper8_configurations();
   const int pairs[][2] = {{0, 1}, {1, 5}, {3, 6}, {2, 4}, {0, 4}};
   double gap_sum = 0.0, gap_max = -1.0;
@@ -277,19 +280,23 @@ TEST(TransferSolver, PatternSearchIsCloseToIpoptOnTheWorkPlane) {
     for (int k = 0; k <= 5000; ++k)
       worst = std::max(worst, plane.normal.dot(tip_position(model, path.position(k / 5000.0)) - plane.point));
     EXPECT_LE(worst, 1e-9) << p[0] << "->" << p[1];
-    EXPECT_LE(worst_bound_ratio(model, qa, qb, rp, TransferSettings{}), 1.0 + 1e-9);
+    EXPECT_LE(worst_bound_ratio(model, qa, qb, rp, tested), 1.0 + 1e-9);
     const double gap = rp.time / ri.time - 1.0;
     gap_sum += gap;
     gap_max = std::max(gap_max, gap);
   }
   EXPECT_LE(gap_sum / std::size(pairs), 0.01);
   EXPECT_LE(gap_max, 0.05);
-  std::printf("pattern vs ipopt on %zu plane pairs: mean gap %.3f %%, max %.3f %%\n", std::size(pairs),
-              100.0 * gap_sum / std::size(pairs), 100.0 * gap_max);
+  std::printf("%s vs ipopt on %zu plane pairs: mean gap %.3f %%, max %.3f %%\n", to_string(GetParam()),
+              std::size(pairs), 100.0 * gap_sum / std::size(pairs), 100.0 * gap_max);
 }
+INSTANTIATE_TEST_SUITE_P(TransferSolver, OptimizerCloseToIpopt,
+                         ::testing::Values(PathOptimizer::slsqp, PathOptimizer::pattern),
+                         [](const ::testing::TestParamInfo<PathOptimizer>& info) { return std::string(to_string(info.param)); });
 
 TEST(TransferSolver, OptimizerNamesRoundTrip) {
-  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt})
+  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::mma,
+                         PathOptimizer::ccsaq, PathOptimizer::cobyla, PathOptimizer::pattern_slsqp})
     EXPECT_EQ(path_optimizer_from_string(to_string(o)), o);
   EXPECT_THROW(path_optimizer_from_string("newton"), std::invalid_argument);
 }

@@ -1,6 +1,8 @@
 #include "solvers/transfer/nlopt_optimizer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <cmath>
 #include <vector>
 
@@ -24,9 +26,12 @@ struct Problem {
   double scale;
   std::vector<int> index;  // constraint row, sign (+1: g ≤ upper, −1: g ≥ lower) in `sign`
   std::vector<double> sign, bound;
+  std::vector<std::array<int, 2>> constraints_of_row;  // the (at most two) constraints on each row, −1: none
   std::vector<double> g, jac;
-  Slopes best_u{};
-  double best = std::numeric_limits<double>::infinity();
+  // Every evaluated point with a time law. The certified geometry check (the fine grid with
+  // refinement, several times a TOPP-RA solve) runs only after the optimiser stopped, on these in
+  // order of time until one passes: one check per start instead of one per improving iterate.
+  std::vector<std::pair<double, Slopes>> visited;
   int evaluations = 0;
 
   Slopes unscale(const double* y) const {
@@ -35,7 +40,7 @@ struct Problem {
     return u;
   }
   // T/scale at y, with its gradient in y when `grad` is given (exact, SlopeEvaluator); every
-  // evaluated point competes for the best certified one.
+  // evaluated point with a time law is kept as a candidate.
   double time_at(const double* y, double* grad) {
     for (int i = 0; i < 6; ++i)
       if (!std::isfinite(y[i])) return kNoTimeLaw;
@@ -43,14 +48,11 @@ struct Problem {
     Slopes du{};
     const double t = grad ? f.time_and_gradient(u, du) : f.time(u);
     ++evaluations;
-    if (t < best && f.certified(u)) {
-      best = t;
-      best_u = u;
-    }
     if (!std::isfinite(t)) {
       if (grad) std::fill(grad, grad + 6, 0.0);
       return kNoTimeLaw;
     }
+    visited.emplace_back(t, u);
     if (grad)
       for (int i = 0; i < 6; ++i) grad[i] = du[i] * w[i] / scale;
     return t / scale;
@@ -73,8 +75,8 @@ void constraints(unsigned m, double* result, unsigned n, const double* y, double
   const std::vector<int>& jr = p.rows.jacobian_rows();
   const std::vector<int>& jc = p.rows.jacobian_cols();
   for (std::size_t e = 0; e < jr.size(); ++e)
-    for (unsigned c = 0; c < m; ++c)
-      if (p.index[c] == jr[e]) grad[c * n + jc[e]] += p.sign[c] * p.jac[e] * p.w[jc[e]];
+    for (int c : p.constraints_of_row[jr[e]])
+      if (c >= 0) grad[c * n + jc[e]] += p.sign[c] * p.jac[e] * p.w[jc[e]];
 }
 }  // namespace
 
@@ -83,7 +85,7 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples);
   rows.set_endpoints(f.qa(), f.qb());
   const double t_start = f.time(start);
-  Problem p{f, rows, limits.half_width, std::isfinite(t_start) ? t_start : 1.0, {}, {}, {}, {}, {}};
+  Problem p{f, rows, limits.half_width, std::isfinite(t_start) ? t_start : 1.0, {}, {}, {}, {}, {}, {}, {}, 0};
   for (int r = 0; r < rows.count(); ++r) {
     if (rows.upper()[r] < SampledConstraints::kNoBound) {
       p.index.push_back(r);
@@ -95,6 +97,11 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
       p.sign.push_back(-1.0);
       p.bound.push_back(rows.lower()[r]);
     }
+  }
+  p.constraints_of_row.assign(rows.count(), {-1, -1});
+  for (std::size_t c = 0; c < p.index.size(); ++c) {
+    std::array<int, 2>& slot = p.constraints_of_row[p.index[c]];
+    (slot[0] < 0 ? slot[0] : slot[1]) = static_cast<int>(c);
   }
   p.g.resize(rows.count());
   p.jac.resize(rows.jacobian_nonzeros());
@@ -119,11 +126,16 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
     out.failure = std::string("nlopt: ") + e.what();
   }
   out.iterations = p.evaluations;
-  if (std::isfinite(p.best)) {
-    out.found = true;
-    out.slopes = p.best_u;
-    out.value = p.best;
-  }
+  // The fastest visited point that passes the certified check (stable: ties keep visiting order).
+  std::stable_sort(p.visited.begin(), p.visited.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [t, u] : p.visited)
+    if (f.certified(u)) {
+      out.found = true;
+      out.slopes = u;
+      out.value = t;
+      break;
+    }
   return out;
 }
 

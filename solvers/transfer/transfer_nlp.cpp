@@ -99,25 +99,13 @@ bool TransferNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numb
 
 bool TransferNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) {
   const ReleasedIpoptLock unlocked;
-  const double t0 = objective_at(x);
-  if (!std::isfinite(t0)) return false;
-  Slopes y;
-  std::copy(x, x + 6, y.begin());
-  for (int i = 0; i < n; ++i) {
-    // Forward difference, or backward when the forward point leaves the box or is infeasible.
-    const double saved = y[i];
-    double step = saved + kStep <= 1.0 ? kStep : -kStep;
-    y[i] = saved + step;
-    double t = timed(unscale(y.data()));
-    if (!std::isfinite(t)) {
-      step = -step;
-      y[i] = saved + step;
-      t = timed(unscale(y.data()));
-    }
-    y[i] = saved;
-    if (!std::isfinite(t)) return false;
-    grad_f[i] = (t - t0) / (step * time_scale_);
-  }
+  // The exact gradient of T*(u) (toppra_sensitivity.hpp), chained through the scaling y = u / w.
+  const Slopes u = unscale(x);
+  Slopes du{};
+  const double t = objective_.time_and_gradient(u, du);
+  ++evaluations_;
+  if (!std::isfinite(t)) return false;
+  for (int i = 0; i < n; ++i) grad_f[i] = du[i] * half_width_[i] / time_scale_;
   return true;
 }
 

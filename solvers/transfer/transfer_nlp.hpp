@@ -2,8 +2,8 @@
 // The path-shape optimisation of one transfer as an Ipopt problem (docs/path_optimisers.md): minimise the
 // TOPP-RA time T*(u) over the six Hermite end slopes u, inside a box, subject to path-geometry
 // constraints sampled along s (joint limits, obstacle planes). T*(u) is an exact inner solve with
-// kinks where the active set changes, so its gradient is taken by finite differences and the
-// Hessian is Ipopt's limited-memory approximation. Variables are scaled by the box half-widths
+// kinks where the active set changes; its gradient is exact along the active branches
+// (toppra_sensitivity.hpp) and the Hessian is Ipopt's limited-memory approximation. Variables are scaled by the box half-widths
 // and the objective by a reference time so that Ipopt sees O(1) numbers.
 #include <coin/IpTNLP.hpp>
 #include <mutex>
@@ -57,7 +57,6 @@ class TransferNlp : public Ipopt::TNLP {
 
  private:
   static constexpr double kNoTime = 1e300;
-  static constexpr double kStep = 1e-6;  // finite-difference step in scaled variables
 
   Slopes unscale(const Ipopt::Number* y) const;
   double timed(const Slopes& u);  // T*(u), counted, best point tracked

@@ -11,7 +11,7 @@
 namespace robotour {
 
 // Bump when a change to the transfer solver can change any result: it is part of every cache key.
-inline constexpr const char* kTransferSolverVersion = "transfer/4";
+inline constexpr const char* kTransferSolverVersion = "transfer/5";
 
 // Keeps the tool tip on the non-normal side of a plane: n·(tip(s) − p) ≤ −clearance·4s(1−s).
 struct PlaneObstacle {
@@ -20,10 +20,12 @@ struct PlaneObstacle {
   double clearance = 0.0;       // metres, >= 0
 };
 
-// The outer optimiser over the six Hermite end slopes (docs/path_optimisers.md). `pattern` is the
-// derivative-free pattern search (solvers/transfer/pattern_search.hpp), the default because it is
-// ~50× faster than `ipopt`, the interior-point reference that finds the best times; `slsqp` and
-// `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured against both (bench/RESULTS.md).
+// The outer optimiser over the six Hermite end slopes (docs/path_optimisers.md). `slsqp` (NLopt's
+// SQP with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled
+// constraints) is the default: with 8 starts it meets the quality targets of issue 9 on the bench
+// sets at less CPU than the 3-start pattern search it replaced (bench/RESULTS.md, "Transfer
+// solver v3"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
+// interior-point reference; `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured.
 enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, mma, ccsaq };
 const char* to_string(PathOptimizer o);
 // Throws std::invalid_argument for an unknown name.
@@ -32,11 +34,11 @@ PathOptimizer path_optimizer_from_string(const std::string& s);
 struct TransferSettings {
   int grid = 50;               // N: TOPP-RA stages on s ∈ [0, 1]
   bool optimize_path = true;   // optimise the Hermite end slopes; false: straight joint line only
-  int starts = 3;              // optimiser starts (the straight line is always the first)
+  int starts = 8;              // optimiser starts (the straight line is always the first)
   int check_factor = 10;       // verification grid = check_factor × grid
   double tolerance = 1e-6;     // relative, on T
   int max_iterations = 200;    // per optimiser start (pattern search: polls' worth of evaluations)
-  PathOptimizer optimizer = PathOptimizer::pattern;
+  PathOptimizer optimizer = PathOptimizer::slsqp;
 };
 
 enum class TransferStatus {
