@@ -1,6 +1,8 @@
 #include "solvers/transfer/nlopt_optimizer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <cmath>
 #include <vector>
 
@@ -11,9 +13,6 @@ namespace robotour {
 namespace {
 // Interior samples of the geometry rows (as for Ipopt).
 constexpr int kGeometrySamples = 20;
-// Forward-difference step of the gradient, in scaled variables (box half-width 1): T*(u) is
-// smooth between kinks to about 1e-12 relative, so 1e-6 balances rounding against curvature.
-constexpr double kDifferenceStep = 1e-6;
 // T is scaled by this objective value at the start so that NLopt sees O(1) numbers; a path
 // without a time law gets this many start times (a wall the optimiser backs off from).
 constexpr double kNoTimeLaw = 10.0;
@@ -27,9 +26,12 @@ struct Problem {
   double scale;
   std::vector<int> index;  // constraint row, sign (+1: g ≤ upper, −1: g ≥ lower) in `sign`
   std::vector<double> sign, bound;
+  std::vector<std::array<int, 2>> constraints_of_row;  // the (at most two) constraints on each row, −1: none
   std::vector<double> g, jac;
-  Slopes best_u{};
-  double best = std::numeric_limits<double>::infinity();
+  // Every evaluated point with a time law. The certified geometry check (the fine grid with
+  // refinement, several times a TOPP-RA solve) runs only after the optimiser stopped, on these in
+  // order of time until one passes: one check per start instead of one per improving iterate.
+  std::vector<std::pair<double, Slopes>> visited;
   int evaluations = 0;
 
   Slopes unscale(const double* y) const {
@@ -37,33 +39,28 @@ struct Problem {
     for (int i = 0; i < 6; ++i) u[i] = y[i] * w[i];
     return u;
   }
-  double time_at(const double* y) {
+  // T/scale at y, with its gradient in y when `grad` is given (exact, SlopeEvaluator); every
+  // evaluated point with a time law is kept as a candidate.
+  double time_at(const double* y, double* grad) {
     for (int i = 0; i < 6; ++i)
       if (!std::isfinite(y[i])) return kNoTimeLaw;
     const Slopes u = unscale(y);
-    const double t = f.time(u);
+    Slopes du{};
+    const double t = grad ? f.time_and_gradient(u, du) : f.time(u);
     ++evaluations;
-    if (t < best && f.certified(u)) {
-      best = t;
-      best_u = u;
+    if (!std::isfinite(t)) {
+      if (grad) std::fill(grad, grad + 6, 0.0);
+      return kNoTimeLaw;
     }
-    return std::isfinite(t) ? t / scale : kNoTimeLaw;
+    visited.emplace_back(t, u);
+    if (grad)
+      for (int i = 0; i < 6; ++i) grad[i] = du[i] * w[i] / scale;
+    return t / scale;
   }
 };
 
-double objective(unsigned n, const double* y, double* grad, void* data) {
-  Problem& p = *static_cast<Problem*>(data);
-  const double t0 = p.time_at(y);
-  if (grad) {
-    std::vector<double> z(y, y + n);
-    for (unsigned i = 0; i < n; ++i) {
-      const double h = z[i] + kDifferenceStep <= 1.0 ? kDifferenceStep : -kDifferenceStep;
-      z[i] += h;
-      grad[i] = (p.time_at(z.data()) - t0) / h;
-      z[i] = y[i];
-    }
-  }
-  return t0;
+double objective(unsigned, const double* y, double* grad, void* data) {
+  return static_cast<Problem*>(data)->time_at(y, grad);
 }
 
 void constraints(unsigned m, double* result, unsigned n, const double* y, double* grad, void* data) {
@@ -78,8 +75,8 @@ void constraints(unsigned m, double* result, unsigned n, const double* y, double
   const std::vector<int>& jr = p.rows.jacobian_rows();
   const std::vector<int>& jc = p.rows.jacobian_cols();
   for (std::size_t e = 0; e < jr.size(); ++e)
-    for (unsigned c = 0; c < m; ++c)
-      if (p.index[c] == jr[e]) grad[c * n + jc[e]] += p.sign[c] * p.jac[e] * p.w[jc[e]];
+    for (int c : p.constraints_of_row[jr[e]])
+      if (c >= 0) grad[c * n + jc[e]] += p.sign[c] * p.jac[e] * p.w[jc[e]];
 }
 }  // namespace
 
@@ -88,7 +85,7 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples);
   rows.set_endpoints(f.qa(), f.qb());
   const double t_start = f.time(start);
-  Problem p{f, rows, limits.half_width, std::isfinite(t_start) ? t_start : 1.0, {}, {}, {}, {}, {}};
+  Problem p{f, rows, limits.half_width, std::isfinite(t_start) ? t_start : 1.0, {}, {}, {}, {}, {}, {}, {}, 0};
   for (int r = 0; r < rows.count(); ++r) {
     if (rows.upper()[r] < SampledConstraints::kNoBound) {
       p.index.push_back(r);
@@ -100,6 +97,11 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
       p.sign.push_back(-1.0);
       p.bound.push_back(rows.lower()[r]);
     }
+  }
+  p.constraints_of_row.assign(rows.count(), {-1, -1});
+  for (std::size_t c = 0; c < p.index.size(); ++c) {
+    std::array<int, 2>& slot = p.constraints_of_row[p.index[c]];
+    (slot[0] < 0 ? slot[0] : slot[1]) = static_cast<int>(c);
   }
   p.g.resize(rows.count());
   p.jac.resize(rows.jacobian_nonzeros());
@@ -124,11 +126,16 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
     out.failure = std::string("nlopt: ") + e.what();
   }
   out.iterations = p.evaluations;
-  if (std::isfinite(p.best)) {
-    out.found = true;
-    out.slopes = p.best_u;
-    out.value = p.best;
-  }
+  // The fastest visited point that passes the certified check (stable: ties keep visiting order).
+  std::stable_sort(p.visited.begin(), p.visited.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [t, u] : p.visited)
+    if (f.certified(u)) {
+      out.found = true;
+      out.slopes = u;
+      out.value = t;
+      break;
+    }
   return out;
 }
 
