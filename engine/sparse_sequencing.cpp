@@ -20,6 +20,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Neighbour-list length of the two baselines' forms: 10 is what the planar `robotour tsp` uses
 // (SymmetricTspOptions) and keeps EAX within 0.1 % of the optimum there.
 constexpr int kBaselineNeighbours = 10;
+// Neighbour-list length of the time form: a closed-under-reversal candidate set holds ~2K
+// successors per node (15.6 at K = 8 on the plane tasks); 12 lets 2-opt, Or-opt and EAX's
+// reconnection see nearly all of them.
+constexpr int kTimeNeighbours = 12;
 
 std::size_t u(int i) { return static_cast<std::size_t>(i); }
 
@@ -56,22 +60,20 @@ std::vector<int> canonical(std::vector<int> order, const TourOptions& tour) {
 }
 
 // The time form of the held pairs: costs from the matrix (+inf: forbidden), unlisted pairs the
-// penalty, each node's neighbours its held successors by time.
+// penalty, each node's neighbours its kTimeNeighbours fastest held successors.
 SymmetricTsp time_form(const TransferMatrix& m) {
   const int n = m.size;
   std::vector<SparseEdge> edges;
   double largest = 0.0;
-  std::size_t shortest_row = std::numeric_limits<std::size_t>::max();
   for (int a = 0; a < n; ++a) {
     const std::size_t first = m.row_start[u(a)], last = m.row_start[u(a) + 1];
-    shortest_row = std::min(shortest_row, last - first);
     for (std::size_t s = first; s < last; ++s) {
       const double t = m.results[s].time;
       if (std::isfinite(t)) largest = std::max(largest, t);
       if (a < m.column[s]) edges.push_back({a, m.column[s], t});
     }
   }
-  const int k = static_cast<int>(std::clamp<std::size_t>(shortest_row, 1, u(n - 1)));
+  const int k = std::min(kTimeNeighbours, n - 1);
   std::vector<int> neighbours;
   neighbours.reserve(u(n) * u(k));
   std::vector<std::pair<double, int>> row;
@@ -79,9 +81,14 @@ SymmetricTsp time_form(const TransferMatrix& m) {
     row.clear();
     for (std::size_t s = m.row_start[u(a)]; s < m.row_start[u(a) + 1]; ++s) row.emplace_back(m.results[s].time, m.column[s]);
     std::sort(row.begin(), row.end());
-    // k is the shortest row's length, so every row fills its list; a row of no pairs at all
-    // (shortest_row 0, k clamped to 1) lists the next node.
-    for (int t = 0; t < k; ++t) neighbours.push_back(t < static_cast<int>(row.size()) ? row[u(t)].second : (a + 1 + t) % n);
+    for (int t = 0; t < k && t < static_cast<int>(row.size()); ++t) neighbours.push_back(row[u(t)].second);
+    // A row of fewer than k held pairs is padded with unheld nodes: they cost the penalty, the
+    // largest cost there is, so the list stays sorted by cost.
+    for (int c = (a + 1) % n; static_cast<int>(row.size()) < k; c = (c + 1) % n)
+      if (c != a && std::none_of(row.begin(), row.end(), [c](const auto& r) { return r.second == c; })) {
+        row.emplace_back(kInf, c);
+        neighbours.push_back(c);
+      }
   }
   return make_sparse_symmetric_tsp(n, edges, std::move(neighbours), k, {}, largest);
 }
