@@ -169,6 +169,12 @@ TEST_F(SparseE2E, BadInputExitsBeforeAnyWork) {
     EXPECT_NE(r.output.find("fewer candidate successors than task points (6)"), std::string::npos) << r.output;
   }
   EXPECT_FALSE(fs::exists(dir / "o"));
+  // An unknown mode names the key, its line and the choices.
+  std::ofstream(dir / "bogus.yaml") << "name: bogus\nrobot: {model: elbow3}\ntask: {points: k.csv}\nsequence:\n  matrix: fast\n";
+  const CliRun bogus = run_cli_args("validate " + (dir / "bogus.yaml").string());
+  EXPECT_EQ(bogus.exit_code, 2) << bogus.output;
+  EXPECT_NE(bogus.output.find("sequence.matrix (line 5)"), std::string::npos) << bogus.output;
+  EXPECT_NE(bogus.output.find("expected dense, sparse or auto"), std::string::npos) << bogus.output;
   // A dense matrix of 4,000 configurations is beyond the memory guard: exit 2 naming
   // sequence.matrix and the way out, before a single transfer is solved.
   const fs::path big = write_job("big", 4000, "dense", 8);
