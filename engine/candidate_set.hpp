@@ -1,7 +1,8 @@
 #pragma once
 // The candidate pairs of the sparse matrix (docs/sequencer.md): the pool from k-d trees in joint
 // and task space (solvers/tour/transfer_candidates.hpp), priced by a coarse straight-line TOPP-RA
-// time (no path optimisation, a kEstimateGrid-stage grid, a light verification), the K best per
+// time (no path optimisation, a kEstimateGrid-stage grid, a light verification, and no obstacle:
+// the straight line through a work plane would make every estimate +inf), the K best per
 // configuration kept and closed under reversal. The estimates only rank; they are never reported.
 #include <cstddef>
 #include <vector>
@@ -30,6 +31,8 @@ struct CandidateSet {
 // The settings of the estimate: the job's transfer settings, straight line only, coarse grid.
 TransferSettings estimate_settings(const TransferSettings& exact);
 
+// `obstacles` are not used by the estimate (see above); the parameter keeps the call like the
+// exact solves'.
 CandidateSet choose_candidates(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
                                const TransferSettings& exact, const std::vector<Configuration>& configs,
                                const std::vector<Vec3>& points, int successors, ProgressMode progress);
