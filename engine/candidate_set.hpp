@@ -12,11 +12,12 @@
 
 namespace robotour {
 
-// TOPP-RA stages of the estimate: 12 ranks the pool like the exact times on the plane tasks
-// while costing ~1/40 of an exact solve (bench/RESULTS.md, "sparse matrix").
+// TOPP-RA stages of the estimate: with 12 the K = 8 candidates hold every leg of task100's dense
+// tour, and pricing the pool costs ~1/60 of the exact candidate solves (bench/RESULTS.md,
+// "sparse matrix").
 inline constexpr int kEstimateGrid = 12;
-// Joint-space neighbours priced per configuration, per candidate kept: 3·K leaves room for
-// neighbours in joint space that are slow (a long wrist-free elbow swing) to be outranked.
+// Joint-space neighbours priced per configuration, per candidate kept: 3·K lets the estimate
+// outrank neighbours that are near in scaled joint space but slow under the torque bounds.
 inline constexpr int kPreselectPerCandidate = 3;
 // Nearest task points whose best configuration always joins the candidates.
 inline constexpr int kTaskNeighbours = 4;
