@@ -9,16 +9,17 @@ bin="$1"; src="$2"
 py=/usr/bin/python3
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
 job="$tmp/job.yaml"
-# 40 points, K = 4: about 350 candidate pairs, ~175 mirrored subproblems = 3 durable batches.
+# 50 points, K = 6: about 400 candidate pairs, ~200 mirrored subproblems = 4 durable batches,
+# so a kill after the second lands part-way.
 "$py" - "$src/jobs/points/task50.csv" "$job" <<'PY'
 import sys
 rows = open(sys.argv[1]).read().split("\n")
-pts = [r for r in rows[1:] if r.strip()][:40]
+pts = [r for r in rows[1:] if r.strip()][:50]
 open(sys.argv[2], "w").write(
   "name: resume_sparse\nrobot: {model: elbow3}\ntask:\n  points: [" + ", ".join("[" + p + "]" for p in pts) + "]\n"
   "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
   "transfer: {grid: 30, starts: 2}\n"
-  "sequence: {matrix: sparse, candidates: 4, generations: 200, stall_generations: 40, islands: 2, population: 16}\n"
+  "sequence: {matrix: sparse, candidates: 6, generations: 200, stall_generations: 40, islands: 2, population: 16}\n"
   "output: {trajectory_rate: 50}\n")
 PY
 common=(--threads 1 --progress never --log-level warn)
