@@ -1,7 +1,8 @@
 #pragma once
 // The candidate pairs of the sparse matrix (docs/sequencer.md): the pool from k-d trees in joint
 // and task space (solvers/tour/transfer_candidates.hpp), priced by a coarse straight-line TOPP-RA
-// time (no path optimisation, a kEstimateGrid-stage grid, a light verification), the K best per
+// time (no path optimisation, a kEstimateGrid-stage grid, a light verification, and no obstacle:
+// the straight line through a work plane would make every estimate +inf), the K best per
 // configuration kept and closed under reversal. The estimates only rank; they are never reported.
 #include <cstddef>
 #include <vector>
@@ -11,11 +12,12 @@
 
 namespace robotour {
 
-// TOPP-RA stages of the estimate: 12 ranks the pool like the exact times on the plane tasks
-// while costing ~1/40 of an exact solve (bench/RESULTS.md, "sparse matrix").
+// TOPP-RA stages of the estimate: with 12 the K = 8 candidates hold every leg of task100's dense
+// tour, and pricing the pool costs ~1/60 of the exact candidate solves (bench/RESULTS.md,
+// "sparse matrix").
 inline constexpr int kEstimateGrid = 12;
-// Joint-space neighbours priced per configuration, per candidate kept: 3·K leaves room for
-// neighbours in joint space that are slow (a long wrist-free elbow swing) to be outranked.
+// Joint-space neighbours priced per configuration, per candidate kept: 3·K lets the estimate
+// outrank neighbours that are near in scaled joint space but slow under the torque bounds.
 inline constexpr int kPreselectPerCandidate = 3;
 // Nearest task points whose best configuration always joins the candidates.
 inline constexpr int kTaskNeighbours = 4;
@@ -30,6 +32,8 @@ struct CandidateSet {
 // The settings of the estimate: the job's transfer settings, straight line only, coarse grid.
 TransferSettings estimate_settings(const TransferSettings& exact);
 
+// `obstacles` are not used by the estimate (see above); the parameter keeps the call like the
+// exact solves'.
 CandidateSet choose_candidates(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
                                const TransferSettings& exact, const std::vector<Configuration>& configs,
                                const std::vector<Vec3>& points, int successors, ProgressMode progress);
