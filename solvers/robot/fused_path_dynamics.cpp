@@ -135,7 +135,7 @@ ROBOTOUR_INLINE void batch(const std::array<FusedPathDynamics::Joint, kDof>& joi
   }
 }
 
-__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off"))) void evaluate_batches(
+ROBOTOUR_LANE_KERNEL void evaluate_batches(
     const std::array<FusedPathDynamics::Joint, kDof>& joints, const double (&minus_gravity)[3],
     const double (&coulomb)[kDof], const PathSamplesSoa& in, int count, const PathTermsSoa& out) {
   for (int k = 0; k < count; k += FusedPathDynamics::kBatch) batch(joints, minus_gravity, coulomb, in, k, out);

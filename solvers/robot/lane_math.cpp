@@ -5,8 +5,7 @@
 
 namespace robotour::lanes {
 
-__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off"))) void sincos_array(const double* x, double* s, double* c,
-                                                                   int count) {
+ROBOTOUR_LANE_KERNEL void sincos_array(const double* x, double* s, double* c, int count) {
   for (int k = 0; k < count; k += kLanes) {
     Pack vs, vc;
     sincos(load(x + k), vs, vc);

@@ -16,6 +16,17 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 
+// The attribute of every multi-versioned kernel. ThreadSanitizer instruments the ifunc resolver
+// that target_clones generates, and that resolver runs while the dynamic loader relocates the
+// program, before TSan's runtime exists: robotour crashed at startup (SIGSEGV in the resolver of
+// evaluate_batches). TSan builds keep the default clone only; every clone rounds alike (above),
+// so their results are the same.
+#if defined(__SANITIZE_THREAD__)
+#define ROBOTOUR_LANE_KERNEL __attribute__((optimize("fp-contract=off")))
+#else
+#define ROBOTOUR_LANE_KERNEL __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
+#endif
+
 namespace robotour::lanes {
 
 inline constexpr int kLanes = 8;
