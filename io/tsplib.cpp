@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "io/input_error.hpp"
@@ -291,15 +292,15 @@ std::vector<int> read_tsplib_tour(const std::string& path) {
     if (key.text == "EOF") break;
     if (key.text == "TOUR_SECTION") {
       std::vector<int> tour;
-      std::vector<char> seen;
+      // A set, not a vector indexed by node: without DIMENSION a node number near INT_MAX would
+      // make the vector gigabytes long (fuzz_tsplib).
+      std::unordered_set<int> seen;
       while (true) {
         const Token t = ts.peek("a node number or -1");
         const int id = ts.integer("a node number or -1");
         if (id == -1) break;
         if (id < 1 || (dimension > 0 && id > dimension)) ts.fail(t.line, "node number " + std::to_string(id) + " out of range");
-        if (static_cast<int>(seen.size()) < id) seen.resize(static_cast<std::size_t>(id), 0);
-        if (seen[static_cast<std::size_t>(id - 1)]) ts.fail(t.line, "node " + std::to_string(id) + " appears twice");
-        seen[static_cast<std::size_t>(id - 1)] = 1;
+        if (!seen.insert(id).second) ts.fail(t.line, "node " + std::to_string(id) + " appears twice");
         tour.push_back(id - 1);
       }
       if (dimension > 0 && static_cast<int>(tour.size()) != dimension)

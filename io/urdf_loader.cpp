@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "io/input_error.hpp"
@@ -104,6 +105,7 @@ class Loader {
     if (!in) fail("", "URDF file cannot be read");
     std::stringstream text;
     text << in.rdbuf();
+    check_joint_graph(text.str());
     ErrorCapture capture;
     urdf_ = urdf::parseURDF(text.str());
     if (!urdf_) fail("", "not a valid URDF document" + (capture.messages.empty() ? "" : " (" + capture.messages + ")"));
@@ -115,6 +117,43 @@ class Loader {
     if (reachable != urdf_->links_.size())
       fail("", "the joints form a loop: " + std::to_string(urdf_->links_.size() - reachable) +
                    " link(s) cannot be reached from the root link '" + urdf_->getRoot()->name + "'");
+  }
+
+  // The joint graph as the file states it, checked before urdfdom builds its tree: urdfdom links
+  // a joint loop into a shared_ptr cycle, and when it then rejects the file (two roots, or none)
+  // that cycle is lost inside parseURDF where no caller can break it (LeakSanitizer, fuzz_urdf).
+  // Malformed XML and joints without parent/child links are left to urdfdom's own messages.
+  void check_joint_graph(const std::string& text) const {
+    TiXmlDocument doc;
+    doc.Parse(text.c_str());
+    const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+    if (!robot) return;
+    std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child -> (parent, joint)
+    for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const TiXmlElement* parent = j->FirstChildElement("parent");
+      const TiXmlElement* child = j->FirstChildElement("child");
+      const char* name = j->Attribute("name");
+      const char* p = parent ? parent->Attribute("link") : nullptr;
+      const char* c = child ? child->Attribute("link") : nullptr;
+      if (!name || !p || !c) continue;
+      if (std::string(p) == c) fail("joint '" + std::string(name) + "'", "connects link '" + std::string(c) + "' to itself");
+      const auto [known, added] = parent_of.emplace(c, std::make_pair(p, name));
+      if (!added)
+        fail("joint '" + std::string(name) + "'", "link '" + std::string(c) + "' already has the parent joint '" +
+                                                      known->second.second + "' (a link has one parent)");
+    }
+    // Walking up from any link must end at a link without a parent within as many steps as there
+    // are joints; a walk that comes back to where it started has gone round a loop.
+    for (const auto& [start, first] : parent_of) {
+      std::string link = first.first;
+      for (std::size_t step = 0; step <= parent_of.size(); ++step) {
+        if (link == start)
+          fail("joint '" + first.second + "'", "the joints form a loop through link '" + start + "'");
+        const auto up = parent_of.find(link);
+        if (up == parent_of.end()) break;
+        link = up->second.first;
+      }
+    }
   }
 
   // Counts the links of the tree below `link`, itself included; stops past `limit` (a walk that

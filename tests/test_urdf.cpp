@@ -249,6 +249,12 @@ TEST(Urdf, BadInputNamesFileAndProblem) {
       // Found by fuzz_urdf: a joint loop was accepted, and urdfdom leaked the model (a shared_ptr cycle).
       {"self_loop_joint", R"(<parent link="l2"/><child link="camera"/>)", R"(<parent link="camera"/><child link="camera"/>)",
        none, "joint 'camera_mount': connects link 'camera' to itself"},
+      // Found by fuzz_urdf: a loop that leaves two roots (or none) made urdfdom reject the file and
+      // leak the loop inside parseURDF, so the loader checks the joint graph before urdfdom does.
+      {"two_joint_loop", R"(<parent link="base"/><child link="l1"/>)", R"(<parent link="l2"/><child link="l1"/>)",
+       none, "the joints form a loop through link"},
+      {"second_parent", R"(<parent link="l2"/><child link="camera"/>)", R"(<parent link="l2"/><child link="l1"/>)",
+       none, "link 'l1' already has the parent joint"},
   };
   for (const BadCase& c : cases) {
     std::string text = kArm;

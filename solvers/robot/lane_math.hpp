@@ -20,8 +20,12 @@
 // that target_clones generates, and that resolver runs while the dynamic loader relocates the
 // program, before TSan's runtime exists: robotour crashed at startup (SIGSEGV in the resolver of
 // evaluate_batches). TSan builds keep the default clone only; every clone rounds alike (above),
-// so their results are the same.
-#if defined(__SANITIZE_THREAD__)
+// so their results are the same. Clang (the libFuzzer build only) gets a plain function: clang 14
+// refuses the 8-lane Pack by value in a clone without AVX-512 (an ABI change), and `optimize` is
+// GCC's; the fuzz harnesses exercise the readers, not the kernels' rounding.
+#if defined(__clang__)
+#define ROBOTOUR_LANE_KERNEL
+#elif defined(__SANITIZE_THREAD__)
 #define ROBOTOUR_LANE_KERNEL __attribute__((optimize("fp-contract=off")))
 #else
 #define ROBOTOUR_LANE_KERNEL __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
