@@ -56,7 +56,10 @@ bool fill_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstac
     if (configs[a].point == configs[b].point) continue;
     ++total;
     if (m.solved[slot]) continue;
-    const bool pair_back = mirror && m.contains(b, a);
+    // b → a is solved with a → b when the layout holds it unsolved; one already solved (an
+    // on-demand pair whose reverse is a candidate) is left alone, or a → b would never be solved.
+    const std::size_t back_slot = mirror ? m.index(b, a) : TransferMatrix::npos;
+    const bool pair_back = back_slot != TransferMatrix::npos && !m.solved[back_slot];
     if (pair_back && b < a) continue;  // handled together with (b, a)
     const CacheKey key = key_of(a, b);
     const CacheKey back = mirror ? key_of(b, a) : CacheKey{};

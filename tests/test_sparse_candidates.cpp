@@ -9,7 +9,9 @@
 #include <random>
 #include <set>
 
+#include "engine/scheduler.hpp"
 #include "engine/transfer_matrix.hpp"
+#include "solvers/robot/presets.hpp"
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/nearest_points.hpp"
 #include "solvers/tour/transfer_candidates.hpp"
@@ -112,6 +114,29 @@ TEST(TransferMatrixSparse, LookupAndGrowthKeepResults) {
   EXPECT_FALSE(d.is_sparse());
   EXPECT_EQ(d.index(2, 1), 7u);
   EXPECT_EQ(d.pair_of(7), (ConfigPair{2, 1}));
+}
+
+// Regression (1,000-point plane task): a tour needed a → b on demand whose reverse b → a was
+// already a solved candidate. The scheduler left a → b for "its pair" b → a, which was never
+// pending, so a → b stayed unsolved and `run` ended with exit 2.
+TEST(TransferMatrixSparse, OnDemandPairWhoseReverseIsSolvedGetsSolved) {
+  const std::vector<Configuration> configs = {
+      {0, "front_up", Vec3(0.1, -0.4, 0.9)}, {1, "front_up", Vec3(0.9, 0.3, -0.2)}, {2, "front_up", Vec3(0.4, 0.1, 0.3)}};
+  TransferSettings settings;
+  settings.grid = 20;
+  settings.starts = 1;
+  MatrixRunOptions options;
+  options.progress = ProgressMode::never;
+  options.threads = 1;
+  TransferMatrix m = TransferMatrix::sparse(3, {{0, 2}, {1, 2}});
+  MatrixStats stats;
+  ASSERT_TRUE(fill_transfer_matrix(make_elbow3(), {}, settings, configs, options, m, stats));
+  EXPECT_EQ(stats.missing, 0u);
+  m.add_pairs({{2, 0}});  // 2 → 0 after 0 → 2 is solved: a > b is the order the old code skipped
+  ASSERT_TRUE(fill_transfer_matrix(make_elbow3(), {}, settings, configs, options, m, stats));
+  EXPECT_EQ(stats.missing, 0u);
+  ASSERT_TRUE(m.solved[m.index(2, 0)]);
+  EXPECT_EQ(m.at(2, 0).time, m.at(0, 2).time);  // frictionless: the mirror of the solved reverse
 }
 
 TEST(SparseSymmetricTsp, MatchesTheDenseSolverOnNeighbourEdges) {
