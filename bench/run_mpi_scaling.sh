@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cluster benchmark (issue 12): the same job as 1 rank × 2 threads (no mpirun) and as 2 ranks ×
+# Cluster benchmark (docs/mpi.md): the same job as 1 rank × 2 threads (no mpirun) and as 2 ranks ×
 # 1 thread (mpirun), alternated `reps` times in one invocation, no cache, no report rendering.
 # Prints wall and phase times, the MPI overhead (2 ranks × 1 thread against 1 rank × 2 threads,
 # same cores), the messages and bytes per subproblem rank 0 counted, and whether the results match.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Large plane tasks through the sparse matrix (issue #10): time and peak RSS per phase.
+# Large plane tasks through the sparse matrix (docs/sequencer.md): time and peak RSS per phase.
 #   bench/run_sparse_scaling.sh [N ...]          (default: 200 1000)
 # Environment: THREADS (2), IK (front_up; `all` for the GTSP case), MATRIX (sparse), K (default),
 # WORK (/tmp/robotour-sparse-bench). For every N it generates the task

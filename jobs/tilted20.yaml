@@ -4,7 +4,8 @@
 # --decimals 6 --y-range -0.5 0.5 --check-reach elbow3). The coordinates are written to 6
 # decimals, as a CAD export would, so they lie up to 4.6e-7 m off the plane; task.plane_tolerance
 # (default 1e-5 m) counts them as on it and projects them onto it before IK. elbow3, front_up,
-# closed tour. Issue 9 uses this task for the solver-quality benchmark with a clearance.
+# closed tour. bench/bench_transfer_quality.cpp uses this task for the solver-quality benchmark
+# with a clearance (docs/path_optimisers.md).
 name: tilted20
 robot:
   model: elbow3

@@ -23,12 +23,18 @@ supp="$root/tests/sanitizers"
 build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
   local name="$1" sanitizers="$2" pattern="$3" target_list="$4"; shift 4
   local dir="$root/build-$name" start=$SECONDS
-  local reports="$dir/sanitizer-reports"
+  local reports="$dir/sanitizer-reports" extra=()
   echo "== $name: -fsanitize=$sanitizers into $dir"
+  if [ "$sanitizers" = thread ]; then
+    # TSan sees TBB's spawn/join synchronisation only in a TSan-built TBB (docs/testing.md);
+    # it is kept in the build folder, so only the first run of a folder builds it.
+    bash "$root/scripts/build_tsan_tbb.sh" "$dir/tbb-tsan"
+    extra=(-DTBB_DIR="$dir/tbb-tsan/lib/cmake/TBB")
+  fi
   # No -Werror here: the instrumentation makes GCC 12 report false -Wmaybe-uninitialized (seen
   # under TSan in engine/cmd_run.cpp); warnings are the Release build's job (scripts/test.sh).
   cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DROBOTOUR_WERROR=OFF \
-        -DROBOTOUR_SANITIZE="$sanitizers" -DROBOTOUR_BUILD_BENCH=OFF >/dev/null
+        -DROBOTOUR_SANITIZE="$sanitizers" -DROBOTOUR_BUILD_BENCH=OFF "${extra[@]}" >/dev/null
   local targets=()
   for t in $target_list; do targets+=(--target "$t"); done
   rm -rf "$reports"; mkdir -p "$reports"
@@ -55,8 +61,8 @@ build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
 case "$which" in
   asan|all) build_and_test asan address,undefined "${ROBOTOUR_ASAN_TESTS:-}" "${ROBOTOUR_ASAN_TARGETS:-}" "$@" ;;&
   tsan|all) build_and_test tsan thread \
-              "${ROBOTOUR_TSAN_TESTS:-^(TransferCache|Ga|GaParts|EngineE2E|InspectCommand)\.|script_resume}" \
-              "${ROBOTOUR_TSAN_TARGETS:-robotour test_cache test_ga test_engine_e2e}" "$@" ;;&
+              "${ROBOTOUR_TSAN_TESTS:-^(TransferCache|TransferMatrixSparse|Ga|GaParts|EngineE2E|SparseE2E|InspectCommand)\.|^script_resume}" \
+              "${ROBOTOUR_TSAN_TARGETS:-robotour test_cache test_ga test_engine_e2e test_sparse_candidates test_sparse_e2e}" "$@" ;;&
   asan|tsan|all) ;;
   *) echo "usage: $0 [asan|tsan|all] [ctest args]" >&2; exit 2 ;;
 esac

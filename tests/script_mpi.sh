@@ -9,9 +9,8 @@
 #  4. `tsp` on 2 ranks matches its 1-rank result.
 # Invoked by ctest as: bash script_mpi.sh <robotour-binary> <source-dir>
 set -euo pipefail
-bin="$1"; src="$2"
-py=/usr/bin/python3
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/resume_lib.sh"
+resume_setup "$@"
 # CI runs as root; --oversubscribe: more ranks than the machine's cores; no binding, so that
 # oversubscribed ranks are not pinned to one core.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -21,15 +20,7 @@ export ROBOTOUR_SCRIPTS_DIR="$tmp/no-report-scripts"
 job="$tmp/job.yaml"
 # 20 points (380 directed pairs, 190 mirrored subproblems): enough clusters for the GA (Held-Karp
 # takes <= 12), few enough for about a second of matrix per run on one thread a rank.
-"$py" - "$src/jobs/points/task50.csv" "$job" <<'PY'
-import sys
-rows = open(sys.argv[1]).read().split("\n")
-pts = [r for r in rows[1:] if r.strip()][:20]
-open(sys.argv[2], "w").write(
-  "name: mpi\nrobot: {model: elbow3}\ntask:\n  points: [" + ", ".join("[" + p + "]" for p in pts) + "]\n"
-  "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
-  "sequence: {generations: 150, stall_generations: 60, migration_interval: 10, islands: 5}\n")
-PY
+write_task_job "$job" mpi 20 "sequence: {generations: 150, stall_generations: 60, migration_interval: 10, islands: 5}"
 common=(--threads 1 --progress never --log-level error)
 
 "$bin" run "$job" --out "$tmp/r1" --cache "$tmp/c1.h5" "${common[@]}" > "$tmp/r1.log"
@@ -72,13 +63,7 @@ PY
 # kill -9 of rank 1 once rank 0 has written two batches.
 "${mpi[@]}" -n 3 "$bin" matrix "$job" --cache "$tmp/k.h5" "${common[@]}" > "$tmp/k.log" 2>&1 &
 launcher=$!
-n=0
-for _ in $(seq 1 3000); do
-  n=$(ls "$tmp" | grep -c '^k\.h5\.seg-' || true)
-  [ "$n" -ge 2 ] && break
-  kill -0 "$launcher" 2>/dev/null || break
-  sleep 0.01
-done
+n=$(wait_for_segments "$tmp/k.h5" 2 "$launcher" 0.01)
 victim=""
 for p in $(pgrep -P "$launcher" || true); do
   tr '\0' '\n' < "/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && victim=$p
@@ -112,10 +97,7 @@ sbatch_run=(env ROBOTOUR="$bin" ROBOTOUR_RANKS=2 bash "$src/scripts/robotour.sba
             --log-level error)
 "${sbatch_run[@]}" > "$tmp/u.log" 2>&1 &
 launcher=$!
-for _ in $(seq 1 3000); do
-  [ "$(ls "$tmp" | grep -c '^u\.h5\.seg-' || true)" -ge 1 ] && break
-  sleep 0.01
-done
+wait_for_segments "$tmp/u.h5" 1 "$launcher" 0.01 > /dev/null
 kill -TERM "$launcher"
 set +e; wait "$launcher"; rc=$?; set -e
 [ "$rc" -eq 4 ] || { echo "SIGTERM to the sbatch script gave exit code $rc"; cat "$tmp/u.log"; exit 1; }

@@ -7,13 +7,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
+#include <system_error>
 #include <vector>
 
+#include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
 #include "tests/fuzz/cache_files.hpp"
@@ -124,4 +127,21 @@ TEST(Damage, SegmentTruncatedGarbageOrBitFlippedIsIgnoredWithAWarning) {
     EXPECT_EQ(fuzz::file_bytes(main), valid.main) << what << ": the main file changed";
   }
   EXPECT_GE(ignored, 10) << "too few variants were detected as damaged";
+}
+
+// The full-disk rows without a small disk: Linux's /dev/full fails every write with ENOSPC, so the
+// one function that writes every cache file and results.h5 (io/file_bytes.hpp) must report it as
+// an error naming the file and the reason, never as a short file written without complaint.
+TEST(Damage, WriteToAFullDeviceIsAnErrorNamingTheFileAndTheReason) {
+  const std::string full = "/dev/full";
+  if (::access(full.c_str(), W_OK) != 0) GTEST_SKIP() << full << " is not writable here";
+  const std::string bytes(64 * 1024, 'x');  // more than one write call's worth of a pipe or page
+  try {
+    write_file_bytes(full, bytes);
+    ADD_FAILURE() << "writing to " << full << " did not fail";
+  } catch (const std::system_error& e) {
+    EXPECT_EQ(e.code().value(), ENOSPC) << e.what();
+    EXPECT_NE(std::string(e.what()).find(full), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
+  }
 }

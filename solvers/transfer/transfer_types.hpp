@@ -22,7 +22,7 @@ struct PlaneObstacle {
 
 // The outer optimiser over the six Hermite end slopes (docs/path_optimisers.md). `slsqp` (NLopt's
 // SQP with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled
-// constraints) is the default: with 8 starts it meets the quality targets of issue 9 on the bench
+// constraints) is the default: with 8 starts it meets the quality targets on the bench
 // sets at less CPU than the 3-start pattern search it replaced (bench/RESULTS.md, "Transfer
 // solver v3"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
 // interior-point reference; `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured.
