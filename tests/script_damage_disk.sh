@@ -10,12 +10,12 @@
 # Needs root and tmpfs mounts; exits 77 (ctest: skipped) where the machine does not allow them.
 # Invoked by ctest as: bash script_damage_disk.sh <robotour-binary> <source-dir>
 set -euo pipefail
+. "$(dirname "$0")/damage_lib.sh"
 bin="$1"; src="$2"
 tmp="$(mktemp -d)"
 mounts=()
 cleanup() { for m in "${mounts[@]}"; do umount "$m" 2>/dev/null || true; done; rm -rf "$tmp"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*"; exit 1; }
 small_disk() {  # small_disk DIR SIZE: a fresh tmpfs at DIR
   mkdir -p "$1"
   mount -t tmpfs -o "size=$2" tmpfs "$1" 2>/dev/null || return 1
@@ -30,8 +30,6 @@ fill_to() {
   [ "$avail" -gt "$2" ] && dd if=/dev/zero of="$1/filler" bs=1K count=$((avail - $2)) status=none 2>/dev/null || true
 }
 job="$src/jobs/paper8.yaml"
-common=(--threads 2 --progress never --log-level warn)
-min_time() { /usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["methods"]["min_time"]; print(m["order"], repr(m["total_time"]))' "$1/summary.json"; }
 
 "$bin" run "$job" --out "$tmp/ref" --cache "$tmp/seed/transfers.h5" "${common[@]}" > "$tmp/ref.log"
 ref="$(min_time "$tmp/ref")"
@@ -56,7 +54,6 @@ echo "ok: full disk while writing a segment"
 # 2. Full disk while the outputs are written, with an earlier complete output in place.
 small_disk "$tmp/d2" 4m || fail "mount"
 "$bin" run "$job" --out "$tmp/d2/out" --cache "$tmp/seed/transfers.h5" "${common[@]}" > "$tmp/d2a.log"
-sums() { (cd "$1" && find . -type f -print0 | sort -z | xargs -0 md5sum); }
 earlier="$(sums "$tmp/d2/out")"
 fill_to "$tmp/d2" 64
 set +e; "$bin" run "$job" --out "$tmp/d2/out" --cache "$tmp/seed/transfers.h5" --seed 2 "${common[@]}" > "$tmp/d2.log" 2>&1; rc=$?; set -e

@@ -7,11 +7,9 @@
 #  - a truncated, garbage or bit-flipped main cache file: exit 2 naming it, the file unchanged.
 # Invoked by ctest as: bash script_damage_files.sh <robotour-binary> <source-dir>
 set -euo pipefail
+. "$(dirname "$0")/damage_lib.sh"
 bin="$1"; src="$2"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-common=(--threads 2 --progress never --log-level warn)
-min_time() { /usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["methods"]["min_time"]; print(m["order"], repr(m["total_time"]))' "$1/summary.json"; }
 expect_bad_input() {  # expect_bad_input LOG NAME CMD...: exit 2 and NAME in the message
   local log="$1" name="$2"; shift 2
   set +e; "$@" > "$log" 2>&1; local rc=$?; set -e
