@@ -1,8 +1,9 @@
-// The cache and disk rows of docs/damage.md: what opening a transfer cache does with a main file or a
+// The cache rows of docs/damage.md: what opening a transfer cache does with a main file or a
 // segment that was truncated, overwritten with garbage or bit-flipped. A damaged main file is an
 // InputError naming it and is left byte for byte as it was; a damaged segment is ignored with a
 // warning and never costs a record of the main file. A bit flip that lands in bytes HDF5 never
-// reads may go unnoticed, and then every record must still be exactly as written.
+// reads may go unnoticed, and then every record must still be exactly as written. And the lowest
+// layer of the full-disk rows: a failed write is an error naming the file.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
