@@ -16,6 +16,7 @@ if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "onetbb $version thread" ] && [ -f "
   echo "build_tsan_tbb: reusing $prefix (onetbb $version)"
   exit 0
 fi
+start=$SECONDS
 bash "$root/scripts/setup_tsan.sh"
 work="$prefix.work"
 rm -rf "$work" "$prefix"
@@ -30,8 +31,9 @@ cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTA
       -DTBB_SANITIZE=thread -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF -DTBB_STRICT=OFF \
       -DTBBMALLOC_BUILD=OFF -DTBB_DISABLE_HWLOC_AUTOMATIC_SEARCH=ON >"$work/configure.log" 2>&1 || {
   echo "build_tsan_tbb: configuring oneTBB failed:" >&2; cat "$work/configure.log" >&2; exit 1; }
-cmake --build "$work/build" -j "$(nproc 2>/dev/null || echo 2)"
+cmake --build "$work/build" -j "$(nproc 2>/dev/null || echo 2)" >"$work/build.log" 2>&1 || {
+  echo "build_tsan_tbb: building oneTBB failed:" >&2; tail -n 60 "$work/build.log" >&2; exit 1; }
 cmake --install "$work/build" >/dev/null
 echo "onetbb $version thread" >"$stamp"
 rm -rf "$work"
-echo "build_tsan_tbb: installed a TSan-instrumented oneTBB $version into $prefix"
+echo "build_tsan_tbb: installed a TSan-instrumented oneTBB $version into $prefix in $((SECONDS - start)) s"
