@@ -14,7 +14,9 @@ namespace robotour {
 
 GaResult solve_tour_on_cluster(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds,
                                int threads) {
-  if (cluster_size() == 1) return solve_tour(problem, settings, seeds);
+  // A sparse problem's costs include a function that cannot travel: its islands stay on rank 0
+  // (the result is the same for any spread of the islands).
+  if (cluster_size() == 1 || problem.sparse) return solve_tour(problem, settings, seeds);
   problem.validate();  // a bad problem is reported here, before any other rank is involved
   mpi::StageGuard guard;
   wire::Writer order;

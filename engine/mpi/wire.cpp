@@ -1,5 +1,7 @@
 #include "engine/mpi/wire.hpp"
 
+#include <stdexcept>
+
 #include "solvers/tour/ga/ga_island.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 
@@ -13,7 +15,9 @@ namespace {
 // update the size). TransferResult follows its field table (transfer_fields.hpp), whose own
 // static_assert catches a missing member. TransferSettings travels as raw bytes, which carries
 // new plain fields along.
-static_assert(sizeof(TourProblem) == 56, "TourProblem changed: update Fields<TourProblem>");
+// TourProblem::sparse does not travel (its unlisted-pair function points into the sender's
+// memory): put() refuses a sparse problem, and solve_tour_on_cluster keeps those on rank 0.
+static_assert(sizeof(TourProblem) == 72, "TourProblem changed: update Fields<TourProblem>");
 static_assert(sizeof(Tour) == 56, "Tour changed: update Fields<Tour>");
 static_assert(sizeof(Genome) == 32, "Genome changed: update Fields<Genome>");
 static_assert(sizeof(PlaneObstacle) == 56, "PlaneObstacle changed: update Fields<PlaneObstacle>");
@@ -246,7 +250,10 @@ std::vector<PlaneObstacle> get_obstacles(Reader& r) { return read_as<std::vector
 void put(Writer& w, const TransferSettings& s) { w.pod(s); }
 TransferSettings get_transfer_settings(Reader& r) { return r.pod<TransferSettings>(); }
 
-void put(Writer& w, const TourProblem& p) { write(w, p); }
+void put(Writer& w, const TourProblem& p) {
+  if (p.sparse) throw std::logic_error("wire: a sparse TourProblem cannot be sent to another rank");
+  write(w, p);
+}
 TourProblem get_tour_problem(Reader& r) { return read_as<TourProblem>(r); }
 
 void put(Writer& w, const GaSettings& s) { write(w, s); }

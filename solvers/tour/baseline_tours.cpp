@@ -37,7 +37,7 @@ std::vector<int> nearest_neighbour_order(const TourProblem& problem, int first_c
     if (problem.cluster_of(v) != first_cluster) continue;
     double out = std::numeric_limits<double>::infinity();
     for (int w = 0; w < n; ++w)
-      if (problem.cluster_of(w) != first_cluster && problem.cost(v, w) < out) out = problem.cost(v, w);
+      if (problem.cluster_of(w) != first_cluster && problem.at(v, w) < out) out = problem.at(v, w);
     if (current < 0 || out < best_out) {
       current = v;
       best_out = out;
@@ -48,11 +48,21 @@ std::vector<int> nearest_neighbour_order(const TourProblem& problem, int first_c
   for (int step = 1; step < m; ++step) {
     int next = -1;
     double best = std::numeric_limits<double>::infinity();
-    for (int w = 0; w < n; ++w) {
+    // Sparse costs: the current node's likely partners first; all nodes only when every one of
+    // them is visited (so O(m·k) steps, not O(m·n), on a large problem). Ties go to the lowest
+    // node, as in the full scan.
+    if (problem.sparse)
+      for (int w : problem.sparse->neighbours[static_cast<std::size_t>(current)]) {
+        if (visited[static_cast<std::size_t>(problem.cluster_of(w))]) continue;
+        const double c = problem.at(current, w);
+        if (next < 0 || c < best || (c == best && w < next)) next = w, best = c;
+      }
+    const bool scan_all = next < 0;
+    for (int w = 0; w < n && scan_all; ++w) {
       if (visited[static_cast<std::size_t>(problem.cluster_of(w))]) continue;
-      if (next < 0 || problem.cost(current, w) < best) {
+      if (next < 0 || problem.at(current, w) < best) {
         next = w;
-        best = problem.cost(current, w);
+        best = problem.at(current, w);
       }
     }
     current = next;

@@ -33,7 +33,7 @@ double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int 
     par.assign(cur.size(), 0);
     for (std::size_t i = 0; i < cur.size(); ++i)
       for (std::size_t j = 0; j < prev.size(); ++j) {
-        const double c = best_[j] + problem_.cost(prev[j], cur[i]);
+        const double c = best_[j] + problem_.at(prev[j], cur[i]);
         if (c < next_best_[i]) {
           next_best_[i] = c;
           par[i] = static_cast<int>(j);
@@ -45,7 +45,7 @@ double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int 
   double total = kInf;
   int end = 0;
   for (std::size_t i = 0; i < last.size(); ++i) {
-    const double c = best_[i] + (problem_.closed && m >= 2 ? problem_.cost(last[i], start_node) : 0.0);
+    const double c = best_[i] + (problem_.closed && m >= 2 ? problem_.at(last[i], start_node) : 0.0);
     if (c < total) {
       total = c;
       end = static_cast<int>(i);

@@ -50,7 +50,7 @@ double run_dp(const TourProblem& p, const Layout& l, int start_node, std::vector
     }
     for (int s = 0; s < n; ++s) {
       if (p.cluster_of(s) != l.first || (start_node >= 0 && s != start_node)) continue;
-      const double c = p.cost(s, v);
+      const double c = p.at(s, v);
       if (c < dp[at(set, v)] || parent[at(set, v)] < 0) {
         dp[at(set, v)] = c;
         parent[at(set, v)] = s;  // a node of the first cluster: the path's start
@@ -67,7 +67,7 @@ double run_dp(const TourProblem& p, const Layout& l, int start_node, std::vector
         const int bw = bit(w);
         if (bw < 0 || (set >> bw & 1U)) continue;
         const std::size_t next = set | (std::size_t{1} << bw);
-        const double c = base + p.cost(v, w);
+        const double c = base + p.at(v, w);
         if (c < dp[at(next, w)] || parent[at(next, w)] < 0) {
           dp[at(next, w)] = c;
           parent[at(next, w)] = v;
@@ -80,7 +80,7 @@ double run_dp(const TourProblem& p, const Layout& l, int start_node, std::vector
   for (int v = 0; v < n; ++v) {
     if (bit(v) < 0) continue;
     if (parent[at(full, v)] < 0 && !(l.first < 0 && l.n_bits == 1)) continue;
-    const double c = dp[at(full, v)] + (p.closed ? p.cost(v, start_node) : 0.0);
+    const double c = dp[at(full, v)] + (p.closed ? p.at(v, start_node) : 0.0);
     if (c < best || end < 0) {
       best = c;
       end = v;

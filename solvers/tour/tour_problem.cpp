@@ -14,11 +14,27 @@ int TourProblem::n_clusters() const {
 }
 
 bool TourProblem::symmetric() const {
+  if (sparse) {
+    if (!sparse->symmetric) return false;
+    for (int a = 0; a < sparse->n; ++a)
+      for (std::size_t s = sparse->row_start[static_cast<std::size_t>(a)]; s < sparse->row_start[static_cast<std::size_t>(a) + 1]; ++s)
+        if (sparse->at(sparse->column[s], a) != sparse->cost[s] && sparse->column[s] != a) return false;
+    return true;
+  }
   const int n = n_nodes();
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (cost(i, j) != cost(j, i)) return false;
   return true;
+}
+
+double TourProblem::largest_finite() const {
+  if (sparse) return sparse->largest;
+  double largest = 0.0;
+  for (int i = 0; i < n_nodes(); ++i)
+    for (int j = 0; j < n_nodes(); ++j)
+      if (i != j && std::isfinite(cost(i, j))) largest = std::max(largest, std::abs(cost(i, j)));
+  return largest;
 }
 
 bool TourProblem::one_node_per_cluster() const {
@@ -33,11 +49,21 @@ std::vector<std::vector<int>> TourProblem::cluster_nodes() const {
 }
 
 void TourProblem::validate() const {
-  if (cost.rows() != cost.cols())
+  if (sparse) {
+    const SparseCosts& s = *sparse;
+    if (cost.size() != 0) throw std::invalid_argument("tour problem: both a dense and a sparse cost matrix");
+    if (s.n < 0 || s.row_start.size() != static_cast<std::size_t>(s.n) + 1 || s.cost.size() != s.column.size() ||
+        s.row_start.back() != s.column.size() || s.neighbours.size() != static_cast<std::size_t>(s.n))
+      throw std::invalid_argument("tour problem: inconsistent sparse cost rows");
+    for (std::size_t i = 0; i < s.column.size(); ++i)
+      if (s.column[i] < 0 || s.column[i] >= s.n || std::isnan(s.cost[i]) ||
+          s.cost[i] == -std::numeric_limits<double>::infinity())
+        throw std::invalid_argument("tour problem: a listed sparse cost is out of range, NaN or -inf");
+  } else if (cost.rows() != cost.cols())
     throw std::invalid_argument("tour problem: cost matrix is " + std::to_string(cost.rows()) + "×" +
                                 std::to_string(cost.cols()) + ", not square");
   const int n = n_nodes();
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < (sparse ? 0 : n); ++i)
     for (int j = 0; j < n; ++j)
       if (i != j && (std::isnan(cost(i, j)) || cost(i, j) == -std::numeric_limits<double>::infinity()))
         throw std::invalid_argument("tour problem: cost(" + std::to_string(i) + ", " + std::to_string(j) +
@@ -63,8 +89,8 @@ void TourProblem::validate() const {
 double tour_cost(const TourProblem& problem, const std::vector<int>& nodes) {
   const std::size_t n = nodes.size();
   double total = 0.0;
-  for (std::size_t i = 0; i + 1 < n; ++i) total += problem.cost(nodes[i], nodes[i + 1]);
-  if (problem.closed && n >= 2) total += problem.cost(nodes[n - 1], nodes[0]);
+  for (std::size_t i = 0; i + 1 < n; ++i) total += problem.at(nodes[i], nodes[i + 1]);
+  if (problem.closed && n >= 2) total += problem.at(nodes[n - 1], nodes[0]);
   return total;
 }
 

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "solvers/tour/baseline_tours.hpp"
+#include "solvers/tour/cluster_neighbours.hpp"
 #include "solvers/tour/ga/ga_cluster_island.hpp"
 #include "solvers/tour/ga/ga_eax_island.hpp"
 #include "solvers/tour/ga/ga_reduction.hpp"
@@ -49,6 +50,26 @@ std::vector<double> cluster_matrix(const TourProblem& p) {
         c[static_cast<std::size_t>(a) * static_cast<std::size_t>(m) + static_cast<std::size_t>(b)] =
             p.cost(node_of[static_cast<std::size_t>(a)], node_of[static_cast<std::size_t>(b)]);
   return c;
+}
+
+// The plain-TSP working problem of a problem with one node per cluster: its cluster matrix, or
+// for sparse costs the sparse form (cluster-level neighbour lists, every cost read through at()).
+SymmetricTsp plain_tsp(const TourProblem& p) {
+  if (!p.sparse) return make_symmetric_tsp(cluster_matrix(p), p.n_clusters(), {kNeighbours});
+  if (!p.symmetric())
+    throw std::invalid_argument("GA: sparse tour problems must be symmetric (the doubled embedding needs a matrix)");
+  const int m = p.n_clusters();
+  std::vector<int> node_of(static_cast<std::size_t>(m));
+  for (int v = 0; v < p.n_nodes(); ++v) node_of[static_cast<std::size_t>(p.cluster_of(v))] = v;
+  const int k = std::min(kNeighbours, m - 1);
+  std::vector<int> neighbours = cluster_neighbour_lists(p, p.cluster_nodes(), k);
+  const double largest = p.largest_finite();
+  return make_sparse_symmetric_tsp(
+      m, {}, std::move(neighbours), k,
+      [&p, node_of = std::move(node_of)](int a, int b) {
+        return p.at(node_of[static_cast<std::size_t>(a)], node_of[static_cast<std::size_t>(b)]);
+      },
+      largest > 0.0 ? largest : 1.0);
 }
 
 // Decodes an original-problem cluster order exactly; an open path that does not begin at the
@@ -176,7 +197,7 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   for (const Tour& s : seeds) seed_cycles.push_back(reduced_cycle(reduction, s.order));
 
   SymmetricTsp tsp;
-  if (plain) tsp = make_symmetric_tsp(cluster_matrix(reduced), reduced.n_clusters(), {kNeighbours});
+  if (plain) tsp = plain_tsp(reduced);
 
   const int n_islands = settings.islands;
   LocalIslandExchange in_process;

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
+#include "solvers/tour/cluster_neighbours.hpp"
 #include "solvers/tour/ga/ga_mutation.hpp"
 #include "solvers/tour/ga/ga_order_crossover.hpp"
 
@@ -22,14 +24,11 @@ constexpr double kMutationRate = 0.1;
 constexpr int kIdleBeforeRestart = 8;
 
 double largest_finite(const TourProblem& p) {
-  double largest = 0.0;
-  for (int i = 0; i < p.n_nodes(); ++i)
-    for (int j = 0; j < p.n_nodes(); ++j)
-      if (i != j && std::isfinite(p.cost(i, j))) largest = std::max(largest, std::abs(p.cost(i, j)));
+  const double largest = p.largest_finite();
   return largest > 0.0 ? largest : 1.0;
 }
 
-// Cluster-level matrix of the cheapest node pair, for the neighbour lists.
+// Cluster-level matrix of the cheapest node pair, for the neighbour lists (dense problems).
 SymmetricTsp cluster_level_tsp(const TourProblem& p, const std::vector<std::vector<int>>& members) {
   const int m = static_cast<int>(members.size());
   std::vector<double> c(static_cast<std::size_t>(m) * static_cast<std::size_t>(m), 0.0);
@@ -58,7 +57,7 @@ ClusterIsland::ClusterIsland(const TourProblem& reduced, int population, int chi
       rng_(seed, static_cast<std::uint64_t>(island)),
       decoder_(reduced),
       members_(reduced.cluster_nodes()),
-      work_(cluster_level_tsp(reduced, members_)),
+      work_(make_work()),
       local_search_(work_),
       eax_(work_),
       node_of_(static_cast<std::size_t>(n_clusters_)),
@@ -66,22 +65,7 @@ ClusterIsland::ClusterIsland(const TourProblem& reduced, int population, int chi
       position_(static_cast<std::size_t>(n_clusters_)) {
   // Nearest clusters by the cheapest node pair in either direction.
   k_clusters_ = std::min(kNeighbours, n_clusters_ - 1);
-  cluster_neighbours_.resize(static_cast<std::size_t>(n_clusters_) * static_cast<std::size_t>(std::max(k_clusters_, 0)));
-  std::vector<std::pair<double, int>> by_cost;
-  for (int a = 0; a < n_clusters_; ++a) {
-    by_cost.clear();
-    for (int b = 0; b < n_clusters_; ++b) {
-      if (a == b) continue;
-      double best = std::numeric_limits<double>::infinity();
-      for (int u : members_[static_cast<std::size_t>(a)])
-        for (int v : members_[static_cast<std::size_t>(b)]) best = std::min({best, reduced.cost(u, v), reduced.cost(v, u)});
-      by_cost.emplace_back(best, b);
-    }
-    std::partial_sort(by_cost.begin(), by_cost.begin() + k_clusters_, by_cost.end());
-    for (int t = 0; t < k_clusters_; ++t)
-      cluster_neighbours_[static_cast<std::size_t>(a) * static_cast<std::size_t>(k_clusters_) + static_cast<std::size_t>(t)] =
-          by_cost[static_cast<std::size_t>(t)].second;
-  }
+  cluster_neighbours_ = reduced.sparse ? work_.neighbours : cluster_neighbour_lists(reduced, members_, k_clusters_);
   for (const auto& cycle : seed_cycles) {
     if (static_cast<int>(population_.size()) >= population) break;
     population_.push_back(improve(cycle));
@@ -95,14 +79,30 @@ ClusterIsland::ClusterIsland(const TourProblem& reduced, int population, int chi
   order_.resize(population_.size());
 }
 
+// Dense problems: the cluster-level matrix, re-priced per node choice by price_selection. Sparse
+// ones: no matrix; every cluster-level cost is read through the current node choice when asked
+// (the same numbers, priced lazily), with the neighbour lists of the listed partners.
+SymmetricTsp ClusterIsland::make_work() const {
+  if (!problem_.sparse) return cluster_level_tsp(problem_, members_);
+  if (!problem_.symmetric())
+    throw std::invalid_argument("clustered GA: sparse tour problems must be symmetric (the doubled embedding of an "
+                                "asymmetric one needs the dense matrix)");
+  const int k = std::min(kNeighbours, n_clusters_ - 1);
+  return make_sparse_symmetric_tsp(
+      n_clusters_, {}, cluster_neighbour_lists(problem_, members_, k), k,
+      [this](int a, int b) { return cost(node_of_[static_cast<std::size_t>(a)], node_of_[static_cast<std::size_t>(b)]); },
+      largest_finite(problem_));
+}
+
 double ClusterIsland::cost(int a, int b) const {
-  const double c = problem_.cost(a, b);
+  const double c = problem_.at(a, b);
   return std::isfinite(c) ? c : work_.forbidden;
 }
 
 // Only the rows and columns of clusters whose node changed since the last pricing are rewritten:
 // consecutive genomes of a population mostly share their node choices.
 void ClusterIsland::price_selection() {
+  if (problem_.sparse) return;  // priced lazily (make_work)
   const int m = n_clusters_;
   changed_.clear();
   for (int a = 0; a < m; ++a)
@@ -113,8 +113,8 @@ void ClusterIsland::price_selection() {
     for (int b = 0; b < m; ++b) {
       if (b == a) continue;
       const int v = node_of_[static_cast<std::size_t>(b)];
-      work_.set_source_cost(a, b, problem_.cost(u, v));
-      if (work_.doubled) work_.set_source_cost(b, a, problem_.cost(v, u));
+      work_.set_source_cost(a, b, problem_.at(u, v));
+      if (work_.doubled) work_.set_source_cost(b, a, problem_.at(v, u));
     }
   }
 }

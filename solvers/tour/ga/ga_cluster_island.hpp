@@ -8,7 +8,8 @@
 // helps.
 // A converged island restarts from fresh local optima, keeping its best.
 // Neighbour lists are built once, at cluster level, from the cheapest node pair of each pair of
-// clusters; only the costs are re-priced per node choice.
+// clusters; only the costs are re-priced per node choice. A sparse problem (no n² matrix) has no
+// cluster-level matrix either: its costs are read through the current node choice when asked.
 #include <cstdint>
 #include <vector>
 
@@ -26,10 +27,13 @@ class ClusterIsland : public PopulationIsland {
  public:
   ClusterIsland(const TourProblem& reduced, int population, int children, std::uint64_t seed, int island,
                 const std::vector<std::vector<int>>& seed_cycles);
+  ClusterIsland(const ClusterIsland&) = delete;  // the sparse working problem prices through `this`
+  ClusterIsland& operator=(const ClusterIsland&) = delete;
   void evolve() override;
   std::vector<int> best_cycle() const override;
 
  private:
+  SymmetricTsp make_work() const;
   // Re-prices work_ for the node choice node_of_ (cluster → node).
   void price_selection();
   // One pass of cluster re-insertion on `cycle` with node_of_; returns true if the tour improved.

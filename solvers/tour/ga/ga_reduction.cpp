@@ -7,6 +7,44 @@
 
 namespace robotour {
 
+namespace {
+
+// The dummy's transfers of the dense reduction below, listed in sparse costs: the original's
+// pairs are copied, the dummy is listed to and from every node and joins every neighbour list
+// (its transfers are the cheapest there are, as in a dense matrix), so memory stays O(listed + n).
+void reduce_sparse(const TourProblem& original, ClosedReduction& r) {
+  const SparseCosts& s = *original.sparse;
+  const int n = s.n;
+  std::vector<ListedCost> pairs;
+  pairs.reserve(s.listed() + 2 * static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a)
+    for (std::size_t i = s.row_start[static_cast<std::size_t>(a)]; i < s.row_start[static_cast<std::size_t>(a) + 1]; ++i)
+      pairs.emplace_back(a, s.column[i], s.cost[i]);
+  const bool symmetric = original.symmetric();
+  const double bonus = 2.0 * (n + 1) * std::max(s.largest, 1.0) + 1.0;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (int v = 0; v < n; ++v) {
+    const bool is_start = original.start_cluster >= 0 && original.cluster_of(v) == original.start_cluster;
+    if (original.start_cluster < 0) {
+      pairs.emplace_back(n, v, 0.0), pairs.emplace_back(v, n, 0.0);
+    } else if (symmetric) {
+      pairs.emplace_back(n, v, is_start ? -bonus : 0.0), pairs.emplace_back(v, n, is_start ? -bonus : 0.0);
+    } else {
+      pairs.emplace_back(n, v, is_start ? 0.0 : kInf), pairs.emplace_back(v, n, 0.0);
+    }
+  }
+  if (original.start_cluster >= 0 && symmetric) r.offset = bonus;
+  std::vector<std::vector<int>> neighbours = s.neighbours;
+  for (auto& row : neighbours) row.push_back(n);
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) all[static_cast<std::size_t>(v)] = v;
+  neighbours.push_back(std::move(all));
+  r.closed.sparse = std::make_shared<const SparseCosts>(
+      make_sparse_costs(n + 1, std::move(pairs), s.unlisted, std::move(neighbours), s.largest, s.symmetric));
+}
+
+}  // namespace
+
 ClosedReduction reduce_to_closed(const TourProblem& original) {
   ClosedReduction r;
   if (original.closed) {
@@ -20,17 +58,18 @@ ClosedReduction reduce_to_closed(const TourProblem& original) {
   TourProblem& c = r.closed;
   c.closed = true;
   c.start_cluster = -1;
-  c.cost = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  c.cost.topLeftCorner(n, n) = original.cost;
   c.cluster.resize(static_cast<std::size_t>(n + 1));
   for (int v = 0; v < n; ++v) c.cluster[static_cast<std::size_t>(v)] = original.cluster_of(v);
   c.cluster[static_cast<std::size_t>(n)] = m;
+  if (original.sparse) {
+    reduce_sparse(original, r);
+    return r;
+  }
+  c.cost = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  c.cost.topLeftCorner(n, n) = original.cost;
   if (original.start_cluster >= 0) {
     const bool symmetric = original.symmetric();
-    double largest = 0.0;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        if (i != j && std::isfinite(original.cost(i, j))) largest = std::max(largest, std::abs(original.cost(i, j)));
+    const double largest = original.largest_finite();
     const double bonus = 2.0 * (n + 1) * std::max(largest, 1.0) + 1.0;
     for (int v = 0; v < n; ++v) {
       const bool is_start = original.cluster_of(v) == original.start_cluster;

@@ -9,10 +9,12 @@
 // coordinates, and neighbour lists from a grid (candidates.hpp), so memory is O(n·k), not O(n²).
 // The sparse form (the engine's sparse transfer matrix) holds only listed edges, each with its
 // cost in both directions; any other edge is priced by `fallback` (a distance computed from
-// coordinates) or, without one, is the `forbidden` penalty, so tours stay on listed edges.
+// coordinates, or any cost function; +inf from it means forbidden) or, without one, is the
+// `forbidden` penalty, so tours stay on listed edges.
 #include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "solvers/tour/planar_metric.hpp"
@@ -20,6 +22,7 @@
 namespace robotour {
 
 struct SymmetricTsp {
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
   int n = 0;                      // nodes of the symmetric problem
   int n_cities = 0;               // cities of the source matrix
   bool doubled = false;           // true for the 2n-node embedding of an asymmetric matrix
@@ -59,7 +62,9 @@ struct SymmetricTsp {
       const auto it = std::lower_bound(first, last, b);
       if (it != last && *it == b) return edge_cost[static_cast<std::size_t>(it - edge_to.begin())];
     }
-    return fallback ? fallback(a, b) : forbidden;
+    if (!fallback) return forbidden;
+    const double c = fallback(a, b);
+    return c < kInfinity ? c : forbidden;  // a forbidden (+inf) transfer costs the penalty
   }
   const int* neighbours_of(int a) const { return neighbours.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(k); }
   double tour_length(const std::vector<int>& tour) const;
