@@ -27,7 +27,7 @@ double gib(std::size_t bytes) { return static_cast<double>(bytes) / static_cast<
 
 }  // namespace
 
-MatrixPlan plan_matrix(const JobPlan& plan, const std::vector<Configuration>& configs, const TourOptions& tour) {
+MatrixPlan plan_matrix(const JobPlan& plan, const std::vector<Configuration>& configs, const TourOptions& /*tour*/) {
   MatrixPlan m;
   const std::size_t k = configs.size();
   const int points = static_cast<int>(plan.points.size());
@@ -42,14 +42,14 @@ MatrixPlan plan_matrix(const JobPlan& plan, const std::vector<Configuration>& co
     for (const Configuration& c : configs) ++per_point[static_cast<std::size_t>(c.point)];
     for (std::size_t n : per_point) dense_pairs -= n * n, most_per_point = std::max(most_per_point, n);
   }
-  bool one_per_point = true;
-  for (std::size_t c = 0; c < k; ++c) one_per_point = one_per_point && configs[c].point == static_cast<int>(c);
   const std::size_t node_matrix_bytes = k * k * sizeof(double) * kSequencerDoublesPerPair;
   if (!m.sparse) {
     m.directed_pairs = dense_pairs;
     m.bytes = k * k * (sizeof(TransferResult) + 2) + node_matrix_bytes;
   } else {
-    m.node_matrix = !(one_per_point && tour.closed && !plan.model.has_friction());
+    // Only friction (asymmetric times) needs the n² node matrix; every other job is sequenced on
+    // the sparse graph (engine/sparse_sequencing.hpp).
+    m.node_matrix = plan.model.has_friction();
     m.directed_pairs = std::min(dense_pairs, candidate_pairs_bound(k, plan.candidates));
     m.estimates = k * static_cast<std::size_t>(kPreselectPerCandidate * plan.candidates + kTaskNeighbours * static_cast<int>(most_per_point));
     m.bytes = m.directed_pairs * kSparseBytesPerPair + k * kSparseBytesPerConfig + (m.node_matrix ? node_matrix_bytes : 0);
@@ -57,8 +57,8 @@ MatrixPlan plan_matrix(const JobPlan& plan, const std::vector<Configuration>& co
   if (m.bytes > kMemoryGuardBytes) {
     const std::string way_out =
         !m.sparse ? "use sequence.matrix: sparse (K candidate successors per configuration, O(n·K) memory)"
-                  : "sparse sequencing without an n² node matrix needs one configuration per point (a single "
-                    "task.ik branch), a closed tour and a robot without friction";
+                  : "sparse sequencing without an n² node matrix needs a robot without friction (viscous and "
+                    "Coulomb friction 0)";
     throw InputError(plan.job_file, "sequence.matrix",
                      fmt::format("{} configurations in {} mode need about {:.1f} GiB for the transfer matrix and the "
                                  "sequencer, above the memory guard of {:.0f} GiB; {}",
@@ -75,7 +75,7 @@ std::string describe(const MatrixPlan& m, const JobPlan& plan) {
                      "transfers to solve (plus the few a tour needs outside them), about {} straight-line estimates; "
                      "sequenced on {}; about {:.2f} GiB",
                      m.reason, plan.candidates, m.directed_pairs, m.estimates,
-                     m.node_matrix ? "an n² node matrix (ik: all, an open tour or friction)" : "the sparse graph",
+                     m.node_matrix ? "an n² node matrix (friction makes the times asymmetric)" : "the sparse graph",
                      gib(m.bytes));
 }
 

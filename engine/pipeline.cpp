@@ -176,6 +176,7 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   std::vector<Configuration> configs = compute_configurations(plan);
   std::vector<Vec3> points = plan.points;
   TourOptions tour = plan.tour;
+  tour.velocity_limits = plan.model.velocity_limits;
   if (plan.start_home) add_home_start(plan, points, configs, tour);
   const double ik_s = seconds_since(t_ik);
   const MatrixPlan matrix_plan = plan_matrix(plan, configs, tour);  // the memory guard: before any transfer

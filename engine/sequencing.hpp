@@ -23,6 +23,9 @@ struct MethodTour {
 struct TourOptions {
   bool closed = true;
   int start_point = -1;  // fixed first point, −1 = free
+  // Joint speed limits (rad/s): the sparse clustered sequencer prices a pair it does not hold
+  // from them (sparse_sequencing.hpp); empty: 1 rad/s per joint.
+  Eigen::VectorXd velocity_limits;
 };
 
 struct SequencingOutcome {

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "engine/commands.hpp"
+#include "solvers/tour/cluster_decoder.hpp"
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/nearest_points.hpp"
 
@@ -179,6 +180,211 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
   spdlog::info("sequencing (sparse): min_time {:.4f} s, min_distance {:.4f} s, min_angle {:.4f} s ({} generations, {})",
                out.min_time.total_time, out.min_distance.total_time, out.min_angle.total_time, out.ga.generations,
                out.ga.stop_reason);
+  return out;
+}
+
+namespace {
+
+// Neighbour lists of the clustered baselines: this many nearest configurations in joint space
+// (or task points), plus room for the other configurations of the same point, which the
+// cluster-level lists skip.
+constexpr int kClusterBaselineNeighbours = 10;
+// A pair the sparse matrix does not hold is priced, for the GA only, by a pessimistic estimate:
+// kUnlistedMargin × (the held pairs' 90th-percentile ratio of exact time to the velocity-limit
+// bound max_j |Δq_j| / q̇_max,j) × that bound. A constant penalty instead left tours stuck on
+// a missing pair with the rest bent round it (+7 % on planar tests, tests/test_ga_sparse.cpp);
+// an estimate lets the GA take a missing pair only where it pays by far, and such a pair is then
+// solved exactly on demand before any tour is timed.
+constexpr double kUnlistedMargin = 2.0;
+constexpr double kRatioQuantile = 0.9;
+
+int clusters_of(const std::vector<Configuration>& configs) {
+  int m = 0;
+  for (const Configuration& c : configs) m = std::max(m, c.point + 1);
+  return m;
+}
+
+std::vector<int> cluster_ids(const std::vector<Configuration>& configs) {
+  std::vector<int> ids;
+  ids.reserve(configs.size());
+  for (const Configuration& c : configs) ids.push_back(c.point);
+  return ids;
+}
+
+// The velocity-limit lower bound of a transfer's time, per configuration pair.
+struct SpeedBound {
+  std::vector<Eigen::VectorXd> scaled;  // q / q̇_max
+  double operator()(int a, int b) const { return (scaled[u(a)] - scaled[u(b)]).cwiseAbs().maxCoeff(); }
+};
+
+SpeedBound speed_bound(const std::vector<Configuration>& configs, const Eigen::VectorXd& limits) {
+  SpeedBound s;
+  for (const Configuration& c : configs) {
+    Eigen::VectorXd q = c.q;
+    s.scaled.push_back(limits.size() == q.size() ? Eigen::VectorXd(q.cwiseQuotient(limits)) : q);
+  }
+  return s;
+}
+
+// The time problem on the held pairs: solved ones at their time (+inf infeasible), mirrored for
+// a frictionless model (a held pair's reverse has the same time), every other pair the
+// pessimistic estimate above; neighbour lists are each configuration's held partners.
+TourProblem time_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour,
+                         const SpeedBound& bound) {
+  const int n = m.size;
+  std::vector<ListedCost> pairs;
+  std::vector<std::vector<int>> neighbours(u(n));
+  std::vector<double> ratios;
+  double largest = 0.0;
+  for (int a = 0; a < n; ++a)
+    for (std::size_t s = m.row_start[u(a)]; s < m.row_start[u(a) + 1]; ++s) {
+      const int b = m.column[s];
+      if (!m.solved[s] || configs[u(a)].point == configs[u(b)].point) continue;
+      const double t = m.results[s].time;
+      pairs.emplace_back(a, b, t);
+      pairs.emplace_back(b, a, t);  // the same time as a held b → a (sparse_clustered_applies)
+      neighbours[u(a)].push_back(b);
+      neighbours[u(b)].push_back(a);
+      if (std::isfinite(t)) {
+        largest = std::max(largest, t);
+        if (bound(a, b) > 0.0) ratios.push_back(t / bound(a, b));
+      }
+    }
+  double ratio = 1.0;
+  if (!ratios.empty()) {
+    const auto q = ratios.begin() + static_cast<std::ptrdiff_t>(kRatioQuantile * static_cast<double>(ratios.size() - 1));
+    std::nth_element(ratios.begin(), q, ratios.end());
+    ratio = *q;
+  }
+  const double scale = kUnlistedMargin * ratio;
+  double widest = 0.0;  // the largest bound any pair can have: the per-joint ranges
+  {
+    Eigen::VectorXd lo = bound.scaled.front(), hi = bound.scaled.front();
+    for (const auto& q : bound.scaled) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    widest = (hi - lo).maxCoeff();
+  }
+  for (auto& row : neighbours) {
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+  }
+  TourProblem p;
+  p.cluster = cluster_ids(configs);
+  p.closed = tour.closed;
+  p.start_cluster = tour.start_point;
+  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(
+      n, std::move(pairs), [bound, scale](int a, int b) { return scale * bound(a, b); }, std::move(neighbours),
+      std::max(largest, scale * widest), true));
+  return p;
+}
+
+// Least joint travel Σ|Δq| (the min_angle baseline and the configurations of min_distance):
+// computed from the configurations, known-infeasible pairs forbidden, neighbours from a k-d tree.
+TourProblem angle_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour) {
+  const int n = static_cast<int>(configs.size());
+  std::vector<Vec3> qs;
+  for (const Configuration& c : configs) qs.push_back(c.q);
+  std::size_t most_per_point = 1;
+  {
+    std::vector<std::size_t> per(u(clusters_of(configs)), 0);
+    for (const Configuration& c : configs) most_per_point = std::max(most_per_point, ++per[u(c.point)]);
+  }
+  const int k = std::min(n - 1, kClusterBaselineNeighbours + static_cast<int>(most_per_point));
+  std::vector<ListedCost> infeasible;
+  for (std::size_t s = 0; s < m.slots(); ++s)
+    if (m.solved[s] && !is_feasible(m.results[s].status)) {
+      const auto [a, b] = m.pair_of(s);
+      infeasible.emplace_back(a, b, kInf);
+      infeasible.emplace_back(b, a, kInf);
+    }
+  Eigen::Vector3d lo = qs.front(), hi = qs.front();
+  for (const Vec3& q : qs) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  TourProblem p;
+  p.cluster = cluster_ids(configs);
+  p.closed = tour.closed;
+  p.start_cluster = tour.start_point;
+  std::vector<int> point_of = p.cluster;
+  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(
+      n, std::move(infeasible),
+      [qs, point_of](int a, int b) {
+        return point_of[u(a)] == point_of[u(b)] ? kInf : (qs[u(a)] - qs[u(b)]).cwiseAbs().sum();
+      },
+      nearest_other_points(qs, k), (hi - lo).sum(), true));
+  return p;
+}
+
+// Shortest tour through the task points (one node per point), Euclidean from coordinates.
+TourProblem distance_problem(const std::vector<Vec3>& points, const TourOptions& tour) {
+  const int m = static_cast<int>(points.size());
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for (const Vec3& q : points) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  TourProblem p;
+  p.closed = tour.closed;
+  p.start_cluster = tour.start_point;
+  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(
+      m, {}, [points](int a, int b) { return (points[u(a)] - points[u(b)]).norm(); },
+      nearest_other_points(points, std::min(m - 1, kBaselineNeighbours)), (hi - lo).norm(), true));
+  return p;
+}
+
+}  // namespace
+
+bool sparse_clustered_applies(const TransferMatrix& m) {
+  if (!m.is_sparse()) return false;
+  for (std::size_t s = 0; s < m.slots(); ++s) {
+    if (!m.solved[s]) continue;
+    const auto [a, b] = m.pair_of(s);
+    const std::size_t back = m.index(b, a);
+    if (back == TransferMatrix::npos || !m.solved[back]) continue;
+    const double t = m.results[s].time, tb = m.results[back].time;
+    if (!(t == tb || (!std::isfinite(t) && !std::isfinite(tb)))) return false;
+  }
+  return true;
+}
+
+SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
+                                            TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                            const SolveOnDemand& solve_on_demand) {
+  const auto start = std::chrono::steady_clock::now();
+  SequencingOutcome out;
+  const SpeedBound bound = speed_bound(configs, tour.velocity_limits);
+
+  // Baseline 1: shortest tour through the task points; its configurations those of least joint
+  // travel for that order. Baseline 2: least joint travel over configurations.
+  const TourProblem angle = angle_problem(matrix, configs, tour);
+  const GaResult by_distance = solve_tour(distance_problem(points, tour), with_progress(ga, "min_distance GA"));
+  const Tour distance_tour = decode_nodes(angle, by_distance.best.order);
+  const GaResult by_angle = solve_tour(angle, with_progress(ga, "min_angle GA"));
+  for (const Tour* t : {&distance_tour, &by_angle.best}) {
+    const std::vector<ConfigPair> need = missing_tour_pairs(matrix, t->nodes, tour.closed);
+    if (!need.empty() && solve_on_demand) solve_on_demand(matrix, need);
+  }
+
+  // The minimum-time tour, seeded with both baselines. Every pair the GA's tour takes outside
+  // the matrix is solved before the next round (and after the last), so the reported tour is
+  // timed on exact transfers only.
+  std::vector<Tour> seeds{distance_tour, by_angle.best};
+  for (int round = 0;; ++round) {
+    out.ga = solve_tour(time_problem(matrix, configs, tour, bound), with_progress(ga, "min_time GA"), seeds);
+    const std::vector<ConfigPair> need = missing_tour_pairs(matrix, out.ga.best.nodes, tour.closed);
+    if (need.empty() || !solve_on_demand) break;
+    spdlog::info("sequencing: the tour needs {} transfers outside the candidate set; solving them", need.size());
+    solve_on_demand(matrix, need);
+    if (round + 1 >= kOnDemandRounds) break;
+    seeds.push_back(out.ga.best);
+  }
+  out.min_time = evaluate_tour("min_time", out.ga.best.order, out.ga.best.nodes, matrix, tour.closed);
+  out.ga.best.cost = out.min_time.total_time;
+  if (!std::isfinite(out.ga.best.cost))
+    throw InfeasibleError("no tour with finite motion time exists on the candidate transfers and the ones solved on "
+                          "demand: some task points cannot be connected (see the infeasible pairs with "
+                          "`robotour inspect`, or raise sequence.candidates)");
+  out.min_distance = evaluate_tour("min_distance", distance_tour.order, distance_tour.nodes, matrix, tour.closed);
+  out.min_angle = evaluate_tour("min_angle", by_angle.best.order, by_angle.best.nodes, matrix, tour.closed);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  spdlog::info("sequencing (sparse, {} configurations of {} points): min_time {:.4f} s, min_distance {:.4f} s, "
+               "min_angle {:.4f} s ({} generations, {})",
+               configs.size(), clusters_of(configs), out.min_time.total_time, out.min_distance.total_time,
+               out.min_angle.total_time, out.ga.generations, out.ga.stop_reason);
   return out;
 }
 

@@ -5,7 +5,9 @@
 // runs on the sparse symmetric form. The baselines are computed on their own sparse forms
 // (distance and angular travel from coordinates, neighbour lists from k-d trees); every transfer
 // any of the three tours needs outside the candidate set is solved on demand before it is timed.
-// Other sparse jobs (ik: all, open tours, friction) use sequence_tours' node-matrix path.
+// Other sparse jobs without friction (ik: all, open tours, fixed starts) go to
+// sequence_sparse_clustered: the clustered GA on sparse node costs (solvers/tour/sparse_costs.hpp),
+// again with no n² storage. Only friction (asymmetric times) still needs the node matrix.
 #include <vector>
 
 #include "engine/sequencing.hpp"
@@ -19,5 +21,17 @@ bool sparse_plain_applies(const std::vector<Configuration>& configs, const TourO
 SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
                                         TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
                                         const SolveOnDemand& solve_on_demand);
+
+// True when sequence_sparse_clustered can sequence this job: a sparse matrix whose pairs held both
+// ways have the same time both ways (a model without friction; the clustered GA's sparse form is
+// symmetric).
+bool sparse_clustered_applies(const TransferMatrix& matrix);
+
+// Several configurations per point, open tours and fixed starts on the sparse matrix: the
+// baselines and the min_time tour by the clustered GA on sparse node costs, every pair a tour
+// needs outside the matrix solved on demand before it is timed.
+SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
+                                            TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
+                                            const SolveOnDemand& solve_on_demand);
 
 }  // namespace robotour

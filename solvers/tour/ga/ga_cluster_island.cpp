@@ -70,12 +70,8 @@ ClusterIsland::ClusterIsland(const TourProblem& reduced, int population, int chi
     if (static_cast<int>(population_.size()) >= population) break;
     population_.push_back(improve(cycle));
   }
-  std::vector<int> cycle(static_cast<std::size_t>(n_clusters_));
-  while (static_cast<int>(population_.size()) < population) {
-    std::iota(cycle.begin(), cycle.end(), 0);
-    rng_.shuffle(cycle);
-    population_.push_back(improve(cycle));
-  }
+  if (reduced.sparse) planar_start_ = std::make_unique<PlanarStart>(work_);
+  while (static_cast<int>(population_.size()) < population) population_.push_back(improve(fresh_cycle()));
   order_.resize(population_.size());
 }
 
@@ -228,13 +224,26 @@ void ClusterIsland::evolve() {
 // As on the plain islands: keep the best, refill with fresh random local optima.
 void ClusterIsland::restart_keeping_best() {
   const int best = best_index();
-  std::vector<int> cycle(static_cast<std::size_t>(n_clusters_));
-  for (int i = 0; i < static_cast<int>(population_.size()); ++i) {
-    if (i == best) continue;
-    std::iota(cycle.begin(), cycle.end(), 0);
-    rng_.shuffle(cycle);
-    population_[static_cast<std::size_t>(i)] = improve(cycle);
+  for (int i = 0; i < static_cast<int>(population_.size()); ++i)
+    if (i != best) population_[static_cast<std::size_t>(i)] = improve(fresh_cycle());
+}
+
+// A random cluster order (dense), or on sparse costs a nearest-neighbour cycle over the cluster
+// neighbour lists from a random cluster: a random order there is mostly unlisted pairs, which
+// the local search cannot all remove (as the plain islands' sparse form, ga_planar_start.hpp),
+// kicked once by a double bridge.
+std::vector<int> ClusterIsland::fresh_cycle() {
+  if (planar_start_) {
+    // A double bridge keeps the population diverse (few clusters give few distinct starts) at the
+    // price of four unlisted pairs, which the local search repairs at once.
+    std::vector<int> cycle = planar_start_->nearest_neighbour_tour(rng_.below(n_clusters_));
+    double_bridge(cycle, rng_);
+    return cycle;
   }
+  std::vector<int> cycle(static_cast<std::size_t>(n_clusters_));
+  std::iota(cycle.begin(), cycle.end(), 0);
+  rng_.shuffle(cycle);
+  return cycle;
 }
 
 std::vector<int> ClusterIsland::best_cycle() const { return population_[static_cast<std::size_t>(best_index())].tour; }

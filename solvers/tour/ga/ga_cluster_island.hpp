@@ -11,11 +11,13 @@
 // clusters; only the costs are re-priced per node choice. A sparse problem (no n² matrix) has no
 // cluster-level matrix either: its costs are read through the current node choice when asked.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "solvers/tour/cluster_decoder.hpp"
 #include "solvers/tour/ga/ga_eax.hpp"
 #include "solvers/tour/ga/ga_island.hpp"
+#include "solvers/tour/ga/ga_planar_start.hpp"
 #include "solvers/tour/ga/ga_rng.hpp"
 #include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 #include "solvers/tour/local_search.hpp"
@@ -42,6 +44,7 @@ class ClusterIsland : public PopulationIsland {
   Genome improve(std::vector<int> cycle);
   std::vector<int> offspring(const Genome& a, const Genome& b);
   void restart_keeping_best();
+  std::vector<int> fresh_cycle();
 
   const TourProblem& problem_;
   int n_clusters_;
@@ -57,6 +60,7 @@ class ClusterIsland : public PopulationIsland {
   std::vector<int> position_;            // cluster → position in the cycle being improved
   std::vector<int> cluster_neighbours_;  // cluster → its k_clusters_ nearest clusters
   int k_clusters_ = 0;
+  std::unique_ptr<PlanarStart> planar_start_;  // sparse problems only
   int idle_generations_ = 0;
 };
 

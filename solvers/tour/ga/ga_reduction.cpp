@@ -33,14 +33,16 @@ void reduce_sparse(const TourProblem& original, ClosedReduction& r) {
       pairs.emplace_back(n, v, is_start ? 0.0 : kInf), pairs.emplace_back(v, n, 0.0);
     }
   }
-  if (original.start_cluster >= 0 && symmetric) r.offset = bonus;
+  // The bonus edges are costs of the reduced problem like any other (as in a dense matrix).
+  double largest = s.largest;
+  if (original.start_cluster >= 0 && symmetric) r.offset = bonus, largest = std::max(largest, bonus);
   std::vector<std::vector<int>> neighbours = s.neighbours;
   for (auto& row : neighbours) row.push_back(n);
   std::vector<int> all(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) all[static_cast<std::size_t>(v)] = v;
   neighbours.push_back(std::move(all));
   r.closed.sparse = std::make_shared<const SparseCosts>(
-      make_sparse_costs(n + 1, std::move(pairs), s.unlisted, std::move(neighbours), s.largest, s.symmetric));
+      make_sparse_costs(n + 1, std::move(pairs), s.unlisted, std::move(neighbours), largest, s.symmetric));
 }
 
 }  // namespace
