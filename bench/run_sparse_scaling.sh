@@ -2,7 +2,8 @@
 # Large plane tasks through the sparse matrix (issue #10): time and peak RSS per phase.
 #   bench/run_sparse_scaling.sh [N ...]          (default: 200 1000)
 # Environment: THREADS (2), IK (front_up; `all` for the GTSP case), MATRIX (sparse), K (default),
-# WORK (/tmp/robotour-sparse-bench). For every N it generates the task
+# WORK (/tmp/robotour-sparse-bench), BIN (build/robotour; a copy keeps a long run independent of
+# rebuilds). For every N it generates the task
 # (scripts/generate_plane_task.sh), then runs with a fresh cache
 #   1. `robotour matrix`: IK, candidate estimates and the exact candidate transfers;
 #   2. `robotour run` on that cache: sequencing (with on-demand transfers) and outputs,
@@ -10,7 +11,7 @@
 # from summary.json (candidates_s, matrix_s, on_demand_s, sequence_s). One line per N.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-bin="$root/build/robotour"
+bin="${BIN:-$root/build/robotour}"
 threads="${THREADS:-2}"
 ik="${IK:-front_up}"
 matrix="${MATRIX:-sparse}"

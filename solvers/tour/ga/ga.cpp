@@ -84,20 +84,53 @@ Tour exact_tour(const TourProblem& problem, std::vector<int> order) {
   return t;
 }
 
-// Evolves the islands in epochs with ring migration until a stopping rule fires, recording the
-// convergence (costs + offset) in result; returns the index of the island holding the best genome.
-int run_island_model(std::vector<std::unique_ptr<Island>>& islands, const GaSettings& settings, double offset,
-                     const std::function<double()>& elapsed, GaResult& result) {
+// The island model, for both GAs: evolves the islands this process owns (`islands[i]` is set
+// for each owned i) in epochs with ring migration until a stopping rule fires, meeting the other
+// processes' islands through `exchange` at every epoch boundary (LocalIslandExchange: all islands
+// here). Records the convergence (costs + offset), the stop reason and the generations in
+// result, and returns the best island's cycle, the same on every process. Every decision is taken
+// on gathered data, so a run stopped by generations or stall does not depend on the thread count
+// or on how the islands are spread.
+std::vector<int> evolve_islands(std::vector<std::unique_ptr<Island>>& islands, const std::vector<int>& owned,
+                                IslandExchange& exchange, const GaSettings& settings, double offset,
+                                const std::function<double()>& elapsed, GaResult& result) {
   const int n_islands = static_cast<int>(islands.size());
+  const int n_owned = static_cast<int>(owned.size());
+  const auto island = [&](int j) -> Island& { return *islands[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])]; };
   const double target = settings.target_cost;
   const double target_tol = 1e-9 * std::max(1.0, std::abs(target));
   std::atomic<bool> target_hit{false};
   result.convergence.assign(static_cast<std::size_t>(n_islands), {});
-  for (int i = 0; i < n_islands; ++i) {
-    const double c = islands[static_cast<std::size_t>(i)]->best_cost() + offset;
-    result.convergence[static_cast<std::size_t>(i)].push_back(c);
+  // Meets the other processes' islands at an epoch boundary: hands over the owned islands'
+  // convergence entries from `from[j]` on, takes in everybody else's, and agrees on the votes.
+  const auto meet = [&](const std::vector<std::size_t>& from) {
+    EpochReport mine;
+    for (int j = 0; j < n_owned; ++j) {
+      const auto& h = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])];
+      mine.history.emplace_back(h.begin() + static_cast<std::ptrdiff_t>(from[static_cast<std::size_t>(j)]), h.end());
+      mine.best_costs.push_back(island(j).best_cost());
+    }
+    mine.votes = {target_hit.load(), elapsed() >= settings.time_limit,
+                  settings.stop != nullptr && settings.stop->load(std::memory_order_relaxed)};
+    EpochView view = exchange.gather(mine);
+    for (int i = 0; i < n_islands; ++i)
+      if (!std::binary_search(owned.begin(), owned.end(), i)) {
+        auto& h = result.convergence[static_cast<std::size_t>(i)];
+        h.insert(h.end(), view.history[static_cast<std::size_t>(i)].begin(), view.history[static_cast<std::size_t>(i)].end());
+      }
+    return view;
+  };
+  std::vector<std::size_t> history_from(static_cast<std::size_t>(n_owned), 0);
+  const auto mark_history = [&] {
+    for (int j = 0; j < n_owned; ++j)
+      history_from[static_cast<std::size_t>(j)] = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].size();
+  };
+  for (int j = 0; j < n_owned; ++j) {
+    const double c = island(j).best_cost() + offset;
+    result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].push_back(c);
     if (c <= target + target_tol) target_hit = true;
   }
+  EpochView view = meet(history_from);
 
   double global_best = std::numeric_limits<double>::infinity();
   int last_improvement = 0;
@@ -118,7 +151,7 @@ int run_island_model(std::vector<std::unique_ptr<Island>>& islands, const GaSett
   int generation = account(0);
   if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
   while (true) {
-    if (target_hit) {
+    if (view.votes.target_hit) {
       result.stop_reason = "target";
       break;
     }
@@ -130,43 +163,58 @@ int run_island_model(std::vector<std::unique_ptr<Island>>& islands, const GaSett
       result.stop_reason = "stall";
       break;
     }
-    if (elapsed() >= settings.time_limit) {
+    if (view.votes.time_up) {
       result.stop_reason = "time_limit";
       break;
     }
-    if (settings.stop && settings.stop->load(std::memory_order_relaxed)) {
+    if (view.votes.stop) {
       result.stop_reason = "interrupted";
       break;
     }
     const int epoch = std::min(settings.migration_interval, settings.generations - generation);
-    tbb::parallel_for(0, n_islands, [&](int i) {
-      Island& island = *islands[static_cast<std::size_t>(i)];
-      auto& history = result.convergence[static_cast<std::size_t>(i)];
+    mark_history();
+    tbb::parallel_for(0, n_owned, [&](int j) {
+      auto& history = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])];
       // The time limit is also checked between generations: one epoch of a large instance can
       // take far longer than the limit's resolution should be.
       for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed) && elapsed() < settings.time_limit; ++g) {
-        island.evolve();
-        history.push_back(island.best_cost() + offset);
+        island(j).evolve();
+        history.push_back(island(j).best_cost() + offset);
         if (history.back() <= target + target_tol) target_hit = true;
       }
     });
+    view = meet(history_from);
     generation = account(generation + 1);
     if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
-    if (n_islands > 1 && settings.migrants > 0 && !target_hit) {
-      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_islands));
-      for (int i = 0; i < n_islands; ++i)
-        outgoing[static_cast<std::size_t>(i)] = islands[static_cast<std::size_t>(i)]->best_genomes(settings.migrants);
-      for (int i = 0; i < n_islands; ++i)
-        islands[static_cast<std::size_t>((i + 1) % n_islands)]->receive(outgoing[static_cast<std::size_t>(i)]);
+    if (n_islands > 1 && settings.migrants > 0 && !view.votes.target_hit) {
+      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_owned));
+      for (int j = 0; j < n_owned; ++j) outgoing[static_cast<std::size_t>(j)] = island(j).best_genomes(settings.migrants);
+      const std::vector<std::vector<Genome>> incoming = exchange.migrate(outgoing);
+      for (int j = 0; j < n_owned; ++j) island(j).receive(incoming[static_cast<std::size_t>(j)]);
     }
   }
   result.generations = generation;
 
+  // Migration may have changed the islands' bests since the last boundary: gather them once more.
+  mark_history();
+  view = meet(history_from);
   int best_island = 0;
   for (int i = 1; i < n_islands; ++i)
-    if (islands[static_cast<std::size_t>(i)]->best_cost() < islands[static_cast<std::size_t>(best_island)]->best_cost())
-      best_island = i;
-  return best_island;
+    if (view.best_costs[static_cast<std::size_t>(i)] < view.best_costs[static_cast<std::size_t>(best_island)]) best_island = i;
+  const bool own_best = std::binary_search(owned.begin(), owned.end(), best_island);
+  return exchange.share_cycle(best_island,
+                              own_best ? islands[static_cast<std::size_t>(best_island)]->best_cycle() : std::vector<int>{});
+}
+
+// Builds the islands this process owns (island i by make(i)), in parallel.
+std::vector<std::unique_ptr<Island>> make_islands(int n_islands, const std::vector<int>& owned,
+                                                  const std::function<std::unique_ptr<Island>(int)>& make) {
+  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(n_islands));
+  tbb::parallel_for(0, static_cast<int>(owned.size()), [&](int j) {
+    const int i = owned[static_cast<std::size_t>(j)];
+    islands[static_cast<std::size_t>(i)] = make(i);
+  });
+  return islands;
 }
 
 }  // namespace
@@ -199,130 +247,18 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   SymmetricTsp tsp;
   if (plain) tsp = plain_tsp(reduced);
 
-  const int n_islands = settings.islands;
   LocalIslandExchange in_process;
   IslandExchange& exchange = settings.exchange ? *settings.exchange : in_process;
-  const std::vector<int> owned = exchange.owned_islands(n_islands);
-  const int n_owned = static_cast<int>(owned.size());
-  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(n_islands));  // owned ones only
-  tbb::parallel_for(0, n_owned, [&](int j) {
-    const int i = owned[static_cast<std::size_t>(j)];
+  const std::vector<int> owned = exchange.owned_islands(settings.islands);
+  std::vector<std::unique_ptr<Island>> islands = make_islands(settings.islands, owned, [&](int i) -> std::unique_ptr<Island> {
     // Island 0 holds the seeds; the others start from random local optima.
     const std::vector<std::vector<int>> none;
     const auto& own = i == 0 ? seed_cycles : none;
-    if (plain)
-      islands[static_cast<std::size_t>(i)] =
-          std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, own);
-    else
-      islands[static_cast<std::size_t>(i)] =
-          std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own);
+    if (plain) return std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, own);
+    return std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own);
   });
-  const auto island = [&](int j) -> Island& { return *islands[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])]; };
-
   // Costs inside the islands are in reduced units; the reported ones in the original's.
-  const double offset = reduction.offset;
-  const double target = settings.target_cost;
-  const double target_tol = 1e-9 * std::max(1.0, std::abs(target));
-  std::atomic<bool> target_hit{false};
-  result.convergence.assign(static_cast<std::size_t>(n_islands), {});
-  // Meets the other processes' islands at an epoch boundary: hands over the owned islands'
-  // convergence entries from `from[j]` on, takes in everybody else's, and agrees on the votes.
-  const auto meet = [&](const std::vector<std::size_t>& from) {
-    EpochReport mine;
-    for (int j = 0; j < n_owned; ++j) {
-      const auto& h = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])];
-      mine.history.emplace_back(h.begin() + static_cast<std::ptrdiff_t>(from[static_cast<std::size_t>(j)]), h.end());
-      mine.best_costs.push_back(island(j).best_cost());
-    }
-    mine.votes = {target_hit.load(), elapsed() >= settings.time_limit,
-                  settings.stop != nullptr && settings.stop->load(std::memory_order_relaxed)};
-    EpochView view = exchange.gather(mine);
-    for (int i = 0; i < n_islands; ++i)
-      if (!std::binary_search(owned.begin(), owned.end(), i)) {
-        auto& h = result.convergence[static_cast<std::size_t>(i)];
-        h.insert(h.end(), view.history[static_cast<std::size_t>(i)].begin(), view.history[static_cast<std::size_t>(i)].end());
-      }
-    return view;
-  };
-  std::vector<std::size_t> history_from(static_cast<std::size_t>(n_owned), 0);
-  for (int j = 0; j < n_owned; ++j) {
-    const double c = island(j).best_cost() + offset;
-    result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].push_back(c);
-    if (c <= target + target_tol) target_hit = true;
-  }
-  EpochView view = meet(history_from);
-
-  double global_best = std::numeric_limits<double>::infinity();
-  int last_improvement = 0;
-  const double improve_tol = 1e-12 * std::max(1.0, std::abs(result.convergence[0][0]));
-  const auto account = [&](int from_generation) {
-    std::size_t longest = 0;
-    for (const auto& c : result.convergence) longest = std::max(longest, c.size());
-    for (std::size_t g = static_cast<std::size_t>(from_generation); g < longest; ++g) {
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& c : result.convergence) best = std::min(best, c[std::min(g, c.size() - 1)]);
-      if (best < global_best - improve_tol) {
-        global_best = best;
-        last_improvement = static_cast<int>(g);
-      }
-    }
-    return static_cast<int>(longest) - 1;
-  };
-  int generation = account(0);
-  while (true) {
-    if (view.votes.target_hit) {
-      result.stop_reason = "target";
-      break;
-    }
-    if (generation >= settings.generations) {
-      result.stop_reason = "generations";
-      break;
-    }
-    if (generation - last_improvement >= settings.stall_generations) {
-      result.stop_reason = "stall";
-      break;
-    }
-    if (view.votes.time_up) {
-      result.stop_reason = "time_limit";
-      break;
-    }
-    if (view.votes.stop) {
-      result.stop_reason = "interrupted";
-      break;
-    }
-    const int epoch = std::min(settings.migration_interval, settings.generations - generation);
-    for (int j = 0; j < n_owned; ++j)
-      history_from[static_cast<std::size_t>(j)] = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].size();
-    tbb::parallel_for(0, n_owned, [&](int j) {
-      auto& history = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])];
-      for (int g = 0; g < epoch && !target_hit.load(std::memory_order_relaxed); ++g) {
-        island(j).evolve();
-        history.push_back(island(j).best_cost() + offset);
-        if (history.back() <= target + target_tol) target_hit = true;
-      }
-    });
-    view = meet(history_from);
-    generation = account(generation + 1);
-    if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
-    if (n_islands > 1 && settings.migrants > 0 && !view.votes.target_hit) {
-      std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_owned));
-      for (int j = 0; j < n_owned; ++j) outgoing[static_cast<std::size_t>(j)] = island(j).best_genomes(settings.migrants);
-      const std::vector<std::vector<Genome>> incoming = exchange.migrate(outgoing);
-      for (int j = 0; j < n_owned; ++j) island(j).receive(incoming[static_cast<std::size_t>(j)]);
-    }
-  }
-  result.generations = generation;
-
-  // Migration may have changed the islands' bests since the last boundary: gather them once more.
-  for (int j = 0; j < n_owned; ++j)
-    history_from[static_cast<std::size_t>(j)] = result.convergence[static_cast<std::size_t>(owned[static_cast<std::size_t>(j)])].size();
-  view = meet(history_from);
-  int best_island = 0;
-  for (int i = 1; i < n_islands; ++i)
-    if (view.best_costs[static_cast<std::size_t>(i)] < view.best_costs[static_cast<std::size_t>(best_island)]) best_island = i;
-  const bool own_best = std::binary_search(owned.begin(), owned.end(), best_island);
-  const std::vector<int> best_cycle =
-      exchange.share_cycle(best_island, own_best ? islands[static_cast<std::size_t>(best_island)]->best_cycle() : std::vector<int>{});
+  const std::vector<int> best_cycle = evolve_islands(islands, owned, exchange, settings, reduction.offset, elapsed, result);
   result.best = exact_tour(problem, original_order(reduction, problem, best_cycle));
   // Never worse than a supplied seed: compare with each seed's exact decode.
   for (const Tour& s : seeds) {
@@ -348,16 +284,16 @@ GaResult solve_symmetric_tsp(const SymmetricTsp& tsp, const GaSettings& settings
     for (int c : s) ok = ok && c >= 0 && c < tsp.n && !seen[static_cast<std::size_t>(c)]++;
     if (!ok) throw std::invalid_argument("solve_symmetric_tsp: a seed is not a permutation of the cities");
   }
-  std::vector<std::unique_ptr<Island>> islands(static_cast<std::size_t>(settings.islands));
-  tbb::parallel_for(0, settings.islands, [&](int i) {
+  LocalIslandExchange in_process;
+  IslandExchange& exchange = settings.exchange ? *settings.exchange : in_process;
+  const std::vector<int> owned = exchange.owned_islands(settings.islands);
+  std::vector<std::unique_ptr<Island>> islands = make_islands(settings.islands, owned, [&](int i) -> std::unique_ptr<Island> {
     const std::vector<std::vector<int>> none;
-    islands[static_cast<std::size_t>(i)] =
-        std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, i == 0 ? seeds : none);
+    return std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, i == 0 ? seeds : none);
   });
   GaResult result;
-  const int best_island = run_island_model(islands, settings, tsp.offset, elapsed, result);
   Tour& best = result.best;
-  best.order = islands[static_cast<std::size_t>(best_island)]->best_cycle();
+  best.order = evolve_islands(islands, owned, exchange, settings, tsp.offset, elapsed, result);
   std::rotate(best.order.begin(), std::find(best.order.begin(), best.order.end(), 0), best.order.end());
   best.nodes = best.order;
   best.cost = tsp.tour_length(best.order) + tsp.offset;
