@@ -65,11 +65,12 @@ class SparseE2E : public ::testing::Test {
   // `transfer` as YAML flow map; a short GA stopped by generations/stall: deterministic.
   // `obstacle` false: no work plane, so that straight joint lines (optimize_path: false) are feasible.
   fs::path write_job(const std::string& name, int points, const std::string& matrix, int k,
-                     const std::string& transfer = "{grid: 30, starts: 2}", bool obstacle = true) {
+                     const std::string& transfer = "{grid: 30, starts: 2}", bool obstacle = true,
+                     const std::string& ik = "front_up", const std::string& tour = "closed") {
     std::ofstream(dir / (name + ".csv")) << grid_points(points);
     const fs::path job = dir / (name + ".yaml");
     std::ofstream(job) << "name: " << name << "\nrobot: {model: elbow3}\n"
-                       << "task: {points: " << name << ".csv, ik: front_up}\n"
+                       << "task: {points: " << name << ".csv, ik: " << ik << ", tour: " << tour << "}\n"
                        << (obstacle ? "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n" : "")
                        << "transfer: " << transfer << "\n"
                        << "sequence: {matrix: " << matrix << ", candidates: " << k
@@ -81,6 +82,47 @@ class SparseE2E : public ::testing::Test {
     json j;
     std::ifstream(dir / out / "summary.json") >> j;
     return j;
+  }
+  // results.h5 of run `out`: the sparse layout, read back; every leg of every tour is held,
+  // solved, feasible, has the summary's time and is in the cache under its content address.
+  void expect_legs_verified(const std::string& out, const fs::path& job, const std::string& cache, int configs, bool closed) {
+    const json js = summary(out);
+    const h5::File f = h5::File::open_read((dir / out / "results.h5").string());
+    EXPECT_EQ(f.string_attribute("schema"), "robotour.results/2");
+    const h5::Group m = f.open_group("matrix");
+    EXPECT_EQ(m.string_attribute("layout"), "sparse");
+    const auto from = m.read_int("from").data, to = m.read_int("to").data;
+    const auto time = m.read_double("time").data;
+    const auto status = m.read_string("status").data;
+    const auto row_start = m.read_uint64("row_start").data;
+    const auto q = f.open_group("configurations").read_double("q").data;
+    ASSERT_EQ(from.size(), js["matrix"]["pairs_held"].get<std::size_t>());
+    ASSERT_EQ(row_start.size(), static_cast<std::size_t>(configs) + 1);
+    EXPECT_EQ(row_start.back(), from.size());
+    for (std::size_t i = 0; i + 1 < from.size(); ++i) EXPECT_LT(std::make_pair(from[i], to[i]), std::make_pair(from[i + 1], to[i + 1]));
+    const JobPlan plan = load_job_plan(job.string(), {});
+    const CacheContext context = make_cache_context(plan.model.name, plan.model.fingerprint(), plan.obstacles, plan.transfer);
+    const TransferCache c = TransferCache::open_read_only(cache);
+    const auto qv = [&](int i) { return Vec3(q[3 * i], q[3 * i + 1], q[3 * i + 2]); };
+    for (const char* method : {"min_time", "min_distance", "min_angle"}) {
+      const json& t = js["methods"][method];
+      const std::vector<int> cfg = t["configs"];
+      const std::size_t legs = closed ? cfg.size() : cfg.size() - 1;
+      ASSERT_EQ(t["transfer_times"].size(), legs) << method;
+      for (std::size_t i = 0; i < legs; ++i) {
+        const int a = cfg[i], b = cfg[(i + 1) % cfg.size()];
+        std::size_t slot = from.size();
+        for (std::size_t j = row_start[a]; j < row_start[a + 1]; ++j)
+          if (to[j] == b) slot = j;
+        ASSERT_LT(slot, from.size()) << method << ": leg " << a << "→" << b << " not in the sparse matrix";
+        EXPECT_NE(status[slot], "missing");
+        EXPECT_NE(status[slot], "infeasible");
+        EXPECT_EQ(time[slot], t["transfer_times"][i].get<double>());
+        const auto hit = c.find(transfer_cache_key(context, qv(a), qv(b)));
+        ASSERT_TRUE(hit.has_value()) << method << ": leg " << a << "→" << b << " not cached";
+        EXPECT_EQ(hit->time, time[slot]);
+      }
+    }
   }
   fs::path dir;
 };
@@ -104,46 +146,39 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
   const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
   EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
 
-  // results.h5: the sparse layout, read back; every leg of every tour is held, solved, feasible,
-  // has the summary's time and is in the cache under its content address.
-  const h5::File f = h5::File::open_read((dir / "s" / "results.h5").string());
-  EXPECT_EQ(f.string_attribute("schema"), "robotour.results/2");
-  const h5::Group m = f.open_group("matrix");
-  EXPECT_EQ(m.string_attribute("layout"), "sparse");
-  const auto from = m.read_int("from").data, to = m.read_int("to").data;
-  const auto time = m.read_double("time").data;
-  const auto status = m.read_string("status").data;
-  const auto row_start = m.read_uint64("row_start").data;
-  const auto q = f.open_group("configurations").read_double("q").data;
-  ASSERT_EQ(from.size(), js["matrix"]["pairs_held"].get<std::size_t>());
-  ASSERT_EQ(row_start.size(), 15u);
-  EXPECT_EQ(row_start.back(), from.size());
-  for (std::size_t i = 0; i + 1 < from.size(); ++i) EXPECT_LT(std::make_pair(from[i], to[i]), std::make_pair(from[i + 1], to[i + 1]));
-  const JobPlan plan = load_job_plan(sparse_job.string(), {});
-  const CacheContext context = make_cache_context(plan.model.name, plan.model.fingerprint(), plan.obstacles, plan.transfer);
-  const TransferCache c = TransferCache::open_read_only(cache);
-  const auto qv = [&](int i) { return Vec3(q[3 * i], q[3 * i + 1], q[3 * i + 2]); };
-  for (const char* method : {"min_time", "min_distance", "min_angle"}) {
-    const json& t = js["methods"][method];
-    const std::vector<int> cfg = t["configs"];
-    for (std::size_t i = 0; i < cfg.size(); ++i) {
-      const int a = cfg[i], b = cfg[(i + 1) % cfg.size()];
-      std::size_t slot = from.size();
-      for (std::size_t j = row_start[a]; j < row_start[a + 1]; ++j)
-        if (to[j] == b) slot = j;
-      ASSERT_LT(slot, from.size()) << method << ": leg " << a << "→" << b << " not in the sparse matrix";
-      EXPECT_NE(status[slot], "missing");
-      EXPECT_NE(status[slot], "infeasible");
-      EXPECT_EQ(time[slot], t["transfer_times"][i].get<double>());
-      const auto hit = c.find(transfer_cache_key(context, qv(a), qv(b)));
-      ASSERT_TRUE(hit.has_value()) << method << ": leg " << a << "→" << b << " not cached";
-      EXPECT_EQ(hit->time, time[slot]);
-    }
-  }
+  expect_legs_verified("s", sparse_job, cache, 14, true);
   // The rendered report of the sparse run is faithful to summary.json.
   const CliRun check = shell("/usr/bin/python3 " + std::string(ROBOTOUR_SOURCE_DIR) + "/scripts/check_report.py " +
                              (dir / "s").string());
   EXPECT_EQ(check.exit_code, 0) << check.output;
+}
+
+// Several IK configurations per point (ik: all), closed and open: sequenced on the sparse graph
+// (no n² node matrix), every leg an exact, verified, cached transfer, min_time within 0.3 % of
+// the dense run's.
+TEST_F(SparseE2E, IkAllAndOpenToursUseOnlyVerifiedTransfersAndMatchDense) {
+  const std::string cache = (dir / "cache.h5").string();
+  for (const char* tour : {"closed", "open"}) {
+    SCOPED_TRACE(tour);
+    const std::string t = tour;
+    const fs::path sparse_job = write_job("sparse_all_" + t, 10, "sparse", 4, "{grid: 30, starts: 2}", true, "all", t);
+    const fs::path dense_job = write_job("dense_all_" + t, 10, "dense", 4, "{grid: 30, starts: 2}", true, "all", t);
+    const CliRun s = run_cli_args("run " + sparse_job.string() + " --out " + (dir / ("s" + t)).string() + " --cache " +
+                                  cache + " --progress never --threads 2");
+    ASSERT_EQ(s.exit_code, 0) << s.output;
+    EXPECT_NE(s.output.find("sequenced on the sparse graph"), std::string::npos) << s.output;
+    EXPECT_NE(s.output.find("sequencing (sparse, "), std::string::npos) << s.output;
+    const CliRun d = run_cli_args("run " + dense_job.string() + " --out " + (dir / ("d" + t)).string() + " --cache " +
+                                  cache + " --progress never --threads 2");
+    ASSERT_EQ(d.exit_code, 0) << d.output;
+    const json js = summary("s" + t), jd = summary("d" + t);
+    const int configs = js["configs"].get<int>();
+    ASSERT_GT(configs, 10) << "ik: all should give several configurations per point";
+    EXPECT_LT(js["matrix"]["pairs_held"].get<int>(), jd["pairs"]["total"].get<int>());
+    const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
+    EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+    expect_legs_verified("s" + t, sparse_job, cache, configs, t == "closed");
+  }
 }
 
 TEST_F(SparseE2E, SameResultForOneAndTwoThreads) {
