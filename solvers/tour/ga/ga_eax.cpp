@@ -222,14 +222,21 @@ double EaxCrossover::merge_subtours(int c) {
       if (k != largest && comp_size_[u(k)] > 0 && (smallest < 0 || comp_size_[u(k)] < comp_size_[u(smallest)])) smallest = k;
     double best = kInf;
     int bx = -1, bx2 = -1, by = -1, by2 = -1;
-    // Each distance once: the planar form computes every d() from the coordinates.
+    // Each distance once: the planar form computes every d() from the coordinates, so x's two
+    // link lengths are computed once per x (dx), not once per candidate y (a 10k-city profile
+    // had this lambda at 25 % of the run).
+    double dx[2] = {0.0, 0.0};
+    const auto links_of = [&](int x) {
+      dx[0] = d(x, link_[2 * u(x)]);
+      dx[1] = d(x, link_[2 * u(x) + 1]);
+    };
     const auto consider = [&](int x, int y) {
       const double dxy = d(x, y);
       const int y0 = link_[2 * u(y)], y1 = link_[2 * u(y) + 1];
       const double dy0 = d(y, y0), dy1 = d(y, y1);
       for (int i = 0; i < 2; ++i) {
         const int x2 = link_[2 * u(x) + u(i)];
-        const double base = dxy - d(x, x2);
+        const double base = dxy - dx[i];
         const double delta0 = base + d(x2, y0) - dy0;
         if (delta0 < best) best = delta0, bx = x, bx2 = x2, by = y, by2 = y0;
         const double delta1 = base + d(x2, y1) - dy1;
@@ -238,6 +245,7 @@ double EaxCrossover::merge_subtours(int c) {
     };
     for (int x = comp_head_[u(smallest)]; x >= 0; x = member_next_[u(x)]) {
       const int* nb = tsp_.neighbours_of(x);
+      links_of(x);
       for (int t = 0; t < tsp_.k; ++t)
         if (comp_of(nb[t]) != smallest) consider(x, nb[t]);
     }
@@ -246,6 +254,7 @@ double EaxCrossover::merge_subtours(int c) {
     if (bx < 0)
       for (int x = comp_head_[u(smallest)]; x >= 0; x = member_next_[u(x)]) {
         const int* nb = tsp_.neighbours_of(x);
+        links_of(x);
         for (int t = 0; t < tsp_.k; ++t) {
           const int* nb2 = tsp_.neighbours_of(nb[t]);
           for (int t2 = 0; t2 < tsp_.k; ++t2)
@@ -253,9 +262,11 @@ double EaxCrossover::merge_subtours(int c) {
         }
       }
     if (bx < 0)
-      for (int x = comp_head_[u(smallest)]; x >= 0; x = member_next_[u(x)])
+      for (int x = comp_head_[u(smallest)]; x >= 0; x = member_next_[u(x)]) {
+        links_of(x);
         for (int y = 0; y < n_; ++y)
           if (comp_of(y) != smallest) consider(x, y);
+      }
     const auto relink = [&](int x, int from, int to) {
       int* l = &link_[2 * u(x)];
       if (l[0] == from) l[0] = to;
