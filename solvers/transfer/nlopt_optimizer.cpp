@@ -129,6 +129,12 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   // The fastest visited point that passes the certified check (stable: ties keep visiting order).
   std::stable_sort(p.visited.begin(), p.visited.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Screening: a start whose fastest point (certified or not) is above the cutoff cannot win;
+  // it is abandoned without paying for the certified check.
+  if (!p.visited.empty() && p.visited.front().first > limits.cutoff) {
+    out.abandoned = true;
+    return out;
+  }
   for (const auto& [t, u] : p.visited)
     if (f.certified(u)) {
       out.found = true;

@@ -23,7 +23,9 @@ struct OptimizerLimits {
 };
 
 struct OptimizerRun {
-  bool found = false;       // a point with a finite objective was reached
+  // A point with a finite objective was reached and passed SlopeEvaluator::certified (the
+  // verification's own geometry check, which the verification therefore does not repeat).
+  bool found = false;
   Slopes slopes{};          // the best such point
   double value = std::numeric_limits<double>::infinity();  // its objective (coarse greedy T)
   bool converged = false;   // the optimiser's own stopping test held

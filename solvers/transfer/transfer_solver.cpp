@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,6 +21,22 @@ constexpr double kDegenerateMove = 1e-12;  // rad: qa == qb below this
 // in a clearly worse basin and abandoned. The verification stretch α of the best path is below
 // 1 + 1e-2 on every benchmark pair, so an abandoned start could not have won.
 constexpr double kScreeningMargin = 0.02;
+// The starts optimise T* on a grid this many times coarser than transfer.grid (TOPP-RA and the
+// gradient cost O(N)), but not below kMinimumOptimiserGrid stages. Basins and their ranking
+// carry over from N/2 to N; the optima themselves move by up to ~1 %, which the polish on the
+// full grid takes back (bench/RESULTS.md, "Transfer solver v4").
+constexpr int kOptimiserGridDivisor = 2;
+constexpr int kMinimumOptimiserGrid = 10;
+// The starts stop at this multiple of transfer.tolerance (1e-3 by default): they only have to
+// show their basin; the polish reaches the full tolerance from the promising ones. 1e-3 took a
+// third of the evaluations of 1e-5 at the same gaps after the polish.
+constexpr double kStartToleranceFactor = 1000.0;
+// A start is polished when its verified time is at most this much (relative) above the best
+// verified time of the starts before it: the coarse optima of different basins differ by a few
+// 0.1 %, and a near-tie on the coarse grid can win on the full one (0 left p95 gaps of 0.4 %).
+constexpr double kPolishMargin = 0.003;
+
+int optimiser_grid(int grid) { return std::min(grid, std::max(kMinimumOptimiserGrid, grid / kOptimiserGridDivisor)); }
 }  // namespace
 
 std::unique_ptr<PathShapeOptimizer> make_path_optimizer(PathOptimizer kind) {
@@ -54,6 +71,7 @@ TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacl
       settings_(checked(settings)),
       verifier_(model_, geometry_, settings_.grid, settings_.check_factor),
       evaluator_(model_, geometry_, settings_.grid, settings_.grid * settings_.check_factor),
+      coarse_evaluator_(model_, geometry_, optimiser_grid(settings_.grid), settings_.grid * settings_.check_factor),
       starts_(model_, geometry_),
       optimizer_(settings_.optimize_path ? make_path_optimizer(settings_.optimizer) : nullptr) {}
 
@@ -67,10 +85,11 @@ TransferResult TransferSolver::solve(const Vec3& qa, const Vec3& qb) {
 
 TransferResult TransferSolver::solve_canonical(const Vec3& qa, const Vec3& qb) {
   evaluator_.set_pair(qa, qb);
+  coarse_evaluator_.set_pair(qa, qb);
   verifications_ = 0;
   TransferResult out;
   if (!degenerate(qa, qb, out) && !endpoints_infeasible(qa, qb, out)) optimise(qa, qb, out);
-  out.evaluations = evaluator_.evaluations() + verifications_;
+  out.evaluations = evaluator_.evaluations() + coarse_evaluator_.evaluations() + verifications_;
   return out;
 }
 
@@ -127,25 +146,32 @@ void TransferSolver::optimise(const Vec3& qa, const Vec3& qb, TransferResult& ou
   OptimizerLimits limits;
   limits.half_width = StartSlopes::box_half_widths(qa, qb);
   limits.max_iterations = settings_.max_iterations;
-  limits.tolerance = settings_.tolerance;
+  limits.tolerance = settings_.tolerance * kStartToleranceFactor;
+  OptimizerLimits polish = limits;
+  polish.tolerance = settings_.tolerance;
   double best_value = kInf;  // best optimised (coarse) value so far, for screening
   bool converged_any = false;
   std::string failure;
-  for (int i = 0; i < settings_.starts; ++i) {
-    const Slopes u0 = starts_.start(i, qa, qb, best_u, limits.half_width);
-    limits.cutoff = best_value * (1.0 + kScreeningMargin);
-    const OptimizerRun run = optimizer_->run(evaluator_, u0, limits);
+  auto note = [&](const OptimizerRun& run) {
     out.iterations += run.iterations;
     converged_any = converged_any || run.converged;
     if (!run.converged && !run.abandoned) failure = run.failure;
+  };
+  // Start i's fate depends only on the starts before it (screening, polish), so a smaller
+  // `starts` is a prefix of a larger one and more starts are never slower.
+  for (int i = 0; i < settings_.starts; ++i) {
+    const Slopes u0 = starts_.start(i, qa, qb, best_u, limits.half_width);
+    limits.cutoff = best_value * (1.0 + kScreeningMargin);
+    const OptimizerRun run = optimizer_->run(coarse_evaluator_, u0, limits);
+    note(run);
     if (!run.found || run.abandoned) continue;
     best_value = std::min(best_value, run.value);
-    ++verifications_;
-    VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes));
-    if (v.feasible && (!best.feasible || v.time < best.time)) {
-      best = std::move(v);
-      best_u = run.slopes;
-    }
+    const double to_beat = best.feasible ? best.time * (1.0 + kPolishMargin) : kInf;
+    const double verified = compete(qa, qb, run, best, best_u);
+    if (!(verified < to_beat)) continue;
+    const OptimizerRun fine = optimizer_->run(evaluator_, run.slopes, polish);
+    note(fine);
+    if (fine.found) compete(qa, qb, fine, best, best_u);
   }
   if (!best.feasible) {
     out.status = TransferStatus::infeasible;
@@ -157,6 +183,19 @@ void TransferSolver::optimise(const Vec3& qa, const Vec3& qb, TransferResult& ou
     out.message = "path optimiser did not converge (" + failure + "); best verified path kept";
   }
   fill(qa, qb, best_u, best, out);
+}
+
+double TransferSolver::compete(const Vec3& qa, const Vec3& qb, const OptimizerRun& run, VerifiedProfile& best,
+                               Slopes& best_u) {
+  ++verifications_;
+  VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified);
+  if (!v.feasible) return kInf;
+  const double t = v.time;
+  if (!best.feasible || t < best.time) {
+    best = std::move(v);
+    best_u = run.slopes;
+  }
+  return t;
 }
 
 TransferResult TransferSolver::evaluate_path(const Vec3& qa, const Vec3& qb, const Slopes& slopes) {

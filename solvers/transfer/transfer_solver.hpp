@@ -1,7 +1,9 @@
 #pragma once
 // The minimum-time transfer between two configurations at rest (docs/transfer.md): the straight
 // joint line first, then the path optimiser (settings.optimizer) over the Hermite end slopes from
-// each deterministic start (start_slopes.hpp); every optimised candidate is verified
+// each deterministic start (start_slopes.hpp), on a grid half as fine as the verification's and
+// to a looser tolerance; a start that comes close to the best verified time so far is polished
+// on the verification's grid to the full tolerance. Every optimised candidate is verified
 // (verification.hpp) and the best verified one is reported, never a NaN.
 //
 // Properties that hold by construction and are tested:
@@ -49,12 +51,16 @@ class TransferSolver {
   bool endpoints_infeasible(const Vec3& qa, const Vec3& qb, TransferResult& out) const;
   void optimise(const Vec3& qa, const Vec3& qb, TransferResult& out);
   void fill(const Vec3& qa, const Vec3& qb, const Slopes& u, const VerifiedProfile& v, TransferResult& out) const;
+  // Verifies an optimiser's candidate, keeps it when it beats `best`, returns its verified time
+  // (+inf when it has none).
+  double compete(const Vec3& qa, const Vec3& qb, const OptimizerRun& run, VerifiedProfile& best, Slopes& best_u);
 
   RobotModel model_;
   PathGeometry geometry_;
   TransferSettings settings_;
   Verifier verifier_;
-  SlopeEvaluator evaluator_;
+  SlopeEvaluator evaluator_;          // the objective on the verification's grid (the polish)
+  SlopeEvaluator coarse_evaluator_;   // the objective on the optimiser grid (the starts)
   StartSlopes starts_;
   std::unique_ptr<PathShapeOptimizer> optimizer_;
   int verifications_ = 0;

@@ -96,9 +96,11 @@ Verifier::Verifier(const RobotModel& model, const PathGeometry& geometry, int gr
   if (check_factor < 1) throw std::invalid_argument("check_factor must be >= 1");
 }
 
-VerifiedProfile Verifier::verify(const HermitePath& path) {
-  if (!symmetric_ || is_canonical_direction(path.start(), path.end())) return verify_in_direction(path);
-  VerifiedProfile v = verify_in_direction(HermitePath(path.end(), path.start(), HermitePath::reversed_slopes(path.slopes())));
+VerifiedProfile Verifier::verify(const HermitePath& path, Geometry geometry) {
+  if (!symmetric_ || is_canonical_direction(path.start(), path.end())) return verify_in_direction(path, geometry);
+  // The reversed path passes through the same tool positions, so a certificate carries over.
+  VerifiedProfile v =
+      verify_in_direction(HermitePath(path.end(), path.start(), HermitePath::reversed_slopes(path.slopes())), geometry);
   // The same trajectory run backwards: node k of the reversed path is node N − k of this one.
   std::reverse(v.x.begin(), v.x.end());
   std::reverse(v.a.begin(), v.a.end());
@@ -106,10 +108,11 @@ VerifiedProfile Verifier::verify(const HermitePath& path) {
   return v;
 }
 
-VerifiedProfile Verifier::verify_in_direction(const HermitePath& path) {
+VerifiedProfile Verifier::verify_in_direction(const HermitePath& path, Geometry geometry) {
   VerifiedProfile v;
   const int nf = fine_intervals();
-  if (geometry_.certified_violation(path, nf, &v.message) > PathGeometry::kTolerance) return v;
+  if (geometry == Geometry::unchecked && geometry_.certified_violation(path, nf, &v.message) > PathGeometry::kTolerance)
+    return v;
   v.message.clear();
   coarse_.compute(model_, path, grid_);
   const ToppraResult r = toppra_.solve(model_, coarse_);

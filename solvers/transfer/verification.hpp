@@ -61,15 +61,20 @@ class Verifier {
  public:
   Verifier(const RobotModel& model, const PathGeometry& geometry, int grid, int check_factor);
 
+  // What the caller already knows about the path's geometry.
+  enum class Geometry {
+    unchecked,  // run the certified check (PathGeometry::certified_violation on the fine grid)
+    certified,  // the caller ran that same check on the same fine grid and it passed
+  };
   // Verifies `path` as described above. Reuses its workspaces; not thread-safe.
-  VerifiedProfile verify(const HermitePath& path);
+  VerifiedProfile verify(const HermitePath& path, Geometry geometry = Geometry::unchecked);
 
   int grid() const { return grid_; }
   int fine_intervals() const { return grid_ * check_factor_; }
   bool symmetric() const { return symmetric_; }
 
  private:
-  VerifiedProfile verify_in_direction(const HermitePath& path);
+  VerifiedProfile verify_in_direction(const HermitePath& path, Geometry geometry);
 
   const RobotModel& model_;
   const PathGeometry& geometry_;
