@@ -14,10 +14,12 @@ using Source = Toppra::BoundSource;
 using Kind = Toppra::BoundSource::Kind;
 constexpr int kRows = Toppra::kRowsPerStage;
 constexpr int kSlopes = 6;
-// Central-difference step of the path dynamics along a basis direction (radians per unit slope;
-// the basis functions are at most 4/27 in q): RNEA is analytic, so the truncation error (~ε²)
-// and the rounding (~1e-16/ε) are both ~1e-10 relative.
-constexpr double kDynamicsStep = 1e-5;
+// Forward-difference step of the path dynamics along a basis direction (radians per unit slope;
+// the basis functions are at most 4/27 in q). RNEA is analytic, and m, c are linear in q'' and at
+// most quadratic in q', so the truncation error (~ε·curvature) and the rounding (~1e-16/ε) are
+// both ~1e-9 relative. Forward differences take 7 kernel points per node instead of the 12 of
+// central ones (which were ~1e-10): the gradient costs 1.6× less (bench/RESULTS.md, v4).
+constexpr double kDynamicsStep = 1e-7;
 enum SoaRow { kQ, kDq, kDdq, kM, kC, kG, kSoaRows };
 struct Basis {
   double h, dh, ddh;
@@ -40,15 +42,15 @@ Line line_of(const TorqueRow<Tangent>* rows, int index, const Tangent& bound) {
 }
 }  // namespace
 
-// Values from `grid` (what Toppra solved on) and slope derivatives by central differences of the
+// Values from `grid` (what Toppra solved on) and slope derivatives by forward differences of the
 // fused kernel along each basis direction: lane i moves joint j = i mod 3 by ε·h(s) in q, ε·h'(s)
 // in q' and ε·h''(s) in q'', h = h10 for ra (i < 3) and h11 for rb. The kernel runs on a copy of
 // the model without Coulomb friction: its sign(q') term is constant along u (zero derivative) but
-// would jump between the ± samples where q'_j crosses 0.
+// would jump between the samples where q'_j crosses 0.
 void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const HermitePath& path, const PathGrid& grid) {
   const int n = grid.intervals();
   constexpr int kBatch = FusedPathDynamics::kBatch;
-  constexpr int kPerNode = 2 * kSlopes;  // ± along each lane
+  constexpr int kPerNode = 1 + kSlopes;  // the node itself (on the smooth model), then + along each lane
   const int count = ((n + 1) * kPerNode + kBatch - 1) / kBatch * kBatch;
   if (count > stride_) {
     stride_ = count;
@@ -62,18 +64,17 @@ void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const He
     path.evaluate(s, q, dq, ddq);
     const Basis b[2] = {{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
                         {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
-    for (int i = 0; i < kSlopes; ++i)
-      for (int side = 0; side < 2; ++side) {
-        const int point = k * kPerNode + 2 * i + side;
-        const double e = side ? kDynamicsStep : -kDynamicsStep;
-        const Basis& h = b[i / kDof];
-        for (int j = 0; j < kDof; ++j) {
-          const bool moved = j == i % kDof;
-          row(j, kQ)[point] = q[j] + (moved ? e * h.h : 0.0);
-          row(j, kDq)[point] = dq[j] + (moved ? e * h.dh : 0.0);
-          row(j, kDdq)[point] = ddq[j] + (moved ? e * h.ddh : 0.0);
-        }
+    for (int lane = -1; lane < kSlopes; ++lane) {  // −1: the node itself
+      const int point = k * kPerNode + 1 + lane;
+      const double e = kDynamicsStep;
+      const Basis& h = b[lane < 0 ? 0 : lane / kDof];
+      for (int j = 0; j < kDof; ++j) {
+        const bool moved = lane >= 0 && j == lane % kDof;
+        row(j, kQ)[point] = q[j] + (moved ? e * h.h : 0.0);
+        row(j, kDq)[point] = dq[j] + (moved ? e * h.dh : 0.0);
+        row(j, kDdq)[point] = ddq[j] + (moved ? e * h.ddh : 0.0);
       }
+    }
     for (int j = 0; j < kDof; ++j) {  // q' with its exact derivative, for the velocity bound
       Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
       d[j] = b[0].dh;
@@ -98,13 +99,13 @@ void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const He
   RobotModel smooth = model;
   smooth.coulomb = Vec3::Zero();
   FusedPathDynamics(smooth).evaluate(in, count, out);
-  const double inv = 0.5 / kDynamicsStep;
+  const double inv = 1.0 / kDynamicsStep;
   for (int k = 0; k <= n; ++k) {
     NodeTerms& t = nodes_[k];
     for (int j = 0; j < kDof; ++j) {
       Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
       for (int i = 0; i < kSlopes; ++i) {
-        const int minus = k * kPerNode + 2 * i, plus = minus + 1;
+        const int minus = k * kPerNode, plus = minus + 1 + i;  // "minus": the unperturbed node
         dm[i] = (out.m[j][plus] - out.m[j][minus]) * inv;
         dc[i] = (out.c[j][plus] - out.c[j][minus]) * inv;
         dg[i] = (out.g[j][plus] - out.g[j][minus]) * inv;

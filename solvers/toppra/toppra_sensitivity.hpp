@@ -7,10 +7,11 @@
 // (Toppra::hi_sources and friends); this pass re-evaluates exactly those branches on AutoDiff
 // scalars (Eigen), seeded with the slope derivatives of the path dynamics m, c, g and q' at every
 // node. Those inputs are smooth (analytic) functions of u: q(s) is linear in u through the
-// Hermite basis, and the dynamics are RNEA. Their derivatives are central differences along the
-// six basis directions, evaluated in one call of the fused path-dynamics kernel (~1e-10
-// relative; the templated RNEA on AutoDiff scalars, tried first, made the gradient 29× the
-// value); q' is exact. The kinks of T* all live in the TOPP-RA passes, and those are
+// Hermite basis, and the dynamics are RNEA. Their derivatives are forward differences along the
+// six basis directions, evaluated in one call of the fused path-dynamics kernel (~1e-9
+// relative; central differences were 1.4× slower for no measurable gain in the optimiser, and
+// the templated RNEA on AutoDiff scalars, tried first, made the gradient 29× the value); q' is
+// exact. The kinks of T* all live in the TOPP-RA passes, and those are
 // differentiated exactly. The value kernels are not touched: the cost is paid only where a
 // gradient is asked for.
 //
