@@ -30,6 +30,16 @@ const std::string kTsplibDir = ROBOTOUR_TSPLIB_DIR;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 
+// The default search settings without the wall-clock limit: how many generations fit in the
+// default 60 s depends on the build (a sanitizer build on a loaded machine hit it before the
+// search stalled), the tour the generations reach does not. ctest's per-test timeout still ends a
+// search that never stops.
+GaSettings defaults_without_time_limit() {
+  GaSettings s;
+  s.time_limit = kInf;
+  return s;
+}
+
 // Small budgets that still exercise every part of the GA (exact shortcut off).
 GaSettings small_settings(std::uint64_t seed) {
   GaSettings s;
@@ -93,7 +103,7 @@ TEST(Ga, FindsProvenOptimaWithDefaultSettings) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
   for (const std::string name : {"eil51.tsp", "berlin52.tsp", "st70.tsp", "br17.atsp", "ftv33.atsp"}) {
     const TourProblem p = read_tsplib(kTsplibDir + "/" + name);
-    const GaResult r = solve_tour(p, GaSettings{});
+    const GaResult r = solve_tour(p, defaults_without_time_limit());
     expect_valid_tour(p, r.best);
     EXPECT_EQ(r.best.cost, optimum_of(name.substr(0, name.find('.')))) << name;
     EXPECT_TRUE(r.stop_reason == "stall" || r.stop_reason == "generations") << r.stop_reason;
@@ -197,7 +207,7 @@ TEST(Ga, OpenToursAndFixedStartsOnTsplib) {
   TourProblem p = read_tsplib(kTsplibDir + "/ftv33.atsp");
   p.closed = false;
   p.start_cluster = 5;
-  GaResult r = solve_tour(p, GaSettings{});
+  GaResult r = solve_tour(p, defaults_without_time_limit());
   expect_valid_tour(p, r.best);
   EXPECT_EQ(r.best.order.front(), 5);
   // An open path is never longer than the optimal cycle.
@@ -205,11 +215,11 @@ TEST(Ga, OpenToursAndFixedStartsOnTsplib) {
 
   TourProblem q = read_tsplib(kTsplibDir + "/berlin52.tsp");
   q.start_cluster = 17;
-  r = solve_tour(q, GaSettings{});
+  r = solve_tour(q, defaults_without_time_limit());
   EXPECT_EQ(r.best.order.front(), 17);
   EXPECT_EQ(r.best.cost, 7542.0);
   q.closed = false;
-  r = solve_tour(q, GaSettings{});
+  r = solve_tour(q, defaults_without_time_limit());
   expect_valid_tour(q, r.best);
   EXPECT_LT(r.best.cost, 7542.0);
 }
