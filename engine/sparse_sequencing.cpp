@@ -156,14 +156,16 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
 
   // The minimum-time tour, seeded with both baselines; then on-demand rounds (see kOnDemandRounds).
   std::vector<std::vector<int>> seeds{distance_order, angle_order};
-  out.ga = solve_symmetric_tsp(time_form(matrix), with_progress(ga, "min_time GA"), seeds);
-  for (int round = 0; round < kOnDemandRounds; ++round) {
+  // The pairs the last rerun's tour needs are solved too (a 10,000-point run whose third rerun
+  // found two new ones ended with exit 3 before), so the reported tour is timed on exact ones.
+  for (int round = 0;; ++round) {
+    out.ga = solve_symmetric_tsp(time_form(matrix), with_progress(ga, "min_time GA"), seeds);
     const std::vector<ConfigPair> need = missing_tour_pairs(matrix, out.ga.best.order, true);
     if (need.empty() || !solve_on_demand) break;
     spdlog::info("sequencing: the tour needs {} transfers outside the candidate set; solving them", need.size());
     solve_on_demand(matrix, need);
+    if (round >= kOnDemandRounds) break;
     seeds.push_back(out.ga.best.order);
-    out.ga = solve_symmetric_tsp(time_form(matrix), with_progress(ga, "min_time GA"), seeds);
   }
   Tour& best = out.ga.best;
   best.order = canonical(best.order, tour);
@@ -369,7 +371,7 @@ SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, con
     if (need.empty() || !solve_on_demand) break;
     spdlog::info("sequencing: the tour needs {} transfers outside the candidate set; solving them", need.size());
     solve_on_demand(matrix, need);
-    if (round + 1 >= kOnDemandRounds) break;
+    if (round >= kOnDemandRounds) break;
     seeds.push_back(out.ga.best);
   }
   out.min_time = evaluate_tour("min_time", out.ga.best.order, out.ga.best.nodes, matrix, tour.closed);

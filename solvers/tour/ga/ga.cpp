@@ -250,12 +250,13 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
   LocalIslandExchange in_process;
   IslandExchange& exchange = settings.exchange ? *settings.exchange : in_process;
   const std::vector<int> owned = exchange.owned_islands(settings.islands);
+  const std::function<bool()> time_up = [&elapsed, limit = settings.time_limit] { return elapsed() >= limit; };
   std::vector<std::unique_ptr<Island>> islands = make_islands(settings.islands, owned, [&](int i) -> std::unique_ptr<Island> {
     // Island 0 holds the seeds; the others start from random local optima.
     const std::vector<std::vector<int>> none;
     const auto& own = i == 0 ? seed_cycles : none;
-    if (plain) return std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, own);
-    return std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own);
+    if (plain) return std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, own, time_up);
+    return std::make_unique<ClusterIsland>(reduced, settings.population, settings.children, settings.seed, i, own, time_up);
   });
   // Costs inside the islands are in reduced units; the reported ones in the original's.
   const std::vector<int> best_cycle = evolve_islands(islands, owned, exchange, settings, reduction.offset, elapsed, result);
@@ -287,9 +288,11 @@ GaResult solve_symmetric_tsp(const SymmetricTsp& tsp, const GaSettings& settings
   LocalIslandExchange in_process;
   IslandExchange& exchange = settings.exchange ? *settings.exchange : in_process;
   const std::vector<int> owned = exchange.owned_islands(settings.islands);
+  const std::function<bool()> time_up = [&elapsed, limit = settings.time_limit] { return elapsed() >= limit; };
   std::vector<std::unique_ptr<Island>> islands = make_islands(settings.islands, owned, [&](int i) -> std::unique_ptr<Island> {
     const std::vector<std::vector<int>> none;
-    return std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, i == 0 ? seeds : none);
+    return std::make_unique<EaxIsland>(tsp, settings.population, settings.children, settings.seed, i, i == 0 ? seeds : none,
+                                       time_up);
   });
   GaResult result;
   Tour& best = result.best;

@@ -6,7 +6,8 @@
 //    seeded from (seed, island), so a run stopped by generations or stall is bit-identical for any
 //    thread count, and for any spread of the islands over processes (GaSettings::exchange). The
 //    time limit and the target are checked between generations (and the time limit at epoch
-//    boundaries), so runs they stop depend on timing.
+//    boundaries and between the fresh genomes of a (re)filled population, which at 10⁴
+//    clusters alone can outlast the limit), so runs they stop depend on timing.
 //  - Plain TSP (one node per cluster): edge assembly crossover (EAX) on the symmetric working
 //    problem (asymmetric matrices through the 2n-node embedding), population made of 2-opt +
 //    Or-opt local optima; a converged island keeps its best and restarts from fresh local optima.

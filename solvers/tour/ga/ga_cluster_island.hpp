@@ -11,6 +11,7 @@
 // clusters; only the costs are re-priced per node choice. A sparse problem (no n² matrix) has no
 // cluster-level matrix either: its costs are read through the current node choice when asked.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -27,8 +28,11 @@ namespace robotour {
 
 class ClusterIsland : public PopulationIsland {
  public:
+  // `time_up` (optional) is asked between fresh genomes: once it says yes, filling or refilling
+  // the population stops (keeping at least 2), so the GA's time limit holds at 10⁴ clusters,
+  // where one fresh local optimum costs about a second.
   ClusterIsland(const TourProblem& reduced, int population, int children, std::uint64_t seed, int island,
-                const std::vector<std::vector<int>>& seed_cycles);
+                const std::vector<std::vector<int>>& seed_cycles, std::function<bool()> time_up = {});
   ClusterIsland(const ClusterIsland&) = delete;  // the sparse working problem prices through `this`
   ClusterIsland& operator=(const ClusterIsland&) = delete;
   void evolve() override;
@@ -45,6 +49,7 @@ class ClusterIsland : public PopulationIsland {
   std::vector<int> offspring(const Genome& a, const Genome& b);
   void restart_keeping_best();
   std::vector<int> fresh_cycle();
+  bool out_of_time() const;  // time_up_ says so and the population has its minimum
 
   const TourProblem& problem_;
   int n_clusters_;
@@ -61,6 +66,7 @@ class ClusterIsland : public PopulationIsland {
   std::vector<int> cluster_neighbours_;  // cluster → its k_clusters_ nearest clusters
   int k_clusters_ = 0;
   std::unique_ptr<PlanarStart> planar_start_;  // sparse problems only
+  std::function<bool()> time_up_;
   int idle_generations_ = 0;
 };
 

@@ -2,6 +2,7 @@
 #include "solvers/tour/ga/ga_eax_island.hpp"
 
 #include <numeric>
+#include <utility>
 
 
 namespace robotour {
@@ -9,22 +10,26 @@ namespace robotour {
 namespace {
 // Generations without any improvement after which the population counts as converged.
 constexpr int kIdleBeforeRestart = 8;
+// Genomes an island keeps however short of time it is: evolve() pairs them.
+constexpr std::size_t kMinPopulation = 2;
 }  // namespace
 
 EaxIsland::EaxIsland(const SymmetricTsp& tsp, int population, int children, std::uint64_t seed, int island,
-                     const std::vector<std::vector<int>>& seed_cities)
+                     const std::vector<std::vector<int>>& seed_cities, std::function<bool()> time_up)
     : PopulationIsland(tsp.epsilon),
       tsp_(tsp),
       children_(children),
       rng_(seed, static_cast<std::uint64_t>(island)),
       local_search_(tsp),
-      eax_(tsp) {
+      eax_(tsp),
+      time_up_(std::move(time_up)) {
   if (tsp.planar() || tsp.sparse()) planar_start_ = std::make_unique<PlanarStart>(tsp);
   for (const auto& cities : seed_cities) {
     if (static_cast<int>(population_.size()) >= population) break;
     population_.push_back(local_optimum(to_symmetric_tour(tsp_, cities)));
   }
-  while (static_cast<int>(population_.size()) < population) population_.push_back(fresh_local_optimum());
+  const auto out_of_time = [&] { return population_.size() >= kMinPopulation && time_up_ && time_up_(); };
+  while (static_cast<int>(population_.size()) < population && !out_of_time()) population_.push_back(fresh_local_optimum());
   order_.resize(population_.size());
 }
 
@@ -71,7 +76,7 @@ void EaxIsland::evolve() {
 // around the best, which EAX quickly pulls back into the same basin.
 void EaxIsland::restart_keeping_best() {
   const int best = best_index();
-  for (int i = 0; i < static_cast<int>(population_.size()); ++i)
+  for (int i = 0; i < static_cast<int>(population_.size()) && !(time_up_ && time_up_()); ++i)
     if (i != best) population_[static_cast<std::size_t>(i)] = fresh_local_optimum();
 }
 

@@ -6,6 +6,7 @@
 // the rest from fresh random local optima. On the planar form (large instances) the fresh tours
 // are nearest-neighbour tours from random cities instead of random permutations.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -21,8 +22,9 @@ namespace robotour {
 class EaxIsland : public PopulationIsland {
  public:
   // `seed_cities`: city tours placed in the population first (after local search).
+  // `time_up`: as for ClusterIsland (filling and refilling stop once it says yes, keeping ≥ 2).
   EaxIsland(const SymmetricTsp& tsp, int population, int children, std::uint64_t seed, int island,
-            const std::vector<std::vector<int>>& seed_cities);
+            const std::vector<std::vector<int>>& seed_cities, std::function<bool()> time_up = {});
   void evolve() override;
   std::vector<int> best_cycle() const override;
 
@@ -39,6 +41,7 @@ class EaxIsland : public PopulationIsland {
   std::unique_ptr<PlanarStart> planar_start_;  // planar and sparse forms only
   std::vector<int> order_, child_;
   int idle_generations_ = 0;
+  std::function<bool()> time_up_;
 };
 
 }  // namespace robotour
