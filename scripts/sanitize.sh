@@ -25,9 +25,11 @@ build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
   local dir="$root/build-$name" start=$SECONDS
   local reports="$dir/sanitizer-reports" extra=()
   echo "== $name: -fsanitize=$sanitizers into $dir"
-  if [ "$sanitizers" = thread ]; then
+  if [ "$sanitizers" = thread ] && [ "${ROBOTOUR_TSAN_SYSTEM_TBB:-0}" != 1 ]; then
     # TSan sees TBB's spawn/join synchronisation only in a TSan-built TBB (docs/testing.md);
     # it is kept in the build folder, so only the first run of a folder builds it.
+    # ROBOTOUR_TSAN_SYSTEM_TBB=1 links Debian's uninstrumented TBB instead: only for tests that
+    # run no parallel_for (CI's fallback when the source package cannot be fetched).
     bash "$root/scripts/build_tsan_tbb.sh" "$dir/tbb-tsan"
     extra=(-DTBB_DIR="$dir/tbb-tsan/lib/cmake/TBB")
   fi
