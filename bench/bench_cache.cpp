@@ -33,7 +33,7 @@ std::vector<std::pair<CacheKey, TransferResult>> make_batch(std::uint64_t batch,
     r.straight_time = r.time * 1.03;
     r.status = i % 50 == 0 ? TransferStatus::fallback : TransferStatus::optimal;
     if (r.status == TransferStatus::fallback) r.message = "optimizer stopped: maximum iterations";
-    r.slopes = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+    r.slopes = slope_values({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
     out.emplace_back(CacheKey{batch, i}, r);
   }
   return out;

@@ -17,6 +17,9 @@
 
 using namespace robotour;
 
+// The joint count of the 3-joint arms (elbow3, puma560) used here.
+constexpr int kArmDof = 3;
+
 namespace {
 constexpr int kStates = 256;  // cycled through so no call sees a constant input
 
@@ -43,7 +46,7 @@ std::vector<Vec3> reachable_targets(const RobotModel& m, unsigned seed) {
   std::vector<Vec3> out;
   for (int k = 0; k < kStates; ++k) {
     Vec3 q;
-    for (int i = 0; i < kDof; ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
+    for (int i = 0; i < kArmDof; ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
     out.push_back(tip_position(m, q));
   }
   return out;
@@ -71,9 +74,9 @@ static void BM_RneaAutoDiff(benchmark::State& state) {  // τ and its 3×6 Jacob
   int k = 0;
   for (auto _ : state) {
     Vec3T<Ad> q, qd, qdd;
-    for (int i = 0; i < kDof; ++i) {
+    for (int i = 0; i < kArmDof; ++i) {
       q[i] = Ad(s.q[k][i], 6, i);
-      qd[i] = Ad(s.qd[k][i], 6, kDof + i);
+      qd[i] = Ad(s.qd[k][i], 6, kArmDof + i);
       qdd[i] = Ad(s.qdd[k][i]);
     }
     benchmark::DoNotOptimize(rnea<Ad>(m, q, qd, qdd));
@@ -104,7 +107,7 @@ static void BM_FusedPathDynamics(benchmark::State& state) {
   std::vector<double> out(9 * kStates);
   PathSamplesSoa in;
   PathTermsSoa terms;
-  for (int j = 0; j < kDof; ++j) {
+  for (int j = 0; j < kArmDof; ++j) {
     for (int k = 0; k < kStates; ++k) {
       soa[(3 * j + 0) * kStates + k] = s.q[k][j];
       soa[(3 * j + 1) * kStates + k] = s.qd[k][j];

@@ -3,6 +3,8 @@
 //                          (…Reference: the RNEA path dynamics and Fourier–Motzkin elimination);
 //   BM_PathGrid, BM_ToppraOnly[FourierMotzkin], BM_ToppraPolishPath: the kernels one by one;
 //   BM_ToppraGreedy[WithGradient]/N  the optimisers' objective, and with its exact slope gradient;
+//   BM_ToppraFixedPathPuma/N/n, BM_ToppraGreedyWithGradientPuma/N/n  the PUMA 560 with n = 3 (wrist
+//                          locked) and n = 6 moving joints: the cost of the joint count;
 //   BM_VerifiedStraight/N  one verified straight-line transfer (TOPP-RA + check_factor 10 stretch);
 // and, before the Google Benchmark runs, the path-optimised transfer statistics for each outer
 // optimiser (pattern search, Ipopt): solve time per pair (median, p90, max), status counts,
@@ -151,7 +153,7 @@ struct FixedPath {
   HermitePath path;
   FixedPath() {
     const auto q = test_support::paper8_configurations();
-    path = HermitePath(q[0], q[4], {0.6, 1.2, -2.1, 0.6, -0.8, 2.0});
+    path = HermitePath(q[0], q[4], slope_values({0.6, 1.2, -2.1, 0.6, -0.8, 2.0}));
   }
 };
 
@@ -169,6 +171,53 @@ void BM_ToppraFixedPath(benchmark::State& state) {
   state.counters["T"] = r.ok() ? r.time : -1.0;  // -1: the benchmark path lost its time law
 }
 BENCHMARK(BM_ToppraFixedPath)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// The PUMA 560 with its wrist locked (range(1) = 3) and moving (6): the same arm on the same joint
+// path for the first three joints (the wrist also moves in the 6-joint case), straight in joint
+// space, so the ratio is the cost of the three more joints (issue 13: ≤ 2.5× at N = 100).
+struct PumaPath {
+  RobotModel model;
+  HermitePath path;
+  explicit PumaPath(int dof) : model(dof == 6 ? make_puma560_6dof() : make_puma560()) {
+    const JointVec qa = joint_values({0.2, 0.6, -1.9, 0.4, 0.5, -0.3}).head(dof);
+    const JointVec qb = joint_values({1.1, 0.9, -2.4, -0.6, 1.1, 0.8}).head(dof);
+    path = HermitePath(qa, qb, HermitePath::straight_slopes(qa, qb));
+  }
+};
+
+void BM_ToppraFixedPathPuma(benchmark::State& state) {
+  const PumaPath f(static_cast<int>(state.range(1)));
+  const int n = static_cast<int>(state.range(0));
+  PathGrid grid;
+  Toppra toppra;
+  for (auto _ : state) {
+    grid.compute(f.model, f.path, n);
+    benchmark::DoNotOptimize(toppra.solve(f.model, grid).time);
+  }
+  grid.compute(f.model, f.path, n);
+  const ToppraResult r = toppra.solve(f.model, grid);
+  state.counters["T"] = r.ok() ? r.time : -1.0;
+  state.SetLabel(f.model.name);
+}
+BENCHMARK(BM_ToppraFixedPathPuma)->ArgsProduct({{100}, {3, 6}})->Unit(benchmark::kMicrosecond);
+
+void BM_ToppraGreedyWithGradientPuma(benchmark::State& state) {
+  const PumaPath f(static_cast<int>(state.range(1)));
+  const int n = static_cast<int>(state.range(0));
+  PathGrid grid;
+  Toppra toppra;
+  ToppraSensitivity sensitivity;
+  double time = 0.0;
+  Slopes grad;
+  for (auto _ : state) {
+    grid.compute(f.model, f.path, n);
+    toppra.solve(f.model, grid, false);
+    benchmark::DoNotOptimize(sensitivity.gradient(f.model, f.path, grid, toppra, time, grad));
+  }
+  state.counters["T"] = time;
+  state.SetLabel(f.model.name);
+}
+BENCHMARK(BM_ToppraGreedyWithGradientPuma)->ArgsProduct({{100}, {3, 6}})->Unit(benchmark::kMicrosecond);
 
 // The greedy value (grid + TOPP-RA without the polish, what the path optimisers evaluate) and the
 // same with its exact slope gradient (ToppraSensitivity): the gradient's cost ratio within one run.
@@ -234,7 +283,7 @@ BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrose
 // (mode 1, the default) and by the original barrier method alone (mode 2), grid precomputed.
 void BM_ToppraPolishPath(benchmark::State& state) {
   const RobotModel model = make_elbow3();
-  const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), {1.99, 1.73, -1.49, 2.0, -1.06, -0.41});
+  const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), slope_values({1.99, 1.73, -1.49, 2.0, -1.06, -0.41}));
   PathGrid grid;
   grid.compute(model, path, static_cast<int>(state.range(0)));
   const bool exact = state.range(1) != 0;

@@ -35,7 +35,7 @@ CandidateSet choose_candidates(const RobotModel& model, const std::vector<PlaneO
   options.successors = successors;
   options.preselect = kPreselectPerCandidate * successors;
   options.task_neighbours = kTaskNeighbours;
-  std::vector<Vec3> scaled;
+  std::vector<JointVec> scaled;
   std::vector<int> point_of;
   for (const Configuration& c : configs) {
     scaled.push_back(c.q.cwiseQuotient(model.velocity_limits));  // distance ≈ seconds at full speed

@@ -38,7 +38,7 @@ int cluster_size();  // 1 without MPI
 
 // A directed pair subproblem: the two configurations.
 struct PairQuery {
-  Vec3 qa = Vec3::Zero(), qb = Vec3::Zero();
+  JointVec qa, qb;
 };
 
 // Receives finished pairs on the calling thread: `indices` into the query list and their results.

@@ -1,6 +1,6 @@
 // `robotour transfer`: solve one pair and print its figures (human-readable or one JSON object).
 // Two forms: JOB.yaml --from P[:BRANCH] --to P[:BRANCH] (the job's robot, obstacles and settings),
-// or --robot PRESET --qa A,B,C --qb A,B,C (no obstacles, default settings).
+// or --robot PRESET --qa A,B,C,... --qb A,B,C,... (one angle per joint) (no obstacles, default settings).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
@@ -30,14 +30,16 @@ struct TransferOptions {
   bool json = false;
 };
 
-// "A,B,C" in radians; anything else is an InputError naming the option.
-Vec3 parse_configuration(const std::string& text, const std::string& option) {
-  Vec3 q;
+// "A,B,C,..." in radians, one angle per joint of `model`; anything else is an InputError naming
+// the option.
+JointVec parse_configuration(const std::string& text, const std::string& option, const RobotModel& model) {
+  const int dof = model.dof();
+  JointVec q(dof);
   std::stringstream in(text);
   std::string item;
   int n = 0;
   while (std::getline(in, item, ',')) {
-    if (n >= kDof) break;
+    if (n >= dof) break;
     std::size_t used = 0;
     double v = 0.0;
     try {
@@ -50,8 +52,10 @@ Vec3 parse_configuration(const std::string& text, const std::string& option) {
       throw InputError("command line", option, "'" + item + "' is not a finite number (angles in radians)");
     q[n++] = v;
   }
-  if (n != kDof || std::getline(in, item))
-    throw InputError("command line", option, "expected three comma-separated joint angles, got '" + text + "'");
+  if (n != dof || std::getline(in, item))
+    throw InputError("command line", option,
+                     "expected " + std::to_string(dof) + " comma-separated joint angles (robot '" + model.name +
+                         "' has " + std::to_string(dof) + " joints), got '" + text + "'");
   return q;
 }
 
@@ -59,7 +63,7 @@ int run_transfer(const TransferOptions& opts) {
   RobotModel model;
   std::vector<PlaneObstacle> obstacles;
   TransferSettings settings;
-  Vec3 qa, qb;
+  JointVec qa, qb;
   const bool preset_form = !opts.robot.empty() || !opts.qa.empty() || !opts.qb.empty();
   if (!opts.job.empty()) {
     if (preset_form)
@@ -76,10 +80,10 @@ int run_transfer(const TransferOptions& opts) {
     if (opts.robot.empty() || opts.qa.empty() || opts.qb.empty())
       throw InputError("command line", "transfer",
                        "give either JOB.yaml --from P[:BRANCH] --to P[:BRANCH], or --robot PRESET --qa A,B,C --qb A,B,C");
-    qa = parse_configuration(opts.qa, "--qa");
-    qb = parse_configuration(opts.qb, "--qb");
     model = make_preset(opts.robot);
     model.validate();
+    qa = parse_configuration(opts.qa, "--qa", model);
+    qb = parse_configuration(opts.qb, "--qb", model);
   }
   if (opts.grid != 0) {
     if (opts.grid < 2) throw InputError("command line", "--grid", "must be an integer >= 2");
@@ -92,7 +96,9 @@ int run_transfer(const TransferOptions& opts) {
 
   if (opts.json) {
     // The pair, then every TransferResult field and every setting used (the field tables).
-    nlohmann::json j = {{"robot", model.name}, {"qa", {qa[0], qa[1], qa[2]}}, {"qb", {qb[0], qb[1], qb[2]}}};
+    nlohmann::json j = {{"robot", model.name},
+                        {"qa", std::vector<double>(qa.data(), qa.data() + qa.size())},
+                        {"qb", std::vector<double>(qb.data(), qb.data() + qb.size())}};
     j.update(transfer_result_json(r));
     j.update(transfer_settings_json(settings));
     std::cout << j.dump(2) << "\n";
@@ -104,9 +110,13 @@ int run_transfer(const TransferOptions& opts) {
               << "straight time   " << r.straight_time << " s\n";
     if (std::isfinite(r.time) && std::isfinite(r.straight_time) && r.straight_time > 0.0)
       std::cout << "gain            " << 100.0 * (1.0 - r.time / r.straight_time) << " %\n";
-    std::cout << "slopes ra       " << r.slopes[0] << ", " << r.slopes[1] << ", " << r.slopes[2] << "\n"
-              << "slopes rb       " << r.slopes[3] << ", " << r.slopes[4] << ", " << r.slopes[5] << "\n"
-              << "alpha           " << r.alpha << "\n"
+    const int dof = static_cast<int>(r.slopes.size()) / 2;
+    for (int end = 0; end < 2; ++end) {
+      std::cout << (end == 0 ? "slopes ra       " : "slopes rb       ");
+      for (int j = 0; j < dof; ++j) std::cout << (j ? ", " : "") << r.slopes[end * dof + j];
+      std::cout << "\n";
+    }
+    std::cout << "alpha           " << r.alpha << "\n"
               << "max |tau|/tau_b " << r.max_torque_ratio << "\n"
               << "max |qd|/qd_b   " << r.max_velocity_ratio << "\n"
               << "path length     " << r.path_length << " m\n"
@@ -125,9 +135,9 @@ void add_transfer_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("JOB", opts->job, "Job file: take robot, obstacles, settings and points from it");
   cmd->add_option("--from", opts->from, "Start point P[:BRANCH] of the job (1-based point number)");
   cmd->add_option("--to", opts->to, "Goal point P[:BRANCH] of the job");
-  cmd->add_option("--robot", opts->robot, "Robot preset (elbow3, puma560)");
-  cmd->add_option("--qa", opts->qa, "Start configuration A,B,C (rad)");
-  cmd->add_option("--qb", opts->qb, "Goal configuration A,B,C (rad)");
+  cmd->add_option("--robot", opts->robot, "Robot preset (elbow3, puma560, puma560_6dof)");
+  cmd->add_option("--qa", opts->qa, "Start configuration A,B,C,... (rad, one angle per joint)");
+  cmd->add_option("--qb", opts->qb, "Goal configuration A,B,C,... (rad, one angle per joint)");
   cmd->add_option("--grid", opts->grid, "TOPP-RA grid intervals N");
   cmd->add_flag("--straight-only", opts->straight_only, "Straight joint line only (no path optimisation)");
   cmd->add_option("--optimizer", opts->optimizer, "Path-shape optimiser: slsqp (default), pattern or ipopt")

@@ -29,15 +29,29 @@ RobotModel build_robot(const JobConfig& job) {
       throw InputError(job.job_file, "robot.model", e.what());
     }
   }
-  if (rc.torque_limits) model.torque_limits = *rc.torque_limits;
-  if (rc.velocity_limits) model.velocity_limits = *rc.velocity_limits;
-  if (rc.position_limits)
-    for (int j = 0; j < kDof; ++j) {
+  // Overrides have one value per joint (the job file reader checked their ranges, not the count).
+  const int dof = model.dof();
+  auto per_joint = [&](const std::string& key, std::size_t given) {
+    if (given != static_cast<std::size_t>(dof))
+      throw InputError(job.job_file, key,
+                       fmt::format("expected {} values, one per joint of robot '{}', got {}", dof, model.name, given));
+  };
+  auto set = [&](const std::optional<JointVec>& value, const char* key, JointVec& into) {
+    if (!value) return;
+    per_joint(key, static_cast<std::size_t>(value->size()));
+    into = *value;
+  };
+  set(rc.torque_limits, "robot.torque_limits", model.torque_limits);
+  set(rc.velocity_limits, "robot.velocity_limits", model.velocity_limits);
+  if (rc.position_limits) {
+    per_joint("robot.position_limits", rc.position_limits->size());
+    for (int j = 0; j < dof; ++j) {
       model.lower[j] = (*rc.position_limits)[j][0];
       model.upper[j] = (*rc.position_limits)[j][1];
     }
-  if (rc.viscous) model.viscous = *rc.viscous;
-  if (rc.coulomb) model.coulomb = *rc.coulomb;
+  }
+  set(rc.viscous, "robot.viscous", model.viscous);
+  set(rc.coulomb, "robot.coulomb", model.coulomb);
   try {
     if (rc.payload > 0) model.add_payload(rc.payload);
     model.validate();

@@ -1,5 +1,7 @@
 #include "engine/outputs.hpp"
 
+#include <fmt/format.h>
+
 #include <spdlog/spdlog.h>
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -94,12 +96,19 @@ void write_text(const fs::path& path, const std::string& text) { write_file_byte
 void write_trajectory_csv(const fs::path& path, const RunRecord& run) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + path.string());
-  std::fputs("t,segment,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3,tau1,tau2,tau3,x,y,z\n", f);
+  // t, segment, then q1..qn, qd1..qdn, qdd1..qddn, tau1..taun (n joints) and the tool tip x, y, z.
+  const int dof = run.model.dof();
+  std::string header = "t,segment";
+  for (const char* name : {"q", "qd", "qdd", "tau"})
+    for (int j = 1; j <= dof; ++j) header += fmt::format(",{}{}", name, j);
+  header += ",x,y,z\n";
+  std::fputs(header.c_str(), f);
   for (const TourSample& ts : run.trajectory) {
     const TrajectorySample& s = ts.s;
     std::fprintf(f, "%.9f,%d", s.t, ts.segment);
-    for (const Vec3* v : {&s.q, &s.qd, &s.qdd, &s.tau, &s.tip})
-      for (int j = 0; j < 3; ++j) std::fprintf(f, ",%.12g", (*v)[j]);
+    for (const JointVec* v : {&s.q, &s.qd, &s.qdd, &s.tau})
+      for (int j = 0; j < dof; ++j) std::fprintf(f, ",%.12g", (*v)[j]);
+    for (int k = 0; k < 3; ++k) std::fprintf(f, ",%.12g", s.tip[k]);
     std::fputc('\n', f);
   }
   const bool ok = std::fflush(f) == 0 && fsync(fileno(f)) == 0;
@@ -110,14 +119,15 @@ void write_trajectory_csv(const fs::path& path, const RunRecord& run) {
 
 void write_results_groups(h5::File& file, const RunRecord& run);
 
-std::vector<double> flatten(const std::vector<Vec3>& v) {
+// Row after row: Cartesian points (3 wide) or joint vectors (dof wide).
+template <class V>
+std::vector<double> flatten(const std::vector<V>& v) {
   std::vector<double> out;
-  out.reserve(3 * v.size());
-  for (const Vec3& x : v) out.insert(out.end(), x.data(), x.data() + 3);
+  for (const V& x : v) out.insert(out.end(), x.data(), x.data() + x.size());
   return out;
 }
 
-std::vector<double> as_vector(const Vec3& v) { return {v[0], v[1], v[2]}; }
+std::vector<double> as_vector(const JointVec& v) { return {v.data(), v.data() + v.size()}; }
 
 // Built in memory and written with POSIX calls: a full disk is then a clean error (see
 // h5::File::create_in_memory), not a crash when the process exits.
@@ -129,7 +139,7 @@ void write_results_h5(const fs::path& path, const RunRecord& run) {
   write_file_bytes(path.string(), image);
 }
 
-// One dataset per TransferResult field (the field table), each [k, k] (slopes [k, k, 6]).
+// One dataset per TransferResult field (the field table), each [k, k] (slopes [k, k, 2·dof]).
 // Cells without a result (pairs within one point, an unfinished matrix) hold TransferResult{}'s
 // values (time +inf) and the status "missing"; the diagonal is the degenerate transfer (time 0).
 void write_dense_matrix(h5::Group& mat, const RunRecord& run) {
@@ -155,7 +165,7 @@ void write_dense_matrix(h5::Group& mat, const RunRecord& run) {
 
 // The sparse layout (CSR): pair i is from[i] → to[i], rows sorted by (from, to), row a's pairs
 // are i in [row_start[a], row_start[a + 1]); one dataset per field of the field table, each
-// [nnz] (slopes [nnz, 6]); on_demand marks the pairs a tour needed outside the candidate set.
+// [nnz] (slopes [nnz, 2·dof]); on_demand marks the pairs a tour needed outside the candidate set.
 void write_sparse_matrix(h5::Group& mat, const RunRecord& run) {
   const TransferMatrix& m = run.matrix;
   const std::size_t nnz = m.slots();
@@ -193,7 +203,8 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   file.write("points", flatten(run.points), {n, 3});
 
   h5::Group cfg = file.create_group("configurations");
-  std::vector<Vec3> qs;
+  const std::size_t dof = static_cast<std::size_t>(run.model.dof());
+  std::vector<JointVec> qs;
   std::vector<std::int32_t> point_of;
   std::vector<std::string> branch;
   for (const Configuration& c : run.configs) {
@@ -201,7 +212,7 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
     point_of.push_back(c.point);
     branch.push_back(c.branch);
   }
-  cfg.write("q", flatten(qs), {k, 3});
+  cfg.write("q", flatten(qs), {k, dof});
   cfg.write("point", point_of);
   cfg.write("branch", branch);
 
@@ -227,7 +238,8 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   const std::size_t s = run.trajectory.size();
   std::vector<double> t(s);
   std::vector<std::int32_t> seg(s);
-  std::vector<Vec3> q(s), qd(s), qdd(s), tau(s), tip(s);
+  std::vector<JointVec> q(s), qd(s), qdd(s), tau(s);
+  std::vector<Vec3> tip(s);
   for (std::size_t i = 0; i < s; ++i) {
     const TourSample& ts = run.trajectory[i];
     t[i] = ts.s.t;
@@ -240,14 +252,15 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   }
   traj.write("t", t);
   traj.write("segment", seg);
-  traj.write("q", flatten(q), {s, 3});
-  traj.write("qd", flatten(qd), {s, 3});
-  traj.write("qdd", flatten(qdd), {s, 3});
-  traj.write("tau", flatten(tau), {s, 3});
+  traj.write("q", flatten(q), {s, dof});
+  traj.write("qd", flatten(qd), {s, dof});
+  traj.write("qdd", flatten(qdd), {s, dof});
+  traj.write("tau", flatten(tau), {s, dof});
   traj.write("tip", flatten(tip), {s, 3});
 
   h5::Group robot = file.create_group("robot");
   robot.set_attribute("name", run.robot);
+  robot.set_attribute("dof", run.model.dof());
   robot.set_attribute("torque_limits", as_vector(run.model.torque_limits));
   robot.set_attribute("velocity_limits", as_vector(run.model.velocity_limits));
   robot.set_attribute("lower", as_vector(run.model.lower));

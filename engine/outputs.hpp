@@ -11,7 +11,7 @@ namespace robotour {
 
 // results.h5's schema: /2 added the matrix group's `layout` (dense | sparse) and the sparse
 // layout (docs/formats.md); a dense /2 matrix is laid out exactly as in /1.
-inline constexpr const char* kResultsSchema = "robotour.results/2";
+inline constexpr const char* kResultsSchema = "robotour.results/3";  // /3: joint arrays dof wide
 
 // Every output directory holds this file; only such a directory (or an empty one) is replaced.
 inline constexpr const char* kOutputMarker = ".robotour-output";

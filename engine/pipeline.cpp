@@ -68,9 +68,9 @@ std::vector<Configuration> compute_configurations(const JobPlan& plan) {
     std::string overload;
     std::size_t kept = 0;
     for (const IkSolution& s : allowed) {
-      const Vec3 g = gravity_torques(plan.model, s.q);
+      const JointVec g = gravity_torques(plan.model, s.q);
       int worst = 0;
-      for (int j = 1; j < kDof; ++j)
+      for (int j = 1; j < plan.model.dof(); ++j)
         if (std::abs(g[j]) / plan.model.torque_limits[j] > std::abs(g[worst]) / plan.model.torque_limits[worst]) worst = j;
       if (std::abs(g[worst]) > plan.model.torque_limits[worst]) {
         overload += fmt::format("{}{}: joint {} needs {:.2f} N·m at rest, bound {:.2f} N·m", overload.empty() ? "" : "; ",
@@ -91,18 +91,19 @@ namespace {
 void add_home_start(const JobPlan& plan, std::vector<Vec3>& points, std::vector<Configuration>& configs,
                     TourOptions& tour) {
   const int home = static_cast<int>(points.size());
-  const Vec3 tip = tip_position(plan.model, Vec3::Zero());
+  const JointVec zero = JointVec::Zero(plan.model.dof());
+  const Vec3 tip = tip_position(plan.model, zero);
   for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
     if (plan.obstacles[k].normal.dot(tip - plan.obstacles[k].point) > 1e-9)
       throw InputError(plan.job_file, "task.start",
                        fmt::format("the home configuration q = 0 puts the tool tip at ({:.3f}, {:.3f}, {:.3f}), on the "
                                    "forbidden side of obstacles[{}]; no transfer can start there",
                                    tip.x(), tip.y(), tip.z(), k));
-  for (int j = 0; j < kDof; ++j)
+  for (int j = 0; j < plan.model.dof(); ++j)
     if (plan.model.lower[j] > 0.0 || plan.model.upper[j] < 0.0)
       throw InputError(plan.job_file, "task.start", fmt::format("the home configuration q = 0 is outside joint {}'s limits", j + 1));
   points.push_back(tip);
-  configs.push_back({home, "home", Vec3::Zero()});
+  configs.push_back({home, "home", zero});
   tour.start_point = home;
 }
 
@@ -112,7 +113,7 @@ void print_validation(const std::string& job_file, const JobPlan& plan, const st
   std::cout << "# " << job_file << ": valid\n" << plan.effective_config;
   const RobotModel& m = plan.model;
   std::cout << fmt::format("# robot {} as used (preset/URDF values with the job's overrides):\n", m.name);
-  for (int j = 0; j < kDof; ++j)
+  for (int j = 0; j < m.dof(); ++j)
     std::cout << fmt::format("#   joint {} {:<9} |tau| <= {:g} N·m, |qd| <= {:g} rad/s, q in [{:.4f}, {:.4f}] rad\n", j + 1,
                              m.joints[j].name, m.torque_limits[j], m.velocity_limits[j], m.lower[j], m.upper[j]);
   if (matrix.sparse)

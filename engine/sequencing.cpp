@@ -95,7 +95,7 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
     return sequence_sparse_plain(points, configs, matrix, tour, ga, solve_on_demand);
   const auto start = std::chrono::steady_clock::now();
   SequencingOutcome out;
-  std::vector<Vec3> qs;
+  std::vector<JointVec> qs;
   for (const Configuration& c : configs) qs.push_back(c.q);
   TourProblem time_problem = config_problem(time_matrix(matrix, configs), configs, tour);
   // The angular-travel baseline only uses transfers that exist: an infeasible pair is forbidden

@@ -127,10 +127,10 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
       canonical(solve_symmetric_tsp(by_distance_form, with_progress(ga, "min_distance GA")).best.order, tour);
 
   // Baseline 2: least joint travel Σ|Δq|; transfers known to be infeasible are forbidden for it.
-  std::vector<Vec3> qs;
+  std::vector<JointVec> qs;
   for (const Configuration& c : configs) qs.push_back(c.q);
-  Eigen::Vector3d qlo = qs.front(), qhi = qs.front();
-  for (const Vec3& q : qs) qlo = qlo.cwiseMin(q), qhi = qhi.cwiseMax(q);
+  JointVec qlo = qs.front(), qhi = qs.front();
+  for (const JointVec& q : qs) qlo = qlo.cwiseMin(q), qhi = qhi.cwiseMax(q);
   const auto travel = [&qs](int a, int b) { return (qs[u(a)] - qs[u(b)]).cwiseAbs().sum(); };
   std::vector<std::vector<int>> joint = nearest_other_points(qs, kb);
   for (std::size_t a = 0; a < joint.size(); ++a)  // the k-d tree ranks by L2; the baseline's metric is L1

@@ -14,7 +14,7 @@ struct JobTransfer {
   RobotModel model;
   std::vector<PlaneObstacle> obstacles;
   TransferSettings settings;
-  Vec3 qa = Vec3::Zero(), qb = Vec3::Zero();
+  JointVec qa, qb;
   std::string from, to;  // "P3:front_up", for messages and output
 };
 

@@ -18,7 +18,7 @@ namespace robotour {
 struct Configuration {
   int point = 0;        // 0-based task point index (the cluster)
   std::string branch;   // IK branch name (front_up, ...)
-  Vec3 q = Vec3::Zero();
+  JointVec q;  // one angle per joint
 };
 
 using ConfigPair = std::pair<int, int>;  // (from, to) configuration indices

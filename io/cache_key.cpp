@@ -128,16 +128,18 @@ CacheContext make_cache_context(const std::string& robot_name, const std::string
   return c;
 }
 
-CacheKey transfer_cache_key(const CacheContext& context, const Vec3& qa, const Vec3& qb) {
+CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb) {
+  // One value per joint; the joint count is in the context (the robot's fingerprint), so a
+  // 3-joint arm's keys are those of before.
   std::string bytes = context.canonical;
-  put_vec3(bytes, qa);
-  put_vec3(bytes, qb);
+  for (int j = 0; j < qa.size(); ++j) put_double(bytes, qa[j]);
+  for (int j = 0; j < qb.size(); ++j) put_double(bytes, qb[j]);
   const XXH128_hash_t h = XXH3_128bits(bytes.data(), bytes.size());
   return CacheKey{h.high64, h.low64};
 }
 
 CacheKey transfer_cache_key(const std::string& robot_fingerprint, const std::vector<PlaneObstacle>& obstacles,
-                            const TransferSettings& settings, const Vec3& qa, const Vec3& qb) {
+                            const TransferSettings& settings, const JointVec& qa, const JointVec& qb) {
   return transfer_cache_key(make_cache_context("", robot_fingerprint, obstacles, settings), qa, qb);
 }
 

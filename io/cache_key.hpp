@@ -42,9 +42,9 @@ CacheContext make_cache_context(const std::string& robot_name, const std::string
                                 const std::vector<PlaneObstacle>& obstacles,
                                 const TransferSettings& settings);
 
-CacheKey transfer_cache_key(const CacheContext& context, const Vec3& qa, const Vec3& qb);
+CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb);
 CacheKey transfer_cache_key(const std::string& robot_fingerprint, const std::vector<PlaneObstacle>& obstacles,
-                            const TransferSettings& settings, const Vec3& qa, const Vec3& qb);
+                            const TransferSettings& settings, const JointVec& qa, const JointVec& qb);
 
 }  // namespace robotour
 

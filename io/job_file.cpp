@@ -149,17 +149,29 @@ class Reader {
     return v;
   }
 
-  Vec3 positive_vec3(const YAML::Node& n, const std::string& key) const {
-    const Vec3 v = vec3(n, key);
-    for (std::size_t k = 0; k < 3; ++k)
+  // One number per joint: kMinDof..kMaxDof of them (the robot's count is checked against the
+  // model once it is loaded, engine/job_plan.cpp).
+  JointVec joint_values(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() < static_cast<std::size_t>(kMinDof) || n.size() > static_cast<std::size_t>(kMaxDof))
+      fail(key, n, "expected a list of one number per joint (" + std::to_string(kMinDof) + " to " +
+                       std::to_string(kMaxDof) + "), found " + found(n));
+    JointVec v(static_cast<int>(n.size()));
+    for (std::size_t k = 0; k < n.size(); ++k)
+      v[static_cast<int>(k)] = number(n[k], key + "[" + std::to_string(k) + "]");
+    return v;
+  }
+
+  JointVec positive_joint_values(const YAML::Node& n, const std::string& key) const {
+    const JointVec v = joint_values(n, key);
+    for (std::size_t k = 0; k < n.size(); ++k)
       if (!(v[static_cast<int>(k)] > 0))
         fail(key + "[" + std::to_string(k) + "]", n[k], "expected a bound > 0, found " + n[k].Scalar());
     return v;
   }
 
-  Vec3 nonnegative_vec3(const YAML::Node& n, const std::string& key) const {
-    const Vec3 v = vec3(n, key);
-    for (std::size_t k = 0; k < 3; ++k)
+  JointVec nonnegative_joint_values(const YAML::Node& n, const std::string& key) const {
+    const JointVec v = joint_values(n, key);
+    for (std::size_t k = 0; k < n.size(); ++k)
       if (v[static_cast<int>(k)] < 0)
         fail(key + "[" + std::to_string(k) + "]", n[k], "expected a number >= 0, found " + n[k].Scalar());
     return v;
@@ -218,10 +230,11 @@ void parse_robot(const Reader& r, const YAML::Node& n, const fs::path& job_dir, 
   if (n["tip_link"]) robot.tip_link = r.text(n["tip_link"], "robot.tip_link");
   if (n["joints"]) {
     const YAML::Node j = n["joints"];
-    if (!j.IsSequence() || j.size() != 3)
+    if (!j.IsSequence() || j.size() < static_cast<std::size_t>(kMinDof) || j.size() > static_cast<std::size_t>(kMaxDof))
       r.fail("robot.joints", j,
-             "expected a list of the 3 positioning joint names, found " + Reader::found(j));
-    for (std::size_t k = 0; k < 3; ++k) {
+             "expected a list of the " + std::to_string(kMinDof) + " to " + std::to_string(kMaxDof) +
+                 " moving joint names, found " + Reader::found(j));
+    for (std::size_t k = 0; k < j.size(); ++k) {
       const std::string name = r.text(j[k], "robot.joints[" + std::to_string(k) + "]");
       if (std::find(robot.joints.begin(), robot.joints.end(), name) != robot.joints.end())
         r.fail("robot.joints[" + std::to_string(k) + "]", j[k], "joint '" + name + "' is listed twice");
@@ -242,16 +255,17 @@ void parse_robot(const Reader& r, const YAML::Node& n, const fs::path& job_dir, 
         r.fail(key, kv.first, "joint '" + name + "' appears twice");
     }
   }
-  if (n["torque_limits"]) robot.torque_limits = r.positive_vec3(n["torque_limits"], "robot.torque_limits");
+  if (n["torque_limits"]) robot.torque_limits = r.positive_joint_values(n["torque_limits"], "robot.torque_limits");
   if (n["velocity_limits"])
-    robot.velocity_limits = r.positive_vec3(n["velocity_limits"], "robot.velocity_limits");
+    robot.velocity_limits = r.positive_joint_values(n["velocity_limits"], "robot.velocity_limits");
   if (n["position_limits"]) {
     const YAML::Node p = n["position_limits"];
-    if (!p.IsSequence() || p.size() != 3)
+    if (!p.IsSequence() || p.size() < static_cast<std::size_t>(kMinDof) || p.size() > static_cast<std::size_t>(kMaxDof))
       r.fail("robot.position_limits", p,
-             "expected a list of 3 [lower, upper] pairs (rad), found " + Reader::found(p));
-    std::array<std::array<double, 2>, 3> limits{};
-    for (std::size_t k = 0; k < 3; ++k) {
+             "expected a list of one [lower, upper] pair (rad) per joint (" + std::to_string(kMinDof) + " to " +
+                 std::to_string(kMaxDof) + "), found " + Reader::found(p));
+    std::vector<std::array<double, 2>> limits(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) {
       const std::string key = "robot.position_limits[" + std::to_string(k) + "]";
       if (!p[k].IsSequence() || p[k].size() != 2)
         r.fail(key, p[k], "expected [lower, upper] in rad, found " + Reader::found(p[k]));
@@ -265,8 +279,8 @@ void parse_robot(const Reader& r, const YAML::Node& n, const fs::path& job_dir, 
   if (n["friction"]) {
     const YAML::Node f = n["friction"];
     r.check_map(f, "robot.friction", {"viscous", "coulomb"});
-    if (f["viscous"]) robot.viscous = r.nonnegative_vec3(f["viscous"], "robot.friction.viscous");
-    if (f["coulomb"]) robot.coulomb = r.nonnegative_vec3(f["coulomb"], "robot.friction.coulomb");
+    if (f["viscous"]) robot.viscous = r.nonnegative_joint_values(f["viscous"], "robot.friction.viscous");
+    if (f["coulomb"]) robot.coulomb = r.nonnegative_joint_values(f["coulomb"], "robot.friction.coulomb");
   }
   if (n["payload"]) robot.payload = r.nonnegative(n["payload"], "robot.payload");
 }
@@ -581,6 +595,12 @@ void emit_vec3(YAML::Emitter& e, const Vec3& v) {
   e << YAML::Flow << YAML::BeginSeq << exact_text(v.x()) << exact_text(v.y()) << exact_text(v.z()) << YAML::EndSeq;
 }
 
+void emit_joint_values(YAML::Emitter& e, const JointVec& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (int j = 0; j < v.size(); ++j) e << exact_text(v[j]);
+  e << YAML::EndSeq;
+}
+
 }  // namespace
 
 std::string describe_job(const JobConfig& job) {
@@ -603,11 +623,11 @@ std::string describe_job(const JobConfig& job) {
   }
   if (r.torque_limits) {
     e << YAML::Key << "torque_limits" << YAML::Value;
-    emit_vec3(e, *r.torque_limits);
+    emit_joint_values(e, *r.torque_limits);
   }
   if (r.velocity_limits) {
     e << YAML::Key << "velocity_limits" << YAML::Value;
-    emit_vec3(e, *r.velocity_limits);
+    emit_joint_values(e, *r.velocity_limits);
   }
   if (r.position_limits) {
     e << YAML::Key << "position_limits" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -619,11 +639,11 @@ std::string describe_job(const JobConfig& job) {
     e << YAML::Key << "friction" << YAML::Value << YAML::BeginMap;
     if (r.viscous) {
       e << YAML::Key << "viscous" << YAML::Value;
-      emit_vec3(e, *r.viscous);
+      emit_joint_values(e, *r.viscous);
     }
     if (r.coulomb) {
       e << YAML::Key << "coulomb" << YAML::Value;
-      emit_vec3(e, *r.coulomb);
+      emit_joint_values(e, *r.coulomb);
     }
     e << YAML::EndMap;
   }

@@ -31,11 +31,12 @@ struct RobotConfig {
   std::vector<std::string> joints;
   std::map<std::string, double> locked;  // joint name → position (rad or m)
   // Overrides of the model's own values (nullopt: keep the model's).
-  std::optional<Vec3> torque_limits;                                    // N·m, > 0
-  std::optional<Vec3> velocity_limits;                                  // rad/s, > 0
-  std::optional<std::array<std::array<double, 2>, 3>> position_limits;  // [lo, hi] rad, lo < hi
-  std::optional<Vec3> viscous;                                          // N·m·s/rad, >= 0
-  std::optional<Vec3> coulomb;                                          // N·m, >= 0
+  // Per-joint overrides: one value per joint of the robot (checked when the model is built).
+  std::optional<JointVec> torque_limits;                                // N·m, > 0
+  std::optional<JointVec> velocity_limits;                              // rad/s, > 0
+  std::optional<std::vector<std::array<double, 2>>> position_limits;    // [lo, hi] rad, lo < hi
+  std::optional<JointVec> viscous;                                      // N·m·s/rad, >= 0
+  std::optional<JointVec> coulomb;                                      // N·m, >= 0
   double payload = 0.0;                                                 // kg at the tip, >= 0
 };
 

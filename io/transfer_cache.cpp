@@ -119,7 +119,8 @@ void write_cache_file(const std::string& path, const char* kind, const FileConte
     h5::Group g = f.create_group("records");
     g.write("key", key, {n, 2});
     g.write("context", context);
-    write_transfer_columns(g, results, ColumnOptions{{n}, StatusEncoding::codes, {}, false});
+    write_transfer_columns(g, results,
+                           ColumnOptions{{n}, StatusEncoding::codes, {}, false, ColumnOptions::SlopePadding::nan});
     h5::Group ctx = f.create_group("contexts");
     ctx.write("fingerprint", fingerprints);
     ctx.write("description", descriptions);

@@ -2,6 +2,8 @@
 #include "io/transfer_columns.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
@@ -15,7 +17,12 @@ namespace {
 template <class>
 inline constexpr bool kUnhandledKind = false;
 
-constexpr std::size_t kSlopeCount = std::tuple_size_v<TransferSlopes>;
+// The slopes dataset's width: the longest slopes (ColumnOptions::slope_padding).
+std::size_t slope_width(const std::vector<TransferResult>& results) {
+  std::size_t width = 0;
+  for (const TransferResult& r : results) width = std::max(width, static_cast<std::size_t>(r.slopes.size()));
+  return width;
+}
 
 h5::Shape with_trailing(h5::Shape shape, std::size_t last) {
   shape.push_back(last);
@@ -46,13 +53,17 @@ void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>&
         for (std::size_t i = 0; i < n; ++i) column[i] = results[i].*field.member;
         return group.write(field.name, column, options.shape);
       } else if constexpr (std::is_same_v<T, TransferSlopes>) {
-        std::vector<double> column;
-        column.reserve(kSlopeCount * n);
-        for (const TransferResult& r : results) {
-          const TransferSlopes& v = r.*field.member;
-          column.insert(column.end(), v.begin(), v.end());
+        const std::size_t width = slope_width(results);
+        const bool nan = options.slope_padding == ColumnOptions::SlopePadding::nan;
+        for (const TransferResult& r : results)
+          if (!nan && r.slopes.size() != 0 && static_cast<std::size_t>(r.slopes.size()) != width)
+            throw std::invalid_argument("write_transfer_columns: results of robots with different joint counts");
+        std::vector<double> column(width * n, nan ? std::numeric_limits<double>::quiet_NaN() : 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+          const TransferSlopes& v = results[i].*field.member;
+          std::copy(v.begin(), v.end(), column.begin() + static_cast<std::ptrdiff_t>(width * i));
         }
-        return group.write(field.name, column, with_trailing(options.shape, kSlopeCount));
+        return group.write(field.name, column, with_trailing(options.shape, width));
       } else if constexpr (std::is_same_v<T, std::string>) {
         std::vector<std::string> column(n);
         for (std::size_t i = 0; i < n; ++i) column[i] = results[i].*field.member;
@@ -101,10 +112,20 @@ std::vector<TransferResult> read_transfer_columns(const h5::Group& group, std::s
       for (std::size_t i = 0; i < n; ++i) results[i].*field.member = column[i];
     } else if constexpr (std::is_same_v<T, TransferSlopes>) {
       const std::vector<double> column = group.read_double(name).data;
-      check_length(name, column.size(), kSlopeCount * n);
-      for (std::size_t i = 0; i < n; ++i)
-        std::copy_n(column.begin() + static_cast<std::ptrdiff_t>(kSlopeCount * i), kSlopeCount,
-                    (results[i].*field.member).begin());
+      const std::size_t width = n == 0 ? 0 : column.size() / n;
+      if (n > 0 && (width % 2 != 0 || width > static_cast<std::size_t>(kMaxSlopes)))
+        throw std::runtime_error(name + " has " + std::to_string(width) + " values per transfer, expected 2 per joint (at most " +
+                                 std::to_string(kMaxSlopes) + ")");
+      check_length(name, column.size(), width * n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto first = column.begin() + static_cast<std::ptrdiff_t>(width * i);
+        std::size_t count = width;  // NaN padding (a record of fewer joints) is stripped
+        while (count > 0 && std::isnan(first[static_cast<std::ptrdiff_t>(count) - 1])) --count;
+        count += count % 2;
+        TransferSlopes& v = results[i].*field.member;
+        v.resize(static_cast<Eigen::Index>(count));
+        std::copy_n(first, count, v.begin());
+      }
     } else if constexpr (std::is_same_v<T, std::string>) {
       std::vector<std::string> column = group.read_string(name).data;
       check_length(name, column.size(), n);

@@ -23,6 +23,10 @@ struct ColumnOptions {
   // unsolved cells "missing"); empty: the statuses' own names.
   std::vector<std::string> status_labels;
   bool describe = false;  // give every dataset `unit` and `description` attributes
+  // The slopes dataset is as wide as the most joints among the results (2 per joint); shorter
+  // slopes are padded with zeros (one robot, e.g. results.h5's unsolved cells, as before) or with
+  // NaN, which the reader strips again (the cache, whose merged files hold several robots).
+  enum class SlopePadding { zeros, nan } slope_padding = SlopePadding::zeros;
 };
 
 void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>& results, const ColumnOptions& options);

@@ -83,6 +83,7 @@ class Loader {
     parse();
     find_chain();
     choose_positioning_joints();
+    model_ = RobotModel::with_dof(static_cast<int>(positioning_.size()));
     check_locked_values();
     walk_chain();
     try {
@@ -207,16 +208,21 @@ class Loader {
 
   void choose_positioning_joints() {
     const std::string chain_text = "the chain from '" + base_->name + "' to '" + tip_->name + "'";
+    // Without robot.joints the arm is the first kDefaultJoints revolute joints (a positioning arm,
+    // the rest locked); robot.joints names kMinDof..kMaxDof moving joints.
+    constexpr std::size_t kDefaultJoints = kMinDof;
     if (spec_.joints.empty()) {
-      for (std::size_t k = 0; k < chain_.size() && positioning_.size() < kDof; ++k)
+      for (std::size_t k = 0; k < chain_.size() && positioning_.size() < kDefaultJoints; ++k)
         if (rotates(*chain_[k])) positioning_.push_back(static_cast<int>(k));
-      if (positioning_.size() != kDof)
+      if (positioning_.size() != kDefaultJoints)
         fail("joints", chain_text + " has " + std::to_string(positioning_.size()) +
-                           " revolute joints; exactly 3 positioning joints are needed");
+                           " revolute joints; exactly 3 positioning joints are needed (or name 3 to " +
+                           std::to_string(kMaxDof) + " moving joints in robot.joints)");
       return;
     }
-    if (spec_.joints.size() != kDof)
-      fail("joints", "exactly 3 positioning joints expected, got " + std::to_string(spec_.joints.size()));
+    if (spec_.joints.size() < static_cast<std::size_t>(kMinDof) || spec_.joints.size() > static_cast<std::size_t>(kMaxDof))
+      fail("joints", std::to_string(kMinDof) + " to " + std::to_string(kMaxDof) + " moving joints expected, got " +
+                         std::to_string(spec_.joints.size()));
     for (const std::string& name : spec_.joints) {
       if (!urdf_->getJoint(name)) fail("joints", "joint '" + name + "' not found");
       const int k = chain_index(name);
@@ -340,7 +346,7 @@ class Loader {
     for (std::size_t k = 0; k < chain_.size(); ++k) {
       const urdf::Joint& joint = *chain_[k];
       const Rigid at_joint = pose.then(to_rigid(joint.parent_to_joint_origin_transform));
-      if (dof + 1 < kDof && static_cast<int>(k) == positioning_[dof + 1]) {
+      if (dof + 1 < model_.dof() && static_cast<int>(k) == positioning_[dof + 1]) {
         set_positioning_joint(++dof, joint, at_joint);
         pose = Rigid{};
       } else {

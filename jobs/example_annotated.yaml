@@ -6,11 +6,11 @@
 name: example_annotated            # required; the default output directory is out/<name>
 
 robot:
-  model: elbow3                    # required; a preset (elbow3, puma560) or a path to a .urdf file
+  model: elbow3                    # required; a preset (elbow3, puma560, puma560_6dof) or a path to a .urdf file
   # Only for URDF models (presets define their own chain):
   # base_link: base_link           # first link of the chain (default: the URDF root)
   # tip_link: tool0                # the tool point's link (default: the URDF's single leaf)
-  # joints: [joint_1, joint_2, joint_3]   # the three positioning joints, base to tip
+  # joints: [joint_1, joint_2, joint_3]   # the moving joints (3 to 7), base to tip; default: the first three
   # locked: {joint_4: 0.0, joint_5: 0.0, joint_6: 0.0}   # every other joint, fixed (default 0)
   # Overrides of the model's own values; left out, the model's values are used:
   torque_limits: [140, 140, 50]    # |tau| bound per joint, N·m (> 0); elbow3: [140, 140, 50]

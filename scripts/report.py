@@ -3,7 +3,7 @@
 
   /usr/bin/python3 scripts/report.py OUTDIR        (what `robotour report OUTDIR` runs)
 
-results.h5 (schema "robotour.results/2" or /1, docs/formats.md) is the only source of the numbers;
+results.h5 (schema "robotour.results/3", /2 or /1, docs/formats.md) is the only source of the numbers;
 its matrix is dense ([k, k] per field) or sparse (CSR: from/to arrays, one [nnz] array per field);
 summary.json, when present, is compared with it and a disagreement is reported as a warning
 (it means the two files come from different runs). Figures:
@@ -25,8 +25,9 @@ import sys
 
 import numpy as np
 
-SCHEMA = "robotour.results/2"
-SCHEMAS = (SCHEMA, "robotour.results/1")  # /1: dense only, written by earlier versions
+SCHEMA = "robotour.results/3"
+# /3: joint arrays one column per joint (3 to 7); /2 and /1 (3 joints; /1 dense only) by earlier versions
+SCHEMAS = (SCHEMA, "robotour.results/2", "robotour.results/1")
 # Above this many transfers per tour, report.md links a CSV instead of listing them (a 10,000-row
 # markdown table is unreadable), and the schedule cell shows its start only.
 MAX_TABLE_ROWS = 200
@@ -430,7 +431,8 @@ def plot_transfer_times(r, plt, path):
 
 def plot_profiles(r, plt, path):
     traj, tour = r["traj"], r["tours"]["min_time"]
-    fig, axes = plt.subplots(3, 3, figsize=(13, 9), sharex=True)
+    dof = int(np.asarray(r["q"]).shape[1]) if np.asarray(r["q"]).ndim == 2 else 3
+    fig, axes = plt.subplots(3, dof, figsize=(4.4 * dof, 9), sharex=True, squeeze=False)
     times = np.asarray(tour["transfer_times"], dtype=float)
     finite = np.where(np.isfinite(times))[0]
     if len(finite) == 0 or len(traj["t"]) == 0:
@@ -448,12 +450,12 @@ def plot_profiles(r, plt, path):
                                         lim.get("velocity_limits")]),
             ("tau", "torque (N·m)", [None if lim.get("torque_limits") is None else -lim["torque_limits"],
                                      lim.get("torque_limits")]))
-    colors = ("tab:blue", "tab:orange", "tab:green")
+    colors = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:olive", "tab:cyan")
     for i, (key, label, bounds) in enumerate(rows):
         values = traj[key][sel]
-        for j in range(3):
+        for j in range(dof):
             ax = axes[i, j]
-            ax.plot(t, values[:, j], color=colors[j], lw=1.6)
+            ax.plot(t, values[:, j], color=colors[j % len(colors)], lw=1.6)
             for bound in bounds:
                 # Unbounded joints carry huge sentinel limits; drawing those would flatten the curve.
                 if bound is not None and np.isfinite(bound[j]) and abs(bound[j]) < 1e6:

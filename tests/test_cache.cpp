@@ -32,6 +32,9 @@
 namespace fs = std::filesystem;
 using namespace robotour;
 
+// The joint count of the 3-joint arms (elbow3, puma560) used here.
+constexpr int kArmDof = 3;
+
 namespace {
 
 // A fresh directory per test, removed afterwards.
@@ -237,7 +240,7 @@ TEST(CacheKey, EveryRobotParameterChangesTheKey) {
     ++perturbations;
   };
   auto bump = [](double& v) { v = v == 0.0 ? 1e-7 : v * (1.0 + 1e-12); };
-  for (int j = 0; j < kDof; ++j) {
+  for (int j = 0; j < kArmDof; ++j) {
     const std::string joint = "joint " + std::to_string(j + 1) + " ";
     for (int c = 0; c < 9; ++c) {
       expect_changes(joint + "rotation " + std::to_string(c), [&](RobotModel& m) { bump(m.joints[j].rotation(c / 3, c % 3)); });
@@ -250,10 +253,11 @@ TEST(CacheKey, EveryRobotParameterChangesTheKey) {
     }
     expect_changes(joint + "mass", [&](RobotModel& m) { bump(m.joints[j].link.mass); });
   }
-  for (Vec3 RobotModel::*v : {&RobotModel::tip, &RobotModel::gravity, &RobotModel::torque_limits,
-                              &RobotModel::velocity_limits, &RobotModel::lower, &RobotModel::upper,
-                              &RobotModel::viscous, &RobotModel::coulomb})
-    for (int c = 0; c < 3; ++c) expect_changes("a bound, friction, tip or gravity component", [&](RobotModel& m) { bump((m.*v)[c]); });
+  for (Vec3 RobotModel::*v : {&RobotModel::tip, &RobotModel::gravity})
+    for (int c = 0; c < 3; ++c) expect_changes("a tip or gravity component", [&](RobotModel& m) { bump((m.*v)[c]); });
+  for (JointVec RobotModel::*v : {&RobotModel::torque_limits, &RobotModel::velocity_limits, &RobotModel::lower,
+                                  &RobotModel::upper, &RobotModel::viscous, &RobotModel::coulomb})
+    for (int c = 0; c < kArmDof; ++c) expect_changes("a bound, friction, tip or gravity component", [&](RobotModel& m) { bump((m.*v)[c]); });
   EXPECT_EQ(perturbations, 3u * (9 + 9 + 3 + 3 + 3 + 1) + 8u * 3);
   // The payload as a whole (what a job's robot.payload does).
   RobotModel loaded = model;
@@ -293,7 +297,8 @@ TransferResult synthetic_result(std::uint64_t batch, std::uint64_t index) {
   const double b = static_cast<double>(batch), i = static_cast<double>(index);
   r.time = 1.0 + b + i * 1e-3;
   r.straight_time = r.time * 1.05;
-  for (int k = 0; k < 6; ++k) r.slopes[static_cast<std::size_t>(k)] = b - i + 0.1 * k;
+  r.slopes.resize(6);  // a 3-joint arm
+  for (int k = 0; k < 6; ++k) r.slopes[k] = b - i + 0.1 * k;
   r.status = static_cast<TransferStatus>((batch + index) % 5);
   if (r.status == TransferStatus::infeasible) r.time = std::numeric_limits<double>::infinity();
   r.iterations = static_cast<int>(index * 3);

@@ -20,6 +20,9 @@
 
 using namespace robotour;
 
+// The joint count of the 3-joint arms (elbow3, puma560) used here.
+constexpr int kArmDof = 3;
+
 namespace {
 constexpr double kPi = std::numbers::pi;
 
@@ -29,6 +32,13 @@ Vec3 uniform3(std::mt19937& rng, double lo, double hi) {
 }
 
 std::vector<RobotModel> both_presets() { return {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1))}; }
+
+JointVec uniform_joints(std::mt19937& rng, int dof, double lo, double hi) {
+  std::uniform_real_distribution<double> u(lo, hi);
+  JointVec q(dof);
+  for (double& v : q) v = u(rng);
+  return q;
+}
 }  // namespace
 
 // Robotics Toolbox `gravload` with all six links (docs/robots.md); q4..q6 enter through the locked wrist.
@@ -44,6 +54,48 @@ TEST(Puma560, PublishedGravityAtNominal) {
   EXPECT_NEAR(g[0], 0.0, 1e-3);
   EXPECT_NEAR(g[1], 31.6399, 1e-3);
   EXPECT_NEAR(g[2], 6.0351, 1e-3);
+}
+
+// The six-joint PUMA 560 against the same published gravload values, all six joints (qz and qn).
+TEST(Puma560SixJoints, PublishedGravityAtZeroAndNominal) {
+  const RobotModel m = make_puma560_6dof();
+  ASSERT_EQ(m.dof(), 6);
+  const JointVec qz = JointVec::Zero(6), qn = joint_values({0.0, kPi / 4, kPi, 0.0, kPi / 4, 0.0});
+  const JointVec at_zero = joint_values({0.0, 37.4837, 0.2489, 0.0, 0.0, 0.0});
+  const JointVec at_nominal = joint_values({0.0, 31.6399, 6.0351, 0.0, 0.0283, 0.0});
+  const JointVec gz = gravity_torques(m, qz), gn = gravity_torques(m, qn);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_NEAR(gz[j], at_zero[j], 1e-4) << "qz joint " << j + 1;  // published to 4 decimals
+    EXPECT_NEAR(gn[j], at_nominal[j], 1e-4) << "qn joint " << j + 1;
+  }
+  // The locked-wrist model is the same arm: its three torques equal the moving arm's.
+  const JointVec locked = gravity_torques(make_puma560(Vec3(0.0, kPi / 4, 0.0)), Vec3(0.0, kPi / 4, kPi));
+  EXPECT_LT((locked - gn.head(3)).norm(), 1e-12);
+}
+
+TEST(Puma560SixJoints, TipIsTheWristCentreOfTheLockedModel) {
+  std::mt19937 rng(17);
+  for (int k = 0; k < 20; ++k) {
+    const JointVec q = uniform_joints(rng, 6, -3.0, 3.0);
+    const Vec3 wrist(q[3], q[4], q[5]);
+    EXPECT_LT((tip_position(make_puma560_6dof(), q) - tip_position(make_puma560(wrist), q.head(3))).norm(), 1e-12);
+  }
+}
+
+TEST(Dynamics, SixJointMassMatrixSymmetricPositiveDefiniteAndReassembled) {
+  std::mt19937 rng(21);
+  const RobotModel m = make_puma560_6dof();
+  for (int k = 0; k < 20; ++k) {
+    const JointVec q = uniform_joints(rng, 6, -kPi, kPi), qd = uniform_joints(rng, 6, -3, 3);
+    const JointVec qdd = uniform_joints(rng, 6, -10, 10);
+    const JointMat mm = mass_matrix(m, q);
+    ASSERT_EQ(mm.rows(), 6);
+    EXPECT_LT((mm - mm.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(mm)).eigenvalues().minCoeff(), 0.0);
+    const JointVec tau = rnea<double>(m, q, qd, qdd);
+    const JointVec parts = mm * qdd + coriolis_torques(m, q, qd) + gravity_torques(m, q);
+    EXPECT_LT((tau - parts).norm(), 1e-10 * (1.0 + tau.norm()));
+  }
 }
 
 TEST(Puma560, TipIsTheWristCentre) {
@@ -112,19 +164,19 @@ TEST(Dynamics, AutoDiffMatchesFiniteDifferences) {
     for (int k = 0; k < 20; ++k) {
       const Vec3 q = uniform3(rng, -kPi, kPi), qd = uniform3(rng, -3, 3), qdd = uniform3(rng, -10, 10);
       Vec3T<Ad> q_ad, qd_ad, qdd_ad;
-      for (int i = 0; i < kDof; ++i) {
+      for (int i = 0; i < kArmDof; ++i) {
         q_ad[i] = Ad(q[i], 6, i);
-        qd_ad[i] = Ad(qd[i], 6, kDof + i);
+        qd_ad[i] = Ad(qd[i], 6, kArmDof + i);
         qdd_ad[i] = Ad(qdd[i]);
       }
       const Vec3T<Ad> tau_ad = inverse_dynamics<Ad>(m, q_ad, qd_ad, qdd_ad);
       const Vec3 tau = inverse_dynamics<double>(m, q, qd, qdd);
       const double h = 1e-6;
-      for (int v = 0; v < 2 * kDof; ++v) {
+      for (int v = 0; v < 2 * kArmDof; ++v) {
         Vec3 qp = q, qm = q, qdp = qd, qdm = qd;
-        if (v < kDof) { qp[v] += h; qm[v] -= h; } else { qdp[v - kDof] += h; qdm[v - kDof] -= h; }
+        if (v < kArmDof) { qp[v] += h; qm[v] -= h; } else { qdp[v - kArmDof] += h; qdm[v - kArmDof] -= h; }
         const Vec3 fd = (inverse_dynamics<double>(m, qp, qdp, qdd) - inverse_dynamics<double>(m, qm, qdm, qdd)) / (2 * h);
-        for (int i = 0; i < kDof; ++i) {
+        for (int i = 0; i < kArmDof; ++i) {
           EXPECT_NEAR(tau_ad[i].value(), tau[i], 1e-12 * (1.0 + std::abs(tau[i])));
           EXPECT_NEAR(tau_ad[i].derivatives()[v], fd[i], 1e-6 * (1.0 + std::abs(fd[i]))) << m.name << " var " << v;
         }
@@ -222,11 +274,13 @@ TEST(FusedPathDynamics, MatchesReferenceRnea) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<RobotModel> models;
-  for (RobotModel m : both_presets()) {
+  std::vector<RobotModel> presets = both_presets();
+  presets.push_back(make_puma560_6dof());
+  for (RobotModel m : presets) {
     models.push_back(m);
     m.add_payload(2.5);
-    m.viscous = Vec3(0.5, 0.4, 0.3);
-    m.coulomb = Vec3(1.0, 2.0, 0.5);
+    m.viscous = JointVec::LinSpaced(m.dof(), 0.5, 0.3);
+    m.coulomb = JointVec::LinSpaced(m.dof(), 1.0, 0.5);
     models.push_back(m);
   }
   RobotModel skewed = make_elbow3();  // a chain with oblique axes and a rotated, off-axis joint frame
@@ -239,10 +293,11 @@ TEST(FusedPathDynamics, MatchesReferenceRnea) {
   double worst = 0.0;
   for (const RobotModel& model : models) {
     for (int trial = 0; trial < 40; ++trial) {
-      const Vec3 qa = 3.0 * uniform3(rng, -1, 1), qb = 3.0 * uniform3(rng, -1, 1);
-      Slopes s;
+      const int dof = model.dof();
+      const JointVec qa = uniform_joints(rng, dof, -3, 3), qb = uniform_joints(rng, dof, -3, 3);
+      Slopes s(2 * dof);
       for (double& v : s) v = 4.0 * u(rng);
-      if (trial % 5 == 0) s = {0, 0, 0, 0, 0, 0};  // q' = 0 at both ends: exact zeros must stay zeros
+      if (trial % 5 == 0) s.setZero();  // q' = 0 at both ends: exact zeros must stay zeros
       const HermitePath path(qa, qb, s);
       const int n = 1 + trial * 7 % 103;
       fused.compute(model, path, n);

@@ -87,9 +87,13 @@ TEST(FieldTable, DistinctResultsReallyDifferInEveryField) {
   // The round trips below are only as strong as their data: every field must differ from the
   // default and between the two results, or a dropped field could go unnoticed.
   const TransferResult a = distinct_result(1), b = distinct_result(2), d;
+  auto equal = [](const auto& x, const auto& y) {  // Eigen's == does not compare sizes
+    if constexpr (requires { x.size(); }) return x.size() == y.size() && x == y;
+    else return x == y;
+  };
   for_each_transfer_field([&](const auto& field) {
-    EXPECT_FALSE(a.*field.member == d.*field.member) << field.name;
-    EXPECT_FALSE(a.*field.member == b.*field.member) << field.name;
+    EXPECT_FALSE(equal(a.*field.member, d.*field.member)) << field.name;
+    EXPECT_FALSE(equal(a.*field.member, b.*field.member)) << field.name;
   });
 }
 

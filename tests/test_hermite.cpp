@@ -11,7 +11,7 @@ using namespace robotour;
 
 namespace {
 const Vec3 kQa(0.1, -0.4, 0.7), kQb(-0.9, 0.5, -0.2);
-const Slopes kSlopes{0.3, -1.2, 2.0, -0.8, 0.4, 1.5};
+const Slopes kSlopes = slope_values({0.3, -1.2, 2.0, -0.8, 0.4, 1.5});
 }  // namespace
 
 TEST(HermitePath, MatchesEndPointsAndSlopes) {
@@ -71,7 +71,7 @@ TEST(HermitePath, AngularTravelAndRangeAreExact) {
   }
   EXPECT_GT(p.angular_travel(), (kQb - kQa).cwiseAbs().sum() + 0.1);  // the test path does turn back
   EXPECT_NEAR(p.angular_travel(), travel, 1e-9);
-  Vec3 elo, ehi;
+  JointVec elo, ehi;
   p.joint_range(elo, ehi);
   EXPECT_LT((elo - lo).norm(), 1e-9);
   EXPECT_LT((ehi - hi).norm(), 1e-9);

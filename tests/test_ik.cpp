@@ -14,18 +14,21 @@
 
 using namespace robotour;
 
+// The joint count of the 3-joint arms (elbow3, puma560) used here.
+constexpr int kArmDof = 3;
+
 namespace {
 constexpr double kPi = std::numbers::pi;
 
 Vec3 random_config(const RobotModel& m, std::mt19937& rng) {
   Vec3 q;
-  for (int i = 0; i < kDof; ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
+  for (int i = 0; i < kArmDof; ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
   return q;
 }
 
 // Test-local limit check: some q + 2πk inside [lower, upper] for every joint.
 bool within_limits(const RobotModel& m, const Vec3& q) {
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < kArmDof; ++i) {
     bool ok = false;
     for (int k = -3; k <= 3 && !ok; ++k) ok = q[i] + 2 * kPi * k >= m.lower[i] && q[i] + 2 * kPi * k <= m.upper[i];
     if (!ok) return false;
@@ -34,7 +37,7 @@ bool within_limits(const RobotModel& m, const Vec3& q) {
 }
 
 bool same_angles(const Vec3& a, const Vec3& b, double tol) {
-  for (int i = 0; i < kDof; ++i)
+  for (int i = 0; i < kArmDof; ++i)
     if (std::abs(std::remainder(a[i] - b[i], 2 * kPi)) > tol) return false;
   return true;
 }
@@ -94,7 +97,7 @@ void expect_valid_solutions(const RobotModel& m, const Vec3& p, const std::vecto
   for (std::size_t k = 0; k < sols.size(); ++k) {
     const IkSolution& s = sols[k];
     EXPECT_LT((tip_position(m, s.q) - p).norm(), 1e-9) << m.name << " " << s.branch << " p = " << p.transpose();
-    for (int i = 0; i < kDof; ++i) {
+    for (int i = 0; i < kArmDof; ++i) {
       EXPECT_GE(s.q[i], m.lower[i]) << s.branch;
       EXPECT_LE(s.q[i], m.upper[i]) << s.branch;
     }

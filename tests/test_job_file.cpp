@@ -305,7 +305,7 @@ TEST(JobFile, RequiredKeysAndUnknownKeys) {
 TEST(JobFile, RobotErrors) {
   const std::string tail = "task: {points: data/pts.csv}\n";
   expect_error("name: a\nrobot: {model: ur5}\n" + tail, "robot.model (line 2)",
-               "expected a preset (elbow3, puma560)");
+               "expected a preset (elbow3, puma560, puma560_6dof)");
   expect_error("name: a\nrobot: {model: missing.urdf}\n" + tail, "robot.model", "URDF file not found");
   expect_error("name: a\nrobot: {model: elbow3, joints: [a, b, c]}\n" + tail, "robot.joints",
                "URDF models only");
@@ -314,7 +314,7 @@ TEST(JobFile, RobotErrors) {
   expect_error("name: a\nrobot: {model: elbow3, torque_limits: [1, -3, 1]}\n" + tail, "torque_limits[1]",
                "> 0");
   expect_error("name: a\nrobot: {model: elbow3, velocity_limits: [1, 2]}\n" + tail, "robot.velocity_limits",
-               "expected a list of 3 numbers, found a list of 2 items");
+               "expected a list of one number per joint (3 to 7), found a list of 2 items");
   expect_error("name: a\nrobot: {model: elbow3, torque_limits: [1, .nan, 1]}\n" + tail, "torque_limits[1]",
                "expected a finite number, found '.nan'");
   expect_error("name: a\nrobot: {model: elbow3, torque_limits: [1, .inf, 1]}\n" + tail, "torque_limits[1]",
@@ -324,7 +324,7 @@ TEST(JobFile, RobotErrors) {
   expect_error("name: a\nrobot: {model: elbow3, position_limits: [[0, 1], [2, 1], [0, 1]]}\n" + tail,
                "robot.position_limits[1]", "lower < upper");
   expect_error("name: a\nrobot: {model: elbow3, position_limits: [[0, 1], [0, 1]]}\n" + tail,
-               "robot.position_limits", "3 [lower, upper] pairs");
+               "robot.position_limits", "one [lower, upper] pair (rad) per joint (3 to 7)");
   expect_error("name: a\nrobot: {model: elbow3, friction: {viscous: [0, -1, 0]}}\n" + tail,
                "robot.friction.viscous[1]", ">= 0");
   expect_error("name: a\nrobot: {model: elbow3, friction: {dry: [0, 1, 0]}}\n" + tail, "robot.friction.dry",

@@ -92,3 +92,30 @@ TEST(Kdl, Puma560InverseDynamicsWristLockedElsewhere) {
   for (const Vec3& wrist : {Vec3(0.0, kPi / 4, 0.0), Vec3(1.3, -0.8, 2.9), Vec3(-2.0, 1.6, -0.4)})
     expect_agreement(make_puma560(wrist), puma560_chain(), wrist, 13);
 }
+
+// The six-joint PUMA 560 against the same KDL chain, every joint moving: 1e-9 relative on all six
+// torques (the preset regroups Corke's inertias without changing any torque, presets.cpp).
+TEST(Kdl, Puma560SixJointInverseDynamics) {
+  const RobotModel model = make_puma560_6dof();
+  const KDL::Chain chain = puma560_chain();
+  ASSERT_EQ(chain.getNrOfJoints(), 6u);
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), rate(-3.0, 3.0), accel(-20.0, 20.0);
+  for (int k = 0; k < 100; ++k) {
+    JointVec q(6), qd(6), qdd(6);
+    KDL::JntArray jq(6), jqd(6), jqdd(6), tau(6);
+    for (int i = 0; i < 6; ++i) {
+      jq(i) = q[i] = angle(rng);
+      jqd(i) = qd[i] = rate(rng);
+      jqdd(i) = qdd[i] = accel(rng);
+    }
+    KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
+    KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
+    ASSERT_GE(solver.CartToJnt(jq, jqd, jqdd, f_ext, tau), 0);
+    const JointVec ours = rnea<double>(model, q, qd, qdd);
+    JointVec theirs(6);
+    for (int i = 0; i < 6; ++i) theirs[i] = tau(i);
+    EXPECT_LE((ours - theirs).cwiseAbs().maxCoeff(), 1e-9 * theirs.cwiseAbs().maxCoeff())
+        << "q = " << q.transpose() << "\n ours   " << ours.transpose() << "\n theirs " << theirs.transpose();
+  }
+}

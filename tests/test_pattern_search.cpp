@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 
+#include "solvers/robot/robot_model.hpp"
 #include "solvers/transfer/pattern_search.hpp"
 
 using namespace robotour;
@@ -28,7 +29,11 @@ class Function final : public SearchObjective {
   std::function<double(const SearchPoint&)> f_;
 };
 
-const SearchPoint kTarget{0.3, -0.2, 0.55, -0.7, 0.1, 0.45};
+// The six scaled slopes of a 3-joint arm.
+constexpr int kSearchDimension = 6;
+SearchPoint point(std::initializer_list<double> v) { return listed_values<SearchPoint>(v); }
+const SearchPoint kOrigin = SearchPoint::Zero(kSearchDimension);
+const SearchPoint kTarget = point({0.3, -0.2, 0.55, -0.7, 0.1, 0.45});
 
 double distance_to_target(const SearchPoint& y) {
   double d = 0.0;
@@ -67,7 +72,7 @@ PatternSearchSettings tight() {
 TEST(PatternSearch, MinimisesAnIllConditionedQuadratic) {
   Function f(quadratic);
   PatternSearch search(f, tight());
-  ASSERT_TRUE(search.start(SearchPoint{}));
+  ASSERT_TRUE(search.start(kOrigin));
   search.run(20000);
   EXPECT_TRUE(search.converged());
   EXPECT_LT(distance_to_target(search.point()), 1e-4);
@@ -78,7 +83,7 @@ TEST(PatternSearch, MinimisesAnIllConditionedQuadratic) {
 TEST(PatternSearch, MinimisesAKinkedFunction) {
   Function f(kinked);
   PatternSearch search(f, tight());
-  ASSERT_TRUE(search.start(SearchPoint{-0.5, 0.5, -0.5, 0.5, -0.5, 0.5}));
+  ASSERT_TRUE(search.start(point({-0.5, 0.5, -0.5, 0.5, -0.5, 0.5})));
   search.run(20000);
   EXPECT_TRUE(search.converged());
   EXPECT_LT(distance_to_target(search.point()), 1e-5);
@@ -94,8 +99,8 @@ TEST(PatternSearch, RotatedPollsEscapeADiagonalValleyThatStallsTheAxes) {
   coordinate.rotate_basis = false;
   Function fa(valley), fb(valley);
   PatternSearch axes(fa, coordinate), rotated(fb, tight());
-  ASSERT_TRUE(axes.start(SearchPoint{}));
-  ASSERT_TRUE(rotated.start(SearchPoint{}));
+  ASSERT_TRUE(axes.start(kOrigin));
+  ASSERT_TRUE(rotated.start(kOrigin));
   axes.run(20000);
   rotated.run(20000);
   EXPECT_GT(axes.value(), 1.4);  // stuck at the start (f = 1.5)
@@ -113,11 +118,11 @@ TEST(PatternSearch, ExtremeBarrierKeepsTheSearchFeasible) {
     return quadratic(y);
   });
   PatternSearch search(f, tight());
-  ASSERT_TRUE(search.start(SearchPoint{}));
+  ASSERT_TRUE(search.start(kOrigin));
   search.run(20000);
   EXPECT_GT(infeasible_seen, 0);
   EXPECT_LE(search.point()[0] + search.point()[1], 0.1);
-  EXPECT_LT(search.value(), quadratic(SearchPoint{}));
+  EXPECT_LT(search.value(), quadratic(kOrigin));
   EXPECT_TRUE(std::isfinite(search.value()));
 }
 
@@ -130,7 +135,7 @@ TEST(PatternSearch, StaysInsideTheBoxWithoutEvaluatingOutside) {
     return s;
   });
   PatternSearch search(f, tight());
-  ASSERT_TRUE(search.start(SearchPoint{}));
+  ASSERT_TRUE(search.start(kOrigin));
   search.run(20000);
   EXPECT_FALSE(outside);
   EXPECT_NEAR(search.value(), -6.0, 1e-5);
@@ -139,7 +144,7 @@ TEST(PatternSearch, StaysInsideTheBoxWithoutEvaluatingOutside) {
 TEST(PatternSearch, InfeasibleStartDoesNotMove) {
   Function f([](const SearchPoint&) { return kInf; });
   PatternSearch search(f, PatternSearchSettings{});
-  EXPECT_FALSE(search.start(SearchPoint{}));
+  EXPECT_FALSE(search.start(kOrigin));
   search.run(1000);
   EXPECT_EQ(search.evaluations(), 1);
   EXPECT_FALSE(search.feasible());
@@ -148,7 +153,7 @@ TEST(PatternSearch, InfeasibleStartDoesNotMove) {
 TEST(PatternSearch, BudgetStopsTheSearchAndAContinuationFinishesIt) {
   Function f(quadratic);
   PatternSearch search(f, tight());
-  ASSERT_TRUE(search.start(SearchPoint{}));
+  ASSERT_TRUE(search.start(kOrigin));
   search.run(40);
   EXPECT_FALSE(search.converged());
   EXPECT_LE(search.evaluations(), 1 + 40 + 1);  // a speculative step may finish its move
@@ -163,7 +168,7 @@ TEST(PatternSearch, IsDeterministic) {
   auto run = [] {
     Function f(kinked);
     PatternSearch search(f, PatternSearchSettings{});
-    search.start(SearchPoint{0.9, -0.9, 0.0, 0.2, -0.4, 0.6});
+    search.start(point({0.9, -0.9, 0.0, 0.2, -0.4, 0.6}));
     search.run(500);
     return std::make_pair(search.point(), search.evaluations());
   };

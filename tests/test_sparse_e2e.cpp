@@ -107,7 +107,7 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
   // results.h5: the sparse layout, read back; every leg of every tour is held, solved, feasible,
   // has the summary's time and is in the cache under its content address.
   const h5::File f = h5::File::open_read((dir / "s" / "results.h5").string());
-  EXPECT_EQ(f.string_attribute("schema"), "robotour.results/2");
+  EXPECT_EQ(f.string_attribute("schema"), "robotour.results/3");
   const h5::Group m = f.open_group("matrix");
   EXPECT_EQ(m.string_attribute("layout"), "sparse");
   const auto from = m.read_int("from").data, to = m.read_int("to").data;

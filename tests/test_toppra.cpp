@@ -20,6 +20,9 @@
 
 using namespace robotour;
 
+// The joint count of the 3-joint arms (elbow3, puma560) used here.
+constexpr int kArmDof = 3;
+
 namespace {
 
 // q1 alone on elbow3 with the arm pose fixed: M11 is constant, no gravity or Coriolis on q1, so
@@ -108,7 +111,7 @@ DiscreteProblem discrete_problem(const RobotModel& model, const PathGrid& grid) 
   for (int k = 0; k < n; ++k)
     for (int end = 0; end < 2; ++end) {
       const PathPoint& p = grid[k + end];
-      for (int j = 0; j < kDof; ++j)
+      for (int j = 0; j < kArmDof; ++j)
         for (int side = -1; side <= 1; side += 2) {
           // side·τ ≤ τ_b with a = (x_k+1 − x_k)/(2Δs)
           std::vector<double> row(n - 1, 0.0);
@@ -321,7 +324,7 @@ TEST(Toppra, AgreesWithDenseLpOnRandomPaths) {
 TEST(Toppra, ProfileMeetsEveryTwoSidedConstraint) {
   const RobotModel model = make_elbow3();
   const Vec3 qa(-0.5, 0.48, -1.48), qb(0.5, 0.93, -1.52);
-  const HermitePath path(qa, qb, {0.6, 1.2, -2.1, 0.6, -0.8, 2.0});
+  const HermitePath path(qa, qb, slope_values({0.6, 1.2, -2.1, 0.6, -0.8, 2.0}));
   PathGrid grid;
   grid.compute(model, path, 50);
   Toppra toppra;
@@ -335,7 +338,7 @@ TEST(Toppra, ProfileMeetsEveryTwoSidedConstraint) {
     for (int end = 0; end < 2; ++end) {
       const PathPoint& p = grid[k + end];
       const double xe = x[k + end];
-      for (int j = 0; j < kDof; ++j) {
+      for (int j = 0; j < kArmDof; ++j) {
         EXPECT_LE(std::abs(p.m[j] * a[k] + p.c[j] * xe + p.g[j]) / model.torque_limits[j], 1.0 + 1e-9);
         EXPECT_LE(std::abs(p.dq[j]) * std::sqrt(xe) / model.velocity_limits[j], 1.0 + 1e-9);
       }
@@ -359,7 +362,7 @@ TEST(Toppra, ViscousFrictionIsHandledConservatively) {
     for (int end = 0; end < 2; ++end) {
       const PathPoint& p = grid[k + end];
       const double xe = toppra.x()[k + end];
-      for (int j = 0; j < kDof; ++j) {
+      for (int j = 0; j < kArmDof; ++j) {
         const double tau = p.m[j] * toppra.a()[k] + p.c[j] * xe + p.v[j] * std::sqrt(xe) + p.g[j];
         worst = std::max(worst, std::abs(tau) / model.torque_limits[j]);
       }
@@ -398,9 +401,9 @@ TEST(Toppra, ExtremePathsNeverCrashOrReturnNaN) {
   Toppra toppra;
   for (int trial = 0; trial < 200; ++trial) {
     const Vec3 qa(u(rng) * 2.5, u(rng) * 1.5, u(rng) * 2.5), qb(u(rng) * 2.5, u(rng) * 1.5, u(rng) * 2.5);
-    Slopes s;
+    Slopes s(6);  // a 3-joint arm
     for (double& v : s) v = 12.0 * u(rng);
-    if (trial % 5 == 0) s = {0, 0, 0, 0, 0, 0};             // stops at both ends with zero slope
+    if (trial % 5 == 0) s.setZero();                          // stops at both ends with zero slope
     if (trial % 7 == 0) s = HermitePath::straight_slopes(qa, qb);
     const HermitePath path(qa, qb, s);
     grid.compute(model, path, 30 + trial % 20);
@@ -457,7 +460,7 @@ TEST(Toppra, FusedGridGivesTheReferenceTime) {
 // velocity profile (1e-6), and it beats the greedy profile.
 TEST(Toppra, PrimalDualPolishMatchesBarrierAndIpopt) {
   const RobotModel model = make_elbow3();
-  const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), {1.99, 1.73, -1.49, 2.0, -1.06, -0.41});
+  const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), slope_values({1.99, 1.73, -1.49, 2.0, -1.06, -0.41}));
   PathGrid grid;
   for (int n : {50, 100, 200}) {
     grid.compute(model, path, n);
@@ -503,7 +506,7 @@ TEST(Toppra, PrimalDualPolishMatchesBarrierOnRandomPaths) {
     for (int trial = 0; trial < 150; ++trial) {
       const Vec3 qa(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
       const Vec3 qb(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
-      Slopes s;
+      Slopes s(6);  // a 3-joint arm
       for (double& v : s) v = 2.0 * u(rng);
       grid.compute(model, HermitePath(qa, qb, s), 30 + trial % 40);
       const ToppraResult a = pd.solve(model, grid), b = barrier.solve(model, grid);
@@ -542,9 +545,9 @@ TEST(Toppra, EnvelopeEliminationMatchesFourierMotzkin) {
                               : Vec3(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
       const Vec3 qb = extreme ? Vec3(u(rng) * 2.5, u(rng) * 1.5, u(rng) * 2.5)
                               : Vec3(u(rng) * 1.5, 0.4 + 0.5 * u(rng), -1.2 + 0.6 * u(rng));
-      Slopes s;
+      Slopes s(6);  // a 3-joint arm
       for (double& v : s) v = (extreme ? 12.0 : 2.0) * u(rng);
-      if (trial % 10 == 1) s = {0, 0, 0, 0, 0, 0};
+      if (trial % 10 == 1) s.setZero();
       grid.compute(model, HermitePath(qa, qb, s), 20 + trial % 90);
       bool stalls = false;
       for (bool exact : {false, true}) {
@@ -577,4 +580,63 @@ TEST(Toppra, EnvelopeEliminationMatchesFourierMotzkin) {
     }
   EXPECT_GE(solved, 400);
   std::printf("envelope vs Fourier-Motzkin: %d solved, %d failed alike, %d near-stall\n", solved, failed, near_stall);
+}
+
+// The analytic single-joint cases on the six-joint PUMA 560: the waist (joint 1) or the wrist
+// swivel (joint 6) turns alone. Neither feels gravity (a vertical axis; link 6's centre of mass
+// lies on its axis) and neither's diagonal inertia M_jj changes along its own motion, so with the
+// other joints' bounds out of the way the minimum time is bang-bang, 2√(θ/a) with a = τ_j / M_jj,
+// or a trapezoid θ/v + v/a once the speed bound v binds.
+namespace {
+struct SixJointTurn {
+  RobotModel model = make_puma560_6dof();
+  int joint;
+  JointVec qa, qb;
+  double theta = 1.2;
+  explicit SixJointTurn(int j) : joint(j) {
+    qa = joint_values({0.3, 0.5, -1.9, 0.4, 0.8, -0.6});
+    qb = qa;
+    qb[joint] += theta;
+    for (int i = 0; i < 6; ++i)
+      if (i != joint) model.torque_limits[i] = 1e7;
+    model.velocity_limits = JointVec::Constant(6, 1e3);
+  }
+  double acceleration() const { return model.torque_limits[joint] / mass_matrix(model, qa)(joint, joint); }
+  double solve(int n) {
+    const HermitePath path(qa, qb, HermitePath::straight_slopes(qa, qb));
+    PathGrid grid;
+    grid.compute(model, path, n);
+    Toppra toppra;
+    const ToppraResult r = toppra.solve(model, grid);
+    EXPECT_TRUE(r.ok()) << to_string(r.status);
+    return r.time;
+  }
+};
+}  // namespace
+
+TEST(ToppraSixJoints, SingleJointBangBangTimeIsExact) {
+  for (int joint : {0, 5}) {
+    SixJointTurn w(joint);
+    EXPECT_NEAR(mass_matrix(w.model, w.qa)(joint, joint), mass_matrix(w.model, w.qb)(joint, joint),
+                1e-12 * mass_matrix(w.model, w.qa)(joint, joint));
+    EXPECT_NEAR(gravity_torques(w.model, w.qa)[joint], 0.0, 1e-12);
+    const double exact = 2.0 * std::sqrt(w.theta / w.acceleration());
+    for (int n : {50, 200, 1000}) EXPECT_NEAR(w.solve(n) / exact, 1.0, 1e-9) << "joint " << joint + 1 << " N = " << n;
+  }
+}
+
+TEST(ToppraSixJoints, SingleJointTrapezoidTimeConvergesWithN) {
+  for (int joint : {0, 5}) {
+    SixJointTurn w(joint);
+    const double a = w.acceleration(), v = std::sqrt(w.theta * a) / 2.0;  // binds: v² / a < θ
+    w.model.velocity_limits[joint] = v;
+    const double exact = w.theta / v + v / a;
+    double previous = 1.0;
+    for (int n : {25, 100, 400, 2000}) {
+      const double err = std::abs(w.solve(n) / exact - 1.0);
+      EXPECT_LE(err, previous + 1e-12) << "joint " << joint + 1 << " N = " << n;
+      previous = err;
+    }
+    EXPECT_LT(previous, 1e-4) << "joint " << joint + 1;
+  }
 }

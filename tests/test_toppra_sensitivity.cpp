@@ -24,7 +24,7 @@ struct Greedy {
   std::vector<std::int8_t> steps;
 };
 
-Greedy greedy(const RobotModel& model, const Vec3& qa, const Vec3& qb, const Slopes& u, int n, Toppra& toppra) {
+Greedy greedy(const RobotModel& model, const JointVec& qa, const JointVec& qb, const Slopes& u, int n, Toppra& toppra) {
   PathGrid grid;
   grid.compute(model, HermitePath(qa, qb, u), n);
   const ToppraResult r = toppra.solve(model, grid, false);
@@ -37,7 +37,7 @@ Greedy greedy(const RobotModel& model, const Vec3& qa, const Vec3& qb, const Slo
   return g;
 }
 
-PathGrid grid_of(const RobotModel& model, const Vec3& qa, const Vec3& qb, const Slopes& u, int n) {
+PathGrid grid_of(const RobotModel& model, const JointVec& qa, const JointVec& qb, const Slopes& u, int n) {
   PathGrid grid;
   grid.compute(model, HermitePath(qa, qb, u), n);
   return grid;
@@ -55,12 +55,12 @@ bool same_structure(const Greedy& a, const Greedy& b) {
 std::vector<RobotModel> models() {
   RobotModel coulomb = make_elbow3();
   coulomb.coulomb = Vec3(0.5, 0.3, 0.2);  // piecewise constant along a path: its derivative is 0
-  return {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1)), coulomb};
+  return {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1)), coulomb, make_puma560_6dof()};
 }
 
 }  // namespace
 
-// The issue-9 path and random ones, on both presets and N = 24 / 100.
+// The issue-9 path and random ones, on the presets (the six-joint PUMA: 12 slopes) and N = 24 / 100.
 TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
@@ -68,14 +68,21 @@ TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences
   int compared = 0, kinked = 0;
   for (const RobotModel& model : models()) {
     for (int trial = 0; trial < 12; ++trial) {
-      Vec3 qa(0.1, -0.4, 0.9), qb(0.9, 0.3, -0.2);
-      Slopes u{1.99, 1.73, -1.49, 2.0, -1.06, -0.41};
-      if (trial > 0) {
-        qa = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
-        qb = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+      const int dof = model.dof();
+      JointVec qa = joint_values({0.1, -0.4, 0.9}), qb = joint_values({0.9, 0.3, -0.2});
+      Slopes u = slope_values({1.99, 1.73, -1.49, 2.0, -1.06, -0.41});
+      if (trial > 0 || dof != 3) {
+        qa = JointVec::Zero(dof);
+        qb = JointVec::Zero(dof);
+        qa.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+        qb.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+        for (int j = 3; j < dof; ++j) {  // the wrist
+          qa[j] = uni(rng);
+          qb[j] = uni(rng);
+        }
         u = HermitePath::straight_slopes(qa, qb);
         for (double& v : u) v *= 1.0 + 0.8 * uni(rng);
-        u[trial % 6] += 1.5 * uni(rng);
+        u[trial % (2 * dof)] += 1.5 * uni(rng);
       }
       const int n = trial % 2 ? 24 : 100;
       Toppra toppra;
@@ -89,7 +96,8 @@ TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences
       double scale = 0.0;
       for (double v : u) scale = std::max(scale, std::abs(v));
       const double h = kStep * std::max(scale, 1.0);
-      for (int i = 0; i < 6; ++i) {
+      ASSERT_EQ(grad.size(), 2 * dof);
+      for (int i = 0; i < 2 * dof; ++i) {
         Slopes up = u, down = u;
         up[i] += h;
         down[i] -= h;

@@ -41,7 +41,7 @@ double worst_bound_ratio(const RobotModel& model, const Vec3& qa, const Vec3& qb
       const double s = (k + static_cast<double>(i) / f) / n;
       const double x = std::max(0.0, toppra.x()[k] + (toppra.x()[k + 1] - toppra.x()[k]) * i / f);
       const double sd = std::sqrt(x) / alpha, sdd = toppra.a()[k] / (alpha * alpha);
-      Vec3 q, dq, ddq;
+      JointVec q, dq, ddq;
       path.evaluate(s, q, dq, ddq);
       Vec3 tau = inverse_dynamics<double>(model, q, dq * sd, dq * sdd + ddq * sd * sd);
       // At the rest points the motion is about to start (or has just ended) along q': Coulomb
@@ -79,7 +79,7 @@ TEST(TransferSolver, FrictionlessTimesAreSymmetricAndMirrorsReproduceTheReverseP
   const RobotModel model = make_elbow3();
   TransferSolver solver(model, {}, TransferSettings{});
   const auto q = test_support::paper8_configurations();
-  const Slopes bent{0.9, 1.1, -1.6, 0.5, -0.7, 1.4};
+  const Slopes bent = slope_values({0.9, 1.1, -1.6, 0.5, -0.7, 1.4});
   for (int a = 0; a < 8; a += 2) {
     const int b = (a + 5) % 8;
     for (const Slopes& u : {HermitePath::straight_slopes(q[a], q[b]), bent}) {
@@ -182,7 +182,7 @@ TEST(TransferSolver, JointLimitsConstrainTheOptimisedPath) {
   TransferSolver solver(model, {}, TransferSettings{});
   const TransferResult r = solver.solve(qa, qb);
   ASSERT_TRUE(is_feasible(r.status)) << r.message;
-  Vec3 lo, hi;
+  JointVec lo, hi;
   HermitePath(qa, qb, r.slopes).joint_range(lo, hi);
   EXPECT_LE(hi[2], model.upper[2] + 1e-9);
   EXPECT_TRUE((lo.array() >= model.lower.array() - 1e-9).all());

@@ -2,13 +2,17 @@
 //   - more effort is never worse: a larger `starts` or `max_iterations` never gives a slower
 //     verified time (the starts of a smaller setting are a prefix of a larger one's, and every
 //     start's result competes);
-//   - without friction T(a→b) = T(b→a), in the solver and in `robotour transfer`.
+//   - without friction T(a→b) = T(b→a), in the solver and in `robotour transfer` (3 and 6 joints).
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <sys/wait.h>
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
@@ -87,4 +91,25 @@ TEST(TransferProperties, CommandLineTransferIsSymmetric) {
   const double back = json_time(run_command(bin + " transfer --robot elbow3 --qa " + b + " --qb " + a + " --grid 100 --json"));
   ASSERT_GT(fwd, 0.0);
   EXPECT_NEAR(back / fwd, 1.0, 1e-9) << fwd << " vs " << back;
+}
+
+// The six-joint PUMA 560 from the command line: six angles per end, twelve slopes, a verified
+// time within the bounds, the same time both ways; three angles are refused (exit 2).
+TEST(TransferProperties, CommandLineSixJointTransfer) {
+  const std::string bin = ROBOTOUR_BINARY;
+  const std::string a = "0.2,0.6,-1.9,0.4,0.5,-0.3", b = "1.1,0.9,-2.4,-0.6,1.1,0.8";
+  const std::string common = " transfer --robot puma560_6dof --grid 50 --json";
+  const nlohmann::json fwd = nlohmann::json::parse(run_command(bin + common + " --qa " + a + " --qb " + b));
+  const nlohmann::json back = nlohmann::json::parse(run_command(bin + common + " --qa " + b + " --qb " + a));
+  EXPECT_EQ(fwd["qa"].size(), 6u);
+  EXPECT_EQ(fwd["slopes"].size(), 12u);
+  EXPECT_EQ(fwd["status"], "optimal");
+  const double t = fwd["time"].get<double>();
+  EXPECT_GT(t, 0.0);
+  EXPECT_LE(t, fwd["straight_time"].get<double>());
+  EXPECT_LE(fwd["max_torque_ratio"].get<double>(), 1.0 + 1e-9);
+  EXPECT_LE(fwd["max_velocity_ratio"].get<double>(), 1.0 + 1e-9);
+  EXPECT_NEAR(back["time"].get<double>() / t, 1.0, 1e-9);
+  const int status = std::system((bin + " transfer --robot puma560_6dof --qa 0,0,0 --qb 1,1,1 > /dev/null 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status;
 }

@@ -18,6 +18,9 @@
 
 using namespace robotour;
 
+// The joint count of the 3-joint arms (elbow3, puma560) used here.
+constexpr int kArmDof = 3;
+
 namespace {
 constexpr double kPi = std::numbers::pi;
 const std::string kRobots = std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/robots/";
@@ -34,20 +37,29 @@ void replace_once(std::string& text, const std::string& from, const std::string&
   text.replace(at, from.size(), to);
 }
 
-void expect_same_robot(const RobotModel& a, const RobotModel& b) {
-  EXPECT_LT((a.lower - b.lower).norm(), 1e-12);
-  EXPECT_LT((a.upper - b.upper).norm(), 1e-12);
-  EXPECT_EQ(a.torque_limits, b.torque_limits);
-  EXPECT_EQ(a.velocity_limits, b.velocity_limits);
-  for (int i = 0; i < kDof; ++i) EXPECT_EQ(a.joints[i].name, b.joints[i].name);
+// The kinematics and dynamics of a and b agree; `limits`: their bounds and joint names too.
+void expect_same_robot(const RobotModel& a, const RobotModel& b, bool limits = true) {
+  ASSERT_EQ(a.dof(), b.dof());
+  const int dof = a.dof();
+  if (limits) {
+    EXPECT_LT((a.lower - b.lower).norm(), 1e-12);
+    EXPECT_LT((a.upper - b.upper).norm(), 1e-12);
+    EXPECT_EQ(a.torque_limits, b.torque_limits);
+    EXPECT_EQ(a.velocity_limits, b.velocity_limits);
+  }
+  for (int i = 0; i < dof; ++i) EXPECT_EQ(a.joints[i].name, b.joints[i].name);
   EXPECT_EQ(has_closed_form_ik(a), has_closed_form_ik(b));
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> angle(-kPi, kPi), rate(-3, 3), accel(-20, 20);
   for (int k = 0; k < 200; ++k) {
-    const Vec3 q(angle(rng), angle(rng), angle(rng)), qd(rate(rng), rate(rng), rate(rng));
-    const Vec3 qdd(accel(rng), accel(rng), accel(rng));
+    JointVec q(dof), qd(dof), qdd(dof);
+    for (int i = 0; i < dof; ++i) {
+      q[i] = angle(rng);
+      qd[i] = rate(rng);
+      qdd[i] = accel(rng);
+    }
     EXPECT_LT((tip_position(a, q) - tip_position(b, q)).norm(), 1e-12);
-    const Vec3 ta = rnea<double>(a, q, qd, qdd), tb = rnea<double>(b, q, qd, qdd);
+    const JointVec ta = rnea<double>(a, q, qd, qdd), tb = rnea<double>(b, q, qd, qdd);
     EXPECT_LT((ta - tb).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + tb.cwiseAbs().maxCoeff())) << "q = " << q.transpose();
   }
 }
@@ -137,6 +149,20 @@ TEST(Urdf, Puma560FileEqualsPreset) {
   EXPECT_NEAR(g[2], 6.0351, 1e-3);
 }
 
+// The same URDF with all six joints named moves the wrist: the six-joint preset.
+TEST(Urdf, Puma560WithSixMovingJointsIsTheSixJointPreset) {
+  UrdfChainSpec spec;
+  spec.file = kRobots + "puma560.urdf";
+  spec.base_link = "base_link";
+  spec.tip_link = "link6";
+  spec.joints = {"waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "wrist_swivel"};
+  const RobotModel m = load_urdf_model(spec);
+  EXPECT_EQ(m.dof(), 6);
+  expect_same_robot(m, make_puma560_6dof());
+  spec.joints.push_back("waist");
+  EXPECT_THROW(load_urdf_model(spec), InputError);  // listed twice / out of order
+}
+
 TEST(Urdf, LockedJointsAndSideBranchesAreCarried) {
   const std::string path = write_temp("arm", kArm);
   const RobotModel m = load_urdf_model(arm_spec(path));
@@ -163,7 +189,7 @@ TEST(Urdf, TiltedShoulderUsesNumericalIk) {
   std::mt19937 rng(32);
   for (int k = 0; k < 40; ++k) {
     Vec3 q;
-    for (int i = 0; i < kDof; ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
+    for (int i = 0; i < kArmDof; ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
     const Vec3 p = tip_position(m, q);
     const auto sols = solve_ik(m, p);
     ASSERT_FALSE(sols.empty()) << "q = " << q.transpose();
@@ -220,7 +246,7 @@ TEST(Urdf, BadInputNamesFileAndProblem) {
        "joint 'j3' is not on the chain"},
       {"prismatic_positioning", "", "", [](UrdfChainSpec& s) { s.joints = {"j1", "j2", "slide"}; },
        "'slide' is prismatic"},
-      {"two_joints_listed", "", "", [](UrdfChainSpec& s) { s.joints = {"j1", "j2"}; }, "exactly 3 positioning joints"},
+      {"two_joints_listed", "", "", [](UrdfChainSpec& s) { s.joints = {"j1", "j2"}; }, "3 to 7 moving joints expected, got 2"},
       {"two_revolute", "<joint name=\"j3\" type=\"revolute\">", "<joint name=\"j3\" type=\"prismatic\">", none,
        "has 2 revolute joints"},
       {"out_of_order", "", "", [](UrdfChainSpec& s) { s.joints = {"j2", "j1", "j3"}; }, "from base to tip"},

@@ -27,7 +27,7 @@ TransferResult distinct_result() {
   r.alpha = 1.000001;
   r.max_torque_ratio = 0.99999;
   r.max_velocity_ratio = 0.75;
-  r.slopes = {0.1, -0.2, 0.3, -0.4, 0.5, -0.6};
+  r.slopes = slope_values({0.1, -0.2, 0.3, -0.4, 0.5, -0.6});
   r.status = TransferStatus::fallback;
   r.iterations = 17;
   r.evaluations = 311;
@@ -48,9 +48,13 @@ TEST(Wire, TransferResultRoundTripsEveryFieldOfItsTable) {
   const TransferResult got = wire::get_transfer_result(r);
   EXPECT_TRUE(r.at_end());
   const TransferResult defaults;
+  auto equal = [](const auto& x, const auto& y) {  // Eigen's == does not compare sizes
+    if constexpr (requires { x.size(); }) return x.size() == y.size() && x == y;
+    else return x == y;
+  };
   for_each_transfer_field([&](const auto& field) {
-    EXPECT_EQ(got.*field.member, sent.*field.member) << field.name;
-    EXPECT_NE(sent.*field.member, defaults.*field.member) << field.name << ": make the test value distinct";
+    EXPECT_TRUE(equal(got.*field.member, sent.*field.member)) << field.name;
+    EXPECT_FALSE(equal(sent.*field.member, defaults.*field.member)) << field.name << ": make the test value distinct";
   });
 }
 

@@ -27,8 +27,10 @@ inline TransferResult distinct_result(int seed) {
       v = next();
     else if constexpr (std::is_same_v<T, int>)
       v = static_cast<int>(next() * 3);
-    else if constexpr (std::is_same_v<T, TransferSlopes>)
+    else if constexpr (std::is_same_v<T, TransferSlopes>) {
+      v = TransferSlopes::Zero(6);  // a 3-joint arm's six slopes
       for (double& x : v) x = -next();
+    }
     else if constexpr (std::is_same_v<T, TransferStatus>)
       v = kAllTransferStatuses[static_cast<std::size_t>(seed) % 2 == 0 ? 2 : 4];  // fallback / degenerate
     else if constexpr (std::is_same_v<T, std::string>)

@@ -39,8 +39,8 @@ wire::Bytes batch_message(const std::vector<PairQuery>& queries, Span s) {
   wire::Writer w;
   w.pod(s);
   for (std::uint64_t i = s.first; i < s.last; ++i) {
-    w.vec3(queries[i].qa);
-    w.vec3(queries[i].qb);
+    w.vector(queries[i].qa);
+    w.vector(queries[i].qb);
   }
   return w.take();
 }
@@ -252,8 +252,8 @@ void serve_matrix(wire::Reader& order) {
       Batch b{r.pod<Span>(), {}};
       for (std::uint64_t i = b.span.first; i < b.span.last; ++i) {
         PairQuery q;
-        q.qa = r.vec3();
-        q.qb = r.vec3();
+        q.qa = r.vector<JointVec>();
+        q.qb = r.vector<JointVec>();
         b.queries.push_back(q);
       }
       if (!b.queries.empty()) held.push_back(std::move(b));

@@ -64,7 +64,7 @@ struct Fields<RobotModel> {
   template <class R, class F>
   static void each(R& m, F&& f) {
     f(m.name);
-    for (auto& joint : m.joints) f(joint);
+    f(m.joints);
     f(m.tip);
     f(m.gravity);
     f(m.torque_limits);
@@ -138,6 +138,16 @@ void read(Reader& r, std::string& s) { s = r.str(); }
 
 void write(Writer& w, const Vec3& v) { w.vec3(v); }
 void read(Reader& r, Vec3& v) { v = r.vec3(); }
+
+// Joint vectors and slopes (run-time size, fixed capacity).
+template <int kCapacity>
+void write(Writer& w, const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kCapacity, 1>& v) {
+  w.vector(v);
+}
+template <int kCapacity>
+void read(Reader& r, Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kCapacity, 1>& v) {
+  v = r.vector<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kCapacity, 1>>();
+}
 
 void write(Writer& w, const Mat3& m) {
   for (int i = 0; i < 9; ++i) w.pod(m.data()[i]);

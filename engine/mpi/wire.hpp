@@ -41,6 +41,12 @@ class Writer {
   }
   void str(const std::string& s);
   void vec3(const Vec3& v);
+  // An Eigen vector of run-time size (a joint vector, slopes): its size, then its values.
+  template <class V>
+  void vector(const V& v) {
+    pod<std::uint64_t>(static_cast<std::uint64_t>(v.size()));
+    for (Eigen::Index k = 0; k < v.size(); ++k) pod<double>(v[k]);
+  }
   const Bytes& bytes() const { return bytes_; }
   Bytes take() { return std::move(bytes_); }
 
@@ -68,6 +74,14 @@ class Reader {
   }
   std::string str();
   Vec3 vec3();
+  template <class V>
+  V vector() {
+    const auto n = pod<std::uint64_t>();
+    if (n > static_cast<std::uint64_t>(V::MaxSizeAtCompileTime)) throw WireError("vector longer than its type holds");
+    V v(static_cast<Eigen::Index>(n));
+    for (Eigen::Index k = 0; k < v.size(); ++k) v[k] = pod<double>();
+    return v;
+  }
   bool at_end() const { return at_ == end_; }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - at_); }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "solvers/robot/kinematics.hpp"
 
@@ -38,26 +39,37 @@ int interior_roots(double a, double b, double c, double roots[2]) {
 
 }  // namespace
 
-HermitePath::HermitePath(const Vec3& qa, const Vec3& qb, const Slopes& slopes)
+HermitePath::HermitePath(const JointVec& qa, const JointVec& qb, const Slopes& slopes)
     : qa_(qa), qb_(qb), slopes_(slopes) {
-  const Vec3 ra(slopes[0], slopes[1], slopes[2]);
-  const Vec3 rb(slopes[3], slopes[4], slopes[5]);
+  const int n = static_cast<int>(qa.size());
+  if (qb.size() != n || slopes.size() != 2 * n)
+    throw std::invalid_argument("HermitePath: the end configurations and the 2·dof slopes disagree in size");
+  const JointVec ra = slopes.head(n), rb = slopes.tail(n);
   c0_ = qa;
   c1_ = ra;
   c2_ = 3.0 * (qb - qa) - 2.0 * ra - rb;
   c3_ = 2.0 * (qa - qb) + ra + rb;
 }
 
-Slopes HermitePath::straight_slopes(const Vec3& qa, const Vec3& qb) {
-  const Vec3 d = qb - qa;
-  return {d[0], d[1], d[2], d[0], d[1], d[2]};
+Slopes HermitePath::straight_slopes(const JointVec& qa, const JointVec& qb) {
+  const int n = static_cast<int>(qa.size());
+  Slopes u(2 * n);
+  u.head(n) = qb - qa;
+  u.tail(n) = qb - qa;
+  return u;
 }
 
-Slopes HermitePath::reversed_slopes(const Slopes& u) { return {-u[3], -u[4], -u[5], -u[0], -u[1], -u[2]}; }
+Slopes HermitePath::reversed_slopes(const Slopes& u) {
+  const int n = static_cast<int>(u.size()) / 2;
+  Slopes r(2 * n);
+  r.head(n) = -u.tail(n);
+  r.tail(n) = -u.head(n);
+  return r;
+}
 
 double HermitePath::angular_travel() const {
   double total = 0.0;
-  for (int j = 0; j < kDof; ++j) {
+  for (int j = 0; j < dof(); ++j) {
     double roots[2];
     const int n = interior_roots(c1_[j], 2.0 * c2_[j], 3.0 * c3_[j], roots);
     double prev_q = qa_[j];  // q'_j keeps its sign between consecutive roots
@@ -70,10 +82,10 @@ double HermitePath::angular_travel() const {
   return total;
 }
 
-void HermitePath::joint_range(Vec3& lowest, Vec3& highest) const {
+void HermitePath::joint_range(JointVec& lowest, JointVec& highest) const {
   lowest = qa_.cwiseMin(qb_);
   highest = qa_.cwiseMax(qb_);
-  for (int j = 0; j < kDof; ++j) {
+  for (int j = 0; j < dof(); ++j) {
     double roots[2];
     const int n = interior_roots(c1_[j], 2.0 * c2_[j], 3.0 * c3_[j], roots);
     for (int i = 0; i < n; ++i) {

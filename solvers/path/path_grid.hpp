@@ -9,12 +9,13 @@
 
 namespace robotour {
 
+// Joint-space terms of one grid point, dof() entries each.
 struct PathPoint {
-  Vec3 dq;  // q'(s_k), for the velocity bound (q'_k)² ṡ² ≤ q̇_b²
-  Vec3 m;   // M q'
-  Vec3 c;   // M q'' + C(q, q') q'
-  Vec3 v;   // viscous ∘ q'
-  Vec3 g;   // g(q) + coulomb ∘ sign(q')
+  JointVec dq;  // q'(s_k), for the velocity bound (q'_k)² ṡ² ≤ q̇_b²
+  JointVec m;   // M q'
+  JointVec c;   // M q'' + C(q, q') q'
+  JointVec v;   // viscous ∘ q'
+  JointVec g;   // g(q) + coulomb ∘ sign(q')
 };
 
 class PathGrid {
@@ -26,14 +27,16 @@ class PathGrid {
   void compute_reference(const RobotModel& model, const HermitePath& path, int intervals);
 
   int intervals() const { return intervals_; }
+  int dof() const { return dof_; }
   double ds() const { return 1.0 / intervals_; }
   const PathPoint& operator[](int k) const { return points_[k]; }
 
  private:
-  void resize(int intervals);
+  void resize(int intervals, int dof);
 
   std::vector<PathPoint> points_;
   int intervals_ = 0;
+  int dof_ = 0;
   // Struct-of-arrays workspace of the fused kernel, padded to whole batches: per joint j,
   // soa_[(6·j + what)·stride + k] for what = q, q', q'', m, c, g.
   std::vector<double> soa_;

@@ -1,5 +1,5 @@
 #pragma once
-// Recursive Newton–Euler inverse dynamics of the 3-joint chain, templated on the scalar type so
+// Recursive Newton–Euler inverse dynamics of the joint chain, templated on the scalar type so
 // that Eigen's AutoDiffScalar can differentiate it. Everything is expressed in local joint frames;
 // nothing allocates.
 #include "solvers/robot/robot_model.hpp"
@@ -11,9 +11,9 @@ namespace detail {
 // Joint-frame rotations E_i (parent -> joint i, joint angle included). Computed once per q and
 // shared by every RNEA "channel" evaluated at that configuration.
 template <class S>
-std::array<Mat3T<S>, kDof> joint_rotations(const RobotModel& model, const Vec3T<S>& q) {
-  std::array<Mat3T<S>, kDof> e;
-  for (int i = 0; i < kDof; ++i)
+std::array<Mat3T<S>, kMaxDof> joint_rotations(const RobotModel& model, const JointVecT<S>& q) {
+  std::array<Mat3T<S>, kMaxDof> e;
+  for (int i = 0; i < model.dof(); ++i)
     e[i] = model.joints[i].rotation.template cast<S>() * axis_rotation<S>(model.joints[i].axis, q[i]);
   return e;
 }
@@ -27,13 +27,14 @@ enum class RneaTerms { kFull, kNoVelocity, kGravityOnly };
 // base_accel is the linear acceleration imposed on the world frame (−gravity to include gravity).
 // With kNoVelocity qd is ignored (taken as zero), with kGravityOnly qd and qdd are.
 template <class S, RneaTerms kTerms = RneaTerms::kFull>
-Vec3T<S> rnea_terms(const RobotModel& model, const std::array<Mat3T<S>, kDof>& e, const Vec3T<S>& qd,
-                    const Vec3T<S>& qdd, const Vec3T<S>& base_accel) {
+JointVecT<S> rnea_terms(const RobotModel& model, const std::array<Mat3T<S>, kMaxDof>& e, const JointVecT<S>& qd,
+                        const JointVecT<S>& qdd, const Vec3T<S>& base_accel) {
   constexpr bool kVelocity = kTerms == RneaTerms::kFull;
   constexpr bool kAcceleration = kTerms != RneaTerms::kGravityOnly;
-  std::array<Vec3T<S>, kDof> force, moment;
+  const int n = model.dof();
+  std::array<Vec3T<S>, kMaxDof> force, moment;
   Vec3T<S> w = Vec3T<S>::Zero(), dw = Vec3T<S>::Zero(), a = base_accel;  // parent frame quantities
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < n; ++i) {
     const JointModel& j = model.joints[i];
     const Vec3T<S> p = j.origin.template cast<S>();
     const Vec3T<S> z = j.axis.template cast<S>();
@@ -65,25 +66,25 @@ Vec3T<S> rnea_terms(const RobotModel& model, const std::array<Mat3T<S>, kDof>& e
       moment[i] = c.cross(force[i]);
     }
   }
-  Vec3T<S> tau;
+  JointVecT<S> tau(n);
   Vec3T<S> f_child = Vec3T<S>::Zero(), n_child = Vec3T<S>::Zero();
-  for (int i = kDof - 1; i >= 0; --i) {
-    Vec3T<S> f = force[i], n = moment[i];
-    if (i + 1 < kDof) {
+  for (int i = n - 1; i >= 0; --i) {
+    Vec3T<S> f = force[i], moment_i = moment[i];
+    if (i + 1 < n) {
       const Vec3T<S> f_in = e[i + 1] * f_child;  // child's wrench in this frame
       f += f_in;
-      n += e[i + 1] * n_child + model.joints[i + 1].origin.template cast<S>().cross(f_in);
+      moment_i += e[i + 1] * n_child + model.joints[i + 1].origin.template cast<S>().cross(f_in);
     }
-    tau[i] = n.dot(model.joints[i].axis.template cast<S>());
+    tau[i] = moment_i.dot(model.joints[i].axis.template cast<S>());
     f_child = f;
-    n_child = n;
+    n_child = moment_i;
   }
   return tau;
 }
 
 template <class S>
-Vec3T<S> rnea_with_rotations(const RobotModel& model, const std::array<Mat3T<S>, kDof>& e,
-                             const Vec3T<S>& qd, const Vec3T<S>& qdd, const Vec3T<S>& base_accel) {
+JointVecT<S> rnea_with_rotations(const RobotModel& model, const std::array<Mat3T<S>, kMaxDof>& e,
+                                 const JointVecT<S>& qd, const JointVecT<S>& qdd, const Vec3T<S>& base_accel) {
   return rnea_terms<S, RneaTerms::kFull>(model, e, qd, qdd, base_accel);
 }
 
@@ -91,16 +92,16 @@ Vec3T<S> rnea_with_rotations(const RobotModel& model, const std::array<Mat3T<S>,
 
 // Rigid-body torques M(q) qdd + C(q, qd) qd + g(q), without friction.
 template <class S>
-Vec3T<S> rnea(const RobotModel& model, const Vec3T<S>& q, const Vec3T<S>& qd, const Vec3T<S>& qdd) {
+JointVecT<S> rnea(const RobotModel& model, const JointVecT<S>& q, const JointVecT<S>& qd, const JointVecT<S>& qdd) {
   const auto e = detail::joint_rotations<S>(model, q);
   return detail::rnea_with_rotations<S>(model, e, qd, qdd, (-model.gravity).template cast<S>());
 }
 
 // Joint friction torques viscous ∘ qd + coulomb ∘ sign(qd).
 template <class S>
-Vec3T<S> friction_torques(const RobotModel& model, const Vec3T<S>& qd) {
-  Vec3T<S> tau;
-  for (int i = 0; i < kDof; ++i) {
+JointVecT<S> friction_torques(const RobotModel& model, const JointVecT<S>& qd) {
+  JointVecT<S> tau(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
     const S sign = qd[i] > S(0) ? S(1) : (qd[i] < S(0) ? S(-1) : S(0));
     tau[i] = S(model.viscous[i]) * qd[i] + S(model.coulomb[i]) * sign;
   }
@@ -109,21 +110,22 @@ Vec3T<S> friction_torques(const RobotModel& model, const Vec3T<S>& qd) {
 
 // Full inverse dynamics τ = M q̈ + C q̇ + g + friction: what the motors must deliver.
 template <class S>
-Vec3T<S> inverse_dynamics(const RobotModel& model, const Vec3T<S>& q, const Vec3T<S>& qd, const Vec3T<S>& qdd) {
+JointVecT<S> inverse_dynamics(const RobotModel& model, const JointVecT<S>& q, const JointVecT<S>& qd,
+                              const JointVecT<S>& qdd) {
   return rnea<S>(model, q, qd, qdd) + friction_torques<S>(model, qd);
 }
 
-Vec3 gravity_torques(const RobotModel& model, const Vec3& q);
-Mat3 mass_matrix(const RobotModel& model, const Vec3& q);
+JointVec gravity_torques(const RobotModel& model, const JointVec& q);
+JointMat mass_matrix(const RobotModel& model, const JointVec& q);
 // Coriolis and centrifugal torques C(q, qd) qd.
-Vec3 coriolis_torques(const RobotModel& model, const Vec3& q, const Vec3& qd);
+JointVec coriolis_torques(const RobotModel& model, const JointVec& q, const JointVec& qd);
 
 // Dynamics projected on a path q(s) at one point (docs/transfer.md), for ṡ > 0:
 //   τ = m s̈ + c ṡ² + v ṡ + g,  m = M q',  c = M q'' + C(q, q') q',  g = g(q) + coulomb ∘ sign(q'),
 //   v = viscous ∘ q'. One set of joint rotations serves the three RNEA channels.
 struct PathDynamicsPoint {
-  Vec3 m, c, v, g;
+  JointVec m, c, v, g;
 };
-PathDynamicsPoint path_dynamics(const RobotModel& model, const Vec3& q, const Vec3& dq, const Vec3& ddq);
+PathDynamicsPoint path_dynamics(const RobotModel& model, const JointVec& q, const JointVec& dq, const JointVec& ddq);
 
 }  // namespace robotour

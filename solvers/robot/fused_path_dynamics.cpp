@@ -1,6 +1,8 @@
 #include "solvers/robot/fused_path_dynamics.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "solvers/robot/lane_math.hpp"
 
@@ -63,9 +65,12 @@ struct Wrenches {
   V3<Pack> f_mass, n_mass, f_full, n_full, f_gravity, n_gravity;
 };
 
-// One batch of kBatch points starting at k.
-ROBOTOUR_INLINE void batch(const std::array<FusedPathDynamics::Joint, kDof>& joints, const double (&minus_gravity)[3],
-                           const double (&coulomb)[kDof], const PathSamplesSoa& in, int k, const PathTermsSoa& out) {
+using Joints = std::array<FusedPathDynamics::Joint, kMaxDof>;
+
+// One batch of kBatch points starting at k, for a chain of kDof joints.
+template <int kDof>
+ROBOTOUR_INLINE void batch(const Joints& joints, const double (&minus_gravity)[3], const double (&coulomb)[kMaxDof],
+                           const PathSamplesSoa& in, int k, const PathTermsSoa& out) {
   JointAngle angle[kDof];
   Pack dq[kDof], ddq[kDof];
   for (int i = 0; i < kDof; ++i) {
@@ -135,11 +140,20 @@ ROBOTOUR_INLINE void batch(const std::array<FusedPathDynamics::Joint, kDof>& joi
   }
 }
 
-ROBOTOUR_LANE_KERNEL void evaluate_batches(
-    const std::array<FusedPathDynamics::Joint, kDof>& joints, const double (&minus_gravity)[3],
-    const double (&coulomb)[kDof], const PathSamplesSoa& in, int count, const PathTermsSoa& out) {
-  for (int k = 0; k < count; k += FusedPathDynamics::kBatch) batch(joints, minus_gravity, coulomb, in, k, out);
-}
+// One multi-versioned kernel per joint count (target_clones does not apply to templates).
+#define ROBOTOUR_BATCHES(n)                                                                                      \
+  ROBOTOUR_LANE_KERNEL void evaluate_batches_##n(const Joints& joints, const double (&minus_gravity)[3],         \
+                                                 const double (&coulomb)[kMaxDof], const PathSamplesSoa& in,     \
+                                                 int count, const PathTermsSoa& out) {                           \
+    for (int k = 0; k < count; k += FusedPathDynamics::kBatch) batch<n>(joints, minus_gravity, coulomb, in, k, out); \
+  }
+ROBOTOUR_BATCHES(3)
+ROBOTOUR_BATCHES(4)
+ROBOTOUR_BATCHES(5)
+ROBOTOUR_BATCHES(6)
+ROBOTOUR_BATCHES(7)
+#undef ROBOTOUR_BATCHES
+static_assert(kMinDof == 3 && kMaxDof == 7, "one evaluate_batches_N per joint count");
 
 #undef ROBOTOUR_INLINE
 
@@ -168,9 +182,9 @@ void put(const Vec3& v, double (&out)[3]) {
 
 static_assert(FusedPathDynamics::kBatch == lanes::kLanes);
 
-FusedPathDynamics::FusedPathDynamics(const RobotModel& model) {
+FusedPathDynamics::FusedPathDynamics(const RobotModel& model) : dof_(model.dof()) {
   Mat3 parent_basis = Mat3::Identity();  // the world frame is kept as it is
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < dof_; ++i) {
     const JointModel& jm = model.joints[i];
     const Mat3 basis = axis_basis(jm.axis.normalized());
     Joint& j = joints_[i];
@@ -186,7 +200,14 @@ FusedPathDynamics::FusedPathDynamics(const RobotModel& model) {
 }
 
 void FusedPathDynamics::evaluate(const PathSamplesSoa& in, int count, const PathTermsSoa& out) const {
-  evaluate_batches(joints_, minus_gravity_, coulomb_, in, count, out);
+  switch (dof_) {
+    case 3: return evaluate_batches_3(joints_, minus_gravity_, coulomb_, in, count, out);
+    case 4: return evaluate_batches_4(joints_, minus_gravity_, coulomb_, in, count, out);
+    case 5: return evaluate_batches_5(joints_, minus_gravity_, coulomb_, in, count, out);
+    case 6: return evaluate_batches_6(joints_, minus_gravity_, coulomb_, in, count, out);
+    case 7: return evaluate_batches_7(joints_, minus_gravity_, coulomb_, in, count, out);
+    default: throw std::logic_error("FusedPathDynamics: unsupported joint count " + std::to_string(dof_));
+  }
 }
 
 }  // namespace robotour

@@ -7,6 +7,8 @@
 // rotation is Rz(q) after a fixed matrix, ω += q̇·e_z and τ_i is a z component: fewer operations
 // than the general axis of the reference RNEA. The results agree with path_dynamics() to rounding
 // (tests/test_dynamics.cpp checks 1e-12 relative on both presets with payload and friction).
+// The kernel is instantiated for every joint count kMinDof..kMaxDof (the chain loops unroll at
+// compile time, as they did for the fixed 3-joint chain) and picked by the model's dof().
 #include <array>
 
 #include "solvers/robot/robot_model.hpp"
@@ -15,14 +17,14 @@ namespace robotour {
 
 // Inputs and outputs in struct-of-arrays form: q[j][k] is joint j at point k.
 struct PathSamplesSoa {
-  const double* q[kDof];
-  const double* dq[kDof];
-  const double* ddq[kDof];
+  const double* q[kMaxDof];
+  const double* dq[kMaxDof];
+  const double* ddq[kMaxDof];
 };
 struct PathTermsSoa {
-  double* m[kDof];
-  double* c[kDof];
-  double* g[kDof];  // including coulomb ∘ sign(q')
+  double* m[kMaxDof];
+  double* c[kMaxDof];
+  double* g[kMaxDof];  // including coulomb ∘ sign(q')
 };
 
 class FusedPathDynamics {
@@ -44,9 +46,10 @@ class FusedPathDynamics {
   };
 
  private:
-  std::array<Joint, kDof> joints_{};
+  int dof_ = 0;
+  std::array<Joint, kMaxDof> joints_{};
   double minus_gravity_[3];  // base acceleration of the gravity channel, in joint 0's parent frame
-  double coulomb_[kDof];
+  double coulomb_[kMaxDof] = {};
 };
 
 }  // namespace robotour

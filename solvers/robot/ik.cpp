@@ -38,9 +38,9 @@ std::string branch_name(bool front, bool up) {
 
 // Picks, per joint, the representative q + 2πk inside the limits (smallest |q| if several).
 // Returns the index of the first joint that has none, or −1 when q now lies within the limits.
-int fit_to_limits(const RobotModel& model, Vec3& q) {
-  Vec3 fitted = q;
-  for (int i = 0; i < kDof; ++i) {
+int fit_to_limits(const RobotModel& model, JointVec& q) {
+  JointVec fitted = q;
+  for (int i = 0; i < q.size(); ++i) {
     const double base = wrap(q[i]);
     bool found = false;
     for (int k = -3; k <= 3; ++k) {
@@ -56,8 +56,8 @@ int fit_to_limits(const RobotModel& model, Vec3& q) {
   return -1;
 }
 
-bool same_config(const Vec3& a, const Vec3& b, double tol) {
-  for (int i = 0; i < kDof; ++i)
+bool same_config(const JointVec& a, const JointVec& b, double tol) {
+  for (int i = 0; i < a.size(); ++i)
     if (std::abs(wrap(a[i] - b[i])) > tol) return false;
   return true;
 }
@@ -179,12 +179,12 @@ std::vector<Vec3> numerical_roots(const RobotModel& model, const Vec3& target) {
           }
         }
         if (err > kTipTol) continue;
-        for (int i = 0; i < kDof; ++i) q[i] = wrap(q[i]);
+        for (int i = 0; i < 3; ++i) q[i] = wrap(q[i]);
         if (std::none_of(roots.begin(), roots.end(), [&](const Vec3& r) { return same_config(r, q, kSameRoot); }))
           roots.push_back(q);
       }
   std::sort(roots.begin(), roots.end(), [](const Vec3& x, const Vec3& y) {
-    return std::lexicographical_compare(x.data(), x.data() + kDof, y.data(), y.data() + kDof);
+    return std::lexicographical_compare(x.data(), x.data() + 3, y.data(), y.data() + 3);
   });
   return roots;
 }
@@ -246,7 +246,15 @@ const std::vector<std::string>& elbow_branch_names() {
 
 bool has_closed_form_ik(const RobotModel& model) { return elbow_geometry(model).has_value(); }
 
+static void require_positioning_arm(const RobotModel& model) {
+  if (model.dof() != kPositioningDof)
+    throw ModelError("robot '" + model.name + "' has " + std::to_string(model.dof()) +
+                     " joints: inverse kinematics of the tool point alone is solved for 3-joint arms only (a "
+                     "longer chain needs the tool orientation, which is not yet supported)");
+}
+
 std::vector<IkSolution> solve_ik(const RobotModel& model, const Vec3& target) {
+  require_positioning_arm(model);
   std::vector<IkSolution> candidates = all_solutions(model, target);
   std::stable_sort(candidates.begin(), candidates.end(), listed_before);
   std::vector<IkSolution> out;
@@ -260,6 +268,7 @@ std::vector<IkSolution> solve_ik(const RobotModel& model, const Vec3& target) {
 }
 
 std::string ik_failure_reason(const RobotModel& model, const Vec3& target) {
+  require_positioning_arm(model);
   std::vector<IkSolution> candidates = all_solutions(model, target);
   std::stable_sort(candidates.begin(), candidates.end(), listed_before);
   if (candidates.empty()) {
@@ -286,7 +295,7 @@ std::string ik_failure_reason(const RobotModel& model, const Vec3& target) {
   if (!solve_ik(model, target).empty()) return "";
   std::string why = "outside the joint limits:";
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    Vec3 q = candidates[k].q;
+    JointVec q = candidates[k].q;
     const int j = fit_to_limits(model, q);
     char buf[240];
     std::snprintf(buf, sizeof buf, "%s %s needs %s = %.1f deg (limits %.1f..%.1f deg)", k ? ";" : "",

@@ -15,8 +15,12 @@ namespace robotour {
 // words have no meaning (no vertical waist) or do not tell its solutions apart.
 struct IkSolution {
   std::string branch;
-  Vec3 q;
+  JointVec q;
 };
+
+// Tool-point IK fixes three joints; solve_ik and ik_failure_reason take arms of this many joints
+// (others: ModelError).
+inline constexpr int kPositioningDof = 3;
 
 // The branch names of the elbow family, in the order solve_ik lists them.
 const std::vector<std::string>& elbow_branch_names();

@@ -2,10 +2,10 @@
 
 namespace robotour {
 
-Vec3 forward_kinematics(const RobotModel& model, RobotData& data, const Vec3& q) {
+Vec3 forward_kinematics(const RobotModel& model, RobotData& data, const JointVec& q) {
   Mat3 r = Mat3::Identity();
   Vec3 o = Vec3::Zero();
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < model.dof(); ++i) {
     const JointModel& j = model.joints[i];
     o = o + r * j.origin;
     r = r * j.rotation * axis_rotation<double>(j.axis, q[i]);
@@ -16,15 +16,15 @@ Vec3 forward_kinematics(const RobotModel& model, RobotData& data, const Vec3& q)
   return data.tip;
 }
 
-Vec3 tip_position(const RobotModel& model, const Vec3& q) {
+Vec3 tip_position(const RobotModel& model, const JointVec& q) {
   RobotData data;
   return forward_kinematics(model, data, q);
 }
 
-Mat3 tip_jacobian(const RobotModel& model, RobotData& data, const Vec3& q) {
+TipJacobian tip_jacobian(const RobotModel& model, RobotData& data, const JointVec& q) {
   forward_kinematics(model, data, q);
-  Mat3 jac;
-  for (int i = 0; i < kDof; ++i) {
+  TipJacobian jac(3, model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
     const Vec3 z = data.world_rotation[i] * model.joints[i].axis;
     jac.col(i) = z.cross(data.tip - data.world_origin[i]);
   }

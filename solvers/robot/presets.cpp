@@ -115,10 +115,10 @@ RobotModel make_puma560(const Vec3& locked_wrist) {
   RobotModel m;
   m.name = "puma560";
   const std::array<DhLink, 6> links = puma560_rigid_bodies();
-  const char* names[kDof] = {"waist", "shoulder", "elbow"};
+  const char* names[3] = {"waist", "shoulder", "elbow"};
   // Joint i rotates about z of DH frame i−1; JointModel i's fixed transform is therefore the
   // previous link's after_joint part, and link i's body is seen through after_joint(link i).
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < 3; ++i) {
     JointModel& j = m.joints[i];
     j.name = names[i];
     j.axis = Vec3::UnitZ();
@@ -153,11 +153,43 @@ RobotModel make_puma560(const Vec3& locked_wrist) {
   return m;
 }
 
-std::vector<std::string> preset_names() { return {"elbow3", "puma560"}; }
+RobotModel make_puma560_6dof() {
+  constexpr int kJoints = 6;
+  RobotModel m = RobotModel::with_dof(kJoints);
+  m.name = "puma560_6dof";
+  const std::array<DhLink, 6> links = puma560_rigid_bodies();
+  const char* names[kJoints] = {"waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "wrist_swivel"};
+  // As make_puma560, for all six links: joint i rotates about z of DH frame i−1.
+  for (int i = 0; i < kJoints; ++i) {
+    JointModel& j = m.joints[i];
+    j.name = names[i];
+    j.axis = Vec3::UnitZ();
+    if (i > 0) {
+      const Pose prev = after_joint(links[i - 1]);
+      j.rotation = prev.rotation;
+      j.origin = prev.origin;
+    }
+    j.link = body_in(links[i], after_joint(links[i]));
+  }
+  m.tip = after_joint(links[5]).origin;  // origin of DH frame 6, the flange (= wrist centre: d6 = 0)
+  // Corke's mdl_puma560 qlim, as make_puma560 for joints 1–3; the wrist q4 ∈ [−110°, 170°],
+  // q5 ∈ [−100°, 100°], q6 ∈ [−266°, 266°].
+  m.lower = (JointVec(kJoints) << -160.0, -45.0, -225.0, -110.0, -100.0, -266.0).finished() * kDeg;
+  m.upper = (JointVec(kJoints) << 160.0, 225.0, 45.0, 170.0, 100.0, 266.0).finished() * kDeg;
+  // Peak joint torques of Armstrong, Khatib & Burdick (ICRA 1986), wrist included.
+  m.torque_limits = (JointVec(kJoints) << 97.6, 186.4, 89.4, 24.2, 20.1, 21.3).finished();
+  // Joint speed limits: chosen, plausible values as for make_puma560 (the wrist 5 rad/s, as
+  // jobs/robots/puma560.urdf), not manufacturer figures.
+  m.velocity_limits = (JointVec(kJoints) << 1.9, 1.5, 2.4, 5.0, 5.0, 5.0).finished();
+  return m;
+}
+
+std::vector<std::string> preset_names() { return {"elbow3", "puma560", "puma560_6dof"}; }
 
 RobotModel make_preset(const std::string& name) {
   if (name == "elbow3") return make_elbow3();
   if (name == "puma560") return make_puma560();
+  if (name == "puma560_6dof") return make_puma560_6dof();
   std::string known;
   for (const auto& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw ModelError("unknown robot preset '" + name + "' (known: " + known + ")");

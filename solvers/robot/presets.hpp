@@ -18,4 +18,8 @@ RobotModel make_elbow3();
 // centre (the common origin of DH frames 4, 5 and 6), so the tip does not depend on the wrist.
 RobotModel make_puma560(const Vec3& locked_wrist = Vec3::Zero());
 
+// The whole six-joint PUMA 560 (the same parameter set, wrist links moving); the tip is the
+// flange, the origin of DH frame 6 (the wrist centre, as d6 = 0).
+RobotModel make_puma560_6dof();
+
 }  // namespace robotour

@@ -3,8 +3,10 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace robotour {
+
 
 void LinkInertia::add(const LinkInertia& other) {
   const double total = mass + other.mass;
@@ -37,15 +39,36 @@ LinkInertia LinkInertia::transformed(const Mat3& rotation, const Vec3& origin) c
   return b;
 }
 
+RobotModel RobotModel::with_dof(int dof) {
+  if (dof < kMinDof || dof > kMaxDof)
+    throw ModelError("a robot needs " + std::to_string(kMinDof) + " to " + std::to_string(kMaxDof) +
+                     " moving joints, not " + std::to_string(dof));
+  RobotModel m;
+  m.joints.resize(dof);
+  m.torque_limits = JointVec::Constant(dof, kUnboundedLimit);
+  m.velocity_limits = JointVec::Constant(dof, kUnboundedLimit);
+  m.lower = JointVec::Constant(dof, -kUnboundedLimit);
+  m.upper = JointVec::Constant(dof, kUnboundedLimit);
+  m.viscous = JointVec::Zero(dof);
+  m.coulomb = JointVec::Zero(dof);
+  return m;
+}
+
 void RobotModel::add_payload(double mass) {
   if (!(mass >= 0.0) || !std::isfinite(mass)) throw ModelError("payload must be a finite mass >= 0 kg");
-  joints[kDof - 1].link.add(LinkInertia::point_mass(mass, tip));
+  joints.back().link.add(LinkInertia::point_mass(mass, tip));
   payload += mass;
 }
 
 void RobotModel::validate() const {
   auto fail = [this](const std::string& what) { throw ModelError("robot '" + name + "': " + what); };
-  for (int i = 0; i < kDof; ++i) {
+  const int n = dof();
+  if (n < kMinDof || n > kMaxDof)
+    fail("has " + std::to_string(n) + " moving joints, expected " + std::to_string(kMinDof) + " to " +
+         std::to_string(kMaxDof));
+  for (const JointVec* v : {&torque_limits, &velocity_limits, &lower, &upper, &viscous, &coulomb})
+    if (v->size() != n) fail("a joint bound or friction vector does not have one entry per joint");
+  for (int i = 0; i < n; ++i) {
     const JointModel& j = joints[i];
     const std::string jn = "joint '" + j.name + "'";
     if (!j.rotation.allFinite() || !j.origin.allFinite() || !j.axis.allFinite() || !j.link.com.allFinite())
@@ -75,6 +98,8 @@ std::string RobotModel::fingerprint() const {
     out += buf;
   };
   auto put3 = [&](const Vec3& v) { for (int k = 0; k < 3; ++k) put(v[k]); };
+  // The count of numbers (40·dof + 6) tells the joint count, so 3-joint keys are those of before.
+  auto put_joints = [&](const JointVec& v) { for (int k = 0; k < v.size(); ++k) put(v[k]); };
   for (const JointModel& j : joints) {
     for (int r = 0; r < 3; ++r) put3(j.rotation.row(r).transpose());
     put3(j.origin);
@@ -85,12 +110,12 @@ std::string RobotModel::fingerprint() const {
   }
   put3(tip);
   put3(gravity);
-  put3(torque_limits);
-  put3(velocity_limits);
-  put3(lower);
-  put3(upper);
-  put3(viscous);
-  put3(coulomb);
+  put_joints(torque_limits);
+  put_joints(velocity_limits);
+  put_joints(lower);
+  put_joints(upper);
+  put_joints(viscous);
+  put_joints(coulomb);
   return out;
 }
 

@@ -1,20 +1,49 @@
 #pragma once
-// The immutable description of a 3-DOF positioning arm: a serial chain of three revolute joints,
-// the rigid bodies they carry, bounds, friction and gravity. Per-evaluation scratch lives in
+// The immutable description of an arm: a serial chain of 3 to kMaxDof revolute joints, the rigid
+// bodies they carry, bounds, friction and gravity. Joint-space quantities are JointVec: Eigen
+// vectors of run-time size dof() and compile-time capacity kMaxDof, so nothing allocates. Per-evaluation scratch lives in
 // RobotData (Pinocchio-style Model/Data split), so one model is shared read-only by all threads.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace robotour {
 
-inline constexpr int kDof = 3;
+// Joint counts a model may have: positioning arms (3) up to redundant arms (7).
+inline constexpr int kMinDof = 3;
+inline constexpr int kMaxDof = 7;
+// Cartesian quantities.
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 template <class S> using Vec3T = Eigen::Matrix<S, 3, 1>;
 template <class S> using Mat3T = Eigen::Matrix<S, 3, 3>;
+// Joint-space quantities (configurations, rates, torques, bounds): dof() entries.
+template <class S> using JointVecT = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
+using JointVec = JointVecT<double>;
+using JointMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
+// Two joint vectors stacked: the 2·dof Hermite end slopes u = (ra_1..n, rb_1..n) of a path.
+inline constexpr int kMaxSlopes = 2 * kMaxDof;
+using Slopes = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSlopes, 1>;
+// A joint vector or slopes from listed values, e.g. joint_values({0.1, -0.4, 1.2}); more values than
+// the capacity is std::invalid_argument.
+template <class V = JointVec>
+V listed_values(std::initializer_list<double> values) {
+  if (values.size() > static_cast<std::size_t>(V::MaxSizeAtCompileTime))
+    throw std::invalid_argument("more values than a joint vector or slopes hold");
+  V out(static_cast<Eigen::Index>(values.size()));
+  std::copy(values.begin(), values.end(), out.begin());
+  return out;
+}
+inline JointVec joint_values(std::initializer_list<double> values) { return listed_values<JointVec>(values); }
+inline Slopes slope_values(std::initializer_list<double> values) { return listed_values<Slopes>(values); }
+
+// d tip / d q: 3 × dof().
+using TipJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDof>;
 
 // Raised for a model that cannot be used (bad mass, inertia, limits ...). The message says why.
 struct ModelError : std::runtime_error {
@@ -43,19 +72,28 @@ struct JointModel {
   LinkInertia link;                  // the body this joint moves (up to the next moving joint)
 };
 
+// The "no bound" default of limits (large but finite, so that products stay finite).
+inline constexpr double kUnboundedLimit = 1e9;
+
+// A default-constructed model has kMinDof joints; with_dof(n) makes one of n. Either has massless
+// links at the world origin and unbounded limits: presets and the URDF loader fill them in.
 struct RobotModel {
   std::string name;
-  std::array<JointModel, kDof> joints;  // joint 0's parent frame is the world frame
-  Vec3 tip = Vec3::Zero();              // tool point, in joint 2's frame
-  Vec3 gravity{0.0, 0.0, -9.81};        // world frame, m/s²
-  Vec3 torque_limits = Vec3::Constant(1e9);    // |τ| ≤ torque_limits, N·m
-  Vec3 velocity_limits = Vec3::Constant(1e9);  // |q̇| ≤ velocity_limits, rad/s
-  Vec3 lower = Vec3::Constant(-1e9);           // joint position limits, rad
-  Vec3 upper = Vec3::Constant(1e9);
-  Vec3 viscous = Vec3::Zero();   // τ_friction = viscous ∘ q̇ + coulomb ∘ sign(q̇)
-  Vec3 coulomb = Vec3::Zero();
-  double payload = 0.0;          // point mass at the tip already lumped into joint 2's link, kg
+  std::vector<JointModel> joints = std::vector<JointModel>(kMinDof);  // joint 0's parent: the world
+  Vec3 tip = Vec3::Zero();        // tool point, in the last joint's frame
+  Vec3 gravity{0.0, 0.0, -9.81};  // world frame, m/s²
+  JointVec torque_limits = JointVec::Constant(kMinDof, kUnboundedLimit);    // |τ| ≤ torque_limits, N·m
+  JointVec velocity_limits = JointVec::Constant(kMinDof, kUnboundedLimit);  // |q̇| ≤ velocity_limits, rad/s
+  JointVec lower = JointVec::Constant(kMinDof, -kUnboundedLimit);           // joint position limits, rad
+  JointVec upper = JointVec::Constant(kMinDof, kUnboundedLimit);
+  JointVec viscous = JointVec::Zero(kMinDof);  // τ_friction = viscous ∘ q̇ + coulomb ∘ sign(q̇)
+  JointVec coulomb = JointVec::Zero(kMinDof);
+  double payload = 0.0;  // point mass at the tip already lumped into the last link, kg
 
+  // A chain of `dof` joints (kMinDof..kMaxDof; ModelError otherwise).
+  static RobotModel with_dof(int dof);
+
+  int dof() const { return static_cast<int>(joints.size()); }
   bool has_friction() const { return viscous.any() || coulomb.any(); }
   // Adds a point mass at the tip to the last link (and records it in `payload`).
   void add_payload(double mass);
@@ -67,8 +105,8 @@ struct RobotModel {
 
 // Per-thread scratch and results of the last kinematic evaluation.
 struct RobotData {
-  std::array<Mat3, kDof> world_rotation;  // orientation of each joint frame in the world
-  std::array<Vec3, kDof> world_origin;    // origin of each joint frame in the world
+  std::array<Mat3, kMaxDof> world_rotation;  // orientation of each joint frame in the world (dof() used)
+  std::array<Vec3, kMaxDof> world_origin;    // origin of each joint frame in the world
   Vec3 tip = Vec3::Zero();                // world tip position
 };
 

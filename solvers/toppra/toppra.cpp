@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace robotour {
 
@@ -53,7 +54,7 @@ void Toppra::build_rows(const RobotModel& model, const PathGrid& grid, int k, bo
   const double h = 0.5 * grid.intervals();  // 1 / (2Δs): a = (y − x)·h
   const PathPoint& p0 = grid[k];
   const PathPoint& p1 = grid[k + 1];
-  for (int j = 0; j < kDof; ++j) {
+  for (int j = 0; j < model.dof(); ++j) {
     const double tb = model.torque_limits[j];
     TorqueRow<double> base[4];
     torque_rows(p0.m[j], p0.c[j], p0.g[j], p1.m[j], p1.c[j], p1.g[j], tb, h, base);
@@ -79,7 +80,7 @@ void Toppra::build_rows(const RobotModel& model, const PathGrid& grid, int k, bo
         lo_r1 += v1 * tan0_[k + 1];
       }
     }
-    Row* r = rows + 4 * j;
+    Row* r = rows + kRowsPerJoint * j;
     r[0] = {up_p0, up_q0, up_r0};
     r[1] = {lo_p0, lo_q0, lo_r0};
     r[2] = {up_p1, up_q1, up_r1};
@@ -90,6 +91,8 @@ void Toppra::build_rows(const RobotModel& model, const PathGrid& grid, int k, bo
 ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool exact) {
   const int n = grid.intervals();
   n_ = n;
+  if (grid.dof() != model.dof()) throw std::invalid_argument("Toppra: the path grid was computed for another robot");
+  rows_per_stage_ = kRowsPerJoint * model.dof();
   const std::size_t nodes = static_cast<std::size_t>(n) + 1;
   if (lo_.size() < nodes) {
     lo_.resize(nodes);
@@ -99,9 +102,9 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
     x_vel_.resize(nodes);
     tan0_.resize(nodes);
     tan1_.resize(nodes);
-    up_rows_.resize(nodes * (kRowsPerStage + 1));
-    up_index_.resize(nodes * (kRowsPerStage + 1));
-    all_rows_.resize(nodes * kRowsPerStage);
+    up_rows_.resize(nodes * (kMaxRowsPerStage + 1));
+    up_index_.resize(nodes * (kMaxRowsPerStage + 1));
+    all_rows_.resize(nodes * kMaxRowsPerStage);
     grad_.resize(nodes);
     diag_.resize(nodes);
     off_.resize(nodes);
@@ -117,7 +120,7 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
   }
   for (int k = 0; k <= n; ++k) {
     double xv = kInf;
-    for (int j = 0; j < kDof; ++j) {
+    for (int j = 0; j < model.dof(); ++j) {
       const double d = grid[k].dq[j];
       if (d != 0.0) xv = std::min(xv, model.velocity_limits[j] * model.velocity_limits[j] / (d * d));
     }
@@ -269,16 +272,17 @@ bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const 
 }
 
 ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact) {
+  const int stage_rows = rows_per_stage_;  // a local: the row loops store through aliasing pointers
   const int n = grid.intervals();
   ToppraResult result;
-  Row lower[kRowsPerStage + 1], upper[kRowsPerStage + 1];
+  Row lower[kMaxRowsPerStage + 1], upper[kMaxRowsPerStage + 1];
 
   // Backward pass: K_N = {0}; K_k = {x ∈ [0, x_vel_k] : ∃ y ∈ K_k+1 satisfying stage k's rows}.
   lo_[n] = 0.0;
   hi_[n] = 0.0;
   lo_src_[n] = hi_src_[n] = BoundSource{};
   for (int k = n - 1; k >= 0; --k) {
-    Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];  // built in place, kept for the polish
+    Row* rows = &all_rows_[static_cast<std::size_t>(k) * stage_rows];  // built in place, kept for the polish
     build_rows(model, grid, k, with_viscous, rows);
     const double ylo = lo_[k + 1], yhi = hi_[k + 1];
     const bool y_bounded = std::isfinite(yhi);
@@ -301,12 +305,12 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
       }
     };
     int nl = 0, nu = 0;
-    Row* up = &up_rows_[static_cast<std::size_t>(k) * (kRowsPerStage + 1)];
+    Row* up = &up_rows_[static_cast<std::size_t>(k) * (stage_rows + 1)];
     int n_up = 0;
     // Non-pure rows as lines in y: upper y ≤ ur − uq·x (p > 0), lower y ≥ lr − lq·x (p < 0).
-    double ur[kRowsPerStage + 1], uq[kRowsPerStage + 1], lr[kRowsPerStage + 1], lq[kRowsPerStage + 1];
-    std::int8_t upper_row[kRowsPerStage + 1], lower_row[kRowsPerStage + 1];  // stage row of each line
-    for (int i = 0; i < kRowsPerStage; ++i) {
+    double ur[kMaxRowsPerStage + 1], uq[kMaxRowsPerStage + 1], lr[kMaxRowsPerStage + 1], lq[kMaxRowsPerStage + 1];
+    std::int8_t upper_row[kMaxRowsPerStage + 1], lower_row[kMaxRowsPerStage + 1];  // stage row of each line
+    for (int i = 0; i < stage_rows; ++i) {
       const Row& row = rows[i];
       const bool pure = row.p == 0.0 ||
                         (y_bounded && std::abs(row.p) * yhi <= kPureRow * (std::abs(row.r) + std::abs(row.q) * yhi));
@@ -322,7 +326,7 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
         upper_row[nu] = static_cast<std::int8_t>(i);
         ur[nu] = row.r * inv_p;
         uq[nu] = row.q * inv_p;
-        up_index_[static_cast<std::size_t>(k) * (kRowsPerStage + 1) + n_up] = static_cast<std::int8_t>(i);
+        up_index_[static_cast<std::size_t>(k) * (stage_rows + 1) + n_up] = static_cast<std::int8_t>(i);
         up[n_up++] = {1.0, uq[nu], ur[nu]};  // y ≤ r − q·x for the forward pass: no division on its chain
         ++nu;
       } else {
@@ -335,12 +339,12 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     }
     if (y_bounded) {
       upper[nu] = {1.0, 0.0, yhi};
-      upper_row[nu] = kRowsPerStage;
+      upper_row[nu] = static_cast<std::int8_t>(stage_rows);
       ur[nu] = yhi;
       uq[nu++] = 0.0;
     }
     lower[nl] = {-1.0, 0.0, -ylo};
-    lower_row[nl] = kRowsPerStage;
+    lower_row[nl] = static_cast<std::int8_t>(stage_rows);
     lr[nl] = ylo;
     lq[nl++] = 0.0;
     // Eliminate y: the projection of the stage polygon onto x, by Newton's method on the convex
@@ -402,13 +406,13 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     double y = hi_[k + 1];
     int source = kFromHi;
     bool monotone = true;
-    const Row* up = &up_rows_[static_cast<std::size_t>(k) * (kRowsPerStage + 1)];
+    const Row* up = &up_rows_[static_cast<std::size_t>(k) * (stage_rows + 1)];
     for (int i = 0; i < up_count_[k]; ++i) {
       const double bound = up[i].r - up[i].q * x;  // rows stored divided by p (> 0)
       if (bound < y) {
         monotone = up[i].q <= 0.0 || bound >= y - kTieTolerance * std::abs(y);
         y = bound;
-        source = up_index_[static_cast<std::size_t>(k) * (kRowsPerStage + 1) + i];
+        source = up_index_[static_cast<std::size_t>(k) * (stage_rows + 1) + i];
       } else if (up[i].q <= 0.0 && bound <= y + kTieTolerance * std::abs(y)) {
         monotone = true;  // a tie with a monotone row certifies the node just as well
       }
@@ -524,9 +528,10 @@ bool Toppra::polish(int n) {
 }
 
 bool Toppra::strictly_feasible(int n, const double* v) const {
+  const int stage_rows = rows_per_stage_;  // a local: the row loops store through aliasing pointers
   for (int k = 0; k < n; ++k) {
-    const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
-    for (int i = 0; i < kRowsPerStage; ++i)
+    const Row* rows = &all_rows_[static_cast<std::size_t>(k) * stage_rows];
+    for (int i = 0; i < stage_rows; ++i)
       if (!(rows[i].r - rows[i].p * v[k + 1] - rows[i].q * v[k] > 0.0)) return false;
   }
   for (int k = 1; k < n; ++k)
@@ -574,10 +579,11 @@ static void solve_tridiagonal(int m, double* diag, const double* off, double* rh
 // barrier problem at the start's gap, with the multipliers λ = 1/(t s) of that central point:
 // 6–8 iterations reach a 1e-11 gap. Returns false if it does not converge.
 bool Toppra::polish_primal_dual(int n, double greedy_time) {
+  const int stage_rows = rows_per_stage_;  // a local: the row loops store through aliasing pointers
   const int m = n - 1;
   double* x = x_.data();
-  const int n_rows = n * kRowsPerStage;
-  // Per stage row c = k·kRowsPerStage + i (touching nodes k and k+1) and per node k the bounds
+  const int n_rows = n * stage_rows;
+  // Per stage row c = k·stage_rows + i (touching nodes k and k+1) and per node k the bounds
   // x_k ≥ 0 (lo) and x_k ≤ x_vel,k (hi, absent where x_vel is infinite). Vectors over nodes are
   // indexed by node 0..N with the fixed ends' entries unused, so no row needs a branch.
   if (pd_rows_.size() < static_cast<std::size_t>(n_rows)) pd_rows_.resize(n_rows);
@@ -602,9 +608,9 @@ bool Toppra::polish_primal_dual(int n, double greedy_time) {
   centre(n, t0, kWarmCentred);
   auto update_slacks = [&](const double* v) {
     for (int k = 0; k < n; ++k)
-      for (int i = 0; i < kRowsPerStage; ++i) {
-        const Row& r = rows[k * kRowsPerStage + i];
-        pr[k * kRowsPerStage + i].s = r.r - r.p * v[k + 1] - r.q * v[k];
+      for (int i = 0; i < stage_rows; ++i) {
+        const Row& r = rows[k * stage_rows + i];
+        pr[k * stage_rows + i].s = r.r - r.p * v[k + 1] - r.q * v[k];
       }
     for (int k = 1; k < n; ++k) {
       pn[k].s_lo = v[k];
@@ -634,9 +640,9 @@ bool Toppra::polish_primal_dual(int n, double greedy_time) {
     std::fill(node_off_.begin(), node_off_.begin() + n + 1, 0.0);    // ... and (k, k+1) entries
     double gap = 0.0;
     for (int k = 0; k < n; ++k)
-      for (int i = 0; i < kRowsPerStage; ++i) {
-        const Row& r = rows[k * kRowsPerStage + i];
-        PdRow& d = pr[k * kRowsPerStage + i];
+      for (int i = 0; i < stage_rows; ++i) {
+        const Row& r = rows[k * stage_rows + i];
+        PdRow& d = pr[k * stage_rows + i];
         d.inv_s = 1.0 / d.s;
         const double w = d.lambda * d.inv_s;
         rhs[k] += d.lambda * r.q;
@@ -668,9 +674,9 @@ bool Toppra::polish_primal_dual(int n, double greedy_time) {
       std::fill(rhs, rhs + n + 1, 0.0);
       if (corrector)  // rhs −= Σ a_c · target_c / s_c
         for (int k = 0; k < n; ++k)
-          for (int i = 0; i < kRowsPerStage; ++i) {
-            const Row& r = rows[k * kRowsPerStage + i];
-            PdRow& d = pr[k * kRowsPerStage + i];
+          for (int i = 0; i < stage_rows; ++i) {
+            const Row& r = rows[k * stage_rows + i];
+            PdRow& d = pr[k * stage_rows + i];
             d.target = centring - d.ds * d.dl;
             const double coef = d.target * d.inv_s;
             rhs[k] -= coef * r.q;
@@ -690,9 +696,9 @@ bool Toppra::polish_primal_dual(int n, double greedy_time) {
       }
       solve_tridiagonal(m, diag, off, step + 1);
       for (int k = 0; k < n; ++k)
-        for (int i = 0; i < kRowsPerStage; ++i) {
-          const Row& r = rows[k * kRowsPerStage + i];
-          PdRow& d = pr[k * kRowsPerStage + i];
+        for (int i = 0; i < stage_rows; ++i) {
+          const Row& r = rows[k * stage_rows + i];
+          PdRow& d = pr[k * stage_rows + i];
           const double adx = r.p * step[k + 1] + r.q * step[k];
           d.ds = -adx;
           d.dl = (d.target + d.lambda * adx) * d.inv_s - d.lambda;
@@ -779,6 +785,7 @@ bool Toppra::polish_primal_dual(int n, double greedy_time) {
 // t·T(v) − Σ log(slack) at profile v; +inf outside the strictly feasible set. Σ log(slack) is
 // taken as the log of a running product: one log call instead of one per row.
 double Toppra::barrier_value(int n, const double* v, double t) const {
+  const int stage_rows = rows_per_stage_;  // a local: the row loops store through aliasing pointers
   const double ds = 1.0 / n;
   // Renormalised every kSpan factors by moving the binary exponent out of the product (bits, not
   // a libm call); kSpan factors of any slack above 1e-75 cannot leave the normal range.
@@ -803,8 +810,8 @@ double Toppra::barrier_value(int n, const double* v, double t) const {
   };
   for (int k = 0; k < n; ++k) {
     time += 2.0 * ds / (std::sqrt(v[k]) + std::sqrt(v[k + 1]));
-    const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
-    for (int i = 0; i < kRowsPerStage; ++i) {
+    const Row* rows = &all_rows_[static_cast<std::size_t>(k) * stage_rows];
+    for (int i = 0; i < stage_rows; ++i) {
       const double sl = rows[i].r - rows[i].p * v[k + 1] - rows[i].q * v[k];
       if (!(sl > 0.0)) return kInf;
       take(sl);
@@ -825,6 +832,7 @@ double Toppra::barrier_value(int n, const double* v, double t) const {
 // decrement is below `tolerance` (or kBarrierNewton steps), with a backtracking line search on
 // the barrier value (+inf outside the domain).
 void Toppra::centre(int n, double t, double tolerance) {
+  const int stage_rows = rows_per_stage_;  // a local: the row loops store through aliasing pointers
   const int m = n - 1;
   double* x = x_.data();
   auto row_slack = [&](const Row& r, int k, const double* v) { return r.r - r.p * v[k + 1] - r.q * v[k]; };
@@ -837,8 +845,8 @@ void Toppra::centre(int n, double t, double tolerance) {
     };
     for (int k = 0; k < n; ++k) {
       const double dk = k > 0 ? d[k - 1] : 0.0, dk1 = k + 1 < n ? d[k] : 0.0;
-      const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
-      for (int i = 0; i < kRowsPerStage; ++i) limit(row_slack(rows[i], k, x), rows[i].p * dk1 + rows[i].q * dk);
+      const Row* rows = &all_rows_[static_cast<std::size_t>(k) * stage_rows];
+      for (int i = 0; i < stage_rows; ++i) limit(row_slack(rows[i], k, x), rows[i].p * dk1 + rows[i].q * dk);
     }
     for (int k = 1; k < n; ++k) {
       limit(x[k], -d[k - 1]);
@@ -853,8 +861,8 @@ void Toppra::centre(int n, double t, double tolerance) {
     std::fill(off_.begin(), off_.begin() + m, 0.0);
     add_time_derivatives(n, x, t, grad_.data(), diag_.data(), off_.data());
     for (int k = 0; k < n; ++k) {
-      const Row* rows = &all_rows_[static_cast<std::size_t>(k) * kRowsPerStage];
-      for (int i = 0; i < kRowsPerStage; ++i) {
+      const Row* rows = &all_rows_[static_cast<std::size_t>(k) * stage_rows];
+      for (int i = 0; i < stage_rows; ++i) {
         const double inv = 1.0 / row_slack(rows[i], k, x);
         const double cq = k > 0 ? rows[i].q * inv : 0.0, cp = k + 1 < n ? rows[i].p * inv : 0.0;
         if (k > 0) {
@@ -908,7 +916,8 @@ void Toppra::centre(int n, double t, double tolerance) {
 // Primal log-barrier method: centres on t·T − Σ log(slack) for t growing by kBarrierGrowth per
 // outer iteration until the duality gap (constraints / t) is below kGapTolerance·T.
 void Toppra::polish_barrier(int n, double greedy_time) {
-  const int constraints = n * kRowsPerStage + 2 * (n - 1);
+  const int stage_rows = rows_per_stage_;  // a local: the row loops store through aliasing pointers
+  const int constraints = n * stage_rows + 2 * (n - 1);
   double t = constraints / (kStartGap * greedy_time);  // duality gap ≈ the start's distance to the bounds
   for (int outer = 0; outer < kBarrierOuter; ++outer) {
     centre(n, t, kCentred);

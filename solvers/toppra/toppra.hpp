@@ -63,11 +63,12 @@ enum class Elimination { envelope, fourier_motzkin };
 class Toppra {
  public:
   static constexpr int kViscousPasses = 2;
-  static constexpr int kRowsPerStage = 4 * kDof;  // 3 joints × 2 ends × 2 sides (order: build_rows)
+  static constexpr int kRowsPerJoint = 4;  // 2 ends × 2 sides (order: build_rows)
+  static constexpr int kMaxRowsPerStage = kRowsPerJoint * kMaxDof;
 
   // Which constraint set a bound of the last solve_pass (toppra_sensitivity.hpp differentiates
-  // the greedy profile along these active branches). Row indices are stage rows 0..kRowsPerStage−1
-  // in build_rows' order; kRowsPerStage stands for the bound y ∈ K_k+1 itself (upper: y ≤ hi_k+1,
+  // the greedy profile along these active branches). Row indices are stage rows 0..rows_per_stage()−1
+  // in build_rows' order; rows_per_stage() stands for the bound y ∈ K_k+1 itself (upper: y ≤ hi_k+1,
   // lower: y ≥ lo_k+1).
   struct BoundSource {
     enum class Kind : std::int8_t { zero, velocity, pure_row, crossing };
@@ -75,7 +76,7 @@ class Toppra {
     std::int8_t lower = -1;  // pure_row: the row; crossing: the row bounding y from below
     std::int8_t upper = -1;  // crossing: the row bounding y from above
   };
-  // Where x_k+1 of the greedy forward pass comes from: a stage-k row (0..kRowsPerStage−1), or
+  // Where x_k+1 of the greedy forward pass comes from: a stage-k row (0..rows_per_stage()−1), or
   // kFromHi / kFromLo (the ends of K_k+1).
   static constexpr std::int8_t kFromHi = -1, kFromLo = -2;
 
@@ -95,6 +96,8 @@ class Toppra {
   std::span<const BoundSource> hi_sources() const { return {hi_src_.data(), static_cast<std::size_t>(n_ + 1)}; }
   std::span<const BoundSource> lo_sources() const { return {lo_src_.data(), static_cast<std::size_t>(n_ + 1)}; }
   std::span<const std::int8_t> step_sources() const { return {step_src_.data(), static_cast<std::size_t>(n_)}; }
+  // Torque rows per stage of the last solve: kRowsPerJoint per joint.
+  int rows_per_stage() const { return rows_per_stage_; }
 
  private:
   struct Row {
@@ -117,6 +120,7 @@ class Toppra {
   void build_rows(const RobotModel& model, const PathGrid& grid, int k, bool with_viscous, Row* rows) const;
 
   int n_ = 0;
+  int rows_per_stage_ = 0;
   std::vector<double> lo_, hi_;        // controllable sets K_k = [lo_k, hi_k]
   std::vector<double> x_, a_;          // the profile
   std::vector<double> x_vel_;          // velocity bound on x per node

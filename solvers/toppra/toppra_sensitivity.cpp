@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "solvers/robot/fused_path_dynamics.hpp"
 #include "solvers/toppra/torque_rows.hpp"
@@ -9,11 +11,8 @@
 namespace robotour {
 
 namespace {
-using Tangent = ToppraSensitivity::Tangent;
 using Source = Toppra::BoundSource;
 using Kind = Toppra::BoundSource::Kind;
-constexpr int kRows = Toppra::kRowsPerStage;
-constexpr int kSlopes = 6;
 // Central-difference step of the path dynamics along a basis direction (radians per unit slope;
 // the basis functions are at most 4/27 in q): RNEA is analytic, so the truncation error (~ε²)
 // and the rounding (~1e-16/ε) are both ~1e-10 relative.
@@ -24,28 +23,34 @@ struct Basis {
 };
 
 // The four rows of `joint` on stage k (torque_rows, the value kernel's formula).
+template <class Tangent>
 void joint_rows(const RobotModel& model, const auto& p0, const auto& p1, int joint, double h, TorqueRow<Tangent>* rows) {
   torque_rows<Tangent>(p0.m[joint], p0.c[joint], p0.g[joint], p1.m[joint], p1.c[joint], p1.g[joint],
                        model.torque_limits[joint], h, rows);
 }
 
-// A row as a line in y: y ≤ r/p − (q/p)·x (p > 0) or y ≥ ... (p < 0); kRows is the bound of K_k+1.
+// A row as a line in y: y ≤ r/p − (q/p)·x (p > 0) or y ≥ ... (p < 0); index `rows_per_stage` is
+// the bound of K_k+1.
+template <class Tangent>
 struct Line {
   Tangent r, q;
 };
-Line line_of(const TorqueRow<Tangent>* rows, int index, const Tangent& bound) {
-  if (index == kRows) return {bound, Tangent(0.0)};
+template <class Tangent>
+Line<Tangent> line_of(const TorqueRow<Tangent>* rows, int rows_per_stage, int index, const Tangent& bound) {
+  if (index == rows_per_stage) return {bound, Tangent(0.0)};
   const TorqueRow<Tangent>& row = rows[index];
   return {row.r / row.p, row.q / row.p};
 }
 }  // namespace
 
 // Values from `grid` (what Toppra solved on) and slope derivatives by central differences of the
-// fused kernel along each basis direction: lane i moves joint j = i mod 3 by ε·h(s) in q, ε·h'(s)
-// in q' and ε·h''(s) in q'', h = h10 for ra (i < 3) and h11 for rb. The kernel runs on a copy of
+// fused kernel along each basis direction: lane i moves joint j = i mod dof by ε·h(s) in q, ε·h'(s)
+// in q' and ε·h''(s) in q'', h = h10 for ra (i < dof) and h11 for rb. The kernel runs on a copy of
 // the model without Coulomb friction: its sign(q') term is constant along u (zero derivative) but
 // would jump between the ± samples where q'_j crosses 0.
-void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const HermitePath& path, const PathGrid& grid) {
+template <int kDof>
+void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const HermitePath& path,
+                                                           const PathGrid& grid) {
   const int n = grid.intervals();
   constexpr int kBatch = FusedPathDynamics::kBatch;
   constexpr int kPerNode = 2 * kSlopes;  // ± along each lane
@@ -58,7 +63,7 @@ void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const He
   const double ds = 1.0 / n;
   for (int k = 0; k <= n; ++k) {
     const double s = k * ds, s2 = s * s;
-    Vec3 q, dq, ddq;
+    JointVec q, dq, ddq;
     path.evaluate(s, q, dq, ddq);
     const Basis b[2] = {{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
                         {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
@@ -96,7 +101,7 @@ void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const He
     out.g[j] = row(j, kG);
   }
   RobotModel smooth = model;
-  smooth.coulomb = Vec3::Zero();
+  smooth.coulomb.setZero();
   FusedPathDynamics(smooth).evaluate(in, count, out);
   const double inv = 0.5 / kDynamicsStep;
   for (int k = 0; k <= n; ++k) {
@@ -131,8 +136,10 @@ void ToppraSensitivity::differentiate_dynamics(const RobotModel& model, const He
   }
 }
 
-bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid,
-                                 const Toppra& toppra, double& time, Slopes& grad) {
+template <int kDof>
+bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid,
+                                             const Toppra& toppra, double& time, Slopes& grad) {
+  constexpr int kRows = Toppra::kRowsPerJoint * kDof;
   if (model.viscous.any()) return false;
   const auto steps = toppra.step_sources();
   const auto his = toppra.hi_sources();
@@ -150,6 +157,7 @@ bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& pat
   // Backward pass along the recorded branches.
   const double h = 0.5 * n;
   TorqueRow<Tangent> rows[kRows];
+  constexpr int kPerJoint = Toppra::kRowsPerJoint;
   auto bound = [&](const Source& src, int k) -> Tangent {
     switch (src.kind) {
       case Kind::zero: return Tangent(0.0);
@@ -164,8 +172,8 @@ bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& pat
         return (row.r - y_term) / row.q;
       }
       case Kind::crossing: {
-        const Line l = line_of(rows, src.lower, lo_[k + 1]);
-        const Line u = line_of(rows, src.upper, hi_[k + 1]);
+        const Line<Tangent> l = line_of(rows, kRows, src.lower, lo_[k + 1]);
+        const Line<Tangent> u = line_of(rows, kRows, src.upper, hi_[k + 1]);
         return (u.r - l.r) / (u.q - l.q);
       }
     }
@@ -173,7 +181,7 @@ bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& pat
   };
   lo_[n] = hi_[n] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
   for (int k = n - 1; k >= 0; --k) {
-    for (int j = 0; j < kDof; ++j) joint_rows(model, nodes_[k], nodes_[k + 1], j, h, rows + 4 * j);
+    for (int j = 0; j < kDof; ++j) joint_rows(model, nodes_[k], nodes_[k + 1], j, h, rows + kPerJoint * j);
     hi_[k] = bound(his[k], k);
     lo_[k] = bound(los[k], k);
   }
@@ -187,9 +195,9 @@ bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& pat
     } else if (src == Toppra::kFromLo) {
       x_[k + 1] = lo_[k + 1];
     } else {
-      const int joint = src / 4;
-      joint_rows(model, nodes_[k], nodes_[k + 1], joint, h, rows + 4 * joint);
-      const Line line = line_of(rows, src, Tangent(0.0));
+      const int joint = src / kPerJoint;
+      joint_rows(model, nodes_[k], nodes_[k + 1], joint, h, rows + kPerJoint * joint);
+      const Line<Tangent> line = line_of(rows, kRows, src, Tangent(0.0));
       x_[k + 1] = line.r - line.q * x_[k];
     }
   }
@@ -207,11 +215,40 @@ bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& pat
     previous = next;
   }
   time = total.value();
+  grad.resize(kSlopes);
   for (int i = 0; i < kSlopes; ++i) grad[i] = total.derivatives()[i];
   if (!std::isfinite(time)) return false;
   for (double d : grad)
     if (!std::isfinite(d)) return false;
   return true;
+}
+
+template class detail::SensitivityPass<3>;
+template class detail::SensitivityPass<4>;
+template class detail::SensitivityPass<5>;
+template class detail::SensitivityPass<6>;
+template class detail::SensitivityPass<7>;
+static_assert(kMinDof == 3 && kMaxDof == 7, "one SensitivityPass per joint count");
+
+namespace {
+template <int kDof>
+bool run_pass(auto& pass, const RobotModel& model, const HermitePath& path, const PathGrid& grid, const Toppra& toppra,
+              double& time, Slopes& grad) {
+  if (!std::holds_alternative<detail::SensitivityPass<kDof>>(pass)) pass.template emplace<detail::SensitivityPass<kDof>>();
+  return std::get<detail::SensitivityPass<kDof>>(pass).gradient(model, path, grid, toppra, time, grad);
+}
+}  // namespace
+
+bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid,
+                                 const Toppra& toppra, double& time, Slopes& grad) {
+  switch (model.dof()) {
+    case 3: return run_pass<3>(pass_, model, path, grid, toppra, time, grad);
+    case 4: return run_pass<4>(pass_, model, path, grid, toppra, time, grad);
+    case 5: return run_pass<5>(pass_, model, path, grid, toppra, time, grad);
+    case 6: return run_pass<6>(pass_, model, path, grid, toppra, time, grad);
+    case 7: return run_pass<7>(pass_, model, path, grid, toppra, time, grad);
+    default: throw std::logic_error("ToppraSensitivity: unsupported joint count " + std::to_string(model.dof()));
+  }
 }
 
 }  // namespace robotour

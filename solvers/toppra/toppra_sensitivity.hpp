@@ -1,6 +1,6 @@
 #pragma once
-// Exact derivative of the greedy TOPP-RA time T*(u) with respect to the six Hermite end slopes u
-// (forward mode, six tangent lanes). The greedy profile is a composition of piecewise-smooth maps:
+// Exact derivative of the greedy TOPP-RA time T*(u) with respect to the 2·dof Hermite end slopes u
+// (forward mode, 2·dof tangent lanes, a compile-time width per joint count). The greedy profile is a composition of piecewise-smooth maps:
 // every end of a controllable set K_k and every forward step x_k+1 is, on an open set of paths,
 // given by one active branch (a velocity bound, a row on x alone, the crossing of two rows, a
 // stage row from x_k, or an end of K_k+1). Toppra records those branches in its value pass
@@ -8,7 +8,7 @@
 // scalars (Eigen), seeded with the slope derivatives of the path dynamics m, c, g and q' at every
 // node. Those inputs are smooth (analytic) functions of u: q(s) is linear in u through the
 // Hermite basis, and the dynamics are RNEA. Their derivatives are central differences along the
-// six basis directions, evaluated in one call of the fused path-dynamics kernel (~1e-10
+// 2·dof basis directions, evaluated in one call of the fused path-dynamics kernel (~1e-10
 // relative; the templated RNEA on AutoDiff scalars, tried first, made the gradient 29× the
 // value); q' is exact. The kinks of T* all live in the TOPP-RA passes, and those are
 // differentiated exactly. The value kernels are not touched: the cost is paid only where a
@@ -16,6 +16,7 @@
 //
 // At a point where two branches tie (a kink of T*) the result is the derivative of the branch the
 // value pass took: a one-sided derivative, which is what a gradient-based optimiser can use.
+#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,10 +29,36 @@
 
 namespace robotour {
 
+namespace detail {
+
+// The pass for a chain of kDof joints: the tangents have a fixed width, so nothing allocates and
+// the 3-joint pass is the one of before.
+template <int kDof>
+class SensitivityPass {
+ public:
+  static constexpr int kSlopes = 2 * kDof;
+  using Tangent = Eigen::AutoDiffScalar<Eigen::Matrix<double, kSlopes, 1>>;
+
+  bool gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid, const Toppra& toppra,
+                double& time, Slopes& grad);
+
+ private:
+  struct NodeTerms {
+    Eigen::Matrix<Tangent, kDof, 1> dq, m, c, g;
+    Tangent x_vel;
+  };
+  void differentiate_dynamics(const RobotModel& model, const HermitePath& path, const PathGrid& grid);
+
+  std::vector<NodeTerms> nodes_;
+  std::vector<Tangent> lo_, hi_, x_;
+  std::vector<double> soa_;  // the fused kernel's perturbed samples and results (see .cpp)
+  int stride_ = 0;
+};
+
+}  // namespace detail
+
 class ToppraSensitivity {
  public:
-  using Tangent = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
-
   // The greedy time and its gradient for `path` after `toppra` solved it greedily
   // (solve(model, grid, false) returned ok, with `grid` = PathGrid::compute of `path`).
   // Returns false, leaving the outputs unspecified, when the branch structure does not apply: a
@@ -41,16 +68,10 @@ class ToppraSensitivity {
                 double& time, Slopes& grad);
 
  private:
-  struct NodeTerms {
-    Vec3T<Tangent> dq, m, c, g;
-    Tangent x_vel;
-  };
-  void differentiate_dynamics(const RobotModel& model, const HermitePath& path, const PathGrid& grid);
-
-  std::vector<NodeTerms> nodes_;
-  std::vector<Tangent> lo_, hi_, x_;
-  std::vector<double> soa_;  // the fused kernel's perturbed samples and results (see .cpp)
-  int stride_ = 0;
+  // The workspace of the joint count last asked for.
+  std::variant<std::monostate, detail::SensitivityPass<3>, detail::SensitivityPass<4>, detail::SensitivityPass<5>,
+               detail::SensitivityPass<6>, detail::SensitivityPass<7>>
+      pass_;
 };
 
 }  // namespace robotour

@@ -14,16 +14,6 @@ Eigen::MatrixXd euclidean_matrix(const std::vector<Eigen::Vector3d>& points) {
   return d;
 }
 
-Eigen::MatrixXd angular_travel_matrix(const std::vector<Eigen::Vector3d>& configs) {
-  const auto n = static_cast<Eigen::Index>(configs.size());
-  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = i + 1; j < n; ++j)
-      d(i, j) = d(j, i) =
-          (configs[static_cast<std::size_t>(i)] - configs[static_cast<std::size_t>(j)]).cwiseAbs().sum();
-  return d;
-}
-
 std::vector<int> nearest_neighbour_order(const TourProblem& problem, int first_cluster) {
   const int m = problem.n_clusters();
   const int n = problem.n_nodes();

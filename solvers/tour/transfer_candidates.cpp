@@ -18,10 +18,10 @@ std::size_t CandidatePool::pairs() const {
   return total;
 }
 
-CandidatePool candidate_pool(const std::vector<Eigen::Vector3d>& joint_scaled, const std::vector<int>& point_of,
+CandidatePool candidate_pool(const NearestPoints& joint, const std::vector<int>& point_of,
                              const std::vector<Eigen::Vector3d>& points, const CandidateOptions& options) {
-  const int n_configs = static_cast<int>(joint_scaled.size());
-  if (point_of.size() != joint_scaled.size()) throw std::invalid_argument("candidate_pool: one point per configuration");
+  const int n_configs = joint.size();
+  if (point_of.size() != static_cast<std::size_t>(n_configs)) throw std::invalid_argument("candidate_pool: one point per configuration");
   if (options.successors < 1) throw std::invalid_argument("candidate_pool: need K ≥ 1 candidate successors");
   for (int p : point_of)
     if (p < 0 || p >= static_cast<int>(points.size())) throw std::invalid_argument("candidate_pool: point out of range");
@@ -31,7 +31,6 @@ CandidatePool candidate_pool(const std::vector<Eigen::Vector3d>& joint_scaled, c
     configs_of[u(point_of[u(c)])].push_back(c);
     most = std::max(most, static_cast<int>(configs_of[u(point_of[u(c)])].size()));
   }
-  const NearestPoints joint(joint_scaled);
   const std::vector<std::vector<int>> task = nearest_other_points(points, options.task_neighbours);
   CandidatePool pool;
   pool.nodes.resize(u(n_configs));
@@ -40,7 +39,7 @@ CandidatePool candidate_pool(const std::vector<Eigen::Vector3d>& joint_scaled, c
   std::vector<int> hits;
   for (int c = 0; c < n_configs; ++c) {
     // Configurations of c's own point may take up to `most` of the hits: ask for that many more.
-    joint.nearest(joint_scaled[u(c)], preselect + most, hits);
+    joint.nearest(joint.point(c), preselect + most, hits);
     std::vector<int>& row = pool.nodes[u(c)];
     for (int h : hits)
       if (point_of[u(h)] != point_of[u(c)] && static_cast<int>(row.size()) < preselect) row.push_back(h);

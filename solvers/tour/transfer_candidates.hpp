@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "solvers/tour/nearest_points.hpp"
+
 namespace robotour {
 
 struct CandidateOptions {
@@ -26,10 +28,16 @@ struct CandidatePool {
   std::size_t pairs() const;
 };
 
-// joint_scaled[c]: configuration c in scaled joint space; point_of[c]: its task point;
-// points: the task points. Throws std::invalid_argument for inconsistent sizes or K < 1.
-CandidatePool candidate_pool(const std::vector<Eigen::Vector3d>& joint_scaled, const std::vector<int>& point_of,
+// joint_scaled: point c is configuration c in scaled joint space (one coordinate per joint);
+// point_of[c]: its task point; points: the task points. Throws std::invalid_argument for
+// inconsistent sizes or K < 1.
+CandidatePool candidate_pool(const NearestPoints& joint_scaled, const std::vector<int>& point_of,
                              const std::vector<Eigen::Vector3d>& points, const CandidateOptions& options);
+template <class JointPoint>
+CandidatePool candidate_pool(const std::vector<JointPoint>& joint_scaled, const std::vector<int>& point_of,
+                             const std::vector<Eigen::Vector3d>& points, const CandidateOptions& options) {
+  return candidate_pool(NearestPoints(joint_scaled), point_of, points, options);
+}
 
 // estimates[c][i] prices pool.nodes[c][i] (+inf: infeasible). The sorted, unique directed pairs.
 std::vector<std::pair<int, int>> select_candidates(const CandidatePool& pool,

@@ -34,27 +34,28 @@ struct Problem {
   std::vector<std::pair<double, Slopes>> visited;
   int evaluations = 0;
 
+  int dimension() const { return static_cast<int>(w.size()); }
   Slopes unscale(const double* y) const {
-    Slopes u;
-    for (int i = 0; i < 6; ++i) u[i] = y[i] * w[i];
+    Slopes u(dimension());
+    for (int i = 0; i < dimension(); ++i) u[i] = y[i] * w[i];
     return u;
   }
   // T/scale at y, with its gradient in y when `grad` is given (exact, SlopeEvaluator); every
   // evaluated point with a time law is kept as a candidate.
   double time_at(const double* y, double* grad) {
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < dimension(); ++i)
       if (!std::isfinite(y[i])) return kNoTimeLaw;
     const Slopes u = unscale(y);
-    Slopes du{};
+    Slopes du = Slopes::Zero(dimension());
     const double t = grad ? f.time_and_gradient(u, du) : f.time(u);
     ++evaluations;
     if (!std::isfinite(t)) {
-      if (grad) std::fill(grad, grad + 6, 0.0);
+      if (grad) std::fill(grad, grad + dimension(), 0.0);
       return kNoTimeLaw;
     }
     visited.emplace_back(t, u);
     if (grad)
-      for (int i = 0; i < 6; ++i) grad[i] = du[i] * w[i] / scale;
+      for (int i = 0; i < dimension(); ++i) grad[i] = du[i] * w[i] / scale;
     return t / scale;
   }
 };
@@ -105,17 +106,18 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   }
   p.g.resize(rows.count());
   p.jac.resize(rows.jacobian_nonzeros());
-  nlopt::opt opt(algorithm_, 6);
-  opt.set_lower_bounds(std::vector<double>(6, -1.0));
-  opt.set_upper_bounds(std::vector<double>(6, 1.0));
+  const int dimension = static_cast<int>(start.size());
+  nlopt::opt opt(algorithm_, static_cast<unsigned>(dimension));
+  opt.set_lower_bounds(std::vector<double>(dimension, -1.0));
+  opt.set_upper_bounds(std::vector<double>(dimension, 1.0));
   opt.set_min_objective(objective, &p);
   if (!p.index.empty())
     opt.add_inequality_mconstraint(constraints, &p, std::vector<double>(p.index.size(), PathGeometry::kTolerance));
   opt.set_ftol_rel(limits.tolerance);
-  opt.set_maxeval(limits.max_iterations * 7);
+  opt.set_maxeval(limits.max_iterations * (dimension + 1));  // evaluations per iteration: one per variable + 1
   opt.set_initial_step(kInitialStep);
-  std::vector<double> y(6);
-  for (int i = 0; i < 6; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
+  std::vector<double> y(dimension);
+  for (int i = 0; i < dimension; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
   double value = 0.0;
   try {
     const nlopt::result r = opt.optimize(y, value);

@@ -23,21 +23,21 @@ constexpr int kGoldenSteps = 30;
 PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles)
     : model_(model), obstacles_(std::move(obstacles)) {}
 
-double PathGeometry::plane_value(const PlaneObstacle& o, const Vec3& q, double s) const {
+double PathGeometry::plane_value(const PlaneObstacle& o, const JointVec& q, double s) const {
   return o.normal.dot(tip_position(model_, q) - o.point) + 4.0 * o.clearance * s * (1.0 - s);
 }
 
-bool PathGeometry::touches(const PlaneObstacle& o, const Vec3& q) const {
+bool PathGeometry::touches(const PlaneObstacle& o, const JointVec& q) const {
   return std::abs(plane_value(o, q, 0.0)) <= kTolerance;
 }
 
-double PathGeometry::endpoint_violation(const Vec3& qa, const Vec3& qb, std::string* why) const {
+double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, std::string* why) const {
   double worst = -kInf;
   char buf[160];
   for (int e = 0; e < 2; ++e) {
-    const Vec3& q = e == 0 ? qa : qb;
+    const JointVec& q = e == 0 ? qa : qb;
     const char* name = e == 0 ? "qa" : "qb";
-    for (int j = 0; j < kDof; ++j) {
+    for (int j = 0; j < model_.dof(); ++j) {
       const double v = std::max(model_.lower[j] - q[j], q[j] - model_.upper[j]);
       if (v > worst) {
         worst = v;
@@ -62,7 +62,7 @@ double PathGeometry::endpoint_violation(const Vec3& qa, const Vec3& qb, std::str
 }
 
 double PathGeometry::sampled_violation(const HermitePath& path, int intervals) const {
-  Vec3 lowest, highest;
+  JointVec lowest, highest;
   path.joint_range(lowest, highest);
   double worst = std::max((model_.lower - lowest).maxCoeff(), (highest - model_.upper).maxCoeff());
   for (const PlaneObstacle& o : obstacles_)
@@ -98,11 +98,11 @@ double PathGeometry::refined_plane_maximum(const PlaneObstacle& o, const Hermite
 }
 
 double PathGeometry::certified_violation(const HermitePath& path, int intervals, std::string* why) const {
-  Vec3 lowest, highest;
+  JointVec lowest, highest;
   path.joint_range(lowest, highest);
   double worst = -kInf;
   char buf[160];
-  for (int j = 0; j < kDof; ++j) {
+  for (int j = 0; j < model_.dof(); ++j) {
     const double v = std::max(model_.lower[j] - lowest[j], highest[j] - model_.upper[j]);
     if (v > worst) {
       worst = v;

@@ -29,12 +29,12 @@ class PathGeometry {
 
   // n·(tip(q) − p) + 4c·s(1 − s) for the path point q at parameter s: > 0 means inside the
   // obstacle (or its clearance band).
-  double plane_value(const PlaneObstacle& o, const Vec3& q, double s) const;
+  double plane_value(const PlaneObstacle& o, const JointVec& q, double s) const;
   // Whether the configuration q puts the tool on plane o (within kTolerance).
-  bool touches(const PlaneObstacle& o, const Vec3& q) const;
+  bool touches(const PlaneObstacle& o, const JointVec& q) const;
 
   // Largest violation of the end configurations alone (joint limits, planes); no path can fix it.
-  double endpoint_violation(const Vec3& qa, const Vec3& qb, std::string* why) const;
+  double endpoint_violation(const JointVec& qa, const JointVec& qb, std::string* why) const;
   // Exact joint-range check and the planes at `intervals` + 1 uniform samples: every sampled
   // violation is a true one, so this is the cheap rejection test of the optimisers.
   double sampled_violation(const HermitePath& path, int intervals) const;

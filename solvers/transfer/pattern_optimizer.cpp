@@ -7,7 +7,7 @@ namespace robotour {
 
 namespace {
 // One iteration of max_iterations buys a full poll's worth of evaluations (±6 directions).
-constexpr int kEvaluationsPerIteration = 2 * kSearchDimension;
+constexpr int kEvaluationsPerSlope = 2;  // a poll tries ± along each coordinate
 // The screening phase: evaluations after which a start whose value is above the cutoff is
 // abandoned. By then the search has left the start's neighbourhood and shows its basin.
 constexpr int kScreeningEvaluations = 40;
@@ -15,12 +15,8 @@ constexpr int kScreeningEvaluations = 40;
 // 100 samples, so that the certified check between the samples passes too.
 constexpr double kRepairMargin = 1e-4;
 
-// Maps the scaled search point y ∈ [−1, 1]⁶ to slopes u = y ∘ w.
-Slopes unscale(const SearchPoint& y, const Slopes& w) {
-  Slopes u;
-  for (int i = 0; i < kSearchDimension; ++i) u[i] = y[i] * w[i];
-  return u;
-}
+// Maps the scaled search point y ∈ [−1, 1]^(2·dof) to slopes u = y ∘ w.
+Slopes unscale(const SearchPoint& y, const Slopes& w) { return y.cwiseProduct(w); }
 
 struct TimeObjective final : SearchObjective {
   SlopeEvaluator& f;
@@ -57,9 +53,8 @@ PatternSearchSettings search_settings(double tolerance) {
 OptimizerRun PatternPathOptimizer::run(SlopeEvaluator& objective, const Slopes& start, const OptimizerLimits& limits) {
   OptimizerRun out;
   const PatternSearchSettings ps = search_settings(limits.tolerance);
-  const int budget = limits.max_iterations * kEvaluationsPerIteration;
-  SearchPoint y0;
-  for (int i = 0; i < kSearchDimension; ++i) y0[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
+  const int budget = limits.max_iterations * kEvaluationsPerSlope * static_cast<int>(start.size());
+  const SearchPoint y0 = start.cwiseQuotient(limits.half_width).cwiseMax(-1.0).cwiseMin(1.0);
 
   TimeObjective time_objective(objective, limits.half_width);
   PatternSearch search(time_objective, ps);

@@ -9,7 +9,8 @@ namespace robotour {
 
 namespace {
 
-constexpr int kHaltonBases[kSearchDimension] = {2, 3, 5, 7, 11, 13};
+// The first primes, one Halton base per coordinate.
+constexpr int kHaltonBases[kMaxSearchDimension] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43};
 
 double radical_inverse(int index, int base) {
   double result = 0.0, digit_weight = 1.0 / base;
@@ -23,7 +24,8 @@ PatternSearch::PatternSearch(SearchObjective& objective, const PatternSearchSett
     : objective_(objective), settings_(settings) {}
 
 bool PatternSearch::start(const SearchPoint& y0) {
-  for (int i = 0; i < kSearchDimension; ++i) point_[i] = std::clamp(y0[i], -1.0, 1.0);
+  point_ = y0.cwiseMax(-1.0).cwiseMin(1.0);
+  halton_ = SearchPoint::Zero(dimension());
   step_ = settings_.initial_step;
   has_last_direction_ = false;
   iterations_ = 0;
@@ -48,14 +50,15 @@ bool PatternSearch::try_point(const SearchPoint& y) {
 // Column `column` of the Householder reflection I − 2 v vᵀ of the current Halton unit vector v:
 // an orthonormal basis, a different one for every rotated poll.
 void PatternSearch::rotated_direction(int column, SearchPoint& d) const {
-  for (int i = 0; i < kSearchDimension; ++i) d[i] = (i == column ? 1.0 : 0.0) - 2.0 * halton_[i] * halton_[column];
+  d.resize(dimension());
+  for (int i = 0; i < dimension(); ++i) d[i] = (i == column ? 1.0 : 0.0) - 2.0 * halton_[i] * halton_[column];
 }
 
 void PatternSearch::extend(const SearchPoint& move) {
   SearchPoint m = move;
   while (evaluations_ < budget_end_) {
-    SearchPoint y;
-    for (int i = 0; i < kSearchDimension; ++i) {
+    SearchPoint y(dimension());
+    for (int i = 0; i < dimension(); ++i) {
       m[i] *= 2.0;
       y[i] = point_[i] + m[i];
     }
@@ -70,7 +73,7 @@ bool PatternSearch::poll() {
   const bool rotated = settings_.rotate_basis && iterations_ % 2 == 0;
   if (rotated) {
     double norm = 0.0;
-    for (int i = 0; i < kSearchDimension; ++i) {
+    for (int i = 0; i < dimension(); ++i) {
       halton_[i] = 2.0 * radical_inverse(iterations_ / 2, kHaltonBases[i]) - 1.0;
       norm += halton_[i] * halton_[i];
     }
@@ -79,23 +82,20 @@ bool PatternSearch::poll() {
   }
   const SearchPoint from = point_;
   auto attempt = [&](const SearchPoint& d) {
-    SearchPoint y;
-    for (int i = 0; i < kSearchDimension; ++i) y[i] = from[i] + step_ * d[i];
+    const SearchPoint y = from + step_ * d;
     if (!try_point(y)) return false;
     last_direction_ = d;
     has_last_direction_ = true;
-    SearchPoint move;
-    for (int i = 0; i < kSearchDimension; ++i) move[i] = y[i] - from[i];
-    extend(move);
+    extend(y - from);
     failed_polls_ = 0;
     step_ = std::min(step_ * settings_.expansion, settings_.max_step);
     return true;
   };
   if (has_last_direction_ && attempt(last_direction_)) return true;
-  for (int column = 0; column < kSearchDimension; ++column)
+  for (int column = 0; column < dimension(); ++column)
     for (double sign : {1.0, -1.0}) {
       if (evaluations_ >= budget_end_) return false;
-      SearchPoint d{};
+      SearchPoint d = SearchPoint::Zero(dimension());
       if (rotated)
         rotated_direction(column, d);
       else

@@ -1,6 +1,6 @@
 #pragma once
 // Deterministic derivative-free local search for the path-shape problem (docs/path_optimisers.md): a generalised
-// pattern search over the six scaled Hermite end slopes y ∈ [−1, 1]⁶. T*(u) has kinks where the
+// pattern search over the 2·dof scaled Hermite end slopes y ∈ [−1, 1]^(2·dof). T*(u) has kinks where the
 // active constraint set changes and its finite-difference gradients are unreliable there; a
 // pattern search needs only comparisons of values and stays cheap per step (one TOPP-RA solve per
 // trial point, no linear algebra), so it converges on kinks where a quasi-Newton step stalls.
@@ -16,13 +16,16 @@
 // benchmark: the speculative step already covers long moves. The search has converged when h < min_step.
 // Constraints are handled by the extreme barrier: the objective returns +inf for an infeasible
 // point, and points outside the box are not evaluated at all.
-#include <array>
 #include <limits>
+
+#include <Eigen/Core>
 
 namespace robotour {
 
-inline constexpr int kSearchDimension = 6;
-using SearchPoint = std::array<double, kSearchDimension>;
+// Points of up to kMaxSearchDimension coordinates (2·kMaxDof slopes); the dimension is the start
+// point's size.
+inline constexpr int kMaxSearchDimension = 14;
+using SearchPoint = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSearchDimension, 1>;
 
 // The function being minimised. It is told the incumbent value: a point whose value is not below
 // it cannot be accepted, so the objective may return any value ≥ incumbent for it without finishing
@@ -72,14 +75,16 @@ class PatternSearch {
   void extend(const SearchPoint& move);
   void rotated_direction(int column, SearchPoint& d) const;
 
+  int dimension() const { return static_cast<int>(point_.size()); }
+
   SearchObjective& objective_;
   PatternSearchSettings settings_;
-  SearchPoint point_{};
+  SearchPoint point_;
   double value_ = kInf;
   double step_ = 0.0;
-  SearchPoint last_direction_{};
+  SearchPoint last_direction_;
   bool has_last_direction_ = false;
-  SearchPoint halton_{};  // unit vector of the current rotated basis
+  SearchPoint halton_;  // unit vector of the current rotated basis
   int evaluations_ = 0;
   int iterations_ = 0;
   int failed_polls_ = 0;  // consecutive

@@ -9,37 +9,38 @@ namespace robotour {
 SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples)
     : model_(model), geometry_(geometry), samples_(std::max(1, samples)) {
   const int n_obs = static_cast<int>(geometry_.obstacles().size());
-  const int rows = samples_ * kDof + n_obs * (samples_ + 2);
+  const int dof = model_.dof();
+  const int rows = samples_ * dof + n_obs * (samples_ + 2);
   lower_.assign(rows, -kNoBound);
   upper_.assign(rows, kNoBound);
   int row = 0;
   for (int i = 0; i < samples_; ++i)
-    for (int j = 0; j < kDof; ++j, ++row) {
+    for (int j = 0; j < dof; ++j, ++row) {
       lower_[row] = model_.lower[j];
       upper_[row] = model_.upper[j];
       jac_row_.insert(jac_row_.end(), {row, row});
-      jac_col_.insert(jac_col_.end(), {j, kDof + j});
+      jac_col_.insert(jac_col_.end(), {j, dof + j});
     }
   for (int o = 0; o < n_obs; ++o) {
     for (int i = 0; i < samples_; ++i, ++row) {
       upper_[row] = 0.0;
-      for (int c = 0; c < 2 * kDof; ++c) {
+      for (int c = 0; c < 2 * dof; ++c) {
         jac_row_.push_back(row);
         jac_col_.push_back(c);
       }
     }
     for (int end = 0; end < 2; ++end, ++row)  // bounds set per pair in set_endpoints
-      for (int j = 0; j < kDof; ++j) {
+      for (int j = 0; j < dof; ++j) {
         jac_row_.push_back(row);
-        jac_col_.push_back(end * kDof + j);
+        jac_col_.push_back(end * dof + j);
       }
   }
 }
 
-void SampledConstraints::set_endpoints(const Vec3& qa, const Vec3& qb) {
+void SampledConstraints::set_endpoints(const JointVec& qa, const JointVec& qb) {
   qa_ = qa;
   qb_ = qb;
-  int row = samples_ * kDof;
+  int row = samples_ * model_.dof();
   for (const PlaneObstacle& o : geometry_.obstacles()) {
     row += samples_;
     // An end point strictly inside the free side needs no slope condition.
@@ -51,27 +52,29 @@ void SampledConstraints::set_endpoints(const Vec3& qa, const Vec3& qb) {
 
 void SampledConstraints::evaluate(const Slopes& u, double* g) const {
   const HermitePath path(qa_, qb_, u);
+  const int dof = model_.dof();
   int row = 0;
   for (int i = 0; i < samples_; ++i) {
-    const Vec3 q = path.position(sample(i));
-    for (int j = 0; j < kDof; ++j) g[row++] = q[j];
+    const JointVec q = path.position(sample(i));
+    for (int j = 0; j < dof; ++j) g[row++] = q[j];
   }
   RobotData data;
   for (const PlaneObstacle& o : geometry_.obstacles()) {
     for (int i = 0; i < samples_; ++i) g[row++] = geometry_.plane_value(o, path.position(sample(i)), sample(i));
-    const Vec3 wa = o.normal.transpose() * tip_jacobian(model_, data, qa_);
-    const Vec3 wb = o.normal.transpose() * tip_jacobian(model_, data, qb_);
-    g[row++] = wa.dot(Vec3(u[0], u[1], u[2])) + 4.0 * o.clearance;
-    g[row++] = -wb.dot(Vec3(u[3], u[4], u[5])) + 4.0 * o.clearance;
+    const JointVec wa = (o.normal.transpose() * tip_jacobian(model_, data, qa_)).transpose();
+    const JointVec wb = (o.normal.transpose() * tip_jacobian(model_, data, qb_)).transpose();
+    g[row++] = wa.dot(u.head(dof)) + 4.0 * o.clearance;
+    g[row++] = -wb.dot(u.tail(dof)) + 4.0 * o.clearance;
   }
 }
 
 void SampledConstraints::jacobian(const Slopes& u, double* values) const {
   const HermitePath path(qa_, qb_, u);
+  const int dof = model_.dof();
   int v = 0;
   for (int i = 0; i < samples_; ++i) {
     const HermiteBasis b = hermite_basis(sample(i));
-    for (int j = 0; j < kDof; ++j) {
+    for (int j = 0; j < dof; ++j) {
       values[v++] = b.h10;
       values[v++] = b.h11;
     }
@@ -80,14 +83,14 @@ void SampledConstraints::jacobian(const Slopes& u, double* values) const {
   for (const PlaneObstacle& o : geometry_.obstacles()) {
     for (int i = 0; i < samples_; ++i) {
       const HermiteBasis b = hermite_basis(sample(i));
-      const Vec3 w = o.normal.transpose() * tip_jacobian(model_, data, path.position(sample(i)));
-      for (int j = 0; j < kDof; ++j) values[v++] = w[j] * b.h10;
-      for (int j = 0; j < kDof; ++j) values[v++] = w[j] * b.h11;
+      const JointVec w = (o.normal.transpose() * tip_jacobian(model_, data, path.position(sample(i)))).transpose();
+      for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h10;
+      for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h11;
     }
-    const Vec3 wa = o.normal.transpose() * tip_jacobian(model_, data, qa_);
-    const Vec3 wb = o.normal.transpose() * tip_jacobian(model_, data, qb_);
-    for (int j = 0; j < kDof; ++j) values[v++] = wa[j];
-    for (int j = 0; j < kDof; ++j) values[v++] = -wb[j];
+    const JointVec wa = (o.normal.transpose() * tip_jacobian(model_, data, qa_)).transpose();
+    const JointVec wb = (o.normal.transpose() * tip_jacobian(model_, data, qb_)).transpose();
+    for (int j = 0; j < dof; ++j) values[v++] = wa[j];
+    for (int j = 0; j < dof; ++j) values[v++] = -wb[j];
   }
 }
 

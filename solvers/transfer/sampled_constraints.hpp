@@ -18,7 +18,7 @@ class SampledConstraints {
   static constexpr double kNoBound = 1e20;
 
   SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples);
-  void set_endpoints(const Vec3& qa, const Vec3& qb);
+  void set_endpoints(const JointVec& qa, const JointVec& qb);
 
   int count() const { return static_cast<int>(lower_.size()); }
   int jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
@@ -37,7 +37,7 @@ class SampledConstraints {
   const RobotModel& model_;
   const PathGeometry& geometry_;
   int samples_;
-  Vec3 qa_ = Vec3::Zero(), qb_ = Vec3::Zero();
+  JointVec qa_, qb_;
   std::vector<double> lower_, upper_;
   std::vector<int> jac_row_, jac_col_;
 };

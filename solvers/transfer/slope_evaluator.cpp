@@ -23,7 +23,7 @@ constexpr double kDifferenceStep = 1e-6;
 SlopeEvaluator::SlopeEvaluator(const RobotModel& model, const PathGeometry& geometry, int grid, int check_intervals)
     : model_(model), geometry_(geometry), grid_(grid), check_intervals_(check_intervals) {}
 
-void SlopeEvaluator::set_pair(const Vec3& qa, const Vec3& qb) {
+void SlopeEvaluator::set_pair(const JointVec& qa, const JointVec& qb) {
   qa_ = qa;
   qb_ = qb;
   evaluations_ = 0;
@@ -51,7 +51,8 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   double scale = 1.0;
   for (double v : u) scale = std::max(scale, std::abs(v));
   const double h = kDifferenceStep * scale;
-  for (int i = 0; i < 6; ++i) {
+  grad.resize(u.size());
+  for (int i = 0; i < u.size(); ++i) {
     Slopes up = u, down = u;
     up[i] += h;
     down[i] -= h;

@@ -18,9 +18,9 @@ class SlopeEvaluator {
  public:
   SlopeEvaluator(const RobotModel& model, const PathGeometry& geometry, int grid, int check_intervals);
 
-  void set_pair(const Vec3& qa, const Vec3& qb);
-  const Vec3& qa() const { return qa_; }
-  const Vec3& qb() const { return qb_; }
+  void set_pair(const JointVec& qa, const JointVec& qb);
+  const JointVec& qa() const { return qa_; }
+  const JointVec& qb() const { return qb_; }
   const PathGeometry& geometry() const { return geometry_; }
   const RobotModel& model() const { return model_; }
 
@@ -48,7 +48,7 @@ class SlopeEvaluator {
   const RobotModel& model_;
   const PathGeometry& geometry_;
   int grid_, check_intervals_;
-  Vec3 qa_ = Vec3::Zero(), qb_ = Vec3::Zero();
+  JointVec qa_, qb_;
   PathGrid path_grid_;
   Toppra toppra_;
   ToppraSensitivity sensitivity_;

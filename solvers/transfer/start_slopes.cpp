@@ -42,19 +42,19 @@ struct StartRng {
 
 StartSlopes::StartSlopes(const RobotModel& model, const PathGeometry& geometry) : model_(model), geometry_(geometry) {}
 
-Slopes StartSlopes::box_half_widths(const Vec3& qa, const Vec3& qb) {
-  Slopes w;
-  w.fill(kBoxPerMove * std::max((qb - qa).cwiseAbs().maxCoeff(), kMinimumMove));
-  return w;
+Slopes StartSlopes::box_half_widths(const JointVec& qa, const JointVec& qb) {
+  return Slopes::Constant(2 * qa.size(), kBoxPerMove * std::max((qb - qa).cwiseAbs().maxCoeff(), kMinimumMove));
 }
 
-Vec3 StartSlopes::joint_slope_for(const Vec3& q, const Vec3& tip_velocity) {
-  const Mat3 j = tip_jacobian(model_, data_, q);
+// The minimum-norm joint rate for a tip velocity (damped least squares; a longer chain moves
+// only as much as the tip needs).
+JointVec StartSlopes::joint_slope_for(const JointVec& q, const Vec3& tip_velocity) {
+  const TipJacobian j = tip_jacobian(model_, data_, q);
   const Mat3 jjt = j * j.transpose() + kDamping * Mat3::Identity();
   return j.transpose() * jjt.ldlt().solve(tip_velocity);
 }
 
-Slopes StartSlopes::task_space_start(double retreat, const Vec3& qa, const Vec3& qb, const Slopes& w) {
+Slopes StartSlopes::task_space_start(double retreat, const JointVec& qa, const JointVec& qb, const Slopes& w) {
   const Vec3 pa = tip_position(model_, qa), pb = tip_position(model_, qb);
   const Vec3 chord = pb - pa;
   Vec3 va = chord, vb = chord;
@@ -63,23 +63,25 @@ Slopes StartSlopes::task_space_start(double retreat, const Vec3& qa, const Vec3&
     if (geometry_.touches(o, qa)) va -= push * o.normal;
     if (geometry_.touches(o, qb)) vb += push * o.normal;
   }
-  const Vec3 ra = joint_slope_for(qa, va), rb = joint_slope_for(qb, vb);
-  Slopes u{ra[0], ra[1], ra[2], rb[0], rb[1], rb[2]};
-  for (int i = 0; i < 6; ++i) u[i] = std::clamp(u[i], -kStartInsideBox * w[i], kStartInsideBox * w[i]);
+  const int n = model_.dof();
+  Slopes u(2 * n);
+  u.head(n) = joint_slope_for(qa, va);
+  u.tail(n) = joint_slope_for(qb, vb);
+  for (int i = 0; i < 2 * n; ++i) u[i] = std::clamp(u[i], -kStartInsideBox * w[i], kStartInsideBox * w[i]);
   return u;
 }
 
 Slopes StartSlopes::perturbed(int index, const Slopes& centre, const Slopes& w) const {
   StartRng rng{kStartSeed + static_cast<std::uint64_t>(index) * 0x632be59bd9b4e019ULL};  // one stream per start
-  Slopes u;
-  for (int i = 0; i < 6; ++i) {
+  Slopes u(centre.size());
+  for (int i = 0; i < u.size(); ++i) {
     const double y = centre[i] / w[i] * (1.0 + kRelativeSpread * rng.symmetric()) + kAbsoluteSpread * rng.symmetric();
     u[i] = std::clamp(y, -kStartInsideBox, kStartInsideBox) * w[i];
   }
   return u;
 }
 
-Slopes StartSlopes::start(int index, const Vec3& qa, const Vec3& qb, const Slopes& best_so_far, const Slopes& w) {
+Slopes StartSlopes::start(int index, const JointVec& qa, const JointVec& qb, const Slopes& best_so_far, const Slopes& w) {
   const Slopes straight = HermitePath::straight_slopes(qa, qb);
   if (index == 0) return straight;
   int perturbation = index;

@@ -20,14 +20,14 @@ class StartSlopes {
   // The box |u_i| ≤ w_i of the slopes for this pair: a few times the largest joint move (every
   // joint may bend, e.g. fold the elbow, or curve around a plane), with a floor so that a tiny
   // move still has room.
-  static Slopes box_half_widths(const Vec3& qa, const Vec3& qb);
+  static Slopes box_half_widths(const JointVec& qa, const JointVec& qb);
 
   // Start `index` for qa → qb, given the best slopes found so far (the straight line if none).
-  Slopes start(int index, const Vec3& qa, const Vec3& qb, const Slopes& best_so_far, const Slopes& w);
+  Slopes start(int index, const JointVec& qa, const JointVec& qb, const Slopes& best_so_far, const Slopes& w);
 
  private:
-  Vec3 joint_slope_for(const Vec3& q, const Vec3& tip_velocity);
-  Slopes task_space_start(double retreat, const Vec3& qa, const Vec3& qb, const Slopes& w);
+  JointVec joint_slope_for(const JointVec& q, const Vec3& tip_velocity);
+  Slopes task_space_start(double retreat, const JointVec& qa, const JointVec& qb, const Slopes& w);
   Slopes perturbed(int index, const Slopes& centre, const Slopes& w) const;
 
   const RobotModel& model_;

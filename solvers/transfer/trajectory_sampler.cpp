@@ -20,14 +20,15 @@ constexpr double kConsistentTime = 1e-9;
 // A sample at rest at a transfer's end. Coulomb friction is set-valued at q̇ = 0; its sign is taken
 // from the direction of motion just inside the segment (the path tangent), as the verification
 // does, so the torque is continuous at both ends of a transfer.
-TrajectorySample at_rest(const RobotModel& model, double t, const Vec3& q, const Vec3& qdd, const Vec3& tangent) {
+TrajectorySample at_rest(const RobotModel& model, double t, const JointVec& q, const JointVec& qdd,
+                         const JointVec& tangent) {
   TrajectorySample s;
   s.t = t;
   s.q = q;
-  s.qd = Vec3::Zero();
+  s.qd = JointVec::Zero(model.dof());
   s.qdd = qdd;
-  s.tau = rnea<double>(model, q, Vec3::Zero(), qdd);
-  for (int j = 0; j < kDof; ++j)
+  s.tau = rnea<double>(model, q, s.qd, qdd);
+  for (int j = 0; j < model.dof(); ++j)
     s.tau[j] += model.coulomb[j] * (tangent[j] > 0.0 ? 1.0 : (tangent[j] < 0.0 ? -1.0 : 0.0));
   s.tip = tip_position(model, q);
   return s;
@@ -35,11 +36,14 @@ TrajectorySample at_rest(const RobotModel& model, double t, const Vec3& q, const
 
 }  // namespace
 
-std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const Vec3& qa, const Vec3& qb,
+std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const JointVec& qa, const JointVec& qb,
                                               const TransferResult& r, const TransferSettings& settings,
                                               double rate_hz) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw std::invalid_argument("trajectory rate must be > 0 Hz");
-  if (r.status == TransferStatus::degenerate) return {at_rest(model, 0.0, qa, Vec3::Zero(), Vec3::Zero())};
+  if (r.status == TransferStatus::degenerate) {
+    const JointVec zero = JointVec::Zero(model.dof());
+    return {at_rest(model, 0.0, qa, zero, zero)};
+  }
   if (!is_feasible(r.status) || !std::isfinite(r.time))
     throw std::invalid_argument("cannot sample an infeasible transfer");
   // The time law does not depend on the obstacles (the solve already certified the geometry).
@@ -58,15 +62,15 @@ std::vector<TrajectorySample> sample_profile(const RobotModel& model, const Herm
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw std::invalid_argument("trajectory rate must be > 0 Hz");
   if (!profile.feasible) throw std::invalid_argument("cannot sample an infeasible profile");
   const double alpha = profile.alpha, total = profile.time;
-  const Vec3& qa = path.start();
-  const Vec3& qb = path.end();
+  const JointVec& qa = path.start();
+  const JointVec& qb = path.end();
   const std::vector<double>& x = profile.x;
   const std::vector<double>& a = profile.a;
   const int n = static_cast<int>(a.size());
   const double ds = 1.0 / n;
   std::vector<TrajectorySample> out;
   out.reserve(static_cast<std::size_t>(total * rate_hz) + 2);
-  const Vec3 start_tangent = path.first_derivative(0.0), end_tangent = path.first_derivative(1.0);
+  const JointVec start_tangent = path.first_derivative(0.0), end_tangent = path.first_derivative(1.0);
   out.push_back(at_rest(model, 0.0, qa, start_tangent * (a[0] / (alpha * alpha)), start_tangent));
 
   // Walk the intervals in unscaled time u = t/α: s(u) = s_k + √x_k (u − u_k) + a_k (u − u_k)²/2.
@@ -90,7 +94,7 @@ std::vector<TrajectorySample> sample_profile(const RobotModel& model, const Herm
     const double sdd = a[k] / (alpha * alpha);
     TrajectorySample sample;
     sample.t = t;
-    Vec3 dq, ddq;
+    JointVec dq, ddq;
     path.evaluate(s, sample.q, dq, ddq);
     sample.qd = dq * sd;
     sample.qdd = dq * sdd + ddq * (sd * sd);

@@ -12,7 +12,8 @@ namespace robotour {
 
 struct TrajectorySample {
   double t;  // seconds from the start of the transfer
-  Vec3 q, qd, qdd, tau, tip;
+  JointVec q, qd, qdd, tau;
+  Vec3 tip;
 };
 
 // Samples the verified profile of `path` as it is (constant s̈ = a_k per coarse interval, time
@@ -27,7 +28,7 @@ std::vector<TrajectorySample> sample_profile(const RobotModel& model, const Herm
 // so the same profile, bit for bit), then sampled by sample_profile. A degenerate transfer gives
 // one sample at rest on qa. Throws std::invalid_argument for an infeasible result or a
 // non-positive rate, and std::logic_error if r does not belong to (model, qa, qb, settings).
-std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const Vec3& qa, const Vec3& qb,
+std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const JointVec& qa, const JointVec& qb,
                                               const TransferResult& r, const TransferSettings& settings,
                                               double rate_hz);
 

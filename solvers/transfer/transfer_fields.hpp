@@ -30,7 +30,7 @@
 
 namespace robotour {
 
-using TransferSlopes = std::array<double, 6>;  // (ra, rb) Hermite end slopes, as TransferResult::slopes
+using TransferSlopes = Slopes;  // (ra, rb) Hermite end slopes, as TransferResult::slopes (2·dof values)
 
 // Every TransferStatus, in enum order (the cache stores the index into this list).
 inline constexpr std::array<TransferStatus, 5> kAllTransferStatuses = {
@@ -65,7 +65,7 @@ inline constexpr auto kTransferResultFields = std::make_tuple(
                                 &TransferResult::max_torque_ratio},
     TransferResultField<double>{"max_velocity_ratio", "1", "max |qd|/qd_b on the verification grid, after alpha",
                                 &TransferResult::max_velocity_ratio},
-    TransferResultField<TransferSlopes>{"slopes", "rad", "Hermite end slopes (ra1, ra2, ra3, rb1, rb2, rb3)",
+    TransferResultField<TransferSlopes>{"slopes", "rad", "Hermite end slopes (ra1..ran, rb1..rbn), n = joints",
                                         &TransferResult::slopes},
     TransferResultField<TransferStatus>{"status", "", "optimal, straight, fallback, infeasible or degenerate",
                                         &TransferResult::status},

@@ -39,8 +39,8 @@ void TransferNlp::reset(const Slopes& start, const Slopes& half_width, double ti
 }
 
 Slopes TransferNlp::unscale(const Ipopt::Number* y) const {
-  Slopes u;
-  for (int i = 0; i < 6; ++i) u[i] = y[i] * half_width_[i];
+  Slopes u(half_width_.size());
+  for (int i = 0; i < u.size(); ++i) u[i] = y[i] * half_width_[i];
   return u;
 }
 
@@ -55,8 +55,10 @@ double TransferNlp::timed(const Slopes& u) {
 }
 
 double TransferNlp::objective_at(const Ipopt::Number* y) {
-  if (cache_valid_ && std::equal(y, y + 6, cached_y_.begin())) return cached_time_;
-  std::copy(y, y + 6, cached_y_.begin());
+  const int dimension = static_cast<int>(half_width_.size());
+  if (cache_valid_ && std::equal(y, y + dimension, cached_y_.begin())) return cached_time_;
+  cached_y_.resize(dimension);
+  std::copy(y, y + dimension, cached_y_.begin());
   cached_time_ = timed(unscale(y));
   cache_valid_ = true;
   return cached_time_;
@@ -64,7 +66,7 @@ double TransferNlp::objective_at(const Ipopt::Number* y) {
 
 bool TransferNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                                IndexStyleEnum& index_style) {
-  n = 6;
+  n = static_cast<Ipopt::Index>(half_width_.size());
   m = constraints_.count();
   nnz_jac_g = constraints_.jacobian_nonzeros();
   nnz_h_lag = 0;  // limited-memory Hessian
@@ -101,7 +103,7 @@ bool TransferNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipop
   const ReleasedIpoptLock unlocked;
   // The exact gradient of T*(u) (toppra_sensitivity.hpp), chained through the scaling y = u / w.
   const Slopes u = unscale(x);
-  Slopes du{};
+  Slopes du = Slopes::Zero(u.size());
   const double t = objective_.time_and_gradient(u, du);
   ++evaluations_;
   if (!std::isfinite(t)) return false;

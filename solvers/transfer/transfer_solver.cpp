@@ -57,7 +57,7 @@ TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacl
       starts_(model_, geometry_),
       optimizer_(settings_.optimize_path ? make_path_optimizer(settings_.optimizer) : nullptr) {}
 
-TransferResult TransferSolver::solve(const Vec3& qa, const Vec3& qb) {
+TransferResult TransferSolver::solve(const JointVec& qa, const JointVec& qb) {
   const auto started = std::chrono::steady_clock::now();
   TransferResult out = verifier_.symmetric() && !is_canonical_direction(qa, qb) ? mirror_result(solve_canonical(qb, qa))
                                                                                  : solve_canonical(qa, qb);
@@ -65,7 +65,7 @@ TransferResult TransferSolver::solve(const Vec3& qa, const Vec3& qb) {
   return out;
 }
 
-TransferResult TransferSolver::solve_canonical(const Vec3& qa, const Vec3& qb) {
+TransferResult TransferSolver::solve_canonical(const JointVec& qa, const JointVec& qb) {
   evaluator_.set_pair(qa, qb);
   verifications_ = 0;
   TransferResult out;
@@ -74,21 +74,21 @@ TransferResult TransferSolver::solve_canonical(const Vec3& qa, const Vec3& qb) {
   return out;
 }
 
-bool TransferSolver::degenerate(const Vec3& qa, const Vec3& qb, TransferResult& out) const {
+bool TransferSolver::degenerate(const JointVec& qa, const JointVec& qb, TransferResult& out) const {
   if (!qa.allFinite() || !qb.allFinite()) return false;  // maxCoeff would skip a NaN
   if ((qb - qa).cwiseAbs().maxCoeff() > kDegenerateMove) return false;
   out.status = TransferStatus::degenerate;
   out.time = out.straight_time = 0.0;
-  out.slopes = {};
+  out.slopes = Slopes::Zero(2 * qa.size());
   out.alpha = 1.0;
   return true;
 }
 
-bool TransferSolver::endpoints_infeasible(const Vec3& qa, const Vec3& qb, TransferResult& out) const {
+bool TransferSolver::endpoints_infeasible(const JointVec& qa, const JointVec& qb, TransferResult& out) const {
   if (!qa.allFinite() || !qb.allFinite()) {  // a NaN never enters the matrix
     out.status = TransferStatus::infeasible;
     out.message = "end configuration is not finite";
-    out.slopes = {};
+    out.slopes = Slopes::Zero(2 * qa.size());
     return true;
   }
   std::string why;
@@ -99,7 +99,7 @@ bool TransferSolver::endpoints_infeasible(const Vec3& qa, const Vec3& qb, Transf
   return true;
 }
 
-void TransferSolver::fill(const Vec3& qa, const Vec3& qb, const Slopes& u, const VerifiedProfile& v,
+void TransferSolver::fill(const JointVec& qa, const JointVec& qb, const Slopes& u, const VerifiedProfile& v,
                           TransferResult& out) const {
   const HermitePath path(qa, qb, u);
   out.slopes = u;
@@ -111,7 +111,7 @@ void TransferSolver::fill(const Vec3& qa, const Vec3& qb, const Slopes& u, const
   out.angular_travel = path.angular_travel();
 }
 
-void TransferSolver::optimise(const Vec3& qa, const Vec3& qb, TransferResult& out) {
+void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferResult& out) {
   const Slopes straight = HermitePath::straight_slopes(qa, qb);
   ++verifications_;
   const VerifiedProfile line = verifier_.verify(HermitePath(qa, qb, straight));
@@ -159,7 +159,7 @@ void TransferSolver::optimise(const Vec3& qa, const Vec3& qb, TransferResult& ou
   fill(qa, qb, best_u, best, out);
 }
 
-TransferResult TransferSolver::evaluate_path(const Vec3& qa, const Vec3& qb, const Slopes& slopes) {
+TransferResult TransferSolver::evaluate_path(const JointVec& qa, const JointVec& qb, const Slopes& slopes) {
   const auto started = std::chrono::steady_clock::now();
   evaluator_.set_pair(qa, qb);
   TransferResult out;
@@ -176,11 +176,11 @@ TransferResult TransferSolver::evaluate_path(const Vec3& qa, const Vec3& qb, con
   return out;
 }
 
-VerifiedProfile TransferSolver::verify(const Vec3& qa, const Vec3& qb, const Slopes& slopes) {
+VerifiedProfile TransferSolver::verify(const JointVec& qa, const JointVec& qb, const Slopes& slopes) {
   return verifier_.verify(HermitePath(qa, qb, slopes));
 }
 
-std::vector<Slopes> TransferSolver::start_slopes(const Vec3& qa, const Vec3& qb) {
+std::vector<Slopes> TransferSolver::start_slopes(const JointVec& qa, const JointVec& qb) {
   const Slopes straight = HermitePath::straight_slopes(qa, qb);
   const Slopes w = StartSlopes::box_half_widths(qa, qb);
   std::vector<Slopes> out;

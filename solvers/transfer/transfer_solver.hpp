@@ -31,24 +31,24 @@ class TransferSolver {
   TransferSolver& operator=(const TransferSolver&) = delete;
 
   // The full transfer qa → qb (status, straight-line time, optimised slopes, verification).
-  TransferResult solve(const Vec3& qa, const Vec3& qb);
+  TransferResult solve(const JointVec& qa, const JointVec& qb);
   // One fixed path, verified exactly like a candidate of solve(); status straight when feasible.
-  TransferResult evaluate_path(const Vec3& qa, const Vec3& qb, const Slopes& slopes);
+  TransferResult evaluate_path(const JointVec& qa, const JointVec& qb, const Slopes& slopes);
   // The verified profile of a path (what the trajectory sampler samples).
-  VerifiedProfile verify(const Vec3& qa, const Vec3& qb, const Slopes& slopes);
+  VerifiedProfile verify(const JointVec& qa, const JointVec& qb, const Slopes& slopes);
 
   // The start slopes solve() would use if no start improved on the straight line (the
   // perturbations of "the best path so far" are then taken around the straight line).
-  std::vector<Slopes> start_slopes(const Vec3& qa, const Vec3& qb);
+  std::vector<Slopes> start_slopes(const JointVec& qa, const JointVec& qb);
 
   const TransferSettings& settings() const { return settings_; }
 
  private:
-  TransferResult solve_canonical(const Vec3& qa, const Vec3& qb);
-  bool degenerate(const Vec3& qa, const Vec3& qb, TransferResult& out) const;
-  bool endpoints_infeasible(const Vec3& qa, const Vec3& qb, TransferResult& out) const;
-  void optimise(const Vec3& qa, const Vec3& qb, TransferResult& out);
-  void fill(const Vec3& qa, const Vec3& qb, const Slopes& u, const VerifiedProfile& v, TransferResult& out) const;
+  TransferResult solve_canonical(const JointVec& qa, const JointVec& qb);
+  bool degenerate(const JointVec& qa, const JointVec& qb, TransferResult& out) const;
+  bool endpoints_infeasible(const JointVec& qa, const JointVec& qb, TransferResult& out) const;
+  void optimise(const JointVec& qa, const JointVec& qb, TransferResult& out);
+  void fill(const JointVec& qa, const JointVec& qb, const Slopes& u, const VerifiedProfile& v, TransferResult& out) const;
 
   RobotModel model_;
   PathGeometry geometry_;

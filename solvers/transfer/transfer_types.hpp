@@ -20,7 +20,7 @@ struct PlaneObstacle {
   double clearance = 0.0;       // metres, >= 0
 };
 
-// The outer optimiser over the six Hermite end slopes (docs/path_optimisers.md). `slsqp` (NLopt's
+// The outer optimiser over the 2·dof Hermite end slopes (docs/path_optimisers.md). `slsqp` (NLopt's
 // SQP with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled
 // constraints) is the default: with 8 starts it meets the quality targets of issue 9 on the bench
 // sets at less CPU than the 3-start pattern search it replaced (bench/RESULTS.md, "Transfer
@@ -56,7 +56,7 @@ inline bool is_feasible(TransferStatus s) { return s != TransferStatus::infeasib
 struct TransferResult {
   double time = std::numeric_limits<double>::infinity();           // verified α·T, seconds
   double straight_time = std::numeric_limits<double>::infinity();  // verified straight-line time
-  std::array<double, 6> slopes{};  // Hermite end slopes (ra, rb) of the reported path
+  Slopes slopes;  // Hermite end slopes (ra, rb) of the reported path, 2·dof values
   TransferStatus status = TransferStatus::infeasible;
   int iterations = 0;        // optimiser iterations, all starts
   int evaluations = 0;       // TOPP-RA solves, all starts

@@ -44,7 +44,7 @@ TimeStretch stretch_to_bounds(const RobotModel& model, const PathGrid& fine, std
   for_each_sample([&](int idx, double xs, double root, double acc) {
     if (gravity_broken) return;
     const PathPoint& p = fine[idx];
-    for (int j = 0; j < kDof; ++j) {
+    for (int j = 0; j < model.dof(); ++j) {
       const double tb = model.torque_limits[j], vb = model.velocity_limits[j];
       const double D = p.m[j] * acc + p.c[j] * xs, V = p.v[j] * root, G = p.g[j];
       if (std::abs(G) >= tb) {
@@ -76,7 +76,7 @@ TimeStretch stretch_to_bounds(const RobotModel& model, const PathGrid& fine, std
   const double b = 1.0 / out.alpha;
   for_each_sample([&](int idx, double xs, double root, double acc) {
     const PathPoint& p = fine[idx];
-    for (int j = 0; j < kDof; ++j) {
+    for (int j = 0; j < model.dof(); ++j) {
       const double tau = (p.m[j] * acc + p.c[j] * xs) * b * b + p.v[j] * root * b + p.g[j];
       out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau) / model.torque_limits[j]);
       out.max_velocity_ratio = std::max(out.max_velocity_ratio, std::abs(p.dq[j]) * root * b / model.velocity_limits[j]);
@@ -85,8 +85,8 @@ TimeStretch stretch_to_bounds(const RobotModel& model, const PathGrid& fine, std
   return out;
 }
 
-bool is_canonical_direction(const Vec3& a, const Vec3& b) {
-  return !std::lexicographical_compare(b.data(), b.data() + kDof, a.data(), a.data() + kDof);
+bool is_canonical_direction(const JointVec& a, const JointVec& b) {
+  return !std::lexicographical_compare(b.data(), b.data() + b.size(), a.data(), a.data() + a.size());
 }
 
 Verifier::Verifier(const RobotModel& model, const PathGeometry& geometry, int grid, int check_factor)

@@ -55,7 +55,7 @@ struct VerifiedProfile {
 };
 
 // True when a → b is the direction a symmetric model solves (a before b lexicographically).
-bool is_canonical_direction(const Vec3& a, const Vec3& b);
+bool is_canonical_direction(const JointVec& a, const JointVec& b);
 
 class Verifier {
  public:
