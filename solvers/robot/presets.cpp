@@ -76,6 +76,23 @@ std::array<DhLink, 6> puma560_rigid_bodies() {
   links[2].inertia += Vec3(delta, 0.0, delta);
   return links;
 }
+
+// The first `count` joints of m from standard-DH links: joint i rotates about z of DH frame i−1, so
+// JointModel i's fixed transform is the previous link's after_joint part, and link i's body is
+// seen through after_joint(link i).
+void set_dh_joints(RobotModel& m, const std::array<DhLink, 6>& links, const char* const* names, int count) {
+  for (int i = 0; i < count; ++i) {
+    JointModel& j = m.joints[i];
+    j.name = names[i];
+    j.axis = Vec3::UnitZ();
+    if (i > 0) {
+      const Pose prev = after_joint(links[i - 1]);
+      j.rotation = prev.rotation;
+      j.origin = prev.origin;
+    }
+    j.link = body_in(links[i], after_joint(links[i]));
+  }
+}
 }  // namespace
 
 RobotModel make_elbow3() {
@@ -116,19 +133,7 @@ RobotModel make_puma560(const Vec3& locked_wrist) {
   m.name = "puma560";
   const std::array<DhLink, 6> links = puma560_rigid_bodies();
   const char* names[3] = {"waist", "shoulder", "elbow"};
-  // Joint i rotates about z of DH frame i−1; JointModel i's fixed transform is therefore the
-  // previous link's after_joint part, and link i's body is seen through after_joint(link i).
-  for (int i = 0; i < 3; ++i) {
-    JointModel& j = m.joints[i];
-    j.name = names[i];
-    j.axis = Vec3::UnitZ();
-    if (i > 0) {
-      const Pose prev = after_joint(links[i - 1]);
-      j.rotation = prev.rotation;
-      j.origin = prev.origin;
-    }
-    j.link = body_in(links[i], after_joint(links[i]));
-  }
+  set_dh_joints(m, links, names, 3);
   // Fold the locked wrist into link 3: DH frame 3, then frames 4..6 turned by q4..q6.
   Pose frame = after_joint(links[2]);
   for (int w = 0; w < 3; ++w) {
@@ -159,18 +164,7 @@ RobotModel make_puma560_6dof() {
   m.name = "puma560_6dof";
   const std::array<DhLink, 6> links = puma560_rigid_bodies();
   const char* names[kJoints] = {"waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "wrist_swivel"};
-  // As make_puma560, for all six links: joint i rotates about z of DH frame i−1.
-  for (int i = 0; i < kJoints; ++i) {
-    JointModel& j = m.joints[i];
-    j.name = names[i];
-    j.axis = Vec3::UnitZ();
-    if (i > 0) {
-      const Pose prev = after_joint(links[i - 1]);
-      j.rotation = prev.rotation;
-      j.origin = prev.origin;
-    }
-    j.link = body_in(links[i], after_joint(links[i]));
-  }
+  set_dh_joints(m, links, names, kJoints);  // as make_puma560, for all six links
   m.tip = after_joint(links[5]).origin;  // origin of DH frame 6, the flange (= wrist centre: d6 = 0)
   // Corke's mdl_puma560 qlim, as make_puma560 for joints 1–3; the wrist q4 ∈ [−110°, 170°],
   // q5 ∈ [−100°, 100°], q6 ∈ [−266°, 266°].
