@@ -25,6 +25,17 @@ constexpr int kArmDof = 3;
 
 namespace {
 
+// TOPP-RA time of the straight joint-space line qa → qb on N = n stages (expects a solution).
+double straight_line_time(const RobotModel& model, const JointVec& qa, const JointVec& qb, int n) {
+  const HermitePath path(qa, qb, HermitePath::straight_slopes(qa, qb));
+  PathGrid grid;
+  grid.compute(model, path, n);
+  Toppra toppra;
+  const ToppraResult r = toppra.solve(model, grid);
+  EXPECT_TRUE(r.ok()) << to_string(r.status);
+  return r.time;
+}
+
 // q1 alone on elbow3 with the arm pose fixed: M11 is constant, no gravity or Coriolis on q1, so
 // the waist is a double integrator (joints 2 and 3 given unlimited torque for the centrifugal load).
 struct WaistTurn {
@@ -36,15 +47,7 @@ struct WaistTurn {
     model.velocity_limits = Vec3::Constant(1e3);
   }
   double acceleration() const { return model.torque_limits[0] / mass_matrix(model, qa)(0, 0); }
-  double solve(int n) {
-    const HermitePath path(qa, qb, HermitePath::straight_slopes(qa, qb));
-    PathGrid grid;
-    grid.compute(model, path, n);
-    Toppra toppra;
-    const ToppraResult r = toppra.solve(model, grid);
-    EXPECT_TRUE(r.ok()) << to_string(r.status);
-    return r.time;
-  }
+  double solve(int n) { return straight_line_time(model, qa, qb, n); }
 };
 
 // Maximises c·x subject to A x ≤ b, x ≥ 0, with b ≥ 0 (x = 0 feasible): dense tableau simplex,
@@ -602,15 +605,7 @@ struct SixJointTurn {
     model.velocity_limits = JointVec::Constant(6, 1e3);
   }
   double acceleration() const { return model.torque_limits[joint] / mass_matrix(model, qa)(joint, joint); }
-  double solve(int n) {
-    const HermitePath path(qa, qb, HermitePath::straight_slopes(qa, qb));
-    PathGrid grid;
-    grid.compute(model, path, n);
-    Toppra toppra;
-    const ToppraResult r = toppra.solve(model, grid);
-    EXPECT_TRUE(r.ok()) << to_string(r.status);
-    return r.time;
-  }
+  double solve(int n) { return straight_line_time(model, qa, qb, n); }
 };
 }  // namespace
 
