@@ -1,6 +1,7 @@
 #include "engine/pipeline.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -123,8 +124,7 @@ void print_validation(const std::string& job_file, const JobPlan& plan, const st
                              configs.size(), matrix.directed_pairs);
   std::cout << "# " << describe(matrix, plan) << "\n";
   for (const Configuration& c : configs)
-    std::cout << fmt::format("#   P{} {:<10} q = ({:+.6f}, {:+.6f}, {:+.6f}) rad\n", c.point + 1, c.branch, c.q[0], c.q[1],
-                             c.q[2]);
+    std::cout << fmt::format("#   P{} {:<10} q = ({:+.6f}) rad\n", c.point + 1, c.branch, fmt::join(c.q, ", "));
   if (!plan.moved_onto_planes.empty()) {
     std::cout << fmt::format("# {} point(s) lay within task.plane_tolerance = {:g} m of an obstacle plane and were projected "
                              "onto it (distance > 0: beyond the plane):\n",

@@ -283,7 +283,7 @@ TourProblem time_problem(const TransferMatrix& m, const std::vector<Configuratio
 // computed from the configurations, known-infeasible pairs forbidden, neighbours from a k-d tree.
 TourProblem angle_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour) {
   const int n = static_cast<int>(configs.size());
-  std::vector<Vec3> qs;
+  std::vector<JointVec> qs;
   for (const Configuration& c : configs) qs.push_back(c.q);
   std::size_t most_per_point = 1;
   {
@@ -298,8 +298,8 @@ TourProblem angle_problem(const TransferMatrix& m, const std::vector<Configurati
       infeasible.emplace_back(a, b, kInf);
       infeasible.emplace_back(b, a, kInf);
     }
-  Eigen::Vector3d lo = qs.front(), hi = qs.front();
-  for (const Vec3& q : qs) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  JointVec lo = qs.front(), hi = qs.front();
+  for (const JointVec& q : qs) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   TourProblem p;
   p.cluster = cluster_ids(configs);
   p.closed = tour.closed;
