@@ -47,18 +47,15 @@ MatrixPlan plan_matrix(const JobPlan& plan, const std::vector<Configuration>& co
     m.directed_pairs = dense_pairs;
     m.bytes = k * k * (sizeof(TransferResult) + 2) + node_matrix_bytes;
   } else {
-    // Only friction (asymmetric times) needs the n² node matrix; every other job is sequenced on
-    // the sparse graph (engine/sparse_sequencing.hpp).
-    m.node_matrix = plan.model.has_friction();
+    // Every sparse job is sequenced on the sparse graph (engine/sparse_sequencing.hpp), friction
+    // (asymmetric times) included.
     m.directed_pairs = std::min(dense_pairs, candidate_pairs_bound(k, plan.candidates));
     m.estimates = k * static_cast<std::size_t>(kPreselectPerCandidate * plan.candidates + kTaskNeighbours * static_cast<int>(most_per_point));
-    m.bytes = m.directed_pairs * kSparseBytesPerPair + k * kSparseBytesPerConfig + (m.node_matrix ? node_matrix_bytes : 0);
+    m.bytes = m.directed_pairs * kSparseBytesPerPair + k * kSparseBytesPerConfig;
   }
   if (m.bytes > kMemoryGuardBytes) {
-    const std::string way_out =
-        !m.sparse ? "use sequence.matrix: sparse (K candidate successors per configuration, O(n·K) memory)"
-                  : "sparse sequencing without an n² node matrix needs a robot without friction (viscous and "
-                    "Coulomb friction 0)";
+    const std::string way_out = !m.sparse ? "use sequence.matrix: sparse (K candidate successors per configuration, O(n·K) memory)"
+                                          : "lower sequence.candidates or split the task";
     throw InputError(plan.job_file, "sequence.matrix",
                      fmt::format("{} configurations in {} mode need about {:.1f} GiB for the transfer matrix and the "
                                  "sequencer, above the memory guard of {:.0f} GiB; {}",
@@ -73,10 +70,8 @@ std::string describe(const MatrixPlan& m, const JobPlan& plan) {
                        m.directed_pairs, gib(m.bytes));
   return fmt::format("transfer matrix: sparse ({}), K = {} candidate successors per configuration: at most {} directed "
                      "transfers to solve (plus the few a tour needs outside them), about {} straight-line estimates; "
-                     "sequenced on {}; about {:.2f} GiB",
-                     m.reason, plan.candidates, m.directed_pairs, m.estimates,
-                     m.node_matrix ? "an n² node matrix (friction makes the times asymmetric)" : "the sparse graph",
-                     gib(m.bytes));
+                     "sequenced on the sparse graph; about {:.2f} GiB",
+                     m.reason, plan.candidates, m.directed_pairs, m.estimates, gib(m.bytes));
 }
 
 }  // namespace robotour

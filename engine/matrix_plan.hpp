@@ -16,7 +16,6 @@ inline constexpr std::size_t kMemoryGuardBytes = std::size_t{3} << 30;
 
 struct MatrixPlan {
   bool sparse = false;
-  bool node_matrix = false;     // sparse, but sequenced on an n² node matrix (friction only)
   std::string reason;           // why this mode, for `validate`
   std::size_t directed_pairs = 0;  // dense: all; sparse: the bound before pricing
   std::size_t estimates = 0;       // sparse: pairs priced by the estimate (bound)

@@ -93,7 +93,7 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
                                  int threads, const SolveOnDemand& solve_on_demand) {
   if (matrix.is_sparse() && sparse_plain_applies(configs, tour, matrix))
     return sequence_sparse_plain(points, configs, matrix, tour, ga, solve_on_demand);
-  if (sparse_clustered_applies(matrix)) return sequence_sparse_clustered(points, configs, matrix, tour, ga, solve_on_demand);
+  if (matrix.is_sparse()) return sequence_sparse_clustered(points, configs, matrix, tour, ga, solve_on_demand);
   const auto start = std::chrono::steady_clock::now();
   SequencingOutcome out;
   std::vector<JointVec> qs;

@@ -228,9 +228,24 @@ SpeedBound speed_bound(const std::vector<Configuration>& configs, const Eigen::V
   return s;
 }
 
+// True when every pair held both ways has the same time both ways (a model without friction):
+// then a held pair's reverse is priced at its time even where only one way was solved.
+bool held_times_symmetric(const TransferMatrix& m) {
+  for (std::size_t s = 0; s < m.slots(); ++s) {
+    if (!m.solved[s]) continue;
+    const auto [a, b] = m.pair_of(s);
+    const std::size_t back = m.index(b, a);
+    if (back == TransferMatrix::npos || !m.solved[back]) continue;
+    const double t = m.results[s].time, tb = m.results[back].time;
+    if (!(t == tb || (!std::isfinite(t) && !std::isfinite(tb)))) return false;
+  }
+  return true;
+}
+
 // The time problem on the held pairs: solved ones at their time (+inf infeasible), mirrored for
 // a frictionless model (a held pair's reverse has the same time), every other pair the
-// pessimistic estimate above; neighbour lists are each configuration's held partners.
+// pessimistic estimate above; neighbour lists are each configuration's held partners. With
+// friction the times are asymmetric and the GA takes the doubled embedding of the sparse form.
 TourProblem time_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour,
                          const SpeedBound& bound) {
   const int n = m.size;
@@ -238,13 +253,14 @@ TourProblem time_problem(const TransferMatrix& m, const std::vector<Configuratio
   std::vector<std::vector<int>> neighbours(u(n));
   std::vector<double> ratios;
   double largest = 0.0;
+  const bool mirror = held_times_symmetric(m);
   for (int a = 0; a < n; ++a)
     for (std::size_t s = m.row_start[u(a)]; s < m.row_start[u(a) + 1]; ++s) {
       const int b = m.column[s];
       if (!m.solved[s] || configs[u(a)].point == configs[u(b)].point) continue;
       const double t = m.results[s].time;
       pairs.emplace_back(a, b, t);
-      pairs.emplace_back(b, a, t);  // the same time as a held b → a (sparse_clustered_applies)
+      if (mirror) pairs.emplace_back(b, a, t);  // the same time as a held b → a
       neighbours[u(a)].push_back(b);
       neighbours[u(b)].push_back(a);
       if (std::isfinite(t)) {
@@ -329,19 +345,6 @@ TourProblem distance_problem(const std::vector<Vec3>& points, const TourOptions&
 }
 
 }  // namespace
-
-bool sparse_clustered_applies(const TransferMatrix& m) {
-  if (!m.is_sparse()) return false;
-  for (std::size_t s = 0; s < m.slots(); ++s) {
-    if (!m.solved[s]) continue;
-    const auto [a, b] = m.pair_of(s);
-    const std::size_t back = m.index(b, a);
-    if (back == TransferMatrix::npos || !m.solved[back]) continue;
-    const double t = m.results[s].time, tb = m.results[back].time;
-    if (!(t == tb || (!std::isfinite(t) && !std::isfinite(tb)))) return false;
-  }
-  return true;
-}
 
 SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, const std::vector<Configuration>& configs,
                                             TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,

@@ -22,11 +22,6 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
                                         TransferMatrix& matrix, const TourOptions& tour, const GaSettings& ga,
                                         const SolveOnDemand& solve_on_demand);
 
-// True when sequence_sparse_clustered can sequence this job: a sparse matrix whose pairs held both
-// ways have the same time both ways (a model without friction; the clustered GA's sparse form is
-// symmetric).
-bool sparse_clustered_applies(const TransferMatrix& matrix);
-
 // Several configurations per point, open tours and fixed starts on the sparse matrix: the
 // baselines and the min_time tour by the clustered GA on sparse node costs, every pair a tour
 // needs outside the matrix solved on demand before it is timed.

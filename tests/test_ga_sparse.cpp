@@ -204,14 +204,29 @@ TEST(GaSparse, NearPairsOnlyStayOnListedPairsAndCloseToDense) {
   }
 }
 
-TEST(GaSparse, AsymmetricSparseCostsAreRefused) {
-  std::vector<ListedCost> pairs;
-  const int n = 8;
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b)
-      if (a != b) pairs.emplace_back(a, b, a < b ? 1.0 : 2.0);
-  TourProblem p;
-  p.cluster = {0, 0, 1, 1, 2, 2, 3, 3};
-  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(n, std::move(pairs), {}, {}, 2.0, false));
-  EXPECT_THROW(solve_tour(p, small_settings(1)), std::invalid_argument);
+// Asymmetric costs (a robot with friction) take the doubled embedding of the sparse form: with
+// every pair listed, the GA reaches Held–Karp's optimum of the dense matrix, plain and clustered,
+// closed, open and with fixed starts.
+TEST(GaSparse, AsymmetricAllPairsListedReachesTheHeldKarpOptimum) {
+  std::mt19937 rng(17);
+  int checked = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int clusters = 5 + trial % 6;  // 5..10
+    TourProblem dense = test_support::random_tour_problem(rng, clusters, trial % 3 == 0 ? 1 : 3, false,
+                                                          trial % 7 == 0 ? 0.3 : 0.0);
+    dense.closed = (trial / 2) % 3 != 0;
+    dense.start_cluster = (trial / 6) % 2 == 0 ? static_cast<int>(rng() % static_cast<unsigned>(clusters)) : -1;
+    const TourProblem sparse = all_pairs_sparse(dense);
+    ASSERT_FALSE(sparse.symmetric());
+    const Tour exact = held_karp(dense);
+    const GaResult r = solve_tour(sparse, small_settings(static_cast<std::uint64_t>(trial)));
+    if (std::isinf(exact.cost)) continue;
+    ++checked;
+    EXPECT_NEAR(r.best.cost, exact.cost, 1e-9 * exact.cost) << "trial " << trial;
+    EXPECT_NEAR(tour_cost(dense, r.best.nodes), r.best.cost, 1e-9 * exact.cost);
+    if (dense.start_cluster >= 0) {
+      EXPECT_EQ(r.best.order.front(), dense.start_cluster);
+    }
+  }
+  EXPECT_GE(checked, 40);
 }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "engine/job_plan.hpp"
 #include "io/cache_key.hpp"
@@ -66,10 +67,11 @@ class SparseE2E : public ::testing::Test {
   // `obstacle` false: no work plane, so that straight joint lines (optimize_path: false) are feasible.
   fs::path write_job(const std::string& name, int points, const std::string& matrix, int k,
                      const std::string& transfer = "{grid: 30, starts: 2}", bool obstacle = true,
-                     const std::string& ik = "front_up", const std::string& tour = "closed") {
+                     const std::string& ik = "front_up", const std::string& tour = "closed",
+                     const std::string& robot = "{model: elbow3}") {
     std::ofstream(dir / (name + ".csv")) << grid_points(points);
     const fs::path job = dir / (name + ".yaml");
-    std::ofstream(job) << "name: " << name << "\nrobot: {model: elbow3}\n"
+    std::ofstream(job) << "name: " << name << "\nrobot: " << robot << "\n"
                        << "task: {points: " << name << ".csv, ik: " << ik << ", tour: " << tour << "}\n"
                        << (obstacle ? "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n" : "")
                        << "transfer: " << transfer << "\n"
@@ -179,6 +181,44 @@ TEST_F(SparseE2E, IkAllAndOpenToursUseOnlyVerifiedTransfersAndMatchDense) {
     EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
     expect_legs_verified("s" + t, sparse_job, cache, configs, t == "closed");
   }
+}
+
+// Friction makes the times asymmetric: both directions of every candidate are solved, the GA
+// takes the doubled embedding of the sparse form (no n² node matrix), every leg is an exact,
+// verified, cached transfer, and min_time is within 0.3 % of the dense run's, for plain closed
+// tours and for ik: all with an open tour.
+TEST_F(SparseE2E, FrictionSequencesOnTheSparseGraphAndMatchesDense) {
+  const std::string cache = (dir / "cache.h5").string();
+  const std::string robot = "{model: elbow3, friction: {viscous: [1.5, 1.0, 0.5], coulomb: [2.0, 1.5, 1.0]}}";
+  for (const auto& [ik, tour] : {std::pair{"front_up", "closed"}, std::pair{"all", "open"}}) {
+    const std::string t = std::string(ik) + "_" + tour;
+    SCOPED_TRACE(t);
+    const int points = std::string(ik) == "all" ? 8 : 12;
+    const fs::path sparse_job = write_job("sf_" + t, points, "sparse", 4, "{grid: 30, starts: 2}", true, ik, tour, robot);
+    const fs::path dense_job = write_job("df_" + t, points, "dense", 4, "{grid: 30, starts: 2}", true, ik, tour, robot);
+    const CliRun s = run_cli_args("run " + sparse_job.string() + " --out " + (dir / ("s" + t)).string() + " --cache " +
+                                  cache + " --progress never --threads 2");
+    ASSERT_EQ(s.exit_code, 0) << s.output;
+    EXPECT_NE(s.output.find("sequenced on the sparse graph"), std::string::npos) << s.output;
+    const CliRun d = run_cli_args("run " + dense_job.string() + " --out " + (dir / ("d" + t)).string() + " --cache " +
+                                  cache + " --progress never --threads 2");
+    ASSERT_EQ(d.exit_code, 0) << d.output;
+    const json js = summary("s" + t), jd = summary("d" + t);
+    const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
+    EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+    expect_legs_verified("s" + t, sparse_job, cache, js["configs"].get<int>(), std::string(tour) == "closed");
+  }
+  // The times really are asymmetric: some held pair differs from its reverse.
+  const h5::File f = h5::File::open_read((dir / "sfront_up_closed" / "results.h5").string());
+  const h5::Group m = f.open_group("matrix");
+  const auto from = m.read_int("from").data, to = m.read_int("to").data;
+  const auto time = m.read_double("time").data;
+  int asymmetric = 0;
+  for (std::size_t i = 0; i < from.size(); ++i)
+    for (std::size_t j = 0; j < from.size(); ++j)
+      if (from[i] == to[j] && to[i] == from[j] && std::isfinite(time[i]) && std::abs(time[i] - time[j]) > 1e-6 * time[i])
+        ++asymmetric;
+  EXPECT_GT(asymmetric, 0);
 }
 
 TEST_F(SparseE2E, SameResultForOneAndTwoThreads) {

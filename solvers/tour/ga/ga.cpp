@@ -56,20 +56,18 @@ std::vector<double> cluster_matrix(const TourProblem& p) {
 // for sparse costs the sparse form (cluster-level neighbour lists, every cost read through at()).
 SymmetricTsp plain_tsp(const TourProblem& p) {
   if (!p.sparse) return make_symmetric_tsp(cluster_matrix(p), p.n_clusters(), {kNeighbours});
-  if (!p.symmetric())
-    throw std::invalid_argument("GA: sparse tour problems must be symmetric (the doubled embedding needs a matrix)");
   const int m = p.n_clusters();
   std::vector<int> node_of(static_cast<std::size_t>(m));
   for (int v = 0; v < p.n_nodes(); ++v) node_of[static_cast<std::size_t>(p.cluster_of(v))] = v;
   const int k = std::min(kNeighbours, m - 1);
   std::vector<int> neighbours = cluster_neighbour_lists(p, p.cluster_nodes(), k);
   const double largest = p.largest_finite();
-  return make_sparse_symmetric_tsp(
-      m, {}, std::move(neighbours), k,
-      [&p, node_of = std::move(node_of)](int a, int b) {
-        return p.at(node_of[static_cast<std::size_t>(a)], node_of[static_cast<std::size_t>(b)]);
-      },
-      largest > 0.0 ? largest : 1.0);
+  auto cost = [&p, node_of = std::move(node_of)](int a, int b) {
+    return p.at(node_of[static_cast<std::size_t>(a)], node_of[static_cast<std::size_t>(b)]);
+  };
+  // Asymmetric costs (a robot with friction) take the doubled embedding, read the same way.
+  if (!p.symmetric()) return make_sparse_doubled_tsp(m, neighbours, k, cost, cost, largest > 0.0 ? largest : 1.0);
+  return make_sparse_symmetric_tsp(m, {}, std::move(neighbours), k, std::move(cost), largest > 0.0 ? largest : 1.0);
 }
 
 // Decodes an original-problem cluster order exactly; an open path that does not begin at the

@@ -68,7 +68,7 @@ ClusterIsland::ClusterIsland(const TourProblem& reduced, int population, int chi
       time_up_(std::move(time_up)) {
   // Nearest clusters by the cheapest node pair in either direction.
   k_clusters_ = std::min(kNeighbours, n_clusters_ - 1);
-  cluster_neighbours_ = reduced.sparse ? work_.neighbours : cluster_neighbour_lists(reduced, members_, k_clusters_);
+  cluster_neighbours_ = reduced.sparse && !work_.doubled ? work_.neighbours : cluster_neighbour_lists(reduced, members_, k_clusters_);
   for (const auto& cycle : seed_cycles) {
     if (static_cast<int>(population_.size()) >= population) break;
     population_.push_back(improve(cycle));
@@ -83,14 +83,22 @@ ClusterIsland::ClusterIsland(const TourProblem& reduced, int population, int chi
 // (the same numbers, priced lazily), with the neighbour lists of the listed partners.
 SymmetricTsp ClusterIsland::make_work() const {
   if (!problem_.sparse) return cluster_level_tsp(problem_, members_);
-  if (!problem_.symmetric())
-    throw std::invalid_argument("clustered GA: sparse tour problems must be symmetric (the doubled embedding of an "
-                                "asymmetric one needs the dense matrix)");
   const int k = std::min(kNeighbours, n_clusters_ - 1);
-  return make_sparse_symmetric_tsp(
-      n_clusters_, {}, cluster_neighbour_lists(problem_, members_, k), k,
-      [this](int a, int b) { return cost(node_of_[static_cast<std::size_t>(a)], node_of_[static_cast<std::size_t>(b)]); },
-      largest_finite(problem_));
+  auto priced = [this](int a, int b) { return cost(node_of_[static_cast<std::size_t>(a)], node_of_[static_cast<std::size_t>(b)]); };
+  // Asymmetric costs (a robot with friction) take the doubled embedding, priced the same way; its
+  // lists are ranked by the cheapest node pair in each direction (no node choice exists yet).
+  if (!problem_.symmetric()) {
+    const auto cheapest = [this](int a, int b) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int u : members_[static_cast<std::size_t>(a)])
+        for (int v : members_[static_cast<std::size_t>(b)]) best = std::min(best, problem_.at(u, v));
+      return best;
+    };
+    return make_sparse_doubled_tsp(n_clusters_, cluster_neighbour_lists(problem_, members_, k), k, std::move(priced), cheapest,
+                                   largest_finite(problem_));
+  }
+  return make_sparse_symmetric_tsp(n_clusters_, {}, cluster_neighbour_lists(problem_, members_, k), k, std::move(priced),
+                                   largest_finite(problem_));
 }
 
 double ClusterIsland::cost(int a, int b) const {

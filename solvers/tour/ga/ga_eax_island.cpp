@@ -23,7 +23,12 @@ EaxIsland::EaxIsland(const SymmetricTsp& tsp, int population, int children, std:
       local_search_(tsp),
       eax_(tsp),
       time_up_(std::move(time_up)) {
-  if (tsp.planar() || tsp.sparse()) planar_start_ = std::make_unique<PlanarStart>(tsp);
+  // Nearest-neighbour starts where a random order would be mostly unlisted (or long) edges; when
+  // every city lists all others a random order costs nothing and keeps the population diverse
+  // (an open 5-city tour on the doubled form stalled 37 % above the optimum with the
+  // nearest-neighbour starts: Or-opt cannot move the zero-cost dummy of the open-tour reduction).
+  const int listed = tsp.k - (tsp.doubled ? 1 : 0);
+  if (tsp.planar() || (tsp.sparse() && listed < tsp.n_cities - 1)) planar_start_ = std::make_unique<PlanarStart>(tsp);
   for (const auto& cities : seed_cities) {
     if (static_cast<int>(population_.size()) >= population) break;
     population_.push_back(local_optimum(to_symmetric_tour(tsp_, cities)));
@@ -34,7 +39,7 @@ EaxIsland::EaxIsland(const SymmetricTsp& tsp, int population, int children, std:
 }
 
 Genome EaxIsland::fresh_local_optimum() {
-  if (planar_start_) return local_optimum(planar_start_->nearest_neighbour_tour(rng_.below(tsp_.n)));
+  if (planar_start_) return local_optimum(to_symmetric_tour(tsp_, planar_start_->nearest_neighbour_tour(rng_.below(tsp_.n_cities))));
   std::vector<int> cities(static_cast<std::size_t>(tsp_.n_cities));
   std::iota(cities.begin(), cities.end(), 0);
   rng_.shuffle(cities);

@@ -14,6 +14,7 @@ namespace robotour {
 class PlanarStart {
  public:
   explicit PlanarStart(const SymmetricTsp& tsp);
+  // A city tour (n_cities long) from city `start`.
   std::vector<int> nearest_neighbour_tour(int start);
 
  private:

@@ -158,6 +158,44 @@ SymmetricTsp make_sparse_symmetric_tsp(int n, const std::vector<SparseEdge>& edg
   return s;
 }
 
+SymmetricTsp make_sparse_doubled_tsp(int n, const std::vector<int>& neighbours, int k, std::function<double(int, int)> cost,
+                                     const std::function<double(int, int)>& rank, double largest) {
+  if (n < 2) throw std::invalid_argument("sparse TSP: need ≥ 2 cities");
+  if (k < 1 || k >= n || neighbours.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(k))
+    throw std::invalid_argument("sparse TSP: need n × k neighbour lists with 1 ≤ k < n");
+  SymmetricTsp s;
+  s.n_cities = n;
+  s.n = 2 * n;
+  s.doubled = true;
+  s.largest = std::max(largest, 1e-12);
+  s.forbidden = 2.0 * (n + 1) * s.largest + s.largest;  // the constants of make_symmetric_tsp
+  s.big = 4.0 * (2 * n + 2) * s.forbidden;
+  s.offset = n * s.big;
+  s.epsilon = 1e-12 * s.big + 1e-9 * s.largest;
+  s.fallback = [n, big = s.big, cost = std::move(cost)](int a, int b) {
+    const bool a_out = a >= n, b_out = b >= n;
+    if (a % n == b % n) return -big;
+    if (a_out == b_out) return big;
+    return a_out ? cost(a - n, b) : cost(b - n, a);
+  };
+  s.k = k + 1;
+  s.neighbours.reserve(static_cast<std::size_t>(s.n) * static_cast<std::size_t>(s.k));
+  // The local search stops at the first neighbour that is not nearer than the current successor,
+  // so each row must be sorted: out-node i' by rank(i, j), in-node i by rank(j, i).
+  std::vector<int> row;
+  for (int a = 0; a < s.n; ++a) {
+    const int city = a % n;
+    const bool out = a >= n;
+    row.assign(neighbours.begin() + static_cast<std::ptrdiff_t>(city) * k, neighbours.begin() + static_cast<std::ptrdiff_t>(city + 1) * k);
+    std::stable_sort(row.begin(), row.end(), [&](int x, int y) {
+      return out ? rank(city, x) < rank(city, y) : rank(x, city) < rank(y, city);
+    });
+    s.neighbours.push_back(out ? city : city + n);  // the partner (−M) is always nearest
+    for (int c : row) s.neighbours.push_back(out ? c : c + n);
+  }
+  return s;
+}
+
 std::vector<int> to_symmetric_tour(const SymmetricTsp& tsp, const std::vector<int>& cities) {
   if (!tsp.doubled) return cities;
   std::vector<int> tour;

@@ -99,6 +99,16 @@ struct SparseEdge {
 SymmetricTsp make_sparse_symmetric_tsp(int n, const std::vector<SparseEdge>& edges, std::vector<int> neighbours, int k,
                                        std::function<double(int, int)> fallback, double largest);
 
+// The doubled (2n-node) sparse form of an asymmetric instance over n cities: in-node i, out-node
+// i + n, i–i' costs −M, every in–in and out–out pair +M, and i' → j costs cost(i, j), read through
+// `cost` when asked, never during construction (+inf: forbidden), as in the matrix embedding.
+// `neighbours` are n × k city lists (likely partners in either direction); a node's list is its
+// partner, then the other-side nodes of those cities sorted by `rank` (city costs, called during
+// construction only: the cost itself may not be callable yet). `largest` as for the sparse form.
+// No n² storage.
+SymmetricTsp make_sparse_doubled_tsp(int n, const std::vector<int>& neighbours, int k, std::function<double(int, int)> cost,
+                                     const std::function<double(int, int)>& rank, double largest);
+
 // City tour ↔ symmetric tour.
 std::vector<int> to_symmetric_tour(const SymmetricTsp& tsp, const std::vector<int>& cities);
 std::vector<int> to_city_tour(const SymmetricTsp& tsp, const std::vector<int>& tour);
