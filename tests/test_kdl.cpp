@@ -9,6 +9,7 @@
 #include <numbers>
 #include <random>
 
+#include "shipped_arms.hpp"
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/presets.hpp"
 
@@ -93,13 +94,55 @@ TEST(Kdl, Puma560InverseDynamicsWristLockedElsewhere) {
     expect_agreement(make_puma560(wrist), puma560_chain(), wrist, 13);
 }
 
-// The six-joint PUMA 560 against the same KDL chain, every joint moving: 1e-9 relative on all six
-// torques (the preset regroups Corke's inertias without changing any torque, presets.cpp).
-TEST(Kdl, Puma560SixJointInverseDynamics) {
-  const RobotModel model = make_puma560_6dof();
-  const KDL::Chain chain = puma560_chain();
+namespace {
+// The UR5 in standard DH from UR's table (jobs/robots/ur5.urdf's comment): masses and centres of
+// mass in DH frame i, the cylinder inertia estimates as principal moments along DH frame i.
+KDL::Chain ur5_chain() {
+  struct Row { double a, alpha, d, m, rx, ry, rz, ixx, iyy, izz; };
+  const Row rows[6] = {
+      {0, kPi / 2, 0.089159, 3.7, 0, -0.02561, 0.00193, 0.010267, 0.010267, 0.00666},
+      {-0.425, 0, 0, 8.393, 0.2125, 0, 0.11336, 0.015107, 0.133886, 0.133886},
+      {-0.39225, 0, 0, 2.275, 0.15, 0, 0.0265, 0.004095, 0.031217, 0.031217},
+      {0, kPi / 2, 0.10915, 1.219, 0, -0.0018, 0.01634, 0.00256, 0.00256, 0.002194},
+      {0, -kPi / 2, 0.09465, 1.219, 0, 0.0018, 0.01634, 0.00256, 0.00256, 0.002194},
+      {0, 0, 0.0823, 0.1879, 0, 0, -0.001159, 0.0000847, 0.0000847, 0.0001321},
+  };
+  KDL::Chain c;
+  for (const Row& r : rows)
+    c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(r.a, r.alpha, r.d, 0.0),
+                              KDL::RigidBodyInertia(r.m, KDL::Vector(r.rx, r.ry, r.rz),
+                                                    KDL::RotationalInertia(r.ixx, r.iyy, r.izz))));
+  return c;
+}
+
+// The ABB IRB 120 from the numbers of jobs/robots/abb_irb120.urdf's comment: per joint a fixed
+// segment to the joint's origin, then the rotating segment carrying the link (in the link frame).
+KDL::Chain irb120_chain() {
+  struct Row { double x, y, z, pitch, ax, ay, az, m, cx, cy, cz, ixx, iyy, izz; };
+  const Row rows[6] = {
+      {0, 0, 0, 0, 0, 0, 1, 6.0, 0, 0, 0.19, 0.05165, 0.05165, 0.0192},
+      {0, 0, 0.29, 0, 0, 1, 0, 4.5, 0, 0, 0.135, 0.03015, 0.03015, 0.005625},
+      {0, 0, 0.27, 0, 0, 1, 0, 3.0, 0.05, 0, 0.07, 0.00375, 0.0075, 0.0075},
+      {0, 0, 0.07, 0, 1, 0, 0, 1.7, 0.15, 0, 0, 0.00104, 0.009375, 0.009375},
+      {0.302, 0, 0, 0, 0, 1, 0, 0.7, 0.02, 0, 0, 0.000448, 0.000448, 0.000448},
+      {0.072, 0, 0, kPi / 2, 0, 0, 1, 0.1, 0, 0, -0.005, 0.0000233, 0.0000233, 0.000045},
+  };
+  KDL::Chain c;
+  for (const Row& r : rows) {
+    c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame(KDL::Rotation::RPY(0, r.pitch, 0), KDL::Vector(r.x, r.y, r.z))));
+    c.addSegment(KDL::Segment(KDL::Joint("", KDL::Vector::Zero(), KDL::Vector(r.ax, r.ay, r.az), KDL::Joint::RotAxis),
+                              KDL::Frame::Identity(),
+                              KDL::RigidBodyInertia(r.m, KDL::Vector(r.cx, r.cy, r.cz),
+                                                    KDL::RotationalInertia(r.ixx, r.iyy, r.izz))));
+  }
+  return c;
+}
+
+// A six-joint model against a KDL chain, every joint moving: 1e-9 relative on all six torques.
+void expect_six_joint_agreement(const RobotModel& model, const KDL::Chain& chain, unsigned seed) {
+  ASSERT_EQ(model.dof(), 6);
   ASSERT_EQ(chain.getNrOfJoints(), 6u);
-  std::mt19937 rng(14);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> angle(-kPi, kPi), rate(-3.0, 3.0), accel(-20.0, 20.0);
   for (int k = 0; k < 100; ++k) {
     JointVec q(6), qd(6), qdd(6);
@@ -116,6 +159,15 @@ TEST(Kdl, Puma560SixJointInverseDynamics) {
     JointVec theirs(6);
     for (int i = 0; i < 6; ++i) theirs[i] = tau(i);
     EXPECT_LE((ours - theirs).cwiseAbs().maxCoeff(), 1e-9 * theirs.cwiseAbs().maxCoeff())
-        << "q = " << q.transpose() << "\n ours   " << ours.transpose() << "\n theirs " << theirs.transpose();
+        << model.name << " q = " << q.transpose() << "\n ours   " << ours.transpose() << "\n theirs " << theirs.transpose();
   }
 }
+}  // namespace
+
+// The six-joint PUMA 560 against the same KDL chain, every joint moving: 1e-9 relative on all six
+// torques (the preset regroups Corke's inertias without changing any torque, presets.cpp).
+TEST(Kdl, Puma560SixJointInverseDynamics) { expect_six_joint_agreement(make_puma560_6dof(), puma560_chain(), 14); }
+
+// The shipped industrial arms as loaded from their URDF files.
+TEST(Kdl, Ur5UrdfInverseDynamics) { expect_six_joint_agreement(shipped::load_ur5(), ur5_chain(), 15); }
+TEST(Kdl, Irb120UrdfInverseDynamics) { expect_six_joint_agreement(shipped::load_irb120(), irb120_chain(), 16); }

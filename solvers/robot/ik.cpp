@@ -19,7 +19,7 @@ constexpr double kSameRoot = 1e-6;      // rad: numerical roots converge to ~1e-
 constexpr double kTipTol = 1e-12;       // m: numerical IK convergence on the tip position
 using Vec2 = Eigen::Vector2d;
 
-double wrap(double a) { return std::remainder(a, 2.0 * kPi); }  // to [−π, π]
+double wrap(double a) { return wrap_angle(a); }
 double angle_of(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 Vec2 rotate(const Vec2& v, double t) {
@@ -34,32 +34,6 @@ int branch_rank(const std::string& name) {
 }
 std::string branch_name(bool front, bool up) {
   return std::string(front ? "front" : "back") + (up ? "_up" : "_down");
-}
-
-// Picks, per joint, the representative q + 2πk inside the limits (smallest |q| if several).
-// Returns the index of the first joint that has none, or −1 when q now lies within the limits.
-int fit_to_limits(const RobotModel& model, JointVec& q) {
-  JointVec fitted = q;
-  for (int i = 0; i < q.size(); ++i) {
-    const double base = wrap(q[i]);
-    bool found = false;
-    for (int k = -3; k <= 3; ++k) {
-      const double v = base + 2.0 * kPi * k;
-      if (v >= model.lower[i] && v <= model.upper[i] && (!found || std::abs(v) < std::abs(fitted[i]))) {
-        fitted[i] = v;
-        found = true;
-      }
-    }
-    if (!found) return i;
-  }
-  q = fitted;
-  return -1;
-}
-
-bool same_config(const JointVec& a, const JointVec& b, double tol) {
-  for (int i = 0; i < a.size(); ++i)
-    if (std::abs(wrap(a[i] - b[i])) > tol) return false;
-  return true;
 }
 
 // Waist = world z axis through the origin. Returns the sign of the waist axis along +z, or 0.
@@ -180,7 +154,7 @@ std::vector<Vec3> numerical_roots(const RobotModel& model, const Vec3& target) {
         }
         if (err > kTipTol) continue;
         for (int i = 0; i < 3; ++i) q[i] = wrap(q[i]);
-        if (std::none_of(roots.begin(), roots.end(), [&](const Vec3& r) { return same_config(r, q, kSameRoot); }))
+        if (std::none_of(roots.begin(), roots.end(), [&](const Vec3& r) { return same_configuration(r, q, kSameRoot); }))
           roots.push_back(q);
       }
   std::sort(roots.begin(), roots.end(), [](const Vec3& x, const Vec3& y) {
@@ -239,6 +213,32 @@ std::string format(const char* fmt, double a, double b) {
 }
 }  // namespace
 
+double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
+
+int fit_to_limits(const RobotModel& model, JointVec& q) {
+  JointVec fitted = q;
+  for (int i = 0; i < q.size(); ++i) {
+    const double base = wrap_angle(q[i]);
+    bool found = false;
+    for (int k = -3; k <= 3; ++k) {
+      const double v = base + 2.0 * kPi * k;
+      if (v >= model.lower[i] && v <= model.upper[i] && (!found || std::abs(v) < std::abs(fitted[i]))) {
+        fitted[i] = v;
+        found = true;
+      }
+    }
+    if (!found) return i;
+  }
+  q = fitted;
+  return -1;
+}
+
+bool same_configuration(const JointVec& a, const JointVec& b, double tol) {
+  for (int i = 0; i < a.size(); ++i)
+    if (std::abs(wrap_angle(a[i] - b[i])) > tol) return false;
+  return true;
+}
+
 const std::vector<std::string>& elbow_branch_names() {
   static const std::vector<std::string> names = {"front_up", "front_down", "back_up", "back_down"};
   return names;
@@ -260,7 +260,7 @@ std::vector<IkSolution> solve_ik(const RobotModel& model, const Vec3& target) {
   std::vector<IkSolution> out;
   for (IkSolution& s : candidates) {
     if (fit_to_limits(model, s.q) >= 0) continue;
-    if (std::any_of(out.begin(), out.end(), [&](const IkSolution& o) { return same_config(o.q, s.q, kSameConfig); }))
+    if (std::any_of(out.begin(), out.end(), [&](const IkSolution& o) { return same_configuration(o.q, s.q, kSameConfig); }))
       continue;
     out.push_back(std::move(s));
   }

@@ -22,6 +22,15 @@ struct IkSolution {
 // (others: ModelError).
 inline constexpr int kPositioningDof = 3;
 
+// a wrapped to [−π, π].
+double wrap_angle(double a);
+// Picks, per joint, the representative q + 2πk inside the limits (smallest |q| if several).
+// Returns the index of the first joint that has none (q unchanged), or −1 when q now lies within
+// the limits.
+int fit_to_limits(const RobotModel& model, JointVec& q);
+// True when every joint of a and b agrees to tol modulo 2π.
+bool same_configuration(const JointVec& a, const JointVec& b, double tol);
+
 // The branch names of the elbow family, in the order solve_ik lists them.
 const std::vector<std::string>& elbow_branch_names();
 

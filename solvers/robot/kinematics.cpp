@@ -31,4 +31,14 @@ TipJacobian tip_jacobian(const RobotModel& model, RobotData& data, const JointVe
   return jac;
 }
 
+PoseJacobian pose_jacobian(const RobotModel& model, RobotData& data, const JointVec& q) {
+  forward_kinematics(model, data, q);
+  PoseJacobian jac(6, model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    const Vec3 z = data.world_rotation[i] * model.joints[i].axis;
+    jac.col(i) << z.cross(data.tip - data.world_origin[i]), z;
+  }
+  return jac;
+}
+
 }  // namespace robotour

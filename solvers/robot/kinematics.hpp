@@ -1,5 +1,6 @@
 #pragma once
-// Forward kinematics of the tool point and its (positional) geometric Jacobian.
+// Forward kinematics of the tool point and its (positional) geometric Jacobian; the tool's full
+// pose Jacobian (tip velocity and flange angular velocity) for pose IK.
 #include "solvers/robot/robot_model.hpp"
 
 namespace robotour {
@@ -10,6 +11,10 @@ Vec3 forward_kinematics(const RobotModel& model, RobotData& data, const JointVec
 Vec3 tip_position(const RobotModel& model, const JointVec& q);
 // d tip / d q (3 × dof): column i = z_i × (tip − o_i) in the world frame.
 TipJacobian tip_jacobian(const RobotModel& model, RobotData& data, const JointVec& q);
+// d (tip, flange rotation) / d q (6 × dof): rows 0–2 are tip_jacobian's, rows 3–5 the world
+// angular velocity of the flange per unit rate of joint i (its world axis z_i).
+using PoseJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;
+PoseJacobian pose_jacobian(const RobotModel& model, RobotData& data, const JointVec& q);
 // World orientation of the last joint's frame (the flange) after forward_kinematics filled data.
 inline const Mat3& flange_rotation(const RobotModel& model, const RobotData& data) {
   return data.world_rotation[model.dof() - 1];

@@ -1,0 +1,170 @@
+// Pose IK (tip position and flange rotation): FK(IK(pose)) = pose on random reachable poses, the
+// original configuration among the solutions, the closed form against the numerical solver, the
+// PUMA's eight branches, unreachable targets and the joint limits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "shipped_arms.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/pose_ik.hpp"
+#include "solvers/robot/presets.hpp"
+
+using namespace robotour;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kPoseMatch = 1e-9;    // m and rad: FK of every solution against the target
+constexpr double kSameSolution = 1e-6;  // rad: the same configuration found by two routes
+constexpr int kRandomPoses = 1000;
+
+JointVec random_config(const RobotModel& m, std::mt19937& rng) {
+  JointVec q(m.dof());
+  for (int i = 0; i < m.dof(); ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
+  return q;
+}
+
+double rotation_error(const Mat3& a, const Mat3& b) { return Eigen::AngleAxisd(a * b.transpose()).angle(); }
+
+bool inside_limits(const RobotModel& m, const JointVec& q) {
+  for (int i = 0; i < m.dof(); ++i)
+    if (q[i] < m.lower[i] || q[i] > m.upper[i]) return false;
+  return true;
+}
+
+bool contains(const std::vector<IkSolution>& sols, const JointVec& q) {
+  for (const IkSolution& s : sols)
+    if (same_configuration(s.q, q, kSameSolution)) return true;
+  return false;
+}
+
+RobotModel without_limits(RobotModel m) {
+  m.lower = JointVec::Constant(m.dof(), -kUnboundedLimit);
+  m.upper = JointVec::Constant(m.dof(), kUnboundedLimit);
+  return m;
+}
+
+// Random q within the limits -> FK -> IK: every solution reproduces the pose and lies within the
+// limits, and q is among them.
+void check_round_trip(const RobotModel& m, int poses, unsigned seed,
+                      std::vector<IkSolution> (*solver)(const RobotModel&, const PoseTarget&)) {
+  std::mt19937 rng(seed);
+  for (int n = 0; n < poses; ++n) {
+    const JointVec q = random_config(m, rng);
+    const PoseTarget target = tool_pose(m, q);
+    const std::vector<IkSolution> sols = solver(m, target);
+    ASSERT_TRUE(contains(sols, q)) << m.name << " pose " << n << ": the original configuration is not among "
+                                   << sols.size() << " solutions";
+    for (const IkSolution& s : sols) {
+      const PoseTarget got = tool_pose(m, s.q);
+      ASSERT_LE((got.tip - target.tip).norm(), kPoseMatch) << m.name << " " << s.branch;
+      ASSERT_LE(rotation_error(got.flange_rotation, target.flange_rotation), kPoseMatch) << m.name << " " << s.branch;
+      ASSERT_TRUE(inside_limits(m, s.q)) << m.name << " " << s.branch;
+    }
+  }
+}
+}  // namespace
+
+TEST(PoseIk, Puma560ClosedFormIsDetected) {
+  EXPECT_TRUE(has_closed_form_pose_ik(make_puma560_6dof()));
+}
+
+TEST(PoseIk, Puma560RoundTripClosedForm) { check_round_trip(make_puma560_6dof(), kRandomPoses, 11, solve_pose_ik); }
+
+TEST(PoseIk, Puma560RoundTripNumerical) {
+  check_round_trip(make_puma560_6dof(), kRandomPoses / 10, 12, solve_pose_ik_numerical);
+}
+
+void check_closed_form_against_numerical(const RobotModel& m, int poses, unsigned seed) {
+  std::mt19937 rng(seed);
+  for (int n = 0; n < poses; ++n) {
+    const PoseTarget target = tool_pose(m, random_config(m, rng));
+    const std::vector<IkSolution> closed = solve_pose_ik(m, target), numerical = solve_pose_ik_numerical(m, target);
+    ASSERT_EQ(closed.size(), numerical.size()) << m.name << " pose " << n;
+    for (const IkSolution& s : closed) EXPECT_TRUE(contains(numerical, s.q)) << m.name << " pose " << n << " " << s.branch;
+  }
+}
+
+TEST(PoseIk, Puma560ClosedFormAgreesWithNumerical) { check_closed_form_against_numerical(make_puma560_6dof(), kRandomPoses / 10, 14); }
+
+TEST(PoseIk, Irb120RoundTripClosedForm) { check_round_trip(shipped::load_irb120(), kRandomPoses, 21, solve_pose_ik); }
+
+TEST(PoseIk, Irb120ClosedFormAgreesWithNumerical) { check_closed_form_against_numerical(shipped::load_irb120(), kRandomPoses / 10, 22); }
+
+// The UR5's wrist is not spherical: solve_pose_ik is the numerical solver.
+TEST(PoseIk, Ur5RoundTripNumerical) { check_round_trip(shipped::load_ur5(), kRandomPoses, 31, solve_pose_ik); }
+
+// Without joint limits a generic PUMA pose has eight solutions (4 arm branches × 2 wrist
+// branches), named in the documented order.
+TEST(PoseIk, Puma560HasEightBranchesAwayFromSingularities) {
+  const RobotModel m = without_limits(make_puma560_6dof());
+  const std::vector<std::string> expected = {"front_up_noflip",   "front_up_flip",   "front_down_noflip",
+                                             "front_down_flip",   "back_up_noflip",  "back_up_flip",
+                                             "back_down_noflip",  "back_down_flip"};
+  std::mt19937 rng(13);
+  int checked = 0;
+  for (int n = 0; n < kRandomPoses; ++n) {
+    const JointVec q = random_config(make_puma560_6dof(), rng);
+    if (std::abs(std::sin(q[4])) < 1e-3) continue;  // the wrist singularity (q5 = 0)
+    const std::vector<IkSolution> sols = solve_pose_ik(m, tool_pose(m, q));
+    ASSERT_EQ(sols.size(), 8u) << "pose " << n;
+    for (std::size_t k = 0; k < sols.size(); ++k) EXPECT_EQ(sols[k].branch, expected[k]);
+    for (std::size_t k = 0; k < sols.size(); k += 2) EXPECT_GE(sols[k].q[4], 0.0) << "noflip has q5 >= 0";
+    ++checked;
+  }
+  EXPECT_GT(checked, kRandomPoses * 9 / 10);
+}
+
+// The wrist singularity (q5 = 0): only q4 + q6 matters; the closed form picks q4 = 0.
+TEST(PoseIk, Puma560WristSingularityPicksZeroRoll) {
+  const RobotModel m = make_puma560_6dof();
+  const JointVec q = joint_values({0.3, 0.8, -1.9, 0.5, 0.0, 0.4});
+  const PoseTarget target = tool_pose(m, q);
+  const std::vector<IkSolution> sols = solve_pose_ik(m, target);
+  ASSERT_FALSE(sols.empty());
+  bool found = false;
+  for (const IkSolution& s : sols) {
+    const PoseTarget got = tool_pose(m, s.q);
+    EXPECT_LE((got.tip - target.tip).norm(), kPoseMatch);
+    EXPECT_LE(rotation_error(got.flange_rotation, target.flange_rotation), kPoseMatch);
+    if (same_configuration(s.q, joint_values({0.3, 0.8, -1.9, 0.0, 0.0, 0.9}), kSameSolution)) found = true;
+  }
+  EXPECT_TRUE(found) << "the straight wrist is listed with q4 = 0, q6 = q4 + q6";
+}
+
+TEST(PoseIk, UnreachableTargetsAreEmptyWithAReason) {
+  const RobotModel m = make_puma560_6dof();
+  const PoseTarget far{Vec3(2.0, 0.0, 0.0), Mat3::Identity()};
+  EXPECT_TRUE(solve_pose_ik(m, far).empty());
+  EXPECT_NE(pose_ik_failure_reason(m, far).find("out of reach"), std::string::npos) << pose_ik_failure_reason(m, far);
+  EXPECT_TRUE(solve_pose_ik_numerical(m, far).empty());
+  // Reachable by the arm but only with q5 beyond its ±100° limit: the flange pointing back at the base.
+  const JointVec q = joint_values({0.0, 0.5, -1.5, 0.0, 0.0, 0.0});
+  PoseTarget bent = tool_pose(without_limits(m), q);
+  bent.flange_rotation = bent.flange_rotation * Eigen::AngleAxisd(kPi * 0.9, Vec3::UnitY()).toRotationMatrix();
+  const std::vector<IkSolution> unlimited = solve_pose_ik(without_limits(m), bent);
+  ASSERT_FALSE(unlimited.empty());
+  const std::string why = pose_ik_failure_reason(m, bent);
+  if (solve_pose_ik(m, bent).empty()) EXPECT_NE(why.find("outside the joint limits"), std::string::npos) << why;
+  else EXPECT_EQ(why, "");
+  EXPECT_EQ(pose_ik_failure_reason(m, tool_pose(m, q)), "");
+}
+
+TEST(PoseIk, RefusesShortChainsAndNonRotations) {
+  EXPECT_THROW(solve_pose_ik(make_puma560(), PoseTarget{Vec3(0.5, 0, 0), Mat3::Identity()}), ModelError);
+  EXPECT_THROW(solve_pose_ik(make_puma560_6dof(), PoseTarget{Vec3(0.5, 0, 0), 2.0 * Mat3::Identity()}),
+               std::invalid_argument);
+}
+
+TEST(PoseIk, DeterministicAcrossCalls) {
+  const RobotModel m = make_puma560_6dof();
+  const PoseTarget target = tool_pose(m, joint_values({0.2, 0.7, -2.0, 0.4, 0.9, -0.3}));
+  const auto a = solve_pose_ik_numerical(m, target), b = solve_pose_ik_numerical(m, target);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].branch, b[k].branch);
+    EXPECT_EQ(a[k].q, b[k].q);
+  }
+}

@@ -1,0 +1,76 @@
+// The industrial arms of jobs/robots/ (ABB IRB 120, UR5): they load with six moving joints, their
+// kinematics reproduce the published dimensions at reference poses (written out here from the
+// data sheets' figures, not from the URDF), and the pose-IK solver picks the closed form exactly
+// for the spherical wrist.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "shipped_arms.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/pose_ik.hpp"
+
+using namespace robotour;
+using robotour::shipped::load_irb120;
+using robotour::shipped::load_ur5;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kExact = 1e-12;  // m / rad: the URDF numbers are the data sheet's, exactly
+
+JointVec six(double a, double b, double c, double d, double e, double f) { return joint_values({a, b, c, d, e, f}); }
+
+void expect_pose(const RobotModel& m, const JointVec& q, const Vec3& tip, const Vec3& approach) {
+  const PoseTarget pose = tool_pose(m, q);
+  EXPECT_LE((pose.tip - tip).norm(), kExact) << m.name << " tip " << pose.tip.transpose();
+  EXPECT_LE((pose.flange_rotation.col(2) - approach).norm(), kExact) << m.name << " approach "
+                                                                      << pose.flange_rotation.col(2).transpose();
+}
+}  // namespace
+
+// IRB 120 product specification: axis 2 290 mm above the base, upper arm 270 mm, forearm offset
+// 70 mm, axis 3 to the wrist centre 302 mm, wrist centre to the flange 72 mm.
+TEST(UrdfArms, Irb120MatchesTheDataSheetDimensions) {
+  const RobotModel m = load_irb120();
+  ASSERT_EQ(m.dof(), 6);
+  // The calibration position: upper arm vertical, forearm horizontal, the flange facing +x.
+  expect_pose(m, JointVec::Zero(6), Vec3(0.302 + 0.072, 0.0, 0.290 + 0.270 + 0.070), Vec3::UnitX());
+  // Forearm raised by axis 3 at −90°: it points up, its 70 mm offset now behind axis 3.
+  expect_pose(m, six(0, 0, -kPi / 2, 0, 0, 0), Vec3(-0.070, 0.0, 0.290 + 0.270 + 0.302 + 0.072), Vec3::UnitZ());
+  // Axis 1 at 90° and axis 5 at 90°: the arm faces +y and the flange points down.
+  expect_pose(m, six(kPi / 2, 0, 0, 0, kPi / 2, 0), Vec3(0.0, 0.302, 0.630 - 0.072), -Vec3::UnitZ());
+  // The published 580 mm reach: the wrist centre's largest distance from axis 2 (upper arm and
+  // axis 3 → wrist centre in line).
+  RobotData d;
+  forward_kinematics(m, d, JointVec::Zero(6));
+  const double reach = (d.world_origin[2] - d.world_origin[1]).norm() + (d.world_origin[4] - d.world_origin[2]).norm();
+  EXPECT_NEAR(reach, 0.580, 0.5e-3);
+  // Working ranges and speeds of the data sheet.
+  const double lower[6] = {-165, -110, -110, -160, -120, -400}, upper[6] = {165, 110, 70, 160, 120, 400};
+  const double speed[6] = {250, 250, 250, 320, 320, 420};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(m.lower[i], lower[i] * kDeg, kExact) << i;
+    EXPECT_NEAR(m.upper[i], upper[i] * kDeg, kExact) << i;
+    EXPECT_NEAR(m.velocity_limits[i], speed[i] * kDeg, kExact) << i;
+  }
+  EXPECT_TRUE(has_closed_form_pose_ik(m));
+}
+
+// UR5 (UR's standard-DH table): at q = 0 the flange is at (a2 + a3, −(d4 + d6), d1 − d5) with its
+// z axis along −y.
+TEST(UrdfArms, Ur5MatchesThePublishedDhTable) {
+  const RobotModel m = load_ur5();
+  ASSERT_EQ(m.dof(), 6);
+  const double d1 = 0.089159, a2 = -0.425, a3 = -0.39225, d4 = 0.10915, d5 = 0.09465, d6 = 0.0823;
+  expect_pose(m, JointVec::Zero(6), Vec3(a2 + a3, -(d4 + d6), d1 - d5), -Vec3::UnitY());
+  // Shoulder lift −90°: the arm stands up, the wrist then points the flange along −y again.
+  expect_pose(m, six(0, -kPi / 2, 0, 0, 0, 0), Vec3(-d5, -(d4 + d6), d1 - a2 - a3), -Vec3::UnitY());
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(m.lower[i], -2 * kPi, kExact);
+    EXPECT_NEAR(m.upper[i], 2 * kPi, kExact);
+    EXPECT_NEAR(m.velocity_limits[i], kPi, kExact);
+  }
+  EXPECT_FALSE(has_closed_form_pose_ik(m)) << "the UR5's wrist axes do not meet in one point";
+}
