@@ -140,16 +140,74 @@ TEST(PoseIk, UnreachableTargetsAreEmptyWithAReason) {
   EXPECT_TRUE(solve_pose_ik(m, far).empty());
   EXPECT_NE(pose_ik_failure_reason(m, far).find("out of reach"), std::string::npos) << pose_ik_failure_reason(m, far);
   EXPECT_TRUE(solve_pose_ik_numerical(m, far).empty());
-  // Reachable by the arm but only with q5 beyond its ±100° limit: the flange pointing back at the base.
-  const JointVec q = joint_values({0.0, 0.5, -1.5, 0.0, 0.0, 0.0});
-  PoseTarget bent = tool_pose(without_limits(m), q);
-  bent.flange_rotation = bent.flange_rotation * Eigen::AngleAxisd(kPi * 0.9, Vec3::UnitY()).toRotationMatrix();
-  const std::vector<IkSolution> unlimited = solve_pose_ik(without_limits(m), bent);
-  ASSERT_FALSE(unlimited.empty());
-  const std::string why = pose_ik_failure_reason(m, bent);
-  if (solve_pose_ik(m, bent).empty()) EXPECT_NE(why.find("outside the joint limits"), std::string::npos) << why;
-  else EXPECT_EQ(why, "");
-  EXPECT_EQ(pose_ik_failure_reason(m, tool_pose(m, q)), "");
+  // Reachable by the arm, but the wrist would need |q5| = 143° > 100° on both wrist branches;
+  // the first three joints are confined around q so that no other arm branch fits.
+  RobotModel confined = m;
+  const JointVec q = joint_values({0.3, 0.5, -1.5, 0.2, 2.5, 0.1});
+  for (int i = 0; i < 3; ++i) {
+    confined.lower[i] = q[i] - 0.01;
+    confined.upper[i] = q[i] + 0.01;
+  }
+  const PoseTarget bent = tool_pose(m, q);
+  EXPECT_EQ(solve_pose_ik(without_limits(m), bent).size(), 8u);
+  EXPECT_TRUE(solve_pose_ik(confined, bent).empty());
+  const std::string why = pose_ik_failure_reason(confined, bent);
+  EXPECT_NE(why.find("outside the joint limits"), std::string::npos) << why;
+  EXPECT_NE(why.find("wrist_bend"), std::string::npos) << why;
+  const JointVec inside = joint_values({0.3, 0.5, -1.5, 0.2, 1.2, 0.1});
+  EXPECT_EQ(pose_ik_failure_reason(m, tool_pose(m, inside)), "");
+}
+
+// A 7-joint S-R-S arm (the KUKA LBR iiwa 14's standard-DH geometry: d1 0.36, d3 0.42, d5 0.40,
+// d7 0.126 m, alternating ±90° twists). Joint 3 is held at 0, which leaves a spherical wrist.
+RobotModel seven_joint_arm() {
+  RobotModel m = RobotModel::with_dof(7);
+  m.name = "srs7";
+  const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
+  const double alpha[7] = {-kPi / 2, kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, kPi / 2, 0.0};
+  const double limit_deg[7] = {170, 120, 170, 120, 170, 120, 175};
+  const char* names[7] = {"a1", "a2", "a3", "a4", "a5", "a6", "a7"};
+  for (int i = 0; i < 7; ++i) {
+    m.joints[i].name = names[i];
+    if (i > 0) {
+      m.joints[i].rotation = Eigen::AngleAxisd(alpha[i - 1], Vec3::UnitX()).toRotationMatrix();
+      m.joints[i].origin = Vec3(0.0, 0.0, d[i - 1]);
+    }
+    m.lower[i] = -limit_deg[i] * kPi / 180.0;
+    m.upper[i] = limit_deg[i] * kPi / 180.0;
+  }
+  m.tip = Vec3(0.0, 0.0, d[6]);
+  return m;
+}
+
+TEST(PoseIk, SevenJointsHoldTheThirdJoint) {
+  const RobotModel m = seven_joint_arm();
+  EXPECT_EQ(held_joint_value(m), 0.0);
+  EXPECT_TRUE(has_closed_form_pose_ik(m));
+  std::mt19937 rng(41);
+  for (int n = 0; n < kRandomPoses / 5; ++n) {
+    JointVec q = random_config(m, rng);
+    const bool held = n % 2 == 0;  // half with the held joint at its value: q must come back
+    if (held) q[kHeldJoint] = 0.0;
+    const PoseTarget target = tool_pose(m, q);
+    const std::vector<IkSolution> sols = solve_pose_ik(m, target);
+    if (held) {
+      ASSERT_TRUE(contains(sols, q)) << "pose " << n;
+    }
+    for (const IkSolution& s : sols) {
+      ASSERT_EQ(s.q.size(), 7);
+      EXPECT_EQ(s.q[kHeldJoint], 0.0);
+      const PoseTarget got = tool_pose(m, s.q);
+      ASSERT_LE((got.tip - target.tip).norm(), kPoseMatch);
+      ASSERT_LE(rotation_error(got.flange_rotation, target.flange_rotation), kPoseMatch);
+      ASSERT_TRUE(inside_limits(m, s.q));
+    }
+    if (held && n < 40) {  // the numerical route finds the same set
+      const std::vector<IkSolution> numerical = solve_pose_ik_numerical(m, target);
+      ASSERT_EQ(numerical.size(), sols.size()) << "pose " << n;
+      for (const IkSolution& s : sols) EXPECT_TRUE(contains(numerical, s.q));
+    }
+  }
 }
 
 TEST(PoseIk, RefusesShortChainsAndNonRotations) {
