@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "shipped_arms.hpp"
+#include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/pose_ik.hpp"
 
@@ -73,4 +75,20 @@ TEST(UrdfArms, Ur5MatchesThePublishedDhTable) {
     EXPECT_NEAR(m.velocity_limits[i], kPi, kExact);
   }
   EXPECT_FALSE(has_closed_form_pose_ik(m)) << "the UR5's wrist axes do not meet in one point";
+}
+
+// The IRB 120's estimated torque bounds hold the rated 3 kg payload against gravity anywhere in
+// the working range with margin (the URDF comment: at least 1.9× the largest static load, which
+// is 47.1, 18.6, 2.3 and 2.3 N·m on axes 2, 3, 4, 5 over these samples).
+TEST(UrdfArms, Irb120EstimatedTorquesHoldTheRatedPayload) {
+  RobotModel m = load_irb120();
+  m.add_payload(3.0);
+  std::mt19937 rng(7);
+  JointVec worst = JointVec::Zero(6);
+  for (int n = 0; n < 20000; ++n) {
+    JointVec q(6);
+    for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
+    worst = worst.cwiseMax(gravity_torques(m, q).cwiseAbs());
+  }
+  for (int i = 0; i < 6; ++i) EXPECT_GE(m.torque_limits[i], 1.5 * worst[i]) << "axis " << i + 1;
 }

@@ -22,9 +22,10 @@
      joint torques): the 25 kg total mass is split as base 9, link_1 6, link_2 4.5, link_3 3,
      link_4 1.7, link_5 0.7, link_6 0.1 kg; each centre of mass is the middle of its segment and
      each inertia that of a uniform cylinder (sphere for link_5, disc for link_6) of the link's
-     rough size. Efforts (torque bounds) are about twice the largest static gravity torque with
-     the rated 3 kg payload (axes 2, 3, 5) or chosen of the same order (axes 1, 4, 6): 50, 90, 45,
-     10, 10, 5 N m. -->
+     rough size. Efforts (torque bounds) 50, 90, 45, 10, 10, 5 N m are chosen to be at least
+     1.9 times the largest static gravity torque with the rated 3 kg payload (47.1, 18.6, 2.3,
+     2.3 N m on axes 2-5 with these masses; axes 1 and 6 carry no gravity load and get values of
+     the same order). -->
 <robot name="abb_irb120">
   <link name="base_link">
     <inertial>

@@ -87,29 +87,36 @@ bool descend(const RobotModel& model, const PoseTarget& target, JointVec& q, int
   return err <= kPoseTol;
 }
 
-// Start k of the multi-start: Roberts' additive recurrence (the generalised golden ratio of
-// dimension n), deterministic and evenly spread over the torus [−π, π)^n.
-JointVec start_config(int n, int k) {
-  double g = 2.0;  // root of x^(n+1) = x + 1, by fixed-point iteration
-  for (int it = 0; it < 50; ++it) g = std::pow(1.0 + g, 1.0 / (n + 1));
-  JointVec q(n);
-  double alpha = 1.0;
-  for (int i = 0; i < n; ++i) {
-    alpha /= g;
-    const double x = 0.5 + alpha * k;
-    q[i] = -kPi + 2.0 * kPi * (x - std::floor(x));
+// The multi-start's starts: Roberts' additive recurrence, deterministic and evenly spread over the
+// torus [−π, π)^n. Its ratio is the generalised golden ratio of dimension n, the root of
+// x^(n+1) = x + 1 (found by fixed-point iteration).
+struct StartSequence {
+  explicit StartSequence(int n) : n(n) {
+    for (int it = 0; it < 50; ++it) ratio = std::pow(1.0 + ratio, 1.0 / (n + 1));
   }
-  return q;
-}
+  JointVec operator()(int k) const {
+    JointVec q(n);
+    double alpha = 1.0;
+    for (int i = 0; i < n; ++i) {
+      alpha /= ratio;
+      const double x = 0.5 + alpha * k;
+      q[i] = -kPi + 2.0 * kPi * (x - std::floor(x));
+    }
+    return q;
+  }
+  int n;
+  double ratio = 2.0;
+};
 
 // Every root of a 6-joint chain the multi-start finds, wrapped to [−π, π], limits ignored, sorted
 // lexicographically.
 std::vector<JointVec> numerical_roots(const RobotModel& model, const PoseTarget& target) {
   std::vector<JointVec> roots;
+  const StartSequence start(model.dof());
   int last_new = -1;
   for (int k = 0; k < kMaxStarts; ++k) {
     if (k >= kMinStarts && k >= kStallFactor * (last_new + 1)) break;
-    JointVec q = start_config(model.dof(), k);
+    JointVec q = start(k);
     if (!descend(model, target, q, kMaxIterations)) continue;
     for (int i = 0; i < q.size(); ++i) q[i] = wrap_angle(q[i]);
     if (std::none_of(roots.begin(), roots.end(), [&](const JointVec& r) { return same_configuration(r, q, kSameRoot); })) {
