@@ -1,18 +1,23 @@
 // Robot-layer kernels for both presets: RNEA (double and forward-mode AutoDiff over q and q̇),
 // path dynamics (three RNEA channels sharing one set of rotations, and the fused batched kernel),
-// the mass matrix, and inverse kinematics (closed form; numerical on a chain outside the elbow
-// family).
+// the mass matrix, inverse kinematics (closed form; numerical on a chain outside the elbow
+// family), and six-joint pose IK (closed form on the spherical-wrist PUMA 560 and ABB IRB 120,
+// numerical on those and on the offset-wrist UR5).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <random>
+#include <string>
 #include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/fused_path_dynamics.hpp"
 #include "solvers/robot/ik.hpp"
+#include "io/urdf_loader.hpp"
 #include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/pose_ik.hpp"
 #include "solvers/robot/presets.hpp"
 
 using namespace robotour;
@@ -168,5 +173,68 @@ static void BM_SolveIkNumerical(benchmark::State& state) {  // elbow3 with its s
   state.SetLabel("tilted elbow3");
 }
 BENCHMARK(BM_SolveIkNumerical)->Unit(benchmark::kMicrosecond);
+
+namespace {
+// The six-joint arms: 0 the PUMA 560 preset, 1 the ABB IRB 120 and 2 the UR5 from jobs/robots/.
+const char* const kPoseArms[3] = {"puma560_6dof", "abb_irb120", "ur5"};
+RobotModel pose_arm(int which) {
+  if (which == 0) return make_puma560_6dof();
+  UrdfChainSpec spec;
+  spec.file = std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/robots/" + kPoseArms[which] + ".urdf";
+  spec.joints = which == 1 ? std::vector<std::string>{"joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6"}
+                           : std::vector<std::string>{"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
+  return load_urdf_model(spec);
+}
+
+// Tool poses of random in-limit configurations: reachable pose targets.
+std::vector<PoseTarget> reachable_poses(const RobotModel& m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<PoseTarget> out;
+  for (int k = 0; k < kStates; ++k) {
+    JointVec q(m.dof());
+    for (int i = 0; i < m.dof(); ++i) q[i] = std::uniform_real_distribution<double>(m.lower[i], m.upper[i])(rng);
+    out.push_back(tool_pose(m, q));
+  }
+  return out;
+}
+}  // namespace
+
+static void BM_SolvePoseIkClosedForm(benchmark::State& state) {
+  const RobotModel m = pose_arm(static_cast<int>(state.range(0)));
+  const std::vector<PoseTarget> targets = reachable_poses(m, 7);
+  int k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solve_pose_ik(m, targets[k]));
+    k = (k + 1) % kStates;
+  }
+  state.SetLabel(kPoseArms[state.range(0)]);
+}
+BENCHMARK(BM_SolvePoseIkClosedForm)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The numerical solver; for the spherical-wrist arms also `complete`, the fraction of the targets
+// on which it finds exactly the closed form's solution set.
+static void BM_SolvePoseIkNumerical(benchmark::State& state) {
+  const RobotModel m = pose_arm(static_cast<int>(state.range(0)));
+  const std::vector<PoseTarget> targets = reachable_poses(m, 8);
+  if (has_closed_form_pose_ik(m)) {
+    int complete = 0;
+    for (const PoseTarget& t : targets) {
+      const auto closed = solve_pose_ik(m, t), numerical = solve_pose_ik_numerical(m, t);
+      bool same = closed.size() == numerical.size();
+      for (const IkSolution& c : closed)
+        same = same && std::any_of(numerical.begin(), numerical.end(),
+                                   [&](const IkSolution& n) { return same_configuration(n.q, c.q, 1e-6); });
+      complete += same;
+    }
+    state.counters["complete"] = static_cast<double>(complete) / kStates;
+  }
+  int k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solve_pose_ik_numerical(m, targets[k]));
+    k = (k + 1) % kStates;
+  }
+  state.SetLabel(kPoseArms[state.range(0)]);
+}
+BENCHMARK(BM_SolvePoseIkNumerical)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
