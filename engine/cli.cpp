@@ -18,7 +18,7 @@ int run_cli(int argc, char** argv) {
   app.set_version_flag("--version", std::string("robotour ") + kVersion);
   app.require_subcommand(1);
   CommandAction action;
-  for (auto* add : {add_run_commands, add_transfer_command, add_tsp_command, add_inspect_command,
+  for (auto* add : {add_run_commands, add_transfer_command, add_ik_command, add_tsp_command, add_inspect_command,
                     add_report_command})
     add(app, action);
   try {

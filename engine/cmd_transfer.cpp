@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/cli.hpp"
+#include "engine/cli_numbers.hpp"
 #include "engine/commands.hpp"
 #include "engine/transfer_from_job.hpp"
 #include "io/input_error.hpp"
@@ -29,35 +30,6 @@ struct TransferOptions {
   std::string optimizer;      // empty: the job's (or the default) optimiser
   bool json = false;
 };
-
-// "A,B,C,..." in radians, one angle per joint of `model`; anything else is an InputError naming
-// the option.
-JointVec parse_configuration(const std::string& text, const std::string& option, const RobotModel& model) {
-  const int dof = model.dof();
-  JointVec q(dof);
-  std::stringstream in(text);
-  std::string item;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
-    if (n >= dof) break;
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw InputError("command line", option, "'" + item + "' is not a finite number (angles in radians)");
-    q[n++] = v;
-  }
-  if (n != dof || std::getline(in, item))
-    throw InputError("command line", option,
-                     "expected " + std::to_string(dof) + " comma-separated joint angles (robot '" + model.name +
-                         "' has " + std::to_string(dof) + " joints), got '" + text + "'");
-  return q;
-}
 
 int run_transfer(const TransferOptions& opts) {
   RobotModel model;

@@ -24,6 +24,7 @@ struct InterruptedError : std::runtime_error {
 
 void add_run_commands(CLI::App& app, CommandAction& action);  // run, matrix, sequence, validate
 void add_transfer_command(CLI::App& app, CommandAction& action);
+void add_ik_command(CLI::App& app, CommandAction& action);
 void add_tsp_command(CLI::App& app, CommandAction& action);
 void add_inspect_command(CLI::App& app, CommandAction& action);
 void add_report_command(CLI::App& app, CommandAction& action);

@@ -100,9 +100,10 @@ TEST(PoseIk, Ur5RoundTripNumerical) { check_round_trip(shipped::load_ur5(), kRan
 // branches), named in the documented order.
 TEST(PoseIk, Puma560HasEightBranchesAwayFromSingularities) {
   const RobotModel m = without_limits(make_puma560_6dof());
-  const std::vector<std::string> expected = {"front_up_noflip",   "front_up_flip",   "front_down_noflip",
-                                             "front_down_flip",   "back_up_noflip",  "back_up_flip",
-                                             "back_down_noflip",  "back_down_flip"};
+  const std::vector<std::string> expected = {"front_up_noflip", "front_up_flip",  "front_down_noflip",
+                                             "front_down_flip", "back_up_noflip", "back_up_flip",
+                                             "back_down_noflip", "back_down_flip"};
+  EXPECT_EQ(pose_branch_names(), expected);
   std::mt19937 rng(13);
   int checked = 0;
   for (int n = 0; n < kRandomPoses; ++n) {
@@ -132,6 +133,40 @@ TEST(PoseIk, Puma560WristSingularityPicksZeroRoll) {
     if (same_configuration(s.q, joint_values({0.3, 0.8, -1.9, 0.0, 0.0, 0.9}), kSameSolution)) found = true;
   }
   EXPECT_TRUE(found) << "the straight wrist is listed with q4 = 0, q6 = q4 + q6";
+}
+
+// Close to the wrist singularity q4 is ill-conditioned (precision ~1e-16 / sin q5) and the polish
+// has to hold the pose; the original stays among the solutions down to sin q5 = 1e-8. Near the
+// stretched elbow likewise.
+TEST(PoseIk, Puma560NearSingularPosesRoundTrip) {
+  const RobotModel m = make_puma560_6dof();
+  for (const double q5 : {1e-4, 1e-6, 1e-8, -1e-8, 1e-12}) {
+    const JointVec q = joint_values({0.3, 0.8, -1.9, 0.5, q5, 0.4});
+    const PoseTarget target = tool_pose(m, q);
+    const std::vector<IkSolution> sols = solve_pose_ik(m, target);
+    if (std::abs(q5) >= 1e-8) {
+      EXPECT_TRUE(contains(sols, q)) << "q5 = " << q5;
+    }
+    ASSERT_FALSE(sols.empty());
+    for (const IkSolution& s : sols) {
+      const PoseTarget got = tool_pose(m, s.q);
+      EXPECT_LE((got.tip - target.tip).norm(), kPoseMatch) << "q5 = " << q5 << " " << s.branch;
+      EXPECT_LE(rotation_error(got.flange_rotation, target.flange_rotation), kPoseMatch) << "q5 = " << q5;
+    }
+  }
+  // The elbow angle at which the forearm (a3, d4) lines up with the upper arm: q3 = −π/2 + atan(a3/d4).
+  const double stretched = -kPi / 2 + std::atan2(0.0203, 0.4318);
+  for (const double off : {1e-3, 1e-6}) {
+    const JointVec q = joint_values({0.3, 0.8, stretched + off, 0.5, 0.7, 0.4});
+    const PoseTarget target = tool_pose(m, q);
+    const std::vector<IkSolution> sols = solve_pose_ik(m, target);
+    EXPECT_TRUE(contains(sols, q)) << "elbow " << off << " from stretched";
+    for (const IkSolution& s : sols) {
+      const PoseTarget got = tool_pose(m, s.q);
+      EXPECT_LE((got.tip - target.tip).norm(), kPoseMatch) << off << " " << s.branch;
+      EXPECT_LE(rotation_error(got.flange_rotation, target.flange_rotation), kPoseMatch) << off;
+    }
+  }
 }
 
 TEST(PoseIk, UnreachableTargetsAreEmptyWithAReason) {

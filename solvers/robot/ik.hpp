@@ -12,7 +12,8 @@ namespace robotour {
 // One configuration reaching the target. branch is front_up, front_down, back_up or back_down
 // (docs/robots.md: front = the waist angle within ±90° of the target's azimuth atan2(y, x); up = the
 // elbow above the line from the shoulder to the target), or ik0, ik1, ... for a chain where those
-// words have no meaning (no vertical waist) or do not tell its solutions apart.
+// words have no meaning (no vertical waist) or do not tell its solutions apart. Pose IK
+// (pose_ik.hpp) appends the wrist branch: front_up_noflip, front_up_flip, ...
 struct IkSolution {
   std::string branch;
   JointVec q;

@@ -26,7 +26,8 @@ constexpr double kSingularWrist = 1e-12;  // below this the wrist's first and la
 // the linearisation is trusted for.
 constexpr double kLambdaStart = 1e-2, kLambdaMin = 1e-12, kLambdaMax = 1e3, kMaxStep = 0.5;
 constexpr int kMaxIterations = 200;
-constexpr int kPolishIterations = 10;    // closed-form roots only need rounding removed
+constexpr int kPolishIterations = 20;    // closed-form roots only need rounding removed
+constexpr double kClosedFormTol = 1e-10;  // a polished closed-form root is kept when this close
 // Multi-start: starts from a fixed low-discrepancy sequence over the joint torus; stop after
 // kMinStarts once kStallFactor times as many starts as were needed for the last new root found
 // nothing new (the hardest basins of tests/test_pose_ik.cpp's arms are found well within that),
@@ -57,9 +58,9 @@ Vec6 pose_residual(const RobotModel& model, RobotData& data, const JointVec& q, 
   return e;
 }
 
-// Damped least squares (Levenberg–Marquardt) on the 6-D pose residual from q; true when it
-// converged to kPoseTol (q is then the root, unwrapped).
-bool descend(const RobotModel& model, const PoseTarget& target, JointVec& q, int max_iterations) {
+// Damped least squares (Levenberg–Marquardt) on the 6-D pose residual from q; returns the final
+// residual norm (q is then the best configuration reached, unwrapped).
+double descend(const RobotModel& model, const PoseTarget& target, JointVec& q, int max_iterations) {
   RobotData data;
   Vec6 e = pose_residual(model, data, q, target);
   double err = e.norm();
@@ -84,7 +85,7 @@ bool descend(const RobotModel& model, const PoseTarget& target, JointVec& q, int
       lambda *= 10.0;
     }
   }
-  return err <= kPoseTol;
+  return err;
 }
 
 // The multi-start's starts: Roberts' additive recurrence, deterministic and evenly spread over the
@@ -117,7 +118,7 @@ std::vector<JointVec> numerical_roots(const RobotModel& model, const PoseTarget&
   for (int k = 0; k < kMaxStarts; ++k) {
     if (k >= kMinStarts && k >= kStallFactor * (last_new + 1)) break;
     JointVec q = start(k);
-    if (!descend(model, target, q, kMaxIterations)) continue;
+    if (descend(model, target, q, kMaxIterations) > kPoseTol) continue;
     for (int i = 0; i < q.size(); ++i) q[i] = wrap_angle(q[i]);
     if (std::none_of(roots.begin(), roots.end(), [&](const JointVec& r) { return same_configuration(r, q, kSameRoot); })) {
       roots.push_back(q);
@@ -217,7 +218,10 @@ std::vector<Vec3> wrist_solutions(const RobotModel& model, const Mat3& wrist) {
   const double det = 1.0 - k * k;
   const double alpha = (s - k * t) / det, beta = (t - k * s) / det;
   const Vec3 n = a4.cross(b5);
-  const double gamma2 = (1.0 - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / n.squaredNorm();
+  // γ²|n|² = 1 − |α a4 + β b5|² = (1 − s² − k² − t² + 2kst) / (1 − k²), with 1 − s² taken as
+  // |a4 × v|²: exact near the singularity (v ≈ ±a4), where 1 − s² would cancel to rounding and
+  // cost q4 and q5 half their digits.
+  const double gamma2 = (a4.cross(v).squaredNorm() - k * k - t * t + 2.0 * k * s * t) / (det * n.squaredNorm());
   if (gamma2 < -kAxisTol) return {};
   const double gamma = std::sqrt(std::max(0.0, gamma2));
   std::vector<Vec3> out;
@@ -259,7 +263,9 @@ std::vector<IkSolution> closed_form_candidates(const RobotModel& model, const Sp
     for (std::size_t k = 0; k < wrists.size(); ++k) {
       q.tail<3>() = wrists[k];
       JointVec polished = q;
-      if (descend(model, target, polished, kPolishIterations)) {  // removes the rounding near singularities
+      // Polishing removes the rounding near singularities, where LM may also stall short of
+      // kPoseTol: a root within kClosedFormTol is kept.
+      if (descend(model, target, polished, kPolishIterations) <= kClosedFormTol) {
         for (int i = 0; i < polished.size(); ++i) polished[i] = wrap_angle(polished[i]);
         out.push_back({arm.branch + (k == 0 ? "_noflip" : "_flip"), polished});
       }
@@ -331,6 +337,16 @@ std::vector<IkSolution> solve(const RobotModel& model, const PoseTarget& target,
   return c.closed_form ? within_limits(model, std::move(c.list)) : named_numerical(model, std::move(c.list));
 }
 }  // namespace
+
+const std::vector<std::string>& pose_branch_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const std::string& arm : elbow_branch_names())
+      for (const char* wrist : {"_noflip", "_flip"}) out.push_back(arm + wrist);
+    return out;
+  }();
+  return names;
+}
 
 PoseTarget tool_pose(const RobotModel& model, const JointVec& q) {
   RobotData d;

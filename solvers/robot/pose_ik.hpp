@@ -23,6 +23,10 @@ struct PoseTarget {
   Mat3 flange_rotation;
 };
 
+// The closed-form branch names of an elbow-family arm with a spherical wrist, in the order
+// solve_pose_ik lists them: front_up_noflip, front_up_flip, front_down_noflip, ..., back_down_flip.
+const std::vector<std::string>& pose_branch_names();
+
 // The tool pose of configuration q (forward kinematics).
 PoseTarget tool_pose(const RobotModel& model, const JointVec& q);
 
