@@ -12,7 +12,8 @@ namespace robotour {
 // One configuration reaching the target. branch is front_up, front_down, back_up or back_down
 // (docs/robots.md: front = the waist angle within ±90° of the target's azimuth atan2(y, x); up = the
 // elbow above the line from the shoulder to the target), or ik0, ik1, ... for a chain where those
-// words have no meaning (no vertical waist) or do not tell its solutions apart.
+// words have no meaning (no vertical waist) or do not tell its solutions apart. Pose IK
+// (pose_ik.hpp) appends the wrist branch: front_up_noflip, front_up_flip, ...
 struct IkSolution {
   std::string branch;
   JointVec q;
@@ -21,6 +22,15 @@ struct IkSolution {
 // Tool-point IK fixes three joints; solve_ik and ik_failure_reason take arms of this many joints
 // (others: ModelError).
 inline constexpr int kPositioningDof = 3;
+
+// a wrapped to [−π, π].
+double wrap_angle(double a);
+// Picks, per joint, the representative q + 2πk inside the limits (smallest |q| if several).
+// Returns the index of the first joint that has none (q unchanged), or −1 when q now lies within
+// the limits.
+int fit_to_limits(const RobotModel& model, JointVec& q);
+// True when every joint of a and b agrees to tol modulo 2π.
+bool same_configuration(const JointVec& a, const JointVec& b, double tol);
 
 // The branch names of the elbow family, in the order solve_ik lists them.
 const std::vector<std::string>& elbow_branch_names();
