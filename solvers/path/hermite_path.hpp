@@ -34,6 +34,13 @@ class HermitePath {
     dq = first_derivative(s);
     ddq = second_derivative(s);
   }
+  // The same for joint j alone, in the same arithmetic (bit-identical to evaluate()'s entry j):
+  // the grids fill their struct-of-arrays rows with it, without a joint vector per point.
+  void evaluate_joint(int j, double s, double& q, double& dq, double& ddq) const {
+    q = c0_[j] + s * (c1_[j] + s * (c2_[j] + s * c3_[j]));
+    dq = c1_[j] + s * (2.0 * c2_[j] + s * (3.0 * c3_[j]));
+    ddq = 2.0 * c2_[j] + s * (6.0 * c3_[j]);
+  }
 
   // Σ_j ∫₀¹ |q'_j(s)| ds, exact (q'_j is a quadratic: integrate between its roots).
   double angular_travel() const;

@@ -1,84 +1,69 @@
 #include "solvers/path/path_grid.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "solvers/robot/dynamics.hpp"
-#include "solvers/robot/fused_path_dynamics.hpp"
 
 namespace robotour {
 
-namespace {
-enum SoaRow { kQ, kDq, kDdq, kM, kC, kG, kSoaRows };
-}  // namespace
-
 void PathGrid::resize(int intervals, int dof) {
   if (intervals < 1) throw std::invalid_argument("path grid needs at least one interval");
-  if (points_.size() < static_cast<std::size_t>(intervals) + 1) points_.resize(intervals + 1);
-  if (dof != dof_ || intervals > intervals_)  // fixed-capacity vectors: resizing does not allocate
-    for (int k = 0; k <= intervals; ++k)
-      for (JointVec* v : {&points_[k].dq, &points_[k].m, &points_[k].c, &points_[k].v, &points_[k].g}) v->resize(dof);
+  terms_.resize(dof, intervals + 1);
+  const std::size_t size = static_cast<std::size_t>(dof) * terms_.stride();
+  if (viscous_.size() < size) viscous_.resize(size);
   intervals_ = intervals;
-  dof_ = dof;
+}
+
+void PathGrid::sample(const HermitePath& path) {
+  const double ds = 1.0 / intervals_;
+  for (int j = 0; j < dof(); ++j) {
+    double* q = terms_.row(PathTermsBuffer::kQ, j);
+    double* dq = terms_.row(PathTermsBuffer::kDq, j);
+    double* ddq = terms_.row(PathTermsBuffer::kDdq, j);
+    for (int k = 0; k <= intervals_; ++k) path.evaluate_joint(j, k * ds, q[k], dq[k], ddq[k]);
+  }
+}
+
+void PathGrid::fill_viscous(const RobotModel& model) {
+  for (int j = 0; j < dof(); ++j) {
+    const double* dq = this->dq(j);
+    double* v = viscous_.data() + static_cast<std::size_t>(j) * terms_.stride();
+    for (int k = 0; k <= intervals_; ++k) v[k] = model.viscous[j] * dq[k];
+  }
 }
 
 void PathGrid::compute(const RobotModel& model, const HermitePath& path, int intervals) {
-  const int dof = model.dof();
-  resize(intervals, dof);
-  constexpr int kBatch = FusedPathDynamics::kBatch;
-  const int count = (intervals + 1 + kBatch - 1) / kBatch * kBatch;
-  if (count > stride_) {
-    stride_ = count;
-    soa_.assign(static_cast<std::size_t>(kSoaRows) * kMaxDof * stride_, 0.0);
-  }
-  auto row = [&](int j, SoaRow what) { return soa_.data() + static_cast<std::size_t>(kSoaRows * j + what) * stride_; };
-  const double ds = 1.0 / intervals;
-  JointVec q, dq, ddq;
-  for (int k = 0; k < count; ++k) {
-    path.evaluate(std::min(k, intervals) * ds, q, dq, ddq);  // padding repeats the last point
-    for (int j = 0; j < dof; ++j) {
-      row(j, kQ)[k] = q[j];
-      row(j, kDq)[k] = dq[j];
-      row(j, kDdq)[k] = ddq[j];
-    }
-  }
-  PathSamplesSoa in;
-  PathTermsSoa out;
-  for (int j = 0; j < dof; ++j) {
-    in.q[j] = row(j, kQ);
-    in.dq[j] = row(j, kDq);
-    in.ddq[j] = row(j, kDdq);
-    out.m[j] = row(j, kM);
-    out.c[j] = row(j, kC);
-    out.g[j] = row(j, kG);
-  }
-  FusedPathDynamics(model).evaluate(in, count, out);
-  for (int k = 0; k <= intervals; ++k) {
-    PathPoint& p = points_[k];
-    for (int j = 0; j < dof; ++j) {
-      p.dq[j] = in.dq[j][k];
-      p.m[j] = out.m[j][k];
-      p.c[j] = out.c[j][k];
-      p.g[j] = out.g[j][k];
-      p.v[j] = model.viscous[j] * p.dq[j];
-    }
-  }
+  resize(intervals, model.dof());
+  sample(path);
+  terms_.evaluate(FusedPathDynamics(model));
+  fill_viscous(model);
 }
 
 void PathGrid::compute_reference(const RobotModel& model, const HermitePath& path, int intervals) {
   resize(intervals, model.dof());
-  const double ds = 1.0 / intervals;
+  sample(path);
+  JointVec q(dof()), dq(dof()), ddq(dof());
   for (int k = 0; k <= intervals; ++k) {
-    JointVec q, dq, ddq;
-    path.evaluate(k * ds, q, dq, ddq);
+    for (int j = 0; j < dof(); ++j) {
+      q[j] = terms_.row(PathTermsBuffer::kQ, j)[k];
+      dq[j] = terms_.row(PathTermsBuffer::kDq, j)[k];
+      ddq[j] = terms_.row(PathTermsBuffer::kDdq, j)[k];
+    }
     const PathDynamicsPoint p = path_dynamics(model, q, dq, ddq);
-    PathPoint& out = points_[k];
-    out.dq = dq;
-    out.m = p.m;
-    out.c = p.c;
-    out.v = p.v;
-    out.g = p.g;
+    for (int j = 0; j < dof(); ++j) {
+      terms_.row(PathTermsBuffer::kM, j)[k] = p.m[j];
+      terms_.row(PathTermsBuffer::kC, j)[k] = p.c[j];
+      terms_.row(PathTermsBuffer::kG, j)[k] = p.g[j];
+    }
   }
+  fill_viscous(model);
+}
+
+PathPoint PathGrid::operator[](int k) const {
+  const int n = dof();
+  const Eigen::InnerStride<> stride(terms_.stride());
+  return {JointTerms(dq(0) + k, n, stride), JointTerms(m(0) + k, n, stride), JointTerms(c(0) + k, n, stride),
+          JointTerms(v(0) + k, n, stride), JointTerms(g(0) + k, n, stride)};
 }
 
 }  // namespace robotour

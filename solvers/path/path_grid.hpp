@@ -2,20 +2,30 @@
 // Dynamics projected on a Hermite path, sampled on the uniform grid s_k = k/N (docs/transfer.md):
 // τ(s_k) = m_k s̈ + c_k ṡ² + v_k ṡ + g_k. The grid object is a reusable workspace: computing
 // it again for another path or a smaller N does not allocate.
+//
+// The terms are stored per joint over the nodes (struct of arrays, PathTermsBuffer), sized by the
+// model's real joint count: the fused kernel writes them in place, and the TOPP-RA passes read
+// rows m(j), c(j), ... with a compile-time joint count. operator[] gives one node's terms as
+// strided views for code that wants joint vectors.
+#include <Eigen/Core>
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/path_terms_buffer.hpp"
 #include "solvers/robot/robot_model.hpp"
 
 namespace robotour {
 
-// Joint-space terms of one grid point, dof() entries each.
+// dof() entries of one term at one node, a view into the grid (valid until it is recomputed).
+using JointTerms = Eigen::Map<const Eigen::VectorXd, Eigen::Unaligned, Eigen::InnerStride<>>;
+
+// Joint-space terms of one grid point.
 struct PathPoint {
-  JointVec dq;  // q'(s_k), for the velocity bound (q'_k)² ṡ² ≤ q̇_b²
-  JointVec m;   // M q'
-  JointVec c;   // M q'' + C(q, q') q'
-  JointVec v;   // viscous ∘ q'
-  JointVec g;   // g(q) + coulomb ∘ sign(q')
+  JointTerms dq;  // q'(s_k), for the velocity bound (q'_k)² ṡ² ≤ q̇_b²
+  JointTerms m;   // M q'
+  JointTerms c;   // M q'' + C(q, q') q'
+  JointTerms v;   // viscous ∘ q'
+  JointTerms g;   // g(q) + coulomb ∘ sign(q')
 };
 
 class PathGrid {
@@ -27,20 +37,27 @@ class PathGrid {
   void compute_reference(const RobotModel& model, const HermitePath& path, int intervals);
 
   int intervals() const { return intervals_; }
-  int dof() const { return dof_; }
+  int dof() const { return terms_.dof(); }
   double ds() const { return 1.0 / intervals_; }
-  const PathPoint& operator[](int k) const { return points_[k]; }
+  PathPoint operator[](int k) const;
+
+  // Joint j's term at the nodes 0..intervals().
+  const double* dq(int j) const { return terms_.row(PathTermsBuffer::kDq, j); }
+  const double* m(int j) const { return terms_.row(PathTermsBuffer::kM, j); }
+  const double* c(int j) const { return terms_.row(PathTermsBuffer::kC, j); }
+  const double* g(int j) const { return terms_.row(PathTermsBuffer::kG, j); }
+  const double* v(int j) const { return viscous_.data() + static_cast<std::size_t>(j) * terms_.stride(); }
 
  private:
   void resize(int intervals, int dof);
+  // The q, q', q'' rows from `path` at the nodes.
+  void sample(const HermitePath& path);
+  // v = viscous ∘ q' from the q' rows.
+  void fill_viscous(const RobotModel& model);
 
-  std::vector<PathPoint> points_;
+  PathTermsBuffer terms_;
+  std::vector<double> viscous_;  // v, per joint with the buffer's stride
   int intervals_ = 0;
-  int dof_ = 0;
-  // Struct-of-arrays workspace of the fused kernel, padded to whole batches: per joint j,
-  // soa_[(6·j + what)·stride + k] for what = q, q', q'', m, c, g.
-  std::vector<double> soa_;
-  int stride_ = 0;
 };
 
 }  // namespace robotour

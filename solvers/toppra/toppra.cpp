@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace robotour {
 
@@ -50,21 +51,21 @@ double profile_time(std::span<const double> x) {
   return t;
 }
 
+template <int kDof>
 void Toppra::build_rows(const RobotModel& model, const PathGrid& grid, int k, bool with_viscous, Row* rows) const {
   const double h = 0.5 * grid.intervals();  // 1 / (2Δs): a = (y − x)·h
-  const PathPoint& p0 = grid[k];
-  const PathPoint& p1 = grid[k + 1];
-  for (int j = 0; j < model.dof(); ++j) {
+  for (int j = 0; j < kDof; ++j) {
     const double tb = model.torque_limits[j];
+    const double *m = grid.m(j) + k, *c = grid.c(j) + k, *g = grid.g(j) + k;  // [0]: node k, [1]: node k + 1
     TorqueRow<double> base[4];
-    torque_rows(p0.m[j], p0.c[j], p0.g[j], p1.m[j], p1.c[j], p1.g[j], tb, h, base);
+    torque_rows(m[0], c[0], g[0], m[1], c[1], g[1], tb, h, base);
     // Upper rows (τ ≤ tb) and lower rows (−τ ≤ tb), viscous bound added per side.
     double up_p0 = base[0].p, up_q0 = base[0].q, up_r0 = base[0].r;
     double lo_p0 = base[1].p, lo_q0 = base[1].q, lo_r0 = base[1].r;
     double up_p1 = base[2].p, up_q1 = base[2].q, up_r1 = base[2].r;
     double lo_p1 = base[3].p, lo_q1 = base[3].q, lo_r1 = base[3].r;
     if (with_viscous) {
-      const double v0 = p0.v[j], v1 = p1.v[j];
+      const double v0 = grid.v(j)[k], v1 = grid.v(j)[k + 1];
       if (v0 > 0.0) {  // friction raises τ: bound v0√x from above on the upper row
         up_q0 += v0 * tan1_[k];
         up_r0 -= v0 * tan0_[k];
@@ -118,19 +119,21 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
     lo_src_.resize(nodes);
     step_src_.resize(nodes);
   }
-  for (int k = 0; k <= n; ++k) {
-    double xv = kInf;
-    for (int j = 0; j < model.dof(); ++j) {
-      const double d = grid[k].dq[j];
-      if (d != 0.0) xv = std::min(xv, model.velocity_limits[j] * model.velocity_limits[j] / (d * d));
+  std::fill(x_vel_.begin(), x_vel_.begin() + n + 1, kInf);
+  for (int j = 0; j < model.dof(); ++j) {  // joint by joint: the same minimum as node by node
+    const double* dq = grid.dq(j);
+    const double vb2 = model.velocity_limits[j] * model.velocity_limits[j];
+    for (int k = 0; k <= n; ++k) {
+      const double d = dq[k];
+      if (d != 0.0) x_vel_[k] = std::min(x_vel_[k], vb2 / (d * d));
     }
-    x_vel_[k] = xv;
   }
 
-  ToppraResult result = solve_pass(model, grid, false, exact);
+  ToppraResult result = run_pass(model, grid, false, exact);
   bool viscous = false;
   if (result.ok() && model.viscous.any())
-    for (int k = 0; k <= n && !viscous; ++k) viscous = grid[k].v.any();
+    for (int j = 0; j < model.dof() && !viscous; ++j)
+      for (int k = 0; k <= n && !viscous; ++k) viscous = grid.v(j)[k] != 0.0;
   if (!viscous) return result;
 
   // Conservative viscous passes, each linearised around the previous profile.
@@ -151,7 +154,7 @@ ToppraResult Toppra::solve(const RobotModel& model, const PathGrid& grid, bool e
     // Keep the previous profile in case this pass is infeasible (too conservative).
     std::copy(x_.begin(), x_.begin() + n + 1, saved_x_.begin());
     std::copy(a_.begin(), a_.begin() + n, saved_a_.begin());
-    const ToppraResult r = solve_pass(model, grid, true, exact);
+    const ToppraResult r = run_pass(model, grid, true, exact);
     if (!r.ok()) {
       std::copy(saved_x_.begin(), saved_x_.begin() + n + 1, x_.begin());
       std::copy(saved_a_.begin(), saved_a_.begin() + n, a_.begin());
@@ -271,11 +274,24 @@ bool Toppra::project_envelope(const double* ur, const double* uq, int nu, const 
   return true;
 }
 
+ToppraResult Toppra::run_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact) {
+  switch (model.dof()) {
+    case 3: return solve_pass<3>(model, grid, with_viscous, exact);
+    case 4: return solve_pass<4>(model, grid, with_viscous, exact);
+    case 5: return solve_pass<5>(model, grid, with_viscous, exact);
+    case 6: return solve_pass<6>(model, grid, with_viscous, exact);
+    case 7: return solve_pass<7>(model, grid, with_viscous, exact);
+    default: throw std::logic_error("Toppra: unsupported joint count " + std::to_string(model.dof()));
+  }
+}
+static_assert(kMinDof == 3 && kMaxDof == 7, "one solve_pass per joint count");
+
+template <int kDof>
 ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact) {
-  const int stage_rows = rows_per_stage_;  // a local: the row loops store through aliasing pointers
+  constexpr int stage_rows = kRowsPerJoint * kDof;
   const int n = grid.intervals();
   ToppraResult result;
-  Row lower[kMaxRowsPerStage + 1], upper[kMaxRowsPerStage + 1];
+  Row lower[stage_rows + 1], upper[stage_rows + 1];
 
   // Backward pass: K_N = {0}; K_k = {x ∈ [0, x_vel_k] : ∃ y ∈ K_k+1 satisfying stage k's rows}.
   lo_[n] = 0.0;
@@ -283,7 +299,7 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
   lo_src_[n] = hi_src_[n] = BoundSource{};
   for (int k = n - 1; k >= 0; --k) {
     Row* rows = &all_rows_[static_cast<std::size_t>(k) * stage_rows];  // built in place, kept for the polish
-    build_rows(model, grid, k, with_viscous, rows);
+    build_rows<kDof>(model, grid, k, with_viscous, rows);
     const double ylo = lo_[k + 1], yhi = hi_[k + 1];
     const bool y_bounded = std::isfinite(yhi);
     double xl = 0.0, xu = x_vel_[k];
@@ -308,8 +324,8 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     Row* up = &up_rows_[static_cast<std::size_t>(k) * (stage_rows + 1)];
     int n_up = 0;
     // Non-pure rows as lines in y: upper y ≤ ur − uq·x (p > 0), lower y ≥ lr − lq·x (p < 0).
-    double ur[kMaxRowsPerStage + 1], uq[kMaxRowsPerStage + 1], lr[kMaxRowsPerStage + 1], lq[kMaxRowsPerStage + 1];
-    std::int8_t upper_row[kMaxRowsPerStage + 1], lower_row[kMaxRowsPerStage + 1];  // stage row of each line
+    double ur[stage_rows + 1], uq[stage_rows + 1], lr[stage_rows + 1], lq[stage_rows + 1];
+    std::int8_t upper_row[stage_rows + 1], lower_row[stage_rows + 1];  // stage row of each line
     for (int i = 0; i < stage_rows; ++i) {
       const Row& row = rows[i];
       const bool pure = row.p == 0.0 ||

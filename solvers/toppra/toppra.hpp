@@ -103,6 +103,10 @@ class Toppra {
   struct Row {
     double p, q, r;  // p·y + q·x ≤ r
   };
+  // One backward and forward pass (and the polish), dispatched once on the joint count to
+  // solve_pass<kDof>, whose row loops and stage arrays then have compile-time sizes.
+  ToppraResult run_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact);
+  template <int kDof>
   ToppraResult solve_pass(const RobotModel& model, const PathGrid& grid, bool with_viscous, bool exact);
   // Which lines set the ends: indices into (lr, lq) and (ur, uq), −1 where an end was not moved.
   struct EnvelopeCrossings {
@@ -117,6 +121,7 @@ class Toppra {
   bool strictly_feasible(int n, const double* v) const;
   double barrier_value(int n, const double* v, double t) const;
   void add_time_derivatives(int n, const double* x, double weight, double* grad, double* diag, double* off) const;
+  template <int kDof>
   void build_rows(const RobotModel& model, const PathGrid& grid, int k, bool with_viscous, Row* rows) const;
 
   int n_ = 0;

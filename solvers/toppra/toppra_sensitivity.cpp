@@ -6,6 +6,7 @@
 #include <string>
 
 #include "solvers/robot/fused_path_dynamics.hpp"
+#include "solvers/robot/path_terms_buffer.hpp"
 #include "solvers/toppra/torque_rows.hpp"
 
 namespace robotour {
@@ -19,7 +20,6 @@ using Kind = Toppra::BoundSource::Kind;
 // both ~1e-9 relative. Forward differences take 1 + 2·dof kernel points per node instead of the
 // 4·dof of central ones (which were ~1e-10): the gradient costs 1.4× less (bench/RESULTS.md, v4).
 constexpr double kDynamicsStep = 1e-7;
-enum SoaRow { kQ, kDq, kDdq, kM, kC, kG, kSoaRows };
 struct Basis {
   double h, dh, ddh;
 };
@@ -54,76 +54,61 @@ template <int kDof>
 void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const HermitePath& path,
                                                            const PathGrid& grid) {
   const int n = grid.intervals();
-  constexpr int kBatch = FusedPathDynamics::kBatch;
   constexpr int kPerNode = 1 + kSlopes;  // the node itself (on the smooth model), then + along each lane
-  const int count = ((n + 1) * kPerNode + kBatch - 1) / kBatch * kBatch;
-  if (count > stride_) {
-    stride_ = count;
-    soa_.assign(static_cast<std::size_t>(kSoaRows) * kDof * stride_, 0.0);
-  }
-  auto row = [&](int j, int what) { return soa_.data() + static_cast<std::size_t>(kSoaRows * j + what) * stride_; };
+  buffer_.resize(kDof, (n + 1) * kPerNode);
+  using T = PathTermsBuffer;
   const double ds = 1.0 / n;
   for (int k = 0; k <= n; ++k) {
     const double s = k * ds, s2 = s * s;
-    JointVec q, dq, ddq;
-    path.evaluate(s, q, dq, ddq);
     const Basis b[2] = {{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
                         {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
-    for (int lane = -1; lane < kSlopes; ++lane) {  // −1: the node itself
-      const int point = k * kPerNode + 1 + lane;
-      const double e = kDynamicsStep;
-      const Basis& h = b[lane < 0 ? 0 : lane / kDof];
-      for (int j = 0; j < kDof; ++j) {
+    for (int j = 0; j < kDof; ++j) {
+      double q, dq, ddq;
+      path.evaluate_joint(j, s, q, dq, ddq);
+      double* rq = buffer_.row(T::kQ, j) + k * kPerNode;
+      double* rdq = buffer_.row(T::kDq, j) + k * kPerNode;
+      double* rddq = buffer_.row(T::kDdq, j) + k * kPerNode;
+      for (int lane = -1; lane < kSlopes; ++lane) {  // −1: the node itself
+        const int point = 1 + lane;
+        const double e = kDynamicsStep;
+        const Basis& h = b[lane < 0 ? 0 : lane / kDof];
         const bool moved = lane >= 0 && j == lane % kDof;
-        row(j, kQ)[point] = q[j] + (moved ? e * h.h : 0.0);
-        row(j, kDq)[point] = dq[j] + (moved ? e * h.dh : 0.0);
-        row(j, kDdq)[point] = ddq[j] + (moved ? e * h.ddh : 0.0);
+        rq[point] = q + (moved ? e * h.h : 0.0);
+        rdq[point] = dq + (moved ? e * h.dh : 0.0);
+        rddq[point] = ddq + (moved ? e * h.ddh : 0.0);
       }
-    }
-    for (int j = 0; j < kDof; ++j) {  // q' with its exact derivative, for the velocity bound
+      // q' with its exact derivative, for the velocity bound.
       Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
       d[j] = b[0].dh;
       d[kDof + j] = b[1].dh;
-      nodes_[k].dq[j] = Tangent(grid[k].dq[j], d);
+      nodes_[k].dq[j] = Tangent(grid.dq(j)[k], d);
     }
-  }
-  const int last = (n + 1) * kPerNode - 1;
-  for (int point = last + 1; point < count; ++point)  // padding: repeat the last point
-    for (int j = 0; j < kDof; ++j)
-      for (int what : {kQ, kDq, kDdq}) row(j, what)[point] = row(j, what)[last];
-  PathSamplesSoa in;
-  PathTermsSoa out;
-  for (int j = 0; j < kDof; ++j) {
-    in.q[j] = row(j, kQ);
-    in.dq[j] = row(j, kDq);
-    in.ddq[j] = row(j, kDdq);
-    out.m[j] = row(j, kM);
-    out.c[j] = row(j, kC);
-    out.g[j] = row(j, kG);
   }
   RobotModel smooth = model;
   smooth.coulomb.setZero();
-  FusedPathDynamics(smooth).evaluate(in, count, out);
+  buffer_.evaluate(FusedPathDynamics(smooth));
   const double inv = 1.0 / kDynamicsStep;
   for (int k = 0; k <= n; ++k) {
     NodeTerms& t = nodes_[k];
     for (int j = 0; j < kDof; ++j) {
       Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
+      const double* om = buffer_.row(T::kM, j) + k * kPerNode;  // om[0]: the unperturbed node
+      const double* oc = buffer_.row(T::kC, j) + k * kPerNode;
+      const double* og = buffer_.row(T::kG, j) + k * kPerNode;
       for (int i = 0; i < kSlopes; ++i) {
-        const int minus = k * kPerNode, plus = minus + 1 + i;  // "minus": the unperturbed node
-        dm[i] = (out.m[j][plus] - out.m[j][minus]) * inv;
-        dc[i] = (out.c[j][plus] - out.c[j][minus]) * inv;
-        dg[i] = (out.g[j][plus] - out.g[j][minus]) * inv;
+        dm[i] = (om[1 + i] - om[0]) * inv;
+        dc[i] = (oc[1 + i] - oc[0]) * inv;
+        dg[i] = (og[1 + i] - og[0]) * inv;
       }
-      t.m[j] = Tangent(grid[k].m[j], dm);
-      t.c[j] = Tangent(grid[k].c[j], dc);
-      t.g[j] = Tangent(grid[k].g[j], dg);
+      t.m[j] = Tangent(grid.m(j)[k], dm);
+      t.c[j] = Tangent(grid.c(j)[k], dc);
+      t.g[j] = Tangent(grid.g(j)[k], dg);
     }
     // The binding joint of x_vel = min_j q̇_b,j² / q'_j² (the value kernel's order: first minimum).
     double best = std::numeric_limits<double>::infinity();
     int joint = -1;
     for (int j = 0; j < kDof; ++j) {
-      const double d = grid[k].dq[j];
+      const double d = grid.dq(j)[k];
       if (d != 0.0) {
         const double xv = model.velocity_limits[j] * model.velocity_limits[j] / (d * d);
         if (xv < best) {

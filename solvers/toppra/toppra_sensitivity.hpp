@@ -25,6 +25,7 @@
 
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/path/path_grid.hpp"
+#include "solvers/robot/path_terms_buffer.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/toppra/toppra.hpp"
 
@@ -52,8 +53,7 @@ class SensitivityPass {
 
   std::vector<NodeTerms> nodes_;
   std::vector<Tangent> lo_, hi_, x_;
-  std::vector<double> soa_;  // the fused kernel's perturbed samples and results (see .cpp)
-  int stride_ = 0;
+  PathTermsBuffer buffer_;  // the fused kernel's perturbed samples and results (see .cpp)
 };
 
 }  // namespace detail
