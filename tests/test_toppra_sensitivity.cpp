@@ -130,3 +130,31 @@ TEST(ToppraSensitivity, ViscousFrictionIsDeclined) {
   Slopes grad{};
   EXPECT_FALSE(sensitivity.gradient(model, HermitePath(qa, qb, u), grid_of(model, qa, qb, u, 50), toppra, time, grad));
 }
+
+// Without Coulomb friction the pass takes the unperturbed dynamics from a fused grid instead of
+// running the kernel on them again; on a grid from the reference RNEA (values ~1e-12 off the
+// kernel's) it runs them itself. Both give the same gradient to the differences' accuracy.
+TEST(ToppraSensitivity, FusedAndReferenceGridsGiveTheSameGradient) {
+  for (const RobotModel& model : {make_elbow3(), make_puma560_6dof()}) {
+    const int dof = model.dof();
+    JointVec qa = JointVec::Zero(dof), qb = JointVec::Zero(dof);
+    qa.head(3) = Vec3(0.1, 0.6, -0.9);
+    qb.head(3) = Vec3(0.9, 0.3, -1.4);
+    Slopes u = HermitePath::straight_slopes(qa, qb);
+    u[0] += 0.4;
+    const HermitePath path(qa, qb, u);
+    PathGrid fused, reference;
+    fused.compute(model, path, 60);
+    reference.compute_reference(model, path, 60);
+    Toppra toppra;
+    ASSERT_TRUE(toppra.solve(model, fused, false).ok());
+    ToppraSensitivity sensitivity;
+    double t_fused = 0.0, t_reference = 0.0;
+    Slopes g_fused, g_reference;
+    ASSERT_TRUE(sensitivity.gradient(model, path, fused, toppra, t_fused, g_fused));
+    ASSERT_TRUE(sensitivity.gradient(model, path, reference, toppra, t_reference, g_reference));
+    EXPECT_NEAR(t_reference / t_fused, 1.0, 1e-11) << model.name;
+    ASSERT_EQ(g_fused.size(), 2 * dof);
+    EXPECT_LE((g_fused - g_reference).norm(), 1e-9 * g_fused.norm()) << model.name;
+  }
+}

@@ -37,6 +37,7 @@ void PathGrid::compute(const RobotModel& model, const HermitePath& path, int int
   sample(path);
   terms_.evaluate(FusedPathDynamics(model));
   fill_viscous(model);
+  fused_ = true;
 }
 
 void PathGrid::compute_reference(const RobotModel& model, const HermitePath& path, int intervals) {
@@ -57,6 +58,7 @@ void PathGrid::compute_reference(const RobotModel& model, const HermitePath& pat
     }
   }
   fill_viscous(model);
+  fused_ = false;
 }
 
 PathPoint PathGrid::operator[](int k) const {

@@ -40,6 +40,8 @@ class PathGrid {
   int dof() const { return terms_.dof(); }
   double ds() const { return 1.0 / intervals_; }
   PathPoint operator[](int k) const;
+  // Whether the last compute was the fused kernel's (the sensitivity pass reuses its values).
+  bool fused() const { return fused_; }
 
   // Joint j's term at the nodes 0..intervals().
   const double* dq(int j) const { return terms_.row(PathTermsBuffer::kDq, j); }
@@ -58,6 +60,7 @@ class PathGrid {
   PathTermsBuffer terms_;
   std::vector<double> viscous_;  // v, per joint with the buffer's stride
   int intervals_ = 0;
+  bool fused_ = false;
 };
 
 }  // namespace robotour

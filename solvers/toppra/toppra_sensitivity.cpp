@@ -49,13 +49,17 @@ Line<Tangent> line_of(const TorqueRow<Tangent>* rows, int rows_per_stage, int in
 // fused kernel along each basis direction: lane i moves joint j = i mod dof by ε·h(s) in q, ε·h'(s)
 // in q' and ε·h''(s) in q'', h = h10 for ra (i < dof) and h11 for rb. The kernel runs on a copy of
 // the model without Coulomb friction: its sign(q') term is constant along u (zero derivative) but
-// would jump between the samples where q'_j crosses 0.
+// would jump between the samples where q'_j crosses 0. Without Coulomb friction the model is
+// smooth already, and the grid's own m, c, g (the same kernel, lane by lane, on the same samples)
+// are the unperturbed values: only the 2·dof moved samples per node are run (1/(1 + 2·dof) less).
 template <int kDof>
 void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const HermitePath& path,
                                                            const PathGrid& grid) {
   const int n = grid.intervals();
-  constexpr int kPerNode = 1 + kSlopes;  // the node itself (on the smooth model), then + along each lane
-  buffer_.resize(kDof, (n + 1) * kPerNode);
+  const bool base_from_grid = grid.fused() && !model.coulomb.any();
+  const int first_lane = base_from_grid ? 0 : -1;  // lane −1: the node itself, on the smooth model
+  const int per_node = kSlopes - first_lane;
+  buffer_.resize(kDof, (n + 1) * per_node);
   using T = PathTermsBuffer;
   const double ds = 1.0 / n;
   for (int k = 0; k <= n; ++k) {
@@ -65,11 +69,11 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
     for (int j = 0; j < kDof; ++j) {
       double q, dq, ddq;
       path.evaluate_joint(j, s, q, dq, ddq);
-      double* rq = buffer_.row(T::kQ, j) + k * kPerNode;
-      double* rdq = buffer_.row(T::kDq, j) + k * kPerNode;
-      double* rddq = buffer_.row(T::kDdq, j) + k * kPerNode;
-      for (int lane = -1; lane < kSlopes; ++lane) {  // −1: the node itself
-        const int point = 1 + lane;
+      double* rq = buffer_.row(T::kQ, j) + k * per_node;
+      double* rdq = buffer_.row(T::kDq, j) + k * per_node;
+      double* rddq = buffer_.row(T::kDdq, j) + k * per_node;
+      for (int lane = first_lane; lane < kSlopes; ++lane) {
+        const int point = lane - first_lane;
         const double e = kDynamicsStep;
         const Basis& h = b[lane < 0 ? 0 : lane / kDof];
         const bool moved = lane >= 0 && j == lane % kDof;
@@ -92,13 +96,17 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
     NodeTerms& t = nodes_[k];
     for (int j = 0; j < kDof; ++j) {
       Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
-      const double* om = buffer_.row(T::kM, j) + k * kPerNode;  // om[0]: the unperturbed node
-      const double* oc = buffer_.row(T::kC, j) + k * kPerNode;
-      const double* og = buffer_.row(T::kG, j) + k * kPerNode;
+      const int base = k * per_node - first_lane;  // the first moved sample
+      const double* om = buffer_.row(T::kM, j) + base;
+      const double* oc = buffer_.row(T::kC, j) + base;
+      const double* og = buffer_.row(T::kG, j) + base;
+      const double m0 = base_from_grid ? grid.m(j)[k] : om[-1];  // the unperturbed node
+      const double c0 = base_from_grid ? grid.c(j)[k] : oc[-1];
+      const double g0 = base_from_grid ? grid.g(j)[k] : og[-1];
       for (int i = 0; i < kSlopes; ++i) {
-        dm[i] = (om[1 + i] - om[0]) * inv;
-        dc[i] = (oc[1 + i] - oc[0]) * inv;
-        dg[i] = (og[1 + i] - og[0]) * inv;
+        dm[i] = (om[i] - m0) * inv;
+        dc[i] = (oc[i] - c0) * inv;
+        dg[i] = (og[i] - g0) * inv;
       }
       t.m[j] = Tangent(grid.m(j)[k], dm);
       t.c[j] = Tangent(grid.c(j)[k], dc);
