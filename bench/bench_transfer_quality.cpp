@@ -3,6 +3,7 @@
 //
 //   bench_transfer_quality [--sets paper8,task25,random200,tilted20] [--heavy] [--ipopt]
 //                          [--best-known FILE] [--update] [--threads N] [--starts S ...]
+//                          [--pairs A-B,C-D] [--solver-per-pair]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -11,7 +12,9 @@
 // --heavy, 32 pattern starts of 400 iterations each and, with --ipopt, 6 Ipopt starts. --update
 // writes the improved table back. Prints, per set, the gap of the default (or of --starts /
 // --max-iterations / --optimizer given here) to the best known: median, p95, worst, and the
-// median solve time (wall and thread CPU) and TOPP-RA evaluations per pair.
+// median solve time (wall and thread CPU) and TOPP-RA evaluations per pair. --pairs keeps only the
+// listed pairs (point indices a-b) of every set, to study single pairs.
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -22,7 +25,9 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -121,14 +126,22 @@ double thread_cpu_seconds() {
 
 struct Solved {
   std::vector<TransferResult> results;
-  std::vector<double> cpu_seconds;  // per pair, solver construction included
+  std::vector<double> cpu_seconds;  // per pair (solver construction included with --solver-per-pair)
 };
 
-Solved solve_all(const PairSet& s, const TransferSettings& settings) {
+// As the engine does (engine/pair_batch.cpp), one solver per thread is reused for all its pairs,
+// so a pair's CPU time excludes building the solver's workspaces (their first page faults cost
+// ~10 % of a pair); --solver-per-pair builds one per pair, as this benchmark did up to transfer/6.
+Solved solve_all(const PairSet& s, const TransferSettings& settings, bool solver_per_pair) {
   Solved out{std::vector<TransferResult>(s.pairs.size()), std::vector<double>(s.pairs.size())};
+  tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(
+      [&] { return std::make_unique<TransferSolver>(s.model, s.obstacles, settings); });
   tbb::parallel_for(std::size_t{0}, s.pairs.size(), [&](std::size_t i) {
+    std::unique_ptr<TransferSolver>& reused = per_thread.local();  // built outside the timed span
     const double started = thread_cpu_seconds();
-    TransferSolver solver(s.model, s.obstacles, settings);
+    std::unique_ptr<TransferSolver> own =
+        solver_per_pair ? std::make_unique<TransferSolver>(s.model, s.obstacles, settings) : nullptr;
+    TransferSolver& solver = solver_per_pair ? *own : *reused;
     out.results[i] = solver.solve(s.configs[s.pairs[i].first], s.configs[s.pairs[i].second]);
     out.cpu_seconds[i] = thread_cpu_seconds() - started;
   });
@@ -163,7 +176,9 @@ void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult
 int main(int argc, char** argv) {
   std::string sets = "paper8,task25,random200,tilted20", best_file;
   bool heavy = false, ipopt = false, update = false, free_space = false;  // --free: drop the obstacles
+  bool solver_per_pair = false;
   int threads = 2;
+  std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -179,6 +194,8 @@ int main(int argc, char** argv) {
     else if (a == "--optimizer") tested.optimizer = path_optimizer_from_string(next());
     else if (a == "--tolerance") tested.tolerance = std::stod(next());
     else if (a == "--free") free_space = true;
+    else if (a == "--pairs") only = next();
+    else if (a == "--solver-per-pair") solver_per_pair = true;
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -195,23 +212,36 @@ int main(int argc, char** argv) {
       s.obstacles.clear();
       s.name += "-free";
     }
+    if (!only.empty()) {
+      std::vector<std::pair<int, int>> kept;
+      std::stringstream list(only);
+      std::set<std::pair<int, int>> wanted;
+      for (std::string item; std::getline(list, item, ',');) {
+        const std::size_t dash = item.find('-');
+        if (dash != std::string::npos) wanted.emplace(std::stoi(item.substr(0, dash)), std::stoi(item.substr(dash + 1)));
+      }
+      for (const auto& pair : s.pairs)
+        if (wanted.count(pair)) kept.push_back(pair);
+      s.pairs = kept;
+      if (s.pairs.empty()) continue;
+    }
     TransferSettings base;
     base.grid = 50;
     tested.grid = base.grid;
-    const Solved solved = solve_all(s, tested);
+    const Solved solved = solve_all(s, tested, solver_per_pair);
     const std::vector<TransferResult>& r = solved.results;
     improve(best, s, r);
     if (heavy) {
       TransferSettings h = base;
       h.starts = 32;
       h.max_iterations = 400;
-      improve(best, s, solve_all(s, h).results);
+      improve(best, s, solve_all(s, h, solver_per_pair).results);
     }
     if (ipopt) {
       TransferSettings h = base;
       h.optimizer = PathOptimizer::ipopt;
       h.starts = 6;
-      improve(best, s, solve_all(s, h).results);
+      improve(best, s, solve_all(s, h, solver_per_pair).results);
     }
     std::vector<double> gaps, ms, cpu_ms, evals;
     for (std::size_t i = 0; i < r.size(); ++i) {

@@ -11,17 +11,10 @@ namespace robotour {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A sampled maximum of the plane function more than this far inside (m) cannot reach the plane
-// between two samples of the verification grid: at 500 intervals that would need a second
-// derivative of n·tip(s) above 2e4 m per unit s², far beyond any arm.
-constexpr double kRefineAbove = -1e-3;
-// Golden-section steps of the refinement: 0.618^30 ≈ 5e-7 of two intervals, where the plane
-// function is flat to ~1e-13 m.
-constexpr int kGoldenSteps = 30;
 }  // namespace
 
 PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles)
-    : model_(model), obstacles_(std::move(obstacles)) {}
+    : model_(model), obstacles_(std::move(obstacles)), certificate_(model_) {}
 
 double PathGeometry::plane_value(const PlaneObstacle& o, const JointVec& q, double s) const {
   return o.normal.dot(tip_position(model_, q) - o.point) + 4.0 * o.clearance * s * (1.0 - s);
@@ -73,30 +66,6 @@ double PathGeometry::sampled_violation(const HermitePath& path, int intervals) c
   return worst;
 }
 
-double PathGeometry::refined_plane_maximum(const PlaneObstacle& o, const HermitePath& path, double lo,
-                                           double hi) const {
-  const double inv_phi = (std::sqrt(5.0) - 1.0) / 2.0;
-  auto value = [&](double s) { return plane_value(o, path.position(s), s); };
-  double a = hi - inv_phi * (hi - lo), b = lo + inv_phi * (hi - lo);
-  double fa = value(a), fb = value(b);
-  for (int i = 0; i < kGoldenSteps; ++i) {
-    if (fa > fb) {
-      hi = b;
-      b = a;
-      fb = fa;
-      a = hi - inv_phi * (hi - lo);
-      fa = value(a);
-    } else {
-      lo = a;
-      a = b;
-      fa = fb;
-      b = lo + inv_phi * (hi - lo);
-      fb = value(b);
-    }
-  }
-  return std::max(fa, fb);
-}
-
 double PathGeometry::certified_violation(const HermitePath& path, int intervals, std::string* why) const {
   JointVec lowest, highest;
   path.joint_range(lowest, highest);
@@ -112,26 +81,14 @@ double PathGeometry::certified_violation(const HermitePath& path, int intervals,
       }
     }
   }
-  const double ds = 1.0 / intervals;
   for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-    const PlaneObstacle& plane = obstacles_[o];
-    auto note = [&](double v, double s) {
-      if (v <= worst) return;
-      worst = v;
-      if (why && v > kTolerance) {
-        std::snprintf(buf, sizeof buf, "tool crosses obstacle plane %zu by %.3g m at s = %.4f", o + 1, v, s);
-        *why = buf;
-      }
-    };
-    double previous = -kInf, current = plane_value(plane, path.position(0.0), 0.0);
-    for (int k = 0; k <= intervals; ++k) {
-      const double s_next = (k + 1) * ds;
-      const double next = k < intervals ? plane_value(plane, path.position(s_next), s_next) : -kInf;
-      note(current, k * ds);
-      if (current >= previous && current >= next && current > kRefineAbove)
-        note(refined_plane_maximum(plane, path, std::max(0.0, (k - 1) * ds), std::min(1.0, (k + 1) * ds)), k * ds);
-      previous = current;
-      current = next;
+    const PlaneCertificate::Maximum m =
+        certificate_.maximum(model_, obstacles_[o], path, kTolerance, 1.0 / intervals);
+    if (m.value <= worst) continue;
+    worst = m.value;
+    if (why && m.value > kTolerance) {
+      std::snprintf(buf, sizeof buf, "tool crosses obstacle plane %zu by %.3g m at s = %.4f", o + 1, m.value, m.s);
+      *why = buf;
     }
   }
   return worst;

@@ -11,6 +11,7 @@
 
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/plane_certificate.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
@@ -38,17 +39,16 @@ class PathGeometry {
   // Exact joint-range check and the planes at `intervals` + 1 uniform samples: every sampled
   // violation is a true one, so this is the cheap rejection test of the optimisers.
   double sampled_violation(const HermitePath& path, int intervals) const;
-  // The certified check of a candidate path: the exact joint range, every plane at `intervals`
-  // + 1 samples, and each sampled local maximum near the plane refined by a golden-section search
-  // over its two neighbouring intervals (a path pressed against the plane can dip through between
-  // samples). Returns the largest violation; `why` (when given) says what is violated.
+  // The certified check of a candidate path: the exact joint range, and every plane bounded by
+  // PlaneCertificate (plane_certificate.hpp) down to intervals of 1/`intervals`, below which a
+  // golden-section search decides. Returns the largest violation found (the first one on a plane,
+  // refined), ≤ kTolerance when the path is clear; `why` (when given) says what is violated.
   double certified_violation(const HermitePath& path, int intervals, std::string* why) const;
 
  private:
-  double refined_plane_maximum(const PlaneObstacle& o, const HermitePath& path, double lo, double hi) const;
-
   RobotModel model_;
   std::vector<PlaneObstacle> obstacles_;
+  PlaneCertificate certificate_;
 };
 
 }  // namespace robotour
