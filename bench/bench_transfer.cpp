@@ -174,7 +174,7 @@ BENCHMARK(BM_ToppraFixedPath)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMic
 
 // The PUMA 560 with its wrist locked (range(1) = 3) and moving (6): the same arm on the same joint
 // path for the first three joints (the wrist also moves in the 6-joint case), straight in joint
-// space, so the ratio is the cost of the three more joints (issue 13: ≤ 2.5× at N = 100).
+// space, so the ratio is the cost of the three more joints (the N-joint generalisation's target: ≤ 2.5× at N = 100, bench/RESULTS.md).
 struct PumaPath {
   RobotModel model;
   HermitePath path;

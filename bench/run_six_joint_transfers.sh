@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Path-optimised transfers of the six-joint PUMA 560 (12 Hermite slopes) against the same arm with
-# its wrist locked (6 slopes), issue #13: solve time per pair (median, p90, max), status counts and
+# its wrist locked (6 slopes): solve time per pair (median, p90, max), status counts and
 # the verified gain over the straight joint line, from `robotour transfer --json` (default settings,
 # no obstacles, one process per pair, one thread).
 #   bench/run_six_joint_transfers.sh [PAIRS]      (default 20)
