@@ -278,7 +278,7 @@ void BM_PathGrid(benchmark::State& state) {  // the path dynamics alone: fused (
 }
 BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrosecond);
 
-// The issue-9 path whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
+// The uncertified path (docs/transfer.md), whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
 // (mode 0, exact = false) against the exact polish (exact = true) by the primal–dual method
 // (mode 1, the default) and by the original barrier method alone (mode 2), grid precomputed.
 void BM_ToppraPolishPath(benchmark::State& state) {

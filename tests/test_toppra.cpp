@@ -458,7 +458,7 @@ TEST(Toppra, FusedGridGivesTheReferenceTime) {
   EXPECT_GE(solved, 200);
 }
 
-// The issue-9 path, whose greedy profile is not certified optimal: the primal–dual polish (the
+// The uncertified path (docs/transfer.md), whose greedy profile is not certified optimal: the primal–dual polish (the
 // default) gives the same time as the original barrier polish (1e-9) and as Ipopt on the whole
 // velocity profile (1e-6), and it beats the greedy profile.
 TEST(Toppra, PrimalDualPolishMatchesBarrierAndIpopt) {

@@ -60,7 +60,7 @@ std::vector<RobotModel> models() {
 
 }  // namespace
 
-// The issue-9 path and random ones, on the presets (the six-joint PUMA: 12 slopes) and N = 24 / 100.
+// The uncertified path (docs/transfer.md) and random ones, on the presets (the six-joint PUMA: 12 slopes) and N = 24 / 100.
 TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);

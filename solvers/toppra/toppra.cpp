@@ -473,7 +473,7 @@ constexpr double kGapTolerance = 1e-11;
 // Fraction of the way to the nearest bound that a step may go (keeps slacks and multipliers > 0).
 constexpr double kToBoundary = 0.99;
 // Primal–dual iterations before giving up and falling back to the barrier method. Mehrotra's
-// method needs 6–8 from the warm start (issue-9 path, N = 50–200); 60 is a generous cap.
+// method needs 6–8 from the warm start (the uncertified path of docs/transfer.md, N = 50–200); 60 is a generous cap.
 constexpr int kPrimalDualIterations = 60;
 // Newton decrement at which the warm start counts as centred enough to read multipliers off it
 // (below 1/4 Newton's method on a self-concordant barrier converges quadratically).
