@@ -27,6 +27,9 @@ struct Case {
   std::vector<std::string> expect;  // substrings of the output
   std::vector<std::pair<std::string, std::string>> files{};  // extra files (relative to dir)
 };
+// Without it GoogleTest prints a Case as its raw bytes (heap addresses, padding), and those become
+// part of the ctest names that gtest_discover_tests registers: names that change from build to build.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 const std::string kPoints = "task:\n  points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15], [1.0, 0.50, 0.25]]\n";
 const std::string kGood = "name: bad\nrobot:\n  model: elbow3\n" + kPoints;
