@@ -174,7 +174,7 @@ BENCHMARK(BM_ToppraFixedPath)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMic
 
 // The PUMA 560 with its wrist locked (range(1) = 3) and moving (6): the same arm on the same joint
 // path for the first three joints (the wrist also moves in the 6-joint case), straight in joint
-// space, so the ratio is the cost of the three more joints (issue 13: ≤ 2.5× at N = 100).
+// space, so the ratio is the cost of the three more joints (the N-joint generalisation's target: ≤ 2.5× at N = 100, bench/RESULTS.md).
 struct PumaPath {
   RobotModel model;
   HermitePath path;
@@ -278,7 +278,7 @@ void BM_PathGrid(benchmark::State& state) {  // the path dynamics alone: fused (
 }
 BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrosecond);
 
-// The issue-9 path whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
+// The uncertified path (docs/transfer.md), whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
 // (mode 0, exact = false) against the exact polish (exact = true) by the primal–dual method
 // (mode 1, the default) and by the original barrier method alone (mode 2), grid precomputed.
 void BM_ToppraPolishPath(benchmark::State& state) {
