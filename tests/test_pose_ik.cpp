@@ -245,6 +245,22 @@ TEST(PoseIk, SevenJointsHoldTheThirdJoint) {
   }
 }
 
+// Holding the redundant joint elsewhere recovers configurations with that value.
+TEST(PoseIk, SevenJointsHeldAtAChosenValue) {
+  const RobotModel m = seven_joint_arm();
+  std::mt19937 rng(42);
+  for (int n = 0; n < 50; ++n) {
+    const JointVec q = random_config(m, rng);
+    const PoseTarget target = tool_pose(m, q);
+    const std::vector<IkSolution> sols = solve_pose_ik_holding(m, target, q[kHeldJoint]);
+    ASSERT_TRUE(contains(sols, q)) << "pose " << n;
+    for (const IkSolution& s : sols) EXPECT_EQ(s.q[kHeldJoint], q[kHeldJoint]);
+  }
+  EXPECT_THROW(solve_pose_ik_holding(m, tool_pose(m, JointVec::Zero(7)), 4.0), ModelError);  // beyond ±170°
+  EXPECT_THROW(solve_pose_ik_holding(make_puma560_6dof(), tool_pose(make_puma560_6dof(), JointVec::Zero(6)), 0.0),
+               ModelError);
+}
+
 TEST(PoseIk, RefusesShortChainsAndNonRotations) {
   EXPECT_THROW(solve_pose_ik(make_puma560(), PoseTarget{Vec3(0.5, 0, 0), Mat3::Identity()}), ModelError);
   EXPECT_THROW(solve_pose_ik(make_puma560_6dof(), PoseTarget{Vec3(0.5, 0, 0), 2.0 * Mat3::Identity()}),

@@ -324,11 +324,12 @@ Candidates candidates_of(const RobotModel& model6, const PoseTarget& target, boo
   return c;
 }
 
-std::vector<IkSolution> solve(const RobotModel& model, const PoseTarget& target, bool numerical_only) {
+std::vector<IkSolution> solve(const RobotModel& model, const PoseTarget& target, bool numerical_only,
+                              std::optional<double> held_value = std::nullopt) {
   require_pose_arm(model);
   require_rotation(target);
   if (model.dof() > kPoseDof) {
-    const double held = held_joint_value(model);
+    const double held = held_value.value_or(held_joint_value(model));
     std::vector<IkSolution> out = solve(without_held_joint(model, held), target, numerical_only);
     for (IkSolution& s : out) s.q = with_held_value(s.q, held);
     return out;
@@ -367,6 +368,16 @@ bool has_closed_form_pose_ik(const RobotModel& model) {
 
 std::vector<IkSolution> solve_pose_ik(const RobotModel& model, const PoseTarget& target) {
   return solve(model, target, false);
+}
+
+std::vector<IkSolution> solve_pose_ik_holding(const RobotModel& model, const PoseTarget& target, double held) {
+  if (model.dof() != kPoseDof + 1)
+    throw ModelError("robot '" + model.name + "' has " + std::to_string(model.dof()) +
+                     " joints: only a 7-joint chain has a joint to hold during pose IK");
+  const double lo = model.lower[kHeldJoint], hi = model.upper[kHeldJoint];
+  if (!(held >= lo && held <= hi))
+    throw ModelError("pose IK: the held joint '" + model.joints[kHeldJoint].name + "' value is outside its limits");
+  return solve(model, target, false, held);
 }
 
 std::vector<IkSolution> solve_pose_ik_numerical(const RobotModel& model, const PoseTarget& target) {

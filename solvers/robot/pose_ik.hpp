@@ -62,4 +62,9 @@ std::vector<IkSolution> solve_pose_ik_numerical(const RobotModel& model, const P
 inline constexpr int kHeldJoint = 2;
 double held_joint_value(const RobotModel& model);
 
+// solve_pose_ik for a 7-joint chain with joint kHeldJoint held at `held` (rad, within its limits)
+// instead of held_joint_value: sampling it explores each branch's self-motion. ModelError for
+// other joint counts or a value outside the limits.
+std::vector<IkSolution> solve_pose_ik_holding(const RobotModel& model, const PoseTarget& target, double held);
+
 }  // namespace robotour
