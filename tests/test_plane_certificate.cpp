@@ -140,3 +140,17 @@ TEST(PlaneCertificate, FarAndCrossingPaths) {
   EXPECT_GT(v.value, kTolerance);
   EXPECT_NEAR(v.value, dense_maximum(model, through, line), 1e-6);
 }
+
+// A path with a non-finite slope is never certified clear (the dense check returned NaN there).
+TEST(PlaneCertificate, NonFinitePathIsNotClear) {
+  const RobotModel model = make_elbow3();
+  const PlaneCertificate certificate(model);
+  const JointVec qa = joint_values({0.1, -0.4, 0.9}), qb = joint_values({0.9, 0.3, -0.2});
+  Slopes u = HermitePath::straight_slopes(qa, qb);
+  u[1] = std::numeric_limits<double>::quiet_NaN();
+  PlaneObstacle plane;
+  plane.normal = Vec3::UnitX();
+  plane.point = Vec3(5.0, 0.0, 0.0);
+  const PlaneCertificate::Maximum m = certificate.maximum(model, plane, HermitePath(qa, qb, u), kTolerance, 1.0 / 500);
+  EXPECT_FALSE(m.value <= kTolerance);
+}

@@ -121,8 +121,10 @@ PlaneCertificate::Maximum PlaneCertificate::maximum(const RobotModel& model, con
   nodes.reserve(kInitialIntervals + 1);
   for (int k = 0; k <= kInitialIntervals; ++k) nodes.push_back(node(c, static_cast<double>(k) / kInitialIntervals));
   Maximum worst{-std::numeric_limits<double>::infinity(), 0.0};
-  for (const Node& n : nodes)
+  for (const Node& n : nodes) {
+    if (std::isnan(n.f)) return {n.f, n.s, c.evaluations};  // a non-finite path is never clear
     if (n.f > worst.value) worst = {n.f, n.s};
+  }
   if (worst.value > tolerance) {
     // A violation: report the largest value near the worst sample, as the dense check did.
     const double lo = std::max(0.0, worst.s - 1.0 / kInitialIntervals), hi = std::min(1.0, worst.s + 1.0 / kInitialIntervals);
@@ -137,13 +139,13 @@ PlaneCertificate::Maximum PlaneCertificate::maximum(const RobotModel& model, con
     if (interval_bound(c, a, b) <= tolerance) continue;  // certified
     if (b.s - a.s <= min_width) {
       const double v = golden_maximum(c, a.s, b.s);
-      if (v > worst.value) worst = {v, 0.5 * (a.s + b.s)};
-      if (v > tolerance) break;
+      if (!(v <= worst.value)) worst = {v, 0.5 * (a.s + b.s)};  // NaN included
+      if (!(v <= tolerance)) break;
       continue;
     }
     const Node mid = node(c, 0.5 * (a.s + b.s));
-    if (mid.f > worst.value) worst = {mid.f, mid.s};
-    if (mid.f > tolerance) break;
+    if (!(mid.f <= worst.value)) worst = {mid.f, mid.s};  // NaN included
+    if (!(mid.f <= tolerance)) break;
     open.emplace_back(mid, b);
     open.emplace_back(a, mid);
   }
