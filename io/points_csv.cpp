@@ -31,50 +31,71 @@ std::vector<std::string> split_commas(const std::string& line) {
   }
 }
 
+
+const std::vector<std::string> kPointColumns{"x", "y", "z"};
+const std::vector<std::string> kPointNormalColumns{"x", "y", "z", "nx", "ny", "nz"};
+
+// The cells of one row as finite numbers; errors name the column.
+std::vector<double> parse_row(const std::string& path, const std::string& where, const std::vector<std::string>& cells,
+                              const std::vector<std::string>& columns) {
+  std::vector<double> values(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const std::string& cell = cells[k];
+    double v = 0;
+    const char* first = cell.data();
+    if (!cell.empty() && cell.front() == '+') ++first;  // from_chars rejects a leading '+'
+    const auto [end, ec] = std::from_chars(first, cell.data() + cell.size(), v);
+    if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size())
+      throw InputError(path, where, "column " + columns[k] + ": expected a number, found '" + cell + "'");
+    if (!std::isfinite(v))
+      throw InputError(path, where, "column " + columns[k] + ": expected a finite number, found '" + cell + "'");
+    values[k] = v;
+  }
+  return values;
+}
+
 }  // namespace
 
-std::vector<Vec3> read_points_csv(const std::string& path) {
+TaskPointsCsv read_task_points_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", std::string("cannot open the point file: ") + std::strerror(errno));
-  std::vector<Vec3> points;
-  bool have_header = false;
+  TaskPointsCsv out;
+  const std::vector<std::string>* columns = nullptr;  // set by the header
   std::string raw;
   for (int line_no = 1; std::getline(in, raw); ++line_no) {
     const std::string line = trim(raw.substr(0, raw.find('#')));
     if (line.empty()) continue;
     const std::string where = "line " + std::to_string(line_no);
     const std::vector<std::string> cells = split_commas(line);
-    if (!have_header) {
-      if (cells != std::vector<std::string>{"x", "y", "z"})
-        throw InputError(path, where, "expected the header 'x,y,z', found '" + line + "'");
-      have_header = true;
+    if (!columns) {
+      if (cells == kPointColumns) columns = &kPointColumns;
+      else if (cells == kPointNormalColumns) columns = &kPointNormalColumns;
+      else throw InputError(path, where, "expected the header 'x,y,z' or 'x,y,z,nx,ny,nz', found '" + line + "'");
       continue;
     }
-    if (cells.size() != 3)
-      throw InputError(
-          path, where,
-          "expected 3 columns (x,y,z), found " + std::to_string(cells.size()) + ": '" + line + "'");
-    Vec3 p;
-    for (int k = 0; k < 3; ++k) {
-      const std::string& cell = cells[static_cast<std::size_t>(k)];
-      const char* column = k == 0 ? "x" : k == 1 ? "y" : "z";
-      double v = 0;
-      const char* first = cell.data();
-      if (!cell.empty() && cell.front() == '+') ++first;  // from_chars rejects a leading '+'
-      const auto [end, ec] = std::from_chars(first, cell.data() + cell.size(), v);
-      if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size())
-        throw InputError(path, where,
-                         std::string("column ") + column + ": expected a number, found '" + cell + "'");
-      if (!std::isfinite(v))
-        throw InputError(
-            path, where,
-            std::string("column ") + column + ": expected a finite number, found '" + cell + "'");
-      p[k] = v;
+    const bool with_normals = columns == &kPointNormalColumns;
+    if (cells.size() != columns->size())
+      throw InputError(path, where,
+                       "expected " + std::to_string(columns->size()) + " columns (" +
+                           (with_normals ? "x,y,z,nx,ny,nz" : "x,y,z") + "), found " + std::to_string(cells.size()) +
+                           ": '" + line + "'");
+    const std::vector<double> v = parse_row(path, where, cells, *columns);
+    out.points.emplace_back(v[0], v[1], v[2]);
+    if (with_normals) {
+      const Vec3 n(v[3], v[4], v[5]);
+      // Only a direction: any nonzero length will do. Scaling by the largest entry first keeps the
+      // norm of huge (1e200) or tiny (1e-300) finite entries from overflowing or underflowing.
+      const double scale = n.cwiseAbs().maxCoeff();
+      if (!(scale > 0))
+        throw InputError(path, where, "columns nx,ny,nz: expected a nonzero surface normal, found (" + cells[3] + ", " +
+                                          cells[4] + ", " + cells[5] + ")");
+      out.normals.push_back((n / scale).normalized());
     }
-    points.push_back(p);
   }
-  if (!have_header) throw InputError(path, "line 1", "expected the header 'x,y,z', found an empty file");
-  return points;
+  if (!columns) throw InputError(path, "line 1", "expected the header 'x,y,z' or 'x,y,z,nx,ny,nz', found an empty file");
+  return out;
 }
+
+std::vector<Vec3> read_points_csv(const std::string& path) { return read_task_points_csv(path).points; }
 
 }  // namespace robotour

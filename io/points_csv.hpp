@@ -1,6 +1,9 @@
 #pragma once
-// Task point sets as CSV: a header "x,y,z" (whitespace around names allowed), then one point per
-// row in metres. Blank lines and '#' comments (whole-line or trailing) are ignored.
+// Task point sets as CSV: a header "x,y,z" or "x,y,z,nx,ny,nz" (whitespace around names allowed),
+// then one point per row in metres; with the second header each row also carries the surface
+// normal at the point (pointing out of the surface, any length: it is normalised on read; the tool
+// of a six-axis arm approaches along −n). Blank lines and '#' comments (whole-line or trailing)
+// are ignored.
 #include <string>
 #include <vector>
 
@@ -8,8 +11,15 @@
 
 namespace robotour {
 
+struct TaskPointsCsv {
+  std::vector<Vec3> points;
+  std::vector<Vec3> normals;  // unit, one per point; empty when the file has no nx,ny,nz columns
+};
+
 // Throws InputError(path, "line L", ...) for a missing file, a bad header, a row without exactly
-// three columns, or a value that is not a finite number.
+// the header's number of columns, a value that is not a finite number, or a zero normal.
+TaskPointsCsv read_task_points_csv(const std::string& path);
+// The points alone (the normals, if any, are checked and dropped).
 std::vector<Vec3> read_points_csv(const std::string& path);
 
 }  // namespace robotour

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -88,4 +89,33 @@ TEST(PointsCsv, MissingFileIsAnInputError) {
     EXPECT_EQ(e.file, "/nonexistent/dir/points.csv");
     EXPECT_NE(e.detail.find("cannot open"), std::string::npos);
   }
+}
+
+TEST(PointsCsv, ReadsNormalsAndNormalisesThem) {
+  const fs::path p = write_file("normals.csv",
+                                "x,y,z,nx,ny,nz\n1,0,0.5, 0,0,2\n0.5, 0.5, 0.2, 1e200,0,-1e200 # huge\n"
+                                "0,1,0, 0,3e-300,4e-300\n");
+  const TaskPointsCsv read = read_task_points_csv(p.string());
+  ASSERT_EQ(read.points.size(), 3u);
+  ASSERT_EQ(read.normals.size(), 3u);
+  EXPECT_EQ(read.points[1], Vec3(0.5, 0.5, 0.2));
+  EXPECT_EQ(read.normals[0], Vec3(0, 0, 1));
+  EXPECT_NEAR((read.normals[1] - Vec3(1, 0, -1) / std::sqrt(2.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((read.normals[2] - Vec3(0, 0.6, 0.8)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(read_points_csv(p.string()).size(), 3u);  // the points alone
+  fs::remove(p);
+}
+
+TEST(PointsCsv, WithoutNormalColumnsThereAreNoNormals) {
+  const fs::path p = write_file("plain.csv", "x,y,z\n1,2,3\n");
+  EXPECT_TRUE(read_task_points_csv(p.string()).normals.empty());
+  fs::remove(p);
+}
+
+TEST(PointsCsv, NormalErrorsNameFileLineAndColumn) {
+  expect_error("x,y,z,nx,ny,nz\n1,2,3,0,0,1\n1,2,3,0,0,0\n", "line 3", "nonzero surface normal");
+  expect_error("x,y,z,nx,ny,nz\n1,2,3,0,0\n", "line 2", "expected 6 columns");
+  expect_error("x,y,z,nx,ny,nz\n1,2,3,0,nan,1\n", "line 2", "column ny: expected a finite number");
+  expect_error("x,y,z,nx,ny,nz\n1,2,3,0,0,1e999\n", "line 2", "column nz");
+  expect_error("x,y,z,nx\n", "line 1", "'x,y,z,nx,ny,nz'");
 }
