@@ -199,10 +199,31 @@ bool has_urdf_extension(const std::string& model) {
   return ext == ".urdf";
 }
 
+// A tool longer than this is a unit mistake (millimetres written as metres), not a drill or a gun.
+constexpr double kMaxToolLength = 5.0;  // m
+
+// robot.tool: {length_m: L} along the flange z axis, or {offset_m: [x, y, z]} in the flange frame.
+void parse_tool(const Reader& r, const YAML::Node& n, RobotConfig& robot) {
+  r.check_map(n, "robot.tool", {"length_m", "offset_m"});
+  if (n["length_m"].IsDefined() == n["offset_m"].IsDefined())
+    r.fail("robot.tool", n, "expected exactly one of length_m (along the flange z axis) or offset_m ([x, y, z] in the "
+                            "flange frame), found " + std::string(n["length_m"] ? "both" : "neither"));
+  if (n["length_m"]) {
+    robot.tool_offset = Vec3(0, 0, r.nonnegative(n["length_m"], "robot.tool.length_m"));
+    robot.tool_as_length = true;
+  } else {
+    robot.tool_offset = r.vec3(n["offset_m"], "robot.tool.offset_m");
+  }
+  if (robot.tool_offset.norm() > kMaxToolLength)
+    r.fail(n["length_m"] ? "robot.tool.length_m" : "robot.tool.offset_m", n["length_m"] ? n["length_m"] : n["offset_m"],
+           "expected a tool of at most " + exact_text(kMaxToolLength) + " m, found " + exact_text(robot.tool_offset.norm()) +
+               " m");
+}
+
 void parse_robot(const Reader& r, const YAML::Node& n, const fs::path& job_dir, RobotConfig& robot) {
   r.check_map(n, "robot",
               {"model", "base_link", "tip_link", "joints", "locked", "torque_limits", "velocity_limits",
-               "position_limits", "friction", "payload"});
+               "position_limits", "friction", "payload", "tool"});
   if (!n["model"])
     r.fail(
         "robot.model", n,
@@ -283,6 +304,7 @@ void parse_robot(const Reader& r, const YAML::Node& n, const fs::path& job_dir, 
     if (f["coulomb"]) robot.coulomb = r.nonnegative_joint_values(f["coulomb"], "robot.friction.coulomb");
   }
   if (n["payload"]) robot.payload = r.nonnegative(n["payload"], "robot.payload");
+  if (n["tool"]) parse_tool(r, n["tool"], robot);
 }
 
 IkSelection parse_ik(const Reader& r, const YAML::Node& n) {
@@ -317,8 +339,64 @@ IkSelection parse_ik(const Reader& r, const YAML::Node& n) {
   return ik;
 }
 
+// A unit direction from a job key; zero is an error naming the key.
+Vec3 unit_direction(const Reader& r, const YAML::Node& n, const std::string& key) {
+  const Vec3 v = r.vec3(n, key);
+  if (!(v.cwiseAbs().maxCoeff() > 0)) r.fail(key, n, "expected a nonzero direction, found a zero vector");
+  const Vec3 scaled = v / v.cwiseAbs().maxCoeff();  // no overflow for huge entries
+  const bool unit = std::abs(v.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
+  return unit ? v : scaled.normalized();  // unit vectors bit for bit, so a described job reads back identical
+}
+
+ToolRotation parse_tool_rotation(const Reader& r, const YAML::Node& n) {
+  const std::string key = "task.tool_rotation";
+  r.check_map(n, key, {"step_deg", "angles_deg", "min_deg", "max_deg"});
+  ToolRotation t;
+  if (n["angles_deg"]) {
+    for (const char* k : {"step_deg", "min_deg", "max_deg"})
+      if (n[k])
+        r.fail(key + "." + k, n[k], "angles_deg lists the rotations itself; remove " + std::string(k) +
+                                        " (or use step_deg with min_deg/max_deg)");
+    const YAML::Node a = n["angles_deg"];
+    if (!a.IsSequence() || a.size() == 0 || a.size() > static_cast<std::size_t>(kMaxToolRotations))
+      r.fail(key + ".angles_deg", a, "expected a list of 1 to " + std::to_string(kMaxToolRotations) +
+                                         " angles in degrees, found " + Reader::found(a));
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const std::string akey = key + ".angles_deg[" + std::to_string(k) + "]";
+      const double v = r.number(a[k], akey);
+      if (v < -360.0 || v > 360.0) r.fail(akey, a[k], "expected an angle in [-360, 360] degrees, found " + a[k].Scalar());
+      for (double seen : t.angles_deg)
+        if (std::abs(std::remainder(v - seen, 360.0)) < 1e-9)
+          r.fail(akey, a[k], "the rotation " + a[k].Scalar() + "° is listed twice (angles a whole turn apart are one)");
+      t.angles_deg.push_back(v);
+    }
+    return t;
+  }
+  if (n["step_deg"]) {
+    t.step_deg = r.positive(n["step_deg"], key + ".step_deg");
+    if (t.step_deg > 360.0) r.fail(key + ".step_deg", n["step_deg"], "expected a step <= 360 degrees, found " + n["step_deg"].Scalar());
+  }
+  if (n["min_deg"]) t.min_deg = r.number(n["min_deg"], key + ".min_deg");
+  if (n["max_deg"]) t.max_deg = r.number(n["max_deg"], key + ".max_deg");
+  for (const char* k : {"min_deg", "max_deg"}) {
+    const double v = std::string(k) == "min_deg" ? t.min_deg : t.max_deg;
+    if (n[k] && (v < -360.0 || v > 360.0))
+      r.fail(key + "." + k, n[k], "expected an angle in [-360, 360] degrees, found " + n[k].Scalar());
+  }
+  const YAML::Node at = n["max_deg"] ? n["max_deg"] : n["min_deg"];
+  if (!(t.min_deg <= t.max_deg) || t.max_deg - t.min_deg > 360.0)
+    r.fail(n["max_deg"] ? key + ".max_deg" : key + ".min_deg", at,
+           "expected min_deg <= max_deg at most a whole turn (360°) apart, found [" + exact_text(t.min_deg) + ", " +
+               exact_text(t.max_deg) + "]");
+  if (t.angles().size() > static_cast<std::size_t>(kMaxToolRotations))
+    r.fail(key + ".step_deg", n["step_deg"] ? n["step_deg"] : n,
+           "expected at most " + std::to_string(kMaxToolRotations) + " rotations, found " +
+               std::to_string(t.angles().size()) + " (raise step_deg)");
+  return t;
+}
+
 void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, TaskConfig& task) {
-  r.check_map(n, "task", {"points", "tour", "start", "ik", "plane_tolerance"});
+  r.check_map(n, "task", {"points", "tour", "start", "ik", "plane_tolerance", "normal", "tool_rotation"});
   const YAML::Node pts = n["points"];
   if (!pts)
     r.fail("task.points", n, "missing required key: a CSV file (header x,y,z) or a list of [x, y, z]");
@@ -326,7 +404,9 @@ void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, T
     const fs::path csv = resolve(job_dir, pts.Scalar());
     if (!fs::is_regular_file(csv)) r.fail("task.points", pts, "point file not found: " + csv.string());
     task.points_file = csv.string();
-    task.points = read_points_csv(task.points_file);
+    TaskPointsCsv csv_points = read_task_points_csv(task.points_file);
+    task.points = std::move(csv_points.points);
+    task.normals = std::move(csv_points.normals);
   } else if (pts.IsSequence()) {
     for (std::size_t k = 0; k < pts.size(); ++k)
       task.points.push_back(r.vec3(pts[k], "task.points[" + std::to_string(k) + "]"));
@@ -372,6 +452,8 @@ void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, T
     }
   }
   if (n["ik"]) task.ik = parse_ik(r, n["ik"]);
+  if (n["normal"]) task.normal = unit_direction(r, n["normal"], "task.normal");
+  if (n["tool_rotation"]) task.tool_rotation = parse_tool_rotation(r, n["tool_rotation"]);
   if (n["plane_tolerance"]) {
     task.plane_tolerance = r.nonnegative(n["plane_tolerance"], "task.plane_tolerance");
     if (task.plane_tolerance > kMaxPlaneTolerance)
@@ -523,7 +605,26 @@ MatrixMode resolve_matrix_mode(MatrixMode m, int points) {
 const char* to_string(TourKind k) { return k == TourKind::open ? "open" : "closed"; }
 
 bool IkSelection::allows(const std::string& branch) const {
-  return all || std::find(branches.begin(), branches.end(), branch) != branches.end();
+  if (all) return true;
+  // An arm branch allows the wrist branches of it: front_up allows front_up_flip.
+  return std::any_of(branches.begin(), branches.end(), [&](const std::string& b) {
+    return branch == b || (branch.size() > b.size() && branch.compare(0, b.size(), b) == 0 && branch[b.size()] == '_');
+  });
+}
+
+std::vector<double> ToolRotation::angles() const {
+  if (!angles_deg.empty()) return angles_deg;
+  // The rounding allowance keeps max_deg itself when the range is a multiple of the step (0..90 by
+  // 30 gives 90 too); over a whole turn max_deg is min_deg again and is left out.
+  constexpr double kAngleRounding = 1e-9;  // degrees
+  const bool whole_turn = max_deg - min_deg >= 360.0 - kAngleRounding;
+  std::vector<double> out;
+  for (int k = 0; out.size() <= static_cast<std::size_t>(kMaxToolRotations); ++k) {  // past the cap: the caller reports it
+    const double offset = k * step_deg;
+    if (whole_turn ? offset >= 360.0 - kAngleRounding : offset > max_deg - min_deg + kAngleRounding) break;
+    out.push_back(min_deg + offset);
+  }
+  return out;
 }
 
 std::string default_cache_path() {
@@ -648,13 +749,23 @@ std::string describe_job(const JobConfig& job) {
     e << YAML::EndMap;
   }
   e << YAML::Key << "payload" << YAML::Value << exact_text(r.payload);
+  if (r.tool_offset != Vec3::Zero()) {
+    e << YAML::Key << "tool" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (r.tool_as_length) {
+      e << YAML::Key << "length_m" << YAML::Value << exact_text(r.tool_offset.z());
+    } else {
+      e << YAML::Key << "offset_m" << YAML::Value;
+      emit_vec3(e, r.tool_offset);
+    }
+    e << YAML::EndMap;
+  }
   e << YAML::EndMap;
 
   const TaskConfig& t = job.task;
   e << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
   if (!t.points_file.empty()) {
     e << YAML::Key << "points" << YAML::Value << t.points_file
-      << YAML::Comment(std::to_string(t.points.size()) + " points");
+      << YAML::Comment(std::to_string(t.points.size()) + " points" + (t.normals.empty() ? "" : ", with normals"));
   } else {
     e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
     for (const Vec3& p : t.points) emit_vec3(e, p);
@@ -671,6 +782,21 @@ std::string describe_job(const JobConfig& job) {
   else
     e << YAML::Flow << t.ik.branches;
   e << YAML::Key << "plane_tolerance" << YAML::Value << exact_text(t.plane_tolerance);
+  if (t.normal) {
+    e << YAML::Key << "normal" << YAML::Value;
+    emit_vec3(e, *t.normal);
+  }
+  e << YAML::Key << "tool_rotation" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (!t.tool_rotation.angles_deg.empty()) {
+    e << YAML::Key << "angles_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double a : t.tool_rotation.angles_deg) e << exact_text(a);
+    e << YAML::EndSeq;
+  } else {
+    e << YAML::Key << "step_deg" << YAML::Value << exact_text(t.tool_rotation.step_deg);
+    e << YAML::Key << "min_deg" << YAML::Value << exact_text(t.tool_rotation.min_deg);
+    e << YAML::Key << "max_deg" << YAML::Value << exact_text(t.tool_rotation.max_deg);
+  }
+  e << YAML::EndMap << YAML::Comment("six-axis arms only");
   e << YAML::EndMap;
 
   e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;

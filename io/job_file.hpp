@@ -38,6 +38,12 @@ struct RobotConfig {
   std::optional<JointVec> viscous;                                      // N·m·s/rad, >= 0
   std::optional<JointVec> coulomb;                                      // N·m, >= 0
   double payload = 0.0;                                                 // kg at the tip, >= 0
+  // robot.tool: the tool tip's offset from the flange (the model's own tip), in the flange frame
+  // (the last joint's frame, whose z axis is the tool's approach axis), m. {length_m: L} is
+  // (0, 0, L). Nonzero: the model's tip becomes the tool tip and the obstacle planes keep the
+  // flange out too (engine/job_plan.cpp). The payload sits at the tool tip.
+  Vec3 tool_offset = Vec3::Zero();
+  bool tool_as_length = false;  // written as {length_m: ...} (for describe_job)
 };
 
 enum class TourKind { closed, open };
@@ -52,12 +58,30 @@ struct TourStart {
 };
 
 // Which IK branches give the configurations of a point: `all` = every solution the IK finds
-// (the four elbow-family branches, or every distinct numerical solution of another chain).
+// (the four elbow-family branches, or every distinct numerical solution of another chain). The
+// names are those of the arm (the first three joints); a six-axis arm's branch names extend them
+// (front_up_flip, ...), and a listed arm branch allows every wrist branch of it.
 struct IkSelection {
   bool all = false;
   std::vector<std::string> branches{"front_up"};  // with all: the four branch names
   bool allows(const std::string& branch) const;
 };
+
+// task.tool_rotation: the sampled rotations of the tool about its approach axis at a point
+// (six-axis arms; docs/formats.md). Either a step over [min_deg, max_deg] (a whole turn by
+// default: 0, 30, ..., 330) or an explicit list of angles. 0° puts the flange x axis nearest the
+// world x axis (world y when the approach axis is within 30° of x).
+struct ToolRotation {
+  double step_deg = 30.0;             // > 0, <= 360
+  double min_deg = 0.0, max_deg = 360.0;  // min < max, max − min <= 360
+  std::vector<double> angles_deg;     // non-empty: exactly these angles (step and range unused)
+  // The angles in degrees, ascending as written: with a step, min, min + step, ... up to max
+  // (max itself left out when the range is a whole turn, where it is min again).
+  std::vector<double> angles() const;
+};
+// At most this many rotations per point: each one is a configuration per IK branch, and 360
+// (every degree) already makes a GTSP far beyond what the transfer matrix can hold.
+inline constexpr int kMaxToolRotations = 360;
 
 // Default task.plane_tolerance: CAD exports round coordinates to micrometres, which puts a point
 // meant to lie on a plane up to ~1e-6 m off it; ten times that still reads as "on the plane" and
@@ -75,6 +99,12 @@ struct TaskConfig {
   TourKind tour = TourKind::closed;
   TourStart start;
   IkSelection ik;
+  // The tool axis at each point: the surface normal, pointing out of the surface (the tool
+  // approaches along −n). From the points CSV's nx,ny,nz columns (unit, one per point, empty
+  // otherwise), else task.normal, else the obstacle plane the point lies on (engine/job_plan.cpp).
+  std::vector<Vec3> normals;
+  std::optional<Vec3> normal;  // task.normal, unit
+  ToolRotation tool_rotation;
 };
 
 // How many transfers a job solves (docs/sequencer.md): `dense` all n² directed pairs, `sparse` only

@@ -23,22 +23,36 @@ robot:
     viscous: [0.0, 0.0, 0.0]       # N·m·s/rad (>= 0); nonzero friction makes T asymmetric
     coulomb: [0.0, 0.0, 0.0]       # N·m (>= 0)
   payload: 0.0                     # extra point mass at the tool tip, kg (>= 0)
+  # tool: {length_m: 0.15}         # default: none (the tip is the model's own). The tool tip's
+                                   # offset from the flange along its z axis, m, or
+                                   # {offset_m: [x, y, z]} in the flange frame; the tip becomes the
+                                   # tool tip and the obstacle planes keep the flange out too
 
 task:
-  points: points/paper8.csv        # required; a CSV with header x,y,z, or an inline list such as
+  points: points/paper8.csv        # required; a CSV with header x,y,z (or x,y,z,nx,ny,nz: with the
+                                   # surface normal, out of the surface), or an inline list such as
                                    # [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15], ...] (>= 2 distinct points)
   tour: closed                     # closed (return to the first point) or open
   # start: 0                       # default: free. A 0-based point index (an open tour starts
                                    # there; a closed one is listed from there), or home (q = 0)
   ik: front_up                     # all, one branch, or a list of branches among front_up,
                                    # front_down, back_up, back_down (front: waist facing the point;
-                                   # up: elbow above the shoulder-target line)
+                                   # up: elbow above the shoulder-target line); a six-axis arm's
+                                   # branches add the wrist (front_up_noflip, front_up_flip), and
+                                   # front_up allows both
   plane_tolerance: 1.0e-5          # m (0 .. 0.001). A point within this distance of an obstacle
                                    # plane (either side) counts as on it and is projected onto it
                                    # before IK, so CAD coordinates rounded to micrometres still plan
                                    # from the plane. A point beyond a plane by more is an error
                                    # (exit 2) that validate and run report with its number P1.. and
                                    # distance
+  # Six-axis arms only (three-joint arms ignore both; docs/six_axis.md): the tool approaches
+  # each point along -n, n its surface normal (CSV nx,ny,nz, else task.normal, else minus the
+  # normal of the obstacle plane the point lies on), and its rotation about that axis is sampled.
+  # normal: [-1.0, 0.0, 0.0]       # default: none (the CSV's or the plane's)
+  tool_rotation: {step_deg: 30, min_deg: 0, max_deg: 360}   # 0, 30, ..., 330 degrees (a whole
+                                   # turn leaves max out); or {angles_deg: [0, 90, 180, 270]}.
+                                   # Every IK branch x rotation is a configuration (front_up_flip@30)
 
 obstacles:                         # default: none. The tool tip stays on the non-normal side:
   - plane:                         # n·(tip − point) <= −clearance·4s(1−s) along every transfer

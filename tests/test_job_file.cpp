@@ -93,6 +93,9 @@ TEST(JobFile, AnnotatedExampleParsesWithItsStatedValues) {
   EXPECT_EQ(job.output.cache, d.output.cache);
   EXPECT_EQ(job.robot.payload, d.robot.payload);
   EXPECT_EQ(job.task.plane_tolerance, d.task.plane_tolerance);
+  EXPECT_EQ(job.task.tool_rotation.angles(), d.task.tool_rotation.angles());
+  EXPECT_EQ(job.robot.tool_offset, d.robot.tool_offset);
+  EXPECT_FALSE(job.task.normal);
 }
 
 // The annotated example documents every transfer setting: a setting added to the field table
@@ -397,4 +400,97 @@ TEST(JobFile, ObstacleTransferSequenceOutputErrors) {
   expect_error(kMinimal + "output: {dir: [a]}\n", "output.dir", "expected a string");
   expect_error("name: ../up\nrobot: {model: elbow3}\ntask: {points: data/pts.csv}\n", "name",
                "directory name");
+}
+
+// ---- six-axis keys: robot.tool, task.normal, task.tool_rotation, CSV normals ------------------
+
+TEST(JobFile, ToolNormalAndToolRotationAreRead) {
+  JobDir dir;
+  std::ofstream(dir.path / "data" / "normals.csv") << "x,y,z,nx,ny,nz\n1,0,0.5,-2,0,0\n1,0.2,0.5,-1,0,1\n";
+  const JobConfig job = parse_job_file(dir.write(
+      "name: t\nrobot: {model: puma560_6dof, tool: {length_m: 0.15}}\n"
+      "task: {points: data/normals.csv, normal: [0, 0, 2], tool_rotation: {step_deg: 45, min_deg: -90, max_deg: 90}}\n"));
+  EXPECT_EQ(job.robot.tool_offset, Vec3(0, 0, 0.15));
+  ASSERT_EQ(job.task.normals.size(), 2u);
+  EXPECT_EQ(job.task.normals[0], Vec3(-1, 0, 0));
+  EXPECT_NEAR((job.task.normals[1] - Vec3(-1, 0, 1) / std::sqrt(2.0)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(*job.task.normal, Vec3(0, 0, 1));
+  EXPECT_EQ(job.task.tool_rotation.angles(), (std::vector<double>{-90, -45, 0, 45, 90}));
+  const JobConfig offset = parse_job_file(
+      dir.write(kMinimal + "  tool_rotation: {angles_deg: [0, 90, -90]}\n", "offset.yaml"));
+  EXPECT_EQ(offset.task.tool_rotation.angles(), (std::vector<double>{0, 90, -90}));
+  const JobConfig tool = parse_job_file(dir.write(
+      "name: t\nrobot: {model: elbow3, tool: {offset_m: [0.01, 0, 0.2]}}\ntask: {points: data/pts.csv}\n", "o.yaml"));
+  EXPECT_EQ(tool.robot.tool_offset, Vec3(0.01, 0, 0.2));
+}
+
+TEST(JobFile, ToolRotationDefaultsToTwelveStepsOfAWholeTurn) {
+  const ToolRotation d = default_job().task.tool_rotation;
+  std::vector<double> twelve;
+  for (int k = 0; k < 12; ++k) twelve.push_back(30.0 * k);
+  EXPECT_EQ(d.angles(), twelve);
+  ToolRotation t;
+  t.step_deg = 7;  // 360 is no multiple of 7: the last angle is 357
+  EXPECT_EQ(t.angles().size(), 52u);
+  EXPECT_EQ(t.angles().back(), 357.0);
+  t.step_deg = 360;
+  EXPECT_EQ(t.angles(), std::vector<double>{0});
+  t = ToolRotation{};
+  t.min_deg = 10;
+  t.max_deg = 10;  // a single angle
+  EXPECT_EQ(t.angles(), std::vector<double>{10});
+}
+
+TEST(JobFile, DescribeRoundTripsTheSixAxisKeys) {
+  JobDir dir;
+  std::ofstream(dir.path / "data" / "normals.csv") << "x,y,z,nx,ny,nz\n1,0,0.5,-1,0,0\n1,0.2,0.5,-1,0,0\n";
+  for (const std::string& text :
+       {std::string("name: t\nrobot: {model: puma560_6dof, tool: {length_m: 0.15}}\n"
+                    "task: {points: data/normals.csv, normal: [0, 0, 2], tool_rotation: {step_deg: 45, max_deg: 90}}\n"),
+        std::string("name: t\nrobot: {model: puma560_6dof, tool: {offset_m: [0, 0.1, 0.2]}}\n"
+                    "task: {points: data/normals.csv, tool_rotation: {angles_deg: [15, -30]}}\n")}) {
+    const JobConfig a = parse_job_file(dir.write(text));
+    const std::string described = describe_job(a);
+    const JobConfig b = parse_job_file(dir.write(described, "described.yaml"));
+    EXPECT_EQ(describe_job(b), described) << described;
+    EXPECT_EQ(b.robot.tool_offset, a.robot.tool_offset);
+    EXPECT_EQ(b.task.normals, a.task.normals);
+    EXPECT_EQ(b.task.normal, a.task.normal);
+    EXPECT_EQ(b.task.tool_rotation.angles(), a.task.tool_rotation.angles());
+  }
+}
+
+TEST(JobFile, SixAxisKeyErrorsNameTheKey) {
+  const std::string robot = "name: t\nrobot:\n  model: puma560_6dof\n";
+  const std::string task = "task:\n  points: data/pts.csv\n";
+  expect_error(robot + "  tool: {length_m: -0.1}\n" + task, "robot.tool.length_m", "expected a number >= 0");
+  expect_error(robot + "  tool: {length_m: 0.1, offset_m: [0, 0, 0.1]}\n" + task, "robot.tool", "found both");
+  expect_error(robot + "  tool: {}\n" + task, "robot.tool", "found neither");
+  expect_error(robot + "  tool: {length: 0.1}\n" + task, "robot.tool.length", "unknown key");
+  expect_error(robot + "  tool: {offset_m: [0, 0]}\n" + task, "robot.tool.offset_m", "list of 3 numbers");
+  expect_error(robot + "  tool: {length_m: 150}\n" + task, "robot.tool.length_m", "at most 5 m");
+  expect_error(robot + task + "  normal: [0, 0, 0]\n", "task.normal", "nonzero direction");
+  expect_error(robot + task + "  normal: [0, 1]\n", "task.normal", "list of 3 numbers");
+  expect_error(robot + task + "  tool_rotation: {step_deg: 0}\n", "task.tool_rotation.step_deg", "> 0");
+  expect_error(robot + task + "  tool_rotation: {step_deg: 400}\n", "task.tool_rotation.step_deg", "<= 360");
+  expect_error(robot + task + "  tool_rotation: {step_deg: 0.5}\n", "task.tool_rotation.step_deg", "at most 360 rotations");
+  expect_error(robot + task + "  tool_rotation: {min_deg: 90, max_deg: 0}\n", "task.tool_rotation.max_deg", "min_deg <= max_deg");
+  expect_error(robot + task + "  tool_rotation: {min_deg: -360, max_deg: 360}\n", "task.tool_rotation.max_deg", "whole turn");
+  expect_error(robot + task + "  tool_rotation: {max_deg: 1000}\n", "task.tool_rotation.max_deg", "[-360, 360]");
+  expect_error(robot + task + "  tool_rotation: {angles_deg: []}\n", "task.tool_rotation.angles_deg", "1 to 360 angles");
+  expect_error(robot + task + "  tool_rotation: {angles_deg: [0, 360]}\n", "task.tool_rotation.angles_deg[1]", "listed twice");
+  expect_error(robot + task + "  tool_rotation: {angles_deg: [0], step_deg: 30}\n", "task.tool_rotation.step_deg",
+               "angles_deg lists the rotations itself");
+  expect_error(robot + task + "  tool_rotation: {step: 30}\n", "task.tool_rotation.step", "unknown key");
+  expect_error(robot + task + "  tool_rotation: 30\n", "task.tool_rotation", "expected a mapping");
+}
+
+TEST(JobFile, ArmBranchesAllowTheirWristBranches) {
+  IkSelection ik;  // front_up
+  EXPECT_TRUE(ik.allows("front_up"));
+  EXPECT_TRUE(ik.allows("front_up_flip"));
+  EXPECT_TRUE(ik.allows("front_up_noflip"));
+  EXPECT_FALSE(ik.allows("front_upper"));
+  EXPECT_FALSE(ik.allows("front_down_flip"));
+  EXPECT_FALSE(ik.allows("front"));
 }
