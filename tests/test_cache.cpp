@@ -221,7 +221,7 @@ TEST(CacheKey, EveryTransferSettingChangesTheKey) {
 TEST(CacheKey, EveryRobotParameterChangesTheKey) {
   // name and JointModel::name are labels; payload records a mass already lumped into joint 3's
   // link (LinkInertia), which is perturbed. None of them changes a transfer time.
-  static_assert(aggregate_arity<RobotModel>() == 11, "perturb the new RobotModel member below");
+  static_assert(aggregate_arity<RobotModel>() == 12, "perturb the new RobotModel member below");
   static_assert(aggregate_arity<JointModel>() == 5, "perturb the new JointModel member below");
   static_assert(aggregate_arity<LinkInertia>() == 3, "perturb the new LinkInertia member below");
   const RobotModel model = make_elbow3();
@@ -259,6 +259,21 @@ TEST(CacheKey, EveryRobotParameterChangesTheKey) {
                                   &RobotModel::upper, &RobotModel::viscous, &RobotModel::coulomb})
     for (int c = 0; c < kArmDof; ++c) expect_changes("a bound, friction, tip or gravity component", [&](RobotModel& m) { bump((m.*v)[c]); });
   EXPECT_EQ(perturbations, 3u * (9 + 9 + 3 + 3 + 3 + 1) + 8u * 3);
+  // A tool (robot.tool): the flange becomes a guarded point; each of its components, and the
+  // point itself, change the key.
+  RobotModel tooled = model;
+  tooled.guarded_points.push_back(model.tip);
+  tooled.tip += Vec3(0, 0, 0.15);
+  const CacheKey with_tool = key_of(tooled);
+  EXPECT_NE(with_tool, base);
+  RobotModel tip_only = tooled;
+  tip_only.guarded_points.clear();
+  EXPECT_NE(key_of(tip_only), with_tool) << "the guarded flange does not change the key";
+  for (int c = 0; c < 3; ++c) {
+    RobotModel m = tooled;
+    bump(m.guarded_points[0][c]);
+    EXPECT_NE(key_of(m), with_tool) << "guarded point component " << c << " does not change the key";
+  }
   // The payload as a whole (what a job's robot.payload does).
   RobotModel loaded = model;
   loaded.add_payload(2.0);

@@ -61,6 +61,7 @@ TEST(Wire, TransferResultRoundTripsEveryFieldOfItsTable) {
 TEST(Wire, RobotObstaclesSettingsAndTourProblemRoundTrip) {
   RobotModel model = make_puma560(Vec3(0.1, 0.2, 0.3));
   model.add_payload(1.5);
+  model.guarded_points = {Vec3(0.01, 0.02, 0.03), Vec3(0, 0, -0.1)};  // travels, or the fingerprints differ
   std::vector<PlaneObstacle> obstacles(2);
   obstacles[1] = {Vec3(1, 2, 3), Vec3(0, 0, 1), 0.02};
   TransferSettings settings;

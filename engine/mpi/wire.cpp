@@ -70,6 +70,7 @@ struct Fields<RobotModel> {
     f(m.name);
     f(m.joints);
     f(m.tip);
+    f(m.guarded_points);
     f(m.gravity);
     f(m.torque_limits);
     f(m.velocity_limits);

@@ -88,6 +88,8 @@ void RobotModel::validate() const {
     if (!(viscous[i] >= 0.0) || !(coulomb[i] >= 0.0)) fail(jn + " friction coefficients must be >= 0");
   }
   if (!tip.allFinite() || !gravity.allFinite()) fail("tip or gravity is not finite");
+  for (const Vec3& g : guarded_points)
+    if (!g.allFinite()) fail("a guarded point of the last link is not finite");
 }
 
 std::string RobotModel::fingerprint() const {
@@ -116,6 +118,9 @@ std::string RobotModel::fingerprint() const {
   put_joints(upper);
   put_joints(viscous);
   put_joints(coulomb);
+  // Only when present, so the keys of a model without them are those of before.
+  if (!guarded_points.empty()) out += " guarded";
+  for (const Vec3& g : guarded_points) put3(g);
   return out;
 }
 

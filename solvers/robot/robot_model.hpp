@@ -81,6 +81,10 @@ struct RobotModel {
   std::string name;
   std::vector<JointModel> joints = std::vector<JointModel>(kMinDof);  // joint 0's parent: the world
   Vec3 tip = Vec3::Zero();        // tool point, in the last joint's frame
+  // Further points of the last link, in its frame, that obstacle planes keep on their free side as
+  // they do the tip (solvers/transfer/path_geometry.hpp): the flange, when a tool moved the tip
+  // beyond it (robot.tool). Empty: the tip alone.
+  std::vector<Vec3> guarded_points;
   Vec3 gravity{0.0, 0.0, -9.81};  // world frame, m/s²
   JointVec torque_limits = JointVec::Constant(kMinDof, kUnboundedLimit);    // |τ| ≤ torque_limits, N·m
   JointVec velocity_limits = JointVec::Constant(kMinDof, kUnboundedLimit);  // |q̇| ≤ velocity_limits, rad/s

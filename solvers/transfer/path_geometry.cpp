@@ -23,12 +23,40 @@ constexpr int kGoldenSteps = 30;
 PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles)
     : model_(model), obstacles_(std::move(obstacles)) {}
 
-double PathGeometry::plane_value(const PlaneObstacle& o, const JointVec& q, double s) const {
-  return o.normal.dot(tip_position(model_, q) - o.point) + 4.0 * o.clearance * s * (1.0 - s);
+double PathGeometry::point_plane_value(const PlaneObstacle& o, const JointVec& q, double s, int point) const {
+  const double band = 4.0 * o.clearance * s * (1.0 - s);
+  if (point == 0) return o.normal.dot(tip_position(model_, q) - o.point) + band;
+  RobotData data;
+  forward_kinematics(model_, data, q);
+  const int last = model_.dof() - 1;
+  const Vec3 x = data.world_origin[last] + data.world_rotation[last] * model_.guarded_points[point - 1];
+  return o.normal.dot(x - o.point) + band;
 }
 
-bool PathGeometry::touches(const PlaneObstacle& o, const JointVec& q) const {
-  return std::abs(plane_value(o, q, 0.0)) <= kTolerance;
+JointVec PathGeometry::point_plane_gradient(const PlaneObstacle& o, const JointVec& q, int point) const {
+  RobotData data;
+  if (point == 0) return (o.normal.transpose() * tip_jacobian(model_, data, q)).transpose();
+  forward_kinematics(model_, data, q);
+  const int last = model_.dof() - 1;
+  const Vec3 x = data.world_origin[last] + data.world_rotation[last] * model_.guarded_points[point - 1];
+  JointVec w(model_.dof());
+  for (int i = 0; i < model_.dof(); ++i)  // column i of d x / d q: z_i × (x − o_i)
+    w[i] = o.normal.dot((data.world_rotation[i] * model_.joints[i].axis).cross(x - data.world_origin[i]));
+  return w;
+}
+
+double PathGeometry::plane_value(const PlaneObstacle& o, const JointVec& q, double s) const {
+  if (guarded_count() == 1) return point_plane_value(o, q, s, 0);
+  RobotData data;  // one forward kinematics for every guarded point
+  double worst = o.normal.dot(forward_kinematics(model_, data, q) - o.point);
+  const int last = model_.dof() - 1;
+  for (const Vec3& g : model_.guarded_points)
+    worst = std::max(worst, o.normal.dot(data.world_origin[last] + data.world_rotation[last] * g - o.point));
+  return worst + 4.0 * o.clearance * s * (1.0 - s);
+}
+
+bool PathGeometry::touches(const PlaneObstacle& o, const JointVec& q, int point) const {
+  return std::abs(point_plane_value(o, q, 0.0, point)) <= kTolerance;
 }
 
 double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, std::string* why) const {
@@ -52,7 +80,7 @@ double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, 
       if (v > worst) {
         worst = v;
         if (why && v > kTolerance) {
-          std::snprintf(buf, sizeof buf, "%s puts the tool %.3g m beyond obstacle plane %zu", name, v, o + 1);
+          std::snprintf(buf, sizeof buf, "%s puts the %s %.3g m beyond obstacle plane %zu", name, what_is_guarded(), v, o + 1);
           *why = buf;
         }
       }
@@ -119,7 +147,7 @@ double PathGeometry::certified_violation(const HermitePath& path, int intervals,
       if (v <= worst) return;
       worst = v;
       if (why && v > kTolerance) {
-        std::snprintf(buf, sizeof buf, "tool crosses obstacle plane %zu by %.3g m at s = %.4f", o + 1, v, s);
+        std::snprintf(buf, sizeof buf, "%s crosses obstacle plane %zu by %.3g m at s = %.4f", what_is_guarded(), o + 1, v, s);
         *why = buf;
       }
     };

@@ -5,7 +5,9 @@
 //
 // A plane keeps the tool tip on its non-normal side with a clearance that grows away from the
 // end points: n·(tip(s) − p) + 4c·s(1 − s) ≤ 0. The end points themselves may lie on the plane
-// (drilling points do), so the clearance is zero there and c in the middle of the path.
+// (drilling points do), so the clearance is zero there and c in the middle of the path. A model
+// with guarded points (RobotModel::guarded_points: the flange behind a tool) has the same
+// condition for each of them too; the guarded points are numbered 0 (the tip), 1, 2, ...
 #include <string>
 #include <vector>
 
@@ -27,11 +29,18 @@ class PathGeometry {
   const std::vector<PlaneObstacle>& obstacles() const { return obstacles_; }
   bool has_obstacles() const { return !obstacles_.empty(); }
 
-  // n·(tip(q) − p) + 4c·s(1 − s) for the path point q at parameter s: > 0 means inside the
-  // obstacle (or its clearance band).
+  // The points the planes keep out: the tip and the model's guarded points.
+  int guarded_count() const { return 1 + static_cast<int>(model_.guarded_points.size()); }
+  // n·(x(q) − p) + 4c·s(1 − s) for guarded point `point` at the path point q at parameter s:
+  // > 0 means inside the obstacle (or its clearance band).
+  double point_plane_value(const PlaneObstacle& o, const JointVec& q, double s, int point) const;
+  // Its gradient in q, nᵀ · d x / d q (the constant clearance term has none).
+  JointVec point_plane_gradient(const PlaneObstacle& o, const JointVec& q, int point) const;
+  // The largest point_plane_value over the guarded points.
   double plane_value(const PlaneObstacle& o, const JointVec& q, double s) const;
-  // Whether the configuration q puts the tool on plane o (within kTolerance).
-  bool touches(const PlaneObstacle& o, const JointVec& q) const;
+  // Whether the configuration q puts guarded point `point` (default: the tool tip) on plane o
+  // (within kTolerance).
+  bool touches(const PlaneObstacle& o, const JointVec& q, int point = 0) const;
 
   // Largest violation of the end configurations alone (joint limits, planes); no path can fix it.
   double endpoint_violation(const JointVec& qa, const JointVec& qb, std::string* why) const;
@@ -45,6 +54,7 @@ class PathGeometry {
   double certified_violation(const HermitePath& path, int intervals, std::string* why) const;
 
  private:
+  const char* what_is_guarded() const { return guarded_count() == 1 ? "tool" : "tool (tip or flange)"; }
   double refined_plane_maximum(const PlaneObstacle& o, const HermitePath& path, double lo, double hi) const;
 
   RobotModel model_;

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 
-#include "solvers/robot/kinematics.hpp"
 
 namespace robotour {
 
 SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples)
     : model_(model), geometry_(geometry), samples_(std::max(1, samples)) {
-  const int n_obs = static_cast<int>(geometry_.obstacles().size());
+  // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
+  const int n_obs = static_cast<int>(geometry_.obstacles().size()) * geometry_.guarded_count();
   const int dof = model_.dof();
   const int rows = samples_ * dof + n_obs * (samples_ + 2);
   lower_.assign(rows, -kNoBound);
@@ -41,13 +41,14 @@ void SampledConstraints::set_endpoints(const JointVec& qa, const JointVec& qb) {
   qa_ = qa;
   qb_ = qb;
   int row = samples_ * model_.dof();
-  for (const PlaneObstacle& o : geometry_.obstacles()) {
-    row += samples_;
-    // An end point strictly inside the free side needs no slope condition.
-    upper_[row] = geometry_.touches(o, qa) ? 0.0 : kNoBound;
-    upper_[row + 1] = geometry_.touches(o, qb) ? 0.0 : kNoBound;
-    row += 2;
-  }
+  for (const PlaneObstacle& o : geometry_.obstacles())
+    for (int p = 0; p < geometry_.guarded_count(); ++p) {
+      row += samples_;
+      // An end point strictly inside the free side needs no slope condition.
+      upper_[row] = geometry_.touches(o, qa, p) ? 0.0 : kNoBound;
+      upper_[row + 1] = geometry_.touches(o, qb, p) ? 0.0 : kNoBound;
+      row += 2;
+    }
 }
 
 void SampledConstraints::evaluate(const Slopes& u, double* g) const {
@@ -58,14 +59,14 @@ void SampledConstraints::evaluate(const Slopes& u, double* g) const {
     const JointVec q = path.position(sample(i));
     for (int j = 0; j < dof; ++j) g[row++] = q[j];
   }
-  RobotData data;
-  for (const PlaneObstacle& o : geometry_.obstacles()) {
-    for (int i = 0; i < samples_; ++i) g[row++] = geometry_.plane_value(o, path.position(sample(i)), sample(i));
-    const JointVec wa = (o.normal.transpose() * tip_jacobian(model_, data, qa_)).transpose();
-    const JointVec wb = (o.normal.transpose() * tip_jacobian(model_, data, qb_)).transpose();
-    g[row++] = wa.dot(u.head(dof)) + 4.0 * o.clearance;
-    g[row++] = -wb.dot(u.tail(dof)) + 4.0 * o.clearance;
-  }
+  for (const PlaneObstacle& o : geometry_.obstacles())
+    for (int p = 0; p < geometry_.guarded_count(); ++p) {
+      for (int i = 0; i < samples_; ++i) g[row++] = geometry_.point_plane_value(o, path.position(sample(i)), sample(i), p);
+      const JointVec wa = geometry_.point_plane_gradient(o, qa_, p);
+      const JointVec wb = geometry_.point_plane_gradient(o, qb_, p);
+      g[row++] = wa.dot(u.head(dof)) + 4.0 * o.clearance;
+      g[row++] = -wb.dot(u.tail(dof)) + 4.0 * o.clearance;
+    }
 }
 
 void SampledConstraints::jacobian(const Slopes& u, double* values) const {
@@ -79,19 +80,19 @@ void SampledConstraints::jacobian(const Slopes& u, double* values) const {
       values[v++] = b.h11;
     }
   }
-  RobotData data;
-  for (const PlaneObstacle& o : geometry_.obstacles()) {
-    for (int i = 0; i < samples_; ++i) {
-      const HermiteBasis b = hermite_basis(sample(i));
-      const JointVec w = (o.normal.transpose() * tip_jacobian(model_, data, path.position(sample(i)))).transpose();
-      for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h10;
-      for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h11;
+  for (const PlaneObstacle& o : geometry_.obstacles())
+    for (int p = 0; p < geometry_.guarded_count(); ++p) {
+      for (int i = 0; i < samples_; ++i) {
+        const HermiteBasis b = hermite_basis(sample(i));
+        const JointVec w = geometry_.point_plane_gradient(o, path.position(sample(i)), p);
+        for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h10;
+        for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h11;
+      }
+      const JointVec wa = geometry_.point_plane_gradient(o, qa_, p);
+      const JointVec wb = geometry_.point_plane_gradient(o, qb_, p);
+      for (int j = 0; j < dof; ++j) values[v++] = wa[j];
+      for (int j = 0; j < dof; ++j) values[v++] = -wb[j];
     }
-    const JointVec wa = (o.normal.transpose() * tip_jacobian(model_, data, qa_)).transpose();
-    const JointVec wb = (o.normal.transpose() * tip_jacobian(model_, data, qb_)).transpose();
-    for (int j = 0; j < dof; ++j) values[v++] = wa[j];
-    for (int j = 0; j < dof; ++j) values[v++] = -wb[j];
-  }
 }
 
 }  // namespace robotour

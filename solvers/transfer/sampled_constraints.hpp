@@ -1,7 +1,8 @@
 #pragma once
 // The path geometry as smooth constraint rows g_l ≤ g(u) ≤ g_u for gradient-based optimisers
 // (Ipopt): joint limits at `samples` interior points s_i = i / (samples + 1) (q(s) is linear in
-// u), each obstacle plane at the same points, and, when an end point lies on the plane, the
+// u), each obstacle plane at the same points (one block per guarded point: the tip, and the
+// flange behind a tool), and, when an end point lies on the plane, the
 // end-slope conditions d/ds[n·tip] ≤ −4c at s = 0 and ≥ 4c at s = 1 (without them a path can dip
 // through the plane between s = 0 and the first sample). The plane function itself is
 // PathGeometry's; the verification still certifies every candidate on its fine grid.
