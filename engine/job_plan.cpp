@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "engine/signals.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
 #include "io/urdf_loader.hpp"
+#include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/transfer/path_geometry.hpp"
 
 namespace robotour {
 
@@ -52,6 +56,12 @@ RobotModel build_robot(const JobConfig& job) {
   }
   set(rc.viscous, "robot.viscous", model.viscous);
   set(rc.coulomb, "robot.coulomb", model.coulomb);
+  // A tool: the tip moves to the tool tip, and the flange it leaves becomes a guarded point, so
+  // the obstacle planes keep both out (the payload then sits at the tool tip).
+  if (rc.tool_offset != Vec3::Zero()) {
+    model.guarded_points.push_back(model.tip);
+    model.tip += rc.tool_offset;
+  }
   try {
     if (rc.payload > 0) model.add_payload(rc.payload);
     model.validate();
@@ -83,6 +93,28 @@ std::string describe_points_beyond(const JobConfig& job, const std::vector<Plane
                 "are meant to lie on it).";
 }
 
+// The surface normal at each point: the CSV's, else task.normal, else (minus) the normal of the
+// first obstacle plane the point lies on (obstacle normals point into the material, away from
+// the free side). Points are already placed on their planes.
+std::vector<Vec3> surface_normals(const JobConfig& job, const std::vector<Vec3>& points) {
+  if (!job.task.normals.empty()) return job.task.normals;
+  if (job.task.normal) return std::vector<Vec3>(points.size(), *job.task.normal);
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto on = std::find_if(job.obstacles.begin(), job.obstacles.end(), [&](const PlaneObstacle& o) {
+      return std::abs(o.normal.dot(points[i] - o.point)) <= PathGeometry::kTolerance;
+    });
+    if (on == job.obstacles.end())
+      throw InputError(job.job_file, "task.normal",
+                       fmt::format("P{} ({:.6f}, {:.6f}, {:.6f}) has no surface normal for the tool axis of a six-axis "
+                                   "arm: give the points CSV nx,ny,nz columns, set task.normal, or put the point on an "
+                                   "obstacle plane",
+                                   i + 1, points[i].x(), points[i].y(), points[i].z()));
+    out.push_back(-on->normal);
+  }
+  return out;
+}
+
 }  // namespace
 
 JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides) {
@@ -100,7 +132,16 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   if (!placed.beyond.empty()) throw InputError(job.job_file, "task.points", describe_points_beyond(job, placed.beyond));
   plan.points = std::move(placed.points);
   plan.moved_onto_planes = std::move(placed.moved);
-  if (!job.task.ik.all) plan.ik_branches = job.task.ik.branches;
+  plan.ik = job.task.ik;
+  if (plan.model.dof() >= kPoseDof) {
+    plan.normals = surface_normals(job, plan.points);
+    plan.tool_angles_deg = job.task.tool_rotation.angles();
+  } else if (plan.model.dof() != kPositioningDof) {
+    throw InputError(job.job_file, "robot.model",
+                     fmt::format("robot '{}' has {} moving joints; jobs plan for arms of {} joints (the tool point) or "
+                                 "of {} or more (the tool pose: point and approach axis)",
+                                 plan.model.name, plan.model.dof(), kPositioningDof, kPoseDof));
+  }
   plan.tour.closed = job.task.tour == TourKind::closed;
   if (job.task.start.kind == TourStart::Kind::point) plan.tour.start_point = job.task.start.point;
   plan.start_home = job.task.start.kind == TourStart::Kind::home;

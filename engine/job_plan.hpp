@@ -9,6 +9,7 @@
 #include "engine/progress.hpp"
 #include "engine/sequencing.hpp"
 #include "io/job_file.hpp"
+#include "solvers/robot/pose_ik.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
@@ -20,7 +21,12 @@ struct JobPlan {
   std::vector<Vec3> points;             // projected onto the planes they lie on (points_on_planes.hpp)
   double plane_tolerance = 0;           // task.plane_tolerance, m
   std::vector<PlaneOffset> moved_onto_planes;  // the projections made, for `validate`
-  std::vector<std::string> ik_branches; // allowed branch names; empty = all
+  IkSelection ik;                       // the allowed IK branches (task.ik)
+  // Six-axis arms (dof() >= kPoseDof) only, else empty: the surface normal at each point (unit,
+  // out of the surface; task.normals, task.normal or the plane the point lies on) and the
+  // sampled tool rotations about the approach axis −n, in degrees (task.tool_rotation).
+  std::vector<Vec3> normals;
+  std::vector<double> tool_angles_deg;
   TourOptions tour;
   bool start_home = false;              // tour starts (and, closed, ends) at q = 0
   std::vector<PlaneObstacle> obstacles;

@@ -1,6 +1,7 @@
 #include "engine/pipeline.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -11,6 +12,7 @@
 #include <iostream>
 
 #include "engine/candidate_set.hpp"
+#include "engine/configurations.hpp"
 #include "engine/commands.hpp"
 #include "engine/cli.hpp"
 #include "engine/matrix_plan.hpp"
@@ -22,6 +24,7 @@
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/kinematics.hpp"
+#include "solvers/transfer/path_geometry.hpp"
 
 namespace robotour {
 
@@ -29,11 +32,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string point_name(const JobPlan& plan, std::size_t i) {
-  const Vec3& p = plan.points[i];
-  return fmt::format("point P{} ({:.4f}, {:.4f}, {:.4f})", i + 1, p.x(), p.y(), p.z());
 }
 
 void print_tour_line(const JobPlan& plan, const MethodTour& t) {
@@ -46,45 +44,6 @@ void print_tour_line(const JobPlan& plan, const MethodTour& t) {
 
 }  // namespace
 
-std::vector<Configuration> compute_configurations(const JobPlan& plan) {
-  std::vector<Configuration> configs;
-  for (std::size_t i = 0; i < plan.points.size(); ++i) {
-    const std::vector<IkSolution> all = solve_ik(plan.model, plan.points[i]);
-    if (all.empty())
-      throw InputError(plan.job_file, fmt::format("task.points[{}]", i),
-                       point_name(plan, i) + " is unreachable: " + ik_failure_reason(plan.model, plan.points[i]));
-    std::vector<IkSolution> allowed;
-    for (const IkSolution& s : all)
-      if (plan.ik_branches.empty() ||
-          std::find(plan.ik_branches.begin(), plan.ik_branches.end(), s.branch) != plan.ik_branches.end())
-        allowed.push_back(s);
-    if (allowed.empty()) {
-      std::string found;
-      for (const IkSolution& s : all) found += (found.empty() ? "" : ", ") + s.branch;
-      throw InputError(plan.job_file, fmt::format("task.points[{}]", i),
-                       point_name(plan, i) + " has no solution on the requested IK branches (task.ik); it is "
-                                             "reachable with: " + found);
-    }
-    std::string overload;
-    std::size_t kept = 0;
-    for (const IkSolution& s : allowed) {
-      const JointVec g = gravity_torques(plan.model, s.q);
-      int worst = 0;
-      for (int j = 1; j < plan.model.dof(); ++j)
-        if (std::abs(g[j]) / plan.model.torque_limits[j] > std::abs(g[worst]) / plan.model.torque_limits[worst]) worst = j;
-      if (std::abs(g[worst]) > plan.model.torque_limits[worst]) {
-        overload += fmt::format("{}{}: joint {} needs {:.2f} N·m at rest, bound {:.2f} N·m", overload.empty() ? "" : "; ",
-                                s.branch, worst + 1, std::abs(g[worst]), plan.model.torque_limits[worst]);
-        continue;
-      }
-      configs.push_back({static_cast<int>(i), s.branch, s.q});
-      ++kept;
-    }
-    if (kept == 0) throw InfeasibleError(point_name(plan, i) + ": gravity alone exceeds a torque bound (" + overload + ")");
-  }
-  return configs;
-}
-
 namespace {
 
 // `start: home`: the home pose q = 0 joins as one more "point" (the last) where the tour starts.
@@ -93,10 +52,11 @@ void add_home_start(const JobPlan& plan, std::vector<Vec3>& points, std::vector<
   const int home = static_cast<int>(points.size());
   const JointVec zero = JointVec::Zero(plan.model.dof());
   const Vec3 tip = tip_position(plan.model, zero);
+  const PathGeometry geometry(plan.model, plan.obstacles);  // the tip and, behind a tool, the flange
   for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
-    if (plan.obstacles[k].normal.dot(tip - plan.obstacles[k].point) > 1e-9)
+    if (geometry.plane_value(plan.obstacles[k], zero, 0.0) > PathGeometry::kTolerance)
       throw InputError(plan.job_file, "task.start",
-                       fmt::format("the home configuration q = 0 puts the tool tip at ({:.3f}, {:.3f}, {:.3f}), on the "
+                       fmt::format("the home configuration q = 0 puts the tool (tip at ({:.3f}, {:.3f}, {:.3f})) on the "
                                    "forbidden side of obstacles[{}]; no transfer can start there",
                                    tip.x(), tip.y(), tip.z(), k));
   for (int j = 0; j < plan.model.dof(); ++j)
@@ -106,6 +66,9 @@ void add_home_start(const JobPlan& plan, std::vector<Vec3>& points, std::vector<
   configs.push_back({home, "home", zero});
   tour.start_point = home;
 }
+
+// Task points plus the home start, if any (the home configuration's point index is the last).
+std::size_t points_with_home(const JobPlan& plan) { return plan.points.size() + (plan.start_home ? 1 : 0); }
 
 // What `robotour validate` prints: the effective job, the robot as used, the configurations.
 void print_validation(const std::string& job_file, const JobPlan& plan, const std::vector<Configuration>& configs,
@@ -122,9 +85,20 @@ void print_validation(const std::string& job_file, const JobPlan& plan, const st
     std::cout << fmt::format("# {} points, {} configurations, {} directed transfers to solve\n", plan.points.size(),
                              configs.size(), matrix.directed_pairs);
   std::cout << "# " << describe(matrix, plan) << "\n";
-  for (const Configuration& c : configs)
-    std::cout << fmt::format("#   P{} {:<10} q = ({:+.6f}, {:+.6f}, {:+.6f}) rad\n", c.point + 1, c.branch, c.q[0], c.q[1],
-                             c.q[2]);
+  if (!plan.normals.empty())
+    std::cout << fmt::format("# tool: approach axis -n at every point, {} sampled rotation(s) about it (task.tool_rotation)\n",
+                             plan.tool_angles_deg.size());
+  std::vector<std::size_t> per_point(points_with_home(plan), 0);
+  for (const Configuration& c : configs) ++per_point[static_cast<std::size_t>(c.point)];
+  for (std::size_t i = 0; i < plan.points.size(); ++i) {
+    const std::string normal = plan.normals.empty() ? std::string()
+                                                    : fmt::format(", normal ({:+.6f}, {:+.6f}, {:+.6f})", plan.normals[i].x(),
+                                                                  plan.normals[i].y(), plan.normals[i].z());
+    std::cout << fmt::format("#   P{}{}: {} configuration(s)\n", i + 1, normal, per_point[i]);
+  }
+  for (const Configuration& c : configs) {
+    std::cout << fmt::format("#   P{} {:<10} q = ({:+.6f}) rad\n", c.point + 1, c.branch, fmt::join(c.q, ", "));
+  }
   if (!plan.moved_onto_planes.empty()) {
     std::cout << fmt::format("# {} point(s) lay within task.plane_tolerance = {:g} m of an obstacle plane and were projected "
                              "onto it (distance > 0: beyond the plane):\n",

@@ -6,15 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "engine/configurations.hpp"
 #include "engine/job_plan.hpp"
 #include "engine/transfer_matrix.hpp"
 
 namespace robotour {
 
-// IK for every point, filtered by the job's branches and by the gravity load at rest. Throws
-// InputError for an unreachable point and InfeasibleError when gravity alone at a point breaks a
-// torque bound on every allowed branch.
-std::vector<Configuration> compute_configurations(const JobPlan& plan);
+// compute_configurations (IK for every point): engine/configurations.hpp.
 
 enum class Stage { validate, matrix, sequence, run };
 

@@ -18,6 +18,7 @@ plain lines and small markers. The markdown tables are also read back by
 scripts/check_report.py, so keep their headings and columns in step with it.
 Exit codes: 0 ok, 2 missing or unusable results.h5 (the message says why).
 """
+import itertools
 import json
 import math
 import os
@@ -345,11 +346,19 @@ def plane_projection(points):
         (f"u (m) along {fmt_axis(u)}", f"v (m) along {fmt_axis(v)}"), "best-fit plane"
 
 
+def branch_name(configuration_name):
+    """The IK branch of a configuration name: front_up_flip@30 -> front_up_flip."""
+    return configuration_name.split("@", 1)[0]
+
+
 def plot_tours(r, plt, path):
     project, labels, plane_name = plane_projection(r["points"])
     xy = project(r["points"])
-    branches = sorted(set(r["branch"][int(c)] for m in METHODS for c in r["tours"][m]["configs"]))
-    markers = dict(zip(branches, "osD^vP*X"))
+    # One marker per IK branch; a six-axis configuration's rotation tag (front_up_flip@30) is left
+    # out, so the (at most 8) branches each keep one marker however many rotations are sampled.
+    branch_of = lambda c: branch_name(r["branch"][int(c)])  # noqa: E731
+    branches = sorted(set(branch_of(c) for m in METHODS for c in r["tours"][m]["configs"]))
+    markers = dict(zip(branches, itertools.cycle("osD^vP*X")))
     # Shared axes need explicit limits for an equal aspect: the points' box plus a margin. The
     # figure height follows the box's aspect so that titles, labels and legends all fit.
     lo, hi = xy.min(axis=0), xy.max(axis=0)
@@ -372,7 +381,7 @@ def plot_tours(r, plt, path):
             tip = project(r["traj"]["tip"])
             ax.plot(tip[:, 0], tip[:, 1], color="0.6", lw=0.8, ls="--", label="tool-tip path", zorder=1)
         for branch in branches:
-            sel = [p for p, c in zip(order, tour["configs"]) if r["branch"][int(c)] == branch]
+            sel = [p for p, c in zip(order, tour["configs"]) if branch_of(c) == branch]
             if sel:
                 ax.scatter(xy[sel, 0], xy[sel, 1], s=60 if len(xy) <= 30 else 25 if len(xy) <= MAX_TABLE_ROWS else 3,
                            marker=markers[branch], linewidths=None if len(xy) <= MAX_TABLE_ROWS else 0,

@@ -1,0 +1,18 @@
+#pragma once
+// The configurations of a job's task points: the nodes of the (generalised) TSP. Three-joint arms
+// take every IK branch of the tool point; six-axis arms (dof >= kPoseDof) every pose IK branch ×
+// sampled tool rotation about the approach axis −n (docs/six_axis.md), named branch@angle
+// (front_up_flip@30). Both are filtered by task.ik and by the gravity load at rest.
+#include <vector>
+
+#include "engine/job_plan.hpp"
+#include "engine/transfer_matrix.hpp"
+
+namespace robotour {
+
+// Throws InputError (exit 2) for a point no allowed branch reaches (at any sampled rotation) and
+// InfeasibleError (exit 3) when gravity alone at a point breaks a torque bound on every one;
+// both name the point.
+std::vector<Configuration> compute_configurations(const JobPlan& plan);
+
+}  // namespace robotour
