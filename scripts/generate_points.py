@@ -13,6 +13,11 @@ from the robot) is n = (cos T, 0, sin T); the script prints that plane for the j
 rounded coordinates then lie off the plane by up to ~1e-6 m at six decimals, like a CAD export:
 the points robotour's task.plane_tolerance is for.
 
+--normals adds the surface normal of the plane to every row (header x,y,z,nx,ny,nz): minus the
+plane normal above, pointing out of the surface towards the robot, the axis a six-axis arm's
+tool approaches along (docs/six_axis.md). Six-axis reachability is checked with `robotour
+validate` on the job instead (pose IK with every sampled tool rotation).
+
 --check-reach ROBOT verifies with the closed-form inverse kinematics of the elbow family that
 every point has a configuration on the requested branch inside the joint limits, and exits
 non-zero otherwise, so a committed job never fails `robotour validate` for reachability.
@@ -26,6 +31,9 @@ The committed sets were made with (run from the repository root):
       --z-range -0.2 0.3 --check-reach puma560 --out jobs/points/puma560_demo.csv
   scripts/generate_points.py --n 20 --seed 20 --tilt-deg 15 --decimals 6 --y-range -0.5 0.5 \
       --check-reach elbow3 --out jobs/points/tilted20.csv
+  scripts/generate_points.py --n 40 --seed 13 --plane-x 0.45 --tilt-deg -20 --pivot-z -0.1 \
+      --y-range -0.3 0.3 --z-range -0.35 0.15 --min-distance 0.05 --decimals 6 --normals \
+      --out jobs/points/puma560_6dof.csv
 Run it with /usr/bin/python3 (Debian's, which has numpy).
 """
 import argparse
@@ -216,11 +224,15 @@ def check_reach(points, robot, branch):
     return problems
 
 
-def write_csv(path, points, decimals=4):
+def write_csv(path, points, decimals=4, normal=None):
+    """Writes the points; with `normal` (the surface normal, unit) each row carries it too."""
     with open(path, "w", encoding="utf-8") as f:
-        f.write("x,y,z\n")
+        f.write("x,y,z\n" if normal is None else "x,y,z,nx,ny,nz\n")
         for p in points:
-            f.write(",".join(f"{c:.{decimals}f}" for c in p) + "\n")
+            cells = [f"{c:.{decimals}f}" for c in p]
+            if normal is not None:
+                cells += [repr(float(c) + 0.0) for c in normal]  # + 0.0: no "-0.0"
+            f.write(",".join(cells) + "\n")
 
 
 def main():
@@ -236,6 +248,7 @@ def main():
     ap.add_argument("--min-distance", type=float, default=0.05, help="minimum spacing (m)")
     ap.add_argument("--check-reach", choices=sorted(IK_SOLVERS), help="verify IK reachability")
     ap.add_argument("--branch", default="front_up", help="IK branch required by --check-reach")
+    ap.add_argument("--normals", action="store_true", help="add the surface normal columns nx,ny,nz")
     ap.add_argument("--out", required=True, help="CSV file to write (header x,y,z)")
     args = ap.parse_args()
 
@@ -249,7 +262,8 @@ def main():
             for msg in problems:
                 print("  " + msg, file=sys.stderr)
             return 1
-    write_csv(args.out, points, args.decimals)
+    surface_normal = -plane_frame(args.plane_x, args.tilt_deg, args.pivot_z)[1] if args.normals else None
+    write_csv(args.out, points, args.decimals, surface_normal)
     print(f"generate_points: wrote {len(points)} points to {args.out}")
     if args.tilt_deg:
         point, normal, _ = plane_frame(args.plane_x, args.tilt_deg, args.pivot_z)
