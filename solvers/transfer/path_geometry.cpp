@@ -14,14 +14,51 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles)
-    : model_(model), obstacles_(std::move(obstacles)), certificate_(model_) {}
-
-double PathGeometry::plane_value(const PlaneObstacle& o, const JointVec& q, double s) const {
-  return o.normal.dot(tip_position(model_, q) - o.point) + 4.0 * o.clearance * s * (1.0 - s);
+    : model_(model), obstacles_(std::move(obstacles)) {
+  point_models_.push_back(model_);
+  for (const Vec3& g : model_.guarded_points) {
+    RobotModel m = model_;
+    m.tip = g;  // a guarded point is in the last joint's frame, as the tip
+    m.guarded_points.clear();
+    point_models_.push_back(std::move(m));
+  }
+  for (const RobotModel& m : point_models_) certificates_.emplace_back(m);
 }
 
-bool PathGeometry::touches(const PlaneObstacle& o, const JointVec& q) const {
-  return std::abs(plane_value(o, q, 0.0)) <= kTolerance;
+double PathGeometry::point_plane_value(const PlaneObstacle& o, const JointVec& q, double s, int point) const {
+  const double band = 4.0 * o.clearance * s * (1.0 - s);
+  if (point == 0) return o.normal.dot(tip_position(model_, q) - o.point) + band;
+  RobotData data;
+  forward_kinematics(model_, data, q);
+  const int last = model_.dof() - 1;
+  const Vec3 x = data.world_origin[last] + data.world_rotation[last] * model_.guarded_points[point - 1];
+  return o.normal.dot(x - o.point) + band;
+}
+
+JointVec PathGeometry::point_plane_gradient(const PlaneObstacle& o, const JointVec& q, int point) const {
+  RobotData data;
+  if (point == 0) return (o.normal.transpose() * tip_jacobian(model_, data, q)).transpose();
+  forward_kinematics(model_, data, q);
+  const int last = model_.dof() - 1;
+  const Vec3 x = data.world_origin[last] + data.world_rotation[last] * model_.guarded_points[point - 1];
+  JointVec w(model_.dof());
+  for (int i = 0; i < model_.dof(); ++i)  // column i of d x / d q: z_i × (x − o_i)
+    w[i] = o.normal.dot((data.world_rotation[i] * model_.joints[i].axis).cross(x - data.world_origin[i]));
+  return w;
+}
+
+double PathGeometry::plane_value(const PlaneObstacle& o, const JointVec& q, double s) const {
+  if (guarded_count() == 1) return point_plane_value(o, q, s, 0);
+  RobotData data;  // one forward kinematics for every guarded point
+  double worst = o.normal.dot(forward_kinematics(model_, data, q) - o.point);
+  const int last = model_.dof() - 1;
+  for (const Vec3& g : model_.guarded_points)
+    worst = std::max(worst, o.normal.dot(data.world_origin[last] + data.world_rotation[last] * g - o.point));
+  return worst + 4.0 * o.clearance * s * (1.0 - s);
+}
+
+bool PathGeometry::touches(const PlaneObstacle& o, const JointVec& q, int point) const {
+  return std::abs(point_plane_value(o, q, 0.0, point)) <= kTolerance;
 }
 
 double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, std::string* why) const {
@@ -45,7 +82,7 @@ double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, 
       if (v > worst) {
         worst = v;
         if (why && v > kTolerance) {
-          std::snprintf(buf, sizeof buf, "%s puts the tool %.3g m beyond obstacle plane %zu", name, v, o + 1);
+          std::snprintf(buf, sizeof buf, "%s puts the %s %.3g m beyond obstacle plane %zu", name, what_is_guarded(), v, o + 1);
           *why = buf;
         }
       }
@@ -82,13 +119,17 @@ double PathGeometry::certified_violation(const HermitePath& path, int intervals,
     }
   }
   for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-    const PlaneCertificate::Maximum m =
-        certificate_.maximum(model_, obstacles_[o], path, kTolerance, 1.0 / intervals);
-    if (m.value <= worst) continue;
-    worst = m.value;
-    if (why && m.value > kTolerance) {
-      std::snprintf(buf, sizeof buf, "tool crosses obstacle plane %zu by %.3g m at s = %.4f", o + 1, m.value, m.s);
-      *why = buf;
+    // Each guarded point (0: the tip) has its own certificate, on the model with it as the tip.
+    for (std::size_t p = 0; p < certificates_.size(); ++p) {
+      const PlaneCertificate::Maximum m =
+          certificates_[p].maximum(point_models_[p], obstacles_[o], path, kTolerance, 1.0 / intervals);
+      if (m.value <= worst) continue;
+      worst = m.value;
+      if (why && m.value > kTolerance) {
+        std::snprintf(buf, sizeof buf, "%s crosses obstacle plane %zu by %.3g m at s = %.4f", what_is_guarded(), o + 1,
+                      m.value, m.s);
+        *why = buf;
+      }
     }
   }
   return worst;
