@@ -75,18 +75,21 @@ PlanarClusters planar_clusters(int clusters, int per_cluster, std::uint64_t seed
 }  // namespace
 
 // Every pair listed: the sparse GA reaches Held–Karp's optimum of the dense matrix on small
-// symmetric instances of every kind (plain and clustered, closed, open, fixed starts, +inf).
-TEST(GaSparse, AllPairsListedReachesTheHeldKarpOptimum) {
-  std::mt19937 rng(11);
+// instances of every kind (plain and clustered, closed, open, fixed starts, +inf); `trials` of
+// them from `seed`, one node per cluster every `plain_every`-th, +inf pairs every `inf_every`-th.
+// Returns how many had a finite optimum.
+static int expect_held_karp_optima(unsigned seed, int trials, bool symmetric, int plain_every, int inf_every) {
+  std::mt19937 rng(seed);
   int checked = 0;
-  for (int trial = 0; trial < 80; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     const int clusters = 5 + trial % 6;  // 5..10
-    TourProblem dense = test_support::random_tour_problem(rng, clusters, trial % 4 == 0 ? 1 : 3, true,
-                                                          trial % 9 == 0 ? 0.3 : 0.0);
+    TourProblem dense = test_support::random_tour_problem(rng, clusters, trial % plain_every == 0 ? 1 : 3, symmetric,
+                                                          trial % inf_every == 0 ? 0.3 : 0.0);
     dense.closed = (trial / 2) % 3 != 0;
     dense.start_cluster = (trial / 6) % 2 == 0 ? static_cast<int>(rng() % static_cast<unsigned>(clusters)) : -1;
     const Tour exact = held_karp(dense);
     const TourProblem sparse = all_pairs_sparse(dense);
+    EXPECT_EQ(sparse.symmetric(), symmetric);
     const GaResult r = solve_tour(sparse, small_settings(static_cast<std::uint64_t>(trial)));
     EXPECT_NE(r.stop_reason, "exact");
     if (std::isinf(exact.cost)) continue;
@@ -97,8 +100,10 @@ TEST(GaSparse, AllPairsListedReachesTheHeldKarpOptimum) {
       EXPECT_EQ(r.best.order.front(), dense.start_cluster);
     }
   }
-  EXPECT_GE(checked, 60);
+  return checked;
 }
+
+TEST(GaSparse, AllPairsListedReachesTheHeldKarpOptimum) { EXPECT_GE(expect_held_karp_optima(11, 80, true, 4, 9), 60); }
 
 // One node per cluster runs the plain EAX islands on the sparse symmetric form: as good as on
 // the dense matrix (within 1 %) on 40-city instances.
@@ -204,29 +209,7 @@ TEST(GaSparse, NearPairsOnlyStayOnListedPairsAndCloseToDense) {
   }
 }
 
-// Asymmetric costs (a robot with friction) take the doubled embedding of the sparse form: with
-// every pair listed, the GA reaches Held–Karp's optimum of the dense matrix, plain and clustered,
-// closed, open and with fixed starts.
+// Asymmetric costs (a robot with friction) take the doubled embedding of the sparse form.
 TEST(GaSparse, AsymmetricAllPairsListedReachesTheHeldKarpOptimum) {
-  std::mt19937 rng(17);
-  int checked = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    const int clusters = 5 + trial % 6;  // 5..10
-    TourProblem dense = test_support::random_tour_problem(rng, clusters, trial % 3 == 0 ? 1 : 3, false,
-                                                          trial % 7 == 0 ? 0.3 : 0.0);
-    dense.closed = (trial / 2) % 3 != 0;
-    dense.start_cluster = (trial / 6) % 2 == 0 ? static_cast<int>(rng() % static_cast<unsigned>(clusters)) : -1;
-    const TourProblem sparse = all_pairs_sparse(dense);
-    ASSERT_FALSE(sparse.symmetric());
-    const Tour exact = held_karp(dense);
-    const GaResult r = solve_tour(sparse, small_settings(static_cast<std::uint64_t>(trial)));
-    if (std::isinf(exact.cost)) continue;
-    ++checked;
-    EXPECT_NEAR(r.best.cost, exact.cost, 1e-9 * exact.cost) << "trial " << trial;
-    EXPECT_NEAR(tour_cost(dense, r.best.nodes), r.best.cost, 1e-9 * exact.cost);
-    if (dense.start_cluster >= 0) {
-      EXPECT_EQ(r.best.order.front(), dense.start_cluster);
-    }
-  }
-  EXPECT_GE(checked, 40);
+  EXPECT_GE(expect_held_karp_optima(17, 60, false, 3, 7), 40);
 }
