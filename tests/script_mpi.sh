@@ -15,6 +15,10 @@ resume_setup "$@"
 # oversubscribed ranks are not pinned to one core.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpi=(mpirun --oversubscribe --bind-to none)
+# In an ASan build (scripts/sanitize.sh), allocations are unwound with the slow unwinder here: Open MPI
+# is built without frame pointers, so the fast one stops inside it and LeakSanitizer could not match
+# its at-exit allocations to the MPI_Init_thread / MPI_Finalize entries of tests/sanitizers/lsan.supp.
+if [ -n "${ASAN_OPTIONS:-}" ]; then export ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0"; fi
 # No report rendering (matplotlib takes longer than the runs): this test reads summary.json and results.h5.
 export ROBOTOUR_SCRIPTS_DIR="$tmp/no-report-scripts"
 job="$tmp/job.yaml"
