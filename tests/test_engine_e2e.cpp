@@ -115,9 +115,11 @@ TEST_F(EngineE2E, OutputsExistAgreeAndRespectBounds) {
   for (const Row& row : rows) {
     const Vec3 tau = inverse_dynamics<double>(model, row.q, row.qd, row.qdd);
     EXPECT_LT((tau - row.tau).norm(), 1e-6);
+    // Every sample within its bounds, between the verification nodes too (tau and qd as written:
+    // 12 significant digits).
     for (int j = 0; j < 3; ++j) {
-      EXPECT_LE(std::abs(tau[j]), model.torque_limits[j] * (1 + 1e-4)) << "t=" << row.t << " joint " << j;
-      EXPECT_LE(std::abs(row.qd[j]), model.velocity_limits[j] * (1 + 1e-4)) << "t=" << row.t << " joint " << j;
+      EXPECT_LE(std::abs(row.tau[j]), model.torque_limits[j] * (1 + 1e-9)) << "t=" << row.t << " joint " << j;
+      EXPECT_LE(std::abs(row.qd[j]), model.velocity_limits[j] * (1 + 1e-9)) << "t=" << row.t << " joint " << j;
     }
     EXPECT_LT((tip_position(model, row.q) - row.tip).norm(), 1e-9);
   }

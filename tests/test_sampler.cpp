@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "solvers/robot/dynamics.hpp"
@@ -14,6 +15,9 @@
 using namespace robotour;
 
 namespace {
+
+// The bound every trajectory sample must respect (issue #13: ratios ≤ 1 + 1e-9): rounding only.
+constexpr double kSampledBoundSlack = 1e-9;
 
 struct Solved {
   RobotModel model = make_elbow3();
@@ -55,9 +59,9 @@ void check_trajectory(const Solved& s, double rate) {
       EXPECT_LT((fd - p.qd).cwiseAbs().maxCoeff(), 0.02) << "t = " << p.t;
     }
   }
-  // Between the verification points the bounds hold up to the curvature of the torque profile.
-  EXPECT_LE(worst_tau, 1.0 + 1e-3);
-  EXPECT_LE(worst_vel, 1.0 + 1e-3);
+  // Between the verification nodes too (the interior peaks enter the verification).
+  EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack);
+  EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack);
   EXPECT_GT(std::max(worst_tau, worst_vel), 0.99);  // and the trajectory really is time-optimal
 }
 
@@ -90,4 +94,59 @@ TEST(TrajectorySampler, DegenerateAndInfeasibleResults) {
   TransferResult wrong = s.result;
   wrong.time *= 0.5;  // not the time of this path
   EXPECT_THROW(sample_transfer(s.model, s.qa, s.qb, wrong, s.settings, 500.0), std::logic_error);
+}
+
+// Every sample of a verified trajectory respects the bounds, also between the verification nodes
+// where a torque or speed peaks (the verification once checked the nodes only, and trajectory.csv
+// then had samples up to 1 + 2e-5 over a bound). Sampled at 20 kHz: ~20 samples per fine interval.
+TEST(TrajectorySampler, BoundsHoldBetweenVerificationNodes) {
+  constexpr double kDenseRate = 20000.0;
+  constexpr double kProbedBelowBound = 1e-4;  // interior peaks this close to a bound are probed
+  struct Case {
+    RobotModel model;
+    bool optimise;
+  };
+  const Case cases[] = {{make_elbow3(), false}, {make_elbow3(), true}, {make_puma560(), true},
+                        {make_puma560_6dof(), false}, {make_puma560_6dof(), true}};
+  std::mt19937 rng(2026);
+  int checked = 0, at_bound = 0;
+  for (const Case& c : cases) {
+    TransferSettings settings;
+    settings.optimize_path = c.optimise;
+    settings.starts = 2;
+    TransferSolver solver(c.model, {}, settings);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto random_config = [&] {
+      JointVec q(c.model.dof());
+      for (int j = 0; j < c.model.dof(); ++j) {
+        const double lo = std::max(c.model.lower[j], -2.5), hi = std::min(c.model.upper[j], 2.5);
+        q[j] = lo + (hi - lo) * unit(rng);
+      }
+      return q;
+    };
+    for (int pair = 0; pair < 8; ++pair) {
+      const JointVec qa = random_config(), qb = random_config();
+      const TransferResult r = solver.solve(qa, qb);
+      if (!is_feasible(r.status)) continue;
+      ++checked;
+      double worst_tau = 0.0, worst_vel = 0.0;
+      for (const TrajectorySample& p : sample_transfer(c.model, qa, qb, r, settings, kDenseRate)) {
+        worst_tau = std::max(worst_tau, p.tau.cwiseAbs().cwiseQuotient(c.model.torque_limits).maxCoeff());
+        worst_vel = std::max(worst_vel, p.qd.cwiseAbs().cwiseQuotient(c.model.velocity_limits).maxCoeff());
+      }
+      EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << c.model.name << " pair " << pair;
+      EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << c.model.name << " pair " << pair;
+      // Near a bound the reported ratios are the trajectory's own: no dense sample above them
+      // (lower interior peaks are not probed, interior_peaks.hpp).
+      if (worst_tau > 1.0 - kProbedBelowBound) {
+        EXPECT_LE(worst_tau, r.max_torque_ratio + kSampledBoundSlack) << c.model.name << " pair " << pair;
+      }
+      if (worst_vel > 1.0 - kProbedBelowBound) {
+        EXPECT_LE(worst_vel, r.max_velocity_ratio + kSampledBoundSlack) << c.model.name << " pair " << pair;
+      }
+      if (std::max(worst_tau, worst_vel) > 1.0 - 1e-6) ++at_bound;
+    }
+  }
+  EXPECT_GE(checked, 30);
+  EXPECT_GE(at_bound, checked / 2);  // the bounds really are reached
 }

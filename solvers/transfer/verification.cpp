@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "solvers/transfer/interior_peaks.hpp"
+
 namespace robotour {
 
 namespace {
@@ -22,66 +24,106 @@ double first_exit(double A, double B, double E) {
 }
 }  // namespace
 
-TimeStretch stretch_to_bounds(const RobotModel& model, const PathGrid& fine, std::span<const double> x,
-                              std::span<const double> a) {
+namespace {
+
+// The smallest β = 1/α at which some sample reaches a bound, over the samples visited so far.
+struct ExitState {
+  bool feasible_unscaled = true;  // every sample within its bounds at α = 1
+  double beta = kInf;
+  int joint = 0;
+  double s = 0.0;
+  bool gravity_broken = false;  // then joint and s say where
+};
+
+// One check point: a fine node (PathPoint) or an interior peak sample (PathSample).
+template <class Terms>
+void visit_exit(const RobotModel& model, const Terms& p, double xs, double acc, double s, ExitState& st) {
+  if (st.gravity_broken) return;
+  const double root = std::sqrt(xs);
+  for (int j = 0; j < model.dof(); ++j) {
+    const double tb = model.torque_limits[j], vb = model.velocity_limits[j];
+    const double D = p.m[j] * acc + p.c[j] * xs, V = p.v[j] * root, G = p.g[j];
+    if (std::abs(G) >= tb) {
+      st.gravity_broken = true;
+      st.joint = j;
+      st.s = s;
+      return;
+    }
+    if (std::abs(D + V + G) > tb) st.feasible_unscaled = false;
+    const double e = std::min(first_exit(D, V, G - tb), first_exit(-D, -V, -G - tb));
+    const double w = std::abs(p.dq[j]) * root;
+    if (w > vb) st.feasible_unscaled = false;
+    const double ev = w > 0.0 ? vb / w : kInf;
+    if (std::min(e, ev) < st.beta) {
+      st.beta = std::min(e, ev);
+      st.joint = j;
+      st.s = s;
+    }
+  }
+}
+
+template <class Terms>
+void visit_ratios(const RobotModel& model, const Terms& p, double xs, double acc, double b, TimeStretch& out) {
+  const double root = std::sqrt(xs);
+  for (int j = 0; j < model.dof(); ++j) {
+    const double tau = (p.m[j] * acc + p.c[j] * xs) * b * b + p.v[j] * root * b + p.g[j];
+    out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau) / model.torque_limits[j]);
+    out.max_velocity_ratio = std::max(out.max_velocity_ratio, std::abs(p.dq[j]) * root * b / model.velocity_limits[j]);
+  }
+}
+
+double scale_of(const ExitState& st) { return st.feasible_unscaled || st.beta >= 1.0 ? 1.0 : st.beta; }
+
+// Peak probing rounds: the second locates the peaks again under the stretch of the first (they
+// move by O(Δα), the heights they would miss by O(Δα²)). More never changed a time on the bench sets.
+constexpr int kPeakRounds = 2;
+
+}  // namespace
+
+TimeStretch stretch_to_bounds(const RobotModel& model, const HermitePath& path, const PathGrid& fine,
+                              std::span<const double> x, std::span<const double> a) {
   const int n = static_cast<int>(x.size()) - 1;
   const int nf = fine.intervals();
   if (n < 1 || nf % n != 0 || static_cast<int>(a.size()) != n)
     throw std::invalid_argument("stretch_to_bounds: fine grid must refine the profile's grid");
   const int factor = nf / n;
   TimeStretch out;
-  bool feasible_unscaled = true;
-  double beta = kInf;  // smallest first exit over all samples, in β = 1/α
-  int beta_joint = 0, beta_index = 0;
-  auto for_each_sample = [&](auto&& visit) {
+  auto for_each_node = [&](auto&& visit) {
     for (int k = 0; k < n; ++k)
       for (int i = 0; i <= factor; ++i) {
         const double xs = std::max(0.0, x[k] + (x[k + 1] - x[k]) * (static_cast<double>(i) / factor));
-        visit(k * factor + i, xs, std::sqrt(xs), a[k]);
+        visit(fine[k * factor + i], xs, a[k], static_cast<double>(k * factor + i) / nf);
       }
   };
-  bool gravity_broken = false;
-  for_each_sample([&](int idx, double xs, double root, double acc) {
-    if (gravity_broken) return;
-    const PathPoint& p = fine[idx];
-    for (int j = 0; j < model.dof(); ++j) {
-      const double tb = model.torque_limits[j], vb = model.velocity_limits[j];
-      const double D = p.m[j] * acc + p.c[j] * xs, V = p.v[j] * root, G = p.g[j];
-      if (std::abs(G) >= tb) {
-        gravity_broken = true;
-        out.joint = j;
-        out.s = static_cast<double>(idx) / nf;
-        return;
-      }
-      if (std::abs(D + V + G) > tb) feasible_unscaled = false;
-      const double e = std::min(first_exit(D, V, G - tb), first_exit(-D, -V, -G - tb));
-      const double w = std::abs(p.dq[j]) * root;
-      if (w > vb) feasible_unscaled = false;
-      const double ev = w > 0.0 ? vb / w : kInf;
-      if (std::min(e, ev) < beta) {
-        beta = std::min(e, ev);
-        beta_joint = j;
-        beta_index = idx;
-      }
-    }
-  });
-  if (gravity_broken) return out;
-  out.alpha = feasible_unscaled || beta >= 1.0 ? 1.0 : 1.0 / beta;
-  if (!(beta > 0.0) || !std::isfinite(out.alpha)) {
-    out.joint = beta_joint;
-    out.s = static_cast<double>(beta_index) / nf;
+  ExitState st;
+  for_each_node([&](const PathPoint& p, double xs, double acc, double s) { visit_exit(model, p, xs, acc, s, st); });
+  // Between the nodes: the interior maxima of |τ| and |q̇| near a bound (interior_peaks.hpp).
+  std::vector<PathSample> peaks;
+  std::vector<PeakProbe> probes;
+  for (int round = 0; round < kPeakRounds && !st.gravity_broken && st.beta > 0.0; ++round) {
+    const double b = scale_of(st);
+    probes.clear();
+    locate_interior_peaks(model, fine, x, a, b, probes);
+    const std::size_t first = peaks.size();
+    for (const PeakProbe& probe : probes) refine_peak(model, path, x, a, nf, probe, b, peaks);
+    for (std::size_t i = first; i < peaks.size(); ++i) visit_exit(model, peaks[i], peaks[i].xs, peaks[i].acc, peaks[i].s, st);
+    if (scale_of(st) == b) break;  // the peaks are where this round looked for them
+  }
+  if (st.gravity_broken) {
+    out.joint = st.joint;
+    out.s = st.s;
+    return out;
+  }
+  out.alpha = 1.0 / scale_of(st);
+  if (!(st.beta > 0.0) || !std::isfinite(out.alpha)) {
+    out.joint = st.joint;
+    out.s = st.s;
     return out;
   }
   out.feasible = true;
   const double b = 1.0 / out.alpha;
-  for_each_sample([&](int idx, double xs, double root, double acc) {
-    const PathPoint& p = fine[idx];
-    for (int j = 0; j < model.dof(); ++j) {
-      const double tau = (p.m[j] * acc + p.c[j] * xs) * b * b + p.v[j] * root * b + p.g[j];
-      out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau) / model.torque_limits[j]);
-      out.max_velocity_ratio = std::max(out.max_velocity_ratio, std::abs(p.dq[j]) * root * b / model.velocity_limits[j]);
-    }
-  });
+  for_each_node([&](const PathPoint& p, double xs, double acc, double) { visit_ratios(model, p, xs, acc, b, out); });
+  for (const PathSample& p : peaks) visit_ratios(model, p, p.xs, p.acc, b, out);
   return out;
 }
 
@@ -125,7 +167,7 @@ VerifiedProfile Verifier::verify_in_direction(const HermitePath& path, Geometry 
   v.x.assign(toppra_.x().begin(), toppra_.x().end());
   v.a.assign(toppra_.a().begin(), toppra_.a().end());
   fine_.compute(model_, path, nf);
-  const TimeStretch stretch = stretch_to_bounds(model_, fine_, v.x, v.a);
+  const TimeStretch stretch = stretch_to_bounds(model_, path, fine_, v.x, v.a);
   if (!stretch.feasible) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "gravity alone exceeds the torque bound of joint %d at s = %.4f", stretch.joint + 1,

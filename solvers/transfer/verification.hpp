@@ -24,7 +24,7 @@ namespace robotour {
 struct TimeStretch {
   bool feasible = false;   // false: gravity (and Coulomb friction) alone breaks a torque bound
   double alpha = 1.0;      // time scale ≥ 1
-  double max_torque_ratio = 0.0;    // max |τ_j| / τ_b,j over the fine grid, after α
+  double max_torque_ratio = 0.0;    // max |τ_j| / τ_b,j over the checked points, after α
   double max_velocity_ratio = 0.0;  // max |q̇_j| / q̇_b,j, after α
   int joint = -1;          // when infeasible: the joint and the path parameter where it happens
   double s = 0.0;
@@ -32,13 +32,15 @@ struct TimeStretch {
 
 // Evaluates the trajectory given by the coarse profile (x on N + 1 nodes, constant s̈ = a_k per
 // interval) at every point of `fine` (N·F intervals: both ends of each coarse interval are checked
-// with that interval's s̈) and returns the smallest α ≥ 1 such that the time-scaled trajectory
-// s(t/α) satisfies |τ| ≤ τ_b and |q̇| ≤ q̇_b at every checked sample. Under the stretch the inertial
-// terms scale by 1/α², viscous friction by 1/α, gravity and Coulomb friction not at all.
+// with that interval's s̈) and at the interior maxima of |τ_j| and |q̇_j| that come near a bound
+// between those points (interior_peaks.hpp: located from the nodes, evaluated on `path` itself),
+// and returns the smallest α ≥ 1 such that the time-scaled trajectory s(t/α) satisfies |τ| ≤ τ_b
+// and |q̇| ≤ q̇_b at every checked point. Under the stretch the inertial terms scale by 1/α²,
+// viscous friction by 1/α, gravity and Coulomb friction not at all.
 // Where a sample leaves the bounds and re-enters as α grows (only possible with viscous
 // friction), α is the smallest value with every larger stretch feasible too.
-TimeStretch stretch_to_bounds(const RobotModel& model, const PathGrid& fine, std::span<const double> x,
-                              std::span<const double> a);
+TimeStretch stretch_to_bounds(const RobotModel& model, const HermitePath& path, const PathGrid& fine,
+                              std::span<const double> x, std::span<const double> a);
 
 // A verified path: its time law on the coarse grid (in the path's own direction), the stretch
 // and the bound ratios after it. feasible = false says why in `message`.
