@@ -23,8 +23,8 @@ constexpr double kRefineStep = 0.25;
 // the neighbours' slightly different parabolas), not again from the next one.
 constexpr double kNearestCentre = 0.75;
 
-double torque(double m, double c, double v, double g, double xs, double acc, double b) {
-  return (m * acc + c * xs) * b * b + v * std::sqrt(xs) * b + g;
+double torque(double m, double c, double v, double g, double xs, double root, double acc, double b) {
+  return (m * acc + c * xs) * b * b + v * root * b + g;
 }
 
 // Offset t (in units of the spacing) of the vertex of the parabola through (−1, f0), (0, f1),
@@ -49,30 +49,39 @@ double xs_in_interval(std::span<const double> x, int k, int n, double s) {
 void locate_interior_peaks(const RobotModel& model, const PathGrid& fine, std::span<const double> x,
                            std::span<const double> a, double b, std::vector<PeakProbe>& out) {
   const int n = static_cast<int>(a.size()), nf = fine.intervals(), factor = nf / n;
-  std::vector<double> f;  // one joint's normalised torque or speed at the nodes lo..hi
+  const std::size_t width = static_cast<std::size_t>(factor) + 3;  // nodes lo..hi of one interval
+  std::vector<double> xs(width), root(width), f(width);
+  // The vertices of the parabolas through f at the centres first..last (f holds nodes lo..hi).
+  auto scan = [&](int k, int j, bool is_torque, int lo, int first, int last, int hi) {
+    for (int centre = std::max(lo + 1, first); centre <= std::min(hi - 1, last); ++centre) {
+      const int c = centre - lo;
+      // |vertex height| ≤ |f1| + kNearestCentre·|slope|/2 for a vertex within kNearestCentre:
+      // most nodes are far from the bound and leave here without a division.
+      if (std::abs(f[c]) + 0.25 * kNearestCentre * std::abs(f[c + 1] - f[c - 1]) < 1.0 - kPeakScreen) continue;
+      double t, height;
+      if (!max_abs_vertex(f[c - 1], f[c], f[c + 1], t, height) || std::abs(t) >= kNearestCentre) continue;
+      if (std::abs(height) < 1.0 - kPeakScreen) continue;
+      const double s = (centre + t) / nf;
+      if (s <= static_cast<double>(first) / nf || s >= static_cast<double>(last) / nf) continue;
+      out.push_back({s, k, j, is_torque});
+    }
+  };
   for (int k = 0; k < n; ++k) {
     // Nodes of interval k and one on each side: a vertex near a coarse node is seen from inside.
     const int first = k * factor, last = (k + 1) * factor;
     const int lo = std::max(0, first - 1), hi = std::min(nf, last + 1);
-    for (int j = 0; j < model.dof(); ++j)
-      for (const bool is_torque : {true, false}) {
-        f.clear();
-        for (int i = lo; i <= hi; ++i) {
-          const double xs = xs_in_interval(x, k, n, static_cast<double>(i) / nf);
-          const PathPoint p = fine[i];
-          f.push_back(is_torque ? torque(p.m[j], p.c[j], p.v[j], p.g[j], xs, a[k], b) / model.torque_limits[j]
-                                : p.dq[j] * std::sqrt(xs) * b / model.velocity_limits[j]);
-        }
-        for (int centre = std::max(lo + 1, first); centre <= std::min(hi - 1, last); ++centre) {
-          const int c = centre - lo;
-          double t, height;
-          if (!max_abs_vertex(f[c - 1], f[c], f[c + 1], t, height) || std::abs(t) >= kNearestCentre) continue;
-          if (std::abs(height) < 1.0 - kPeakScreen) continue;
-          const double s = (centre + t) / nf;
-          if (s <= static_cast<double>(first) / nf || s >= static_cast<double>(last) / nf) continue;
-          out.push_back({s, k, j, is_torque});
-        }
-      }
+    for (int i = lo; i <= hi; ++i) {
+      xs[i - lo] = xs_in_interval(x, k, n, static_cast<double>(i) / nf);
+      root[i - lo] = std::sqrt(xs[i - lo]);
+    }
+    for (int j = 0; j < model.dof(); ++j) {
+      const double *m = fine.m(j), *c = fine.c(j), *v = fine.v(j), *g = fine.g(j), *dq = fine.dq(j);
+      const double to_torque = 1.0 / model.torque_limits[j], to_speed = b / model.velocity_limits[j];
+      for (int i = lo; i <= hi; ++i) f[i - lo] = torque(m[i], c[i], v[i], g[i], xs[i - lo], root[i - lo], a[k], b) * to_torque;
+      scan(k, j, true, lo, first, last, hi);
+      for (int i = lo; i <= hi; ++i) f[i - lo] = dq[i] * root[i - lo] * to_speed;
+      scan(k, j, false, lo, first, last, hi);
+    }
   }
 }
 
@@ -100,7 +109,7 @@ void refine_peak(const RobotModel& model, const HermitePath& path, std::span<con
   const double step = kRefineStep / fine_intervals;  // ≤ a quarter of the interval: the three fit
   const double centre = std::clamp(probe.s, lo + step, hi - step);
   auto value = [&](const PathSample& p) {
-    return probe.torque ? torque(p.m[j], p.c[j], p.v[j], p.g[j], p.xs, p.acc, b) / model.torque_limits[j]
+    return probe.torque ? torque(p.m[j], p.c[j], p.v[j], p.g[j], p.xs, std::sqrt(p.xs), p.acc, b) / model.torque_limits[j]
                         : p.dq[j] * std::sqrt(p.xs) * b / model.velocity_limits[j];
   };
   const std::size_t first = out.size();
