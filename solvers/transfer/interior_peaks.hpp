@@ -3,7 +3,7 @@
 // "Between the nodes"). Inside a coarse interval the time law is smooth (constant s̈ = a_k, ṡ²
 // linear in s), and so are every joint's torque τ_j(s) and speed q'_j(s)·ṡ(s). A bound that holds
 // at the fine nodes can still be exceeded at an interior maximum of |τ_j| or |q̇_j|, by about
-// f''·Δs²/8: a few 1e-7 to 1e-5 of the bound on the shipped tasks, enough to break
+// f''·Δs²/8: up to 2.3e-5 of the bound on the shipped tasks, enough to break
 // "|τ| ≤ τ_b at every sample" of trajectory.csv.
 //
 // locate_interior_peaks finds those maxima from the node values alone: a parabola through three
