@@ -33,6 +33,13 @@ struct Problem {
   // order of time until one passes: one check per start instead of one per improving iterate.
   std::vector<std::pair<double, Slopes>> visited;
   int evaluations = 0;
+  // The start's value (and gradient), computed once for `scale` and handed to the optimiser's
+  // first request at the same point instead of solving TOPP-RA there a second time.
+  struct Cached {
+    bool valid = false, has_gradient = false;
+    Slopes u, du;
+    double t = 0.0;
+  } start;
 
   int dimension() const { return static_cast<int>(w.size()); }
   Slopes unscale(const double* y) const {
@@ -47,7 +54,14 @@ struct Problem {
       if (!std::isfinite(y[i])) return kNoTimeLaw;
     const Slopes u = unscale(y);
     Slopes du = Slopes::Zero(dimension());
-    const double t = grad ? f.time_and_gradient(u, du) : f.time(u);
+    double t;
+    if (start.valid && (start.has_gradient || !grad) && u == start.u) {
+      t = start.t;
+      du = start.du;
+    } else {
+      t = grad ? f.time_and_gradient(u, du) : f.time(u);
+    }
+    start.valid = false;  // only the optimiser's first point can be the start
     ++evaluations;
     if (!std::isfinite(t)) {
       if (grad) std::fill(grad, grad + dimension(), 0.0);
@@ -59,6 +73,8 @@ struct Problem {
     return t / scale;
   }
 };
+
+bool uses_gradient(nlopt::algorithm a) { return a == nlopt::LD_SLSQP || a == nlopt::LD_MMA || a == nlopt::LD_CCSAQ; }
 
 double objective(unsigned, const double* y, double* grad, void* data) {
   return static_cast<Problem*>(data)->time_at(y, grad);
@@ -84,8 +100,26 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   OptimizerRun out;
   SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples);
   rows.set_endpoints(f.qa(), f.qb());
-  const double t_start = f.time(start);
-  Problem p{f, rows, limits.half_width, std::isfinite(t_start) ? t_start : 1.0, {}, {}, {}, {}, {}, {}, {}, 0};
+  const int dimension = static_cast<int>(start.size());
+  std::vector<double> y(dimension);
+  for (int i = 0; i < dimension; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
+  Problem p{f, rows, limits.half_width, 1.0, {}, {}, {}, {}, {}, {}, {}, 0, {}};
+  // The optimiser's first point is y, at u0 = y·w: where that is the start to the bit (not
+  // clamped, no rounding in u/w·w), its evaluation (with the gradient for the gradient-based
+  // methods, which ask for it there) also gives the scale.
+  const Slopes u0 = p.unscale(y.data());
+  double t_start;
+  if (u0 == start) {
+    p.start.valid = true;
+    p.start.u = u0;
+    p.start.has_gradient = uses_gradient(algorithm_);
+    p.start.du = Slopes::Zero(dimension);
+    p.start.t = p.start.has_gradient ? f.time_and_gradient(u0, p.start.du) : f.time(u0);
+    t_start = p.start.t;
+  } else {
+    t_start = f.time(start);
+  }
+  p.scale = std::isfinite(t_start) ? t_start : 1.0;
   for (int r = 0; r < rows.count(); ++r) {
     if (rows.upper()[r] < SampledConstraints::kNoBound) {
       p.index.push_back(r);
@@ -105,7 +139,6 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   }
   p.g.resize(rows.count());
   p.jac.resize(rows.jacobian_nonzeros());
-  const int dimension = static_cast<int>(start.size());
   nlopt::opt opt(algorithm_, static_cast<unsigned>(dimension));
   opt.set_lower_bounds(std::vector<double>(dimension, -1.0));
   opt.set_upper_bounds(std::vector<double>(dimension, 1.0));
@@ -115,8 +148,6 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   opt.set_ftol_rel(limits.tolerance);
   opt.set_maxeval(limits.max_iterations * (dimension + 1));  // evaluations per iteration: one per variable + 1
   opt.set_initial_step(kInitialStep);
-  std::vector<double> y(dimension);
-  for (int i = 0; i < dimension; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
   double value = 0.0;
   try {
     const nlopt::result r = opt.optimize(y, value);

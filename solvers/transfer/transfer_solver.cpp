@@ -167,11 +167,11 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
     if (!run.found || run.abandoned) continue;
     best_value = std::min(best_value, run.value);
     const double to_beat = best.feasible ? best.time * (1.0 + kPolishMargin) : kInf;
-    const double verified = compete(qa, qb, run, best, best_u);
+    const double verified = compete(qa, qb, run, best, best_u, to_beat);
     if (!(verified < to_beat)) continue;
     const OptimizerRun fine = optimizer_->run(evaluator_, run.slopes, polish);
     note(fine);
-    if (fine.found) compete(qa, qb, fine, best, best_u);
+    if (fine.found) compete(qa, qb, fine, best, best_u, best.feasible ? best.time : kInf);
   }
   if (!best.feasible) {
     out.status = TransferStatus::infeasible;
@@ -186,9 +186,10 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
 }
 
 double TransferSolver::compete(const JointVec& qa, const JointVec& qb, const OptimizerRun& run, VerifiedProfile& best,
-                               Slopes& best_u) {
+                               Slopes& best_u, double cutoff) {
   ++verifications_;
-  VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified);
+  // A candidate not below `cutoff` neither wins nor is polished: the verifier may stop early.
+  VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified, cutoff);
   if (!v.feasible) return kInf;
   const double t = v.time;
   if (!best.feasible || t < best.time) {

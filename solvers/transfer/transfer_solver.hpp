@@ -52,8 +52,10 @@ class TransferSolver {
   void optimise(const JointVec& qa, const JointVec& qb, TransferResult& out);
   void fill(const JointVec& qa, const JointVec& qb, const Slopes& u, const VerifiedProfile& v, TransferResult& out) const;
   // Verifies an optimiser's candidate, keeps it when it beats `best`, returns its verified time
-  // (+inf when it has none).
-  double compete(const JointVec& qa, const JointVec& qb, const OptimizerRun& run, VerifiedProfile& best, Slopes& best_u);
+  // (+inf when it has none, or when it is not below `cutoff`, which the caller sets at or above
+  // best.time: such a candidate could neither win nor change what the caller does next).
+  double compete(const JointVec& qa, const JointVec& qb, const OptimizerRun& run, VerifiedProfile& best, Slopes& best_u,
+                 double cutoff);
 
   RobotModel model_;
   PathGeometry geometry_;

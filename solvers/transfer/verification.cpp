@@ -96,11 +96,12 @@ Verifier::Verifier(const RobotModel& model, const PathGeometry& geometry, int gr
   if (check_factor < 1) throw std::invalid_argument("check_factor must be >= 1");
 }
 
-VerifiedProfile Verifier::verify(const HermitePath& path, Geometry geometry) {
-  if (!symmetric_ || is_canonical_direction(path.start(), path.end())) return verify_in_direction(path, geometry);
+VerifiedProfile Verifier::verify(const HermitePath& path, Geometry geometry, double cutoff) {
+  if (!symmetric_ || is_canonical_direction(path.start(), path.end())) return verify_in_direction(path, geometry, cutoff);
   // The reversed path passes through the same tool positions, so a certificate carries over.
   VerifiedProfile v =
-      verify_in_direction(HermitePath(path.end(), path.start(), HermitePath::reversed_slopes(path.slopes())), geometry);
+      verify_in_direction(HermitePath(path.end(), path.start(), HermitePath::reversed_slopes(path.slopes())), geometry,
+                          cutoff);
   // The same trajectory run backwards: node k of the reversed path is node N − k of this one.
   std::reverse(v.x.begin(), v.x.end());
   std::reverse(v.a.begin(), v.a.end());
@@ -108,7 +109,7 @@ VerifiedProfile Verifier::verify(const HermitePath& path, Geometry geometry) {
   return v;
 }
 
-VerifiedProfile Verifier::verify_in_direction(const HermitePath& path, Geometry geometry) {
+VerifiedProfile Verifier::verify_in_direction(const HermitePath& path, Geometry geometry, double cutoff) {
   VerifiedProfile v;
   const int nf = fine_intervals();
   if (geometry == Geometry::unchecked && geometry_.certified_violation(path, nf, &v.message) > PathGeometry::kTolerance)
@@ -122,6 +123,10 @@ VerifiedProfile Verifier::verify_in_direction(const HermitePath& path, Geometry 
     return v;
   }
   v.coarse_time = r.time;
+  if (r.time >= cutoff) {  // α ≥ 1: the verified time α·T could not be below the cutoff
+    v.message = "not faster than the cutoff";
+    return v;
+  }
   v.x.assign(toppra_.x().begin(), toppra_.x().end());
   v.a.assign(toppra_.a().begin(), toppra_.a().end());
   fine_.compute(model_, path, nf);

@@ -8,6 +8,7 @@
 // backwards, and the verification makes it so exactly: it always solves the canonical direction
 // (the end point that is lexicographically smaller first) and reverses the profile when asked for
 // the other one, so T(a→b) and T(b→a) are the same bits.
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -67,14 +68,19 @@ class Verifier {
     certified,  // the caller ran that same check on the same fine grid and it passed
   };
   // Verifies `path` as described above. Reuses its workspaces; not thread-safe.
-  VerifiedProfile verify(const HermitePath& path, Geometry geometry = Geometry::unchecked);
+  // With a finite `cutoff`, a path whose coarse TOPP-RA time is already ≥ cutoff is returned as
+  // not feasible (message "not faster than the cutoff") without the fine-grid stretch: α ≥ 1, so
+  // its verified time could not be below the cutoff. A caller that only needs to know whether a
+  // path beats a time saves the fine grid (the larger half of a verification) on the losers.
+  VerifiedProfile verify(const HermitePath& path, Geometry geometry = Geometry::unchecked,
+                         double cutoff = std::numeric_limits<double>::infinity());
 
   int grid() const { return grid_; }
   int fine_intervals() const { return grid_ * check_factor_; }
   bool symmetric() const { return symmetric_; }
 
  private:
-  VerifiedProfile verify_in_direction(const HermitePath& path, Geometry geometry);
+  VerifiedProfile verify_in_direction(const HermitePath& path, Geometry geometry, double cutoff);
 
   const RobotModel& model_;
   const PathGeometry& geometry_;
