@@ -100,6 +100,7 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   OptimizerRun out;
   SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples);
   rows.set_endpoints(f.qa(), f.qb());
+  rows.drop_unreachable_limits(limits.half_width);
   const int dimension = static_cast<int>(start.size());
   std::vector<double> y(dimension);
   for (int i = 0; i < dimension; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);

@@ -1,6 +1,7 @@
 #include "solvers/transfer/sampled_constraints.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "solvers/robot/kinematics.hpp"
 
@@ -55,6 +56,21 @@ void SampledConstraints::set_endpoints(const JointVec& qa, const JointVec& qb) {
       end_gradient_a_.push_back(geometry_.point_plane_gradient(o, qa, p));
       end_gradient_b_.push_back(geometry_.point_plane_gradient(o, qb, p));
     }
+}
+
+void SampledConstraints::drop_unreachable_limits(const Slopes& half_width) {
+  const int dof = model_.dof();
+  int row = 0;
+  for (int i = 0; i < samples_; ++i) {
+    const HermiteBasis b = hermite_basis(sample(i));
+    for (int j = 0; j < dof; ++j, ++row) {
+      const double centre = b.h00 * qa_[j] + b.h01 * qb_[j];
+      const double reach = std::abs(b.h10) * half_width[j] + std::abs(b.h11) * half_width[dof + j];
+      const bool reachable = !(centre - reach > model_.lower[j] && centre + reach < model_.upper[j]);
+      lower_[row] = reachable ? model_.lower[j] : -kNoBound;
+      upper_[row] = reachable ? model_.upper[j] : kNoBound;
+    }
+  }
 }
 
 void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) const {

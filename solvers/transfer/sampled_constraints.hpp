@@ -20,6 +20,11 @@ class SampledConstraints {
 
   SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples);
   void set_endpoints(const JointVec& qa, const JointVec& qb);
+  // After set_endpoints: removes the bounds of the joint-limit rows that no slopes with
+  // |u_i| ≤ half_width_i can reach (q(s) is linear in u, so its range over the box is exact).
+  // Such a row can never be active or violated; an SQP carries every bound row in each
+  // subproblem, so dropping them is the same problem at a fraction of the cost.
+  void drop_unreachable_limits(const Slopes& half_width);
 
   int count() const { return static_cast<int>(lower_.size()); }
   int jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
