@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace robotour {
@@ -28,20 +29,30 @@ void SlopeEvaluator::set_pair(const JointVec& qa, const JointVec& qb) {
   qb_ = qb;
   evaluations_ = 0;
   gradients_ = 0;
+  solved_ = false;
+}
+
+const ToppraResult& SlopeEvaluator::solve_at(const Slopes& u) {
+  // Bitwise: the same slopes give the same grid and solve to the bit (−0 and +0 are kept apart).
+  const bool same = solved_ && solved_u_.size() == u.size() &&
+                    std::memcmp(solved_u_.data(), u.data(), sizeof(double) * static_cast<std::size_t>(u.size())) == 0;
+  if (same) return solved_result_;
+  path_grid_.compute(model_, HermitePath(qa_, qb_, u), grid_);
+  ++evaluations_;
+  solved_result_ = toppra_.solve(model_, path_grid_, false);
+  solved_u_ = u;
+  solved_ = true;
+  return solved_result_;
 }
 
 double SlopeEvaluator::time(const Slopes& u) {
-  path_grid_.compute(model_, HermitePath(qa_, qb_, u), grid_);
-  ++evaluations_;
-  const ToppraResult r = toppra_.solve(model_, path_grid_, false);
+  const ToppraResult& r = solve_at(u);
   return r.ok() ? r.time : kInf;
 }
 
 double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   const HermitePath path(qa_, qb_, u);
-  path_grid_.compute(model_, path, grid_);
-  ++evaluations_;
-  const ToppraResult r = toppra_.solve(model_, path_grid_, false);
+  const ToppraResult r = solve_at(u);
   if (!r.ok()) return kInf;
   double t = 0.0;
   if (sensitivity_.gradient(model_, path, path_grid_, toppra_, t, grad)) {

@@ -41,7 +41,7 @@ class SlopeEvaluator {
   // of the repair phase that moves an infeasible start into the free space.
   double violation(const Slopes& u) const;
 
-  int evaluations() const { return evaluations_; }  // TOPP-RA solves since set_pair
+  int evaluations() const { return evaluations_; }  // TOPP-RA solves since set_pair (not the reused ones)
   int gradients() const { return gradients_; }      // exact gradients since set_pair
 
  private:
@@ -49,8 +49,15 @@ class SlopeEvaluator {
   const PathGeometry& geometry_;
   int grid_, check_intervals_;
   JointVec qa_, qb_;
+  // Solves TOPP-RA at u unless path_grid_ and toppra_ already hold u's solve. An SQP asks for
+  // the value of a line-search point and then for the gradient at the point it accepts, which
+  // is the same point: the gradient pass then reuses that solve's recorded branches.
+  const ToppraResult& solve_at(const Slopes& u);
   PathGrid path_grid_;
   Toppra toppra_;
+  Slopes solved_u_;        // the slopes path_grid_ and toppra_ describe (when solved_ is set)
+  bool solved_ = false;
+  ToppraResult solved_result_;
   ToppraSensitivity sensitivity_;
   int evaluations_ = 0;
   int gradients_ = 0;
