@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "solvers/robot/kinematics.hpp"
 
@@ -43,6 +44,7 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
 void SampledConstraints::set_endpoints(const JointVec& qa, const JointVec& qb) {
   qa_ = qa;
   qb_ = qb;
+  kinematics_valid_ = false;
   end_gradient_a_.clear();
   end_gradient_b_.clear();
   int row = samples_ * model_.dof();
@@ -91,7 +93,13 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   if (!geometry_.has_obstacles()) return;
   // One forward kinematics per sample for all planes and guarded points.
   std::vector<RobotData>& at = kinematics_;
-  for (int i = 0; i < samples_; ++i) forward_kinematics(model_, at[i], path.position(sample(i)));
+  const bool same = kinematics_valid_ && kinematics_u_.size() == u.size() &&
+                    std::memcmp(kinematics_u_.data(), u.data(), sizeof(double) * static_cast<std::size_t>(u.size())) == 0;
+  if (!same) {
+    for (int i = 0; i < samples_; ++i) forward_kinematics(model_, at[i], path.position(sample(i)));
+    kinematics_u_ = u;
+    kinematics_valid_ = true;
+  }
   int block = 0;
   for (const PlaneObstacle& o : geometry_.obstacles())
     for (int p = 0; p < geometry_.guarded_count(); ++p, ++block) {

@@ -52,6 +52,10 @@ class SampledConstraints {
   std::vector<double> lower_, upper_;
   std::vector<int> jac_row_, jac_col_;
   mutable std::vector<RobotData> kinematics_;  // per sample: scratch of evaluate()
+  // The slopes kinematics_ belongs to: the SQP asks for the values at a line-search point and
+  // then for the Jacobian at the accepted one, the same point, whose kinematics are reused.
+  mutable Slopes kinematics_u_;
+  mutable bool kinematics_valid_ = false;
 };
 
 }  // namespace robotour
