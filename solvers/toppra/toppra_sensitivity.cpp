@@ -1,5 +1,6 @@
 #include "solvers/toppra/toppra_sensitivity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -45,6 +46,46 @@ Line<Tangent> line_of(const TorqueRow<Tangent>* rows, int rows_per_stage, int in
 }
 }  // namespace
 
+// T depends on x_1..x_N−1 only. x_k+1 is the recorded end of K_k+1 or a row of stage k; an end of
+// K_k is the velocity bound (no dynamics), a pure row of stage k (and the ends of K_k+1 in its y
+// term), or the crossing of two lines of stage k (a line may be an end of K_k+1). Marks only go
+// from k to k + 1, so one ascending sweep sees every mark before it is read. The dynamics
+// derivatives are needed at the nodes of marked stages only: on a path that cruises at the
+// velocity bound the interior nodes need none, and the kernel runs on the rest alone.
+template <int kDof>
+void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
+  constexpr int kRows = Toppra::kRowsPerJoint * kDof;
+  const auto steps = toppra.step_sources();
+  const auto his = toppra.hi_sources();
+  const auto los = toppra.lo_sources();
+  const int n = static_cast<int>(steps.size());
+  stage_.assign(n, 0);
+  need_hi_.assign(n + 1, 0);
+  need_lo_.assign(n + 1, 0);
+  for (int k = 0; k < n; ++k) {
+    if (steps[k] == Toppra::kFromHi) need_hi_[k + 1] = 1;
+    else if (steps[k] == Toppra::kFromLo) need_lo_[k + 1] = 1;
+    else stage_[k] = 1;
+  }
+  auto mark = [&](const Source& src, int k) {
+    if (src.kind == Kind::pure_row) {
+      stage_[k] = 1;
+      need_lo_[k + 1] = need_hi_[k + 1] = 1;
+    } else if (src.kind == Kind::crossing) {
+      stage_[k] = 1;
+      if (src.lower == kRows) need_lo_[k + 1] = 1;
+      if (src.upper == kRows) need_hi_[k + 1] = 1;
+    }
+  };
+  for (int k = 0; k < n; ++k) {
+    if (need_hi_[k]) mark(his[k], k);
+    if (need_lo_[k]) mark(los[k], k);
+  }
+  node_.assign(n + 1, 0);
+  for (int k = 0; k < n; ++k)
+    if (stage_[k]) node_[k] = node_[k + 1] = 1;
+}
+
 // Values from `grid` (what Toppra solved on) and slope derivatives by forward differences of the
 // fused kernel along each basis direction: lane i moves joint j = i mod dof by ε·h(s) in q, ε·h'(s)
 // in q' and ε·h''(s) in q'', h = h10 for ra (i < dof) and h11 for rb. The kernel runs on a copy of
@@ -59,7 +100,11 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
   const bool base_from_grid = grid.fused() && !model.coulomb.any();
   const int first_lane = base_from_grid ? 0 : -1;  // lane −1: the node itself, on the smooth model
   const int per_node = kSlopes - first_lane;
-  buffer_.resize(kDof, (n + 1) * per_node);
+  slot_.assign(n + 1, -1);
+  int needed = 0;
+  for (int k = 0; k <= n; ++k)
+    if (node_[k]) slot_[k] = needed++;
+  buffer_.resize(kDof, std::max(1, needed * per_node));
   using T = PathTermsBuffer;
   const double ds = 1.0 / n;
   for (int k = 0; k <= n; ++k) {
@@ -68,10 +113,16 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
                         {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
     for (int j = 0; j < kDof; ++j) {
       double q, dq, ddq;
+      // q' with its exact derivative, for the velocity bound.
+      Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
+      d[j] = b[0].dh;
+      d[kDof + j] = b[1].dh;
+      nodes_[k].dq[j] = Tangent(grid.dq(j)[k], d);
+      if (slot_[k] < 0) continue;
       path.evaluate_joint(j, s, q, dq, ddq);
-      double* rq = buffer_.row(T::kQ, j) + k * per_node;
-      double* rdq = buffer_.row(T::kDq, j) + k * per_node;
-      double* rddq = buffer_.row(T::kDdq, j) + k * per_node;
+      double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node;
+      double* rdq = buffer_.row(T::kDq, j) + slot_[k] * per_node;
+      double* rddq = buffer_.row(T::kDdq, j) + slot_[k] * per_node;
       for (int lane = first_lane; lane < kSlopes; ++lane) {
         const int point = lane - first_lane;
         const double e = kDynamicsStep;
@@ -81,22 +132,26 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
         rdq[point] = dq + (moved ? e * h.dh : 0.0);
         rddq[point] = ddq + (moved ? e * h.ddh : 0.0);
       }
-      // q' with its exact derivative, for the velocity bound.
-      Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
-      d[j] = b[0].dh;
-      d[kDof + j] = b[1].dh;
-      nodes_[k].dq[j] = Tangent(grid.dq(j)[k], d);
     }
   }
-  RobotModel smooth = model;
-  smooth.coulomb.setZero();
-  buffer_.evaluate(FusedPathDynamics(smooth));
+  if (needed > 0) {
+    RobotModel smooth = model;
+    smooth.coulomb.setZero();
+    buffer_.evaluate(FusedPathDynamics(smooth));
+  }
   const double inv = 1.0 / kDynamicsStep;
   for (int k = 0; k <= n; ++k) {
     NodeTerms& t = nodes_[k];
     for (int j = 0; j < kDof; ++j) {
+      if (slot_[k] < 0) {  // no recorded branch reads this node's rows: values only
+        const Eigen::Matrix<double, kSlopes, 1> zero = Eigen::Matrix<double, kSlopes, 1>::Zero();
+        t.m[j] = Tangent(grid.m(j)[k], zero);
+        t.c[j] = Tangent(grid.c(j)[k], zero);
+        t.g[j] = Tangent(grid.g(j)[k], zero);
+        continue;
+      }
       Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
-      const int base = k * per_node - first_lane;  // the first moved sample
+      const int base = slot_[k] * per_node - first_lane;  // the first moved sample
       const double* om = buffer_.row(T::kM, j) + base;
       const double* oc = buffer_.row(T::kC, j) + base;
       const double* og = buffer_.row(T::kG, j) + base;
@@ -145,6 +200,7 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Herm
   hi_.resize(n + 1);
   x_.resize(n + 1);
 
+  mark_needed(toppra);
   differentiate_dynamics(model, path, grid);
   const double ds = 1.0 / n;
 
@@ -174,10 +230,11 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Herm
     return Tangent(std::numeric_limits<double>::quiet_NaN());
   };
   lo_[n] = hi_[n] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
-  for (int k = n - 1; k >= 0; --k) {
-    for (int j = 0; j < kDof; ++j) joint_rows(model, nodes_[k], nodes_[k + 1], j, h, rows + kPerJoint * j);
-    hi_[k] = bound(his[k], k);
-    lo_[k] = bound(los[k], k);
+  for (int k = n - 1; k >= 0; --k) {  // the ends T does not depend on are not computed (mark_needed)
+    if (stage_[k])
+      for (int j = 0; j < kDof; ++j) joint_rows(model, nodes_[k], nodes_[k + 1], j, h, rows + kPerJoint * j);
+    hi_[k] = need_hi_[k] ? bound(his[k], k) : Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
+    lo_[k] = need_lo_[k] ? bound(los[k], k) : Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
   }
 
   // Forward pass along the recorded steps, and T = Σ 2Δs / (√x_k + √x_k+1) with its derivative.
