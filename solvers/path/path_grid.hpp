@@ -44,7 +44,9 @@ class PathGrid {
   bool fused() const { return fused_; }
 
   // Joint j's term at the nodes 0..intervals().
+  const double* q(int j) const { return terms_.row(PathTermsBuffer::kQ, j); }
   const double* dq(int j) const { return terms_.row(PathTermsBuffer::kDq, j); }
+  const double* ddq(int j) const { return terms_.row(PathTermsBuffer::kDdq, j); }
   const double* m(int j) const { return terms_.row(PathTermsBuffer::kM, j); }
   const double* c(int j) const { return terms_.row(PathTermsBuffer::kC, j); }
   const double* g(int j) const { return terms_.row(PathTermsBuffer::kG, j); }

@@ -94,8 +94,7 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
 // smooth already, and the grid's own m, c, g (the same kernel, lane by lane, on the same samples)
 // are the unperturbed values: only the 2·dof moved samples per node are run (1/(1 + 2·dof) less).
 template <int kDof>
-void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const HermitePath& path,
-                                                           const PathGrid& grid) {
+void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const PathGrid& grid) {
   const int n = grid.intervals();
   const bool base_from_grid = grid.fused() && !model.coulomb.any();
   const int first_lane = base_from_grid ? 0 : -1;  // lane −1: the node itself, on the smooth model
@@ -112,14 +111,13 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
     const Basis b[2] = {{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
                         {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
     for (int j = 0; j < kDof; ++j) {
-      double q, dq, ddq;
       // q' with its exact derivative, for the velocity bound.
       Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
       d[j] = b[0].dh;
       d[kDof + j] = b[1].dh;
       nodes_[k].dq[j] = Tangent(grid.dq(j)[k], d);
       if (slot_[k] < 0) continue;
-      path.evaluate_joint(j, s, q, dq, ddq);
+      const double q = grid.q(j)[k], dq = grid.dq(j)[k], ddq = grid.ddq(j)[k];  // the path at node k
       double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node;
       double* rdq = buffer_.row(T::kDq, j) + slot_[k] * per_node;
       double* rddq = buffer_.row(T::kDdq, j) + slot_[k] * per_node;
@@ -186,8 +184,8 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
 }
 
 template <int kDof>
-bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid,
-                                             const Toppra& toppra, double& time, Slopes& grad) {
+bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, [[maybe_unused]] const HermitePath& path,
+                                             const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad) {
   constexpr int kRows = Toppra::kRowsPerJoint * kDof;
   if (model.viscous.any()) return false;
   const auto steps = toppra.step_sources();
@@ -201,7 +199,7 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Herm
   x_.resize(n + 1);
 
   mark_needed(toppra);
-  differentiate_dynamics(model, path, grid);
+  differentiate_dynamics(model, grid);  // the path's q, q', q'' at the nodes are the grid's
   const double ds = 1.0 / n;
 
   // Backward pass along the recorded branches.

@@ -52,7 +52,7 @@ class SensitivityPass {
   // Marks the stages whose rows the recorded branches carry into T (stage_), and the ends of
   // K_k whose tangents they need (need_hi_, need_lo_).
   void mark_needed(const Toppra& toppra);
-  void differentiate_dynamics(const RobotModel& model, const HermitePath& path, const PathGrid& grid);
+  void differentiate_dynamics(const RobotModel& model, const PathGrid& grid);
 
   std::vector<NodeTerms> nodes_;
   std::vector<char> stage_, need_hi_, need_lo_, node_;  // node_: a needed stage starts or ends there
