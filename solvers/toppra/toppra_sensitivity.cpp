@@ -67,7 +67,9 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
     else if (steps[k] == Toppra::kFromLo) need_lo_[k + 1] = 1;
     else stage_[k] = 1;
   }
+  velocity_.assign(n + 1, 0);
   auto mark = [&](const Source& src, int k) {
+    if (src.kind == Kind::velocity) velocity_[k] = 1;
     if (src.kind == Kind::pure_row) {
       stage_[k] = 1;
       need_lo_[k + 1] = need_hi_[k + 1] = 1;
@@ -111,11 +113,12 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
     const Basis b[2] = {{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
                         {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
     for (int j = 0; j < kDof; ++j) {
-      // q' with its exact derivative, for the velocity bound.
-      Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
-      d[j] = b[0].dh;
-      d[kDof + j] = b[1].dh;
-      nodes_[k].dq[j] = Tangent(grid.dq(j)[k], d);
+      if (velocity_[k]) {  // q' with its exact derivative, for the velocity bound
+        Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
+        d[j] = b[0].dh;
+        d[kDof + j] = b[1].dh;
+        nodes_[k].dq[j] = Tangent(grid.dq(j)[k], d);
+      }
       if (slot_[k] < 0) continue;
       const double q = grid.q(j)[k], dq = grid.dq(j)[k], ddq = grid.ddq(j)[k];  // the path at node k
       double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node;
@@ -138,16 +141,11 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
     buffer_.evaluate(FusedPathDynamics(smooth));
   }
   const double inv = 1.0 / kDynamicsStep;
+  // A node that no marked stage reads keeps whatever m, c, g it held, and one whose velocity
+  // bound no marked end uses its x_vel: the passes never read them (mark_needed).
   for (int k = 0; k <= n; ++k) {
     NodeTerms& t = nodes_[k];
-    for (int j = 0; j < kDof; ++j) {
-      if (slot_[k] < 0) {  // no recorded branch reads this node's rows: values only
-        const Eigen::Matrix<double, kSlopes, 1> zero = Eigen::Matrix<double, kSlopes, 1>::Zero();
-        t.m[j] = Tangent(grid.m(j)[k], zero);
-        t.c[j] = Tangent(grid.c(j)[k], zero);
-        t.g[j] = Tangent(grid.g(j)[k], zero);
-        continue;
-      }
+    for (int j = 0; j < kDof && slot_[k] >= 0; ++j) {
       Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
       const int base = slot_[k] * per_node - first_lane;  // the first moved sample
       const double* om = buffer_.row(T::kM, j) + base;
@@ -165,6 +163,7 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
       t.c[j] = Tangent(grid.c(j)[k], dc);
       t.g[j] = Tangent(grid.g(j)[k], dg);
     }
+    if (!velocity_[k]) continue;
     // The binding joint of x_vel = min_j q̇_b,j² / q'_j² (the value kernel's order: first minimum).
     double best = std::numeric_limits<double>::infinity();
     int joint = -1;

@@ -49,13 +49,14 @@ class SensitivityPass {
     Eigen::Matrix<Tangent, kDof, 1> dq, m, c, g;
     Tangent x_vel;
   };
-  // Marks the stages whose rows the recorded branches carry into T (stage_), and the ends of
-  // K_k whose tangents they need (need_hi_, need_lo_).
+  // Marks the stages whose rows the recorded branches carry into T (stage_), the ends of K_k
+  // whose tangents they need (need_hi_, need_lo_), and the nodes whose velocity bound they use.
   void mark_needed(const Toppra& toppra);
   void differentiate_dynamics(const RobotModel& model, const PathGrid& grid);
 
   std::vector<NodeTerms> nodes_;
   std::vector<char> stage_, need_hi_, need_lo_, node_;  // node_: a needed stage starts or ends there
+  std::vector<char> velocity_;                          // a needed end of K_k is the velocity bound
   std::vector<int> slot_;                               // needed node → its place in buffer_
   std::vector<Tangent> lo_, hi_, x_;
   PathTermsBuffer buffer_;  // the fused kernel's perturbed samples and results (see .cpp)
