@@ -4,6 +4,7 @@
 #include <array>
 #include <utility>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "solvers/transfer/sampled_constraints.hpp"
@@ -168,13 +169,21 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
     out.abandoned = true;
     return out;
   }
-  for (const auto& [t, u] : p.visited)
+  // A point evaluated twice (SLSQP's line search, then its gradient at the accepted point) sits
+  // twice in a row after the sort, with the same time: a failed check is not repeated on it.
+  const Slopes* failed = nullptr;
+  for (const auto& [t, u] : p.visited) {
+    if (failed && failed->size() == u.size() &&
+        std::memcmp(failed->data(), u.data(), sizeof(double) * static_cast<std::size_t>(u.size())) == 0)
+      continue;
     if (f.certified(u)) {
       out.found = true;
       out.slopes = u;
       out.value = t;
       break;
     }
+    failed = &u;
+  }
   return out;
 }
 
