@@ -1,6 +1,8 @@
 #include "solvers/transfer/sampled_constraints.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 
 #include "solvers/robot/kinematics.hpp"
 
@@ -42,6 +44,7 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
 void SampledConstraints::set_endpoints(const JointVec& qa, const JointVec& qb) {
   qa_ = qa;
   qb_ = qb;
+  kinematics_valid_ = false;
   end_gradient_a_.clear();
   end_gradient_b_.clear();
   int row = samples_ * model_.dof();
@@ -55,6 +58,21 @@ void SampledConstraints::set_endpoints(const JointVec& qa, const JointVec& qb) {
       end_gradient_a_.push_back(geometry_.point_plane_gradient(o, qa, p));
       end_gradient_b_.push_back(geometry_.point_plane_gradient(o, qb, p));
     }
+}
+
+void SampledConstraints::drop_unreachable_limits(const Slopes& half_width) {
+  const int dof = model_.dof();
+  int row = 0;
+  for (int i = 0; i < samples_; ++i) {
+    const HermiteBasis b = hermite_basis(sample(i));
+    for (int j = 0; j < dof; ++j, ++row) {
+      const double centre = b.h00 * qa_[j] + b.h01 * qb_[j];
+      const double reach = std::abs(b.h10) * half_width[j] + std::abs(b.h11) * half_width[dof + j];
+      const bool reachable = !(centre - reach > model_.lower[j] && centre + reach < model_.upper[j]);
+      lower_[row] = reachable ? model_.lower[j] : -kNoBound;
+      upper_[row] = reachable ? model_.upper[j] : kNoBound;
+    }
+  }
 }
 
 void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) const {
@@ -75,7 +93,13 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   if (!geometry_.has_obstacles()) return;
   // One forward kinematics per sample for all planes and guarded points.
   std::vector<RobotData>& at = kinematics_;
-  for (int i = 0; i < samples_; ++i) forward_kinematics(model_, at[i], path.position(sample(i)));
+  const bool same = kinematics_valid_ && kinematics_u_.size() == u.size() &&
+                    std::memcmp(kinematics_u_.data(), u.data(), sizeof(double) * static_cast<std::size_t>(u.size())) == 0;
+  if (!same) {
+    for (int i = 0; i < samples_; ++i) forward_kinematics(model_, at[i], path.position(sample(i)));
+    kinematics_u_ = u;
+    kinematics_valid_ = true;
+  }
   int block = 0;
   for (const PlaneObstacle& o : geometry_.obstacles())
     for (int p = 0; p < geometry_.guarded_count(); ++p, ++block) {
