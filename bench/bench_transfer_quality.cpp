@@ -3,7 +3,7 @@
 //
 //   bench_transfer_quality [--sets paper8,task25,random200,tilted20] [--heavy] [--ipopt]
 //                          [--best-known FILE] [--update] [--threads N] [--starts S ...]
-//                          [--pairs A-B,C-D] [--solver-per-pair]
+//                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -13,7 +13,9 @@
 // writes the improved table back. Prints, per set, the gap of the default (or of --starts /
 // --max-iterations / --optimizer given here) to the best known: median, p95, worst, and the
 // median solve time (wall and thread CPU) and TOPP-RA evaluations per pair. --pairs keeps only the
-// listed pairs (point indices a-b) of every set, to study single pairs.
+// listed pairs (point indices a-b) of every set, to study single pairs. --worst K lists, after each
+// set's row, its K pairs with the largest gaps and the set's mean evaluations and CPU per pair (the
+// median hides a cost that only some pairs pay, such as a polish).
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -178,6 +180,7 @@ int main(int argc, char** argv) {
   bool heavy = false, ipopt = false, update = false, free_space = false;  // --free: drop the obstacles
   bool solver_per_pair = false;
   int threads = 2;
+  int worst = 0;
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
   for (int i = 1; i < argc; ++i) {
@@ -196,6 +199,7 @@ int main(int argc, char** argv) {
     else if (a == "--free") free_space = true;
     else if (a == "--pairs") only = next();
     else if (a == "--solver-per-pair") solver_per_pair = true;
+    else if (a == "--worst") worst = std::stoi(next());
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -244,9 +248,11 @@ int main(int argc, char** argv) {
       improve(best, s, solve_all(s, h, solver_per_pair).results);
     }
     std::vector<double> gaps, ms, cpu_ms, evals;
+    std::vector<std::pair<double, std::size_t>> ranked;  // (gap, pair), for --worst
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (!std::isfinite(r[i].time)) continue;
       gaps.push_back(100.0 * (r[i].time / best[key(s, i)] - 1.0));
+      ranked.emplace_back(gaps.back(), i);
       ms.push_back(1e3 * r[i].solve_seconds);
       cpu_ms.push_back(1e3 * solved.cpu_seconds[i]);
       evals.push_back(r[i].evaluations);
@@ -254,6 +260,19 @@ int main(int argc, char** argv) {
     std::printf("| %s | %zu (%zu feasible) | %.3f %% | %.3f %% | %.3f %% | %.2f | %.2f | %.0f |\n", s.name.c_str(),
                 r.size(), gaps.size(), percentile(gaps, 0.5), percentile(gaps, 0.95), percentile(gaps, 1.0),
                 percentile(ms, 0.5), percentile(cpu_ms, 0.5), percentile(evals, 0.5));
+    if (worst > 0) {
+      std::sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+      for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(worst); ++k)
+        std::printf("  worst %s %d-%d: %.3f %%\n", s.name.c_str(), s.pairs[ranked[k].second].first,
+                    s.pairs[ranked[k].second].second, ranked[k].first);
+      double evaluations = 0.0, cpu = 0.0;
+      for (std::size_t k = 0; k < evals.size(); ++k) {
+        evaluations += evals[k];
+        cpu += cpu_ms[k];
+      }
+      std::printf("  mean %s: %.1f evaluations, %.2f CPU ms per pair\n", s.name.c_str(), evaluations / evals.size(),
+                  cpu / cpu_ms.size());
+    }
     std::fflush(stdout);
   }
   if (update && !best_file.empty()) {
