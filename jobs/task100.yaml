@@ -13,6 +13,6 @@ obstacles:
 transfer:
   grid: 50
   optimize_path: true
-  starts: 8
+  starts: 9
 sequence:
   seed: 1

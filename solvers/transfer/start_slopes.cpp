@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/kinematics.hpp"
 
 namespace robotour {
@@ -26,6 +27,20 @@ constexpr double kAbsoluteSpread = 0.3;
 // Damping of the least-squares tip-velocity inversion (near singular configurations).
 constexpr double kDamping = 1e-6;
 constexpr std::uint64_t kStartSeed = 0x5eed7a5f3e5c0ffeULL;
+// The fold start (StartSlopes::kFoldStart). Time-optimal moves between a high and a low
+// configuration leave the high end fast with the distal joints folding in (less inertia about the
+// proximal ones) and arrive at the low end slowly, unfolding: braking against gravity is the
+// bottleneck there. The high end's slopes are kFoldMoveHigh × Δq plus a fold of kFoldHigh × the
+// largest joint move along the inertia descent, the low end's kFoldMoveLow × Δq and half the fold.
+// The magnitudes form a small family ranked by the optimiser's own T*: on the pairs that need
+// this basin no single magnitude reached it every time, and the fastest member did (RESULTS.md,
+// "Transfer solver: the worst pairs (branch basin)").
+constexpr double kFoldMoveHigh[] = {1.8, 2.2, 2.6};
+constexpr double kFoldHigh[] = {1.2, 1.6, 2.0};
+constexpr double kFoldMoveLow = 0.3;
+constexpr double kFoldLowShare = 0.5;
+// Step of the central differences of Δqᵀ M(q) Δq (rad): M is smooth, a ranking direction only.
+constexpr double kInertiaStep = 1e-6;
 
 // Deterministic uniform numbers in [−1, 1] (splitmix64): identical on every platform.
 struct StartRng {
@@ -71,6 +86,49 @@ Slopes StartSlopes::task_space_start(double retreat, const JointVec& qa, const J
   return u;
 }
 
+// −∇_q (Δqᵀ M(q) Δq), normalised: the configuration change that most reduces the inertia the move
+// sees (for an elbow arm, folding the elbow); zero when the inertia does not depend on q.
+JointVec StartSlopes::inertia_descent(const JointVec& q, const JointVec& dq) const {
+  const int n = model_.dof();
+  JointVec d(n);
+  for (int i = 0; i < n; ++i) {
+    JointVec up = q, down = q;
+    up[i] += kInertiaStep;
+    down[i] -= kInertiaStep;
+    d[i] = -(dq.dot(mass_matrix(model_, up) * dq) - dq.dot(mass_matrix(model_, down) * dq)) / (2.0 * kInertiaStep);
+  }
+  const double norm = d.norm();
+  return norm > 0.0 ? JointVec(d / norm) : JointVec(JointVec::Zero(n));
+}
+
+// Reversing the pair gives exactly the reversed slopes (−rb, −ra): Δq and the potential change
+// flip sign, Δqᵀ M Δq does not.
+Slopes StartSlopes::fold_start(const JointVec& qa, const JointVec& qb, const Slopes& w, const TimeOf& time_of) const {
+  const JointVec dq = qb - qa;
+  const double move = dq.cwiseAbs().maxCoeff();
+  // Potential change by the trapezoid rule on the gravity torques (∂V/∂q): < 0 when qa is higher.
+  const bool a_high = 0.5 * (gravity_torques(model_, qa) + gravity_torques(model_, qb)).dot(dq) < 0.0;
+  const JointVec fold_a = inertia_descent(qa, dq), fold_b = inertia_descent(qb, dq);
+  const int n = model_.dof();
+  Slopes best;
+  double best_time = 0.0;
+  for (double k_high : kFoldMoveHigh)
+    for (double f_high : kFoldHigh) {
+      const double k_a = a_high ? k_high : kFoldMoveLow, k_b = a_high ? kFoldMoveLow : k_high;
+      const double f_a = a_high ? f_high : kFoldLowShare * f_high, f_b = a_high ? kFoldLowShare * f_high : f_high;
+      Slopes u(2 * n);
+      u.head(n) = k_a * dq + f_a * move * fold_a;  // folding in on the way out...
+      u.tail(n) = k_b * dq - f_b * move * fold_b;  // ...unfolding on the way in
+      for (int i = 0; i < 2 * n; ++i) u[i] = std::clamp(u[i], -kStartInsideBox * w[i], kStartInsideBox * w[i]);
+      const double t = time_of(u);
+      if (best.size() == 0 || t < best_time) {  // the first member when none has a time law
+        best = u;
+        best_time = t;
+      }
+    }
+  return best;
+}
+
 Slopes StartSlopes::perturbed(int index, const Slopes& centre, const Slopes& w) const {
   StartRng rng{kStartSeed + static_cast<std::uint64_t>(index) * 0x632be59bd9b4e019ULL};  // one stream per start
   Slopes u(centre.size());
@@ -81,9 +139,11 @@ Slopes StartSlopes::perturbed(int index, const Slopes& centre, const Slopes& w) 
   return u;
 }
 
-Slopes StartSlopes::start(int index, const JointVec& qa, const JointVec& qb, const Slopes& best_so_far, const Slopes& w) {
+Slopes StartSlopes::start(int index, const JointVec& qa, const JointVec& qb, const Slopes& best_so_far, const Slopes& w,
+                          const TimeOf& time_of) {
   const Slopes straight = HermitePath::straight_slopes(qa, qb);
   if (index == 0) return straight;
+  if (index == kFoldStart) return fold_start(qa, qb, w, time_of);
   int perturbation = index;
   if (geometry_.has_obstacles()) {
     if (index <= kTaskSpaceStarts) return task_space_start(kRetreats[index - 1], qa, qb, w);

@@ -6,7 +6,11 @@
 //   0      the straight joint line;
 //   1, 2   with obstacles: end slopes that follow the task-space chord, tilted away from every
 //          plane an end point touches (the straight joint line usually bulges through the plane);
-//   then   seeded perturbations, alternately of the straight line and of the best path so far.
+//   then   seeded perturbations, alternately of the straight line and of the best path so far;
+//   8      the fold start: fast and folding out of the higher end, slow into the lower one (the
+//          basin of the worst pairs of transfer/6, which none of the others reaches).
+#include <functional>
+
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/transfer/path_geometry.hpp"
@@ -15,6 +19,13 @@ namespace robotour {
 
 class StartSlopes {
  public:
+  // The index of the fold start. It comes after the eight starts of transfer/6, so that those keep
+  // their fate (the perturbation it would displace was the only one to reach some pairs' best).
+  static constexpr int kFoldStart = 8;
+  // The optimiser's objective (coarse T*, +inf without a time law): the fold start is the fastest
+  // of a small family.
+  using TimeOf = std::function<double(const Slopes&)>;
+
   StartSlopes(const RobotModel& model, const PathGeometry& geometry);
 
   // The box |u_i| ≤ w_i of the slopes for this pair: a few times the largest joint move (every
@@ -23,11 +34,14 @@ class StartSlopes {
   static Slopes box_half_widths(const JointVec& qa, const JointVec& qb);
 
   // Start `index` for qa → qb, given the best slopes found so far (the straight line if none).
-  Slopes start(int index, const JointVec& qa, const JointVec& qb, const Slopes& best_so_far, const Slopes& w);
+  Slopes start(int index, const JointVec& qa, const JointVec& qb, const Slopes& best_so_far, const Slopes& w,
+               const TimeOf& time_of);
 
  private:
   JointVec joint_slope_for(const JointVec& q, const Vec3& tip_velocity);
   Slopes task_space_start(double retreat, const JointVec& qa, const JointVec& qb, const Slopes& w);
+  JointVec inertia_descent(const JointVec& q, const JointVec& dq) const;
+  Slopes fold_start(const JointVec& qa, const JointVec& qb, const Slopes& w, const TimeOf& time_of) const;
   Slopes perturbed(int index, const Slopes& centre, const Slopes& w) const;
 
   const RobotModel& model_;

@@ -35,6 +35,10 @@ constexpr double kStartToleranceFactor = 1000.0;
 // verified time of the starts before it: the coarse optima of different basins differ by a few
 // 0.1 %, and a near-tie on the coarse grid can win on the full one (0 left p95 gaps of 0.4 %).
 constexpr double kPolishMargin = 0.003;
+// The fold start's basin is narrow and sharp, so the half grid misjudges it more: its coarse
+// optimum verifies up to ~2 % above its polished time (0.3–0.5 % in the usual basin). It is
+// polished within this margin; 0.5 % left random200 234–235 at 1.30 % above the best known.
+constexpr double kFoldPolishMargin = 0.01;
 
 int optimiser_grid(int grid) { return std::min(grid, std::max(kMinimumOptimiserGrid, grid / kOptimiserGridDivisor)); }
 }  // namespace
@@ -157,16 +161,18 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
     converged_any = converged_any || run.converged;
     if (!run.converged && !run.abandoned) failure = run.failure;
   };
+  const StartSlopes::TimeOf coarse_time = [this](const Slopes& u) { return coarse_evaluator_.time(u); };
   // Start i's fate depends only on the starts before it (screening, polish), so a smaller
   // `starts` is a prefix of a larger one and more starts are never slower.
   for (int i = 0; i < settings_.starts; ++i) {
-    const Slopes u0 = starts_.start(i, qa, qb, best_u, limits.half_width);
+    const Slopes u0 = starts_.start(i, qa, qb, best_u, limits.half_width, coarse_time);
     limits.cutoff = best_value * (1.0 + kScreeningMargin);
     const OptimizerRun run = optimizer_->run(coarse_evaluator_, u0, limits);
     note(run);
     if (!run.found || run.abandoned) continue;
     best_value = std::min(best_value, run.value);
-    const double to_beat = best.feasible ? best.time * (1.0 + kPolishMargin) : kInf;
+    const double margin = i == StartSlopes::kFoldStart ? kFoldPolishMargin : kPolishMargin;
+    const double to_beat = best.feasible ? best.time * (1.0 + margin) : kInf;
     const double verified = compete(qa, qb, run, best, best_u);
     if (!(verified < to_beat)) continue;
     const OptimizerRun fine = optimizer_->run(evaluator_, run.slopes, polish);
@@ -223,7 +229,9 @@ std::vector<Slopes> TransferSolver::start_slopes(const JointVec& qa, const Joint
   const Slopes straight = HermitePath::straight_slopes(qa, qb);
   const Slopes w = StartSlopes::box_half_widths(qa, qb);
   std::vector<Slopes> out;
-  for (int i = 0; i < settings_.starts; ++i) out.push_back(starts_.start(i, qa, qb, straight, w));
+  coarse_evaluator_.set_pair(qa, qb);  // the fold start ranks its family by the optimiser's T*
+  const StartSlopes::TimeOf coarse_time = [this](const Slopes& u) { return coarse_evaluator_.time(u); };
+  for (int i = 0; i < settings_.starts; ++i) out.push_back(starts_.start(i, qa, qb, straight, w, coarse_time));
   return out;
 }
 

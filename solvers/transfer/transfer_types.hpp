@@ -22,9 +22,9 @@ struct PlaneObstacle {
 
 // The outer optimiser over the 2·dof Hermite end slopes (docs/path_optimisers.md). `slsqp` (NLopt's
 // SQP with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled
-// constraints) is the default: with 8 starts it meets the quality targets on the bench
-// sets at less CPU than the 3-start pattern search it replaced (bench/RESULTS.md, "Transfer
-// solver v3"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
+// constraints) is the default: with 9 starts (the ninth is the fold start, start_slopes.hpp) it
+// meets the quality targets on the bench sets at less CPU than the 3-start pattern search it
+// replaced (bench/RESULTS.md, "Transfer solver v3" and "the worst pairs (branch basin)"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
 // interior-point reference; `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured.
 enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, mma, ccsaq };
 const char* to_string(PathOptimizer o);
@@ -34,7 +34,7 @@ PathOptimizer path_optimizer_from_string(const std::string& s);
 struct TransferSettings {
   int grid = 50;               // N: TOPP-RA stages on s ∈ [0, 1]
   bool optimize_path = true;   // optimise the Hermite end slopes; false: straight joint line only
-  int starts = 8;              // optimiser starts (the straight line is always the first)
+  int starts = 9;              // optimiser starts (the straight line is always the first)
   int check_factor = 10;       // verification grid = check_factor × grid
   double tolerance = 1e-6;     // relative, on T
   int max_iterations = 200;    // per optimiser start (pattern search: polls' worth of evaluations)

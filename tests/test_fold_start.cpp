@@ -1,0 +1,62 @@
+// The fold start (solvers/transfer/start_slopes.hpp, start 8): fast and folding out of the higher
+// end, slow and unfolding into the lower one. It reaches the basin that transfer/6's eight starts
+// missed on its worst bench pairs (bench/RESULTS.md, "Transfer solver: the worst pairs (branch
+// basin)"), and it is built so that reversing the pair reverses the start.
+#include <gtest/gtest.h>
+
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
+
+using namespace robotour;
+
+namespace {
+
+// jobs/task25.yaml, points 7 and 17 (1-based): the worst pair of transfer/6 (1.76 % above the best
+// known), a move with the shoulder going down on the work plane x = 1 m.
+const Vec3 kHigh(-0.17363375408247705, 1.187744797603775, -1.6493696115602319);
+const Vec3 kLow(-0.5260326440153525, 0.47124463088605956, -1.4543905534110835);
+// The best verified time any setting found for it (bench/data/transfer_best_known.tsv, Ipopt).
+constexpr double kBestKnown = 0.45332063754980961;
+// The issue's worst-pair target: within 1 % of the best known.
+constexpr double kWorstPairTarget = 0.01;
+
+PlaneObstacle work_plane() {
+  PlaneObstacle p;
+  p.point = Vec3(1.0, 0.0, 0.0);
+  p.normal = Vec3::UnitX();
+  return p;
+}
+
+double solve(int starts, const Vec3& qa, const Vec3& qb) {
+  TransferSettings s;
+  s.starts = starts;
+  TransferSolver solver(make_elbow3(), {work_plane()}, s);
+  return solver.solve(qa, qb).time;
+}
+
+}  // namespace
+
+TEST(FoldStart, ReachesTheFastBasinOfTransfer6sWorstPair) {
+  const TransferSettings defaults;
+  ASSERT_GT(defaults.starts, StartSlopes::kFoldStart);  // the default includes the fold start
+  const double with_fold = solve(defaults.starts, kHigh, kLow);
+  EXPECT_LE(with_fold, kBestKnown * (1.0 + kWorstPairTarget));
+  EXPECT_EQ(solve(defaults.starts, kLow, kHigh), with_fold);
+  // The eight starts before it (transfer/6's set) stay in the wide basin, 1.76 % slower.
+  EXPECT_GT(solve(StartSlopes::kFoldStart, kHigh, kLow), kBestKnown * (1.0 + kWorstPairTarget));
+}
+
+TEST(FoldStart, IsFastOutOfTheHighEndAndReversesWithThePair) {
+  TransferSettings s;
+  TransferSolver solver(make_elbow3(), {work_plane()}, s);
+  const Slopes down = solver.start_slopes(kHigh, kLow)[StartSlopes::kFoldStart];
+  const Slopes up = solver.start_slopes(kLow, kHigh)[StartSlopes::kFoldStart];
+  // Leaving the high end: large slopes, the elbow (joint 3) folding further (q3 < 0 here, so
+  // towards more negative); arriving at the low end: small ones, the elbow unfolding.
+  EXPECT_GT(down.head(3).norm(), 2.0 * down.tail(3).norm());
+  EXPECT_LT(down[2], 0.0);
+  EXPECT_GT(down[5], 0.0);
+  // The reverse pair's start is the reversed path: slopes (−rb, −ra).
+  const Slopes reversed = HermitePath::reversed_slopes(down);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(up[i], reversed[i], 1e-12) << i;
+}
