@@ -15,6 +15,9 @@ namespace {
 // known), a move with the shoulder going down on the work plane x = 1 m.
 const Vec3 kHigh(-0.17363375408247705, 1.187744797603775, -1.6493696115602319);
 const Vec3 kLow(-0.5260326440153525, 0.47124463088605956, -1.4543905534110835);
+// Points 12 and 18: a sideways move (mostly the base joint), gravity's share of the work 0.02.
+const Vec3 kSideA(0.20804549972660072, 1.020869491107681, -1.7361282234976472);
+const Vec3 kSideB(-0.29804913964529883, 0.984715292856424, -1.7005396396774124);
 // The best verified time any setting found for it (bench/data/transfer_best_known.tsv, Ipopt).
 constexpr double kBestKnown = 0.45332063754980961;
 // The worst-pair target: within 1 % of the best known.
@@ -49,6 +52,7 @@ TEST(FoldStart, ReachesTheFastBasinOfTransfer6sWorstPair) {
 TEST(FoldStart, IsFastOutOfTheHighEndAndReversesWithThePair) {
   TransferSettings s;
   TransferSolver solver(make_elbow3(), {work_plane()}, s);
+  ASSERT_EQ(static_cast<int>(solver.start_slopes(kHigh, kLow).size()), s.starts);
   const Slopes down = solver.start_slopes(kHigh, kLow)[StartSlopes::kFoldStart];
   const Slopes up = solver.start_slopes(kLow, kHigh)[StartSlopes::kFoldStart];
   // Leaving the high end: large slopes, the elbow (joint 3) folding further (q3 < 0 here, so
@@ -59,4 +63,15 @@ TEST(FoldStart, IsFastOutOfTheHighEndAndReversesWithThePair) {
   // The reverse pair's start is the reversed path: slopes (−rb, −ra).
   const Slopes reversed = HermitePath::reversed_slopes(down);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(up[i], reversed[i], 1e-12) << i;
+}
+
+TEST(FoldStart, IsSkippedForASidewaysMove) {
+  TransferSettings s;
+  TransferSolver solver(make_elbow3(), {work_plane()}, s);
+  EXPECT_EQ(static_cast<int>(solver.start_slopes(kSideA, kSideB).size()), s.starts - 1);
+  EXPECT_EQ(static_cast<int>(solver.start_slopes(kSideB, kSideA).size()), s.starts - 1);
+  // Then the default is transfer/6's eight starts, bit for bit.
+  s.starts = StartSlopes::kFoldStart;
+  TransferSolver eight(make_elbow3(), {work_plane()}, s);
+  EXPECT_EQ(solver.solve(kSideA, kSideB).time, eight.solve(kSideA, kSideB).time);
 }

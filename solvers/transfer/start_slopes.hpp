@@ -8,7 +8,8 @@
 //          plane an end point touches (the straight joint line usually bulges through the plane);
 //   then   seeded perturbations, alternately of the straight line and of the best path so far;
 //   8      the fold start: fast and folding out of the higher end, slow into the lower one (the
-//          basin of the worst pairs of transfer/6, which none of the others reaches).
+//          basin of the worst pairs of transfer/6, which none of the others reaches); only for
+//          moves that go up or down enough (fold_applies), skipped for the others.
 #include <functional>
 
 #include "solvers/path/hermite_path.hpp"
@@ -36,10 +37,15 @@ class StartSlopes {
   // Start `index` for qa → qb, given the best slopes found so far (the straight line if none).
   Slopes start(int index, const JointVec& qa, const JointVec& qb, const Slopes& best_so_far, const Slopes& w,
                const TimeOf& time_of);
+  // Whether the fold start is made for this pair (the move goes up or down enough); when not,
+  // the solver skips start kFoldStart.
+  bool fold_applies(const JointVec& qa, const JointVec& qb) const;
 
  private:
   JointVec joint_slope_for(const JointVec& q, const Vec3& tip_velocity);
   Slopes task_space_start(double retreat, const JointVec& qa, const JointVec& qb, const Slopes& w);
+  // V(qb) − V(qa) by the trapezoid rule on the gravity torques (∂V/∂q): < 0 when qa is higher.
+  double potential_change(const JointVec& qa, const JointVec& qb) const;
   JointVec inertia_descent(const JointVec& q, const JointVec& dq) const;
   Slopes fold_start(const JointVec& qa, const JointVec& qb, const Slopes& w, const TimeOf& time_of) const;
   Slopes perturbed(int index, const Slopes& centre, const Slopes& w) const;

@@ -165,6 +165,7 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
   // Start i's fate depends only on the starts before it (screening, polish), so a smaller
   // `starts` is a prefix of a larger one and more starts are never slower.
   for (int i = 0; i < settings_.starts; ++i) {
+    if (i == StartSlopes::kFoldStart && !starts_.fold_applies(qa, qb)) continue;
     const Slopes u0 = starts_.start(i, qa, qb, best_u, limits.half_width, coarse_time);
     limits.cutoff = best_value * (1.0 + kScreeningMargin);
     const OptimizerRun run = optimizer_->run(coarse_evaluator_, u0, limits);
@@ -231,7 +232,9 @@ std::vector<Slopes> TransferSolver::start_slopes(const JointVec& qa, const Joint
   std::vector<Slopes> out;
   coarse_evaluator_.set_pair(qa, qb);  // the fold start ranks its family by the optimiser's T*
   const StartSlopes::TimeOf coarse_time = [this](const Slopes& u) { return coarse_evaluator_.time(u); };
-  for (int i = 0; i < settings_.starts; ++i) out.push_back(starts_.start(i, qa, qb, straight, w, coarse_time));
+  for (int i = 0; i < settings_.starts; ++i)
+    if (i != StartSlopes::kFoldStart || starts_.fold_applies(qa, qb))
+      out.push_back(starts_.start(i, qa, qb, straight, w, coarse_time));
   return out;
 }
 

@@ -40,7 +40,8 @@ class TransferSolver {
   VerifiedProfile verify(const JointVec& qa, const JointVec& qb, const Slopes& slopes);
 
   // The start slopes solve() would use if no start improved on the straight line (the
-  // perturbations of "the best path so far" are then taken around the straight line).
+  // perturbations of "the best path so far" are then taken around the straight line); the fold
+  // start only where solve() makes it.
   std::vector<Slopes> start_slopes(const JointVec& qa, const JointVec& qb);
 
   const TransferSettings& settings() const { return settings_; }
