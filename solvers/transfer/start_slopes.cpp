@@ -28,10 +28,10 @@ constexpr double kAbsoluteSpread = 0.3;
 // Damping of the least-squares tip-velocity inversion (near singular configurations).
 constexpr double kDamping = 1e-6;
 constexpr std::uint64_t kStartSeed = 0x5eed7a5f3e5c0ffeULL;
-// The fold start (StartSlopes::kFoldStart). Time-optimal moves between a high and a low
-// configuration leave the high end fast with the distal joints folding in (less inertia about the
-// proximal ones) and arrive at the low end slowly, unfolding: braking against gravity is the
-// bottleneck there. The high end's slopes are kFoldMoveHigh × Δq plus a fold of kFoldHigh × the
+// The fold start (StartSlopes::kFoldStart). On the bench's worst elbow3 pairs the fastest moves
+// between a high and a low configuration (Ipopt's) leave the high end fast with the distal joints
+// folding in (less inertia about the proximal ones) and arrive at the low end slowly, unfolding:
+// braking against gravity is the bottleneck there. The high end's slopes are kFoldMoveHigh × Δq plus a fold of kFoldHigh × the
 // largest joint move along the inertia descent, the low end's kFoldMoveLow × Δq and half the fold.
 // The magnitudes form a small family ranked by the optimiser's own T*: on the pairs that need
 // this basin no single magnitude reached it every time, and the fastest member did (RESULTS.md,
@@ -116,8 +116,9 @@ bool StartSlopes::fold_applies(const JointVec& qa, const JointVec& qb) const {
   return std::isfinite(work) && std::abs(potential_change(qa, qb)) >= kFoldMinGravityShare * work;
 }
 
-// Reversing the pair gives exactly the reversed slopes (−rb, −ra): Δq and the potential change
-// flip sign, Δqᵀ M Δq does not.
+// Every member of the reversed pair is exactly the reversed member (−rb, −ra): Δq and the
+// potential change flip sign, Δqᵀ M Δq does not; for a model without friction the reversed paths
+// have the same T*, so the ranking picks the same member up to a tie in the last bits.
 Slopes StartSlopes::fold_start(const JointVec& qa, const JointVec& qb, const Slopes& w, const TimeOf& time_of) const {
   const JointVec dq = qb - qa;
   const double move = dq.cwiseAbs().maxCoeff();
