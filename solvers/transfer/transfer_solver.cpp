@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/nlopt_optimizer.hpp"
@@ -39,6 +40,16 @@ constexpr double kPolishMargin = 0.003;
 // optimum verifies up to ~2 % above its polished time (0.3–0.5 % in the usual basin). It is
 // polished within this margin; 0.5 % left random200 234–235 at 1.30 % above the best known.
 constexpr double kFoldPolishMargin = 0.01;
+// A start whose coarse optimum lies within this distance (max-norm, in units of the box
+// half-widths) of an earlier polished start's coarse optimum is in the same basin: its polish
+// would end where that one did, so it is not polished again.
+constexpr double kSamePolishDistance = 0.03;
+
+bool near_any(const Slopes& u, const std::vector<Slopes>& others, const Slopes& half_width) {
+  for (const Slopes& o : others)
+    if (((u - o).cwiseAbs().cwiseQuotient(half_width)).maxCoeff() < kSamePolishDistance) return true;
+  return false;
+}
 
 int optimiser_grid(int grid) { return std::min(grid, std::max(kMinimumOptimiserGrid, grid / kOptimiserGridDivisor)); }
 }  // namespace
@@ -162,6 +173,7 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
     if (!run.converged && !run.abandoned) failure = run.failure;
   };
   const StartSlopes::TimeOf coarse_time = [this](const Slopes& u) { return coarse_evaluator_.time(u); };
+  std::vector<Slopes> polished;  // the coarse optima that were polished
   // Start i's fate depends only on the starts before it (screening, polish), so a smaller
   // `starts` is a prefix of a larger one and more starts are never slower.
   for (int i = 0; i < settings_.starts; ++i) {
@@ -175,7 +187,8 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
     const double margin = i == StartSlopes::kFoldStart ? kFoldPolishMargin : kPolishMargin;
     const double to_beat = best.feasible ? best.time * (1.0 + margin) : kInf;
     const double verified = compete(qa, qb, run, best, best_u, to_beat);
-    if (!(verified < to_beat)) continue;
+    if (!(verified < to_beat) || near_any(run.slopes, polished, limits.half_width)) continue;
+    polished.push_back(run.slopes);
     const OptimizerRun fine = optimizer_->run(evaluator_, run.slopes, polish);
     note(fine);
     if (fine.found) compete(qa, qb, fine, best, best_u, best.feasible ? best.time : kInf);
