@@ -42,7 +42,8 @@ constexpr double kPolishMargin = 0.003;
 constexpr double kFoldPolishMargin = 0.01;
 // A start whose coarse optimum lies within this distance (max-norm, in units of the box
 // half-widths) of an earlier polished start's coarse optimum is in the same basin: its polish
-// would end where that one did, so it is not polished again.
+// would end where that one did, so it is not polished again (0.83–0.94× the CPU per pair, gaps
+// within 0.02 %: bench/RESULTS.md, "Issue 9 targets on the merged tree").
 constexpr double kSamePolishDistance = 0.03;
 
 bool near_any(const Slopes& u, const std::vector<Slopes>& others, const Slopes& half_width) {
