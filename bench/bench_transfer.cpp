@@ -183,7 +183,7 @@ double time_toppra_gradient(benchmark::State& state, const RobotModel& model, co
   for (auto _ : state) {
     grid.compute(model, path, n);
     toppra.solve(model, grid, false);
-    benchmark::DoNotOptimize(sensitivity.gradient(model, path, grid, toppra, time, grad));
+    benchmark::DoNotOptimize(sensitivity.gradient(model, grid, toppra, time, grad));
   }
   return time;
 }

@@ -91,7 +91,7 @@ TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences
       ToppraSensitivity sensitivity;
       double time = 0.0;
       Slopes grad{};
-      ASSERT_TRUE(sensitivity.gradient(model, HermitePath(qa, qb, u), grid_of(model, qa, qb, u, n), toppra, time, grad)) << "trial " << trial;
+      ASSERT_TRUE(sensitivity.gradient(model, grid_of(model, qa, qb, u, n), toppra, time, grad)) << "trial " << trial;
       EXPECT_NEAR(time / g.time, 1.0, 1e-12) << "trial " << trial;
       double scale = 0.0;
       for (double v : u) scale = std::max(scale, std::abs(v));
@@ -128,7 +128,7 @@ TEST(ToppraSensitivity, ViscousFrictionIsDeclined) {
   ToppraSensitivity sensitivity;
   double time = 0.0;
   Slopes grad{};
-  EXPECT_FALSE(sensitivity.gradient(model, HermitePath(qa, qb, u), grid_of(model, qa, qb, u, 50), toppra, time, grad));
+  EXPECT_FALSE(sensitivity.gradient(model, grid_of(model, qa, qb, u, 50), toppra, time, grad));
 }
 
 // Without Coulomb friction the pass takes the unperturbed dynamics from a fused grid instead of
@@ -151,8 +151,8 @@ TEST(ToppraSensitivity, FusedAndReferenceGridsGiveTheSameGradient) {
     ToppraSensitivity sensitivity;
     double t_fused = 0.0, t_reference = 0.0;
     Slopes g_fused, g_reference;
-    ASSERT_TRUE(sensitivity.gradient(model, path, fused, toppra, t_fused, g_fused));
-    ASSERT_TRUE(sensitivity.gradient(model, path, reference, toppra, t_reference, g_reference));
+    ASSERT_TRUE(sensitivity.gradient(model, fused, toppra, t_fused, g_fused));
+    ASSERT_TRUE(sensitivity.gradient(model, reference, toppra, t_reference, g_reference));
     EXPECT_NEAR(t_reference / t_fused, 1.0, 1e-11) << model.name;
     ASSERT_EQ(g_fused.size(), 2 * dof);
     EXPECT_LE((g_fused - g_reference).norm(), 1e-9 * g_fused.norm()) << model.name;

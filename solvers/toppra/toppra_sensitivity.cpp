@@ -183,8 +183,8 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
 }
 
 template <int kDof>
-bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, [[maybe_unused]] const HermitePath& path,
-                                             const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad) {
+bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra,
+                                             double& time, Slopes& grad) {
   constexpr int kRows = Toppra::kRowsPerJoint * kDof;
   if (model.viscous.any()) return false;
   const auto steps = toppra.step_sources();
@@ -280,21 +280,21 @@ static_assert(kMinDof == 3 && kMaxDof == 7, "one SensitivityPass per joint count
 
 namespace {
 template <int kDof>
-bool run_pass(auto& pass, const RobotModel& model, const HermitePath& path, const PathGrid& grid, const Toppra& toppra,
-              double& time, Slopes& grad) {
+bool run_pass(auto& pass, const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time,
+              Slopes& grad) {
   if (!std::holds_alternative<detail::SensitivityPass<kDof>>(pass)) pass.template emplace<detail::SensitivityPass<kDof>>();
-  return std::get<detail::SensitivityPass<kDof>>(pass).gradient(model, path, grid, toppra, time, grad);
+  return std::get<detail::SensitivityPass<kDof>>(pass).gradient(model, grid, toppra, time, grad);
 }
 }  // namespace
 
-bool ToppraSensitivity::gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid,
-                                 const Toppra& toppra, double& time, Slopes& grad) {
+bool ToppraSensitivity::gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time,
+                                 Slopes& grad) {
   switch (model.dof()) {
-    case 3: return run_pass<3>(pass_, model, path, grid, toppra, time, grad);
-    case 4: return run_pass<4>(pass_, model, path, grid, toppra, time, grad);
-    case 5: return run_pass<5>(pass_, model, path, grid, toppra, time, grad);
-    case 6: return run_pass<6>(pass_, model, path, grid, toppra, time, grad);
-    case 7: return run_pass<7>(pass_, model, path, grid, toppra, time, grad);
+    case 3: return run_pass<3>(pass_, model, grid, toppra, time, grad);
+    case 4: return run_pass<4>(pass_, model, grid, toppra, time, grad);
+    case 5: return run_pass<5>(pass_, model, grid, toppra, time, grad);
+    case 6: return run_pass<6>(pass_, model, grid, toppra, time, grad);
+    case 7: return run_pass<7>(pass_, model, grid, toppra, time, grad);
     default: throw std::logic_error("ToppraSensitivity: unsupported joint count " + std::to_string(model.dof()));
   }
 }

@@ -41,8 +41,7 @@ class SensitivityPass {
   static constexpr int kSlopes = 2 * kDof;
   using Tangent = Eigen::AutoDiffScalar<Eigen::Matrix<double, kSlopes, 1>>;
 
-  bool gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid, const Toppra& toppra,
-                double& time, Slopes& grad);
+  bool gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad);
 
  private:
   struct NodeTerms {
@@ -66,13 +65,13 @@ class SensitivityPass {
 
 class ToppraSensitivity {
  public:
-  // The greedy time and its gradient for `path` after `toppra` solved it greedily
-  // (solve(model, grid, false) returned ok, with `grid` = PathGrid::compute of `path`).
+  // The greedy time and its gradient with respect to the Hermite end slopes of the path that
+  // `grid` samples (PathGrid::compute of it: the grid holds its q, q', q'' at the nodes), after
+  // `toppra` solved it greedily (solve(model, grid, false) returned ok).
   // Returns false, leaving the outputs unspecified, when the branch structure does not apply: a
   // model with viscous friction (its passes linearise √x around an earlier profile) or a
   // non-finite intermediate.
-  bool gradient(const RobotModel& model, const HermitePath& path, const PathGrid& grid, const Toppra& toppra,
-                double& time, Slopes& grad);
+  bool gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad);
 
  private:
   // The workspace of the joint count last asked for.

@@ -51,11 +51,10 @@ double SlopeEvaluator::time(const Slopes& u) {
 }
 
 double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
-  const HermitePath path(qa_, qb_, u);
   const ToppraResult r = solve_at(u);
   if (!r.ok()) return kInf;
   double t = 0.0;
-  if (sensitivity_.gradient(model_, path, path_grid_, toppra_, t, grad)) {
+  if (sensitivity_.gradient(model_, path_grid_, toppra_, t, grad)) {
     ++gradients_;
     return r.time;
   }
