@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,11 @@ using JointMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDo
 // Two joint vectors stacked: the 2·dof Hermite end slopes u = (ra_1..n, rb_1..n) of a path.
 inline constexpr int kMaxSlopes = 2 * kMaxDof;
 using Slopes = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSlopes, 1>;
+// Bitwise equality (−0 and +0 apart, NaN equal to itself): the same slopes give the same path,
+// solve and kinematics to the bit, so a result computed for `a` may be reused for `b`.
+inline bool same_bits(const Slopes& a, const Slopes& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
 // A joint vector or slopes from listed values, e.g. joint_values({0.1, -0.4, 1.2}); more values than
 // the capacity is std::invalid_argument.
 template <class V = JointVec>

@@ -12,8 +12,8 @@ namespace {
 // A node parabola's vertex is probed when its height reaches this fraction of the bound below it.
 // The parabola's height is exact to O(Δs³·f'''): within 9e-9 of the true peak on the 1,797
 // probes of tests/test_sampler.cpp's three arms (default grid), so no peak above the bound hides
-// below this screen;
-// it is still high enough that a verification probes only the few maxima that ride the bounds.
+// below this screen, which is still close enough to the bound that a verification probes only
+// the few maxima that ride it.
 constexpr double kPeakScreen = 1e-4;
 // refine_peak samples the true dynamics this fraction of a fine spacing either side of a probe:
 // small enough that the parabola through the three is exact to rounding for the peak's height,
@@ -22,10 +22,6 @@ constexpr double kRefineStep = 0.25;
 // A vertex is probed from the node nearest to it (offset below half a spacing, with a margin for
 // the neighbours' slightly different parabolas), not again from the next one.
 constexpr double kNearestCentre = 0.75;
-
-double torque(double m, double c, double v, double g, double xs, double root, double acc, double b) {
-  return (m * acc + c * xs) * b * b + v * root * b + g;
-}
 
 // Offset t (in units of the spacing) of the vertex of the parabola through (−1, f0), (0, f1),
 // (1, f2), and its height, when the vertex is a maximum of |f|. False otherwise.
@@ -77,7 +73,7 @@ void locate_interior_peaks(const RobotModel& model, const PathGrid& fine, std::s
     for (int j = 0; j < model.dof(); ++j) {
       const double *m = fine.m(j), *c = fine.c(j), *v = fine.v(j), *g = fine.g(j), *dq = fine.dq(j);
       const double to_torque = 1.0 / model.torque_limits[j], to_speed = b / model.velocity_limits[j];
-      for (int i = lo; i <= hi; ++i) f[i - lo] = torque(m[i], c[i], v[i], g[i], xs[i - lo], root[i - lo], a[k], b) * to_torque;
+      for (int i = lo; i <= hi; ++i) f[i - lo] = scaled_torque(m[i], c[i], v[i], g[i], xs[i - lo], root[i - lo], a[k], b) * to_torque;
       scan(k, j, true, lo, first, last, hi);
       for (int i = lo; i <= hi; ++i) f[i - lo] = dq[i] * root[i - lo] * to_speed;
       scan(k, j, false, lo, first, last, hi);
@@ -109,7 +105,7 @@ void refine_peak(const RobotModel& model, const HermitePath& path, std::span<con
   const double step = kRefineStep / fine_intervals;  // ≤ a quarter of the interval: the three fit
   const double centre = std::clamp(probe.s, lo + step, hi - step);
   auto value = [&](const PathSample& p) {
-    return probe.torque ? torque(p.m[j], p.c[j], p.v[j], p.g[j], p.xs, std::sqrt(p.xs), p.acc, b) / model.torque_limits[j]
+    return probe.torque ? scaled_torque(p.m[j], p.c[j], p.v[j], p.g[j], p.xs, std::sqrt(p.xs), p.acc, b) / model.torque_limits[j]
                         : p.dq[j] * std::sqrt(p.xs) * b / model.velocity_limits[j];
   };
   const std::size_t first = out.size();

@@ -19,6 +19,12 @@
 
 namespace robotour {
 
+// τ_j at a check point whose path terms are m, c, v, g (path_grid.hpp), with ṡ² = xs (root = ṡ),
+// s̈ = acc, under the time scale b = 1/α: inertial terms scale by b², viscous friction by b.
+inline double scaled_torque(double m, double c, double v, double g, double xs, double root, double acc, double b) {
+  return (m * acc + c * xs) * b * b + v * root * b + g;
+}
+
 // A peak candidate: the vertex's path parameter, the coarse interval whose time law holds there,
 // and the joint and quantity that peak.
 struct PeakProbe {

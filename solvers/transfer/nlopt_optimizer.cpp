@@ -4,7 +4,6 @@
 #include <array>
 #include <utility>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "solvers/transfer/sampled_constraints.hpp"
@@ -173,9 +172,7 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   // twice in a row after the sort, with the same time: a failed check is not repeated on it.
   const Slopes* failed = nullptr;
   for (const auto& [t, u] : p.visited) {
-    if (failed && failed->size() == u.size() &&
-        std::memcmp(failed->data(), u.data(), sizeof(double) * static_cast<std::size_t>(u.size())) == 0)
-      continue;
+    if (failed && same_bits(*failed, u)) continue;
     if (f.certified(u)) {
       out.found = true;
       out.slopes = u;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "solvers/robot/kinematics.hpp"
 
@@ -93,9 +92,7 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   if (!geometry_.has_obstacles()) return;
   // One forward kinematics per sample for all planes and guarded points.
   std::vector<RobotData>& at = kinematics_;
-  const bool same = kinematics_valid_ && kinematics_u_.size() == u.size() &&
-                    std::memcmp(kinematics_u_.data(), u.data(), sizeof(double) * static_cast<std::size_t>(u.size())) == 0;
-  if (!same) {
+  if (!(kinematics_valid_ && same_bits(kinematics_u_, u))) {
     for (int i = 0; i < samples_; ++i) forward_kinematics(model_, at[i], path.position(sample(i)));
     kinematics_u_ = u;
     kinematics_valid_ = true;

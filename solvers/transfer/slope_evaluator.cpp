@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace robotour {
@@ -33,10 +32,7 @@ void SlopeEvaluator::set_pair(const JointVec& qa, const JointVec& qb) {
 }
 
 const ToppraResult& SlopeEvaluator::solve_at(const Slopes& u) {
-  // Bitwise: the same slopes give the same grid and solve to the bit (−0 and +0 are kept apart).
-  const bool same = solved_ && solved_u_.size() == u.size() &&
-                    std::memcmp(solved_u_.data(), u.data(), sizeof(double) * static_cast<std::size_t>(u.size())) == 0;
-  if (same) return solved_result_;
+  if (solved_ && same_bits(solved_u_, u)) return solved_result_;
   path_grid_.compute(model_, HermitePath(qa_, qb_, u), grid_);
   ++evaluations_;
   solved_result_ = toppra_.solve(model_, path_grid_, false);

@@ -66,7 +66,7 @@ template <class Terms>
 void visit_ratios(const RobotModel& model, const Terms& p, double xs, double acc, double b, TimeStretch& out) {
   const double root = std::sqrt(xs);
   for (int j = 0; j < model.dof(); ++j) {
-    const double tau = (p.m[j] * acc + p.c[j] * xs) * b * b + p.v[j] * root * b + p.g[j];
+    const double tau = scaled_torque(p.m[j], p.c[j], p.v[j], p.g[j], xs, root, acc, b);
     out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau) / model.torque_limits[j]);
     out.max_velocity_ratio = std::max(out.max_velocity_ratio, std::abs(p.dq[j]) * root * b / model.velocity_limits[j]);
   }
