@@ -1,7 +1,8 @@
 // What the transfer solver's work-saving shortcuts promise: a joint-limit row carries no bound
 // only where no slopes in the box can reach the limit, the verifier's cutoff stops only paths
 // whose verified time could not be below it, and the evaluators' reuse of the last solve (or
-// forward kinematics) at the same slopes gives the bits of a fresh evaluation.
+// forward kinematics) at the same slopes gives the bits of a fresh evaluation, and SLSQP's
+// skipped gradients leave every iterate as it was.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,12 +11,14 @@
 
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/transfer/nlopt_optimizer.hpp"
 #include "solvers/transfer/path_geometry.hpp"
 #include "solvers/transfer/sampled_constraints.hpp"
 #include "solvers/transfer/slope_evaluator.hpp"
 #include "solvers/transfer/start_slopes.hpp"
 #include "solvers/transfer/verification.hpp"
 #include "tests/paper8_fixture.hpp"
+#include "tests/tilted20_fixture.hpp"
 
 using namespace robotour;
 using namespace robotour::test_support;
@@ -157,4 +160,49 @@ TEST(TransferReuse, ConstraintJacobianAfterTheValuesAtTheSameSlopesIsTheFreshOne
   other.set_endpoints(q[3], q[6]);
   other.evaluate(u, g2.data());
   EXPECT_EQ(g1, g2);
+}
+
+TEST(TransferReuse, SlsqpWithoutItsUnreadGradientsTakesTheSameIterates) {
+  // The tilted plane with its clearance (constraint rows active on many pairs) and elbow3 without
+  // obstacles; from the straight line and a bent start, on the optimiser's and the full grid.
+  const Tilted20Task task = tilted20_task();
+  const PathGeometry planes(task.model, task.obstacles), free_space(task.model, {});
+  NloptPathOptimizer lazy(nlopt::LD_SLSQP), every(nlopt::LD_SLSQP, NloptPathOptimizer::Gradients::every);
+  int runs = 0, gradients_lazy = 0, gradients_every = 0;
+  for (const PathGeometry* geometry : {&planes, &free_space})
+    for (int grid : {25, 50}) {
+      SlopeEvaluator f_lazy(task.model, *geometry, grid, 500), f_every(task.model, *geometry, grid, 500);
+      for (int a = 0; a < 20; a += 3) {
+        const int b = (a * 7 + 5) % 20;
+        if (a == b) continue;
+        const JointVec& qa = task.configurations[a];
+        const JointVec& qb = task.configurations[b];
+        OptimizerLimits limits;
+        limits.half_width = StartSlopes::box_half_widths(qa, qb);
+        limits.tolerance = 1e-6;
+        const Slopes straight = HermitePath::straight_slopes(qa, qb);
+        Slopes bend = Slopes::Zero(straight.size());
+        bend[1] = 0.4 * limits.half_width[1];
+        bend[5] = -0.3 * limits.half_width[5];
+        const Slopes bent = straight + bend;
+        for (const Slopes& start : {straight, bent}) {
+          f_lazy.set_pair(qa, qb);
+          f_every.set_pair(qa, qb);
+          const OptimizerRun x = lazy.run(f_lazy, start, limits);
+          const OptimizerRun y = every.run(f_every, start, limits);
+          ASSERT_EQ(x.found, y.found) << a << "-" << b;
+          EXPECT_TRUE(same_bits(x.slopes, y.slopes)) << a << "-" << b;
+          EXPECT_EQ(x.value, y.value);
+          EXPECT_EQ(x.iterations, y.iterations);
+          EXPECT_EQ(x.converged, y.converged);
+          EXPECT_EQ(f_lazy.evaluations(), f_every.evaluations());
+          gradients_lazy += f_lazy.gradients();
+          gradients_every += f_every.gradients();
+          ++runs;
+        }
+      }
+    }
+  EXPECT_GE(runs, 48);
+  // About a third of SLSQP's gradient requests are at rejected first points of a line search.
+  EXPECT_LT(gradients_lazy, 0.85 * gradients_every) << gradients_lazy << " of " << gradients_every;
 }

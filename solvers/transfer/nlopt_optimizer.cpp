@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solvers/transfer/sampled_constraints.hpp"
+#include "solvers/transfer/slsqp_line_search.hpp"
 
 namespace robotour {
 
@@ -40,6 +41,10 @@ struct Problem {
     Slopes u, du;
     double t = 0.0;
   } start;
+  // SLSQP only: skips the gradients it never reads (slsqp_line_search.hpp).
+  bool lazy_gradient = false;
+  SlsqpLineSearch line_search;
+  bool gradient_skipped = false;  // at the point of the last objective call
 
   int dimension() const { return static_cast<int>(w.size()); }
   Slopes unscale(const double* y) const {
@@ -50,14 +55,23 @@ struct Problem {
   // T/scale at y, with its gradient in y when `grad` is given (exact, SlopeEvaluator); every
   // evaluated point with a time law is kept as a candidate.
   double time_at(const double* y, double* grad) {
-    for (int i = 0; i < dimension(); ++i)
-      if (!std::isfinite(y[i])) return kNoTimeLaw;
+    gradient_skipped = false;
     const Slopes u = unscale(y);
+    for (int i = 0; i < dimension(); ++i)
+      if (!std::isfinite(y[i])) {
+        if (lazy_gradient) track(u, kNoTimeLaw, grad);
+        return kNoTimeLaw;
+      }
     Slopes du = Slopes::Zero(dimension());
     double t;
     if (start.valid && (start.has_gradient || !grad) && u == start.u) {
       t = start.t;
       du = start.du;
+      if (lazy_gradient) track(u, scaled(t), grad);
+    } else if (lazy_gradient) {
+      t = f.time(u);  // kept by the evaluator for a gradient at u
+      track(u, scaled(t), grad);
+      if (grad && !gradient_skipped) t = f.time_and_gradient(u, du);
     } else {
       t = grad ? f.time_and_gradient(u, du) : f.time(u);
     }
@@ -72,6 +86,12 @@ struct Problem {
       for (int i = 0; i < dimension(); ++i) grad[i] = du[i] * w[i] / scale;
     return t / scale;
   }
+  double scaled(double t) const { return std::isfinite(t) ? t / scale : kNoTimeLaw; }
+  void track(const Slopes& u, double value, const double* grad) {
+    if (!grad) return line_search.value_call(u);
+    gradient_skipped = line_search.gradient_unused(u, value);
+    if (!gradient_skipped && index.empty()) line_search.constraints_at_last_gradient(true);  // no constraint calls
+  }
 };
 
 bool uses_gradient(nlopt::algorithm a) { return a == nlopt::LD_SLSQP || a == nlopt::LD_MMA || a == nlopt::LD_CCSAQ; }
@@ -83,10 +103,15 @@ double objective(unsigned, const double* y, double* grad, void* data) {
 void constraints(unsigned m, double* result, unsigned n, const double* y, double* grad, void* data) {
   Problem& p = *static_cast<Problem*>(data);
   const Slopes u = p.unscale(y);
-  p.rows.evaluate(u, p.g.data(), grad ? p.jac.data() : nullptr);
+  // NLopt evaluates the constraints right after the objective, at the same point.
+  const bool jacobian = grad && !p.gradient_skipped;
+  p.rows.evaluate(u, p.g.data(), jacobian ? p.jac.data() : nullptr);
   for (unsigned c = 0; c < m; ++c) result[c] = p.sign[c] * (p.g[p.index[c]] - p.bound[c]);
+  if (jacobian && p.lazy_gradient)
+    p.line_search.constraints_at_last_gradient(std::all_of(result, result + m, [](double r) { return r <= 0.0; }));
   if (!grad) return;
-  std::fill(grad, grad + m * n, 0.0);
+  std::fill(grad, grad + m * n, 0.0);  // never read where the objective's gradient was skipped
+  if (!jacobian) return;
   // Row-major m × n: d result_c / d y_i = sign · d g / d u_i · w_i.
   const std::vector<int>& jr = p.rows.jacobian_rows();
   const std::vector<int>& jc = p.rows.jacobian_cols();
@@ -104,7 +129,7 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
   const int dimension = static_cast<int>(start.size());
   std::vector<double> y(dimension);
   for (int i = 0; i < dimension; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
-  Problem p{f, rows, limits.half_width, 1.0, {}, {}, {}, {}, {}, {}, {}, 0, {}};
+  Problem p{f, rows, limits.half_width, 1.0, {}, {}, {}, {}, {}, {}, {}, 0, {}, skip_unread_, {}, false};
   // The optimiser's first point is y, at u0 = y·w: where that is the start to the bit (not
   // clamped, no rounding in u/w·w), its evaluation (with the gradient for the gradient-based
   // methods, which ask for it there) also gives the scale.

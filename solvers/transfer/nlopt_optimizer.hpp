@@ -12,11 +12,17 @@ namespace robotour {
 
 class NloptPathOptimizer final : public PathShapeOptimizer {
  public:
-  explicit NloptPathOptimizer(nlopt::algorithm algorithm) : algorithm_(algorithm) {}
+  // SLSQP asks for gradients it never reads (at the rejected first point of a line search);
+  // `skip_unread` leaves out those it certainly does not read (slsqp_line_search.hpp), with the
+  // same iterates to the bit. `every` computes them all (the tests compare the two).
+  enum class Gradients { skip_unread, every };
+  explicit NloptPathOptimizer(nlopt::algorithm algorithm, Gradients gradients = Gradients::skip_unread)
+      : algorithm_(algorithm), skip_unread_(gradients == Gradients::skip_unread && algorithm == nlopt::LD_SLSQP) {}
   OptimizerRun run(SlopeEvaluator& objective, const Slopes& start, const OptimizerLimits& limits) override;
 
  private:
   nlopt::algorithm algorithm_;
+  bool skip_unread_;
 };
 
 }  // namespace robotour
