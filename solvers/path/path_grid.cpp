@@ -32,10 +32,11 @@ void PathGrid::fill_viscous(const RobotModel& model) {
   }
 }
 
-void PathGrid::compute(const RobotModel& model, const HermitePath& path, int intervals) {
+void PathGrid::compute(const RobotModel& model, const HermitePath& path, int intervals,
+                       const FusedPathDynamics* kernel) {
   resize(intervals, model.dof());
   sample(path);
-  terms_.evaluate(FusedPathDynamics(model));
+  terms_.evaluate(kernel ? *kernel : FusedPathDynamics(model));
   fill_viscous(model);
   fused_ = true;
 }

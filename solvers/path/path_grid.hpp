@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/fused_path_dynamics.hpp"
 #include "solvers/robot/path_terms_buffer.hpp"
 #include "solvers/robot/robot_model.hpp"
 
@@ -32,7 +33,10 @@ class PathGrid {
  public:
   // Samples `path` at s_k = k / intervals, k = 0..intervals, with the fused batched kernel
   // (FusedPathDynamics: all points, one sweep over the chain per batch of points).
-  void compute(const RobotModel& model, const HermitePath& path, int intervals);
+  // `kernel`: the model's FusedPathDynamics when the caller keeps one (it is built here otherwise;
+  // its constants cost about a tenth of a 50-interval grid).
+  void compute(const RobotModel& model, const HermitePath& path, int intervals,
+               const FusedPathDynamics* kernel = nullptr);
   // The same with the reference RNEA path_dynamics() point by point (tests and benchmarks).
   void compute_reference(const RobotModel& model, const HermitePath& path, int intervals);
 

@@ -182,7 +182,7 @@ void put(const Vec3& v, double (&out)[3]) {
 
 static_assert(FusedPathDynamics::kBatch == lanes::kLanes);
 
-FusedPathDynamics::FusedPathDynamics(const RobotModel& model) : dof_(model.dof()) {
+FusedPathDynamics::FusedPathDynamics(const RobotModel& model, bool coulomb) : dof_(model.dof()) {
   Mat3 parent_basis = Mat3::Identity();  // the world frame is kept as it is
   for (int i = 0; i < dof_; ++i) {
     const JointModel& jm = model.joints[i];
@@ -194,7 +194,7 @@ FusedPathDynamics::FusedPathDynamics(const RobotModel& model) : dof_(model.dof()
     put(Mat3(basis.transpose() * jm.link.inertia * basis), j.inertia);
     j.mass = jm.link.mass;
     parent_basis = basis;
-    coulomb_[i] = model.coulomb[i];
+    coulomb_[i] = coulomb ? model.coulomb[i] : 0.0;
   }
   put(Vec3(-model.gravity), minus_gravity_);
 }

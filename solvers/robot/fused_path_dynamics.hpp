@@ -31,7 +31,9 @@ class FusedPathDynamics {
  public:
   static constexpr int kBatch = 8;  // points per register; evaluate() takes a multiple of it
 
-  explicit FusedPathDynamics(const RobotModel& model);
+  // `coulomb` false: the model's kernel without its Coulomb friction (the smooth model the slope
+  // derivatives are taken on).
+  explicit FusedPathDynamics(const RobotModel& model, bool coulomb = true);
 
   // Points 0..count−1; count must be a multiple of kBatch (pad the inputs).
   void evaluate(const PathSamplesSoa& in, int count, const PathTermsSoa& out) const;

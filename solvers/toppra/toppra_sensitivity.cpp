@@ -96,7 +96,8 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
 // smooth already, and the grid's own m, c, g (the same kernel, lane by lane, on the same samples)
 // are the unperturbed values: only the 2·dof moved samples per node are run (1/(1 + 2·dof) less).
 template <int kDof>
-void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const PathGrid& grid) {
+void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const FusedPathDynamics& smooth,
+                                                           const PathGrid& grid) {
   const int n = grid.intervals();
   const bool base_from_grid = grid.fused() && !model.coulomb.any();
   const int first_lane = base_from_grid ? 0 : -1;  // lane −1: the node itself, on the smooth model
@@ -135,11 +136,7 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
       }
     }
   }
-  if (needed > 0) {
-    RobotModel smooth = model;
-    smooth.coulomb.setZero();
-    buffer_.evaluate(FusedPathDynamics(smooth));
-  }
+  if (needed > 0) buffer_.evaluate(smooth);
   const double inv = 1.0 / kDynamicsStep;
   // A node that no marked stage reads keeps whatever m, c, g it held, and one whose velocity
   // bound no marked end uses its x_vel: the passes never read them (mark_needed).
@@ -183,8 +180,8 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
 }
 
 template <int kDof>
-bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra,
-                                             double& time, Slopes& grad) {
+bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const FusedPathDynamics& smooth,
+                                             const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad) {
   constexpr int kRows = Toppra::kRowsPerJoint * kDof;
   if (model.viscous.any()) return false;
   const auto steps = toppra.step_sources();
@@ -198,7 +195,7 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Path
   x_.resize(n + 1);
 
   mark_needed(toppra);
-  differentiate_dynamics(model, grid);  // the path's q, q', q'' at the nodes are the grid's
+  differentiate_dynamics(model, smooth, grid);  // the path's q, q', q'' at the nodes are the grid's
   const double ds = 1.0 / n;
 
   // Backward pass along the recorded branches.
@@ -280,21 +277,26 @@ static_assert(kMinDof == 3 && kMaxDof == 7, "one SensitivityPass per joint count
 
 namespace {
 template <int kDof>
-bool run_pass(auto& pass, const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time,
-              Slopes& grad) {
+bool run_pass(auto& pass, const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid,
+              const Toppra& toppra, double& time, Slopes& grad) {
   if (!std::holds_alternative<detail::SensitivityPass<kDof>>(pass)) pass.template emplace<detail::SensitivityPass<kDof>>();
-  return std::get<detail::SensitivityPass<kDof>>(pass).gradient(model, grid, toppra, time, grad);
+  return std::get<detail::SensitivityPass<kDof>>(pass).gradient(model, smooth, grid, toppra, time, grad);
 }
 }  // namespace
 
 bool ToppraSensitivity::gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time,
-                                 Slopes& grad) {
+                                 Slopes& grad, const FusedPathDynamics* kept) {
+  if (!kept) {
+    const FusedPathDynamics built(model, false);
+    return gradient(model, grid, toppra, time, grad, &built);
+  }
+  const FusedPathDynamics& smooth = *kept;
   switch (model.dof()) {
-    case 3: return run_pass<3>(pass_, model, grid, toppra, time, grad);
-    case 4: return run_pass<4>(pass_, model, grid, toppra, time, grad);
-    case 5: return run_pass<5>(pass_, model, grid, toppra, time, grad);
-    case 6: return run_pass<6>(pass_, model, grid, toppra, time, grad);
-    case 7: return run_pass<7>(pass_, model, grid, toppra, time, grad);
+    case 3: return run_pass<3>(pass_, model, smooth, grid, toppra, time, grad);
+    case 4: return run_pass<4>(pass_, model, smooth, grid, toppra, time, grad);
+    case 5: return run_pass<5>(pass_, model, smooth, grid, toppra, time, grad);
+    case 6: return run_pass<6>(pass_, model, smooth, grid, toppra, time, grad);
+    case 7: return run_pass<7>(pass_, model, smooth, grid, toppra, time, grad);
     default: throw std::logic_error("ToppraSensitivity: unsupported joint count " + std::to_string(model.dof()));
   }
 }

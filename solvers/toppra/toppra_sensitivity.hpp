@@ -41,7 +41,8 @@ class SensitivityPass {
   static constexpr int kSlopes = 2 * kDof;
   using Tangent = Eigen::AutoDiffScalar<Eigen::Matrix<double, kSlopes, 1>>;
 
-  bool gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad);
+  bool gradient(const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid, const Toppra& toppra,
+                double& time, Slopes& grad);
 
  private:
   struct NodeTerms {
@@ -51,7 +52,7 @@ class SensitivityPass {
   // Marks the stages whose rows the recorded branches carry into T (stage_), the ends of K_k
   // whose tangents they need (need_hi_, need_lo_), and the nodes whose velocity bound they use.
   void mark_needed(const Toppra& toppra);
-  void differentiate_dynamics(const RobotModel& model, const PathGrid& grid);
+  void differentiate_dynamics(const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid);
 
   std::vector<NodeTerms> nodes_;
   std::vector<char> stage_, need_hi_, need_lo_, node_;  // node_: a needed stage starts or ends there
@@ -70,8 +71,10 @@ class ToppraSensitivity {
   // `toppra` solved it greedily (solve(model, grid, false) returned ok).
   // Returns false, leaving the outputs unspecified, when the branch structure does not apply: a
   // model with viscous friction (its passes linearise √x around an earlier profile) or a
-  // non-finite intermediate.
-  bool gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad);
+  // non-finite intermediate. `smooth`: FusedPathDynamics(model, false) when the caller keeps one
+  // (built here otherwise).
+  bool gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad,
+                const FusedPathDynamics* smooth = nullptr);
 
  private:
   // The workspace of the joint count last asked for.

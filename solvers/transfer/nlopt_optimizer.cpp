@@ -4,6 +4,7 @@
 #include <array>
 #include <utility>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "solvers/transfer/sampled_constraints.hpp"
@@ -19,6 +20,7 @@ constexpr int kGeometrySamples = 20;
 constexpr double kNoTimeLaw = 10.0;
 // COBYLA's first trust region, in scaled units.
 constexpr double kInitialStep = 0.1;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Problem {
   SlopeEvaluator& f;
@@ -57,40 +59,42 @@ struct Problem {
   double time_at(const double* y, double* grad) {
     gradient_skipped = false;
     const Slopes u = unscale(y);
-    for (int i = 0; i < dimension(); ++i)
-      if (!std::isfinite(y[i])) {
-        if (lazy_gradient) track(u, kNoTimeLaw, grad);
-        return kNoTimeLaw;
-      }
     Slopes du = Slopes::Zero(dimension());
-    double t;
-    if (start.valid && (start.has_gradient || !grad) && u == start.u) {
+    double t = kInf;
+    bool finite_y = true;
+    for (int i = 0; i < dimension(); ++i) finite_y = finite_y && std::isfinite(y[i]);
+    if (!finite_y) {
+      if (lazy_gradient) track(y, kNoTimeLaw, grad);
+    } else if (start.valid && (start.has_gradient || !grad) && u == start.u) {
       t = start.t;
       du = start.du;
-      if (lazy_gradient) track(u, scaled(t), grad);
+      if (lazy_gradient) track(y, scaled(t), grad);
     } else if (lazy_gradient) {
       t = f.time(u);  // kept by the evaluator for a gradient at u
-      track(u, scaled(t), grad);
+      track(y, scaled(t), grad);
       if (grad && !gradient_skipped) t = f.time_and_gradient(u, du);
     } else {
       t = grad ? f.time_and_gradient(u, du) : f.time(u);
     }
     start.valid = false;  // only the optimiser's first point can be the start
-    ++evaluations;
-    if (!std::isfinite(t)) {
-      if (grad) std::fill(grad, grad + dimension(), 0.0);
-      return kNoTimeLaw;
+    if (finite_y) ++evaluations;
+    if (std::isfinite(t)) visited.emplace_back(t, u);
+    if (grad) {
+      for (int i = 0; i < dimension(); ++i) grad[i] = std::isfinite(t) ? du[i] * w[i] / scale : 0.0;
+      if (lazy_gradient && !gradient_skipped) {
+        line_search.gradient_computed(Eigen::Map<const Slopes>(grad, dimension()));
+        if (index.empty()) line_search.constraints_at_last_gradient(true);  // NLopt makes no constraint call
+      }
     }
-    visited.emplace_back(t, u);
-    if (grad)
-      for (int i = 0; i < dimension(); ++i) grad[i] = du[i] * w[i] / scale;
-    return t / scale;
+    return scaled(t);
   }
   double scaled(double t) const { return std::isfinite(t) ? t / scale : kNoTimeLaw; }
-  void track(const Slopes& u, double value, const double* grad) {
-    if (!grad) return line_search.value_call(u);
-    gradient_skipped = line_search.gradient_unused(u, value);
-    if (!gradient_skipped && index.empty()) line_search.constraints_at_last_gradient(true);  // no constraint calls
+  void track(const double* y, double value, const double* grad) {
+    const Slopes x = Eigen::Map<const Slopes>(y, dimension());
+    if (grad)
+      gradient_skipped = line_search.gradient_unused(x, value);
+    else
+      line_search.value_call(x);
   }
 };
 

@@ -21,7 +21,12 @@ constexpr double kDifferenceStep = 1e-6;
 }  // namespace
 
 SlopeEvaluator::SlopeEvaluator(const RobotModel& model, const PathGeometry& geometry, int grid, int check_intervals)
-    : model_(model), geometry_(geometry), grid_(grid), check_intervals_(check_intervals) {}
+    : model_(model),
+      geometry_(geometry),
+      grid_(grid),
+      check_intervals_(check_intervals),
+      kernel_(model),
+      smooth_kernel_(model, false) {}
 
 void SlopeEvaluator::set_pair(const JointVec& qa, const JointVec& qb) {
   qa_ = qa;
@@ -33,7 +38,7 @@ void SlopeEvaluator::set_pair(const JointVec& qa, const JointVec& qb) {
 
 const ToppraResult& SlopeEvaluator::solve_at(const Slopes& u) {
   if (solved_ && same_bits(solved_u_, u)) return solved_result_;
-  path_grid_.compute(model_, HermitePath(qa_, qb_, u), grid_);
+  path_grid_.compute(model_, HermitePath(qa_, qb_, u), grid_, &kernel_);
   ++evaluations_;
   solved_result_ = toppra_.solve(model_, path_grid_, false);
   solved_u_ = u;
@@ -50,7 +55,7 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   const ToppraResult r = solve_at(u);
   if (!r.ok()) return kInf;
   double t = 0.0;
-  if (sensitivity_.gradient(model_, path_grid_, toppra_, t, grad)) {
+  if (sensitivity_.gradient(model_, path_grid_, toppra_, t, grad, &smooth_kernel_)) {
     ++gradients_;
     return r.time;
   }

@@ -53,6 +53,8 @@ class SlopeEvaluator {
   // the value of a line-search point and then for the gradient at the point it accepts, which
   // is the same point: the gradient pass then reuses that solve's recorded branches.
   const ToppraResult& solve_at(const Slopes& u);
+  // The kernel's model constants, with and without Coulomb friction (the sensitivity's).
+  FusedPathDynamics kernel_, smooth_kernel_;
   PathGrid path_grid_;
   Toppra toppra_;
   Slopes solved_u_;        // the slopes path_grid_ and toppra_ describe (when solved_ is set)

@@ -133,7 +133,7 @@ bool is_canonical_direction(const JointVec& a, const JointVec& b) {
 
 Verifier::Verifier(const RobotModel& model, const PathGeometry& geometry, int grid, int check_factor)
     : model_(model), geometry_(geometry), grid_(grid), check_factor_(check_factor),
-      symmetric_(!model.has_friction()) {
+      symmetric_(!model.has_friction()), kernel_(model) {
   if (grid < 2) throw std::invalid_argument("transfer grid must have at least 2 intervals");
   if (check_factor < 1) throw std::invalid_argument("check_factor must be >= 1");
 }
@@ -157,7 +157,7 @@ VerifiedProfile Verifier::verify_in_direction(const HermitePath& path, Geometry 
   if (geometry == Geometry::unchecked && geometry_.certified_violation(path, nf, &v.message) > PathGeometry::kTolerance)
     return v;
   v.message.clear();
-  coarse_.compute(model_, path, grid_);
+  coarse_.compute(model_, path, grid_, &kernel_);
   const ToppraResult r = toppra_.solve(model_, coarse_);
   if (!r.ok()) {
     v.message = std::string("no feasible time law on this path: ") + to_string(r.status) + " at stage " +
@@ -171,7 +171,7 @@ VerifiedProfile Verifier::verify_in_direction(const HermitePath& path, Geometry 
   }
   v.x.assign(toppra_.x().begin(), toppra_.x().end());
   v.a.assign(toppra_.a().begin(), toppra_.a().end());
-  fine_.compute(model_, path, nf);
+  fine_.compute(model_, path, nf, &kernel_);
   const TimeStretch stretch = stretch_to_bounds(model_, path, fine_, v.x, v.a);
   if (!stretch.feasible) {
     char buf[160];

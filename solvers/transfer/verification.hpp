@@ -88,6 +88,7 @@ class Verifier {
   const PathGeometry& geometry_;
   int grid_, check_factor_;
   bool symmetric_;
+  FusedPathDynamics kernel_;  // the model's constants, built once
   PathGrid coarse_, fine_;
   Toppra toppra_;
 };
