@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/lane_math.hpp"
 
 namespace robotour {
@@ -157,19 +158,6 @@ static_assert(kMinDof == 3 && kMaxDof == 7, "one evaluate_batches_N per joint co
 
 #undef ROBOTOUR_INLINE
 
-// An orthonormal basis (columns u, v, a) whose third axis is the unit joint axis a.
-Mat3 axis_basis(const Vec3& a) {
-  int least = 0;
-  for (int k = 1; k < 3; ++k)
-    if (std::abs(a[k]) < std::abs(a[least])) least = k;
-  const Vec3 u = a.cross(Vec3::Unit(least)).normalized();
-  Mat3 q;
-  q.col(0) = u;
-  q.col(1) = a.cross(u);
-  q.col(2) = a;
-  return q;
-}
-
 void put(const Mat3& m, double (&out)[3][3]) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out[r][c] = m(r, c);
@@ -186,7 +174,7 @@ FusedPathDynamics::FusedPathDynamics(const RobotModel& model, bool coulomb) : do
   Mat3 parent_basis = Mat3::Identity();  // the world frame is kept as it is
   for (int i = 0; i < dof_; ++i) {
     const JointModel& jm = model.joints[i];
-    const Mat3 basis = axis_basis(jm.axis.normalized());
+    const Mat3 basis = joint_axis_basis(jm.axis.normalized());
     Joint& j = joints_[i];
     put(Mat3(parent_basis.transpose() * jm.rotation * basis), j.rotation);
     put(Vec3(parent_basis.transpose() * jm.origin), j.origin);

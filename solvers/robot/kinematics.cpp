@@ -1,5 +1,7 @@
 #include "solvers/robot/kinematics.hpp"
 
+#include <cmath>
+
 namespace robotour {
 
 Vec3 forward_kinematics(const RobotModel& model, RobotData& data, const JointVec& q) {
@@ -14,6 +16,18 @@ Vec3 forward_kinematics(const RobotModel& model, RobotData& data, const JointVec
   }
   data.tip = o + r * model.tip;
   return data.tip;
+}
+
+Mat3 joint_axis_basis(const Vec3& a) {
+  int least = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(a[k]) < std::abs(a[least])) least = k;
+  const Vec3 u = a.cross(Vec3::Unit(least)).normalized();
+  Mat3 q;
+  q.col(0) = u;
+  q.col(1) = a.cross(u);
+  q.col(2) = a;
+  return q;
 }
 
 Vec3 tip_position(const RobotModel& model, const JointVec& q) {

@@ -15,6 +15,9 @@ TipJacobian tip_jacobian(const RobotModel& model, RobotData& data, const JointVe
 // angular velocity of the flange per unit rate of joint i (its world axis z_i).
 using PoseJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;
 PoseJacobian pose_jacobian(const RobotModel& model, RobotData& data, const JointVec& q);
+// An orthonormal right-handed basis (columns u, v, a) whose third axis is the unit joint axis a:
+// the batched kernels express each joint frame in it, so that the joint rotation is about z.
+Mat3 joint_axis_basis(const Vec3& unit_axis);
 // World orientation of the last joint's frame (the flange) after forward_kinematics filled data.
 inline const Mat3& flange_rotation(const RobotModel& model, const RobotData& data) {
   return data.world_rotation[model.dof() - 1];

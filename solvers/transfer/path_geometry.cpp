@@ -38,14 +38,24 @@ JointVec PathGeometry::point_plane_gradient(const PlaneObstacle& o, const JointV
 }
 
 double PathGeometry::point_plane_value(const PlaneObstacle& o, const RobotData& data, double s, int point) const {
-  return o.normal.dot(guarded_position(data, point) - o.point) + 4.0 * o.clearance * s * (1.0 - s);
+  return point_plane_value(o, guarded_position(data, point), s);
 }
 
 JointVec PathGeometry::point_plane_gradient(const PlaneObstacle& o, const RobotData& data, int point) const {
-  const Vec3 x = guarded_position(data, point);
+  Vec3 axes[kMaxDof];
+  for (int i = 0; i < model_.dof(); ++i) axes[i] = data.world_rotation[i] * model_.joints[i].axis;
+  return point_plane_gradient(o, guarded_position(data, point), data.world_origin.data(), axes);
+}
+
+double PathGeometry::point_plane_value(const PlaneObstacle& o, const Vec3& x, double s) const {
+  return o.normal.dot(x - o.point) + 4.0 * o.clearance * s * (1.0 - s);
+}
+
+JointVec PathGeometry::point_plane_gradient(const PlaneObstacle& o, const Vec3& x, const Vec3* origins,
+                                            const Vec3* axes) const {
   JointVec w(model_.dof());
   for (int i = 0; i < model_.dof(); ++i)  // column i of d x / d q: z_i × (x − o_i)
-    w[i] = o.normal.dot((data.world_rotation[i] * model_.joints[i].axis).cross(x - data.world_origin[i]));
+    w[i] = o.normal.dot(axes[i].cross(x - origins[i]));
   return w;
 }
 

@@ -41,6 +41,10 @@ class PathGeometry {
   // caller that needs several planes and guarded points at one q pays for the kinematics once.
   double point_plane_value(const PlaneObstacle& o, const RobotData& data, double s, int point) const;
   JointVec point_plane_gradient(const PlaneObstacle& o, const RobotData& data, int point) const;
+  // The same from the guarded point's world position x and the world origins and axes of the
+  // joint frames (BatchedKinematics), for the optimisers' sampled rows.
+  double point_plane_value(const PlaneObstacle& o, const Vec3& x, double s) const;
+  JointVec point_plane_gradient(const PlaneObstacle& o, const Vec3& x, const Vec3* origins, const Vec3* axes) const;
   // The largest point_plane_value over the guarded points.
   double plane_value(const PlaneObstacle& o, const JointVec& q, double s) const;
   // Whether the configuration q puts guarded point `point` (default: the tool tip) on plane o

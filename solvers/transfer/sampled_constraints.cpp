@@ -9,7 +9,9 @@
 namespace robotour {
 
 SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples)
-    : model_(model), geometry_(geometry), samples_(std::max(1, samples)), kinematics_(samples_) {
+    : model_(model), geometry_(geometry), samples_(std::max(1, samples)), batched_(model) {
+  batched_.resize(kinematics_, samples_);
+  sample_q_.assign(model_.dof(), std::vector<double>(kinematics_.padded, 0.0));
   // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
   const int n_obs = static_cast<int>(geometry_.obstacles().size()) * geometry_.guarded_count();
   const int dof = model_.dof();
@@ -90,21 +92,31 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
     }
   }
   if (!geometry_.has_obstacles()) return;
-  // One forward kinematics per sample for all planes and guarded points.
-  std::vector<RobotData>& at = kinematics_;
+  // One batched forward kinematics of all samples for all planes and guarded points.
+  const BatchedFrames& at = kinematics_;
   if (!(kinematics_valid_ && same_bits(kinematics_u_, u))) {
-    for (int i = 0; i < samples_; ++i) forward_kinematics(model_, at[i], path.position(sample(i)));
+    for (int i = 0; i < samples_; ++i) {
+      const JointVec q = path.position(sample(i));
+      for (int j = 0; j < dof; ++j) sample_q_[j][i] = q[j];
+    }
+    batched_.evaluate(sample_q_, kinematics_);
     kinematics_u_ = u;
     kinematics_valid_ = true;
   }
+  Vec3 origins[kMaxDof], axes[kMaxDof];
   int block = 0;
   for (const PlaneObstacle& o : geometry_.obstacles())
     for (int p = 0; p < geometry_.guarded_count(); ++p, ++block) {
       for (int i = 0; i < samples_; ++i) {
-        if (g) g[row++] = geometry_.point_plane_value(o, at[i], sample(i), p);
+        const Vec3 x = at.point_at(p, i);
+        if (g) g[row++] = geometry_.point_plane_value(o, x, sample(i));
         if (!values) continue;
         const HermiteBasis b = hermite_basis(sample(i));
-        const JointVec w = geometry_.point_plane_gradient(o, at[i], p);
+        for (int j = 0; j < dof; ++j) {
+          origins[j] = at.origin_at(j, i);
+          axes[j] = at.axis_at(j, i);
+        }
+        const JointVec w = geometry_.point_plane_gradient(o, x, origins, axes);
         for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h10;
         for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h11;
       }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
+#include "solvers/robot/batched_kinematics.hpp"
 #include "solvers/transfer/path_geometry.hpp"
 
 namespace robotour {
@@ -51,7 +52,11 @@ class SampledConstraints {
   std::vector<JointVec> end_gradient_a_, end_gradient_b_;
   std::vector<double> lower_, upper_;
   std::vector<int> jac_row_, jac_col_;
-  mutable std::vector<RobotData> kinematics_;  // per sample: scratch of evaluate()
+  // The kinematics of every sample in one batched pass (the sampled rows are an approximation the
+  // certified check backs up, so they need not round like forward_kinematics).
+  BatchedKinematics batched_;
+  mutable std::vector<std::vector<double>> sample_q_;  // [joint][sample], padded
+  mutable BatchedFrames kinematics_;
   // The slopes kinematics_ belongs to: the SQP asks for the values at a line-search point and
   // then for the Jacobian at the accepted one, the same point, whose kinematics are reused.
   mutable Slopes kinematics_u_;
