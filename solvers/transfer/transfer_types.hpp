@@ -11,7 +11,7 @@
 namespace robotour {
 
 // Bump when a change to the transfer solver can change any result: it is part of every cache key.
-inline constexpr const char* kTransferSolverVersion = "transfer/7";
+inline constexpr const char* kTransferSolverVersion = "transfer/8";
 
 // Keeps the tool tip on the non-normal side of a plane: n·(tip(s) − p) ≤ −clearance·4s(1−s).
 struct PlaneObstacle {
