@@ -13,11 +13,7 @@ namespace robotour {
 namespace {
 
 using lanes::Pack;
-
-struct KernelJoint {
-  double j[3][3];
-  double p[3];
-};
+using KernelJoint = detail::BatchedJoint;
 
 // Every batch of kLanes configurations: the chain of axis-aligned frames (batched_kinematics.hpp).
 ROBOTOUR_LANE_KERNEL void evaluate_batches(const KernelJoint* joints, int dof, const double (*points)[3], int n_points,
@@ -99,14 +95,7 @@ void BatchedKinematics::evaluate(const std::vector<std::vector<double>>& q, Batc
       throw std::invalid_argument("BatchedKinematics: inputs shorter than the padded count");
     rows[j] = q[j].data();
   }
-  KernelJoint kj[kMaxDof];
-  for (int i = 0; i < dof_; ++i) {
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) kj[i].j[r][c] = joints_[i].j[r][c];
-      kj[i].p[r] = joints_[i].p[r];
-    }
-  }
-  evaluate_batches(kj, dof_, reinterpret_cast<const double(*)[3]>(local_points_.data()), points_, rows, frames.padded,
+  evaluate_batches(joints_.data(), dof_, reinterpret_cast<const double(*)[3]>(local_points_.data()), points_, rows, frames.padded,
                    frames.data.data());
 }
 

@@ -31,6 +31,14 @@ struct BatchedFrames {
   Vec3 point_at(int p, int k) const { return {point(p, 0)[k], point(p, 1)[k], point(p, 2)[k]}; }
 };
 
+namespace detail {
+// One joint's constants in the axis-aligned frames.
+struct BatchedJoint {
+  double j[3][3];  // B_i−1ᵀ · rotation_i · B_i
+  double p[3];     // B_i−1ᵀ · origin_i: the joint's origin in the parent's axis-aligned frame
+};
+}  // namespace detail
+
 class BatchedKinematics {
  public:
   static constexpr int kBatch = 8;  // configurations per register
@@ -44,12 +52,8 @@ class BatchedKinematics {
   int guarded_count() const { return points_; }
 
  private:
-  struct Joint {
-    double j[3][3];   // B_i−1ᵀ · rotation_i · B_i
-    double p[3];      // B_i−1ᵀ · origin_i: the joint's origin in the parent's axis-aligned frame
-  };
   int dof_ = 0, points_ = 0;
-  std::array<Joint, kMaxDof> joints_{};
+  std::array<detail::BatchedJoint, kMaxDof> joints_{};
   std::vector<std::array<double, 3>> local_points_;  // B_lastᵀ · (tip, guarded points)
 };
 
