@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solvers/robot/kinematics.hpp"
 
 
 namespace robotour {
