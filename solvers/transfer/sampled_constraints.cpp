@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
-
 namespace robotour {
 
 SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples)
