@@ -81,6 +81,7 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
     const JointVec q = path.position(sample(i));
     const HermiteBasis b = hermite_basis(sample(i));
     for (int j = 0; j < dof; ++j) {
+      sample_q_[j][i] = q[j];  // the kinematics' input below
       if (g) g[row++] = q[j];
       if (values) {
         values[v++] = b.h10;
@@ -92,10 +93,6 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   // One batched forward kinematics of all samples for all planes and guarded points.
   const BatchedFrames& at = kinematics_;
   if (!(kinematics_valid_ && same_bits(kinematics_u_, u))) {
-    for (int i = 0; i < samples_; ++i) {
-      const JointVec q = path.position(sample(i));
-      for (int j = 0; j < dof; ++j) sample_q_[j][i] = q[j];
-    }
     batched_.evaluate(sample_q_, kinematics_);
     kinematics_u_ = u;
     kinematics_valid_ = true;
