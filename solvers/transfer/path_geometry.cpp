@@ -28,20 +28,12 @@ PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> o
 double PathGeometry::point_plane_value(const PlaneObstacle& o, const JointVec& q, double s, int point) const {
   RobotData data;
   forward_kinematics(model_, data, q);
-  return point_plane_value(o, data, s, point);
+  return point_plane_value(o, guarded_position(data, point), s);
 }
 
 JointVec PathGeometry::point_plane_gradient(const PlaneObstacle& o, const JointVec& q, int point) const {
   RobotData data;
   forward_kinematics(model_, data, q);
-  return point_plane_gradient(o, data, point);
-}
-
-double PathGeometry::point_plane_value(const PlaneObstacle& o, const RobotData& data, double s, int point) const {
-  return point_plane_value(o, guarded_position(data, point), s);
-}
-
-JointVec PathGeometry::point_plane_gradient(const PlaneObstacle& o, const RobotData& data, int point) const {
   Vec3 axes[kMaxDof];
   for (int i = 0; i < model_.dof(); ++i) axes[i] = data.world_rotation[i] * model_.joints[i].axis;
   return point_plane_gradient(o, guarded_position(data, point), data.world_origin.data(), axes);

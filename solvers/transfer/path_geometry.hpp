@@ -37,12 +37,9 @@ class PathGeometry {
   double point_plane_value(const PlaneObstacle& o, const JointVec& q, double s, int point) const;
   // Its gradient in q, nᵀ · d x / d q (the constant clearance term has none).
   JointVec point_plane_gradient(const PlaneObstacle& o, const JointVec& q, int point) const;
-  // The same two from a forward-kinematics result `data` of q (forward_kinematics), so that a
-  // caller that needs several planes and guarded points at one q pays for the kinematics once.
-  double point_plane_value(const PlaneObstacle& o, const RobotData& data, double s, int point) const;
-  JointVec point_plane_gradient(const PlaneObstacle& o, const RobotData& data, int point) const;
-  // The same from the guarded point's world position x and the world origins and axes of the
-  // joint frames (BatchedKinematics), for the optimisers' sampled rows.
+  // The same two from the guarded point's world position x and the world origins and axes of the
+  // joint frames (BatchedKinematics), so that the optimisers' sampled rows pay for the kinematics
+  // of all their samples in one batch.
   double point_plane_value(const PlaneObstacle& o, const Vec3& x, double s) const;
   JointVec point_plane_gradient(const PlaneObstacle& o, const Vec3& x, const Vec3* origins, const Vec3* axes) const;
   // The largest point_plane_value over the guarded points.
