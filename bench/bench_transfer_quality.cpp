@@ -7,7 +7,9 @@
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
-// tilted 15° about z with a 2 cm clearance (380 pairs). "Best known" is the minimum over the
+// tilted 15° about z with a 2 cm clearance (380 pairs); validation sets the defaults were not
+// chosen on: random200b/c and tilted20b/c (other seeds), puma6 (200 six-axis pairs of
+// jobs/puma560_6dof.yaml), and any job of jobs/ by name. "Best known" is the minimum over the
 // default result, the stored table (--best-known, one line per pair: set, a, b, time) and, with
 // --heavy, 32 pattern starts of 400 iterations each and, with --ipopt, 6 Ipopt starts. --update
 // writes the improved table back. Prints, per set, the gap of the default (or of --starts /
@@ -48,7 +50,7 @@ struct PairSet {
   std::string name;
   RobotModel model;
   std::vector<PlaneObstacle> obstacles;
-  std::vector<Vec3> configs;              // the pairs are all ordered pairs of these...
+  std::vector<JointVec> configs;          // the pairs are all ordered pairs of these...
   std::vector<std::pair<int, int>> pairs;  // ...or these, when given
 };
 
@@ -68,11 +70,11 @@ PairSet from_job(const std::string& name) {
 
 // Points on the plane through `origin` with unit normal n, in the (u, v) rectangle, with their
 // front_up configurations (points without one are redrawn).
-std::vector<Vec3> plane_configurations(const RobotModel& model, int count, unsigned seed, const Vec3& origin,
-                                       const Vec3& n, const Vec3& u, const Vec3& v) {
+std::vector<JointVec> plane_configurations(const RobotModel& model, int count, unsigned seed, const Vec3& origin,
+                                           const Vec3& n, const Vec3& u, const Vec3& v) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> du(-0.6, 0.6), dv(0.1, 1.1);
-  std::vector<Vec3> out;
+  std::vector<JointVec> out;
   while (static_cast<int>(out.size()) < count) {
     const Vec3 p = origin + du(rng) * u + dv(rng) * v;
     (void)n;
@@ -85,19 +87,23 @@ std::vector<Vec3> plane_configurations(const RobotModel& model, int count, unsig
   return out;
 }
 
-PairSet random_plane_pairs(int count) {
-  PairSet s{"random200", make_elbow3(), {}, {}, {}};
+// `count` pairs of random points on the plane x = 1 m (seed 200: the bench set; other seeds:
+// validation sets the defaults were not tuned on).
+PairSet random_plane_pairs(const std::string& name, int count, unsigned seed) {
+  PairSet s{name, make_elbow3(), {}, {}, {}};
   PlaneObstacle plane;
   plane.point = Vec3(1.0, 0.0, 0.0);
   plane.normal = Vec3::UnitX();
   s.obstacles = {plane};
-  s.configs = plane_configurations(s.model, 2 * count, 200, plane.point, plane.normal, Vec3::UnitY(), Vec3::UnitZ());
+  s.configs = plane_configurations(s.model, 2 * count, seed, plane.point, plane.normal, Vec3::UnitY(), Vec3::UnitZ());
   for (int i = 0; i < count; ++i) s.pairs.emplace_back(2 * i, 2 * i + 1);
   return s;
 }
 
-PairSet tilted_plane_task() {
-  PairSet s{"tilted20", make_elbow3(), {}, {}, {}};
+// 20 seeded points on a plane tilted 15° about z with a 2 cm clearance, all 380 ordered pairs
+// (seed 15: the bench set; others: validation sets).
+PairSet tilted_plane_task(const std::string& name, unsigned seed) {
+  PairSet s{name, make_elbow3(), {}, {}, {}};
   const double tilt = 15.0 * M_PI / 180.0;
   PlaneObstacle plane;
   plane.point = Vec3(1.0, 0.0, 0.0);
@@ -105,9 +111,36 @@ PairSet tilted_plane_task() {
   plane.clearance = 0.02;
   s.obstacles = {plane};
   const Vec3 along(-std::sin(tilt), std::cos(tilt), 0.0);
-  s.configs = plane_configurations(s.model, 20, 15, plane.point, plane.normal, along, Vec3::UnitZ());
+  s.configs = plane_configurations(s.model, 20, seed, plane.point, plane.normal, along, Vec3::UnitZ());
   all_ordered_pairs(s);
   return s;
+}
+
+// 200 seeded pairs of jobs/puma560_6dof.yaml's configurations (six joints, the drill held along
+// the hole normals, both wrist branches × 6 rotations per hole), each between two different holes.
+PairSet six_axis_pairs() {
+  const JobPlan plan = load_job_plan(std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/puma560_6dof.yaml", {});
+  PairSet s{"puma6", plan.model, plan.obstacles, {}, {}};
+  const std::vector<Configuration> configs = compute_configurations(plan);
+  for (const Configuration& c : configs) s.configs.push_back(c.q);
+  std::mt19937_64 rng(6);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(configs.size()) - 1);
+  while (s.pairs.size() < 200) {
+    const int a = pick(rng), b = pick(rng);
+    if (configs[a].point != configs[b].point) s.pairs.emplace_back(a, b);
+  }
+  return s;
+}
+
+PairSet pair_set(const std::string& name) {
+  if (name == "random200") return random_plane_pairs(name, 200, 200);
+  if (name == "random200b") return random_plane_pairs(name, 200, 201);
+  if (name == "random200c") return random_plane_pairs(name, 200, 202);
+  if (name == "tilted20") return tilted_plane_task(name, 15);
+  if (name == "tilted20b") return tilted_plane_task(name, 16);
+  if (name == "tilted20c") return tilted_plane_task(name, 17);
+  if (name == "puma6") return six_axis_pairs();
+  return from_job(name);
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -211,7 +244,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::stringstream names(sets);
   for (std::string name; std::getline(names, name, ',');) {
-    PairSet s = name == "random200" ? random_plane_pairs(200) : name == "tilted20" ? tilted_plane_task() : from_job(name);
+    PairSet s = pair_set(name);
     if (free_space) {
       s.obstacles.clear();
       s.name += "-free";

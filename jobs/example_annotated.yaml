@@ -63,9 +63,9 @@ obstacles:                         # default: none. The tool tip stays on the no
 transfer:                          # the point-to-point minimum-time transfers
   grid: 50                         # TOPP-RA stages N on s in [0, 1] (>= 2)
   optimize_path: true              # optimise the Hermite end slopes; false: straight joint line
-  starts: 9                        # optimiser starts, the straight line first (>= 1)
+  starts: 4                        # optimiser starts, the straight line first (>= 1)
   check_factor: 10                 # verification grid = check_factor × grid (>= 1)
-  tolerance: 1.0e-6                # optimiser tolerance, relative on T (> 0)
+  tolerance: 1.0e-7                # optimiser tolerance, relative on T (> 0)
   max_iterations: 200              # optimiser iterations per start (>= 1); pattern: 12 evaluations each
   optimizer: slsqp                 # outer optimiser over the end slopes: slsqp (NLopt SQP with the
                                    # exact gradient, the plane as sampled constraints; default),

@@ -22,7 +22,7 @@ obstacles:
 transfer:
   grid: 50
   optimize_path: true
-  starts: 9
+  starts: 4
 sequence:
   matrix: sparse
   candidates: 8

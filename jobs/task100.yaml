@@ -13,6 +13,6 @@ obstacles:
 transfer:
   grid: 50
   optimize_path: true
-  starts: 9
+  starts: 4
 sequence:
   seed: 1

@@ -1,6 +1,6 @@
-// The fold start (solvers/transfer/start_slopes.hpp, start 8): fast and folding out of the higher
+// The fold start (solvers/transfer/start_slopes.hpp, start 3): fast and folding out of the higher
 // end, slow and unfolding into the lower one. It reaches the basin that transfer/6's eight starts
-// missed on its worst bench pairs (bench/RESULTS.md, "Transfer solver: the worst pairs (branch
+// (and the three starts before it) missed on its worst bench pairs (bench/RESULTS.md, "Transfer solver: the worst pairs (branch
 // basin)"), and it is built so that reversing the pair reverses the start.
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ TEST(FoldStart, ReachesTheFastBasinOfTransfer6sWorstPair) {
   const double with_fold = solve(defaults.starts, kHigh, kLow);
   EXPECT_LE(with_fold, kBestKnown * (1.0 + kWorstPairTarget));
   EXPECT_EQ(solve(defaults.starts, kLow, kHigh), with_fold);
-  // The eight starts before it (transfer/6's set) stay in the wide basin, 1.76 % slower.
+  // The starts before it (straight line and chords) stay in the wide basin, as transfer/6's eight did.
   EXPECT_GT(solve(StartSlopes::kFoldStart, kHigh, kLow), kBestKnown * (1.0 + kWorstPairTarget));
 }
 
@@ -70,8 +70,8 @@ TEST(FoldStart, IsSkippedForASidewaysMove) {
   TransferSolver solver(make_elbow3(), {work_plane()}, s);
   EXPECT_EQ(static_cast<int>(solver.start_slopes(kSideA, kSideB).size()), s.starts - 1);
   EXPECT_EQ(static_cast<int>(solver.start_slopes(kSideB, kSideA).size()), s.starts - 1);
-  // Then the default is transfer/6's eight starts, bit for bit.
+  // Then the default is the starts before it, bit for bit.
   s.starts = StartSlopes::kFoldStart;
-  TransferSolver eight(make_elbow3(), {work_plane()}, s);
-  EXPECT_EQ(solver.solve(kSideA, kSideB).time, eight.solve(kSideA, kSideB).time);
+  TransferSolver before(make_elbow3(), {work_plane()}, s);
+  EXPECT_EQ(solver.solve(kSideA, kSideB).time, before.solve(kSideA, kSideB).time);
 }

@@ -135,10 +135,10 @@ TEST(JobFile, DefaultsMatchDesign) {
   EXPECT_FALSE(d.task.ik.allows("back_up"));
   EXPECT_EQ(d.transfer.grid, 50);
   EXPECT_TRUE(d.transfer.optimize_path);
-  EXPECT_EQ(d.transfer.starts, 9);
+  EXPECT_EQ(d.transfer.starts, 4);
   EXPECT_EQ(d.transfer.optimizer, PathOptimizer::slsqp);
   EXPECT_EQ(d.transfer.check_factor, 10);
-  EXPECT_EQ(d.transfer.tolerance, 1e-6);
+  EXPECT_EQ(d.transfer.tolerance, 1e-7);
   EXPECT_EQ(d.transfer.max_iterations, 200);
   EXPECT_EQ(d.task.plane_tolerance, 1e-5);
   EXPECT_EQ(d.sequence.islands, 4);
@@ -269,7 +269,7 @@ TEST(JobFile, DescribeRoundTrips) {
   }
   const std::string d = describe_job(parse_job_file(dir.write(kMinimal)));
   for (const char* key :
-       {"grid: 50", "optimize_path: true", "starts: 9", "check_factor: 10", "tolerance: 1e-06",
+       {"grid: 50", "optimize_path: true", "starts: 4", "check_factor: 10", "tolerance: 1e-07",
         "max_iterations: 200", "optimizer: slsqp", "islands: 4", "population: 64", "generations: 2000", "stall_generations: 300",
         "migration_interval: 50", "migrants: 2", "time_limit: 60", "seed: 1", "trajectory_rate: 500",
         "tour: closed", "ik: front_up", "3 points", "plane_tolerance: 1e-05"})

@@ -179,8 +179,8 @@ TEST(PlaneTolerance, Tilted20RunsEndToEndWithFiniteTourTimes) {
   std::ifstream in(job);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   in.close();
-  text = std::regex_replace(text, std::regex("transfer:\n  grid: 50\n  optimize_path: true\n  starts: 9\n"),
-                            "transfer:\n  grid: 20\n  optimize_path: true\n  starts: 9\n");
+  text = std::regex_replace(text, std::regex("transfer:\n  grid: 50\n  optimize_path: true\n  starts: 4\n"),
+                            "transfer:\n  grid: 20\n  optimize_path: true\n  starts: 4\n");
   text = std::regex_replace(text, std::regex("sequence:\n  seed: 1\n"),
                             "sequence:\n  seed: 1\n  generations: 60\n  stall_generations: 30\n  islands: 2\n"
                             "  population: 16\n");

@@ -159,6 +159,7 @@ Slopes StartSlopes::start(int index, const JointVec& qa, const JointVec& qb, con
   const Slopes straight = HermitePath::straight_slopes(qa, qb);
   if (index == 0) return straight;
   if (index == kFoldStart) return fold_start(qa, qb, w, time_of);
+  if (index > kFoldStart) --index;  // the perturbations keep their transfer/8 numbers (and seeds)
   int perturbation = index;
   if (geometry_.has_obstacles()) {
     if (index <= kTaskSpaceStarts) return task_space_start(kRetreats[index - 1], qa, qb, w);

@@ -6,10 +6,12 @@
 //   0      the straight joint line;
 //   1, 2   with obstacles: end slopes that follow the task-space chord, tilted away from every
 //          plane an end point touches (the straight joint line usually bulges through the plane);
-//   then   seeded perturbations, alternately of the straight line and of the best path so far;
-//   8      the fold start: fast and folding out of the higher end, slow into the lower one (the
+//   3      the fold start: fast and folding out of the higher end, slow into the lower one (the
 //          basin of the worst pairs of transfer/6, which none of the others reaches); only for
-//          moves that go up or down enough (fold_applies), skipped for the others.
+//          moves that go up or down enough (fold_applies), skipped for the others;
+//   then   seeded perturbations, alternately of the straight line and of the best path so far.
+// The default (4) is the first four: further starts found better basins on a few pairs only,
+// at about 0.2 ms each (bench/RESULTS.md, "Transfer solver: four starts, each run further").
 #include <functional>
 
 #include "solvers/path/hermite_path.hpp"
@@ -20,9 +22,9 @@ namespace robotour {
 
 class StartSlopes {
  public:
-  // The index of the fold start. It comes after the eight starts of transfer/6, so that those keep
-  // their fate (the perturbation it would displace was the only one to reach some pairs' best).
-  static constexpr int kFoldStart = 8;
+  // The index of the fold start: right after the starts that need no search (straight line and
+  // chords), ahead of the perturbations, whose seeds (and paths) are those of transfer/8.
+  static constexpr int kFoldStart = 3;
   // The optimiser's objective (coarse T*, +inf without a time law): the fold start is the fastest
   // of a small family.
   using TimeOf = std::function<double(const Slopes&)>;

@@ -28,10 +28,11 @@ constexpr double kScreeningMargin = 0.02;
 // full grid takes back (bench/RESULTS.md, "Transfer solver v4").
 constexpr int kOptimiserGridDivisor = 2;
 constexpr int kMinimumOptimiserGrid = 10;
-// The starts stop at this multiple of transfer.tolerance (1e-3 by default): they only have to
+// The starts stop at this multiple of transfer.tolerance (3e-4 by default): they only have to
 // show their basin; the polish reaches the full tolerance from the promising ones. 1e-3 took a
-// third of the evaluations of 1e-5 at the same gaps after the polish.
-constexpr double kStartToleranceFactor = 1000.0;
+// third of the evaluations of 1e-5 (transfer/6), but with four starts a start run to 3e-4 reaches
+// the better basin of more pairs than a fifth start would (bench/RESULTS.md, "four starts").
+constexpr double kStartToleranceFactor = 3000.0;
 // A start is polished when its verified time is at most this much (relative) above the best
 // verified time of the starts before it: the coarse optima of different basins differ by a few
 // 0.1 %, and a near-tie on the coarse grid can win on the full one (0 left p95 gaps of 0.4 %).
@@ -42,9 +43,10 @@ constexpr double kPolishMargin = 0.003;
 constexpr double kFoldPolishMargin = 0.01;
 // A start whose coarse optimum lies within this distance (max-norm, in units of the box
 // half-widths) of an earlier polished start's coarse optimum is in the same basin: its polish
-// would end where that one did, so it is not polished again (0.83–0.94× the CPU per pair, gaps
-// within 0.02 %: bench/RESULTS.md, "Issue 9 targets on the merged tree").
-constexpr double kSamePolishDistance = 0.03;
+// would end where that one did, so it is not polished again. 0.03 (transfer/7) skipped few; 0.2
+// takes 0.8–0.9× the CPU per pair at the same worst gaps, 0.3 lost basins on task25 and random200
+// (bench/RESULTS.md, "four starts").
+constexpr double kSamePolishDistance = 0.2;
 
 bool near_any(const Slopes& u, const std::vector<Slopes>& others, const Slopes& half_width) {
   for (const Slopes& o : others)

@@ -11,7 +11,7 @@
 namespace robotour {
 
 // Bump when a change to the transfer solver can change any result: it is part of every cache key.
-inline constexpr const char* kTransferSolverVersion = "transfer/8";
+inline constexpr const char* kTransferSolverVersion = "transfer/9";
 
 // Keeps the tool tip on the non-normal side of a plane: n·(tip(s) − p) ≤ −clearance·4s(1−s).
 struct PlaneObstacle {
@@ -34,9 +34,12 @@ PathOptimizer path_optimizer_from_string(const std::string& s);
 struct TransferSettings {
   int grid = 50;               // N: TOPP-RA stages on s ∈ [0, 1]
   bool optimize_path = true;   // optimise the Hermite end slopes; false: straight joint line only
-  int starts = 9;              // optimiser starts (the straight line is always the first)
+  int starts = 4;              // optimiser starts (the straight line is always the first)
   int check_factor = 10;       // verification grid = check_factor × grid
-  double tolerance = 1e-6;     // relative, on T
+  // Relative, on T: where the polish stops. SLSQP stops on one iteration that gains less than this,
+  // and T*(u) has kinked valleys where a step is short long before the valley ends: 1e-6 left the
+  // polish of some pairs 1 % above where 1e-7 reaches (bench/RESULTS.md, "four starts").
+  double tolerance = 1e-7;
   int max_iterations = 200;    // per optimiser start (pattern search: polls' worth of evaluations)
   PathOptimizer optimizer = PathOptimizer::slsqp;
 };
