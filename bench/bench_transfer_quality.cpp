@@ -2,7 +2,9 @@
 // configuration finds for the same pair (the acceptance table, bench/RESULTS.md).
 //
 //   bench_transfer_quality [--sets paper8,task25,random200,tilted20] [--heavy] [--ipopt]
-//                          [--best-known FILE] [--update] [--threads N] [--starts S ...]
+//                          [--best-known FILE] [--update] [--threads N] [--starts S] [--tolerance T]
+//                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
+//                          [--optimizer O]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
@@ -229,6 +231,8 @@ int main(int argc, char** argv) {
     else if (a == "--max-iterations") tested.max_iterations = std::stoi(next());
     else if (a == "--optimizer") tested.optimizer = path_optimizer_from_string(next());
     else if (a == "--tolerance") tested.tolerance = std::stod(next());
+    else if (a == "--start-tolerance") tested.start_tolerance = std::stod(next());
+    else if (a == "--same-basin-distance") tested.same_basin_distance = std::stod(next());
     else if (a == "--free") free_space = true;
     else if (a == "--pairs") only = next();
     else if (a == "--solver-per-pair") solver_per_pair = true;

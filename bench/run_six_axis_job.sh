@@ -35,6 +35,11 @@ task:
   tool_rotation: {step_deg: $step}
 obstacles:
   - plane: {point: [0.45, 0.0, -0.1], normal: [0.9396926207859084, 0.0, -0.3420201433256687], clearance: 0.0}
+transfer:  # as jobs/puma560_6dof.yaml: the search that measures best on six joints
+  starts: 9
+  tolerance: 1.0e-6
+  start_tolerance: 1.0e-3
+  same_basin_distance: 0.03
 sequence:
   matrix: sparse
   candidates: $k

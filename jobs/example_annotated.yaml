@@ -72,6 +72,10 @@ transfer:                          # the point-to-point minimum-time transfers
                                    # pattern (derivative-free pattern search), ipopt (interior point,
                                    # the reference, ~50x slower), mma, ccsaq or cobyla (NLopt), or
                                    # pattern+slsqp (pattern search, then SLSQP)
+  start_tolerance: 3.0e-4          # where each start stops on the coarse grid, relative on T (> 0, <= 1);
+                                   # the promising ones are then polished to `tolerance`
+  same_basin_distance: 0.2         # a start ending this close (max-norm, in box half-widths) to an
+                                   # already polished one is not polished again (> 0, <= 2)
 
 sequence:                          # the island-model genetic algorithm
   matrix: auto                     # dense (all n² transfers), sparse (K candidate successors per

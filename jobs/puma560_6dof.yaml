@@ -22,7 +22,12 @@ obstacles:
 transfer:
   grid: 50
   optimize_path: true
-  starts: 4
+  # Six joints: the transfer/8 search measures better than the 3-joint defaults (bench/RESULTS.md,
+  # "four starts": 200 six-axis pairs, p95 0.64 % against 1.8 % above the best known).
+  starts: 9
+  tolerance: 1.0e-6
+  start_tolerance: 1.0e-3
+  same_basin_distance: 0.03
 sequence:
   matrix: sparse
   candidates: 8

@@ -165,9 +165,9 @@ TEST(CacheKey, EveryInputChangesTheKey) {
   variants[4].obstacles[0].normal = Vec3(0, 1, 0);
   variants[5].settings.grid = 51;
   variants[6].settings.optimize_path = false;
-  variants[7].settings.starts = 4;
+  variants[7].settings.starts = 5;
   variants[8].settings.check_factor = 11;
-  variants[9].settings.tolerance = 1e-7;
+  variants[9].settings.tolerance = 1e-8;
   variants[10].settings.max_iterations = 99;
   variants[11].qa.x() = std::nextafter(0.1, 1.0);  // exact doubles, not rounded text
   variants[12].qb.z() = 0.6000000001;

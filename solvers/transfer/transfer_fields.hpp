@@ -110,7 +110,12 @@ inline constexpr auto kTransferSettingFields = std::make_tuple(
     TransferSettingField<int>{"max_iterations", "optimiser iterations per start", &TransferSettings::max_iterations,
                               1, 100000},
     TransferSettingField<PathOptimizer>{"optimizer", "outer optimiser over the end slopes",
-                                        &TransferSettings::optimizer});
+                                        &TransferSettings::optimizer},
+    TransferSettingField<double>{"start_tolerance", "tolerance of each start on the coarse grid, relative on T",
+                                 &TransferSettings::start_tolerance, 0.0, 1.0},
+    TransferSettingField<double>{"same_basin_distance",
+                                 "starts closer than this (box half-widths) to a polished one are not polished",
+                                 &TransferSettings::same_basin_distance, 0.0, 2.0});
 
 inline constexpr std::size_t kTransferSettingFieldCount = std::tuple_size_v<decltype(kTransferSettingFields)>;
 

@@ -28,11 +28,6 @@ constexpr double kScreeningMargin = 0.02;
 // full grid takes back (bench/RESULTS.md, "Transfer solver v4").
 constexpr int kOptimiserGridDivisor = 2;
 constexpr int kMinimumOptimiserGrid = 10;
-// The starts stop at this multiple of transfer.tolerance (3e-4 by default): they only have to
-// show their basin; the polish reaches the full tolerance from the promising ones. 1e-3 took a
-// third of the evaluations of 1e-5 (transfer/6), but with four starts a start run to 3e-4 reaches
-// the better basin of more pairs than a fifth start would (bench/RESULTS.md, "four starts").
-constexpr double kStartToleranceFactor = 3000.0;
 // A start is polished when its verified time is at most this much (relative) above the best
 // verified time of the starts before it: the coarse optima of different basins differ by a few
 // 0.1 %, and a near-tie on the coarse grid can win on the full one (0 left p95 gaps of 0.4 %).
@@ -41,16 +36,10 @@ constexpr double kPolishMargin = 0.003;
 // optimum verifies up to ~2 % above its polished time (0.3–0.5 % in the usual basin). It is
 // polished within this margin; 0.5 % left random200 234–235 at 1.30 % above the best known.
 constexpr double kFoldPolishMargin = 0.01;
-// A start whose coarse optimum lies within this distance (max-norm, in units of the box
-// half-widths) of an earlier polished start's coarse optimum is in the same basin: its polish
-// would end where that one did, so it is not polished again. 0.03 (transfer/7) skipped few; 0.2
-// takes 0.8–0.9× the CPU per pair at the same worst gaps, 0.3 lost basins on task25 and random200
-// (bench/RESULTS.md, "four starts").
-constexpr double kSamePolishDistance = 0.2;
-
-bool near_any(const Slopes& u, const std::vector<Slopes>& others, const Slopes& half_width) {
+// Whether u lies within `distance` (max-norm, in box half-widths) of one of `others`.
+bool near_any(const Slopes& u, const std::vector<Slopes>& others, const Slopes& half_width, double distance) {
   for (const Slopes& o : others)
-    if (((u - o).cwiseAbs().cwiseQuotient(half_width)).maxCoeff() < kSamePolishDistance) return true;
+    if (((u - o).cwiseAbs().cwiseQuotient(half_width)).maxCoeff() < distance) return true;
   return false;
 }
 
@@ -78,6 +67,8 @@ const TransferSettings& checked(const TransferSettings& s) {
   if (s.check_factor < 1) throw std::invalid_argument("check_factor must be >= 1");
   if (s.starts < 1) throw std::invalid_argument("transfer starts must be >= 1");
   if (!(s.tolerance > 0.0)) throw std::invalid_argument("transfer tolerance must be > 0");
+  if (!(s.start_tolerance > 0.0)) throw std::invalid_argument("transfer start_tolerance must be > 0");
+  if (!(s.same_basin_distance >= 0.0)) throw std::invalid_argument("transfer same_basin_distance must be >= 0");
   if (s.max_iterations < 1) throw std::invalid_argument("transfer max_iterations must be >= 1");
   return s;
 }
@@ -164,7 +155,7 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
   OptimizerLimits limits;
   limits.half_width = StartSlopes::box_half_widths(qa, qb);
   limits.max_iterations = settings_.max_iterations;
-  limits.tolerance = settings_.tolerance * kStartToleranceFactor;
+  limits.tolerance = settings_.start_tolerance;
   OptimizerLimits polish = limits;
   polish.tolerance = settings_.tolerance;
   double best_value = kInf;  // best optimised (coarse) value so far, for screening
@@ -190,7 +181,7 @@ void TransferSolver::optimise(const JointVec& qa, const JointVec& qb, TransferRe
     const double margin = i == StartSlopes::kFoldStart ? kFoldPolishMargin : kPolishMargin;
     const double to_beat = best.feasible ? best.time * (1.0 + margin) : kInf;
     const double verified = compete(qa, qb, run, best, best_u, to_beat);
-    if (!(verified < to_beat) || near_any(run.slopes, polished, limits.half_width)) continue;
+    if (!(verified < to_beat) || near_any(run.slopes, polished, limits.half_width, settings_.same_basin_distance)) continue;
     polished.push_back(run.slopes);
     const OptimizerRun fine = optimizer_->run(evaluator_, run.slopes, polish);
     note(fine);

@@ -42,6 +42,14 @@ struct TransferSettings {
   double tolerance = 1e-7;
   int max_iterations = 200;    // per optimiser start (pattern search: polls' worth of evaluations)
   PathOptimizer optimizer = PathOptimizer::slsqp;
+  // Relative, on T: where each start's run on the coarse grid stops. It only has to show the
+  // start's basin; the polish reaches `tolerance` from the promising ones. On the 3-joint bench
+  // sets 3e-4 reached better basins than 1e-3 with four starts; on the six-axis pairs 1e-3 did
+  // (bench/RESULTS.md, "four starts").
+  double start_tolerance = 3e-4;
+  // A start whose coarse optimum lies within this distance (max-norm, in box half-widths) of an
+  // earlier polished start's coarse optimum is taken to be in that basin and is not polished.
+  double same_basin_distance = 0.2;
 };
 
 enum class TransferStatus {
