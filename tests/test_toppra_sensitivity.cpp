@@ -55,7 +55,11 @@ bool same_structure(const Greedy& a, const Greedy& b) {
 std::vector<RobotModel> models() {
   RobotModel coulomb = make_elbow3();
   coulomb.coulomb = Vec3(0.5, 0.3, 0.2);  // piecewise constant along a path: its derivative is 0
-  return {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1)), coulomb, make_puma560_6dof()};
+  // Gravity off the base joint's axis: m, c, g depend on q_0, which the vertical arms' gradient
+  // leaves out (toppra_sensitivity.cpp, differentiate_dynamics).
+  RobotModel tilted = make_elbow3();
+  tilted.gravity = Vec3(2.5, -1.0, -9.4);
+  return {make_elbow3(), make_puma560(Vec3(0.3, -0.7, 1.1)), coulomb, make_puma560_6dof(), tilted};
 }
 
 }  // namespace

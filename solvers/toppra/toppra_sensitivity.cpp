@@ -1,6 +1,7 @@
 #include "solvers/toppra/toppra_sensitivity.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -38,6 +39,14 @@ template <class Tangent>
 struct Line {
   Tangent r, q;
 };
+// Whether joint 0 turns about the direction of gravity (or there is none): then the path dynamics
+// do not depend on q_0. The tolerance admits the rounding of a URDF's axis, not a tilted base.
+constexpr double kParallelTolerance = 1e-12;
+bool turns_about_gravity(const RobotModel& model) {
+  const Vec3 axis = model.joints[0].rotation * model.joints[0].axis;
+  return axis.cross(model.gravity).norm() <= kParallelTolerance * model.gravity.norm();
+}
+
 template <class Tangent>
 Line<Tangent> line_of(const TorqueRow<Tangent>* rows, int rows_per_stage, int index, const Tangent& bound) {
   if (index == rows_per_stage) return {bound, Tangent(0.0)};
@@ -95,13 +104,32 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
 // would jump between the samples where q'_j crosses 0. Without Coulomb friction the model is
 // smooth already, and the grid's own m, c, g (the same kernel, lane by lane, on the same samples)
 // are the unperturbed values: only the 2·dof moved samples per node are run (1/(1 + 2·dof) less).
+//
+// When joint 0 turns about the direction of gravity, m, c and g do not depend on q_0 (turning the
+// whole arm about a vertical axis changes neither its inertia nor its potential energy), so ra_0
+// and rb_0 act through q'_0 and q''_0 alone, on which m and c depend linearly and quadratically:
+// one sample moved by ε in both gives M e_0 (the change of m) and M e_0 + 2Γ(q', e_0) (of c), and
+// both lanes follow from them. That is 2·dof − 1 samples per node.
 template <int kDof>
 void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const FusedPathDynamics& smooth,
                                                            const PathGrid& grid) {
   const int n = grid.intervals();
   const bool base_from_grid = grid.fused() && !model.coulomb.any();
-  const int first_lane = base_from_grid ? 0 : -1;  // lane −1: the node itself, on the smooth model
-  const int per_node = kSlopes - first_lane;
+  const bool yaw_free = turns_about_gravity(model);
+  // The kernel's samples per node: −1 the node itself (on the smooth model), then the slope lanes,
+  // without lane kDof (rb_0) when it folds into lane 0.
+  std::array<int, kSlopes + 1> lanes{};
+  std::array<int, kSlopes> point_of{};  // the sample of slope lane i
+  int per_node = 0;
+  if (!base_from_grid) lanes[per_node++] = -1;
+  for (int i = 0; i < kSlopes; ++i) {
+    if (yaw_free && i == kDof) {
+      point_of[i] = point_of[0];
+      continue;
+    }
+    point_of[i] = per_node;
+    lanes[per_node++] = i;
+  }
   slot_.assign(n + 1, -1);
   int needed = 0;
   for (int k = 0; k <= n; ++k)
@@ -109,10 +137,14 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
   buffer_.resize(kDof, std::max(1, needed * per_node));
   using T = PathTermsBuffer;
   const double ds = 1.0 / n;
+  const double e = kDynamicsStep;
+  auto basis_at = [](double s) {
+    const double s2 = s * s;
+    return std::array<Basis, 2>{Basis{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
+                                Basis{s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                 // h11, h11', h11''
+  };
   for (int k = 0; k <= n; ++k) {
-    const double s = k * ds, s2 = s * s;
-    const Basis b[2] = {{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
-                        {s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                   // h11, h11', h11''
+    const std::array<Basis, 2> b = basis_at(k * ds);
     for (int j = 0; j < kDof; ++j) {
       if (velocity_[k]) {  // q' with its exact derivative, for the velocity bound
         Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
@@ -125,11 +157,16 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
       double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node;
       double* rdq = buffer_.row(T::kDq, j) + slot_[k] * per_node;
       double* rddq = buffer_.row(T::kDdq, j) + slot_[k] * per_node;
-      for (int lane = first_lane; lane < kSlopes; ++lane) {
-        const int point = lane - first_lane;
-        const double e = kDynamicsStep;
-        const Basis& h = b[lane < 0 ? 0 : lane / kDof];
+      for (int point = 0; point < per_node; ++point) {
+        const int lane = lanes[point];
         const bool moved = lane >= 0 && j == lane % kDof;
+        if (moved && yaw_free && j == 0) {  // the folded lane: q'_0 and q''_0 by ε, q_0 as it is
+          rq[point] = q;
+          rdq[point] = dq + e;
+          rddq[point] = ddq + e;
+          continue;
+        }
+        const Basis& h = b[lane < 0 ? 0 : lane / kDof];
         rq[point] = q + (moved ? e * h.h : 0.0);
         rdq[point] = dq + (moved ? e * h.dh : 0.0);
         rddq[point] = ddq + (moved ? e * h.ddh : 0.0);
@@ -138,23 +175,35 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
   }
   if (needed > 0) buffer_.evaluate(smooth);
   const double inv = 1.0 / kDynamicsStep;
+  const int unmoved = base_from_grid ? -1 : 0;  // the node's own sample, when it was run
   // A node that no marked stage reads keeps whatever m, c, g it held, and one whose velocity
   // bound no marked end uses its x_vel: the passes never read them (mark_needed).
   for (int k = 0; k <= n; ++k) {
     NodeTerms& t = nodes_[k];
+    const std::array<Basis, 2> b = basis_at(k * ds);
     for (int j = 0; j < kDof && slot_[k] >= 0; ++j) {
       Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
-      const int base = slot_[k] * per_node - first_lane;  // the first moved sample
+      const int base = slot_[k] * per_node;
       const double* om = buffer_.row(T::kM, j) + base;
       const double* oc = buffer_.row(T::kC, j) + base;
       const double* og = buffer_.row(T::kG, j) + base;
-      const double m0 = base_from_grid ? grid.m(j)[k] : om[-1];  // the unperturbed node
-      const double c0 = base_from_grid ? grid.c(j)[k] : oc[-1];
-      const double g0 = base_from_grid ? grid.g(j)[k] : og[-1];
+      const double m0 = unmoved < 0 ? grid.m(j)[k] : om[unmoved];  // the unperturbed node
+      const double c0 = unmoved < 0 ? grid.c(j)[k] : oc[unmoved];
+      const double g0 = unmoved < 0 ? grid.g(j)[k] : og[unmoved];
       for (int i = 0; i < kSlopes; ++i) {
-        dm[i] = (om[i] - m0) * inv;
-        dc[i] = (oc[i] - c0) * inv;
-        dg[i] = (og[i] - g0) * inv;
+        const int point = point_of[i];
+        if (yaw_free && i % kDof == 0) {
+          const double mass_column = (om[point] - m0) * inv;            // (M e_0)_j
+          const double coriolis = (oc[point] - c0) * inv - mass_column;  // 2Γ(q', e_0)_j
+          const Basis& h = b[i / kDof];
+          dm[i] = h.dh * mass_column;
+          dc[i] = h.dh * coriolis + h.ddh * mass_column;
+          dg[i] = 0.0;
+          continue;
+        }
+        dm[i] = (om[point] - m0) * inv;
+        dc[i] = (oc[point] - c0) * inv;
+        dg[i] = (og[point] - g0) * inv;
       }
       t.m[j] = Tangent(grid.m(j)[k], dm);
       t.c[j] = Tangent(grid.c(j)[k], dc);

@@ -49,9 +49,14 @@ void visit_exit(const RobotModel& model, const Terms& p, double xs, double acc, 
       st.s = s;
       return;
     }
-    if (std::abs(D + V + G) > tb) st.feasible_unscaled = false;
-    const double e = std::min(first_exit(D, V, G - tb), first_exit(-D, -V, -G - tb));
+    const bool torque_inside = std::abs(D + V + G) <= tb;
     const double w = std::abs(p.dq[j]) * root;
+    // Without a viscous term τ(β) = D β² + G is monotone in β > 0, so a sample within its bounds
+    // at β = 1 reaches them only at β ≥ 1 (likewise the velocity, ∝ 1/β): it cannot set a
+    // stretch, which only the samples outside their bounds do (scale_of).
+    if (V == 0.0 && torque_inside && w <= vb) continue;
+    if (!torque_inside) st.feasible_unscaled = false;
+    const double e = std::min(first_exit(D, V, G - tb), first_exit(-D, -V, -G - tb));
     if (w > vb) st.feasible_unscaled = false;
     const double ev = w > 0.0 ? vb / w : kInf;
     if (std::min(e, ev) < st.beta) {
