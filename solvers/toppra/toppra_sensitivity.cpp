@@ -116,20 +116,12 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
   const int n = grid.intervals();
   const bool base_from_grid = grid.fused() && !model.coulomb.any();
   const bool yaw_free = turns_about_gravity(model);
-  // The kernel's samples per node: −1 the node itself (on the smooth model), then the slope lanes,
-  // without lane kDof (rb_0) when it folds into lane 0.
-  std::array<int, kSlopes + 1> lanes{};
-  std::array<int, kSlopes> point_of{};  // the sample of slope lane i
-  int per_node = 0;
-  if (!base_from_grid) lanes[per_node++] = -1;
-  for (int i = 0; i < kSlopes; ++i) {
-    if (yaw_free && i == kDof) {
-      point_of[i] = point_of[0];
-      continue;
-    }
-    point_of[i] = per_node;
-    lanes[per_node++] = i;
-  }
+  // The kernel's samples per node: the node itself when the grid's values cannot be used (on the
+  // smooth model), then slope lanes 0..2·dof−1 in order, without lane dof (rb_0) when it is folded
+  // into lane 0. Lane i > dof is then sample i − 1 after the unmoved one.
+  const int unmoved = base_from_grid ? 0 : 1;  // samples before the first moved one
+  const int folded = yaw_free ? 1 : 0;
+  const int per_node = unmoved + kSlopes - folded;
   slot_.assign(n + 1, -1);
   int needed = 0;
   for (int k = 0; k <= n; ++k)
@@ -157,53 +149,58 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
       double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node;
       double* rdq = buffer_.row(T::kDq, j) + slot_[k] * per_node;
       double* rddq = buffer_.row(T::kDdq, j) + slot_[k] * per_node;
-      for (int point = 0; point < per_node; ++point) {
-        const int lane = lanes[point];
-        const bool moved = lane >= 0 && j == lane % kDof;
-        if (moved && yaw_free && j == 0) {  // the folded lane: q'_0 and q''_0 by ε, q_0 as it is
-          rq[point] = q;
-          rdq[point] = dq + e;
-          rddq[point] = ddq + e;
+      std::fill(rq, rq + per_node, q);
+      std::fill(rdq, rdq + per_node, dq);
+      std::fill(rddq, rddq + per_node, ddq);
+      for (int side = 0; side < 2; ++side) {  // ra_j, then rb_j
+        if (yaw_free && j == 0) {  // the folded lane: q'_0 and q''_0 by ε, q_0 as it is
+          if (side == 0) {
+            rdq[unmoved] += e;
+            rddq[unmoved] += e;
+          }
           continue;
         }
-        const Basis& h = b[lane < 0 ? 0 : lane / kDof];
-        rq[point] = q + (moved ? e * h.h : 0.0);
-        rdq[point] = dq + (moved ? e * h.dh : 0.0);
-        rddq[point] = ddq + (moved ? e * h.ddh : 0.0);
+        const int point = unmoved + side * kDof + j - (side == 1 ? folded : 0);
+        rq[point] += e * b[side].h;
+        rdq[point] += e * b[side].dh;
+        rddq[point] += e * b[side].ddh;
       }
     }
   }
   if (needed > 0) buffer_.evaluate(smooth);
   const double inv = 1.0 / kDynamicsStep;
-  const int unmoved = base_from_grid ? -1 : 0;  // the node's own sample, when it was run
   // A node that no marked stage reads keeps whatever m, c, g it held, and one whose velocity
   // bound no marked end uses its x_vel: the passes never read them (mark_needed).
   for (int k = 0; k <= n; ++k) {
     NodeTerms& t = nodes_[k];
-    const std::array<Basis, 2> b = basis_at(k * ds);
     for (int j = 0; j < kDof && slot_[k] >= 0; ++j) {
       Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
       const int base = slot_[k] * per_node;
       const double* om = buffer_.row(T::kM, j) + base;
       const double* oc = buffer_.row(T::kC, j) + base;
       const double* og = buffer_.row(T::kG, j) + base;
-      const double m0 = unmoved < 0 ? grid.m(j)[k] : om[unmoved];  // the unperturbed node
-      const double c0 = unmoved < 0 ? grid.c(j)[k] : oc[unmoved];
-      const double g0 = unmoved < 0 ? grid.g(j)[k] : og[unmoved];
-      for (int i = 0; i < kSlopes; ++i) {
-        const int point = point_of[i];
-        if (yaw_free && i % kDof == 0) {
-          const double mass_column = (om[point] - m0) * inv;            // (M e_0)_j
-          const double coriolis = (oc[point] - c0) * inv - mass_column;  // 2Γ(q', e_0)_j
-          const Basis& h = b[i / kDof];
-          dm[i] = h.dh * mass_column;
-          dc[i] = h.dh * coriolis + h.ddh * mass_column;
-          dg[i] = 0.0;
-          continue;
+      const double m0 = base_from_grid ? grid.m(j)[k] : om[0];  // the unperturbed node
+      const double c0 = base_from_grid ? grid.c(j)[k] : oc[0];
+      const double g0 = base_from_grid ? grid.g(j)[k] : og[0];
+      for (int i = 0; i < kDof; ++i) {  // ra lanes: samples unmoved + i
+        dm[i] = (om[unmoved + i] - m0) * inv;
+        dc[i] = (oc[unmoved + i] - c0) * inv;
+        dg[i] = (og[unmoved + i] - g0) * inv;
+      }
+      for (int i = kDof; i < kSlopes; ++i) {  // rb lanes (rb_0 replaced below when folded)
+        dm[i] = (om[unmoved + i - folded] - m0) * inv;
+        dc[i] = (oc[unmoved + i - folded] - c0) * inv;
+        dg[i] = (og[unmoved + i - folded] - g0) * inv;
+      }
+      if (yaw_free) {
+        const double mass_column = dm[0];          // (M e_0)_j
+        const double coriolis = dc[0] - dm[0];     // 2Γ(q', e_0)_j
+        const std::array<Basis, 2> b = basis_at(k * ds);
+        for (int side = 0; side < 2; ++side) {
+          dm[side * kDof] = b[side].dh * mass_column;
+          dc[side * kDof] = b[side].dh * coriolis + b[side].ddh * mass_column;
+          dg[side * kDof] = 0.0;
         }
-        dm[i] = (om[point] - m0) * inv;
-        dc[i] = (oc[point] - c0) * inv;
-        dg[i] = (og[point] - g0) * inv;
       }
       t.m[j] = Tangent(grid.m(j)[k], dm);
       t.c[j] = Tangent(grid.c(j)[k], dc);
