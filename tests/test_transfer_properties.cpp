@@ -2,10 +2,12 @@
 //   - more effort is never worse: a larger `starts` or `max_iterations` never gives a slower
 //     verified time (the starts of a smaller setting are a prefix of a larger one's, and every
 //     start's result competes);
-//   - without friction T(a→b) = T(b→a), in the solver and in `robotour transfer` (3 and 6 joints).
+//   - without friction T(a→b) = T(b→a), in the solver and in `robotour transfer` (3 and 6 joints);
+//   - start_tolerance and same_basin_distance steer the search (each changes the work done).
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sys/wait.h>
@@ -52,6 +54,28 @@ double json_time(const std::string& json) {
 }
 
 }  // namespace
+
+// The search settings of the job file reach the solver: a start run to a looser tolerance takes
+// fewer evaluations, and a same-basin distance spanning the box polishes only the first
+// promising start (fewer evaluations than polishing every one).
+TEST(TransferProperties, StartToleranceAndSameBasinDistanceSteerTheSearch) {
+  auto evaluations = [](auto&& change) {
+    long total = 0;
+    for (const auto& [qa, qb] : plane_pairs()) {
+      TransferSettings s;
+      change(s);
+      TransferSolver solver(make_elbow3(), {test_support::paper8_work_plane()}, s);
+      const TransferResult r = solver.solve(qa, qb);
+      EXPECT_TRUE(std::isfinite(r.time));
+      total += r.evaluations;
+    }
+    return total;
+  };
+  EXPECT_LT(evaluations([](TransferSettings& s) { s.start_tolerance = 1e-2; }),
+            evaluations([](TransferSettings& s) { s.start_tolerance = 1e-5; }));
+  EXPECT_LT(evaluations([](TransferSettings& s) { s.same_basin_distance = 2.0; }),
+            evaluations([](TransferSettings& s) { s.same_basin_distance = 1e-9; }));
+}
 
 TEST(TransferProperties, MoreStartsAreNeverSlower) {
   const TransferSettings defaults;
