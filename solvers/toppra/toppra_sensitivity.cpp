@@ -26,19 +26,13 @@ struct Basis {
   double h, dh, ddh;
 };
 
-// The four rows of `joint` on stage k (torque_rows, the value kernel's formula).
-template <class Tangent>
-void joint_rows(const RobotModel& model, const auto& p0, const auto& p1, int joint, double h, TorqueRow<Tangent>* rows) {
-  torque_rows<Tangent>(p0.m[joint], p0.c[joint], p0.g[joint], p1.m[joint], p1.c[joint], p1.g[joint],
-                       model.torque_limits[joint], h, rows);
+// The Hermite basis functions of the end slopes at s, with their first two derivatives.
+std::array<Basis, 2> basis_at(double s) {
+  const double s2 = s * s;
+  return {Basis{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
+          Basis{s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                 // h11, h11', h11''
 }
 
-// A row as a line in y: y ≤ r/p − (q/p)·x (p > 0) or y ≥ ... (p < 0); index `rows_per_stage` is
-// the bound of K_k+1.
-template <class Tangent>
-struct Line {
-  Tangent r, q;
-};
 // Whether joint 0 turns about the direction of gravity (or there is none): then the path dynamics
 // do not depend on q_0. The tolerance admits the rounding of a URDF's axis, not a tilted base.
 constexpr double kParallelTolerance = 1e-12;
@@ -47,12 +41,6 @@ bool turns_about_gravity(const RobotModel& model) {
   return axis.cross(model.gravity).norm() <= kParallelTolerance * model.gravity.norm();
 }
 
-template <class Tangent>
-Line<Tangent> line_of(const TorqueRow<Tangent>* rows, int rows_per_stage, int index, const Tangent& bound) {
-  if (index == rows_per_stage) return {bound, Tangent(0.0)};
-  const TorqueRow<Tangent>& row = rows[index];
-  return {row.r / row.p, row.q / row.p};
-}
 }  // namespace
 
 // T depends on x_1..x_N−1 only. x_k+1 is the recorded end of K_k+1 or a row of stage k; an end of
@@ -97,13 +85,13 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
     if (stage_[k]) node_[k] = node_[k + 1] = 1;
 }
 
-// Values from `grid` (what Toppra solved on) and slope derivatives by forward differences of the
-// fused kernel along each basis direction: lane i moves joint j = i mod dof by ε·h(s) in q, ε·h'(s)
-// in q' and ε·h''(s) in q'', h = h10 for ra (i < dof) and h11 for rb. The kernel runs on a copy of
-// the model without Coulomb friction: its sign(q') term is constant along u (zero derivative) but
-// would jump between the samples where q'_j crosses 0. Without Coulomb friction the model is
-// smooth already, and the grid's own m, c, g (the same kernel, lane by lane, on the same samples)
-// are the unperturbed values: only the 2·dof moved samples per node are run (1/(1 + 2·dof) less).
+// The slope derivatives of m, c, g at the needed nodes are forward differences of the fused kernel
+// along each basis direction: lane i moves joint j = i mod dof by ε·h(s) in q, ε·h'(s) in q' and
+// ε·h''(s) in q'', h = h10 for ra (i < dof) and h11 for rb. The kernel runs on a copy of the model
+// without Coulomb friction: its sign(q') term is constant along u (zero derivative) but would
+// jump between the samples where q'_j crosses 0. Without Coulomb friction the model is smooth
+// already, and the grid's own m, c, g (the same kernel, lane by lane, on the same samples) are the
+// unperturbed values: only the 2·dof moved samples per node are run (1/(1 + 2·dof) less).
 //
 // When joint 0 turns about the direction of gravity, m, c and g do not depend on q_0 (turning the
 // whole arm about a vertical axis changes neither its inertia nor its potential energy), so ra_0
@@ -111,49 +99,38 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
 // one sample moved by ε in both gives M e_0 (the change of m) and M e_0 + 2Γ(q', e_0) (of c), and
 // both lanes follow from them. That is 2·dof − 1 samples per node.
 template <int kDof>
-void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& model, const FusedPathDynamics& smooth,
-                                                           const PathGrid& grid) {
+void detail::SensitivityPass<kDof>::sample_dynamics(const RobotModel& model, const FusedPathDynamics& smooth,
+                                                    const PathGrid& grid) {
   const int n = grid.intervals();
-  const bool base_from_grid = grid.fused() && !model.coulomb.any();
-  const bool yaw_free = turns_about_gravity(model);
+  base_from_grid_ = grid.fused() && !model.coulomb.any();
+  yaw_free_ = turns_about_gravity(model);
   // The kernel's samples per node: the node itself when the grid's values cannot be used (on the
   // smooth model), then slope lanes 0..2·dof−1 in order, without lane dof (rb_0) when it is folded
   // into lane 0. Lane i > dof is then sample i − 1 after the unmoved one.
-  const int unmoved = base_from_grid ? 0 : 1;  // samples before the first moved one
-  const int folded = yaw_free ? 1 : 0;
-  const int per_node = unmoved + kSlopes - folded;
+  const int unmoved = base_from_grid_ ? 0 : 1;  // samples before the first moved one
+  const int folded = yaw_free_ ? 1 : 0;
+  per_node_ = unmoved + kSlopes - folded;
   slot_.assign(n + 1, -1);
   int needed = 0;
   for (int k = 0; k <= n; ++k)
     if (node_[k]) slot_[k] = needed++;
-  buffer_.resize(kDof, std::max(1, needed * per_node));
+  buffer_.resize(kDof, std::max(1, needed * per_node_));
   using T = PathTermsBuffer;
   const double ds = 1.0 / n;
   const double e = kDynamicsStep;
-  auto basis_at = [](double s) {
-    const double s2 = s * s;
-    return std::array<Basis, 2>{Basis{s2 * s - 2.0 * s2 + s, 3.0 * s2 - 4.0 * s + 1.0, 6.0 * s - 4.0},  // h10, h10', h10''
-                                Basis{s2 * s - s2, 3.0 * s2 - 2.0 * s, 6.0 * s - 2.0}};                 // h11, h11', h11''
-  };
   for (int k = 0; k <= n; ++k) {
+    if (slot_[k] < 0) continue;
     const std::array<Basis, 2> b = basis_at(k * ds);
     for (int j = 0; j < kDof; ++j) {
-      if (velocity_[k]) {  // q' with its exact derivative, for the velocity bound
-        Eigen::Matrix<double, kSlopes, 1> d = Eigen::Matrix<double, kSlopes, 1>::Zero();
-        d[j] = b[0].dh;
-        d[kDof + j] = b[1].dh;
-        nodes_[k].dq[j] = Tangent(grid.dq(j)[k], d);
-      }
-      if (slot_[k] < 0) continue;
       const double q = grid.q(j)[k], dq = grid.dq(j)[k], ddq = grid.ddq(j)[k];  // the path at node k
-      double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node;
-      double* rdq = buffer_.row(T::kDq, j) + slot_[k] * per_node;
-      double* rddq = buffer_.row(T::kDdq, j) + slot_[k] * per_node;
-      std::fill(rq, rq + per_node, q);
-      std::fill(rdq, rdq + per_node, dq);
-      std::fill(rddq, rddq + per_node, ddq);
+      double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node_;
+      double* rdq = buffer_.row(T::kDq, j) + slot_[k] * per_node_;
+      double* rddq = buffer_.row(T::kDdq, j) + slot_[k] * per_node_;
+      std::fill(rq, rq + per_node_, q);
+      std::fill(rdq, rdq + per_node_, dq);
+      std::fill(rddq, rddq + per_node_, ddq);
       for (int side = 0; side < 2; ++side) {  // ra_j, then rb_j
-        if (yaw_free && j == 0) {  // the folded lane: q'_0 and q''_0 by ε, q_0 as it is
+        if (yaw_free_ && j == 0) {  // the folded lane: q'_0 and q''_0 by ε, q_0 as it is
           if (side == 0) {
             rdq[unmoved] += e;
             rddq[unmoved] += e;
@@ -168,147 +145,269 @@ void detail::SensitivityPass<kDof>::differentiate_dynamics(const RobotModel& mod
     }
   }
   if (needed > 0) buffer_.evaluate(smooth);
+}
+
+// d(m, c, g at node k, joint j)/du as three 2·dof vectors, from the samples (sample_dynamics).
+template <int kDof>
+void detail::SensitivityPass<kDof>::node_derivatives(const PathGrid& grid, int k, int j, Lanes& dm, Lanes& dc,
+                                                     Lanes& dg) const {
+  using T = PathTermsBuffer;
+  const int unmoved = base_from_grid_ ? 0 : 1;
+  const int folded = yaw_free_ ? 1 : 0;
   const double inv = 1.0 / kDynamicsStep;
-  // A node that no marked stage reads keeps whatever m, c, g it held, and one whose velocity
-  // bound no marked end uses its x_vel: the passes never read them (mark_needed).
-  for (int k = 0; k <= n; ++k) {
-    NodeTerms& t = nodes_[k];
-    for (int j = 0; j < kDof && slot_[k] >= 0; ++j) {
-      Eigen::Matrix<double, kSlopes, 1> dm, dc, dg;
-      const int base = slot_[k] * per_node;
-      const double* om = buffer_.row(T::kM, j) + base;
-      const double* oc = buffer_.row(T::kC, j) + base;
-      const double* og = buffer_.row(T::kG, j) + base;
-      const double m0 = base_from_grid ? grid.m(j)[k] : om[0];  // the unperturbed node
-      const double c0 = base_from_grid ? grid.c(j)[k] : oc[0];
-      const double g0 = base_from_grid ? grid.g(j)[k] : og[0];
-      for (int i = 0; i < kDof; ++i) {  // ra lanes: samples unmoved + i
-        dm[i] = (om[unmoved + i] - m0) * inv;
-        dc[i] = (oc[unmoved + i] - c0) * inv;
-        dg[i] = (og[unmoved + i] - g0) * inv;
-      }
-      for (int i = kDof; i < kSlopes; ++i) {  // rb lanes (rb_0 replaced below when folded)
-        dm[i] = (om[unmoved + i - folded] - m0) * inv;
-        dc[i] = (oc[unmoved + i - folded] - c0) * inv;
-        dg[i] = (og[unmoved + i - folded] - g0) * inv;
-      }
-      if (yaw_free) {
-        const double mass_column = dm[0];          // (M e_0)_j
-        const double coriolis = dc[0] - dm[0];     // 2Γ(q', e_0)_j
-        const std::array<Basis, 2> b = basis_at(k * ds);
-        for (int side = 0; side < 2; ++side) {
-          dm[side * kDof] = b[side].dh * mass_column;
-          dc[side * kDof] = b[side].dh * coriolis + b[side].ddh * mass_column;
-          dg[side * kDof] = 0.0;
-        }
-      }
-      t.m[j] = Tangent(grid.m(j)[k], dm);
-      t.c[j] = Tangent(grid.c(j)[k], dc);
-      t.g[j] = Tangent(grid.g(j)[k], dg);
-    }
-    if (!velocity_[k]) continue;
-    // The binding joint of x_vel = min_j q̇_b,j² / q'_j² (the value kernel's order: first minimum).
-    double best = std::numeric_limits<double>::infinity();
-    int joint = -1;
-    for (int j = 0; j < kDof; ++j) {
-      const double d = grid.dq(j)[k];
-      if (d != 0.0) {
-        const double xv = model.velocity_limits[j] * model.velocity_limits[j] / (d * d);
-        if (xv < best) {
-          best = xv;
-          joint = j;
-        }
-      }
-    }
-    const double vb2 = joint < 0 ? 0.0 : model.velocity_limits[joint] * model.velocity_limits[joint];
-    t.x_vel = joint < 0 ? Tangent(best) : Tangent(vb2) / (t.dq[joint] * t.dq[joint]);
+  const int base = slot_[k] * per_node_;
+  const double* om = buffer_.row(T::kM, j) + base;
+  const double* oc = buffer_.row(T::kC, j) + base;
+  const double* og = buffer_.row(T::kG, j) + base;
+  const double m0 = base_from_grid_ ? grid.m(j)[k] : om[0];  // the unperturbed node
+  const double c0 = base_from_grid_ ? grid.c(j)[k] : oc[0];
+  const double g0 = base_from_grid_ ? grid.g(j)[k] : og[0];
+  for (int i = 0; i < kDof; ++i) {  // ra lanes: samples unmoved + i
+    dm[i] = (om[unmoved + i] - m0) * inv;
+    dc[i] = (oc[unmoved + i] - c0) * inv;
+    dg[i] = (og[unmoved + i] - g0) * inv;
+  }
+  for (int i = kDof; i < kSlopes; ++i) {  // rb lanes (rb_0 replaced below when folded)
+    dm[i] = (om[unmoved + i - folded] - m0) * inv;
+    dc[i] = (oc[unmoved + i - folded] - c0) * inv;
+    dg[i] = (og[unmoved + i - folded] - g0) * inv;
+  }
+  if (!yaw_free_) return;
+  const double mass_column = dm[0];       // (M e_0)_j
+  const double coriolis = dc[0] - dm[0];  // 2Γ(q', e_0)_j
+  const std::array<Basis, 2> b = basis_at(static_cast<double>(k) / grid.intervals());
+  for (int side = 0; side < 2; ++side) {
+    dm[side * kDof] = b[side].dh * mass_column;
+    dc[side * kDof] = b[side].dh * coriolis + b[side].ddh * mass_column;
+    dg[side * kDof] = 0.0;
   }
 }
 
+// The rows of stage k as lines in y (line_of), and the adjoint of such a line sent to its row.
+template <int kDof>
+void detail::SensitivityPass<kDof>::row_adjoint(int k, int index, double ap, double aq, double ar) {
+  const int j = index / Toppra::kRowsPerJoint, which = index % Toppra::kRowsPerJoint;
+  const double sign = which % 2 == 0 ? 1.0 : -1.0;  // rows 1 and 3 are the lower bounds: −p, −q
+  const double h = half_step_inverse_;
+  // torque_rows: rows 0, 1 read node k (p = ±m0 h, q = ±(c0 − m0 h), r = tb ∓ g0), rows 2, 3
+  // node k + 1 (p = ±(m1 h + c1), q = ∓m1 h, r = tb ∓ g1).
+  const int node = which < 2 ? k : k + 1;
+  const std::size_t at = static_cast<std::size_t>(node) * kDof + j;
+  adj_m_[at] += sign * (ap - aq) * h;
+  adj_c_[at] += sign * (which < 2 ? aq : ap);
+  adj_g_[at] -= sign * ar;
+}
+
+template <int kDof>
+void detail::SensitivityPass<kDof>::line_adjoint(int k, int index, const Row& row, double a_r, double a_q,
+                                                 double& bound_adjoint) {
+  constexpr int kRows = Toppra::kRowsPerJoint * kDof;
+  if (index == kRows) {  // the end of K_k+1: (bound, 0)
+    bound_adjoint += a_r;
+    return;
+  }
+  const double lr = row.r / row.p, lq = row.q / row.p;  // R = r/p, Q = q/p
+  row_adjoint(k, index, -(lr * a_r + lq * a_q) / row.p, a_q / row.p, a_r / row.p);
+}
+
+// The reverse sweep. The value passes replay the recorded branches in doubles (the same
+// operations as Toppra's, so T is its greedy time); the adjoints of T then run back through the
+// forward steps (k descending) and the ends of the controllable sets (k ascending: an end of K_k
+// feeds only K_k−1's ends and the step into k), collecting dT/dm, dT/dc, dT/dg at the nodes and
+// dT/dx_vel; the gradient is their product with the slope derivatives of the node terms. This
+// replaces 2·dof-wide tangents through every operation of the passes.
 template <int kDof>
 bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const FusedPathDynamics& smooth,
                                              const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad) {
   constexpr int kRows = Toppra::kRowsPerJoint * kDof;
+  constexpr int kPerJoint = Toppra::kRowsPerJoint;
   if (model.viscous.any()) return false;
   const auto steps = toppra.step_sources();
   const auto his = toppra.hi_sources();
   const auto los = toppra.lo_sources();
   const int n = static_cast<int>(steps.size());
   if (n < 1 || grid.intervals() != n) return false;
-  nodes_.resize(n + 1);
-  lo_.resize(n + 1);
-  hi_.resize(n + 1);
-  x_.resize(n + 1);
-
   mark_needed(toppra);
-  differentiate_dynamics(model, smooth, grid);  // the path's q, q', q'' at the nodes are the grid's
+  sample_dynamics(model, smooth, grid);  // the path's q, q', q'' at the nodes are the grid's
   const double ds = 1.0 / n;
+  half_step_inverse_ = 0.5 * n;
 
-  // Backward pass along the recorded branches.
-  const double h = 0.5 * n;
-  TorqueRow<Tangent> rows[kRows];
-  constexpr int kPerJoint = Toppra::kRowsPerJoint;
-  auto bound = [&](const Source& src, int k) -> Tangent {
-    switch (src.kind) {
-      case Kind::zero: return Tangent(0.0);
-      case Kind::velocity: return nodes_[k].x_vel;
-      case Kind::pure_row: {  // q·x ≤ r − max(p·ylo, p·yhi)
-        const TorqueRow<Tangent>& row = rows[src.lower];
-        Tangent y_term(0.0);
-        if (row.p.value() != 0.0) {
-          const Tangent at_lo = row.p * lo_[k + 1], at_hi = row.p * hi_[k + 1];
-          y_term = at_lo.value() < at_hi.value() ? at_hi : at_lo;
+  // The velocity bound x_vel = min_j q̇_b,j² / q'_j² where a needed end uses it (the value
+  // kernel's order: the first minimum), and its joint.
+  x_vel_.assign(n + 1, 0.0);
+  x_vel_joint_.assign(n + 1, -1);
+  for (int k = 0; k <= n; ++k) {
+    if (!velocity_[k]) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < kDof; ++j) {
+      const double d = grid.dq(j)[k];
+      if (d != 0.0) {
+        const double xv = model.velocity_limits[j] * model.velocity_limits[j] / (d * d);
+        if (xv < best) {
+          best = xv;
+          x_vel_joint_[k] = j;
         }
+      }
+    }
+    const int j = x_vel_joint_[k];
+    x_vel_[k] = j < 0 ? best : model.velocity_limits[j] * model.velocity_limits[j] / (grid.dq(j)[k] * grid.dq(j)[k]);
+  }
+
+  // Rows of the needed stages, from the grid's m, c, g (torque_rows, the value kernel's formula).
+  rows_.resize(static_cast<std::size_t>(n) * kRows);
+  auto rows_at = [&](int k) { return rows_.data() + static_cast<std::size_t>(k) * kRows; };
+  auto build_rows = [&](int k) {
+    for (int j = 0; j < kDof; ++j)
+      torque_rows<double>(grid.m(j)[k], grid.c(j)[k], grid.g(j)[k], grid.m(j)[k + 1], grid.c(j)[k + 1],
+                          grid.g(j)[k + 1], model.torque_limits[j], half_step_inverse_, rows_at(k) + kPerJoint * j);
+  };
+  auto line_of_row = [&](int k, int index, double bound) -> std::pair<double, double> {  // (R, Q)
+    if (index == kRows) return {bound, 0.0};
+    const Row& row = rows_at(k)[index];
+    return {row.r / row.p, row.q / row.p};
+  };
+  auto pure_row_end = [&](int k, const Row& row, bool& from_hi) {  // the y term's end of K_k+1
+    const double at_lo = row.p * lo_[k + 1], at_hi = row.p * hi_[k + 1];
+    from_hi = at_lo < at_hi;
+    return from_hi ? at_hi : at_lo;
+  };
+  auto bound = [&](const Source& src, int k) -> double {
+    switch (src.kind) {
+      case Kind::zero: return 0.0;
+      case Kind::velocity: return x_vel_[k];
+      case Kind::pure_row: {  // q·x ≤ r − max(p·ylo, p·yhi)
+        const Row& row = rows_at(k)[src.lower];
+        bool from_hi = false;
+        const double y_term = row.p != 0.0 ? pure_row_end(k, row, from_hi) : 0.0;
         return (row.r - y_term) / row.q;
       }
       case Kind::crossing: {
-        const Line<Tangent> l = line_of(rows, kRows, src.lower, lo_[k + 1]);
-        const Line<Tangent> u = line_of(rows, kRows, src.upper, hi_[k + 1]);
-        return (u.r - l.r) / (u.q - l.q);
+        const auto [lr, lq] = line_of_row(k, src.lower, lo_[k + 1]);
+        const auto [ur, uq] = line_of_row(k, src.upper, hi_[k + 1]);
+        return (ur - lr) / (uq - lq);
       }
     }
-    return Tangent(std::numeric_limits<double>::quiet_NaN());
+    return std::numeric_limits<double>::quiet_NaN();
   };
-  lo_[n] = hi_[n] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
-  for (int k = n - 1; k >= 0; --k) {  // the ends T does not depend on are not computed (mark_needed)
-    if (stage_[k])
-      for (int j = 0; j < kDof; ++j) joint_rows(model, nodes_[k], nodes_[k + 1], j, h, rows + kPerJoint * j);
-    hi_[k] = need_hi_[k] ? bound(his[k], k) : Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
-    lo_[k] = need_lo_[k] ? bound(los[k], k) : Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
-  }
 
-  // Forward pass along the recorded steps, and T = Σ 2Δs / (√x_k + √x_k+1) with its derivative.
-  x_[0] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
-  for (int k = 0; k < n; ++k) {
+  // Values: the ends of K_k (k descending; those T does not depend on are not computed), then the
+  // forward steps and T = Σ 2Δs / (√x_k + √x_k+1).
+  lo_.assign(n + 1, 0.0);
+  hi_.assign(n + 1, 0.0);
+  for (int k = n - 1; k >= 0; --k) {
+    if (stage_[k]) build_rows(k);
+    if (need_hi_[k]) hi_[k] = bound(his[k], k);
+    if (need_lo_[k]) lo_[k] = bound(los[k], k);
+  }
+  x_.assign(n + 1, 0.0);
+  for (int k = 0; k + 1 < n; ++k) {  // x_N = 0: K_N = {0}, exactly at rest
     const int src = steps[k];
     if (src == Toppra::kFromHi) {
       x_[k + 1] = hi_[k + 1];
     } else if (src == Toppra::kFromLo) {
       x_[k + 1] = lo_[k + 1];
-    } else {
-      const int joint = src / kPerJoint;
-      joint_rows(model, nodes_[k], nodes_[k + 1], joint, h, rows + kPerJoint * joint);
-      const Line<Tangent> line = line_of(rows, kRows, src, Tangent(0.0));
-      x_[k + 1] = line.r - line.q * x_[k];
+    } else {  // a row of stage k: mark_needed marked the stage, its rows are built
+      const auto [r, q] = line_of_row(k, src, 0.0);
+      x_[k + 1] = r - q * x_[k];
     }
   }
-  x_[n] = Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());  // K_N = {0}: exactly at rest
-  auto root = [](const Tangent& x) {  // √x, whose derivative at the ends (x ≡ 0) is 0
-    if (!(x.value() > 0.0)) return Tangent(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
-    const double r = std::sqrt(x.value());
-    return Tangent(r, x.derivatives() / (2.0 * r));
-  };
-  Tangent total(0.0, Eigen::Matrix<double, kSlopes, 1>::Zero());
-  Tangent previous = root(x_[0]);
-  for (int k = 0; k < n; ++k) {
-    const Tangent next = root(x_[k + 1]);
-    total += Tangent(2.0 * ds) / (previous + next);
-    previous = next;
-  }
-  time = total.value();
-  grad.resize(kSlopes);
-  for (int i = 0; i < kSlopes; ++i) grad[i] = total.derivatives()[i];
+  root_.assign(n + 1, 0.0);  // √x, whose derivative at the ends (x ≡ 0) is 0
+  for (int k = 0; k <= n; ++k) root_[k] = x_[k] > 0.0 ? std::sqrt(x_[k]) : 0.0;
+  double total = 0.0;
+  for (int k = 0; k < n; ++k) total += 2.0 * ds / (root_[k] + root_[k + 1]);
+  time = total;
   if (!std::isfinite(time)) return false;
+
+  // Adjoints of T: √x_k, then x_k.
+  adj_x_.assign(n + 1, 0.0);
+  for (int k = 0; k < n; ++k) {
+    const double sum = root_[k] + root_[k + 1];
+    const double d = -2.0 * ds / (sum * sum);
+    if (x_[k] > 0.0) adj_x_[k] += d / (2.0 * root_[k]);
+    if (x_[k + 1] > 0.0) adj_x_[k + 1] += d / (2.0 * root_[k + 1]);
+  }
+  adj_x_[0] = adj_x_[n] = 0.0;  // x_0 = x_N = 0 are constants
+  adj_lo_.assign(n + 1, 0.0);
+  adj_hi_.assign(n + 1, 0.0);
+  adj_m_.assign(static_cast<std::size_t>(n + 1) * kDof, 0.0);
+  adj_c_.assign(adj_m_.size(), 0.0);
+  adj_g_.assign(adj_m_.size(), 0.0);
+  adj_x_vel_.assign(n + 1, 0.0);
+  // The forward steps, back from the last: x_k+1 = R − Q·x_k of a stage-k row, or an end of K_k+1.
+  for (int k = n - 2; k >= 0; --k) {
+    const double a = adj_x_[k + 1];
+    if (a == 0.0) continue;
+    const int src = steps[k];
+    if (src == Toppra::kFromHi) {
+      adj_hi_[k + 1] += a;
+    } else if (src == Toppra::kFromLo) {
+      adj_lo_[k + 1] += a;
+    } else {
+      const Row& row = rows_at(k)[src];
+      const double q = row.q / row.p;
+      adj_x_[k] -= q * a;
+      double unused = 0.0;
+      line_adjoint(k, src, row, a, -x_[k] * a, unused);
+    }
+  }
+  // The ends of K_k, k ascending.
+  auto end_adjoint = [&](const Source& src, int k, double a) {
+    switch (src.kind) {
+      case Kind::zero: return;
+      case Kind::velocity: adj_x_vel_[k] += a; return;
+      case Kind::pure_row: {  // B = (r − Y)/q, Y = p·(an end of K_k+1) or 0
+        const Row& row = rows_at(k)[src.lower];
+        bool from_hi = false;
+        const double y_term = row.p != 0.0 ? pure_row_end(k, row, from_hi) : 0.0;
+        const double b = (row.r - y_term) / row.q;
+        const double a_y = -a / row.q;
+        double a_p = 0.0;
+        if (row.p != 0.0) {
+          a_p = a_y * (from_hi ? hi_[k + 1] : lo_[k + 1]);
+          (from_hi ? adj_hi_[k + 1] : adj_lo_[k + 1]) += a_y * row.p;
+        }
+        row_adjoint(k, src.lower, a_p, -b * a / row.q, a / row.q);
+        return;
+      }
+      case Kind::crossing: {  // B = (R_u − R_l) / (Q_u − Q_l)
+        const auto [lr, lq] = line_of_row(k, src.lower, lo_[k + 1]);
+        const auto [ur, uq] = line_of_row(k, src.upper, hi_[k + 1]);
+        const double d = uq - lq, b = (ur - lr) / d;
+        const Row none{0.0, 0.0, 0.0};
+        line_adjoint(k, src.lower, src.lower == kRows ? none : rows_at(k)[src.lower], -a / d, b * a / d, adj_lo_[k + 1]);
+        line_adjoint(k, src.upper, src.upper == kRows ? none : rows_at(k)[src.upper], a / d, -b * a / d, adj_hi_[k + 1]);
+        return;
+      }
+    }
+  };
+  for (int k = 0; k < n; ++k) {
+    if (need_hi_[k] && adj_hi_[k] != 0.0) end_adjoint(his[k], k, adj_hi_[k]);
+    if (need_lo_[k] && adj_lo_[k] != 0.0) end_adjoint(los[k], k, adj_lo_[k]);
+  }
+
+  // dT/du: the node adjoints times the slope derivatives of m, c, g, and the velocity bounds' q'.
+  Lanes g = Lanes::Zero();
+  for (int k = 0; k <= n; ++k) {
+    if (slot_[k] >= 0) {
+      for (int j = 0; j < kDof; ++j) {
+        const std::size_t at = static_cast<std::size_t>(k) * kDof + j;
+        if (adj_m_[at] == 0.0 && adj_c_[at] == 0.0 && adj_g_[at] == 0.0) continue;
+        Lanes dm, dc, dg;
+        node_derivatives(grid, k, j, dm, dc, dg);
+        g += adj_m_[at] * dm + adj_c_[at] * dc + adj_g_[at] * dg;
+      }
+    }
+    const int j = x_vel_joint_[k];
+    if (adj_x_vel_[k] != 0.0 && j >= 0) {  // x_vel = q̇_b² / q'_j², q'_j linear in ra_j, rb_j
+      const double d = grid.dq(j)[k];
+      const double dx = -2.0 * x_vel_[k] / d * adj_x_vel_[k];
+      const std::array<Basis, 2> b = basis_at(k * ds);
+      g[j] += dx * b[0].dh;
+      g[kDof + j] += dx * b[1].dh;
+    }
+  }
+  grad.resize(kSlopes);
+  for (int i = 0; i < kSlopes; ++i) grad[i] = g[i];
   for (double d : grad)
     if (!std::isfinite(d)) return false;
   return true;

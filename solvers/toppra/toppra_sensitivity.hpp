@@ -1,19 +1,20 @@
 #pragma once
 // Exact derivative of the greedy TOPP-RA time T*(u) with respect to the 2·dof Hermite end slopes u
-// (forward mode, 2·dof tangent lanes, a compile-time width per joint count). The greedy profile is a composition of piecewise-smooth maps:
-// every end of a controllable set K_k and every forward step x_k+1 is, on an open set of paths,
-// given by one active branch (a velocity bound, a row on x alone, the crossing of two rows, a
-// stage row from x_k, or an end of K_k+1). Toppra records those branches in its value pass
-// (Toppra::hi_sources and friends); this pass re-evaluates exactly those branches on AutoDiff
-// scalars (Eigen), seeded with the slope derivatives of the path dynamics m, c, g and q' at every
-// node. Those inputs are smooth (analytic) functions of u: q(s) is linear in u through the
+// (reverse mode). The greedy profile is a composition of piecewise-smooth maps: every end of a
+// controllable set K_k and every forward step x_k+1 is, on an open set of paths, given by one
+// active branch (a velocity bound, a row on x alone, the crossing of two rows, a stage row from
+// x_k, or an end of K_k+1). Toppra records those branches in its value pass (Toppra::hi_sources
+// and friends); this pass replays exactly those branches and sends the adjoint of T back through
+// them to the path dynamics m, c, g and q' at every node, then multiplies by the slope derivatives
+// of those node terms. They are smooth (analytic) functions of u: q(s) is linear in u through the
 // Hermite basis, and the dynamics are RNEA. Their derivatives are forward differences along the
 // 2·dof basis directions, evaluated in one call of the fused path-dynamics kernel (~1e-9
 // relative; central differences were 1.4× slower for no measurable gain in the optimiser, and
 // the templated RNEA on AutoDiff scalars, tried first, made the gradient 29× the value); q' is
-// exact. The kinks of T* all live in the TOPP-RA passes, and those are
-// differentiated exactly. The value kernels are not touched: the cost is paid only where a
-// gradient is asked for.
+// exact. The kinks of T* all live in the TOPP-RA passes, and those are differentiated exactly.
+// Up to transfer/9 the passes ran forward on 2·dof-wide AutoDiff tangents; the reverse sweep
+// gives the same derivative with scalar adjoints (bench/RESULTS.md, "the reverse sweep").
+// The value kernels are not touched: the cost is paid only where a gradient is asked for.
 //
 // At a point where two branches tie (a kink of T*) the result is the derivative of the branch the
 // value pass took: a one-sided derivative, which is what a gradient-based optimiser can use.
@@ -21,45 +22,57 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
 
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/path/path_grid.hpp"
 #include "solvers/robot/path_terms_buffer.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/toppra/toppra.hpp"
+#include "solvers/toppra/torque_rows.hpp"
 
 namespace robotour {
 
 namespace detail {
 
-// The pass for a chain of kDof joints: the tangents have a fixed width, so nothing allocates and
-// the 3-joint pass is the one of before.
+// The pass for a chain of kDof joints: the lane vectors have a fixed width, so nothing allocates
+// in the lanes and the 3-joint pass is the one of before.
 template <int kDof>
 class SensitivityPass {
  public:
   static constexpr int kSlopes = 2 * kDof;
-  using Tangent = Eigen::AutoDiffScalar<Eigen::Matrix<double, kSlopes, 1>>;
+  using Lanes = Eigen::Matrix<double, kSlopes, 1>;
 
   bool gradient(const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid, const Toppra& toppra,
                 double& time, Slopes& grad);
 
  private:
-  struct NodeTerms {
-    Eigen::Matrix<Tangent, kDof, 1> dq, m, c, g;
-    Tangent x_vel;
-  };
+  using Row = TorqueRow<double>;
   // Marks the stages whose rows the recorded branches carry into T (stage_), the ends of K_k
-  // whose tangents they need (need_hi_, need_lo_), and the nodes whose velocity bound they use.
+  // whose values they need (need_hi_, need_lo_), and the nodes whose velocity bound they use.
   void mark_needed(const Toppra& toppra);
-  void differentiate_dynamics(const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid);
+  // Runs the fused kernel on the perturbed samples of the needed nodes (into buffer_).
+  void sample_dynamics(const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid);
+  // The slope derivatives of m, c, g of joint j at needed node k, from those samples.
+  void node_derivatives(const PathGrid& grid, int k, int j, Lanes& dm, Lanes& dc, Lanes& dg) const;
+  // Adds the adjoint (of p, q, r) of row `index` of stage k to its node terms.
+  void row_adjoint(int k, int index, double ap, double aq, double ar);
+  // Adds the adjoint of a line (R, Q) = (r/p, q/p) of stage k to its row, or, for the index one
+  // past the rows (an end of K_k+1 as the line (bound, 0)), to `bound_adjoint`.
+  void line_adjoint(int k, int index, const Row& row, double a_r, double a_q, double& bound_adjoint);
 
-  std::vector<NodeTerms> nodes_;
   std::vector<char> stage_, need_hi_, need_lo_, node_;  // node_: a needed stage starts or ends there
   std::vector<char> velocity_;                          // a needed end of K_k is the velocity bound
   std::vector<int> slot_;                               // needed node → its place in buffer_
-  std::vector<Tangent> lo_, hi_, x_;
   PathTermsBuffer buffer_;  // the fused kernel's perturbed samples and results (see .cpp)
+  bool base_from_grid_ = true, yaw_free_ = false;
+  int per_node_ = 0;                 // kernel samples per needed node
+  double half_step_inverse_ = 0.0;   // h = 1/(2Δs) of torque_rows
+  std::vector<double> x_vel_;        // the velocity bound where a needed end uses it
+  std::vector<int> x_vel_joint_;     // its binding joint (−1: none, x_vel = +inf)
+  std::vector<Row> rows_;            // the rows of every needed stage
+  std::vector<double> lo_, hi_, x_, root_;                    // the replayed values
+  std::vector<double> adj_lo_, adj_hi_, adj_x_, adj_x_vel_;   // dT/d of them
+  std::vector<double> adj_m_, adj_c_, adj_g_;                 // dT/d of the node terms, k·dof + j
 };
 
 }  // namespace detail
