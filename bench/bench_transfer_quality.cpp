@@ -9,9 +9,10 @@
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
-// tilted 15° about z with a 2 cm clearance (380 pairs); validation sets the defaults were not
-// chosen on: random200b/c and tilted20b/c (other seeds), puma6 (200 six-axis pairs of
-// jobs/puma560_6dof.yaml), and any job of jobs/ by name. "Best known" is the minimum over the
+// tilted 15° about z with a 2 cm clearance (380 pairs); validation sets: random200b/c and
+// tilted20b/c (other seeds; the c sets were held out while the transfer/9 defaults were chosen,
+// the b sets were not), puma6 (200 six-axis pairs of jobs/puma560_6dof.yaml), and any job of
+// jobs/ by name. "Best known" is the minimum over the
 // default result, the stored table (--best-known, one line per pair: set, a, b, time) and, with
 // --heavy, 32 pattern starts of 400 iterations each and, with --ipopt, 6 Ipopt starts. --update
 // writes the improved table back. Prints, per set, the gap of the default (or of --starts /
@@ -90,7 +91,7 @@ std::vector<JointVec> plane_configurations(const RobotModel& model, int count, u
 }
 
 // `count` pairs of random points on the plane x = 1 m (seed 200: the bench set; other seeds:
-// validation sets the defaults were not tuned on).
+// validation sets).
 PairSet random_plane_pairs(const std::string& name, int count, unsigned seed) {
   PairSet s{name, make_elbow3(), {}, {}, {}};
   PlaneObstacle plane;
