@@ -249,8 +249,7 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Fuse
         }
       }
     }
-    const int j = x_vel_joint_[k];
-    x_vel_[k] = j < 0 ? best : model.velocity_limits[j] * model.velocity_limits[j] / (grid.dq(j)[k] * grid.dq(j)[k]);
+    x_vel_[k] = best;
   }
 
   // Rows of the needed stages, from the grid's m, c, g (torque_rows, the value kernel's formula).
