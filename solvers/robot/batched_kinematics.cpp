@@ -57,23 +57,18 @@ static_assert(BatchedKinematics::kBatch == lanes::kLanes);
 
 BatchedKinematics::BatchedKinematics(const RobotModel& model)
     : dof_(model.dof()), points_(1 + static_cast<int>(model.guarded_points.size())) {
-  Mat3 parent_basis = Mat3::Identity();  // the world frame is kept as it is
-  for (int i = 0; i < dof_; ++i) {
-    const JointModel& jm = model.joints[i];
-    const Mat3 basis = joint_axis_basis(jm.axis.normalized());
-    const Mat3 j = parent_basis.transpose() * jm.rotation * basis;
-    const Vec3 p = parent_basis.transpose() * jm.origin;
+  const std::array<AxisAlignedJoint, kMaxDof> frames = axis_aligned_joints(model);
+  for (int i = 0; i < dof_; ++i)
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) joints_[i].j[r][c] = j(r, c);
-      joints_[i].p[r] = p[r];
+      for (int c = 0; c < 3; ++c) joints_[i].j[r][c] = frames[i].rotation(r, c);
+      joints_[i].p[r] = frames[i].origin[r];
     }
-    parent_basis = basis;
-  }
+  const Mat3& last_basis = frames[dof_ - 1].basis;
   local_points_.push_back({});
-  const Vec3 tip = parent_basis.transpose() * model.tip;
+  const Vec3 tip = last_basis.transpose() * model.tip;
   local_points_.back() = {tip[0], tip[1], tip[2]};
   for (const Vec3& g : model.guarded_points) {
-    const Vec3 l = parent_basis.transpose() * g;
+    const Vec3 l = last_basis.transpose() * g;
     local_points_.push_back({l[0], l[1], l[2]});
   }
 }

@@ -171,17 +171,16 @@ void put(const Vec3& v, double (&out)[3]) {
 static_assert(FusedPathDynamics::kBatch == lanes::kLanes);
 
 FusedPathDynamics::FusedPathDynamics(const RobotModel& model, bool coulomb) : dof_(model.dof()) {
-  Mat3 parent_basis = Mat3::Identity();  // the world frame is kept as it is
+  const std::array<AxisAlignedJoint, kMaxDof> frames = axis_aligned_joints(model);
   for (int i = 0; i < dof_; ++i) {
     const JointModel& jm = model.joints[i];
-    const Mat3 basis = joint_axis_basis(jm.axis.normalized());
+    const Mat3& basis = frames[i].basis;
     Joint& j = joints_[i];
-    put(Mat3(parent_basis.transpose() * jm.rotation * basis), j.rotation);
-    put(Vec3(parent_basis.transpose() * jm.origin), j.origin);
+    put(frames[i].rotation, j.rotation);
+    put(frames[i].origin, j.origin);
     put(Vec3(basis.transpose() * jm.link.com), j.com);
     put(Mat3(basis.transpose() * jm.link.inertia * basis), j.inertia);
     j.mass = jm.link.mass;
-    parent_basis = basis;
     coulomb_[i] = coulomb ? model.coulomb[i] : 0.0;
   }
   put(Vec3(-model.gravity), minus_gravity_);

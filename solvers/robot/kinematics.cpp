@@ -18,6 +18,8 @@ Vec3 forward_kinematics(const RobotModel& model, RobotData& data, const JointVec
   return data.tip;
 }
 
+namespace {
+// An orthonormal right-handed basis (columns u, v, a) whose third axis is the unit joint axis a.
 Mat3 joint_axis_basis(const Vec3& a) {
   int least = 0;
   for (int k = 1; k < 3; ++k)
@@ -28,6 +30,21 @@ Mat3 joint_axis_basis(const Vec3& a) {
   q.col(1) = a.cross(u);
   q.col(2) = a;
   return q;
+}
+}  // namespace
+
+std::array<AxisAlignedJoint, kMaxDof> axis_aligned_joints(const RobotModel& model) {
+  std::array<AxisAlignedJoint, kMaxDof> out{};
+  Mat3 parent_basis = Mat3::Identity();  // the world frame is kept as it is
+  for (int i = 0; i < model.dof(); ++i) {
+    const JointModel& jm = model.joints[i];
+    AxisAlignedJoint& a = out[i];
+    a.basis = joint_axis_basis(jm.axis.normalized());
+    a.rotation = parent_basis.transpose() * jm.rotation * a.basis;
+    a.origin = parent_basis.transpose() * jm.origin;
+    parent_basis = a.basis;
+  }
+  return out;
 }
 
 Vec3 tip_position(const RobotModel& model, const JointVec& q) {

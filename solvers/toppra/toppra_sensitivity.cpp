@@ -51,7 +51,6 @@ bool turns_about_gravity(const RobotModel& model) {
 // velocity bound the interior nodes need none, and the kernel runs on the rest alone.
 template <int kDof>
 void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
-  constexpr int kRows = Toppra::kRowsPerJoint * kDof;
   const auto steps = toppra.step_sources();
   const auto his = toppra.hi_sources();
   const auto los = toppra.lo_sources();
@@ -199,13 +198,12 @@ void detail::SensitivityPass<kDof>::row_adjoint(int k, int index, double ap, dou
 }
 
 template <int kDof>
-void detail::SensitivityPass<kDof>::line_adjoint(int k, int index, const Row& row, double a_r, double a_q,
-                                                 double& bound_adjoint) {
-  constexpr int kRows = Toppra::kRowsPerJoint * kDof;
+void detail::SensitivityPass<kDof>::line_adjoint(int k, int index, double a_r, double a_q, double& bound_adjoint) {
   if (index == kRows) {  // the end of K_k+1: (bound, 0)
     bound_adjoint += a_r;
     return;
   }
+  const Row& row = stage_rows(k)[index];
   const double lr = row.r / row.p, lq = row.q / row.p;  // R = r/p, Q = q/p
   row_adjoint(k, index, -(lr * a_r + lq * a_q) / row.p, a_q / row.p, a_r / row.p);
 }
@@ -219,7 +217,6 @@ void detail::SensitivityPass<kDof>::line_adjoint(int k, int index, const Row& ro
 template <int kDof>
 bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const FusedPathDynamics& smooth,
                                              const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad) {
-  constexpr int kRows = Toppra::kRowsPerJoint * kDof;
   constexpr int kPerJoint = Toppra::kRowsPerJoint;
   if (model.viscous.any()) return false;
   const auto steps = toppra.step_sources();
@@ -254,30 +251,25 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Fuse
 
   // Rows of the needed stages, from the grid's m, c, g (torque_rows, the value kernel's formula).
   rows_.resize(static_cast<std::size_t>(n) * kRows);
-  auto rows_at = [&](int k) { return rows_.data() + static_cast<std::size_t>(k) * kRows; };
   auto build_rows = [&](int k) {
     for (int j = 0; j < kDof; ++j)
       torque_rows<double>(grid.m(j)[k], grid.c(j)[k], grid.g(j)[k], grid.m(j)[k + 1], grid.c(j)[k + 1],
-                          grid.g(j)[k + 1], model.torque_limits[j], half_step_inverse_, rows_at(k) + kPerJoint * j);
+                          grid.g(j)[k + 1], model.torque_limits[j], half_step_inverse_, stage_rows(k) + kPerJoint * j);
   };
   auto line_of_row = [&](int k, int index, double bound) -> std::pair<double, double> {  // (R, Q)
     if (index == kRows) return {bound, 0.0};
-    const Row& row = rows_at(k)[index];
+    const Row& row = stage_rows(k)[index];
     return {row.r / row.p, row.q / row.p};
   };
-  auto pure_row_end = [&](int k, const Row& row, bool& from_hi) {  // the y term's end of K_k+1
-    const double at_lo = row.p * lo_[k + 1], at_hi = row.p * hi_[k + 1];
-    from_hi = at_lo < at_hi;
-    return from_hi ? at_hi : at_lo;
-  };
+  // A pure row's y term max(p·ylo, p·yhi): whether it is at the upper end of K_k+1.
+  auto y_at_hi = [&](int k, const Row& row) { return row.p * lo_[k + 1] < row.p * hi_[k + 1]; };
   auto bound = [&](const Source& src, int k) -> double {
     switch (src.kind) {
       case Kind::zero: return 0.0;
       case Kind::velocity: return x_vel_[k];
       case Kind::pure_row: {  // q·x ≤ r − max(p·ylo, p·yhi)
-        const Row& row = rows_at(k)[src.lower];
-        bool from_hi = false;
-        const double y_term = row.p != 0.0 ? pure_row_end(k, row, from_hi) : 0.0;
+        const Row& row = stage_rows(k)[src.lower];
+        const double y_term = row.p != 0.0 ? row.p * (y_at_hi(k, row) ? hi_[k + 1] : lo_[k + 1]) : 0.0;
         return (row.r - y_term) / row.q;
       }
       case Kind::crossing: {
@@ -342,46 +334,40 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Fuse
     } else if (src == Toppra::kFromLo) {
       adj_lo_[k + 1] += a;
     } else {
-      const Row& row = rows_at(k)[src];
-      const double q = row.q / row.p;
-      adj_x_[k] -= q * a;
-      double unused = 0.0;
-      line_adjoint(k, src, row, a, -x_[k] * a, unused);
+      const Row& row = stage_rows(k)[src];
+      adj_x_[k] -= row.q / row.p * a;
+      double unused = 0.0;  // a stage row, never the end of K_k+1
+      line_adjoint(k, src, a, -x_[k] * a, unused);
     }
   }
   // The ends of K_k, k ascending.
-  auto end_adjoint = [&](const Source& src, int k, double a) {
+  auto end_adjoint = [&](const Source& src, int k, double b, double a) {  // b: the end's value
     switch (src.kind) {
       case Kind::zero: return;
       case Kind::velocity: adj_x_vel_[k] += a; return;
       case Kind::pure_row: {  // B = (r − Y)/q, Y = p·(an end of K_k+1) or 0
-        const Row& row = rows_at(k)[src.lower];
-        bool from_hi = false;
-        const double y_term = row.p != 0.0 ? pure_row_end(k, row, from_hi) : 0.0;
-        const double b = (row.r - y_term) / row.q;
+        const Row& row = stage_rows(k)[src.lower];
         const double a_y = -a / row.q;
         double a_p = 0.0;
         if (row.p != 0.0) {
-          a_p = a_y * (from_hi ? hi_[k + 1] : lo_[k + 1]);
-          (from_hi ? adj_hi_[k + 1] : adj_lo_[k + 1]) += a_y * row.p;
+          const bool at_hi = y_at_hi(k, row);
+          a_p = a_y * (at_hi ? hi_[k + 1] : lo_[k + 1]);
+          (at_hi ? adj_hi_[k + 1] : adj_lo_[k + 1]) += a_y * row.p;
         }
         row_adjoint(k, src.lower, a_p, -b * a / row.q, a / row.q);
         return;
       }
       case Kind::crossing: {  // B = (R_u − R_l) / (Q_u − Q_l)
-        const auto [lr, lq] = line_of_row(k, src.lower, lo_[k + 1]);
-        const auto [ur, uq] = line_of_row(k, src.upper, hi_[k + 1]);
-        const double d = uq - lq, b = (ur - lr) / d;
-        const Row none{0.0, 0.0, 0.0};
-        line_adjoint(k, src.lower, src.lower == kRows ? none : rows_at(k)[src.lower], -a / d, b * a / d, adj_lo_[k + 1]);
-        line_adjoint(k, src.upper, src.upper == kRows ? none : rows_at(k)[src.upper], a / d, -b * a / d, adj_hi_[k + 1]);
+        const double d = line_of_row(k, src.upper, hi_[k + 1]).second - line_of_row(k, src.lower, lo_[k + 1]).second;
+        line_adjoint(k, src.lower, -a / d, b * a / d, adj_lo_[k + 1]);
+        line_adjoint(k, src.upper, a / d, -b * a / d, adj_hi_[k + 1]);
         return;
       }
     }
   };
   for (int k = 0; k < n; ++k) {
-    if (need_hi_[k] && adj_hi_[k] != 0.0) end_adjoint(his[k], k, adj_hi_[k]);
-    if (need_lo_[k] && adj_lo_[k] != 0.0) end_adjoint(los[k], k, adj_lo_[k]);
+    if (need_hi_[k] && adj_hi_[k] != 0.0) end_adjoint(his[k], k, hi_[k], adj_hi_[k]);
+    if (need_lo_[k] && adj_lo_[k] != 0.0) end_adjoint(los[k], k, lo_[k], adj_lo_[k]);
   }
 
   // dT/du: the node adjoints times the slope derivatives of m, c, g, and the velocity bounds' q'.

@@ -40,6 +40,7 @@ template <int kDof>
 class SensitivityPass {
  public:
   static constexpr int kSlopes = 2 * kDof;
+  static constexpr int kRows = Toppra::kRowsPerJoint * kDof;  // torque rows per stage
   using Lanes = Eigen::Matrix<double, kSlopes, 1>;
 
   bool gradient(const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid, const Toppra& toppra,
@@ -56,9 +57,10 @@ class SensitivityPass {
   void node_derivatives(const PathGrid& grid, int k, int j, Lanes& dm, Lanes& dc, Lanes& dg) const;
   // Adds the adjoint (of p, q, r) of row `index` of stage k to its node terms.
   void row_adjoint(int k, int index, double ap, double aq, double ar);
-  // Adds the adjoint of a line (R, Q) = (r/p, q/p) of stage k to its row, or, for the index one
-  // past the rows (an end of K_k+1 as the line (bound, 0)), to `bound_adjoint`.
-  void line_adjoint(int k, int index, const Row& row, double a_r, double a_q, double& bound_adjoint);
+  // Adds the adjoint of a line (R, Q) = (r/p, q/p) of stage k to its row, or, for index kRows
+  // (an end of K_k+1 as the line (bound, 0)), to `bound_adjoint`.
+  void line_adjoint(int k, int index, double a_r, double a_q, double& bound_adjoint);
+  Row* stage_rows(int k) { return rows_.data() + static_cast<std::size_t>(k) * kRows; }
 
   std::vector<char> stage_, need_hi_, need_lo_, node_;  // node_: a needed stage starts or ends there
   std::vector<char> velocity_;                          // a needed end of K_k is the velocity bound
