@@ -59,6 +59,7 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Cluster runs under mpirun / srun (engine/cluster.hpp, docs/mpi.md): on when an MPI is found.

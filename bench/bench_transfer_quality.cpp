@@ -65,7 +65,7 @@ void all_ordered_pairs(PairSet& s) {
 
 PairSet from_job(const std::string& name) {
   const JobPlan plan = load_job_plan(std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/" + name + ".yaml", {});
-  PairSet s{name, plan.model, plan.obstacles, {}, {}};
+  PairSet s{name, plan.model, plan.cell.planes, {}, {}};
   for (const Configuration& c : compute_configurations(plan)) s.configs.push_back(c.q);
   all_ordered_pairs(s);
   return s;
@@ -123,7 +123,7 @@ PairSet tilted_plane_task(const std::string& name, unsigned seed) {
 // the hole normals, both wrist branches × 6 rotations per hole), each between two different holes.
 PairSet six_axis_pairs() {
   const JobPlan plan = load_job_plan(std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/puma560_6dof.yaml", {});
-  PairSet s{"puma6", plan.model, plan.obstacles, {}, {}};
+  PairSet s{"puma6", plan.model, plan.cell.planes, {}, {}};
   const std::vector<Configuration> configs = compute_configurations(plan);
   for (const Configuration& c : configs) s.configs.push_back(c.q);
   std::mt19937_64 rng(6);

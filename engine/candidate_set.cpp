@@ -27,7 +27,7 @@ std::size_t candidate_pairs_bound(std::size_t configs, int successors) {
   return 2 * configs * static_cast<std::size_t>(successors + kTaskNeighbours);
 }
 
-CandidateSet choose_candidates(const RobotModel& model, const std::vector<PlaneObstacle>& /*obstacles*/,
+CandidateSet choose_candidates(const RobotModel& model, const CellModel& /*cell*/,
                                const TransferSettings& exact, const std::vector<Configuration>& configs,
                                const std::vector<Vec3>& points, int successors, ProgressMode progress_mode) {
   const auto start = std::chrono::steady_clock::now();
@@ -53,7 +53,7 @@ CandidateSet choose_candidates(const RobotModel& model, const std::vector<PlaneO
   // Without the obstacles: on a work plane the straight joint line between two points on it
   // crosses the plane, so with them nearly every estimate is +inf and ranks nothing. The
   // straight line's time under the dynamics alone still orders pairs like the exact times.
-  const std::vector<PlaneObstacle> no_obstacles;
+  const CellModel no_obstacles;
   PairBatchSolver solver(model, no_obstacles, settings);
   std::vector<double> times(queries.size());
   {

@@ -9,6 +9,7 @@
 
 #include "engine/progress.hpp"
 #include "engine/transfer_matrix.hpp"
+#include "solvers/collision/cell_model.hpp"
 
 namespace robotour {
 
@@ -34,7 +35,7 @@ TransferSettings estimate_settings(const TransferSettings& exact);
 
 // `obstacles` are not used by the estimate (see above); the parameter keeps the call like the
 // exact solves'.
-CandidateSet choose_candidates(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+CandidateSet choose_candidates(const RobotModel& model, const CellModel& cell,
                                const TransferSettings& exact, const std::vector<Configuration>& configs,
                                const std::vector<Vec3>& points, int successors, ProgressMode progress);
 

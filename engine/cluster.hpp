@@ -12,6 +12,7 @@
 
 #include "engine/progress.hpp"
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
@@ -53,7 +54,7 @@ struct PairSolveOptions {
 // Solves `queries` over all ranks (rank 0 included), batches handed out as ranks ask for work,
 // and passes each finished batch to `sink` on rank 0. Stops handing out work once an interrupt
 // is requested; returns true when every query was solved.
-bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+bool solve_pairs_on_cluster(const RobotModel& model, const CellModel& cell,
                             const TransferSettings& settings, const std::vector<PairQuery>& queries,
                             const PairSolveOptions& options, const PairSink& sink);
 

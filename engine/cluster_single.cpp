@@ -12,10 +12,10 @@ void ClusterSession::release(int) {}
 int cluster_rank() { return 0; }
 int cluster_size() { return 1; }
 
-bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+bool solve_pairs_on_cluster(const RobotModel& model, const CellModel& cell,
                             const TransferSettings& settings, const std::vector<PairQuery>& queries,
                             const PairSolveOptions& options, const PairSink& sink) {
-  return solve_pairs_locally(model, obstacles, settings, queries, options, sink);
+  return solve_pairs_locally(model, cell, settings, queries, options, sink);
 }
 
 GaResult solve_tour_on_cluster(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds,

@@ -33,7 +33,7 @@ struct TransferOptions {
 
 int run_transfer(const TransferOptions& opts) {
   RobotModel model;
-  std::vector<PlaneObstacle> obstacles;
+  CellModel cell;
   TransferSettings settings;
   JointVec qa, qb;
   const bool preset_form = !opts.robot.empty() || !opts.qa.empty() || !opts.qb.empty();
@@ -44,7 +44,7 @@ int run_transfer(const TransferOptions& opts) {
       throw InputError("command line", "--from/--to", "the job-file form needs --from P[:BRANCH] and --to P[:BRANCH]");
     JobTransfer t = resolve_job_transfer(opts.job, opts.from, opts.to);
     model = std::move(t.model);
-    obstacles = std::move(t.obstacles);
+    cell = std::move(t.cell);
     settings = t.settings;
     qa = t.qa;
     qb = t.qb;
@@ -63,7 +63,7 @@ int run_transfer(const TransferOptions& opts) {
   }
   if (opts.straight_only) settings.optimize_path = false;
   if (!opts.optimizer.empty()) settings.optimizer = path_optimizer_from_string(opts.optimizer);  // CLI11 checked it
-  TransferSolver solver(model, obstacles, settings);
+  TransferSolver solver(model, cell.planes, settings, cell.collision);
   const TransferResult r = solver.solve(qa, qb);
 
   if (opts.json) {

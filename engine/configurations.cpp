@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
 #include <set>
 
 #include "engine/commands.hpp"
 #include "engine/tool_orientation.hpp"
 #include "io/input_error.hpp"
+#include "solvers/collision/continuous_check.hpp"
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/pose_ik.hpp"
@@ -58,9 +60,12 @@ std::vector<Candidate> pose_candidates(const JobPlan& plan, std::size_t i) {
 
 }  // namespace
 
-std::vector<Configuration> compute_configurations(const JobPlan& plan) {
+std::vector<Configuration> compute_configurations(const JobPlan& plan, int* dropped_for_collision) {
   const bool pose = plan.model.dof() >= kPoseDof;
   std::vector<Configuration> configs;
+  std::unique_ptr<ContinuousCheck> collision;
+  if (plan.cell.checks_collision()) collision = std::make_unique<ContinuousCheck>(*plan.cell.collision);
+  int dropped = 0;
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     const std::vector<Candidate> all = pose ? pose_candidates(plan, i) : position_candidates(plan, i);
     std::vector<const Candidate*> allowed;
@@ -75,7 +80,7 @@ std::vector<Configuration> compute_configurations(const JobPlan& plan) {
                        point_name(plan, i) + " has no solution on the requested IK branches (task.ik); it is "
                                              "reachable with: " + list);
     }
-    std::string overload;
+    std::string overload, collides;
     std::size_t kept = 0;
     for (const Candidate* c : allowed) {
       const JointVec g = gravity_torques(plan.model, c->q);
@@ -87,11 +92,27 @@ std::vector<Configuration> compute_configurations(const JobPlan& plan) {
                                 c->name, worst + 1, std::abs(g[worst]), plan.model.torque_limits[worst]);
         continue;
       }
+      int pair = -1;
+      if (collision) {
+        const double margin = collision->margin_at(c->q, &pair);
+        if (margin <= 0.0) {
+          const CollisionPair& p = plan.cell.collision->pairs()[static_cast<std::size_t>(pair)];
+          if (collides.empty())
+            collides = fmt::format("{}: {} are {:.4f} m apart, {:.4f} m required", c->name,
+                                   plan.cell.collision->describe(p), margin + p.required, p.required);
+          ++dropped;
+          continue;
+        }
+      }
       configs.push_back({static_cast<int>(i), c->name, c->q});
       ++kept;
     }
+    if (kept == 0 && !collides.empty())
+      throw InfeasibleError(point_name(plan, i) + ": every configuration collides at its task pose (the first, " + collides +
+                            (overload.empty() ? ")" : "; others: gravity alone exceeds a torque bound)"));
     if (kept == 0) throw InfeasibleError(point_name(plan, i) + ": gravity alone exceeds a torque bound (" + overload + ")");
   }
+  if (dropped_for_collision) *dropped_for_collision = dropped;
   return configs;
 }
 

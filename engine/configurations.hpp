@@ -12,7 +12,9 @@ namespace robotour {
 
 // Throws InputError (exit 2) for a point no allowed branch reaches (at any sampled rotation) and
 // InfeasibleError (exit 3) when gravity alone at a point breaks a torque bound on every one;
-// both name the point.
-std::vector<Configuration> compute_configurations(const JobPlan& plan);
+// both name the point. In a robot cell a configuration that collides at its task pose (closer to
+// an obstacle than the clearance, or touching itself) is dropped and counted in
+// `dropped_for_collision` (when given); a point left with none is an InfeasibleError naming it.
+std::vector<Configuration> compute_configurations(const JobPlan& plan, int* dropped_for_collision = nullptr);
 
 }  // namespace robotour

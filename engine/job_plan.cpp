@@ -145,7 +145,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.tour.closed = job.task.tour == TourKind::closed;
   if (job.task.start.kind == TourStart::Kind::point) plan.tour.start_point = job.task.start.point;
   plan.start_home = job.task.start.kind == TourStart::Kind::home;
-  plan.obstacles = job.obstacles;
+  plan.cell.planes = job.obstacles;
   plan.transfer = job.transfer;
   const SequenceConfig& s = job.sequence;
   plan.ga.islands = s.islands;

@@ -10,6 +10,7 @@
 #include "engine/sequencing.hpp"
 #include "io/job_file.hpp"
 #include "solvers/robot/pose_ik.hpp"
+#include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
@@ -29,7 +30,7 @@ struct JobPlan {
   std::vector<double> tool_angles_deg;
   TourOptions tour;
   bool start_home = false;              // tour starts (and, closed, ends) at q = 0
-  std::vector<PlaneObstacle> obstacles;
+  CellModel cell;                       // the planes and, in a robot cell, its collision model
   TransferSettings transfer;
   GaSettings ga;
   MatrixMode matrix_mode = MatrixMode::automatic;  // sequence.matrix as written (matrix_plan.hpp resolves it)

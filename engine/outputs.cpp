@@ -40,7 +40,7 @@ nlohmann::json improvement(double baseline, double best) {
   return std::isfinite(baseline) && baseline > 0 ? nlohmann::json((baseline - best) / baseline) : nlohmann::json(nullptr);
 }
 
-nlohmann::json summary_json(const RunRecord& run) {
+nlohmann::json summary_body(const RunRecord& run) {
   using nlohmann::json;
   json methods = json::object();
   for (int i = 0; i < 3; ++i) {
@@ -89,6 +89,24 @@ nlohmann::json summary_json(const RunRecord& run) {
           {"seed", run.seed},
           {"generations", run.tours.ga.generations},
           {"stop_reason", run.tours.ga.stop_reason}};
+}
+
+// A robot cell's part of the summary: what was checked and what it cost the task.
+nlohmann::json collision_summary(const RunRecord& run) {
+  const CollisionModel& c = *run.cell.collision;
+  return {{"clearance_m", c.cell().settings.clearance},
+          {"self", c.cell().settings.self},
+          {"solid_obstacles", c.cell().obstacles.size()},
+          {"link_shapes", c.link_count()},
+          {"pairs_checked", c.pairs().size()},
+          {"configurations_dropped", run.dropped_for_collision},
+          {"transfers_infeasible", run.stats.failed}};
+}
+
+nlohmann::json summary_json(const RunRecord& run) {
+  nlohmann::json out = summary_body(run);
+  if (run.cell.checks_collision()) out["collision"] = collision_summary(run);
+  return out;
 }
 
 void write_text(const fs::path& path, const std::string& text) { write_file_bytes(path.string(), text); }
@@ -268,12 +286,12 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
 
   h5::Group obs = file.create_group("obstacles");
   std::vector<double> planes;
-  for (const PlaneObstacle& p : run.obstacles) {
+  for (const PlaneObstacle& p : run.cell.planes) {
     planes.insert(planes.end(), p.point.data(), p.point.data() + 3);
     planes.insert(planes.end(), p.normal.data(), p.normal.data() + 3);
     planes.push_back(p.clearance);
   }
-  obs.write("planes", planes, {run.obstacles.size(), 7});
+  obs.write("planes", planes, {run.cell.planes.size(), 7});
 
   h5::Group ga = file.create_group("ga");
   const auto& conv = run.tours.ga.convergence;

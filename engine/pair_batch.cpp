@@ -12,10 +12,10 @@ struct PairBatchSolver::Solvers {
   tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread;
 };
 
-PairBatchSolver::PairBatchSolver(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+PairBatchSolver::PairBatchSolver(const RobotModel& model, const CellModel& cell,
                                  const TransferSettings& settings)
     : solvers_(new Solvers{tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>>(
-          [&model, &obstacles, &settings] { return std::make_unique<TransferSolver>(model, obstacles, settings); })}) {}
+          [&model, &cell, &settings] { return std::make_unique<TransferSolver>(model, cell.planes, settings, cell.collision); })}) {}
 
 PairBatchSolver::~PairBatchSolver() = default;
 
@@ -34,10 +34,10 @@ void PairBatchSolver::solve(const std::vector<PairQuery>& queries, std::size_t f
   });
 }
 
-bool solve_pairs_locally(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+bool solve_pairs_locally(const RobotModel& model, const CellModel& cell,
                          const TransferSettings& settings, const std::vector<PairQuery>& queries,
                          const PairSolveOptions& options, const PairSink& sink) {
-  PairBatchSolver solver(model, obstacles, settings);
+  PairBatchSolver solver(model, cell, settings);
   std::vector<TransferResult> results, finished;
   std::vector<std::uint8_t> done;
   std::vector<std::size_t> indices;

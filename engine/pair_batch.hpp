@@ -13,7 +13,7 @@ namespace robotour {
 class PairBatchSolver {
  public:
   // Keeps references: model, obstacles and settings must outlive the solver.
-  PairBatchSolver(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles, const TransferSettings& settings);
+  PairBatchSolver(const RobotModel& model, const CellModel& cell, const TransferSettings& settings);
   ~PairBatchSolver();
   PairBatchSolver(const PairBatchSolver&) = delete;
   PairBatchSolver& operator=(const PairBatchSolver&) = delete;
@@ -31,7 +31,7 @@ class PairBatchSolver {
 // The single-process matrix loop: consecutive batches of options.batch_size, each passed to
 // `sink` (finished pairs only) before the next starts, so an interruption loses at most one.
 // Returns false when an interrupt stopped it.
-bool solve_pairs_locally(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+bool solve_pairs_locally(const RobotModel& model, const CellModel& cell,
                          const TransferSettings& settings, const std::vector<PairQuery>& queries,
                          const PairSolveOptions& options, const PairSink& sink);
 

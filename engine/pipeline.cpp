@@ -52,9 +52,9 @@ void add_home_start(const JobPlan& plan, std::vector<Vec3>& points, std::vector<
   const int home = static_cast<int>(points.size());
   const JointVec zero = JointVec::Zero(plan.model.dof());
   const Vec3 tip = tip_position(plan.model, zero);
-  const PathGeometry geometry(plan.model, plan.obstacles);  // the tip and, behind a tool, the flange
-  for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
-    if (geometry.plane_value(plan.obstacles[k], zero, 0.0) > PathGeometry::kTolerance)
+  const PathGeometry geometry(plan.model, plan.cell.planes, plan.cell.collision);  // the tip and, behind a tool, the flange
+  for (std::size_t k = 0; k < plan.cell.planes.size(); ++k)
+    if (geometry.plane_value(plan.cell.planes[k], zero, 0.0) > PathGeometry::kTolerance)
       throw InputError(plan.job_file, "task.start",
                        fmt::format("the home configuration q = 0 puts the tool (tip at ({:.3f}, {:.3f}, {:.3f})) on the "
                                    "forbidden side of obstacles[{}]; no transfer can start there",
@@ -72,7 +72,7 @@ std::size_t points_with_home(const JobPlan& plan) { return plan.points.size() + 
 
 // What `robotour validate` prints: the effective job, the robot as used, the configurations.
 void print_validation(const std::string& job_file, const JobPlan& plan, const std::vector<Configuration>& configs,
-                      const MatrixPlan& matrix) {
+                      const MatrixPlan& matrix, int dropped_for_collision) {
   std::cout << "# " << job_file << ": valid\n" << plan.effective_config;
   const RobotModel& m = plan.model;
   std::cout << fmt::format("# robot {} as used (preset/URDF values with the job's overrides):\n", m.name);
@@ -88,6 +88,14 @@ void print_validation(const std::string& job_file, const JobPlan& plan, const st
   if (!plan.normals.empty())
     std::cout << fmt::format("# tool: approach axis -n at every point, {} sampled rotation(s) about it (task.tool_rotation)\n",
                              plan.tool_angles_deg.size());
+  if (plan.cell.checks_collision()) {
+    const CollisionModel& c = *plan.cell.collision;
+    std::cout << fmt::format("# robot cell: {} solid obstacle(s), {} link shape(s), clearance {:g} m, self-collision {}; "
+                             "{} pair(s) checked on every transfer; {} configuration(s) dropped for collision at their "
+                             "task pose\n",
+                             c.cell().obstacles.size(), c.link_count(), c.cell().settings.clearance,
+                             c.cell().settings.self ? "on" : "off", c.pairs().size(), dropped_for_collision);
+  }
   std::vector<std::size_t> per_point(points_with_home(plan), 0);
   for (const Configuration& c : configs) ++per_point[static_cast<std::size_t>(c.point)];
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
@@ -148,7 +156,8 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
 
   // 1. Configurations.
   const auto t_ik = std::chrono::steady_clock::now();
-  std::vector<Configuration> configs = compute_configurations(plan);
+  int dropped_for_collision = 0;
+  std::vector<Configuration> configs = compute_configurations(plan, &dropped_for_collision);
   std::vector<Vec3> points = plan.points;
   TourOptions tour = plan.tour;
   tour.velocity_limits = plan.model.velocity_limits;
@@ -156,7 +165,7 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   const double ik_s = seconds_since(t_ik);
   const MatrixPlan matrix_plan = plan_matrix(plan, configs, tour);  // the memory guard: before any transfer
   if (stage == Stage::validate) {
-    print_validation(job_file, plan, configs, matrix_plan);
+    print_validation(job_file, plan, configs, matrix_plan, dropped_for_collision);
     return kExitOk;
   }
   spdlog::info("{}", describe(matrix_plan, plan));
@@ -173,7 +182,7 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   CandidateSet candidates;
   MatrixOutcome matrix;
   if (matrix_plan.sparse) {
-    candidates = choose_candidates(plan.model, plan.obstacles, plan.transfer, configs, points, plan.candidates,
+    candidates = choose_candidates(plan.model, plan.cell, plan.transfer, configs, points, plan.candidates,
                                    overrides.progress);
     if (candidates.interrupted) {
       std::cerr << "robotour: interrupted while choosing the candidate transfers; nothing was solved yet. Rerun the "
@@ -183,10 +192,10 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
     }
     matrix.matrix = TransferMatrix::sparse(static_cast<int>(configs.size()), candidates.pairs);
     matrix.interrupted =
-        !fill_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, options, matrix.matrix, matrix.stats);
+        !fill_transfer_matrix(plan.model, plan.cell, plan.transfer, configs, options, matrix.matrix, matrix.stats);
     matrix.seconds = seconds_since(t_matrix);
   } else {
-    matrix = solve_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, options);
+    matrix = solve_transfer_matrix(plan.model, plan.cell, plan.transfer, configs, options);
   }
   const MatrixStats& st = matrix.stats;
   if (matrix.interrupted) {
@@ -215,7 +224,8 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   run.model = plan.model;
   run.points = points;
   run.configs = configs;
-  run.obstacles = plan.obstacles;
+  run.cell = plan.cell;
+  run.dropped_for_collision = dropped_for_collision;
   run.closed = plan.tour.closed;
   run.threads = threads;
   run.seed = plan.ga.seed;
@@ -230,7 +240,7 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
     m.add_pairs(pairs);
     MatrixRunOptions more = options;
     more.label = "on-demand transfers";
-    const bool complete = fill_transfer_matrix(plan.model, plan.obstacles, plan.transfer, configs, more, m, run.stats);
+    const bool complete = fill_transfer_matrix(plan.model, plan.cell, plan.transfer, configs, more, m, run.stats);
     on_demand_s += seconds_since(t0);
     if (!complete)
       throw InterruptedError("interrupted while solving the transfers a tour needs outside the candidate set; " +

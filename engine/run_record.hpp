@@ -6,6 +6,7 @@
 
 #include "engine/sequencing.hpp"
 #include "engine/transfer_matrix.hpp"
+#include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
 
 namespace robotour {
@@ -27,7 +28,8 @@ struct RunRecord {
   RobotModel model;
   std::vector<Vec3> points;
   std::vector<Configuration> configs;
-  std::vector<PlaneObstacle> obstacles;
+  CellModel cell;
+  int dropped_for_collision = 0;  // configurations that collide at their task pose (robot cell)
   TransferMatrix matrix;
   MatrixStats stats;
   int candidates = 0;  // sparse: K (sequence.candidates); 0: dense

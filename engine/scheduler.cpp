@@ -23,21 +23,21 @@ struct PairTask {
 
 }  // namespace
 
-MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+MatrixOutcome solve_transfer_matrix(const RobotModel& model, const CellModel& cell,
                                     const TransferSettings& settings, const std::vector<Configuration>& configs,
                                     const MatrixRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   MatrixOutcome out{TransferMatrix(static_cast<int>(configs.size())), {}, false, 0};
-  out.interrupted = !fill_transfer_matrix(model, obstacles, settings, configs, options, out.matrix, out.stats);
+  out.interrupted = !fill_transfer_matrix(model, cell, settings, configs, options, out.matrix, out.stats);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
-bool fill_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+bool fill_transfer_matrix(const RobotModel& model, const CellModel& cell,
                           const TransferSettings& settings, const std::vector<Configuration>& configs,
                           const MatrixRunOptions& options, TransferMatrix& m, MatrixStats& stats) {
   const bool mirror = !model.has_friction();
-  const CacheContext context = make_cache_context(model.name, model.fingerprint(), obstacles, settings);
+  const CacheContext context = make_cell_cache_context(model.name, model.fingerprint(), cell, settings);
 
   auto key_of = [&](int a, int b) { return transfer_cache_key(context, configs[a].q, configs[b].q); };
   auto store = [&](int a, int b, const TransferResult& r, bool cached) {
@@ -134,8 +134,8 @@ bool fill_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstac
   Progress progress(options.label, pending.size(), options.progress);
   const PairSolveOptions solve{options.batch_size, options.threads, &progress};
   const bool complete = cluster_size() > 1
-                            ? solve_pairs_on_cluster(model, obstacles, settings, queries, solve, deliver)
-                            : solve_pairs_locally(model, obstacles, settings, queries, solve, deliver);
+                            ? solve_pairs_on_cluster(model, cell, settings, queries, solve, deliver)
+                            : solve_pairs_locally(model, cell, settings, queries, solve, deliver);
   progress.finish();
   recount();
   return complete;

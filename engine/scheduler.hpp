@@ -9,6 +9,7 @@
 
 #include "engine/progress.hpp"
 #include "engine/transfer_matrix.hpp"
+#include "solvers/collision/cell_model.hpp"
 
 namespace robotour {
 
@@ -31,7 +32,7 @@ struct MatrixOutcome {
 };
 
 // The dense matrix: every directed pair between configurations of different points.
-MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+MatrixOutcome solve_transfer_matrix(const RobotModel& model, const CellModel& cell,
                                     const TransferSettings& settings, const std::vector<Configuration>& configs,
                                     const MatrixRunOptions& options);
 
@@ -39,7 +40,7 @@ MatrixOutcome solve_transfer_matrix(const RobotModel& model, const std::vector<P
 // or the pairs a tour added on demand) from the cache or by solving, in slot order. `stats`
 // accumulates solved/from_cache; total, failed and missing are recounted over the whole matrix.
 // Returns false when an interrupt stopped it (the finished batches are cached).
-bool fill_transfer_matrix(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+bool fill_transfer_matrix(const RobotModel& model, const CellModel& cell,
                           const TransferSettings& settings, const std::vector<Configuration>& configs,
                           const MatrixRunOptions& options, TransferMatrix& matrix, MatrixStats& stats);
 

@@ -47,7 +47,7 @@ JobTransfer resolve_job_transfer(const std::string& job_file, const std::string&
   const Configuration& b = pick(plan, configs, to, "--to");
   JobTransfer t;
   t.model = plan.model;
-  t.obstacles = plan.obstacles;
+  t.cell = plan.cell;
   t.settings = plan.transfer;
   t.qa = a.q;
   t.qb = b.q;

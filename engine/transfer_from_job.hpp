@@ -6,13 +6,14 @@
 #include <vector>
 
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
 
 struct JobTransfer {
   RobotModel model;
-  std::vector<PlaneObstacle> obstacles;
+  CellModel cell;
   TransferSettings settings;
   JointVec qa, qb;
   std::string from, to;  // "P3:front_up", for messages and output

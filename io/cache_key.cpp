@@ -128,6 +128,74 @@ CacheContext make_cache_context(const std::string& robot_name, const std::string
   return c;
 }
 
+namespace {
+void put_pose(std::string& b, const Pose& p) {
+  for (int i = 0; i < 9; ++i) put_double(b, p.rotation.data()[i]);
+  put_vec3(b, p.translation);
+}
+void put_shape(std::string& b, const Shape& shape) {
+  put_int(b, static_cast<long long>(shape.index()));
+  if (const auto* x = std::get_if<Box>(&shape)) put_vec3(b, x->size);
+  if (const auto* x = std::get_if<Cylinder>(&shape)) {
+    put_double(b, x->radius);
+    put_double(b, x->length);
+  }
+  if (const auto* x = std::get_if<Sphere>(&shape)) put_double(b, x->radius);
+  if (const auto* x = std::get_if<std::shared_ptr<const TriangleMesh>>(&shape)) {
+    put_int(b, static_cast<long long>((*x)->vertices.size()));
+    for (const Vec3& v : (*x)->vertices) put_vec3(b, v);
+    put_int(b, static_cast<long long>((*x)->triangles.size()));
+    for (const auto& t : (*x)->triangles)
+      for (int i : t) put_int(b, i);
+  }
+}
+}  // namespace
+
+std::string cell_fingerprint(const Cell& cell) {
+  std::string b;
+  put_string(b, "robotour.cell/1");
+  put_int(b, static_cast<long long>(cell.planes.size()));
+  for (const PlaneObstacle& o : cell.planes) {
+    put_vec3(b, o.point);
+    put_vec3(b, o.normal);
+    put_double(b, o.clearance);
+  }
+  put_int(b, static_cast<long long>(cell.obstacles.size()));
+  for (const CellObstacle& o : cell.obstacles) {
+    put_shape(b, o.shape);
+    put_pose(b, o.pose);
+  }
+  put_int(b, static_cast<long long>(cell.links.size()));
+  for (const LinkShape& l : cell.links) {
+    put_string(b, l.link);
+    put_int(b, l.body);
+    put_shape(b, l.shape);
+    put_pose(b, l.pose);
+  }
+  put_int(b, cell.settings.self ? 1 : 0);
+  put_double(b, cell.settings.clearance);
+  return b;
+}
+
+CacheContext make_cell_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
+                                     const CellModel& cell, const TransferSettings& settings) {
+  CacheContext c = make_cache_context(robot_name, robot_fingerprint, cell.planes, settings);
+  if (!cell.checks_collision()) return c;
+  std::string& b = c.canonical;
+  put_string(b, cell_fingerprint(cell.collision->cell()));
+  // The pairs checked, after the allowed-collision matrix: what the cell's settings made of them.
+  put_int(b, static_cast<long long>(cell.collision->pairs().size()));
+  for (const CollisionPair& p : cell.collision->pairs()) {
+    put_int(b, p.link);
+    put_int(b, p.other);
+    put_int(b, p.self ? 1 : 0);
+  }
+  c.fingerprint = XXH3_64bits(b.data(), b.size());
+  c.description += ", robot cell with " + std::to_string(cell.collision->cell().obstacles.size()) +
+                   " solid obstacle(s) and " + std::to_string(cell.collision->link_count()) + " link shape(s)";
+  return c;
+}
+
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb) {
   // One value per joint; the joint count is in the context (the robot's fingerprint), so a
   // 3-joint arm's keys are those of before.

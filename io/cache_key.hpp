@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
@@ -41,6 +42,14 @@ struct CacheContext {
 CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
                                 const std::vector<PlaneObstacle>& obstacles,
                                 const TransferSettings& settings);
+
+// The same with a robot cell: a cell that checks collision adds its geometry (cell_fingerprint)
+// and the link pairs it checks; a cell of planes alone gives exactly the key above.
+CacheContext make_cell_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
+                                     const CellModel& cell, const TransferSettings& settings);
+// Every value of a cell that can change a transfer, exactly (hex floats): planes, solid
+// obstacles with their poses and mesh data, the link shapes, and the collision settings.
+std::string cell_fingerprint(const Cell& cell);
 
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb);
 CacheKey transfer_cache_key(const std::string& robot_fingerprint, const std::vector<PlaneObstacle>& obstacles,

@@ -5,3 +5,5 @@ add_library(robotour_solvers STATIC ${SOLVERS_SOURCES})
 target_include_directories(robotour_solvers PUBLIC ${PROJECT_SOURCE_DIR})
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 target_link_libraries(robotour_solvers PUBLIC Eigen3::Eigen TBB::tbb PkgConfig::IPOPT PkgConfig::NLOPT)
+# FCL: whole-arm collision and distance queries (solvers/collision/). Only its .cpp files see it.
+target_link_libraries(robotour_solvers PRIVATE fcl)

@@ -81,7 +81,7 @@ class SparseE2E : public ::testing::Test {
     EXPECT_EQ(row_start.back(), from.size());
     for (std::size_t i = 0; i + 1 < from.size(); ++i) EXPECT_LT(std::make_pair(from[i], to[i]), std::make_pair(from[i + 1], to[i + 1]));
     const JobPlan plan = load_job_plan(job.string(), {});
-    const CacheContext context = make_cache_context(plan.model.name, plan.model.fingerprint(), plan.obstacles, plan.transfer);
+    const CacheContext context = make_cell_cache_context(plan.model.name, plan.model.fingerprint(), plan.cell, plan.transfer);
     const TransferCache c = TransferCache::open_read_only(cache);
     const auto qv = [&](int i) { return Vec3(q[3 * i], q[3 * i + 1], q[3 * i + 2]); };
     for (const char* method : {"min_time", "min_distance", "min_angle"}) {

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "engine/mpi/wire.hpp"
+#include "io/cache_key.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/tour/ga/ga_island.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
@@ -79,13 +80,15 @@ TEST(Wire, RobotObstaclesSettingsAndTourProblemRoundTrip) {
 
   wire::Writer w;
   wire::put(w, model);
-  wire::put(w, obstacles);
+  wire::put(w, CellModel{obstacles, nullptr});
   wire::put(w, settings);
   wire::put(w, problem);
   wire::put(w, ga);
   wire::Reader r(w.bytes());
   EXPECT_EQ(wire::get_robot_model(r).fingerprint(), model.fingerprint());
-  const std::vector<PlaneObstacle> o = wire::get_obstacles(r);
+  const CellModel cell = wire::get_cell(r, model);
+  EXPECT_FALSE(cell.checks_collision());
+  const std::vector<PlaneObstacle>& o = cell.planes;
   ASSERT_EQ(o.size(), 2u);
   EXPECT_EQ(o[1].point, obstacles[1].point);
   EXPECT_EQ(o[1].normal, obstacles[1].normal);
@@ -146,6 +149,36 @@ TEST(Wire, ADamagedListCountIsAWireErrorNotAnAllocation) {
   w.pod<std::uint64_t>(std::uint64_t{1} << 60);  // a list of 2^60 tours in a few bytes
   wire::Reader r(w.bytes());
   EXPECT_THROW(wire::get_tours(r), wire::WireError);
+}
+
+// A robot cell travels whole: solids with their poses, a mesh, link shapes, settings and the
+// pairs left by the allowed-collision matrix; the receiver's cache context is the sender's.
+TEST(Wire, RobotCellRoundTrip) {
+  const RobotModel model = make_elbow3();
+  Cell cell;
+  cell.planes = {PlaneObstacle{Vec3(0.1, 0.2, 0.3), Vec3(0, 0, 1), 0.01}};
+  cell.settings = {true, true, 0.004, {{"fore", "upper"}}};
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  mesh->triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  mesh->closed = true;
+  mesh->source = "tetra.stl";
+  cell.obstacles.push_back({"mesh tetra.stl", std::shared_ptr<const TriangleMesh>(mesh), Pose{Mat3::Identity(), Vec3(1, 1, 0)}});
+  cell.obstacles.push_back({"box 2", Box{Vec3(0.1, 0.2, 0.3)}, Pose{rotation_from_rpy(Vec3(0.1, 0.2, 0.3)), Vec3(0, 1, 0)}});
+  cell.links.push_back({"upper", 1, Cylinder{0.05, 0.4}, Pose{}});
+  cell.links.push_back({"fore", 2, Sphere{0.04}, Pose{Mat3::Identity(), model.tip}});
+  cell.links.push_back({"base", kBaseBody, Box{Vec3(0.2, 0.2, 0.1)}, Pose{}});
+  const CellModel sent{cell.planes, std::make_shared<const CollisionModel>(model, cell, allowed_collision_pairs(model, cell, 50, 3))};
+  wire::Writer w;
+  wire::put(w, sent);
+  wire::Reader r(w.bytes());
+  const CellModel got = wire::get_cell(r, model);
+  EXPECT_TRUE(r.at_end());
+  ASSERT_TRUE(got.checks_collision());
+  const TransferSettings settings;
+  EXPECT_EQ(make_cell_cache_context("elbow3", model.fingerprint(), got, settings).canonical,
+            make_cell_cache_context("elbow3", model.fingerprint(), sent, settings).canonical);
+  EXPECT_EQ(got.collision->pairs().size(), sent.collision->pairs().size());
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ struct Tilted20Task {
 
 inline Tilted20Task tilted20_task() {
   const JobPlan plan = load_job_plan(tilted20_job_file(), RunOverrides{});
-  Tilted20Task task{plan.model, plan.obstacles, plan.transfer, plan.points, {}};
+  Tilted20Task task{plan.model, plan.cell.planes, plan.transfer, plan.points, {}};
   for (const Configuration& c : compute_configurations(plan)) task.configurations.push_back(c.q);
   return task;
 }

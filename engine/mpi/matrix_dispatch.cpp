@@ -63,7 +63,7 @@ struct WorkerState {
 
 }  // namespace
 
-bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+bool solve_pairs_on_cluster(const RobotModel& model, const CellModel& cell,
                             const TransferSettings& settings, const std::vector<PairQuery>& queries,
                             const PairSolveOptions& options, const PairSink& sink) {
   if (queries.empty()) return true;
@@ -76,9 +76,9 @@ bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObst
     order.str(kTransferSolverVersion);
     order.pod<std::int32_t>(options.threads);
     wire::put(order, model);
-    wire::put(order, obstacles);
+    wire::put(order, cell);
     wire::put(order, settings);
-    order.str(make_cache_context(model.name, model.fingerprint(), obstacles, settings).canonical);
+    order.str(make_cell_cache_context(model.name, model.fingerprint(), cell, settings).canonical);
     mpi::broadcast_order(order.bytes());
   }
 
@@ -124,7 +124,7 @@ bool solve_pairs_on_cluster(const RobotModel& model, const std::vector<PlaneObst
   };
 
   // Rank 0's own share, written in batches of batch_size like everybody's.
-  PairBatchSolver local(model, obstacles, settings);
+  PairBatchSolver local(model, cell, settings);
   std::vector<std::size_t> local_indices;
   std::vector<TransferResult> local_results, chunk_results;
   std::vector<std::uint8_t> chunk_done;
@@ -216,7 +216,7 @@ void serve_matrix(wire::Reader& order) {
   const std::string version = order.str(), solver_version = order.str();
   const int threads = order.pod<std::int32_t>();
   const RobotModel model = wire::get_robot_model(order);
-  const std::vector<PlaneObstacle> obstacles = wire::get_obstacles(order);
+  const CellModel cell = wire::get_cell(order, model);
   const TransferSettings settings = wire::get_transfer_settings(order);
   const std::string context = order.str();
   if (version != kVersion || solver_version != kTransferSolverVersion) {
@@ -225,14 +225,14 @@ void serve_matrix(wire::Reader& order) {
                            kTransferSolverVersion, version, solver_version));
     return;
   }
-  if (make_cache_context(model.name, model.fingerprint(), obstacles, settings).canonical != context) {
+  if (make_cell_cache_context(model.name, model.fingerprint(), cell, settings).canonical != context) {
     send_error("the robot, obstacles or transfer settings arrived altered (engine/mpi/wire.cpp misses a field)");
     return;
   }
   std::optional<tbb::global_control> pool;
   if (threads > 0) pool.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
-  PairBatchSolver solver(model, obstacles, settings);
+  PairBatchSolver solver(model, cell, settings);
   for (int k = 0; k < kPrefetch; ++k) send({}, 0, kTagWorkRequest);
   int outstanding = kPrefetch;  // requests rank 0 has still to answer
   struct Batch {

@@ -1,8 +1,12 @@
 #include "engine/mpi/wire.hpp"
 
+#include <memory>
 #include <stdexcept>
+#include <utility>
+#include <variant>
 
 #include "solvers/tour/ga/ga_island.hpp"
+#include "solvers/transfer/aggregate_arity.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 
 namespace robotour::wire {
@@ -23,6 +27,15 @@ static_assert(sizeof(Genome) == 32, "Genome changed: update Fields<Genome>");
 static_assert(sizeof(PlaneObstacle) == 56, "PlaneObstacle changed: update Fields<PlaneObstacle>");
 static_assert(std::is_trivially_copyable_v<TransferSettings>);
 static_assert(sizeof(GaSettings) == 104, "GaSettings changed: update Fields<GaSettings>");
+static_assert(std::is_trivially_copyable_v<CollisionPair>);
+static_assert(std::variant_size_v<Shape> == 4, "Shape changed: update write/read(Shape)");
+// The cell's records by member count (aggregate_arity), which a member hidden in padding cannot
+// slip past.
+static_assert(aggregate_arity<Cell>() == 4 && aggregate_arity<CollisionSettings>() == 4 &&
+                  aggregate_arity<LinkShape>() == 4 && aggregate_arity<CellObstacle>() == 3 &&
+                  aggregate_arity<TriangleMesh>() == 4 && aggregate_arity<Pose>() == 2 && aggregate_arity<Box>() == 1 &&
+                  aggregate_arity<Cylinder>() == 2 && aggregate_arity<Sphere>() == 1,
+              "a robot cell record changed: update its Fields<> below");
 
 template <class T>
 struct Fields;  // no list: the value travels as its bytes (trivially copyable types only)
@@ -132,6 +145,94 @@ struct Fields<Genome> {
   }
 };
 
+template <>
+struct Fields<Pose> {
+  template <class R, class F>
+  static void each(R& p, F&& f) {
+    f(p.rotation);
+    f(p.translation);
+  }
+};
+
+template <>
+struct Fields<Box> {
+  template <class R, class F>
+  static void each(R& b, F&& f) {
+    f(b.size);
+  }
+};
+
+template <>
+struct Fields<Cylinder> {
+  template <class R, class F>
+  static void each(R& c, F&& f) {
+    f(c.radius);
+    f(c.length);
+  }
+};
+
+template <>
+struct Fields<Sphere> {
+  template <class R, class F>
+  static void each(R& s, F&& f) {
+    f(s.radius);
+  }
+};
+
+template <>
+struct Fields<CellObstacle> {
+  template <class R, class F>
+  static void each(R& o, F&& f) {
+    f(o.name);
+    f(o.shape);
+    f(o.pose);
+  }
+};
+
+template <>
+struct Fields<LinkShape> {
+  template <class R, class F>
+  static void each(R& l, F&& f) {
+    f(l.link);
+    f(l.body);
+    f(l.shape);
+    f(l.pose);
+  }
+};
+
+template <>
+struct Fields<CollisionSettings> {
+  template <class R, class F>
+  static void each(R& s, F&& f) {
+    f(s.enabled);
+    f(s.self);
+    f(s.clearance);
+    f(s.allow);
+  }
+};
+
+template <>
+struct Fields<Cell> {
+  template <class R, class F>
+  static void each(R& c, F&& f) {
+    f(c.planes);
+    f(c.obstacles);
+    f(c.links);
+    f(c.settings);
+  }
+};
+
+template <>
+struct Fields<TriangleMesh> {
+  template <class R, class F>
+  static void each(R& m, F&& f) {
+    f(m.vertices);
+    f(m.triangles);
+    f(m.closed);
+    f(m.source);
+  }
+};
+
 // write/read: one overload per kind of member; records with a field list recurse into it.
 template <class T>
 void write(Writer& w, const T& v);
@@ -173,6 +274,21 @@ void read(Reader& r, Eigen::MatrixXd& m) {
     throw WireError("matrix size does not match its data");
   m = Eigen::Map<const Eigen::MatrixXd>(data.data(), rows, cols);
 }
+
+template <class A, class B>
+void write(Writer& w, const std::pair<A, B>& p) {
+  write(w, p.first);
+  write(w, p.second);
+}
+template <class A, class B>
+void read(Reader& r, std::pair<A, B>& p) {
+  read(r, p.first);
+  read(r, p.second);
+}
+
+// A shape: its alternative's index, then the alternative (a mesh by value).
+void write(Writer& w, const Shape& s);
+void read(Reader& r, Shape& s);
 
 template <class T>
 void write(Writer& w, const std::vector<T>& v) {
@@ -218,6 +334,26 @@ T read_as(Reader& r) {
   return v;
 }
 
+void write(Writer& w, const Shape& s) {
+  w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.index()));
+  std::visit(
+      [&](const auto& alternative) {
+        using A = std::decay_t<decltype(alternative)>;
+        if constexpr (std::is_same_v<A, std::shared_ptr<const TriangleMesh>>) write(w, *alternative);
+        else write(w, alternative);
+      },
+      s);
+}
+void read(Reader& r, Shape& s) {
+  switch (r.pod<std::uint8_t>()) {
+    case 0: s = read_as<Box>(r); break;
+    case 1: s = read_as<Cylinder>(r); break;
+    case 2: s = read_as<Sphere>(r); break;
+    case 3: s = std::make_shared<const TriangleMesh>(read_as<TriangleMesh>(r)); break;
+    default: throw WireError("unknown shape kind");
+  }
+}
+
 }  // namespace
 
 void Writer::str(const std::string& s) {
@@ -255,8 +391,29 @@ TransferResult get_transfer_result(Reader& r) { return read_as<TransferResult>(r
 void put(Writer& w, const RobotModel& m) { write(w, m); }
 RobotModel get_robot_model(Reader& r) { return read_as<RobotModel>(r); }
 
-void put(Writer& w, const std::vector<PlaneObstacle>& obstacles) { write(w, obstacles); }
-std::vector<PlaneObstacle> get_obstacles(Reader& r) { return read_as<std::vector<PlaneObstacle>>(r); }
+void put(Writer& w, const CellModel& cell) {
+  write(w, cell.planes);
+  w.pod<std::uint8_t>(cell.checks_collision() ? 1 : 0);
+  if (!cell.checks_collision()) return;
+  // The cell and the pairs its allowed-collision matrix left: the receiver builds the same
+  // collision model without sampling the matrix again (receivers compare cache contexts).
+  const CollisionModel& c = *cell.collision;
+  write(w, c.cell());
+  std::vector<CollisionPair> pairs = c.pairs();
+  write(w, pairs);
+}
+CellModel get_cell(Reader& r, const RobotModel& model) {
+  CellModel out{read_as<std::vector<PlaneObstacle>>(r), nullptr};
+  if (r.pod<std::uint8_t>() == 0) return out;
+  const Cell cell = read_as<Cell>(r);
+  const std::vector<CollisionPair> pairs = read_as<std::vector<CollisionPair>>(r);
+  try {
+    out.collision = std::make_shared<const CollisionModel>(model, cell, pairs);
+  } catch (const std::invalid_argument& e) {
+    throw WireError(std::string("the robot cell arrived unusable: ") + e.what());
+  }
+  return out;
+}
 
 void put(Writer& w, const TransferSettings& s) { w.pod(s); }
 TransferSettings get_transfer_settings(Reader& r) { return r.pod<TransferSettings>(); }

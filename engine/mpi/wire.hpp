@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour::wire {
@@ -100,8 +101,10 @@ TransferResult get_transfer_result(Reader& r);
 void put(Writer& w, const RobotModel& m);
 RobotModel get_robot_model(Reader& r);
 
-void put(Writer& w, const std::vector<PlaneObstacle>& obstacles);
-std::vector<PlaneObstacle> get_obstacles(Reader& r);
+void put(Writer& w, const CellModel& cell);
+// A robot cell travels with the pairs its allowed-collision matrix left, so the receiver builds
+// the same collision model without sampling the matrix again.
+CellModel get_cell(Reader& r, const RobotModel& model);
 
 void put(Writer& w, const TransferSettings& s);
 TransferSettings get_transfer_settings(Reader& r);

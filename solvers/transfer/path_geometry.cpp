@@ -13,8 +13,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles)
-    : model_(model), obstacles_(std::move(obstacles)) {
+PathGeometry::PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles,
+                           std::shared_ptr<const CollisionModel> collision)
+    : model_(model),
+      obstacles_(std::move(obstacles)),
+      collision_model_(std::move(collision)),
+      collision_(collision_model_ ? std::make_unique<ContinuousCheck>(*collision_model_) : nullptr) {
   point_models_.push_back(model_);
   for (const Vec3& g : model_.guarded_points) {
     RobotModel m = model_;
@@ -97,8 +101,40 @@ double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, 
         }
       }
     }
+    if (!collision_) continue;
+    int pair = -1;
+    const double v = -collision_->margin_at(q, &pair);
+    if (v > worst) {
+      worst = v;
+      if (why && v > kTolerance) {
+        const CollisionPair& p = collision_model_->pairs()[static_cast<std::size_t>(pair)];
+        std::snprintf(buf, sizeof buf, "%s brings %s %.3g m closer than the %.3g m allowed", name,
+                      collision_model_->describe(p).c_str(), v, p.required);
+        *why = buf;
+      }
+    }
   }
   return worst;
+}
+
+double PathGeometry::collision_row(const JointVec& q, JointVec* gradient) const {
+  CollisionData& data = collision_->data();
+  data.set_configuration(q);
+  double worst = -kInf;
+  const CollisionPair* worst_pair = nullptr;
+  PairDistance worst_distance;
+  for (const CollisionPair& p : collision_model_->pairs()) {
+    const PairDistance d = data.distance(p, true);
+    const double v = p.required + kCollisionRowMargin - d.distance;
+    if (v > worst) {
+      worst = v;
+      worst_pair = &p;
+      worst_distance = d;
+    }
+  }
+  if (gradient)
+    *gradient = worst_pair ? JointVec(-data.distance_gradient(*worst_pair, worst_distance)) : JointVec::Zero(model_.dof());
+  return worst_pair ? worst : -1.0;
 }
 
 double PathGeometry::sampled_violation(const HermitePath& path, int intervals) const {
@@ -110,6 +146,8 @@ double PathGeometry::sampled_violation(const HermitePath& path, int intervals) c
       const double s = static_cast<double>(k) / intervals;
       worst = std::max(worst, plane_value(o, path.position(s), s));
     }
+  if (collision_)
+    for (int k = 0; k <= intervals; ++k) worst = std::max(worst, -collision_->margin_at(path.position(static_cast<double>(k) / intervals)));
   return worst;
 }
 
@@ -138,6 +176,19 @@ double PathGeometry::certified_violation(const HermitePath& path, int intervals,
       if (why && m.value > kTolerance) {
         std::snprintf(buf, sizeof buf, "%s crosses obstacle plane %zu by %.3g m at s = %.4f", what_is_guarded(), o + 1,
                       m.value, m.s);
+        *why = buf;
+      }
+    }
+  }
+  if (collision_ && worst <= kTolerance) {  // a path already rejected needs no collision check
+    const ClearanceCheck c = collision_->check(path);
+    if (!c.clear) {
+      // Not certified: within kMinimumGap of the clearance counts as a violation of that size.
+      worst = std::max(ContinuousCheck::kMinimumGap - c.margin, 2.0 * kTolerance);
+      if (why) {
+        const CollisionPair& p = collision_model_->pairs()[static_cast<std::size_t>(c.pair)];
+        std::snprintf(buf, sizeof buf, "%s come within %.3g m of each other at s = %.4f (%.3g m required)",
+                      collision_model_->describe(p).c_str(), c.margin + p.required, c.s, p.required);
         *why = buf;
       }
     }

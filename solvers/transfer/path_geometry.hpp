@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
+#include "solvers/collision/collision_model.hpp"
+#include "solvers/collision/continuous_check.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/transfer/plane_certificate.hpp"
 #include "solvers/transfer/transfer_types.hpp"
@@ -25,10 +27,24 @@ class PathGeometry {
   // machining tolerance.
   static constexpr double kTolerance = 1e-9;
 
-  PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles);
+  // `collision` (may be null: planes only) must outlive this object. The collision state is this
+  // object's own, so a PathGeometry with one is used by one thread at a time.
+  PathGeometry(const RobotModel& model, std::vector<PlaneObstacle> obstacles,
+               std::shared_ptr<const CollisionModel> collision = nullptr);
 
   const std::vector<PlaneObstacle>& obstacles() const { return obstacles_; }
-  bool has_obstacles() const { return !obstacles_.empty(); }
+  bool has_obstacles() const { return !obstacles_.empty() || has_collision(); }
+  bool has_collision() const { return collision_ != nullptr; }
+
+  // m: the optimisers' collision rows ask for this much more than the clearance, so that an
+  // optimum resting on its rows keeps room for the continuous check between the samples.
+  static constexpr double kCollisionRowMargin = 2e-3;
+  // The optimisers' collision row at configuration q: (required + kCollisionRowMargin − signed
+  // distance) of the closest pair, ≤ 0 when clear, and its gradient in q from the witness points.
+  // Only with has_collision().
+  double collision_row(const JointVec& q, JointVec* gradient) const;
+  // Seconds this object has spent in collision queries (0 without a cell), for the cost figures.
+  double collision_seconds() const { return collision_ ? collision_->data().seconds() : 0.0; }
 
   // The points the planes keep out: the tip and the model's guarded points.
   int guarded_count() const { return 1 + static_cast<int>(model_.guarded_points.size()); }
@@ -69,6 +85,8 @@ class PathGeometry {
   // Per guarded point (0: the tip): the model with that point as its tip, and its certificate.
   std::vector<RobotModel> point_models_;
   std::vector<PlaneCertificate> certificates_;
+  std::shared_ptr<const CollisionModel> collision_model_;
+  std::unique_ptr<ContinuousCheck> collision_;  // this object's collision state (not thread-safe)
 };
 
 }  // namespace robotour

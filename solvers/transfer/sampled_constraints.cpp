@@ -12,7 +12,8 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
   // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
   const int n_obs = static_cast<int>(geometry_.obstacles().size()) * geometry_.guarded_count();
   const int dof = model_.dof();
-  const int rows = samples_ * dof + n_obs * (samples_ + 2);
+  const int collision_rows = geometry_.has_collision() ? samples_ : 0;
+  const int rows = samples_ * dof + n_obs * (samples_ + 2) + collision_rows;
   lower_.assign(rows, -kNoBound);
   upper_.assign(rows, kNoBound);
   int row = 0;
@@ -36,6 +37,13 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
         jac_row_.push_back(row);
         jac_col_.push_back(end * dof + j);
       }
+  }
+  for (int i = 0; i < collision_rows; ++i, ++row) {  // the closest pair at each sample, after the planes
+    upper_[row] = 0.0;
+    for (int c = 0; c < 2 * dof; ++c) {
+      jac_row_.push_back(row);
+      jac_col_.push_back(c);
+    }
   }
 }
 
@@ -90,6 +98,21 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
     }
   }
   if (!geometry_.has_obstacles()) return;
+  if (!geometry_.obstacles().empty()) evaluate_planes(u, g, values, row, v);
+  if (!geometry_.has_collision()) return;
+  JointVec w;
+  for (int i = 0; i < samples_; ++i) {
+    const double value = geometry_.collision_row(path.position(sample(i)), values ? &w : nullptr);
+    if (g) g[row++] = value;
+    if (!values) continue;
+    const HermiteBasis b = hermite_basis(sample(i));
+    for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h10;
+    for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h11;
+  }
+}
+
+void SampledConstraints::evaluate_planes(const Slopes& u, double* g, double* values, int& row, int& v) const {
+  const int dof = model_.dof();
   // One batched forward kinematics of all samples for all planes and guarded points.
   const BatchedFrames& at = kinematics_;
   if (!(kinematics_valid_ && same_bits(kinematics_u_, u))) {

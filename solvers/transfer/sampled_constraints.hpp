@@ -4,7 +4,8 @@
 // u), each obstacle plane at the same points (one block per guarded point: the tip, and the
 // flange behind a tool), and, when an end point lies on the plane, the
 // end-slope conditions d/ds[n·tip] ≤ −4c at s = 0 and ≥ 4c at s = 1 (without them a path can dip
-// through the plane between s = 0 and the first sample). The plane function itself is
+// through the plane between s = 0 and the first sample), and, in a robot cell, the clearance of the
+// closest link pair at each sample (PathGeometry::collision_row). The plane function itself is
 // PathGeometry's; the verification still certifies every candidate on its fine grid.
 #include <vector>
 
@@ -43,6 +44,8 @@ class SampledConstraints {
 
  private:
   double sample(int i) const { return static_cast<double>(i + 1) / (samples_ + 1); }
+  // The plane rows, from `row` and Jacobian value `v` on (both advanced).
+  void evaluate_planes(const Slopes& u, double* g, double* values, int& row, int& v) const;
 
   const RobotModel& model_;
   const PathGeometry& geometry_;

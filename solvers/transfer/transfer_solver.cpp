@@ -74,9 +74,10 @@ const TransferSettings& checked(const TransferSettings& s) {
 }
 }  // namespace
 
-TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings)
+TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings,
+                               std::shared_ptr<const CollisionModel> collision)
     : model_(model),
-      geometry_(model_, std::move(obstacles)),
+      geometry_(model_, std::move(obstacles), std::move(collision)),
       settings_(checked(settings)),
       verifier_(model_, geometry_, settings_.grid, settings_.check_factor),
       evaluator_(model_, geometry_, settings_.grid, settings_.grid * settings_.check_factor),

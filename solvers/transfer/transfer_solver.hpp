@@ -27,8 +27,10 @@ namespace robotour {
 
 class TransferSolver {
  public:
-  // Throws std::invalid_argument for settings out of range.
-  TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings);
+  // Throws std::invalid_argument for settings out of range. `collision` (null: planes only) adds
+  // the robot cell's whole-arm check to every geometric check (path_geometry.hpp).
+  TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings,
+                 std::shared_ptr<const CollisionModel> collision = nullptr);
   TransferSolver(const TransferSolver&) = delete;
   TransferSolver& operator=(const TransferSolver&) = delete;
 
@@ -45,6 +47,8 @@ class TransferSolver {
   std::vector<Slopes> start_slopes(const JointVec& qa, const JointVec& qb);
 
   const TransferSettings& settings() const { return settings_; }
+  // Seconds spent in the robot cell's collision queries so far (0 without a cell).
+  double collision_seconds() const { return geometry_.collision_seconds(); }
 
  private:
   TransferResult solve_canonical(const JointVec& qa, const JointVec& qb);

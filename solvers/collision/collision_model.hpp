@@ -1,0 +1,118 @@
+#pragma once
+// Whole-arm collision through FCL (docs/collision.md). CollisionModel is built once from the
+// robot and its Cell and shared read-only by every thread: the FCL geometries, the list of pairs
+// that must stay apart (each link against each solid obstacle with the cell's clearance, and the
+// link pairs that self-collision checks), and the motion bounds the continuous check steps with.
+// CollisionData is one thread's state: the FCL objects placed at a configuration (the split
+// Pinocchio makes between GeometryModel and GeometryData). FCL stays inside the .cpp.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solvers/collision/cell.hpp"
+#include "solvers/robot/robot_model.hpp"
+
+namespace robotour {
+
+// Which links may touch (MoveIt's allowed-collision matrix): adjacent bodies, links on the same
+// body, the pairs the cell lists, and the pairs that sampling found never in contact.
+struct AllowedPairs {
+  std::vector<std::pair<int, int>> pairs;  // link indices, first < second
+  bool allows(int a, int b) const;
+};
+
+// One pair that must stay apart: a link and a solid obstacle, or two links.
+struct CollisionPair {
+  int link = 0;
+  int other = 0;        // obstacle index, or the second link when self
+  bool self = false;
+  double required = 0;  // the least distance allowed, m (the clearance; 0 between links)
+};
+
+// The distance of one pair at one configuration, and where it is attained.
+struct PairDistance {
+  double distance = 0;  // signed, m (negative: penetration, as deep as FCL reports it)
+  Vec3 on_link = Vec3::Zero(), on_other = Vec3::Zero();  // the witness points, world frame
+};
+
+class CollisionModel {
+ public:
+  // Throws std::invalid_argument for a link on a body the model does not have, or a shape with a
+  // non-positive size. `allowed` are the link pairs that self-collision skips besides the
+  // adjacent ones (allowed_collision_pairs() samples them).
+  CollisionModel(const RobotModel& model, const Cell& cell, const AllowedPairs& allowed);
+  // The same with the pairs given (another process's CollisionModel::pairs()); throws
+  // std::invalid_argument for a pair that names no link or obstacle.
+  CollisionModel(const RobotModel& model, const Cell& cell, std::vector<CollisionPair> pairs);
+  ~CollisionModel();
+  CollisionModel(const CollisionModel&) = delete;
+  CollisionModel& operator=(const CollisionModel&) = delete;
+
+  const RobotModel& model() const { return model_; }
+  const Cell& cell() const { return cell_; }
+  const std::vector<CollisionPair>& pairs() const { return pairs_; }
+  int link_count() const { return static_cast<int>(cell_.links.size()); }
+  // What a message calls pair p: "link forearm_link and mesh panel.stl", "links a and b".
+  std::string describe(const CollisionPair& p) const;
+
+  // An upper bound, in metres per radian, on how far any point of link l moves when joint k turns
+  // (0 for joints after the link's body): the point's distance to joint k's origin, bounded by
+  // the chain's rigid offsets and the link's bounding radius, whatever the configuration.
+  double reach(int link, int joint) const { return reach_[static_cast<std::size_t>(link)][static_cast<std::size_t>(joint)]; }
+
+  struct Geometry;  // the FCL side (collision_model.cpp)
+  const Geometry& geometry() const { return *geometry_; }
+
+ private:
+  // The geometries and motion bounds; the pairs are set by the constructors.
+  void build();
+
+  RobotModel model_;
+  Cell cell_;
+  std::vector<CollisionPair> pairs_;
+  std::vector<std::vector<double>> reach_;
+  std::unique_ptr<Geometry> geometry_;
+};
+
+class CollisionData {
+ public:
+  explicit CollisionData(const CollisionModel& model);
+  ~CollisionData();
+  CollisionData(const CollisionData&) = delete;
+  CollisionData& operator=(const CollisionData&) = delete;
+
+  // Places every moving link at configuration q (forward kinematics).
+  void set_configuration(const JointVec& q);
+  // The world origin and axis of joint k at the configuration last set (for gradients).
+  const Vec3& joint_origin(int k) const { return origin_[static_cast<std::size_t>(k)]; }
+  const Vec3& joint_axis(int k) const { return axis_[static_cast<std::size_t>(k)]; }
+  // The distance of pair p at the configuration last set. `signed_depth`: a penetration is
+  // measured (slower); otherwise any contact reads as a distance ≤ 0.
+  PairDistance distance(const CollisionPair& p, bool signed_depth) const;
+  // d(distance)/dq of pair p from its witness points (zero when they coincide).
+  JointVec distance_gradient(const CollisionPair& p, const PairDistance& d) const;
+
+  const CollisionModel& model() const { return model_; }
+  long queries() const { return queries_; }
+  // Wall time spent placing links and in FCL's distance queries, for the cost figures (bench/).
+  double seconds() const { return seconds_; }
+
+ private:
+  struct Objects;
+  const CollisionModel& model_;
+  std::unique_ptr<Objects> objects_;
+  std::vector<Vec3> origin_, axis_;
+  mutable long queries_ = 0;
+  mutable double seconds_ = 0.0;
+};
+
+// The link pairs MoveIt's setup assistant would allow: adjacent bodies (and links on one body),
+// the cell's `allow` list, and every pair that is in contact in none of `samples` random
+// configurations within the joint limits (seeded, deterministic) — such a pair cannot meet in
+// practice, and skipping it saves most self-collision queries. Pairs in contact in every sample
+// (always touching by construction) are allowed too. Throws std::invalid_argument for an `allow`
+// entry that names no link.
+AllowedPairs allowed_collision_pairs(const RobotModel& model, const Cell& cell, int samples, unsigned seed);
+
+}  // namespace robotour

@@ -1,0 +1,43 @@
+#pragma once
+// The certified whole-arm check of a path (docs/collision.md, "What is guaranteed"): conservative
+// advancement on the distance bound. For each pair that must stay apart, FCL measures the distance
+// d at s; no point of a link moves faster in s than L = Σ_k reach(link, k) · max |dq_k/ds| (the
+// maximum taken over the stretch ahead), so the pair stays at least `required` apart up to
+// s + (d − required − ε)/L, where the next measurement is made. Nothing between the measurements
+// can be missed: the bound holds for every s, not only at samples. A pair that comes within
+// kMinimumGap of its required distance is reported as not certified (it may be clear, but the
+// steps would shrink without end).
+#include <string>
+
+#include "solvers/collision/collision_model.hpp"
+#include "solvers/path/hermite_path.hpp"
+
+namespace robotour {
+
+struct ClearanceCheck {
+  bool clear = true;
+  double s = 0.0;          // where the first failing pair failed
+  double margin = 0.0;     // its distance minus the required one there, m (≤ kMinimumGap)
+  int pair = -1;           // index into CollisionModel::pairs()
+  long queries = 0;        // FCL distance queries made
+};
+
+class ContinuousCheck {
+ public:
+  // m: the accuracy the certificate allows FCL's GJK distance (its stopping tolerance, with room).
+  static constexpr double kDistanceAccuracy = 1e-6;
+  // m: closer than this to the required distance, a pair is not certified.
+  static constexpr double kMinimumGap = 1e-5;
+
+  explicit ContinuousCheck(const CollisionModel& model) : model_(model), data_(model) {}
+  ClearanceCheck check(const HermitePath& path);
+  // The least (distance − required) over every pair at one configuration, and that pair.
+  double margin_at(const JointVec& q, int* pair = nullptr);
+  CollisionData& data() { return data_; }
+
+ private:
+  const CollisionModel& model_;
+  CollisionData data_;
+};
+
+}  // namespace robotour

@@ -1,0 +1,214 @@
+// Whole-arm collision (docs/collision.md): FCL's distances against closed forms, the allowed pairs,
+// and the continuous check of a path checked by a second method — spheres on the links against
+// boxes, whose distance has a closed form, sampled far more densely than the certificate steps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "solvers/collision/collision_model.hpp"
+#include "solvers/collision/continuous_check.hpp"
+#include "solvers/robot/kinematics.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
+
+using namespace robotour;
+
+namespace {
+
+// Distance from x to an axis-aligned box centred at c with edges `size`, the closed form.
+double box_distance(const Vec3& x, const Vec3& c, const Vec3& size) {
+  const Vec3 d = ((x - c).cwiseAbs() - 0.5 * size).cwiseMax(0.0);
+  return d.norm();
+}
+
+Cell sphere_arm_cell(const RobotModel& m, double radius) {
+  Cell cell;
+  cell.settings.enabled = true;
+  cell.settings.self = false;
+  // Spheres along the last two bodies: at the elbow joint, halfway out, and at the tip.
+  const int last = m.dof() - 1;
+  cell.links.push_back({"elbow", last, Sphere{radius}, Pose{}});
+  cell.links.push_back({"forearm", last, Sphere{radius}, Pose{Mat3::Identity(), 0.5 * m.tip}});
+  cell.links.push_back({"tip", last, Sphere{radius}, Pose{Mat3::Identity(), m.tip}});
+  return cell;
+}
+
+CellObstacle box_obstacle(const Vec3& centre, const Vec3& size) {
+  return {"box", Box{size}, Pose{Mat3::Identity(), centre}};
+}
+
+}  // namespace
+
+TEST(Collision, DistancesMatchClosedForms) {
+  const RobotModel m = make_elbow3();
+  const JointVec q = joint_values({0.3, -0.2, 0.5});
+  RobotData fk;
+  forward_kinematics(m, fk, q);
+  const int last = m.dof() - 1;
+  Cell cell = sphere_arm_cell(m, 0.05);
+  // A unit box on the forearm, axis-aligned in the world at (0, 1.5, 0), 1.5 m from a unit box at
+  // (0, 4, 0) along y: offsets past 1.99 m are where libccd's GJK over-estimates such distances.
+  cell.obstacles.push_back(box_obstacle(Vec3(0, 4, 0), Vec3(1, 1, 1)));
+  const Mat3 r = fk.world_rotation[last].transpose();
+  cell.links.push_back({"block", last, Box{Vec3(1, 1, 1)}, Pose{r, r * (Vec3(0, 1.5, 0) - fk.world_origin[last])}});
+  const CollisionModel model(m, cell, AllowedPairs{});
+  CollisionData data(model);
+  data.set_configuration(q);
+  for (const CollisionPair& p : model.pairs()) {
+    const LinkShape& l = cell.links[p.link];
+    const Vec3 centre = fk.world_origin[last] + fk.world_rotation[last] * l.pose.translation;
+    const PairDistance d = data.distance(p, false);
+    if (const auto* s = std::get_if<Sphere>(&l.shape)) {
+      EXPECT_NEAR(d.distance, box_distance(centre, Vec3(0, 4, 0), Vec3(1, 1, 1)) - s->radius, 1e-7) << l.link;
+      EXPECT_NEAR((d.on_link - d.on_other).norm(), d.distance, 1e-6) << "witness points span the distance";
+    } else {
+      EXPECT_NEAR(d.distance, 1.5, 1e-7) << "box to box";
+    }
+  }
+}
+
+TEST(Collision, AdjacentBodiesAndListedPairsAreAllowed) {
+  const RobotModel m = make_elbow3();
+  Cell cell;
+  cell.settings.enabled = true;
+  cell.links.push_back({"base", kBaseBody, Sphere{0.1}, Pose{}});
+  cell.links.push_back({"shoulder", 0, Sphere{0.1}, Pose{}});
+  cell.links.push_back({"upper", 1, Sphere{0.1}, Pose{}});
+  cell.links.push_back({"fore", 2, Sphere{0.05}, Pose{Mat3::Identity(), m.tip}});
+  cell.settings.allow = {{"upper", "base"}};
+  const AllowedPairs allowed = allowed_collision_pairs(m, cell, 0, 1);
+  EXPECT_TRUE(allowed.allows(0, 2));
+  const CollisionModel model(m, cell, allowed);
+  // Left: base–fore and shoulder–fore (bodies two apart or more, not listed).
+  ASSERT_EQ(model.pairs().size(), 2u);
+  for (const CollisionPair& p : model.pairs()) EXPECT_EQ(cell.links[p.other].link, "fore");
+  cell.settings.allow = {{"upper", "nosuchlink"}};
+  EXPECT_THROW(allowed_collision_pairs(m, cell, 0, 1), std::invalid_argument);
+}
+
+TEST(Collision, SamplingAllowsPairsThatNeverMeet) {
+  const RobotModel m = make_elbow3();
+  Cell cell;
+  cell.settings.enabled = true;
+  cell.links.push_back({"base", kBaseBody, Sphere{0.05}, Pose{Mat3::Identity(), Vec3(0, 0, -5)}});  // far below
+  cell.links.push_back({"fore", 2, Sphere{0.05}, Pose{Mat3::Identity(), m.tip}});
+  const AllowedPairs allowed = allowed_collision_pairs(m, cell, 500, 7);
+  EXPECT_TRUE(allowed.allows(0, 1)) << "a pair in contact in no sample is allowed";
+  EXPECT_EQ(allowed_collision_pairs(m, cell, 500, 7).pairs, allowed.pairs) << "deterministic";
+}
+
+// The certificate on random paths past a box, against spheres-to-box closed forms sampled at
+// 20,000 points per path: a path it certifies is clear everywhere, and one it rejects comes
+// within its margin somewhere (or is rejected where the steps would not end).
+TEST(Collision, TheContinuousCheckAgreesWithDenseClosedFormSampling) {
+  const RobotModel m = make_elbow3();
+  constexpr double kRadius = 0.04, kClearance = 0.01;
+  Cell cell = sphere_arm_cell(m, kRadius);
+  cell.settings.clearance = kClearance;
+  RobotData fk;
+  const JointVec q0 = JointVec::Zero(m.dof());
+  forward_kinematics(m, fk, q0);
+  const Vec3 centre = fk.tip + Vec3(0.05, 0.0, 0.0), size(0.1, 0.3, 0.3);
+  cell.obstacles.push_back(box_obstacle(centre, size));
+  const CollisionModel model(m, cell, AllowedPairs{});
+  ContinuousCheck check(model);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  int certified = 0, rejected = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    JointVec qa(3), qb(3);
+    for (int j = 0; j < 3; ++j) {
+      qa[j] = u(rng);
+      qb[j] = u(rng);
+    }
+    Slopes slopes(6);
+    for (int i = 0; i < 6; ++i) slopes[i] = 2 * u(rng);
+    const HermitePath path(qa, qb, slopes);
+    const ClearanceCheck c = check.check(path);
+    double least = 1e9;
+    for (int k = 0; k <= 20000; ++k) {
+      forward_kinematics(m, fk, path.position(k / 20000.0));
+      const int last = m.dof() - 1;
+      for (const LinkShape& l : cell.links) {
+        const Vec3 x = fk.world_origin[last] + fk.world_rotation[last] * l.pose.translation;
+        least = std::min(least, box_distance(x, centre, size) - kRadius);
+      }
+    }
+    if (c.clear) {
+      ++certified;
+      EXPECT_GE(least, kClearance - 1e-9) << "trial " << trial << ": certified but too close";
+    } else {
+      ++rejected;
+      EXPECT_LT(least, kClearance + ContinuousCheck::kMinimumGap + 1e-3)
+          << "trial " << trial << ": rejected at s = " << c.s << " although the path keeps " << least;
+    }
+  }
+  EXPECT_GT(certified, 5);
+  EXPECT_GT(rejected, 5);
+  std::printf("certified %d, rejected %d of 60 paths\n", certified, rejected);
+}
+
+// A 2 mm plate the tool tip crosses between two of 10 samples: a sampled check misses it, the
+// continuous check does not.
+TEST(Collision, TheContinuousCheckFindsAThinPlateBetweenSamples) {
+  const RobotModel m = make_elbow3();
+  Cell cell;
+  cell.settings.enabled = true;
+  cell.settings.self = false;
+  cell.links.push_back({"tip", m.dof() - 1, Sphere{0.001}, Pose{Mat3::Identity(), m.tip}});
+  const JointVec qa = joint_values({-0.3, 0.2, 0.4}), qb = joint_values({0.3, 0.2, 0.4});
+  const HermitePath path(qa, qb, HermitePath::straight_slopes(qa, qb));
+  RobotData fk;
+  forward_kinematics(m, fk, path.position(0.55));
+  const Vec3 mid = fk.tip;
+  forward_kinematics(m, fk, path.position(0.56));
+  const Vec3 across = (fk.tip - mid).normalized();
+  // A plate normal to the motion at s = 0.55, thinner than the tip moves in a tenth of the path.
+  CellObstacle plate{"plate", Box{Vec3(0.002, 0.5, 0.5)}, Pose{}};
+  Vec3 x = across, y = across.unitOrthogonal(), z = x.cross(y);
+  plate.pose.rotation << x, y, z;
+  plate.pose.translation = mid;
+  cell.obstacles.push_back(plate);
+  const CollisionModel model(m, cell, AllowedPairs{});
+  ContinuousCheck check(model);
+  for (int k = 0; k <= 10; ++k) EXPECT_GT(check.margin_at(path.position(k / 10.0)), 0.0) << "sample " << k;
+  const ClearanceCheck c = check.check(path);
+  EXPECT_FALSE(c.clear);
+  EXPECT_NEAR(c.s, 0.55, 0.01);
+}
+
+// A box across the straight line of a transfer: the straight path collides, the optimiser bends
+// the path around it (the clearance is a constraint of the search, not only a filter), and the
+// reported path keeps the clearance at every one of 20,001 samples of the closed form.
+TEST(Collision, ATransferBendsAroundABoxOnItsStraightLine) {
+  const RobotModel m = make_elbow3();
+  constexpr double kRadius = 0.03, kClearance = 0.005;
+  Cell cell = sphere_arm_cell(m, kRadius);
+  cell.settings.clearance = kClearance;
+  const JointVec qa = joint_values({-0.4, 0.3, 0.6}), qb = joint_values({0.4, 0.3, 0.6});
+  RobotData fk;
+  forward_kinematics(m, fk, 0.5 * (qa + qb));
+  const Vec3 centre = fk.tip, size(0.06, 0.06, 0.06);
+  cell.obstacles.push_back(box_obstacle(centre, size));
+  auto collision = std::make_shared<const CollisionModel>(m, cell, AllowedPairs{});
+  TransferSolver solver(m, {}, TransferSettings{}, collision);
+  const TransferResult r = solver.solve(qa, qb);
+  EXPECT_FALSE(std::isfinite(r.straight_time)) << "the straight line must collide";
+  ASSERT_TRUE(std::isfinite(r.time)) << r.message;
+  const HermitePath path(qa, qb, r.slopes);
+  double least = 1e9;
+  for (int k = 0; k <= 20000; ++k) {
+    forward_kinematics(m, fk, path.position(k / 20000.0));
+    const int last = m.dof() - 1;
+    for (const LinkShape& l : cell.links) {
+      const Vec3 x = fk.world_origin[last] + fk.world_rotation[last] * l.pose.translation;
+      least = std::min(least, box_distance(x, centre, size) - kRadius);
+    }
+  }
+  EXPECT_GE(least, kClearance);
+  // Without the box the same pair is faster or equal: the detour costs time.
+  TransferSolver free_space(m, {}, TransferSettings{});
+  EXPECT_LE(free_space.solve(qa, qb).time, r.time);
+}
