@@ -19,7 +19,7 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(1);
   CommandAction action;
   for (auto* add : {add_run_commands, add_transfer_command, add_ik_command, add_tsp_command, add_inspect_command,
-                    add_report_command})
+                    add_report_command, add_export_command})
     add(app, action);
   try {
     app.parse(argc, argv);

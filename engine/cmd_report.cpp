@@ -19,10 +19,11 @@ void add_report_command(CLI::App& app, CommandAction& action) {
       const std::string results = (std::filesystem::path(*dir) / "results.h5").string();
       if (!h5::File::is_hdf5(results))
         throw InputError(results, "", "missing or not an HDF5 file (run `robotour run JOB.yaml` first)");
-      // /1 (dense only) is what earlier versions wrote; report.py reads both.
+      // /1 to /3 are what earlier versions wrote; report.py reads them all.
       const std::string schema = h5::File::open_read(results).string_attribute("schema");
-      if (schema != kResultsSchema && schema != "robotour.results/1")
-        throw InputError(results, "schema", std::string("expected ") + kResultsSchema + " (or robotour.results/1), found " + schema);
+      if (schema != kResultsSchema && schema != "robotour.results/3" && schema != "robotour.results/2" &&
+          schema != "robotour.results/1")
+        throw InputError(results, "schema", std::string("expected ") + kResultsSchema + " (or /3, /2, /1), found " + schema);
       return render_report(*dir) ? kExitOk : kExitInternal;
     };
   });

@@ -28,5 +28,6 @@ void add_ik_command(CLI::App& app, CommandAction& action);
 void add_tsp_command(CLI::App& app, CommandAction& action);
 void add_inspect_command(CLI::App& app, CommandAction& action);
 void add_report_command(CLI::App& app, CommandAction& action);
+void add_export_command(CLI::App& app, CommandAction& action);
 
 }  // namespace robotour

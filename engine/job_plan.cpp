@@ -8,6 +8,7 @@
 #include "engine/signals.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
+#include "io/trajectory_export.hpp"
 #include "io/urdf_loader.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
@@ -162,6 +163,14 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.out_dir = job.output.dir;
   plan.cache_path = job.output.cache;
   plan.trajectory_rate = job.output.trajectory_rate;
+  for (const std::string& format : job.output.exports) {
+    if (format == "urscript" && plan.model.dof() != kUrJoints)
+      throw InputError(job.job_file, "output.export",
+                       fmt::format("urscript drives six-joint UR arms; robot {} has {} joints", plan.model.name,
+                                   plan.model.dof()));
+    plan.exports.push_back(export_format_from_string(format));
+  }
+  plan.export_rate = job.output.export_rate;
   plan.threads = overrides.threads.value_or(0);
   plan.effective_config = describe_job(job);
   return plan;

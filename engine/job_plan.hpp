@@ -8,6 +8,7 @@
 #include "engine/points_on_planes.hpp"
 #include "engine/progress.hpp"
 #include "engine/sequencing.hpp"
+#include "engine/tour_export.hpp"
 #include "io/job_file.hpp"
 #include "solvers/robot/pose_ik.hpp"
 #include "solvers/transfer/transfer_types.hpp"
@@ -37,6 +38,8 @@ struct JobPlan {
   std::string out_dir;
   std::string cache_path;               // empty = no cache
   double trajectory_rate = 500;
+  std::vector<ExportFormat> exports;    // output.export: written for the min_time tour into out_dir/export/
+  std::optional<double> export_rate;    // output.export_rate; none: each format's default
   int threads = 0;                      // 0 = all cores
   std::string effective_config;         // the job with every default filled in (YAML), for `validate`
 };

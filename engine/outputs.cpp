@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/file_bytes.hpp"
+#include "io/cell_h5.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/transfer_columns.hpp"
 #include "engine/commands.hpp"
@@ -190,6 +191,25 @@ void write_sparse_matrix(h5::Group& mat, const RunRecord& run) {
   mat.write("on_demand", on_demand);
 }
 
+// The tour's transfers in order, one dataset per TransferResult field ([transfers], slopes
+// [transfers, 2·dof]): what `robotour export` resamples, whatever the matrix layout.
+void write_tour_transfers(h5::Group& tour_group, const RunRecord& run, const MethodTour& tour) {
+  std::vector<TransferResult> results;
+  for (const TourLeg& leg : tour_legs(run, tour)) results.push_back(leg.result);
+  h5::Group g = tour_group.create_group("transfers");
+  write_transfer_columns(g, results, ColumnOptions{{results.size()}, StatusEncoding::names, {}, true});
+}
+
+// A baseline's motion (t, segment, q, tip); no group for a tour that was not sampled.
+void write_motion(h5::Group& tour_group, const TourMotion& m, std::size_t dof) {
+  if (m.t.empty()) return;
+  h5::Group g = tour_group.create_group("trajectory");
+  g.write("t", m.t);
+  g.write("segment", m.segment);
+  g.write("q", m.q, {m.t.size(), dof});
+  g.write("tip", m.tip, {m.t.size(), 3});
+}
+
 void write_results_groups(h5::File& file, const RunRecord& run) {
   file.set_attribute("schema", kResultsSchema);
   file.set_attribute("version", kVersion);
@@ -231,10 +251,14 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
     g.write("configs", std::vector<std::int32_t>(t.configs.begin(), t.configs.end()));
     g.write("transfer_times", t.transfer_times);
     g.write("transfer_lengths", t.transfer_lengths);
+    write_tour_transfers(g, run, t);
+    if (i > 0) write_motion(g, i == 1 ? run.min_distance_motion : run.min_angle_motion, dof);
   }
 
   h5::Group traj = file.create_group("trajectory");
   traj.set_attribute("rate", run.trajectory_rate);
+  traj.set_attribute("grid", run.transfer.grid);  // the verification `robotour export` resamples with
+  traj.set_attribute("check_factor", run.transfer.check_factor);
   const std::size_t s = run.trajectory.size();
   std::vector<double> t(s);
   std::vector<std::int32_t> seg(s);
@@ -274,6 +298,7 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
     planes.push_back(p.clearance);
   }
   obs.write("planes", planes, {run.obstacles.size(), 7});
+  write_cell_group(file, run.model, Cell{run.obstacles, {}, {}, {}});
 
   h5::Group ga = file.create_group("ga");
   const auto& conv = run.tours.ga.convergence;
@@ -378,6 +403,12 @@ void write_outputs(const std::string& dir, const RunRecord& run, bool with_repor
     write_text(staging / "summary.json", summary_json(run).dump(2) + "\n");
     write_trajectory_csv(staging / "trajectory.csv", run);
     write_results_h5(staging / "results.h5", run);
+    for (const ExportFormat format : run.exports) {  // from the results.h5 just written, as `robotour export` does
+      ExportRequest request;
+      request.format = format;
+      request.rate_hz = run.export_rate;
+      export_tour(staging.string(), request);
+    }
     if (with_report) render_report(staging.string());
     if (interrupt_requested()) throw InterruptedError("interrupted while writing the outputs; " + out.string() +
                                                       " is unchanged. Rerun the same command (the matrix is cached).");
@@ -401,22 +432,28 @@ void write_outputs(const std::string& dir, const RunRecord& run, bool with_repor
   spdlog::info("outputs written to {}", out.string());
 }
 
-std::vector<TourSample> sample_tour(const RunRecord& run, const TransferSettings& settings, double rate) {
-  std::vector<TourSample> out;
-  const MethodTour& tour = run.tours.min_time;
+std::vector<TourLeg> tour_legs(const RunRecord& run, const MethodTour& tour) {
   const std::size_t n = tour.configs.size();
   const std::size_t transfers = run.closed ? n : (n ? n - 1 : 0);
-  double offset = 0;
+  std::vector<TourLeg> legs;
   for (std::size_t i = 0; i < transfers; ++i) {
     const int a = tour.configs[i], b = tour.configs[(i + 1) % n];
-    const TransferResult& r = run.matrix.at(a, b);
-    for (TrajectorySample s : sample_transfer(run.model, run.configs[a].q, run.configs[b].q, r, settings, rate)) {
-      s.t += offset;
-      out.push_back({static_cast<int>(i), s});
-    }
-    offset += r.time;
+    legs.push_back({run.configs[a].q, run.configs[b].q, run.matrix.at(a, b)});
   }
+  return legs;
+}
+
+std::vector<TourSample> sample_tour(const RunRecord& run, const TransferSettings& settings, double rate) {
+  std::vector<TourSample> out;
+  for_each_tour_sample(run.model, tour_legs(run, run.tours.min_time), settings, rate,
+                       [&](int leg, const TrajectorySample& s) { out.push_back({leg, s}); });
   return out;
+}
+
+TourMotion sample_baseline_motion(const RunRecord& run, const MethodTour& tour, const TransferSettings& settings,
+                                  double rate) {
+  if (!std::isfinite(tour.total_time)) return {};
+  return sample_motion(run.model, tour_legs(run, tour), settings, rate);
 }
 
 }  // namespace robotour

@@ -11,7 +11,8 @@ namespace robotour {
 
 // results.h5's schema: /2 added the matrix group's `layout` (dense | sparse) and the sparse
 // layout (docs/formats.md); a dense /2 matrix is laid out exactly as in /1.
-inline constexpr const char* kResultsSchema = "robotour.results/3";  // /3: joint arrays dof wide
+inline constexpr const char* kResultsSchema = "robotour.results/4";
+// /3: joint arrays dof wide; /4: the /cell group, each tour's transfers and the baselines' motion
 
 // Every output directory holds this file; only such a directory (or an empty one) is replaced.
 inline constexpr const char* kOutputMarker = ".robotour-output";
@@ -22,8 +23,15 @@ void check_output_dir(const std::string& dir);
 // Writes everything; `render_report` runs scripts/report.py on the staged directory.
 void write_outputs(const std::string& dir, const RunRecord& run, bool render_report);
 
+// A tour's transfers in order, from the run's matrix.
+std::vector<TourLeg> tour_legs(const RunRecord& run, const MethodTour& tour);
+
 // Sampled min_time tour: each transfer sampled at `rate` Hz, times offset to run back to back.
 std::vector<TourSample> sample_tour(const RunRecord& run, const TransferSettings& settings, double rate);
+
+// A baseline's motion at `rate` for the viewer; empty when the tour has an infeasible transfer.
+TourMotion sample_baseline_motion(const RunRecord& run, const MethodTour& tour, const TransferSettings& settings,
+                                  double rate);
 
 // Runs /usr/bin/python3 scripts/report.py DIR; returns false (and logs why) if it could not.
 bool render_report(const std::string& dir);

@@ -247,6 +247,11 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
                            std::string(cache ? "cached: rerun the same command to resume." : "not cached (--cache none)."));
   run.trajectory_rate = plan.trajectory_rate;
   run.trajectory = sample_tour(run, plan.transfer, plan.trajectory_rate);
+  run.min_distance_motion = sample_baseline_motion(run, run.tours.min_distance, plan.transfer, plan.trajectory_rate);
+  run.min_angle_motion = sample_baseline_motion(run, run.tours.min_angle, plan.transfer, plan.trajectory_rate);
+  run.transfer = plan.transfer;
+  run.exports = plan.exports;
+  run.export_rate = plan.export_rate;
   run.timing = {ik_s, matrix.seconds, run.tours.seconds - on_demand_s, seconds_since(t_start)};
   run.timing.candidates_s = candidates.seconds;
   run.timing.on_demand_s = on_demand_s;

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "engine/sequencing.hpp"
+#include "engine/tour_export.hpp"
+#include "engine/tour_motion.hpp"
 #include "engine/transfer_matrix.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
 
@@ -35,6 +37,12 @@ struct RunRecord {
   bool closed = true;
   std::vector<TourSample> trajectory;
   double trajectory_rate = 500;
+  // The baselines sampled like `trajectory` (positions and tip only); empty for a baseline tour
+  // with an infeasible transfer.
+  TourMotion min_distance_motion, min_angle_motion;
+  TransferSettings transfer;  // the verification grid that export resamples with
+  std::vector<ExportFormat> exports;  // output.export: the min_time tour, into <dir>/export/
+  std::optional<double> export_rate;
   PhaseTimes timing;
   int threads = 1;
   std::uint64_t seed = 1;

@@ -565,7 +565,7 @@ void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
 }
 
 void parse_output(const Reader& r, const YAML::Node& n, const fs::path& job_dir, OutputConfig& o) {
-  r.check_map(n, "output", {"dir", "cache", "trajectory_rate"});
+  r.check_map(n, "output", {"dir", "cache", "trajectory_rate", "export", "export_rate"});
   if (n["dir"]) o.dir = resolve(job_dir, r.text(n["dir"], "output.dir")).string();
   if (n["cache"]) {
     const std::string cache = r.text(n["cache"], "output.cache");
@@ -575,6 +575,22 @@ void parse_output(const Reader& r, const YAML::Node& n, const fs::path& job_dir,
     o.trajectory_rate = r.positive(n["trajectory_rate"], "output.trajectory_rate");
     if (o.trajectory_rate > 100000)
       r.fail("output.trajectory_rate", n["trajectory_rate"], "expected a rate <= 100000 Hz, found " + n["trajectory_rate"].Scalar());
+  }
+  if (const YAML::Node ex = n["export"]) {
+    if (!ex.IsSequence()) r.fail("output.export", ex, "expected a list of ros2, urscript, csv, found " + Reader::found(ex));
+    for (const YAML::Node& f : ex) {
+      const std::string format = r.text(f, "output.export");
+      if (format != "ros2" && format != "urscript" && format != "csv")
+        r.fail("output.export", f, "expected ros2, urscript or csv, found '" + format + "'");
+      if (std::find(o.exports.begin(), o.exports.end(), format) != o.exports.end())
+        r.fail("output.export", f, "lists " + format + " twice");
+      o.exports.push_back(format);
+    }
+  }
+  if (n["export_rate"]) {
+    o.export_rate = r.positive(n["export_rate"], "output.export_rate");
+    if (*o.export_rate > 100000)
+      r.fail("output.export_rate", n["export_rate"], "expected a rate <= 100000 Hz, found " + n["export_rate"].Scalar());
   }
 }
 
@@ -847,6 +863,8 @@ std::string describe_job(const JobConfig& job) {
   e << YAML::Key << "dir" << YAML::Value << o.dir;
   e << YAML::Key << "cache" << YAML::Value << (o.cache_enabled() ? o.cache : std::string("none"));
   e << YAML::Key << "trajectory_rate" << YAML::Value << exact_text(o.trajectory_rate);
+  e << YAML::Key << "export" << YAML::Value << YAML::Flow << o.exports;
+  if (o.export_rate) e << YAML::Key << "export_rate" << YAML::Value << exact_text(*o.export_rate);
   e << YAML::EndMap;
 
   e << YAML::EndMap;

@@ -138,6 +138,10 @@ struct OutputConfig {
   std::string dir;                 // absolute; default <cwd>/out/<name>
   std::string cache;               // absolute path of the transfer cache; empty = disabled ("none")
   double trajectory_rate = 500.0;  // Hz, > 0
+  // Controller exports of the min_time tour written into <dir>/export/ (docs/exports.md): any of
+  // "ros2", "urscript", "csv", each once; export_rate (Hz) for all of them, else each format's own.
+  std::vector<std::string> exports;
+  std::optional<double> export_rate;
   bool cache_enabled() const { return !cache.empty(); }
 };
 

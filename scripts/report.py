@@ -3,7 +3,7 @@
 
   /usr/bin/python3 scripts/report.py OUTDIR        (what `robotour report OUTDIR` runs)
 
-results.h5 (schema "robotour.results/3", /2 or /1, docs/formats.md) is the only source of the numbers;
+results.h5 (schema "robotour.results/4", /3, /2 or /1, docs/formats.md) is the only source of the numbers;
 its matrix is dense ([k, k] per field) or sparse (CSR: from/to arrays, one [nnz] array per field);
 summary.json, when present, is compared with it and a disagreement is reported as a warning
 (it means the two files come from different runs). Figures:
@@ -26,9 +26,10 @@ import sys
 
 import numpy as np
 
-SCHEMA = "robotour.results/3"
+SCHEMA = "robotour.results/4"
+# /4: the /cell group, each tour's transfers and the baselines' motion (report.html draws them);
 # /3: joint arrays one column per joint (3 to 7); /2 and /1 (3 joints; /1 dense only) by earlier versions
-SCHEMAS = (SCHEMA, "robotour.results/2", "robotour.results/1")
+SCHEMAS = (SCHEMA, "robotour.results/3", "robotour.results/2", "robotour.results/1")
 # Above this many transfers per tour, report.md links a CSV instead of listing them (a 10,000-row
 # markdown table is unreadable), and the schedule cell shows its start only.
 MAX_TABLE_ROWS = 200

@@ -81,7 +81,7 @@ TEST_F(EngineE2E, OutputsExistAgreeAndRespectBounds) {
 
   // results.h5 carries the same tour.
   h5::File file = h5::File::open_read((dir / "out" / "results.h5").string());
-  EXPECT_EQ(file.string_attribute("schema"), "robotour.results/3");
+  EXPECT_EQ(file.string_attribute("schema"), "robotour.results/4");
   const auto order = file.open_group("tours").open_group("min_time").read_int("order");
   ASSERT_EQ(order.data.size(), best["order"].size());
   for (std::size_t i = 0; i < order.data.size(); ++i) EXPECT_EQ(order.data[i], best["order"][i].get<int>());

@@ -68,7 +68,7 @@ class SparseE2E : public ::testing::Test {
   void expect_legs_verified(const std::string& out, const fs::path& job, const std::string& cache, int configs, bool closed) {
     const json js = summary(out);
     const h5::File f = h5::File::open_read((dir / out / "results.h5").string());
-    EXPECT_EQ(f.string_attribute("schema"), "robotour.results/3");
+    EXPECT_EQ(f.string_attribute("schema"), "robotour.results/4");
     const h5::Group m = f.open_group("matrix");
     EXPECT_EQ(m.string_attribute("layout"), "sparse");
     const auto from = m.read_int("from").data, to = m.read_int("to").data;
