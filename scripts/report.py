@@ -11,6 +11,7 @@ summary.json, when present, is compared with it and a disagreement is reported a
   transfer_times.png  each transfer's time, per method
   profiles.png        joint angle, velocity and torque of the longest min_time transfer, bounds dashed
   convergence.png     GA best tour time per generation and island
+and report.html, the 3D viewer of the robot, the cell and the tours (scripts/report_html.py).
 Schedules are written the paper's way: 1-based point numbers, a closed tour repeats its first
 point at the end (7-6-5-3-2-1-4-8-7). A tour of more than MAX_TABLE_ROWS transfers gets its
 per-transfer table in OUTDIR/transfers_<method>.csv instead of report.md, and figures switch to
@@ -528,6 +529,9 @@ def render(outdir):
     write_transfer_csvs(r, outdir)
     with open(os.path.join(outdir, "report.md"), "w", encoding="utf-8") as f:
         f.write(markdown(r) + "\n")
+    import report_html  # beside this file: the 3D viewer, report.html
+
+    report_html.write_report_html(outdir)
 
 
 def main(argv):
@@ -539,7 +543,7 @@ def main(argv):
     except ReportError as e:
         print(f"report.py: error: {e}", file=sys.stderr)
         return 2
-    print(f"report.py: wrote {os.path.join(argv[1], 'report.md')} and {len(FIGURES)} figures")
+    print(f"report.py: wrote {os.path.join(argv[1], 'report.md')}, report.html and {len(FIGURES)} figures")
     return 0
 
 
