@@ -84,15 +84,24 @@ for (const pl of data.planes) {
   scene.add(quad);
 }
 
-// Task points and their surface normals.
-const pointGeometry = new THREE.SphereGeometry(size / 150, 12, 8);
-const pointMaterial = new THREE.MeshStandardMaterial({ color: 0x222222 });
-points.forEach((p, i) => {
-  const m = new THREE.Mesh(pointGeometry, pointMaterial);
-  m.position.copy(p);
-  scene.add(m);
-  if (data.normals[i]) scene.add(new THREE.ArrowHelper(vec(data.normals[i]).normalize(), p, size / 15, 0x2e7d32));
-});
+// Task points (one instanced mesh) and their surface normals (one set of line segments): two draw
+// calls however many points, so a 10,000-point page still renders quickly.
+{
+  const dots = new THREE.InstancedMesh(new THREE.SphereGeometry(size / 150, 12, 8),
+                                       new THREE.MeshStandardMaterial({ color: 0x222222 }), points.length);
+  const m = new THREE.Matrix4();
+  points.forEach((p, i) => dots.setMatrixAt(i, m.makeTranslation(p.x, p.y, p.z)));
+  scene.add(dots);
+  const ends = [];
+  points.forEach((p, i) => {
+    if (!data.normals[i]) return;
+    const e = vec(data.normals[i]).normalize().multiplyScalar(size / 15).add(p);
+    ends.push(p.x, p.y, p.z, e.x, e.y, e.z);
+  });
+  const g = new THREE.BufferGeometry();
+  g.setAttribute("position", new THREE.BufferAttribute(new Float32Array(ends), 3));
+  scene.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: 0x2e7d32 })));
+}
 
 // ---- the arm
 const frames = [];  // per joint: {fixed, turn, axis}
