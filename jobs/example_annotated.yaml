@@ -96,3 +96,8 @@ output:
   # cache: none                    # default $XDG_CACHE_HOME/robotour/transfers.h5 (~/.cache when
                                    # unset); a path (relative to this file), or none to disable
   trajectory_rate: 500             # trajectory.csv sample rate, Hz (> 0)
+  export: []                       # default none; any of ros2, urscript, csv: the min_time tour
+                                   # for a controller, written to <dir>/export/ as `robotour
+                                   # export` writes it (docs/exports.md); urscript needs 6 joints
+  # export_rate: 125               # Hz for every export; default urscript 500 (UR e-Series; 125
+                                   # for CB3), ros2 and csv trajectory_rate (the same samples)

@@ -93,3 +93,39 @@ TEST(UrdfArms, Irb120EstimatedTorquesHoldTheRatedPayload) {
   }
   for (int i = 0; i < 6; ++i) EXPECT_GE(m.torque_limits[i], 1.5 * worst[i]) << "axis " << i + 1;
 }
+
+namespace {
+// UR's standard DH link transform Rz(θ) Tz(d) Tx(a) Rx(α), written out (UR's support article).
+Eigen::Matrix4d ur_dh_link(double theta, double d, double a, double alpha) {
+  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha), sa = std::sin(alpha);
+  Eigen::Matrix4d t;
+  t << ct, -st * ca, st * sa, a * ct,
+       st, ct * ca, -ct * sa, a * st,
+       0, sa, ca, d,
+       0, 0, 0, 1;
+  return t;
+}
+}  // namespace
+
+// The URScript export sends the model's joint angles to UR's controller unchanged
+// (docs/exports.md): so the model's joint zero, order and signs must be UR's. UR's controller angles
+// are the θ_i of its DH table (no offsets), so the DH product at q must give the model's flange pose
+// at the same q, for any q.
+TEST(UrdfArms, Ur5JointAnglesAreUrControllerAngles) {
+  const RobotModel m = load_ur5();
+  const double d[6] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823};
+  const double a[6] = {0, -0.425, -0.39225, 0, 0, 0};
+  const double alpha[6] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  RobotData data;
+  for (int trial = 0; trial < 200; ++trial) {
+    JointVec q(6);
+    for (int j = 0; j < 6; ++j) q[j] = angle(rng);
+    Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+    for (int j = 0; j < 6; ++j) t = t * ur_dh_link(q[j], d[j], a[j], alpha[j]);
+    const Vec3 tip = forward_kinematics(m, data, q);
+    EXPECT_LT((tip - t.block<3, 1>(0, 3)).norm(), 1e-12) << "trial " << trial;
+    EXPECT_LT((data.world_rotation[5] - t.block<3, 3>(0, 0)).norm(), 1e-12) << "trial " << trial;
+  }
+}
