@@ -13,14 +13,7 @@ py=/usr/bin/python3
 check="$src/tests/check_exports.py"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-expect_exit() {
-  local want="$1" log="$2"
-  shift 2
-  local rc=0
-  "$@" >"$log" 2>&1 || rc=$?
-  [ "$rc" -eq "$want" ] || { cat "$log" >&2; fail "'$*' exited $rc, expected $want"; }
-}
+source "$src/tests/expect_lib.sh"
 
 p8="$work/paper8"
 "$robotour" run "$src/jobs/paper8.yaml" --out "$p8" --cache none --threads 2 --progress never >/dev/null 2>&1

@@ -15,16 +15,7 @@ scripts="$src/scripts"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect_exit CODE LOGFILE COMMAND...: runs COMMAND, requires exit status CODE, keeps its output.
-expect_exit() {
-  local want="$1" log="$2"
-  shift 2
-  local rc=0
-  "$@" >"$log" 2>&1 || rc=$?
-  [ "$rc" -eq "$want" ] || { cat "$log" >&2; fail "'$*' exited $rc, expected $want"; }
-}
+source "$src/tests/expect_lib.sh"
 
 render_and_check() {
   local dir="$1"
