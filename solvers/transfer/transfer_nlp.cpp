@@ -7,18 +7,6 @@
 
 namespace robotour {
 
-namespace {
-
-// Inside a callback the calling thread holds ipopt_mutex() (taken around OptimizeTNLP); give it
-// up while our own code runs.
-struct ReleasedIpoptLock {
-  ReleasedIpoptLock() { ipopt_mutex().unlock(); }
-  ~ReleasedIpoptLock() { ipopt_mutex().lock(); }
-  ReleasedIpoptLock(const ReleasedIpoptLock&) = delete;
-  ReleasedIpoptLock& operator=(const ReleasedIpoptLock&) = delete;
-};
-}  // namespace
-
 std::mutex& ipopt_mutex() {
   static std::mutex m;
   return m;

@@ -22,6 +22,15 @@ namespace robotour {
 // callbacks) runs in parallel across solver objects while Ipopt's own code is serialised.
 std::mutex& ipopt_mutex();
 
+// Inside a TNLP callback the calling thread holds ipopt_mutex() (taken around OptimizeTNLP); a
+// callback declares one of these to give it up while its own code runs.
+struct ReleasedIpoptLock {
+  ReleasedIpoptLock() { ipopt_mutex().unlock(); }
+  ~ReleasedIpoptLock() { ipopt_mutex().lock(); }
+  ReleasedIpoptLock(const ReleasedIpoptLock&) = delete;
+  ReleasedIpoptLock& operator=(const ReleasedIpoptLock&) = delete;
+};
+
 // One Ipopt run: reset() before each start; the object is reused for every start and pair.
 class TransferNlp : public Ipopt::TNLP {
  public:
