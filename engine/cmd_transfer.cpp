@@ -13,9 +13,11 @@
 #include "engine/cli_numbers.hpp"
 #include "engine/commands.hpp"
 #include "engine/transfer_from_job.hpp"
+#include "io/collocation_json.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_json.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/transfer/collocation/collocation_solver.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour {
@@ -29,7 +31,22 @@ struct TransferOptions {
   bool straight_only = false;
   std::string optimizer;      // empty: the job's (or the default) optimiser
   bool json = false;
+  std::string method = "hermite";  // hermite, or collocation: the free-path reference as well
+  int knots = 0;                   // 0: CollocationSettings' intervals
 };
+
+// The free-path reference of the pair, warm-started from the Hermite result `r`.
+CollocationResult reference_of(const RobotModel& model, const std::vector<PlaneObstacle>& obstacles,
+                               TransferSolver& solver, const JointVec& qa, const JointVec& qb, const TransferResult& r,
+                               const CollocationSettings& settings) {
+  if (r.status == TransferStatus::degenerate || !std::isfinite(r.time))
+    throw InfeasibleError("collocation needs a feasible Hermite transfer between two different configurations");
+  const HermitePath path(qa, qb, r.slopes);
+  const PathGeometry geometry(model, obstacles);
+  return solve_collocation(model, geometry,
+                           warm_start_from_profile(model, path, solver.verify(qa, qb, r.slopes), settings.intervals),
+                           settings);
+}
 
 int run_transfer(const TransferOptions& opts) {
   RobotModel model;
@@ -63,8 +80,16 @@ int run_transfer(const TransferOptions& opts) {
   }
   if (opts.straight_only) settings.optimize_path = false;
   if (!opts.optimizer.empty()) settings.optimizer = path_optimizer_from_string(opts.optimizer);  // CLI11 checked it
+  CollocationSettings reference_settings;
+  if (opts.knots != 0) {
+    if (opts.knots < 2) throw InputError("command line", "--knots", "must be an integer >= 2");
+    reference_settings.intervals = opts.knots;
+  }
   TransferSolver solver(model, obstacles, settings);
   const TransferResult r = solver.solve(qa, qb);
+  const bool reference = opts.method == "collocation";
+  const CollocationResult c =
+      reference ? reference_of(model, obstacles, solver, qa, qb, r, reference_settings) : CollocationResult{};
 
   if (opts.json) {
     // The pair, then every TransferResult field and every setting used (the field tables).
@@ -73,6 +98,7 @@ int run_transfer(const TransferOptions& opts) {
                         {"qb", std::vector<double>(qb.data(), qb.data() + qb.size())}};
     j.update(transfer_result_json(r));
     j.update(transfer_settings_json(settings));
+    if (reference) j["collocation"] = collocation_json(c, reference_settings, r.time);
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "robot " << model.name << ", grid " << settings.grid << " (checked at " << settings.grid * settings.check_factor
@@ -95,6 +121,16 @@ int run_transfer(const TransferOptions& opts) {
               << "angular travel  " << r.angular_travel << " rad\n"
               << "iterations      " << r.iterations << ", TOPP-RA solves " << r.evaluations << ", "
               << r.solve_seconds * 1e3 << " ms\n";
+    if (reference) {
+      const ForwardCheck& k = c.check;
+      std::cout << "collocation     " << c.time << " s (" << reference_settings.intervals << " intervals, " << c.status
+                << ", " << c.iterations << " iterations, " << c.solve_seconds << " s); Hermite "
+                << 100.0 * (r.time / c.time - 1.0) << " % above\n"
+                << "forward check   " << (k.passed ? "passed" : "FAILED") << ": end error " << k.end_position_error
+                << " rad, " << k.end_velocity_error << " rad/s; max |qd|/qd_b " << k.max_velocity_ratio
+                << ", max |tau|/tau_b " << k.max_torque_ratio << ", joint limits +" << k.joint_limit_violation
+                << " rad, planes +" << k.plane_violation << " m (" << k.samples << " samples)\n";
+    }
   }
   return is_feasible(r.status) ? kExitOk : kExitInfeasible;
 }
@@ -115,6 +151,11 @@ void add_transfer_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--optimizer", opts->optimizer, "Path-shape optimiser: slsqp (default), pattern or ipopt")
       ->check(CLI::IsMember({to_string(PathOptimizer::slsqp), to_string(PathOptimizer::pattern),
                              to_string(PathOptimizer::ipopt)}));
+  cmd->add_option("--method", opts->method,
+                  "hermite (default), or collocation: also the free-path minimum-time reference (multiple shooting "
+                  "through Ipopt, warm-started from the Hermite result, checked by forward integration)")
+      ->check(CLI::IsMember({"hermite", "collocation"}));
+  cmd->add_option("--knots", opts->knots, "Collocation: time intervals K (default 40)");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts, &action] { action = [opts] { return run_transfer(*opts); }; });
 }

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libtbb-dev libhdf5-dev hdf5-tools
-  libcli11-dev libyaml-cpp-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libxxhash-dev
+  libboost-dev libcli11-dev libyaml-cpp-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libxxhash-dev
   liburdfdom-dev liborocos-kdl-dev libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
   python3-matplotlib python3-h5py python3-numpy
   libopenmpi-dev openmpi-bin

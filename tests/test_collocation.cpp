@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_run.hpp"
 
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/forward_dynamics.hpp"
@@ -106,12 +110,10 @@ TEST(Collocation, OneJointBangBangClosedForm) { expect_closed_form(0.5); }
 TEST(Collocation, OneJointBangCoastBangClosedForm) { expect_closed_form(3.0); }
 
 // Free paths include every Hermite path (up to the knots' discretisation), so the reference is
-// at most the Hermite time, on a pair of the work plane of jobs/task25.yaml, and passes its check.
-TEST(Collocation, ElbowPlanePairBeatsHermiteAndPassesCheck) {
+// at most the Hermite time (here the uncertified path's pair of docs/transfer.md), and passes its
+// check.
+TEST(Collocation, ElbowPairBeatsHermiteAndPassesCheck) {
   const RobotModel m = make_elbow3();
-  PlaneObstacle plane;
-  plane.point = Vec3(1.0, 0.0, 0.0);
-  plane.normal = Vec3::UnitX();
   const JointVec qa = joint_values({0.1, -0.4, 0.9}), qb = joint_values({0.9, 0.3, -0.2});
   TransferResult hermite;
   const CollocationResult c = solve_reference(m, {}, qa, qb, &hermite);
@@ -119,7 +121,34 @@ TEST(Collocation, ElbowPlanePairBeatsHermiteAndPassesCheck) {
   EXPECT_LE(c.time, hermite.time);
   EXPECT_TRUE(c.check.passed) << "end error " << c.check.end_position_error << " rad, " << c.check.end_velocity_error
                               << " rad/s, velocity ratio " << c.check.max_velocity_ratio;
-  (void)plane;
+}
+
+// Both forms of `robotour transfer --method collocation --json`: the job form on a pair of the
+// work plane of jobs/task25.yaml (planes at the knots), the preset form without obstacles.
+void expect_reference_json(const std::string& args) {
+  const test_support::CliRun run = test_support::run_robotour("transfer " + args + " --method collocation --json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json j = nlohmann::json::parse(run.output);
+  const nlohmann::json& c = j.at("collocation");
+  EXPECT_EQ(c.at("hermite_time").get<double>(), j.at("time").get<double>());
+  EXPECT_LE(c.at("time").get<double>(), j.at("time").get<double>());
+  EXPECT_GT(c.at("time").get<double>(), 0.9 * j.at("time").get<double>());  // a gap of percents, not more
+  EXPECT_TRUE(c.at("check").at("passed").get<bool>()) << c.dump(2);
+  EXPECT_GT(c.at("solve_seconds").get<double>(), 0.0);
+  EXPECT_EQ(c.at("intervals").get<int>(), CollocationSettings{}.intervals);
+}
+
+TEST(CollocationCli, JobForm) { expect_reference_json(std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/task25.yaml --from 1 --to 2"); }
+
+TEST(CollocationCli, PresetForm) { expect_reference_json("--robot elbow3 --qa 0.3,0.2,0.5 --qb -0.4,0.6,-0.3"); }
+
+TEST(CollocationCli, BadKnotsAndMethodAreInputErrors) {
+  const std::string pair = "transfer --robot elbow3 --qa 0.3,0.2,0.5 --qb -0.4,0.6,-0.3 --method ";
+  const test_support::CliRun knots = test_support::run_robotour(pair + "collocation --knots 1");
+  EXPECT_EQ(knots.exit_code, 2) << knots.output;
+  EXPECT_NE(knots.output.find("--knots"), std::string::npos) << knots.output;
+  const test_support::CliRun method = test_support::run_robotour(pair + "shooting");
+  EXPECT_EQ(method.exit_code, 2) << method.output;
 }
 
 }  // namespace

@@ -22,8 +22,9 @@ constexpr int kWarmStartSamples = 8;
 // active set is found; a point whose objective has stopped changing this much for
 // kAcceptableIterations iterations, with the defects within kAcceptableDefect, is the answer.
 constexpr int kAcceptableIterations = 15;
-constexpr double kAcceptableObjectiveChange = 1e-10;
-constexpr double kAcceptableDefect = 1e-8;
+constexpr double kAcceptableObjectiveChange = 1e-8;
+constexpr double kAcceptableDefect = 1e-9;
+constexpr double kAcceptableError = 1e-3;
 
 const char* return_name(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -93,6 +94,7 @@ CollocationResult solve_collocation(const RobotModel& model, const PathGeometry&
     o.SetStringValue("mu_strategy", "adaptive");
     o.SetNumericValue("tol", settings.tolerance);
     o.SetNumericValue("constr_viol_tol", settings.tolerance);
+    o.SetNumericValue("acceptable_tol", kAcceptableError);
     o.SetNumericValue("acceptable_constr_viol_tol", kAcceptableDefect);
     o.SetNumericValue("acceptable_obj_change_tol", kAcceptableObjectiveChange);
     o.SetIntegerValue("acceptable_iter", kAcceptableIterations);
