@@ -1,0 +1,105 @@
+// The sharp final grid (solvers/transfer/transfer_refiner.hpp): never above the matrix time,
+// symmetric without friction, and its trajectory within the bounds at 20 kHz.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/ik.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/trajectory_sampler.hpp"
+#include "solvers/transfer/transfer_refiner.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
+
+namespace robotour {
+namespace {
+
+constexpr int kRefineGrid = 200;
+constexpr double kSampledBoundSlack = 1e-9;  // as test_sampler: rounding only
+
+PlaneObstacle work_plane() {
+  PlaneObstacle p;
+  p.point = Vec3(1.0, 0.0, 0.0);
+  p.normal = Vec3::UnitX();
+  return p;
+}
+
+// Seeded front_up configurations of points on the work plane x = 1 m (as the bench's random200).
+std::vector<JointVec> plane_configurations(const RobotModel& model, int count) {
+  std::mt19937_64 rng(24);
+  std::uniform_real_distribution<double> du(-0.6, 0.6), dv(0.1, 1.1);
+  std::vector<JointVec> out;
+  while (static_cast<int>(out.size()) < count)
+    for (const IkSolution& s : solve_ik(model, Vec3(1.0, du(rng), dv(rng))))
+      if (s.branch == "front_up") {
+        out.push_back(s.q);
+        break;
+      }
+  return out;
+}
+
+struct Pairs {
+  RobotModel model = make_elbow3();
+  std::vector<PlaneObstacle> planes{work_plane()};
+  TransferSettings settings;
+  std::vector<JointVec> q = plane_configurations(model, 8);
+};
+
+TEST(TransferRefinement, NeverAboveMatrixTimeAndSymmetric) {
+  const Pairs p;
+  TransferSolver solver(p.model, p.planes, p.settings);
+  TransferRefiner refiner(p.model, p.planes, p.settings, kRefineGrid);
+  int sharper = 0;
+  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
+    const JointVec &qa = p.q[a], &qb = p.q[a + 1];
+    const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
+    const RefinedTransfer rab = refiner.refine(qa, qb, ab), rba = refiner.refine(qb, qa, ba);
+    EXPECT_LE(rab.result.time, ab.time);
+    EXPECT_LE(rba.result.time, ba.time);
+    EXPECT_EQ(rab.result.time, rba.result.time) << "pair " << a;  // the same bits both ways
+    EXPECT_EQ(rab.grid, rba.grid);
+    EXPECT_TRUE(same_bits(rab.result.slopes, ab.slopes));  // the path is the matrix's
+    if (rab.refined) {
+      ++sharper;
+      EXPECT_EQ(rab.grid, kRefineGrid);
+      EXPECT_LE(rab.result.max_torque_ratio, 1.0 + kSampledBoundSlack);
+      EXPECT_LE(rab.result.max_velocity_ratio, 1.0 + kSampledBoundSlack);
+    } else {
+      EXPECT_EQ(rab.grid, p.settings.grid);
+      EXPECT_EQ(rab.result.time, ab.time);
+    }
+  }
+  EXPECT_GT(sharper, 0) << "the finer grid never verified faster: the refinement does nothing";
+}
+
+// A refined transfer's time law is rebuilt by sample_transfer on its own grid: the samples end at
+// the refined time and respect every bound with the full inverse dynamics.
+TEST(TransferRefinement, RefinedTrajectoryPassesVerification) {
+  const Pairs p;
+  TransferSolver solver(p.model, p.planes, p.settings);
+  TransferRefiner refiner(p.model, p.planes, p.settings, kRefineGrid);
+  const TransferResult r = solver.solve(p.q[0], p.q[1]);
+  const RefinedTransfer refined = refiner.refine(p.q[0], p.q[1], r);
+  ASSERT_TRUE(refined.refined);
+  const auto samples = sample_transfer(p.model, p.q[0], p.q[1], refined.result, settings_of(refined, p.settings), 20000.0);
+  EXPECT_EQ(samples.back().t, refined.result.time);
+  EXPECT_LT(samples.back().t, r.time);
+  double worst_tau = 0.0, worst_vel = 0.0;
+  for (const TrajectorySample& s : samples) {
+    const JointVec tau = inverse_dynamics<double>(p.model, s.q, s.qd, s.qdd);
+    worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(p.model.torque_limits).maxCoeff());
+    worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(p.model.velocity_limits).maxCoeff());
+  }
+  EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack);
+  EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack);
+  // The coarse result's own trajectory cannot be sampled on the refined grid: the times differ.
+  EXPECT_THROW(sample_transfer(p.model, p.q[0], p.q[1], r, settings_of(refined, p.settings), 500.0), std::logic_error);
+}
+
+TEST(TransferRefinement, GridMustBeFiner) {
+  const Pairs p;
+  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, p.settings.grid), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace robotour
