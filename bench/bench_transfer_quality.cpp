@@ -6,6 +6,7 @@
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--optimizer O]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
+//                          [--refine G] [--collocation M]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -20,7 +21,11 @@
 // median solve time (wall and thread CPU) and TOPP-RA evaluations per pair. --pairs keeps only the
 // listed pairs (point indices a-b) of every set, to study single pairs. --worst K lists, after each
 // set's row, its K pairs with the largest gaps and the set's mean evaluations and CPU per pair (the
-// median hides a cost that only some pairs pay, such as a polish).
+// median hides a cost that only some pairs pay, such as a polish). --refine G re-times each chosen
+// path on a G-interval grid (TransferRefiner) and prints the grid's share before and after: how far
+// the matrix time and the refined time lie above the same path timed at N = 400. --collocation M
+// solves the free-path reference (docs/collocation.md) on M pairs of each set, spread evenly over
+// it, and prints the gap of the default (and of the refined) time to it, and its forward checks.
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -43,6 +48,8 @@
 #include "engine/pipeline.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/transfer/collocation/collocation_solver.hpp"
+#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 using namespace robotour;
@@ -209,6 +216,92 @@ void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult
   }
 }
 
+// The chosen paths re-timed on `grid` intervals (TransferRefiner), one refiner per thread.
+std::vector<RefinedTransfer> refine_all(const PairSet& s, const TransferSettings& settings, int grid,
+                                        const std::vector<TransferResult>& r, std::vector<double>* cpu_seconds) {
+  std::vector<RefinedTransfer> out(r.size());
+  if (cpu_seconds) cpu_seconds->assign(r.size(), 0.0);
+  tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> per_thread(
+      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid); });
+  tbb::parallel_for(std::size_t{0}, r.size(), [&](std::size_t i) {
+    TransferRefiner& refiner = *per_thread.local();
+    const double started = thread_cpu_seconds();
+    out[i] = refiner.refine(s.configs[s.pairs[i].first], s.configs[s.pairs[i].second], r[i]);
+    if (cpu_seconds) (*cpu_seconds)[i] = thread_cpu_seconds() - started;
+  });
+  return out;
+}
+
+// The path timed on a grid this fine stands for its continuous limit (the grid's share).
+constexpr int kLimitGrid = 400;
+
+void print_refinement(const PairSet& s, const TransferSettings& settings, int grid, const std::vector<TransferResult>& r,
+                      std::vector<RefinedTransfer>& refined) {
+  std::vector<double> cpu;
+  refined = refine_all(s, settings, grid, r, &cpu);
+  const std::vector<RefinedTransfer> limit = refine_all(s, settings, kLimitGrid, r, nullptr);
+  std::vector<double> before, after, gain, ms;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!std::isfinite(r[i].time) || !(r[i].time > 0.0)) continue;
+    before.push_back(100.0 * (r[i].time / limit[i].result.time - 1.0));
+    after.push_back(100.0 * (refined[i].result.time / limit[i].result.time - 1.0));
+    gain.push_back(100.0 * (1.0 - refined[i].result.time / r[i].time));
+    ms.push_back(1e3 * cpu[i]);
+  }
+  std::printf("  refine %s at N = %d: grid share (above N = %d) median %.3f %% worst %.3f %% before, median %.3f %% "
+              "worst %.3f %% after; gain median %.3f %% max %.3f %%; median CPU %.3f ms/pair\n",
+              s.name.c_str(), grid, kLimitGrid, percentile(before, 0.5), percentile(before, 1.0), percentile(after, 0.5),
+              percentile(after, 1.0), percentile(gain, 0.5), percentile(gain, 1.0), percentile(ms, 0.5));
+}
+
+// The free-path reference on `count` pairs spread evenly over the set, warm-started from r.
+void print_collocation(const PairSet& s, const TransferSettings& settings, int count, const std::vector<TransferResult>& r,
+                       const std::vector<RefinedTransfer>& refined) {
+  std::vector<std::size_t> picked;
+  for (int k = 0; k < count && static_cast<std::size_t>(k) < r.size(); ++k)
+    picked.push_back(static_cast<std::size_t>(k) * r.size() / static_cast<std::size_t>(std::min<std::size_t>(count, r.size())));
+  std::vector<CollocationResult> c(picked.size());
+  const CollocationSettings cs;
+  tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(
+      [&] { return std::make_unique<TransferSolver>(s.model, s.obstacles, settings); });
+  const PathGeometry geometry(s.model, s.obstacles);
+  tbb::parallel_for(std::size_t{0}, picked.size(), [&](std::size_t k) {
+    const std::size_t i = picked[k];
+    if (!std::isfinite(r[i].time) || !(r[i].time > 0.0)) return;
+    const JointVec &qa = s.configs[s.pairs[i].first], &qb = s.configs[s.pairs[i].second];
+    const HermitePath path(qa, qb, r[i].slopes);
+    c[k] = solve_collocation(s.model, geometry,
+                             warm_start_from_profile(s.model, path, per_thread.local()->verify(qa, qb, r[i].slopes), cs.intervals),
+                             cs);
+  });
+  std::vector<double> gap, gap_refined, seconds, end_error, velocity;
+  int passed = 0, solved = 0;
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const std::size_t i = picked[k];
+    if (!(c[k].time > 0.0)) continue;
+    ++solved;
+    seconds.push_back(c[k].solve_seconds);
+    end_error.push_back(c[k].check.end_position_error);
+    velocity.push_back(c[k].check.max_velocity_ratio);
+    if (!c[k].check.passed) {
+      std::printf("  collocation %s %d-%d: forward check failed (end %.2e rad, %.2e rad/s, |qd|/qd_b %.6f, plane %.2e m)\n",
+                  s.name.c_str(), s.pairs[i].first, s.pairs[i].second, c[k].check.end_position_error,
+                  c[k].check.end_velocity_error, c[k].check.max_velocity_ratio, c[k].check.plane_violation);
+      continue;
+    }
+    ++passed;
+    gap.push_back(100.0 * (r[i].time / c[k].time - 1.0));
+    if (!refined.empty()) gap_refined.push_back(100.0 * (refined[i].result.time / c[k].time - 1.0));
+  }
+  std::printf("  collocation %s: %d pairs, %d passed the forward check; default above it median %.3f %% worst %.3f %% "
+              "(best %.3f %%)",
+              s.name.c_str(), solved, passed, percentile(gap, 0.5), percentile(gap, 1.0), percentile(gap, 0.0));
+  if (!gap_refined.empty())
+    std::printf("; refined median %.3f %% worst %.3f %%", percentile(gap_refined, 0.5), percentile(gap_refined, 1.0));
+  std::printf("; median %.2f s/pair, worst end error %.2e rad, worst |qd|/qd_b %.6f\n", percentile(seconds, 0.5),
+              percentile(end_error, 1.0), percentile(velocity, 1.0));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -217,6 +310,7 @@ int main(int argc, char** argv) {
   bool solver_per_pair = false;
   int threads = 2;
   int worst = 0;
+  int refine_grid = 0, collocation_pairs = 0;
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
   for (int i = 1; i < argc; ++i) {
@@ -238,6 +332,8 @@ int main(int argc, char** argv) {
     else if (a == "--pairs") only = next();
     else if (a == "--solver-per-pair") solver_per_pair = true;
     else if (a == "--worst") worst = std::stoi(next());
+    else if (a == "--refine") refine_grid = std::stoi(next());
+    else if (a == "--collocation") collocation_pairs = std::stoi(next());
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -311,6 +407,9 @@ int main(int argc, char** argv) {
       std::printf("  mean %s: %.1f evaluations, %.2f CPU ms per pair\n", s.name.c_str(), evaluations / evals.size(),
                   cpu / cpu_ms.size());
     }
+    std::vector<RefinedTransfer> refined;
+    if (refine_grid > 0) print_refinement(s, tested, refine_grid, r, refined);
+    if (collocation_pairs > 0) print_collocation(s, tested, collocation_pairs, r, refined);
     std::fflush(stdout);
   }
   if (update && !best_file.empty()) {

@@ -19,10 +19,35 @@ constexpr double kIpoptInfinity = 1e19;
 CollocationNlp::IntervalOutputs CollocationNlp::outputs(const ArmState& x0, const JointVec& tau, double h) const {
   // Two halves of substeps/2 Runge–Kutta steps each (the same steps as one run of `substeps`).
   const ArmState mid = shooting_step(model_, x0, tau, 0.5 * h, half_substeps_);
-  IntervalOutputs out(3 * dof_);
+  IntervalOutputs out(4 * dof_);
   out.head(2 * dof_) = shooting_step(model_, mid, tau, 0.5 * h, half_substeps_);
-  out.tail(dof_) = mid.tail(dof_);
+  out.tail(2 * dof_) = mid;
   return out;
+}
+
+Eigen::MatrixXd CollocationNlp::output_derivatives(const Ipopt::Number* v, int interval) const {
+  const int width = 2 * dof_;
+  const ArmState x0 = state(v, interval);
+  const JointVec tau = torque(v, interval);
+  const double h = v[0] * time_scale_ / intervals_;
+  Eigen::MatrixXd d(4 * dof_, 1 + 3 * dof_);
+  const double dt = kDifferenceStep * std::max(1.0, v[0]);
+  d.col(0) = (outputs(x0, tau, (v[0] + dt) * time_scale_ / intervals_) -
+              outputs(x0, tau, (v[0] - dt) * time_scale_ / intervals_)) / (2.0 * dt);
+  for (int c = 0; c < width; ++c) {
+    const double step = kDifferenceStep * std::max(1.0, std::abs(x0[c]));
+    ArmState xp = x0, xm = x0;
+    xp[c] += step;
+    xm[c] -= step;
+    d.col(1 + c) = (outputs(xp, tau, h) - outputs(xm, tau, h)) / (2.0 * step);
+  }
+  for (int c = 0; c < dof_; ++c) {  // in the scaled unit τ/τ_b
+    JointVec tp = tau, tm = tau;
+    tp[c] += kDifferenceStep * model_.torque_limits[c];
+    tm[c] -= kDifferenceStep * model_.torque_limits[c];
+    d.col(1 + width + c) = (outputs(x0, tp, h) - outputs(x0, tm, h)) / (2.0 * kDifferenceStep);
+  }
+  return d;
 }
 
 CollocationNlp::CollocationNlp(const RobotModel& model, const PathGeometry& geometry, const ArmTrajectory& warm,
@@ -49,10 +74,12 @@ JointVec CollocationNlp::torque(const Ipopt::Number* v, int interval) const {
 bool CollocationNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                                   IndexStyleEnum& index_style) {
   n = variable_count();
-  m = defect_rows() + midpoint_rows() + plane_rows();
+  m = constraint_count();
   // Per defect row: T, the 2·dof state and dof torques of the interval, and −1 on x_i+1; per
-  // midpoint row the same without the −1.
-  nnz_jac_g = defect_rows() * (1 + 3 * dof_ + 1) + midpoint_rows() * (1 + 3 * dof_) + plane_rows() * dof_;
+  // midpoint row (speed or plane) the same without the −1; per knot plane row the knot's q.
+  const int midpoint_planes = intervals_ * plane_rows_per_knot_;
+  nnz_jac_g = defect_rows() * (1 + 3 * dof_ + 1) + (midpoint_rows() + midpoint_planes) * (1 + 3 * dof_) +
+              plane_rows() * dof_;
   nnz_h_lag = 0;
   index_style = C_STYLE;
   return true;
@@ -90,7 +117,7 @@ bool CollocationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::
       g_l[midpoint_row(k) + j] = -model_.velocity_limits[j];
       g_u[midpoint_row(k) + j] = model_.velocity_limits[j];
     }
-  const int planes = defect_rows() + midpoint_rows();
+  const int planes = defect_rows() + midpoint_rows();  // the knots' plane rows, then the midpoints'
   std::fill(g_l + planes, g_l + m, -kIpoptInfinity);
   std::fill(g_u + planes, g_u + m, 0.0);
   return true;
@@ -128,7 +155,12 @@ bool CollocationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
     const IntervalOutputs o = outputs(state(x, k), torque(x, k), h);
     const ArmState target = state(x, k + 1);
     for (int r = 0; r < 2 * dof_; ++r) g[k * 2 * dof_ + r] = o[r] - target[r];
-    for (int j = 0; j < dof_; ++j) g[midpoint_row(k) + j] = o[2 * dof_ + j];
+    for (int j = 0; j < dof_; ++j) g[midpoint_row(k) + j] = o[3 * dof_ + j];
+    const JointVec q_mid = o.segment(2 * dof_, dof_);
+    int row = midpoint_plane_row(k);
+    for (const PlaneObstacle& obstacle : geometry_.obstacles())
+      for (int p = 0; p < geometry_.guarded_count(); ++p)
+        g[row++] = geometry_.point_plane_value(obstacle, q_mid, knot_s(k) + 0.5 / intervals_, p);
   }
   int row = defect_rows() + midpoint_rows();
   for (int k = 1; k < intervals_; ++k) {
@@ -164,52 +196,45 @@ bool CollocationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipop
     for (int k = 1; k < intervals_; ++k)
       for (int p = 0; p < plane_rows_per_knot_; ++p, ++row)
         for (int c = 0; c < dof_; ++c) iRow[e] = row, jCol[e++] = state_index(k) + c;
+    for (int k = 0; k < intervals_; ++k)
+      for (int p = 0; p < plane_rows_per_knot_; ++p, ++row) {
+        iRow[e] = row, jCol[e++] = 0;
+        for (int c = 0; c < width; ++c) iRow[e] = row, jCol[e++] = state_index(k) + c;
+        for (int c = 0; c < dof_; ++c) iRow[e] = row, jCol[e++] = torque_index(k) + c;
+      }
     return true;
   }
   const double h = x[0] * time_scale_ / intervals_;
-  // Central differences of the interval's outputs, columns in the order of the structure: T, the
-  // state, the torques.
-  std::vector<IntervalOutputs> columns(1 + 3 * dof_);
-  std::vector<IntervalOutputs> all(static_cast<std::size_t>(intervals_));
+  std::vector<Eigen::MatrixXd> d(static_cast<std::size_t>(intervals_));
+  std::vector<JointVec> q_mid(static_cast<std::size_t>(intervals_));
   for (int k = 0; k < intervals_; ++k) {
-    const ArmState x0 = state(x, k);
-    const JointVec tau = torque(x, k);
-    const double dt = kDifferenceStep * std::max(1.0, x[0]);
-    columns[0] = (outputs(x0, tau, (x[0] + dt) * time_scale_ / intervals_) -
-                  outputs(x0, tau, (x[0] - dt) * time_scale_ / intervals_)) / (2.0 * dt);
-    for (int c = 0; c < width; ++c) {
-      const double d = kDifferenceStep * std::max(1.0, std::abs(x0[c]));
-      ArmState xp = x0, xm = x0;
-      xp[c] += d;
-      xm[c] -= d;
-      columns[1 + c] = (outputs(xp, tau, h) - outputs(xm, tau, h)) / (2.0 * d);
-    }
-    for (int c = 0; c < dof_; ++c) {
-      const double d = kDifferenceStep;  // in the scaled unit τ/τ_b
-      JointVec tp = tau, tm = tau;
-      tp[c] += d * model_.torque_limits[c];
-      tm[c] -= d * model_.torque_limits[c];
-      columns[1 + width + c] = (outputs(x0, tp, h) - outputs(x0, tm, h)) / (2.0 * d);
-    }
+    const std::size_t ks = static_cast<std::size_t>(k);
+    d[ks] = output_derivatives(x, k);
     for (int r = 0; r < width; ++r) {
-      for (const IntervalOutputs& col : columns) values[e++] = col[r];
+      for (int c = 0; c < d[ks].cols(); ++c) values[e++] = d[ks](r, c);
       values[e++] = -1.0;
     }
-    // The midpoint rows come after every defect row: keep this interval's columns for them.
-    IntervalOutputs& mid = all[static_cast<std::size_t>(k)];
-    mid.resize(static_cast<Eigen::Index>(columns.size()) * dof_);
-    for (std::size_t c = 0; c < columns.size(); ++c)
-      for (int j = 0; j < dof_; ++j) mid[static_cast<Eigen::Index>(c) * dof_ + j] = columns[c][width + j];
+    if (plane_rows_per_knot_ > 0) q_mid[ks] = outputs(state(x, k), torque(x, k), h).segment(width, dof_);
   }
   for (int k = 0; k < intervals_; ++k)
     for (int j = 0; j < dof_; ++j)
-      for (int c = 0; c < 1 + 3 * dof_; ++c) values[e++] = all[static_cast<std::size_t>(k)][c * dof_ + j];
+      for (int c = 0; c < d[static_cast<std::size_t>(k)].cols(); ++c) values[e++] = d[static_cast<std::size_t>(k)](3 * dof_ + j, c);
   for (int k = 1; k < intervals_; ++k) {
     const JointVec q = state(x, k).head(dof_);
     for (const PlaneObstacle& o : geometry_.obstacles())
       for (int p = 0; p < geometry_.guarded_count(); ++p) {
         const JointVec grad = geometry_.point_plane_gradient(o, q, p);
         for (int c = 0; c < dof_; ++c) values[e++] = grad[c];
+      }
+  }
+  for (int k = 0; k < intervals_; ++k) {
+    const std::size_t ks = static_cast<std::size_t>(k);
+    for (const PlaneObstacle& o : geometry_.obstacles())
+      for (int p = 0; p < geometry_.guarded_count(); ++p) {
+        // d value / d inputs = ∇_q value(q_mid) · d q_mid / d inputs.
+        const JointVec grad = geometry_.point_plane_gradient(o, q_mid[ks], p);
+        const Eigen::RowVectorXd row = grad.transpose() * d[ks].middleRows(width, dof_);
+        for (int c = 0; c < row.size(); ++c) values[e++] = row[c];
       }
   }
   return true;

@@ -6,7 +6,8 @@
 //   subject to  shooting_step(x_i, τ_i, T/K) − x_i+1 = 0          (the dynamics, i = 0..K−1)
 //               x_0 = (qa, 0), x_K = (qb, 0)                        (rest at both ends)
 //               |τ_i| ≤ τ_b, |q̇_i| ≤ q̇_b, lower ≤ q_i ≤ upper      (bounds at the knots)
-//               |q̇| ≤ q̇_b at each interval's midpoint               (speeds peak between knots)
+//               |q̇| ≤ q̇_b and the planes at each interval's midpoint too (between the knots a
+//               joint speed can peak and the tip can bulge towards a plane)
 //               every plane keeps every guarded point out at the interior knots, with the
 //               clearance of the Hermite path at s = i/K (path_geometry.hpp).
 //
@@ -58,10 +59,16 @@ class CollocationNlp : public Ipopt::TNLP {
   int midpoint_rows() const { return intervals_ * dof_; }
   int midpoint_row(int interval) const { return defect_rows() + interval * dof_; }
   int plane_rows() const { return (intervals_ - 1) * plane_rows_per_knot_; }
-  // One interval's shooting outputs: the end state (2·dof), then q̇ at the interval's midpoint
-  // (dof), where the velocity bound is imposed too (between the knots a joint speed can peak).
+  int midpoint_plane_row(int interval) const {
+    return defect_rows() + midpoint_rows() + plane_rows() + interval * plane_rows_per_knot_;
+  }
+  int constraint_count() const { return midpoint_plane_row(intervals_); }
+  // One interval's shooting outputs: the end state (2·dof), then the state at its midpoint
+  // (q, then q̇), where the velocity bounds and the planes are imposed too.
   using IntervalOutputs = Eigen::VectorXd;
   IntervalOutputs outputs(const ArmState& x0, const JointVec& tau, double h) const;
+  // Their central differences with respect to the interval's inputs (T, x_i, τ_i): 4·dof × (1 + 3·dof).
+  Eigen::MatrixXd output_derivatives(const Ipopt::Number* v, int interval) const;
   ArmState state(const Ipopt::Number* v, int knot) const;
   JointVec torque(const Ipopt::Number* v, int interval) const;
   double knot_s(int knot) const { return static_cast<double>(knot) / intervals_; }
