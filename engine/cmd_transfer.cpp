@@ -18,6 +18,7 @@
 #include "io/transfer_json.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
+#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour {
@@ -33,6 +34,7 @@ struct TransferOptions {
   bool json = false;
   std::string method = "hermite";  // hermite, or collocation: the free-path reference as well
   int knots = 0;                   // 0: CollocationSettings' intervals
+  int refine_grid = 0;             // > grid: the chosen path re-timed on this grid as well
 };
 
 // The free-path reference of the pair, warm-started from the Hermite result `r`.
@@ -87,6 +89,12 @@ int run_transfer(const TransferOptions& opts) {
   }
   TransferSolver solver(model, obstacles, settings);
   const TransferResult r = solver.solve(qa, qb);
+  if (opts.refine_grid != 0 && opts.refine_grid <= settings.grid)
+    throw InputError("command line", "--refine-grid",
+                     "must be an integer above the transfer grid (" + std::to_string(settings.grid) + ")");
+  const bool refine = opts.refine_grid != 0;
+  const RefinedTransfer refined =
+      refine ? TransferRefiner(model, obstacles, settings, opts.refine_grid).refine(qa, qb, r) : RefinedTransfer{};
   const bool reference = opts.method == "collocation";
   const CollocationResult c =
       reference ? reference_of(model, obstacles, solver, qa, qb, r, reference_settings) : CollocationResult{};
@@ -98,6 +106,7 @@ int run_transfer(const TransferOptions& opts) {
                         {"qb", std::vector<double>(qb.data(), qb.data() + qb.size())}};
     j.update(transfer_result_json(r));
     j.update(transfer_settings_json(settings));
+    if (refine) j["refined"] = refined_transfer_json(refined, r.time);
     if (reference) j["collocation"] = collocation_json(c, reference_settings, r.time);
     std::cout << j.dump(2) << "\n";
   } else {
@@ -121,6 +130,9 @@ int run_transfer(const TransferOptions& opts) {
               << "angular travel  " << r.angular_travel << " rad\n"
               << "iterations      " << r.iterations << ", TOPP-RA solves " << r.evaluations << ", "
               << r.solve_seconds * 1e3 << " ms\n";
+    if (refine)
+      std::cout << "refined time    " << refined.result.time << " s (grid " << refined.grid << ", alpha "
+                << refined.result.alpha << "), " << 100.0 * (1.0 - refined.result.time / r.time) << " % below\n";
     if (reference) {
       const ForwardCheck& k = c.check;
       std::cout << "collocation     " << c.time << " s (" << reference_settings.intervals << " intervals, " << c.status
@@ -156,6 +168,8 @@ void add_transfer_command(CLI::App& app, CommandAction& action) {
                   "through Ipopt, warm-started from the Hermite result, checked by forward integration)")
       ->check(CLI::IsMember({"hermite", "collocation"}));
   cmd->add_option("--knots", opts->knots, "Collocation: time intervals K (default 40)");
+  cmd->add_option("--refine-grid", opts->refine_grid,
+                  "Also re-time the chosen path on this finer grid, verified as every candidate (e.g. 200)");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts, &action] { action = [opts] { return run_transfer(*opts); }; });
 }

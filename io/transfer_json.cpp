@@ -39,6 +39,14 @@ nlohmann::json transfer_result_json(const TransferResult& r) {
   return j;
 }
 
+nlohmann::json refined_transfer_json(const RefinedTransfer& t, double matrix_time) {
+  nlohmann::json j = transfer_result_json(t.result);
+  j["grid"] = t.grid;
+  j["refined"] = t.refined;
+  j["matrix_time"] = finite_or_null(matrix_time);
+  return j;
+}
+
 nlohmann::json transfer_settings_json(const TransferSettings& s) {
   nlohmann::json j = nlohmann::json::object();
   for_each_setting_field([&](const auto& field) {

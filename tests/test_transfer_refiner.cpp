@@ -2,7 +2,11 @@
 // symmetric without friction, and its trajectory within the bounds at 20 kHz.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
+#include <string>
+
+#include "cli_run.hpp"
 
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/ik.hpp"
@@ -99,6 +103,26 @@ TEST(TransferRefinement, RefinedTrajectoryPassesVerification) {
 TEST(TransferRefinement, GridMustBeFiner) {
   const Pairs p;
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, p.settings.grid), std::invalid_argument);
+}
+
+// `robotour transfer JOB --from P --to P --refine-grid G --json` carries both times, and the
+// refined time is the same both ways (jobs/task25.yaml has no friction).
+TEST(TransferRefinementCli, JsonCarriesBothTimesAndIsSymmetric) {
+  const std::string job = std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/task25.yaml";
+  auto refined = [&](const std::string& from, const std::string& to) {
+    const test_support::CliRun run =
+        test_support::run_robotour("transfer " + job + " --from " + from + " --to " + to + " --refine-grid 200 --json");
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return nlohmann::json::parse(run.output);
+  };
+  const nlohmann::json ab = refined("3", "7"), ba = refined("7", "3");
+  EXPECT_EQ(ab.at("refined").at("matrix_time").get<double>(), ab.at("time").get<double>());
+  EXPECT_LE(ab.at("refined").at("time").get<double>(), ab.at("time").get<double>());
+  EXPECT_EQ(ab.at("refined").at("grid").get<int>(), ab.at("refined").at("refined").get<bool>() ? 200 : 50);
+  EXPECT_EQ(ab.at("refined").at("time").get<double>(), ba.at("refined").at("time").get<double>());
+  const test_support::CliRun coarse = test_support::run_robotour("transfer " + job + " --from 3 --to 7 --refine-grid 50");
+  EXPECT_EQ(coarse.exit_code, 2) << coarse.output;
+  EXPECT_NE(coarse.output.find("--refine-grid"), std::string::npos) << coarse.output;
 }
 
 }  // namespace
