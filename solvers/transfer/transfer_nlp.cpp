@@ -7,6 +7,21 @@
 
 namespace robotour {
 
+const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "solve succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction too small";
+    case Ipopt::Diverging_Iterates: return "diverging iterates";
+    case Ipopt::Maximum_Iterations_Exceeded: return "maximum iterations exceeded";
+    case Ipopt::Restoration_Failed: return "restoration failed";
+    case Ipopt::Error_In_Step_Computation: return "error in step computation";
+    case Ipopt::Invalid_Number_Detected: return "evaluation failed (infeasible start path)";
+    default: return "failed";
+  }
+}
+
 std::mutex& ipopt_mutex() {
   static std::mutex m;
   return m;

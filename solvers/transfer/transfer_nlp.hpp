@@ -5,6 +5,7 @@
 // kinks where the active set changes; its gradient is exact along the active branches
 // (toppra_sensitivity.hpp) and the Hessian is Ipopt's limited-memory approximation. Variables are scaled by the box half-widths
 // and the objective by a reference time so that Ipopt sees O(1) numbers.
+#include <coin/IpReturnCodes.hpp>
 #include <coin/IpTNLP.hpp>
 #include <mutex>
 #include <string>
@@ -30,6 +31,10 @@ struct ReleasedIpoptLock {
   ReleasedIpoptLock(const ReleasedIpoptLock&) = delete;
   ReleasedIpoptLock& operator=(const ReleasedIpoptLock&) = delete;
 };
+
+// Ipopt's return status in words, for messages (an invalid number means a start path without a
+// time law here; other callers say what it means for them).
+const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s);
 
 // One Ipopt run: reset() before each start; the object is reused for every start and pair.
 class TransferNlp : public Ipopt::TNLP {

@@ -27,18 +27,7 @@ constexpr double kAcceptableDefect = 1e-9;
 constexpr double kAcceptableError = 1e-3;
 
 const char* return_name(Ipopt::ApplicationReturnStatus s) {
-  switch (s) {
-    case Ipopt::Solve_Succeeded: return "solve succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "solved to acceptable level";
-    case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction too small";
-    case Ipopt::Diverging_Iterates: return "diverging iterates";
-    case Ipopt::Maximum_Iterations_Exceeded: return "maximum iterations exceeded";
-    case Ipopt::Restoration_Failed: return "restoration failed";
-    case Ipopt::Error_In_Step_Computation: return "error in step computation";
-    case Ipopt::Invalid_Number_Detected: return "invalid number detected";
-    default: return "failed";
-  }
+  return s == Ipopt::Invalid_Number_Detected ? "invalid number detected" : ipopt_status_name(s);
 }
 }  // namespace
 
