@@ -7,17 +7,20 @@
 
 namespace robotour {
 
-namespace {
-
-// Inside a callback the calling thread holds ipopt_mutex() (taken around OptimizeTNLP); give it
-// up while our own code runs.
-struct ReleasedIpoptLock {
-  ReleasedIpoptLock() { ipopt_mutex().unlock(); }
-  ~ReleasedIpoptLock() { ipopt_mutex().lock(); }
-  ReleasedIpoptLock(const ReleasedIpoptLock&) = delete;
-  ReleasedIpoptLock& operator=(const ReleasedIpoptLock&) = delete;
-};
-}  // namespace
+const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "solve succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction too small";
+    case Ipopt::Diverging_Iterates: return "diverging iterates";
+    case Ipopt::Maximum_Iterations_Exceeded: return "maximum iterations exceeded";
+    case Ipopt::Restoration_Failed: return "restoration failed";
+    case Ipopt::Error_In_Step_Computation: return "error in step computation";
+    case Ipopt::Invalid_Number_Detected: return "evaluation failed (infeasible start path)";
+    default: return "failed";
+  }
+}
 
 std::mutex& ipopt_mutex() {
   static std::mutex m;
