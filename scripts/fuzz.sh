@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (clang, ASan + UBSan) into build-fuzz/ and runs each for a while
-# (docs/testing.md). Usage: scripts/fuzz.sh [SECONDS=30] [harness ...]   (default: all five)
+# (docs/testing.md). Usage: scripts/fuzz.sh [SECONDS=30] [harness ...]   (default: all six)
 #                            scripts/fuzz.sh replay [harness ...]
 # replay runs every committed corpus input once (the fuzz_<name>_corpus ctest cases) and fails on
 # any finding: deterministic, so CI gates on it, and every past finding stays a regression case.
@@ -14,7 +14,7 @@ seconds="${1:-30}"; shift || true
 replay=0
 if [ "$seconds" = replay ]; then replay=1; fi
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(job_file points_csv tsplib urdf cache)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(job_file points_csv tsplib urdf cache stl)
 bash "$root/scripts/setup_fuzz.sh"
 build="$root/build-fuzz"
 if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&1; then

@@ -2,7 +2,7 @@
 # Each fuzz_<name> links libFuzzer's main; its seeds and dictionary are corpus/<name>/ and
 # <name>.dict here. Every harness also runs its committed corpus as a ctest case (fuzz_<name>_corpus),
 # so each past finding stays a regression case.
-set(FUZZ_HARNESSES job_file points_csv tsplib urdf cache)
+set(FUZZ_HARNESSES job_file points_csv tsplib urdf cache stl)
 foreach(name ${FUZZ_HARNESSES})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE robotour_io)
