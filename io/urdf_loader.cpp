@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "io/input_error.hpp"
+#include "io/stl_reader.hpp"
 
 namespace robotour {
 
@@ -110,6 +111,9 @@ class Loader {
       link->parent_joint.reset();
     }
   }
+
+  // With `shapes`, load() also collects every <collision> element of the arm into it.
+  Loader(const UrdfChainSpec& spec, std::vector<LinkShape>& shapes) : spec_(spec), shapes_(&shapes) {}
 
   RobotModel load() {
     parse();
@@ -342,10 +346,14 @@ class Loader {
     return body;
   }
 
-  // Lumps a link and, except for the chain's next link, everything hanging below it.
+  // Lumps a link and, except for the chain's next link, everything hanging below it. Collecting
+  // shapes, the links on the base (and what hangs below them) are visited too, for their geometry.
   void lump(const urdf::Link& link, const Rigid& pose, int target, const std::string& next_on_chain) {
-    if (target < 0) return;  // still on the base: it carries no moving body
-    model_.joints[target].link.add(body_of(link).transformed(pose.rotation, pose.origin));
+    if (shapes_) add_shapes(link, pose, target);
+    if (target >= 0)
+      model_.joints[target].link.add(body_of(link).transformed(pose.rotation, pose.origin));
+    else if (!shapes_)
+      return;  // still on the base: it carries no moving body
     for (const auto& joint : link.child_joints) {
       if (joint->child_link_name == next_on_chain) continue;
       const Rigid child_pose = pose.then(to_rigid(joint->parent_to_joint_origin_transform)).then(locked_motion(*joint));
@@ -378,6 +386,7 @@ class Loader {
     model_.name = urdf_->getName();
     int dof = -1;  // the positioning joint whose link the current link belongs to (−1: the base)
     Rigid pose;    // the current link's frame in that joint's frame
+    if (shapes_) lump(*base_, pose, dof, chain_.front()->child_link_name);  // the base link's own geometry
     for (std::size_t k = 0; k < chain_.size(); ++k) {
       const urdf::Joint& joint = *chain_[k];
       const Rigid at_joint = pose.then(to_rigid(joint.parent_to_joint_origin_transform));
@@ -393,7 +402,87 @@ class Loader {
     model_.tip = pose.origin;
   }
 
+  // The link's <collision> elements as shapes on body `target` (kBaseBody: the world), placed by
+  // the link frame's pose in that body's joint frame.
+  void add_shapes(const urdf::Link& link, const Rigid& pose, int target) {
+    for (std::size_t k = 0; k < link.collision_array.size(); ++k) {
+      const urdf::Collision& c = *link.collision_array[k];
+      std::string where = "link '" + link.name + "' collision";
+      if (link.collision_array.size() > 1) where += ' ' + std::to_string(k + 1);
+      if (!c.geometry) fail(where, "has no <geometry>");
+      const Rigid placed = pose.then(to_rigid(c.origin));
+      shapes_->push_back({link.name, target < 0 ? kBaseBody : target, shape_of(*c.geometry, where),
+                          Pose{placed.rotation, placed.origin}});
+    }
+  }
+
+  double positive_size(double v, const std::string& where, const std::string& what) const {
+    if (!std::isfinite(v) || !(v > 0)) fail(where, what + " must be a finite number > 0 m, got " + num(v));
+    return v;
+  }
+
+  Shape shape_of(const urdf::Geometry& g, const std::string& where) {
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(g);
+        const Vec3 size = to_vec(box.dim);
+        for (int a = 0; a < 3; ++a) positive_size(size[a], where + " box", "each size");
+        return Box{size};
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cyl = static_cast<const urdf::Cylinder&>(g);
+        return Cylinder{positive_size(cyl.radius, where + " cylinder", "radius"),
+                        positive_size(cyl.length, where + " cylinder", "length")};
+      }
+      case urdf::Geometry::SPHERE:
+        return Sphere{positive_size(static_cast<const urdf::Sphere&>(g).radius, where + " sphere", "radius")};
+      case urdf::Geometry::MESH: return mesh_of(static_cast<const urdf::Mesh&>(g), where + " mesh");
+    }
+    fail(where, "unknown geometry type");
+  }
+
+  // A mesh file: a path relative to the URDF, an absolute path or a file:// URI; ROS package
+  // URIs name a package this program has no way to find.
+  std::shared_ptr<const TriangleMesh> mesh_of(const urdf::Mesh& mesh, const std::string& where) {
+    const std::string& name = mesh.filename;
+    namespace fs = std::filesystem;
+    const std::string file_scheme = "file://";
+    std::string path = name;
+    if (name.rfind(file_scheme, 0) == 0) {
+      path = name.substr(file_scheme.size());
+    } else if (const std::size_t colon = name.find("://"); colon != std::string::npos) {
+      fail(where, "the mesh URI '" + name + "' cannot be resolved: robotour has no ROS package path to look '" +
+                      name.substr(0, colon + 3) + "' up in; give the mesh as a path relative to the URDF file "
+                      "(e.g. meshes/link1.stl) or as a file:// URI with an absolute path");
+    }
+    if (path.empty()) fail(where, "has an empty filename");
+    const fs::path resolved = fs::path(path).is_absolute() ? fs::path(path)
+                                                            : (fs::path(spec_.file).parent_path() / path).lexically_normal();
+    std::string ext = resolved.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    if (ext != ".stl")
+      fail(where, "'" + name + "': only STL meshes are read; convert it to STL (ASCII or binary)");
+    const Vec3 scale = to_vec(mesh.scale);
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(scale[a]) || !(scale[a] > 0)) fail(where, "scale must be finite and > 0 on every axis, got " + num(scale[a]));
+    const bool uniform = scale.x() == scale.y() && scale.y() == scale.z();
+    const auto key = std::make_pair(resolved.string(), std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+    if (const auto known = meshes_.find(key); known != meshes_.end()) return known->second;
+    std::shared_ptr<const TriangleMesh> read = read_stl(resolved.string(), uniform ? scale.x() : 1.0);
+    if (!uniform) {
+      auto stretched = std::make_shared<TriangleMesh>(*read);
+      for (Vec3& v : stretched->vertices) v = v.cwiseProduct(scale);
+      for (const Vec3& v : stretched->vertices)
+        if (!v.allFinite()) fail(where, "a vertex of '" + name + "' times the scale is not finite");
+      read = std::move(stretched);
+    }
+    meshes_.emplace(key, read);
+    return read;
+  }
+
   const UrdfChainSpec& spec_;
+  std::vector<LinkShape>* shapes_ = nullptr;
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>> meshes_;  // read once each
   urdf::ModelInterfaceSharedPtr urdf_;
   urdf::LinkConstSharedPtr base_, tip_;
   std::vector<urdf::JointConstSharedPtr> chain_;
@@ -404,5 +493,11 @@ class Loader {
 }  // namespace
 
 RobotModel load_urdf_model(const UrdfChainSpec& spec) { return Loader(spec).load(); }
+
+std::vector<LinkShape> load_urdf_link_shapes(const UrdfChainSpec& spec) {
+  std::vector<LinkShape> shapes;
+  Loader(spec, shapes).load();
+  return shapes;
+}
 
 }  // namespace robotour

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/collision/cell.hpp"
 #include "solvers/robot/robot_model.hpp"
 
 namespace robotour {
@@ -29,5 +30,14 @@ struct UrdfChainSpec {
 // Not thread-safe while parsing: urdfdom reports through console_bridge's global output handler,
 // which this function borrows to put urdfdom's own error text into the InputError.
 RobotModel load_urdf_model(const UrdfChainSpec& spec);
+
+// The <collision> elements (box, cylinder, sphere, STL mesh, each at its <origin>) of every link
+// of the arm load_urdf_model(spec) builds, in model order: the base link and what hangs below it
+// up to the first positioning joint ride on kBaseBody (pose in the world, base_link's frame);
+// every later link rides on the body load_urdf_model lumps it into (pose in that joint's frame),
+// with locked joints at their values. Mesh files are paths relative to the URDF (or absolute, or
+// file:// URIs), read by read_stl with the mesh scale; a package:// (or any other) URI is an
+// InputError saying how to give the path instead. The same errors as load_urdf_model otherwise.
+std::vector<LinkShape> load_urdf_link_shapes(const UrdfChainSpec& spec);
 
 }  // namespace robotour
