@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "engine/signals.hpp"
+#include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
 #include "io/urdf_loader.hpp"
@@ -19,13 +20,7 @@ RobotModel build_robot(const JobConfig& job) {
   const RobotConfig& rc = job.robot;
   RobotModel model;
   if (rc.is_urdf()) {
-    UrdfChainSpec spec;
-    spec.file = rc.model;
-    spec.base_link = rc.base_link;
-    spec.tip_link = rc.tip_link;
-    spec.joints = rc.joints;
-    spec.locked = rc.locked;
-    model = load_urdf_model(spec);
+    model = load_urdf_model(urdf_chain_spec(rc));
   } else {
     try {
       model = make_preset(rc.model);
@@ -133,8 +128,13 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.points = std::move(placed.points);
   plan.moved_onto_planes = std::move(placed.moved);
   plan.ik = job.task.ik;
-  if (plan.model.dof() >= kPoseDof) {
-    plan.normals = surface_normals(job, plan.points);
+  const bool pose = plan.model.dof() >= kPoseDof;
+  std::vector<Vec3> normals;
+  if (pose || job.task.standoff_m > 0) normals = surface_normals(job, plan.points);
+  // task.standoff_m: the tool tip visits each point this far out along its surface normal.
+  for (std::size_t i = 0; i < normals.size() && job.task.standoff_m > 0; ++i) plan.points[i] += job.task.standoff_m * normals[i];
+  if (pose) {
+    plan.normals = std::move(normals);
     plan.tool_angles_deg = job.task.tool_rotation.angles();
   } else if (plan.model.dof() != kPositioningDof) {
     throw InputError(job.job_file, "robot.model",
@@ -146,6 +146,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   if (job.task.start.kind == TourStart::Kind::point) plan.tour.start_point = job.task.start.point;
   plan.start_home = job.task.start.kind == TourStart::Kind::home;
   plan.obstacles = job.obstacles;
+  plan.cell = cell_from_job(job, plan.model);
   plan.transfer = job.transfer;
   const SequenceConfig& s = job.sequence;
   plan.ga.islands = s.islands;

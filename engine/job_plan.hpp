@@ -9,6 +9,7 @@
 #include "engine/progress.hpp"
 #include "engine/sequencing.hpp"
 #include "io/job_file.hpp"
+#include "solvers/collision/cell.hpp"
 #include "solvers/robot/pose_ik.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
@@ -30,6 +31,7 @@ struct JobPlan {
   TourOptions tour;
   bool start_home = false;              // tour starts (and, closed, ends) at q = 0
   std::vector<PlaneObstacle> obstacles;
+  Cell cell;                            // the planes, solids, link shapes and collision settings (io/cell_from_job.hpp)
   TransferSettings transfer;
   GaSettings ga;
   MatrixMode matrix_mode = MatrixMode::automatic;  // sequence.matrix as written (matrix_plan.hpp resolves it)

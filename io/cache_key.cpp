@@ -8,9 +8,11 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <type_traits>
+#include <variant>
 
 #include "solvers/transfer/transfer_fields.hpp"
 
@@ -125,6 +127,84 @@ CacheContext make_cache_context(const std::string& robot_name, const std::string
   put_settings(b, settings);
   c.fingerprint = XXH3_64bits(b.data(), b.size());
   c.description = describe(robot_name, obstacles, settings);
+  return c;
+}
+
+namespace {
+
+void hex_real(std::string& out, double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a ", v == 0.0 ? 0.0 : v);  // −0 and +0 are the same place
+  out += buf;
+}
+void hex_vec3(std::string& out, const Vec3& v) {
+  for (int k = 0; k < 3; ++k) hex_real(out, v[k]);
+}
+void hex_pose(std::string& out, const Pose& p) {
+  out += "pose ";
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) hex_real(out, p.rotation(r, c));
+  hex_vec3(out, p.translation);
+}
+void shape_text(std::string& out, const Shape& shape) {
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Box>) {
+          out += "box ";
+          hex_vec3(out, s.size);
+        } else if constexpr (std::is_same_v<T, Cylinder>) {
+          out += "cylinder ";
+          hex_real(out, s.radius);
+          hex_real(out, s.length);
+        } else if constexpr (std::is_same_v<T, Sphere>) {
+          out += "sphere ";
+          hex_real(out, s.radius);
+        } else {
+          out += "mesh " + std::to_string(s->vertices.size()) + " " + std::to_string(s->triangles.size()) + " ";
+          for (const Vec3& v : s->vertices) hex_vec3(out, v);
+          for (const auto& t : s->triangles) out += std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + " ";
+        }
+      },
+      shape);
+}
+
+}  // namespace
+
+std::string cell_fingerprint(const Cell& cell) {
+  std::string out = "cell/1;obstacles " + std::to_string(cell.obstacles.size()) + ";";
+  for (const CellObstacle& o : cell.obstacles) {  // the name only labels messages
+    shape_text(out, o.shape);
+    hex_pose(out, o.pose);
+    out += ";";
+  }
+  out += "links " + std::to_string(cell.links.size()) + ";";
+  for (const LinkShape& l : cell.links) {
+    out += std::to_string(l.link.size()) + ":" + l.link + " body " + std::to_string(l.body) + " ";
+    shape_text(out, l.shape);
+    hex_pose(out, l.pose);
+    out += ";";
+  }
+  out += "clearance ";
+  hex_real(out, cell.settings.clearance);
+  out += cell.settings.self ? ";self;" : ";no self;";
+  std::vector<std::pair<std::string, std::string>> allow;
+  for (const auto& [a, b] : cell.settings.allow) allow.emplace_back(std::min(a, b), std::max(a, b));
+  std::sort(allow.begin(), allow.end());
+  allow.erase(std::unique(allow.begin(), allow.end()), allow.end());
+  out += "allow " + std::to_string(allow.size()) + ";";
+  for (const auto& [a, b] : allow) out += std::to_string(a.size()) + ":" + a + " " + std::to_string(b.size()) + ":" + b + ";";
+  return out;
+}
+
+CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint, const Cell& cell,
+                                const TransferSettings& settings) {
+  CacheContext c = make_cache_context(robot_name, robot_fingerprint, cell.planes, settings);
+  if (!cell.checks_collision()) return c;
+  put_string(c.canonical, cell_fingerprint(cell));
+  c.fingerprint = XXH3_64bits(c.canonical.data(), c.canonical.size());
+  c.description += "; collision cell (" + std::to_string(cell.obstacles.size()) + " solid(s), " +
+                   std::to_string(cell.links.size()) + " link shape(s))";
   return c;
 }
 

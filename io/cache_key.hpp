@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/collision/cell.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
@@ -40,6 +41,16 @@ struct CacheContext {
 
 CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
                                 const std::vector<PlaneObstacle>& obstacles,
+                                const TransferSettings& settings);
+
+// Everything of the cell beyond its planes that can change a transfer: each solid obstacle's shape
+// (a mesh by its vertex and triangle data exactly, not its file name) and world pose, each link
+// shape's link, body, shape and pose, the clearance, the self-collision flag and the allowed pairs
+// (order-free). Reals as hex floats (−0 as +0), so equal cells give equal text on any host.
+std::string cell_fingerprint(const Cell& cell);
+// The context of a job with a cell: the planes as above, and the cell_fingerprint only when the
+// cell checks collision, so that a job without solids or collision settings keeps its keys.
+CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint, const Cell& cell,
                                 const TransferSettings& settings);
 
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb);

@@ -2,6 +2,7 @@
 // Every error is an InputError(file, "key.path (line L)", "expected ..., found ...").
 #include "io/job_file.hpp"
 
+#include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -14,9 +15,11 @@
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <variant>
 
 #include "io/input_error.hpp"
 #include "io/points_csv.hpp"
+#include "io/stl_reader.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 
@@ -199,12 +202,16 @@ bool has_urdf_extension(const std::string& model) {
   return ext == ".urdf";
 }
 
+// A collision clearance above this is a unit mistake (millimetres written as metres): no cell keeps
+// the arm a metre away from everything.
+constexpr double kMaxClearance = 1.0;  // m
+
 // A tool longer than this is a unit mistake (millimetres written as metres), not a drill or a gun.
 constexpr double kMaxToolLength = 5.0;  // m
 
 // robot.tool: {length_m: L} along the flange z axis, or {offset_m: [x, y, z]} in the flange frame.
 void parse_tool(const Reader& r, const YAML::Node& n, RobotConfig& robot) {
-  r.check_map(n, "robot.tool", {"length_m", "offset_m"});
+  r.check_map(n, "robot.tool", {"length_m", "offset_m", "radius_m"});
   if (n["length_m"].IsDefined() == n["offset_m"].IsDefined())
     r.fail("robot.tool", n, "expected exactly one of length_m (along the flange z axis) or offset_m ([x, y, z] in the "
                             "flange frame), found " + std::string(n["length_m"] ? "both" : "neither"));
@@ -218,6 +225,12 @@ void parse_tool(const Reader& r, const YAML::Node& n, RobotConfig& robot) {
     r.fail(n["length_m"] ? "robot.tool.length_m" : "robot.tool.offset_m", n["length_m"] ? n["length_m"] : n["offset_m"],
            "expected a tool of at most " + exact_text(kMaxToolLength) + " m, found " + exact_text(robot.tool_offset.norm()) +
                " m");
+  if (n["radius_m"]) {
+    robot.tool_radius_m = r.positive(n["radius_m"], "robot.tool.radius_m");
+    if (robot.tool_offset == Vec3::Zero())
+      r.fail("robot.tool.radius_m", n["radius_m"],
+             "the tool's collision cylinder runs from the flange to the tool tip: give the tool a length_m or offset_m > 0");
+  }
 }
 
 void parse_robot(const Reader& r, const YAML::Node& n, const fs::path& job_dir, RobotConfig& robot) {
@@ -396,7 +409,7 @@ ToolRotation parse_tool_rotation(const Reader& r, const YAML::Node& n) {
 }
 
 void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, TaskConfig& task) {
-  r.check_map(n, "task", {"points", "tour", "start", "ik", "plane_tolerance", "normal", "tool_rotation"});
+  r.check_map(n, "task", {"points", "tour", "start", "ik", "plane_tolerance", "normal", "tool_rotation", "standoff_m"});
   const YAML::Node pts = n["points"];
   if (!pts)
     r.fail("task.points", n, "missing required key: a CSV file (header x,y,z) or a list of [x, y, z]");
@@ -454,6 +467,12 @@ void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, T
   if (n["ik"]) task.ik = parse_ik(r, n["ik"]);
   if (n["normal"]) task.normal = unit_direction(r, n["normal"], "task.normal");
   if (n["tool_rotation"]) task.tool_rotation = parse_tool_rotation(r, n["tool_rotation"]);
+  if (n["standoff_m"]) {
+    task.standoff_m = r.nonnegative(n["standoff_m"], "task.standoff_m");
+    if (task.standoff_m > kMaxStandoff)
+      r.fail("task.standoff_m", n["standoff_m"], "expected a standoff <= " + exact_text(kMaxStandoff) +
+                                                     " m (a larger one is a unit mistake), found " + n["standoff_m"].Scalar());
+  }
   if (n["plane_tolerance"]) {
     task.plane_tolerance = r.nonnegative(n["plane_tolerance"], "task.plane_tolerance");
     if (task.plane_tolerance > kMaxPlaneTolerance)
@@ -463,34 +482,123 @@ void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, T
   }
 }
 
-std::vector<PlaneObstacle> parse_obstacles(const Reader& r, const YAML::Node& n) {
+PlaneObstacle parse_plane(const Reader& r, const YAML::Node& p, const std::string& pkey) {
+  r.check_map(p, pkey, {"point", "normal", "clearance"});
+  if (!p["point"]) r.fail(pkey + ".point", p, "missing required key: a point [x, y, z] on the plane (m)");
+  if (!p["normal"])
+    r.fail(pkey + ".normal", p,
+           "missing required key: the normal [nx, ny, nz] (the side the tool must not enter)");
+  PlaneObstacle o;
+  o.point = r.vec3(p["point"], pkey + ".point");
+  const Vec3 normal = r.vec3(p["normal"], pkey + ".normal");
+  if (normal.norm() < 1e-12)
+    r.fail(pkey + ".normal", p["normal"], "expected a nonzero normal, found a zero vector");
+  // Already-unit normals are kept bit for bit, so a described job reads back identical.
+  const bool unit = std::abs(normal.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
+  o.normal = unit ? normal : normal.normalized();
+  if (p["clearance"]) o.clearance = r.nonnegative(p["clearance"], pkey + ".clearance");
+  return o;
+}
+
+// pose: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}, both optional (zero): local → world.
+void parse_pose(const Reader& r, const YAML::Node& n, const std::string& key, JobSolid& solid) {
+  if (!n) return;
+  r.check_map(n, key, {"xyz", "rpy"});
+  if (n["xyz"]) solid.xyz = r.vec3(n["xyz"], key + ".xyz");
+  if (n["rpy"]) solid.rpy = r.vec3(n["rpy"], key + ".rpy");
+  solid.obstacle.pose = Pose{rotation_from_rpy(solid.rpy), solid.xyz};
+}
+
+double required_positive(const Reader& r, const YAML::Node& n, const std::string& key, const char* field,
+                         const std::string& what) {
+  if (!n[field]) r.fail(key + "." + field, n, "missing required key: " + what);
+  return r.positive(n[field], key + "." + field);
+}
+
+// box, cylinder, sphere or mesh: the solid's shape and pose (a mesh file is read here, so that
+// every problem with it is found before any work starts).
+JobSolid parse_solid(const Reader& r, const YAML::Node& n, const std::string& kind, const std::string& key,
+                     const fs::path& job_dir) {
+  JobSolid solid;
+  if (kind == "box") {
+    r.check_map(n, key, {"size", "pose"});
+    if (!n["size"]) r.fail(key + ".size", n, "missing required key: the edge lengths [sx, sy, sz] (m)");
+    const Vec3 size = r.vec3(n["size"], key + ".size");
+    for (int a = 0; a < 3; ++a)
+      if (!(size[a] > 0))
+        r.fail(key + ".size[" + std::to_string(a) + "]", n["size"][a], "expected an edge length > 0 m, found " + n["size"][a].Scalar());
+    solid.obstacle.shape = Box{size};
+  } else if (kind == "cylinder") {
+    r.check_map(n, key, {"radius", "length", "pose"});
+    const double radius = required_positive(r, n, key, "radius", "the radius (m)");
+    solid.obstacle.shape = Cylinder{radius, required_positive(r, n, key, "length", "the length along the local z axis (m)")};
+  } else if (kind == "sphere") {
+    r.check_map(n, key, {"radius", "pose"});
+    solid.obstacle.shape = Sphere{required_positive(r, n, key, "radius", "the radius (m)")};
+  } else {
+    r.check_map(n, key, {"file", "pose", "scale"});
+    if (!n["file"]) r.fail(key + ".file", n, "missing required key: the STL file (relative to the job file)");
+    const fs::path file = resolve(job_dir, r.text(n["file"], key + ".file"));
+    if (!fs::is_regular_file(file)) r.fail(key + ".file", n["file"], "STL file not found: " + file.string());
+    if (n["scale"]) solid.mesh_scale = r.positive(n["scale"], key + ".scale");
+    solid.mesh_file = file.string();
+    const std::shared_ptr<const TriangleMesh> mesh = read_stl(solid.mesh_file, solid.mesh_scale);
+    if (!mesh->closed)
+      spdlog::warn("{}: {}: the mesh {} is open (not every edge is shared by exactly two triangles): distances to "
+                   "its surface are checked, but an arm part wholly inside it would not be found",
+                   r.file(), key, solid.mesh_file);
+    solid.obstacle.shape = mesh;
+  }
+  parse_pose(r, n["pose"], key + ".pose", solid);
+  solid.obstacle.name = key.substr(0, key.rfind('.')) + " " + kind +
+                        (solid.mesh_file.empty() ? std::string() : " " + fs::path(solid.mesh_file).filename().string());
+  return solid;
+}
+
+void parse_obstacles(const Reader& r, const YAML::Node& n, const fs::path& job_dir, JobConfig& job) {
   if (!n.IsSequence())
     r.fail("obstacles", n,
-           "expected a list of {plane: {point, normal, clearance}}, found " + Reader::found(n));
-  std::vector<PlaneObstacle> out;
+           "expected a list of {plane: ...}, {box: ...}, {cylinder: ...}, {sphere: ...} or {mesh: ...}, found " +
+               Reader::found(n));
+  const std::vector<std::string> kinds = {"plane", "box", "cylinder", "sphere", "mesh"};
   for (std::size_t k = 0; k < n.size(); ++k) {
     const std::string key = "obstacles[" + std::to_string(k) + "]";
-    r.check_map(n[k], key, {"plane"});
-    const YAML::Node p = n[k]["plane"];
-    if (!p) r.fail(key + ".plane", n[k], "missing required key plane");
-    const std::string pkey = key + ".plane";
-    r.check_map(p, pkey, {"point", "normal", "clearance"});
-    if (!p["point"]) r.fail(pkey + ".point", p, "missing required key: a point [x, y, z] on the plane (m)");
-    if (!p["normal"])
-      r.fail(pkey + ".normal", p,
-             "missing required key: the normal [nx, ny, nz] (the side the tool must not enter)");
-    PlaneObstacle o;
-    o.point = r.vec3(p["point"], pkey + ".point");
-    const Vec3 normal = r.vec3(p["normal"], pkey + ".normal");
-    if (normal.norm() < 1e-12)
-      r.fail(pkey + ".normal", p["normal"], "expected a nonzero normal, found a zero vector");
-    // Already-unit normals are kept bit for bit, so a described job reads back identical.
-    const bool unit = std::abs(normal.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
-    o.normal = unit ? normal : normal.normalized();
-    if (p["clearance"]) o.clearance = r.nonnegative(p["clearance"], pkey + ".clearance");
-    out.push_back(o);
+    r.check_map(n[k], key, kinds);
+    if (n[k].size() != 1)
+      r.fail(key, n[k], "expected exactly one of " + join_names(kinds) + ", found " + std::to_string(n[k].size()) + " keys");
+    const std::string kind = n[k].begin()->first.Scalar();
+    if (kind == "plane")
+      job.obstacles.push_back(parse_plane(r, n[k]["plane"], key + ".plane"));
+    else
+      job.solids.push_back(parse_solid(r, n[k][kind], kind, key + "." + kind, job_dir));
   }
-  return out;
+}
+
+// collision: {self, clearance_m, allow: [[link_a, link_b], ...]}.
+void parse_collision(const Reader& r, const YAML::Node& n, CollisionSettings& c) {
+  r.check_map(n, "collision", {"self", "clearance_m", "allow"});
+  if (n["self"]) c.self = r.boolean(n["self"], "collision.self");
+  if (n["clearance_m"]) {
+    c.clearance = r.nonnegative(n["clearance_m"], "collision.clearance_m");
+    if (c.clearance > kMaxClearance)
+      r.fail("collision.clearance_m", n["clearance_m"], "expected a clearance <= " + exact_text(kMaxClearance) +
+                                                            " m (a larger one is a unit mistake), found " + n["clearance_m"].Scalar());
+  }
+  if (n["allow"]) {
+    const YAML::Node a = n["allow"];
+    if (!a.IsSequence()) r.fail("collision.allow", a, "expected a list of [link_a, link_b] pairs, found " + Reader::found(a));
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const std::string key = "collision.allow[" + std::to_string(k) + "]";
+      if (!a[k].IsSequence() || a[k].size() != 2)
+        r.fail(key, a[k], "expected a pair [link_a, link_b] of link names, found " + Reader::found(a[k]));
+      const std::string first = r.text(a[k][0], key + "[0]"), second = r.text(a[k][1], key + "[1]");
+      if (first == second) r.fail(key, a[k], "expected two different links, found '" + first + "' twice");
+      for (const auto& [x, y] : c.allow)
+        if ((x == first && y == second) || (x == second && y == first))
+          r.fail(key, a[k], "the pair [" + first + ", " + second + "] is listed twice");
+      c.allow.emplace_back(first, second);
+    }
+  }
 }
 
 // Every key and bound comes from the TransferSettings field table, so a new setting is a job key.
@@ -661,7 +769,7 @@ JobConfig parse_job_file(const std::string& path) {
   if (!root.IsMap())
     r.fail("(top level)", root,
            "expected a mapping with name, robot, task, ..., found " + Reader::found(root));
-  r.check_map(root, "", {"name", "robot", "task", "obstacles", "transfer", "sequence", "output"});
+  r.check_map(root, "", {"name", "robot", "task", "obstacles", "collision", "transfer", "sequence", "output"});
 
   JobConfig job = default_job();
   job.job_file = fs::absolute(path).lexically_normal().string();
@@ -671,7 +779,10 @@ JobConfig parse_job_file(const std::string& path) {
   parse_robot(r, root["robot"], job_dir, job.robot);
   if (!root["task"]) r.fail("task", root, "missing required key task (with at least task.points)");
   parse_task(r, root["task"], job_dir, job.task);
-  if (root["obstacles"]) job.obstacles = parse_obstacles(r, root["obstacles"]);
+  if (root["obstacles"]) parse_obstacles(r, root["obstacles"], job_dir, job);
+  if (root["collision"]) parse_collision(r, root["collision"], job.collision);
+  // Solid obstacles keep the whole arm out: they turn collision checking on, with the defaults.
+  job.collision.enabled = root["collision"] || !job.solids.empty();
   if (root["transfer"]) parse_transfer(r, root["transfer"], job.transfer);
   if (root["sequence"]) parse_sequence(r, root["sequence"], job.sequence);
   if (root["output"]) parse_output(r, root["output"], job_dir, job.output);
@@ -694,6 +805,38 @@ namespace {
 
 void emit_vec3(YAML::Emitter& e, const Vec3& v) {
   e << YAML::Flow << YAML::BeginSeq << exact_text(v.x()) << exact_text(v.y()) << exact_text(v.z()) << YAML::EndSeq;
+}
+
+void emit_solid(YAML::Emitter& e, const JobSolid& solid) {
+  e << YAML::BeginMap;
+  std::visit(
+      [&](const auto& shape) {
+        using T = std::decay_t<decltype(shape)>;
+        if constexpr (std::is_same_v<T, Box>) {
+          e << YAML::Key << "box" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "size" << YAML::Value;
+          emit_vec3(e, shape.size);
+        } else if constexpr (std::is_same_v<T, Cylinder>) {
+          e << YAML::Key << "cylinder" << YAML::Value << YAML::Flow << YAML::BeginMap;
+          e << YAML::Key << "radius" << YAML::Value << exact_text(shape.radius);
+          e << YAML::Key << "length" << YAML::Value << exact_text(shape.length);
+        } else if constexpr (std::is_same_v<T, Sphere>) {
+          e << YAML::Key << "sphere" << YAML::Value << YAML::Flow << YAML::BeginMap;
+          e << YAML::Key << "radius" << YAML::Value << exact_text(shape.radius);
+        } else {
+          e << YAML::Key << "mesh" << YAML::Value << YAML::Flow << YAML::BeginMap;
+          e << YAML::Key << "file" << YAML::Value << solid.mesh_file;
+          e << YAML::Key << "scale" << YAML::Value << exact_text(solid.mesh_scale);
+        }
+      },
+      solid.obstacle.shape);
+  e << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "xyz" << YAML::Value;
+  emit_vec3(e, solid.xyz);
+  e << YAML::Key << "rpy" << YAML::Value;
+  emit_vec3(e, solid.rpy);
+  e << YAML::EndMap << YAML::EndMap;
+  if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&solid.obstacle.shape))
+    e << YAML::Comment(std::to_string((*mesh)->triangles.size()) + " triangles, " + ((*mesh)->closed ? "closed" : "open"));
+  e << YAML::EndMap;
 }
 
 void emit_joint_values(YAML::Emitter& e, const JointVec& v) {
@@ -757,6 +900,7 @@ std::string describe_job(const JobConfig& job) {
       e << YAML::Key << "offset_m" << YAML::Value;
       emit_vec3(e, r.tool_offset);
     }
+    if (r.tool_radius_m > 0) e << YAML::Key << "radius_m" << YAML::Value << exact_text(r.tool_radius_m);
     e << YAML::EndMap;
   }
   e << YAML::EndMap;
@@ -797,6 +941,7 @@ std::string describe_job(const JobConfig& job) {
     e << YAML::Key << "max_deg" << YAML::Value << exact_text(t.tool_rotation.max_deg);
   }
   e << YAML::EndMap << YAML::Comment("six-axis arms only");
+  e << YAML::Key << "standoff_m" << YAML::Value << exact_text(t.standoff_m);
   e << YAML::EndMap;
 
   e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
@@ -809,7 +954,21 @@ std::string describe_job(const JobConfig& job) {
     e << YAML::Key << "clearance" << YAML::Value << exact_text(o.clearance);
     e << YAML::EndMap << YAML::EndMap;
   }
+  for (const JobSolid& solid : job.solids) emit_solid(e, solid);
   e << YAML::EndSeq;
+
+  const CollisionSettings& c = job.collision;
+  if (c.enabled) {
+    e << YAML::Key << "collision" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "self" << YAML::Value << (c.self ? "true" : "false");
+    e << YAML::Key << "clearance_m" << YAML::Value << exact_text(c.clearance);
+    e << YAML::Key << "allow" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& [a, b] : c.allow) e << YAML::Flow << YAML::BeginSeq << a << b << YAML::EndSeq;
+    e << YAML::EndSeq << YAML::Comment("adjacent links may touch anyway");
+    e << YAML::EndMap;
+  } else {
+    e << YAML::Newline << YAML::Comment("collision: off (no collision section and no solid obstacle)");
+  }
 
   const TransferSettings& x = job.transfer;
   e << YAML::Key << "transfer" << YAML::Value << YAML::BeginMap;

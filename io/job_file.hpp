@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/collision/cell.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
@@ -44,6 +45,9 @@ struct RobotConfig {
   // flange out too (engine/job_plan.cpp). The payload sits at the tool tip.
   Vec3 tool_offset = Vec3::Zero();
   bool tool_as_length = false;  // written as {length_m: ...} (for describe_job)
+  // robot.tool.radius_m: > 0 makes the tool a collision cylinder of this radius from the flange to
+  // the tool tip, on the last body (io/cell_from_job.hpp); 0: the tool has no collision shape.
+  double tool_radius_m = 0.0;
 };
 
 enum class TourKind { closed, open };
@@ -105,6 +109,20 @@ struct TaskConfig {
   std::vector<Vec3> normals;
   std::optional<Vec3> normal;  // task.normal, unit
   ToolRotation tool_rotation;
+  // task.standoff_m: the tour visits each point with the tool tip this far out along its surface
+  // normal (engine/job_plan.cpp), m, >= 0.
+  double standoff_m = 0.0;
+};
+// Larger standoffs are a unit mistake (millimetres written as metres), not a tool clearance.
+inline constexpr double kMaxStandoff = 1.0;  // m
+
+// A solid obstacle (box, cylinder, sphere or STL mesh) as the job file gives it: the cell's
+// obstacle (shape with any scale applied, world pose) and, for describe_job, what was written.
+struct JobSolid {
+  CellObstacle obstacle;
+  Vec3 xyz = Vec3::Zero(), rpy = Vec3::Zero();  // pose.xyz (m), pose.rpy (rad, URDF convention)
+  std::string mesh_file;                        // mesh: absolute path of the STL file
+  double mesh_scale = 1.0;                      // mesh: the scale applied to the file's vertices
 };
 
 // How many transfers a job solves (docs/sequencer.md): `dense` all n² directed pairs, `sparse` only
@@ -146,7 +164,10 @@ struct JobConfig {
   std::string job_file;  // absolute path of the file this was parsed from (empty: default_job)
   RobotConfig robot;
   TaskConfig task;
-  std::vector<PlaneObstacle> obstacles;  // normals are unit
+  std::vector<PlaneObstacle> obstacles;  // the obstacle planes; normals are unit
+  std::vector<JobSolid> solids;          // the solid obstacles, in the order of the file
+  // The collision section; enabled when the section or any solid obstacle is present.
+  CollisionSettings collision;
   TransferSettings transfer;
   SequenceConfig sequence;
   OutputConfig output;

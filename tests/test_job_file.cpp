@@ -300,7 +300,7 @@ TEST(JobFile, RequiredKeysAndUnknownKeys) {
   expect_error(kMinimal + "transfer:\n  grid: 40\n  gird: 50\n", "transfer.gird (line 8)", "unknown key");
   expect_error(kMinimal + "output: {dir: a, cahce: b}\n", "output.cahce", "expected one of: dir, cache");
   expect_error(kMinimal + "sequence: {seed: 1, seed: 2}\n", "sequence.seed", "appears twice");
-  expect_error(kMinimal + "obstacles:\n  - sphere: {}\n", "obstacles[0].sphere (line 7)", "unknown key");
+  expect_error(kMinimal + "obstacles:\n  - torus: {}\n", "obstacles[0].torus (line 7)", "unknown key");
   expect_error(kMinimal + "obstacles:\n  - plane: {normal: [1, 0, 0]}\n", "obstacles[0].plane.point",
                "missing");
 }

@@ -1,0 +1,32 @@
+#pragma once
+// The robot cell of a job (solvers/collision/cell.hpp), built once: the obstacle planes and solids
+// of the job file, the robot's link geometry from its URDF <collision> elements, the tool cylinder
+// (robot.tool.radius_m) and the collision settings. Bad input throws InputError.
+#include <string>
+
+#include "io/job_file.hpp"
+#include "io/urdf_loader.hpp"
+#include "solvers/collision/cell.hpp"
+
+namespace robotour {
+
+// The URDF chain a job's robot section names (robot.model must be a URDF).
+UrdfChainSpec urdf_chain_spec(const RobotConfig& robot);
+
+// The tool as a cylinder named "tool" of `radius` from the flange to the tool tip, on the last
+// body. `model` is the job's robot with the tool applied (its tip is the tool tip, `tool_offset`
+// beyond the flange, in the flange frame); tool_offset must be nonzero.
+LinkShape tool_link_shape(const RobotModel& model, const Vec3& tool_offset, double radius);
+
+// The cell of `job` for `model` (the robot build_robot made of it). With collision off the cell
+// holds the planes and nothing is read; with it on, the URDF's link shapes and the tool cylinder
+// are added and check_collision_geometry must pass.
+Cell cell_from_job(const JobConfig& job, const RobotModel& model);
+
+// With collision on: InputError (naming `job_file`) when the robot has no collision geometry at
+// all (a preset, or a URDF without <collision> elements), when a moving body carries none (naming
+// its joint), or when collision.allow names a link that carries none. Does nothing with it off.
+void check_collision_geometry(const Cell& cell, const RobotModel& model, const std::string& job_file,
+                              const std::string& robot_source);
+
+}  // namespace robotour
