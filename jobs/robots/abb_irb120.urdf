@@ -32,7 +32,9 @@
      no joint torques (ROS-Industrial's efforts are 0); these are at least 2.1 times the largest
      static gravity torque with the rated 3 kg payload at the flange over the working range
      (tests/test_urdf_arms.cpp; axes 1 and 6 carry no gravity load and get values of the same
-     order). -->
+     order).
+     Collision geometry (the <collision> elements): where each figure comes from is in
+     docs/robots.md, "Collision geometry of the bundled arms". -->
 <robot name="abb_irb120">
   <link name="base_link">
     <inertial>
@@ -40,6 +42,11 @@
       <mass value="6.215"/>
       <inertia ixx="0.0247272" ixy="-8.0784e-05" ixz="0.00130902" iyy="0.0491285" iyz="-8.0419e-06" izz="0.0472376"/>
     </inertial>
+    <!-- base: the 180 mm x 180 mm foot -->
+    <collision>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><box size="0.18 0.18 0.1"/></geometry>
+    </collision>
   </link>
   <joint name="joint_1" type="revolute">
     <parent link="base_link"/>
@@ -54,6 +61,11 @@
       <mass value="3.067"/>
       <inertia ixx="0.0142175" ixy="-1.28579e-05" ixz="-2.31364e-05" iyy="0.0144041" iyz="1.93404e-05" izz="0.0104533"/>
     </inertial>
+    <!-- axis-1 column up to above axis 2 (290 mm) -->
+    <collision>
+      <origin xyz="0 0 0.225" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.07" length="0.25"/></geometry>
+    </collision>
   </link>
   <joint name="joint_2" type="revolute">
     <parent link="link_1"/>
@@ -68,6 +80,11 @@
       <mass value="3.909"/>
       <inertia ixx="0.0603111" ixy="9.83431e-06" ixz="5.72407e-05" iyy="0.041569" iyz="-0.00050497" izz="0.0259548"/>
     </inertial>
+    <!-- upper arm, 270 mm from axis 2 to axis 3 -->
+    <collision>
+      <origin xyz="0 0 0.11" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.12 0.32"/></geometry>
+    </collision>
   </link>
   <joint name="joint_3" type="revolute">
     <parent link="link_2"/>
@@ -82,6 +99,11 @@
       <mass value="2.944"/>
       <inertia ixx="0.00835606" ixy="-8.01545e-05" ixz="0.00142884" iyy="0.016713" iyz="-0.000182227" izz="0.0126984"/>
     </inertial>
+    <!-- axis-3 housing, with the forearm axis 70 mm above axis 3 -->
+    <collision>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry><box size="0.14 0.12 0.14"/></geometry>
+    </collision>
   </link>
   <joint name="joint_4" type="revolute">
     <parent link="link_3"/>
@@ -96,6 +118,11 @@
       <mass value="1.328"/>
       <inertia ixx="0.00284661" ixy="-2.12765e-05" ixz="-1.6435e-05" iyy="0.00401346" iyz="1.31336e-05" izz="0.0052535"/>
     </inertial>
+    <!-- forearm along axis 4, up to the wrist (302 mm from axis 3) -->
+    <collision>
+      <origin xyz="0.16 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.045" length="0.22"/></geometry>
+    </collision>
   </link>
   <joint name="joint_5" type="revolute">
     <parent link="link_4"/>
@@ -110,6 +137,11 @@
       <mass value="0.546"/>
       <inertia ixx="0.000404891" ixy="1.61943e-06" ixz="8.46805e-07" iyy="0.000892825" iyz="-1.51792e-08" izz="0.000815468"/>
     </inertial>
+    <!-- wrist housing about axis 5, at the wrist centre -->
+    <collision>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.035" length="0.09"/></geometry>
+    </collision>
   </link>
   <joint name="joint_6" type="revolute">
     <parent link="link_5"/>
@@ -124,6 +156,11 @@
       <mass value="0.137"/>
       <inertia ixx="3.197e-05" ixy="0" ixz="0" iyy="3.197e-05" iyz="0" izz="6.165e-05"/>
     </inertial>
+    <!-- the 40 mm tool flange, up to its face 72 mm from the wrist centre -->
+    <collision>
+      <origin xyz="0 0 -0.016" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.02" length="0.032"/></geometry>
+    </collision>
   </link>
   <joint name="flange" type="fixed">
     <parent link="link_6"/>

@@ -13,9 +13,17 @@
      (the default tip). The wrist joints are locked (default 0) when this is used as a 3-DOF arm.
      Limits: Corke's qlim (in this sign convention q2 > 0 raises the upper arm); efforts are the
      peak torques of Armstrong, Khatib & Burdick (1986); velocities are chosen plausible values,
-     no manufacturer figure being available to us. -->
+     no manufacturer figure being available to us.
+     Collision geometry (the <collision> elements): where each figure comes from is in
+     docs/robots.md, "Collision geometry of the bundled arms". -->
 <robot name="puma560">
-  <link name="base_link"/>
+  <link name="base_link">
+    <!-- pedestal column below the trunk (shoulder 0.672 m above the floor) -->
+    <collision>
+      <origin xyz="0 0 -0.41" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.1" length="0.52"/></geometry>
+    </collision>
+  </link>
 
   <joint name="waist" type="revolute">
     <parent link="base_link"/>
@@ -25,7 +33,18 @@
     <limit lower="-2.792526803190927" upper="2.792526803190927" effort="97.6" velocity="1.9"/>
   </joint>
 
-  <link name="link1"/>
+  <link name="link1">
+    <!-- trunk top -->
+    <collision>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.1" length="0.25"/></geometry>
+    </collision>
+    <!-- shoulder housing along the axis of joint 2 (-y here) -->
+    <collision>
+      <origin xyz="0 -0.095 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.1" length="0.19"/></geometry>
+    </collision>
+  </link>
 
   <joint name="shoulder" type="revolute">
     <parent link="link1"/>
@@ -41,6 +60,11 @@
       <mass value="17.4"/>
       <inertia ixx="0.476" ixy="0" ixz="0" iyy="0.87" iyz="0" izz="0.539"/>
     </inertial>
+    <!-- upper arm, a2 = 0.4318 m, 0.2435 m along the shoulder axis -->
+    <collision>
+      <origin xyz="0.2159 0 0.2435" rpy="0 0 0"/>
+      <geometry><box size="0.53 0.16 0.1"/></geometry>
+    </collision>
   </link>
 
   <joint name="elbow" type="revolute">
@@ -57,6 +81,16 @@
       <mass value="4.8"/>
       <inertia ixx="0.07" ixy="0" ixz="0" iyy="0.086" iyz="0" izz="0.0165"/>
     </inertial>
+    <!-- elbow housing, from the upper arm (z 0.2435) to the forearm (z 0.15005) -->
+    <collision>
+      <origin xyz="0 0 0.195" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.08" length="0.19"/></geometry>
+    </collision>
+    <!-- forearm along the wrist-roll axis (+y here), d4 = 0.4318 m -->
+    <collision>
+      <origin xyz="0.0203 0.165 0.15005" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.43"/></geometry>
+    </collision>
   </link>
 
   <joint name="wrist_roll" type="revolute">
@@ -73,6 +107,11 @@
       <mass value="0.82"/>
       <inertia ixx="0.0018" ixy="0" ixz="0" iyy="0.0013" iyz="0" izz="0.0018"/>
     </inertial>
+    <!-- wrist-roll section before the wrist centre -->
+    <collision>
+      <origin xyz="0 0 0.41" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.1"/></geometry>
+    </collision>
   </link>
 
   <joint name="wrist_bend" type="revolute">
@@ -89,6 +128,11 @@
       <mass value="0.34"/>
       <inertia ixx="0.0003" ixy="0" ixz="0" iyy="0.0004" iyz="0" izz="0.0003"/>
     </inertial>
+    <!-- wrist housing about the wrist centre -->
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
   </link>
 
   <joint name="wrist_swivel" type="revolute">
@@ -105,5 +149,10 @@
       <mass value="0.09"/>
       <inertia ixx="0.00015" ixy="0" ixz="0" iyy="0.00015" iyz="0" izz="0.00004"/>
     </inertial>
+    <!-- tool flange, 0.05625 m from the wrist centre -->
+    <collision>
+      <origin xyz="0 0 0.038" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.02" length="0.036"/></geometry>
+    </collision>
   </link>
 </robot>

@@ -26,9 +26,17 @@
      ESTIMATES: UR does not publish the UR5's inertia tensors there; each link's is that of a
      uniform cylinder of radius 0.06 m (0.0375 m for link 6) and the link's length, principal
      axes along DH frame i (the convention of the cylinder approximations in ROS-Industrial's
-     ur_description). -->
+     ur_description).
+     Collision geometry (the <collision> elements): where each figure comes from is in
+     docs/robots.md, "Collision geometry of the bundled arms". -->
 <robot name="ur5">
-  <link name="base_link"/>
+  <link name="base_link">
+    <!-- base: the 149 mm mounting flange -->
+    <collision>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.05"/></geometry>
+    </collision>
+  </link>
   <joint name="shoulder_pan" type="revolute">
     <parent link="base_link"/>
     <child link="link1"/>
@@ -42,6 +50,16 @@
       <mass value="3.7"/>
       <inertia ixx="0.010267" ixy="0" ixz="0" iyy="0.010267" iyz="0" izz="0.00666"/>
     </inertial>
+    <!-- shoulder column, up to the top of the shoulder joint housing -->
+    <collision>
+      <origin xyz="0 0 0.0745" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.149"/></geometry>
+    </collision>
+    <!-- shoulder joint housing along the axis of joint 2 (-y here) -->
+    <collision>
+      <origin xyz="0 -0.045 0.089159" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
+    </collision>
   </link>
   <joint name="shoulder_lift" type="revolute">
     <parent link="link1"/>
@@ -56,6 +74,16 @@
       <mass value="8.393"/>
       <inertia ixx="0.015107" ixy="0" ixz="0" iyy="0.133886" iyz="0" izz="0.133886"/>
     </inertial>
+    <!-- upper arm end at the shoulder, 0.136 m along the joint axis -->
+    <collision>
+      <origin xyz="0 0 0.136" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.09"/></geometry>
+    </collision>
+    <!-- upper arm tube, a2 = 0.425 m long -->
+    <collision>
+      <origin xyz="-0.2125 0 0.136" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.0425" length="0.425"/></geometry>
+    </collision>
   </link>
   <joint name="elbow" type="revolute">
     <parent link="link2"/>
@@ -70,6 +98,16 @@
       <mass value="2.275"/>
       <inertia ixx="0.004095" ixy="0" ixz="0" iyy="0.031217" iyz="0" izz="0.031217"/>
     </inertial>
+    <!-- elbow joint housing, from the upper arm (z 0.136) to the forearm (z 0.016) -->
+    <collision>
+      <origin xyz="0 0 0.076" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.18"/></geometry>
+    </collision>
+    <!-- forearm tube, a3 = 0.39225 m long -->
+    <collision>
+      <origin xyz="-0.196125 0 0.01615" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.035" length="0.39225"/></geometry>
+    </collision>
   </link>
   <joint name="wrist_1" type="revolute">
     <parent link="link3"/>
@@ -84,6 +122,11 @@
       <mass value="1.219"/>
       <inertia ixx="0.00256" ixy="0" ixz="0" iyy="0.00256" iyz="0" izz="0.002194"/>
     </inertial>
+    <!-- wrist 1 housing along its axis, up to the axis of joint 5 (d4 = 0.10915 m) -->
+    <collision>
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.14"/></geometry>
+    </collision>
   </link>
   <joint name="wrist_2" type="revolute">
     <parent link="link4"/>
@@ -98,6 +141,11 @@
       <mass value="1.219"/>
       <inertia ixx="0.00256" ixy="0" ixz="0" iyy="0.00256" iyz="0" izz="0.002194"/>
     </inertial>
+    <!-- wrist 2 housing along its axis, up to the axis of joint 6 (d5 = 0.09465 m) -->
+    <collision>
+      <origin xyz="0 0 0.06" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.12"/></geometry>
+    </collision>
   </link>
   <joint name="wrist_3" type="revolute">
     <parent link="link5"/>
@@ -112,6 +160,11 @@
       <mass value="0.1879"/>
       <inertia ixx="8.47e-05" ixy="0" ixz="0" iyy="8.47e-05" iyz="0" izz="0.0001321"/>
     </inertial>
+    <!-- wrist 3 housing and the 75 mm tool flange, up to the flange face (d6 = 0.0823 m) -->
+    <collision>
+      <origin xyz="0 0 0.01865" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0375" length="0.1273"/></geometry>
+    </collision>
   </link>
   <joint name="flange" type="fixed">
     <parent link="link6"/>
