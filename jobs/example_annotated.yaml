@@ -26,7 +26,9 @@ robot:
   # tool: {length_m: 0.15}         # default: none (the tip is the model's own). The tool tip's
                                    # offset from the flange along its z axis, m, or
                                    # {offset_m: [x, y, z]} in the flange frame; the tip becomes the
-                                   # tool tip and the obstacle planes keep the flange out too
+                                   # tool tip and the obstacle planes keep the flange out too.
+                                   # radius_m: 0.02 (> 0; needs a length) makes the tool a
+                                   # collision cylinder from the flange to the tip (docs/cell.md)
 
 task:
   points: points/paper8.csv        # required; a CSV with header x,y,z (or x,y,z,nx,ny,nz: with the
@@ -53,12 +55,32 @@ task:
   tool_rotation: {step_deg: 30, min_deg: 0, max_deg: 360}   # 0, 30, ..., 330 degrees (a whole
                                    # turn leaves max out); or {angles_deg: [0, 90, 180, 270]}.
                                    # Every IK branch x rotation is a configuration (front_up_flip@30)
+  # standoff_m: 0.0                # default 0 (m, 0 .. 1): the tour visits each point with the tool
+                                   # tip this far out along the surface normal (it needs one: the
+                                   # CSV's, task.normal's or the plane's)
 
 obstacles:                         # default: none. The tool tip stays on the non-normal side:
   - plane:                         # n·(tip − point) <= −clearance·4s(1−s) along every transfer
       point: [1.0, 0.0, 0.0]       # a point of the plane, m
       normal: [1.0, 0.0, 0.0]      # normalised on reading; must not be zero
       clearance: 0.0               # bulge of the keep-out margin mid-transfer, m (>= 0)
+  # Solid obstacles keep the whole arm out (docs/cell.md); any of them turns collision checking
+  # on, which needs a robot with collision geometry (a URDF with <collision> elements, such as
+  # those in jobs/robots/; presets have none). pose: {xyz (m), rpy (rad, URDF: roll about x,
+  # pitch about y, yaw about z, fixed axes)}, both default 0; sizes and radii > 0.
+  # - box: {size: [0.4, 0.1, 0.05], pose: {xyz: [1.0, 0.0, 0.3], rpy: [0, 0, 0.5]}}   # centred
+  # - cylinder: {radius: 0.05, length: 0.6, pose: {xyz: [1.0, 0.4, 0.3]}}  # axis along local z, centred
+  # - sphere: {radius: 0.1, pose: {xyz: [1.2, -0.4, 0.5]}}
+  # - mesh: {file: parts/panel.stl, pose: {xyz: [...], rpy: [...]}, scale: 1.0}
+  #                                # an STL file (ASCII or binary) relative to this file; scale
+  #                                # (> 0) multiplies its coordinates (0.001: a file in mm). An open
+  #                                # mesh (not a closed solid) is read with a warning
+
+# collision:                       # default: off; on with these defaults when a solid obstacle is given
+#   self: true                     # links that are not adjacent must not touch each other
+#   clearance_m: 0.0               # least distance between the arm (links and tool) and any solid, m (0 .. 1)
+#   allow: [[link4, link6]]        # extra link pairs that may touch (URDF link names, or tool);
+#                                  # adjacent links may touch anyway
 
 transfer:                          # the point-to-point minimum-time transfers
   grid: 50                         # TOPP-RA stages N on s in [0, 1] (>= 2)
