@@ -7,6 +7,9 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <tuple>
 #include <sstream>
 
 #include "engine/job_plan.hpp"
@@ -44,21 +47,27 @@ struct CellDir {
   std::string file(const std::string& rel) const { return (dir.path / rel).lexically_normal().string(); }
 };
 
-// Parsing kHead + `tail` fails with an InputError naming `file` (empty: the job file), `where`
-// (exactly) and containing `what`.
-void expect_error(const std::string& tail, const std::string& where, const std::string& what, const std::string& file = "",
-                  const std::function<void(const CellDir&)>& prepare = {}) {
+// Parsing `text` fails with an InputError naming `file` (empty: the job file), `where` (exactly)
+// and containing `what`.
+void expect_job_error(const std::string& text, const std::string& where, const std::string& what,
+                      const std::string& file = "", const std::function<void(const CellDir&)>& prepare = {}) {
   CellDir d;
   if (prepare) prepare(d);
-  const std::string job = d.write(kHead + tail);
+  const std::string job = d.write(text);
   try {
     parse_job_file(job);
-    ADD_FAILURE() << "accepted:\n" << tail;
+    ADD_FAILURE() << "accepted:\n" << text;
   } catch (const InputError& e) {
     EXPECT_EQ(e.file, file.empty() ? job : d.file(file)) << e.what();
     EXPECT_EQ(e.where, where) << e.what();
     EXPECT_NE(e.detail.find(what), std::string::npos) << e.what();
   }
+}
+
+// The same for kHead + `tail`.
+void expect_error(const std::string& tail, const std::string& where, const std::string& what, const std::string& file = "",
+                  const std::function<void(const CellDir&)>& prepare = {}) {
+  expect_job_error(kHead + tail, where, what, file, prepare);
 }
 
 }  // namespace
@@ -194,34 +203,14 @@ TEST(JobCell, BadCollisionStandoffAndToolRadius) {
   expect_error("collision: {allow: [[link1, link1]]}\n", "collision.allow[0] (line 8)", "two different links");
   expect_error("collision: {allow: [[link1]]}\n", "collision.allow[0] (line 8)", "expected a pair");
   expect_error("collision: {allow: [[link1, link2], [link2, link1]]}\n", "collision.allow[1] (line 8)", "listed twice");
+  expect_error("  standoff_m: -0.01\n", "task.standoff_m (line 8)", "expected a number >= 0");
+  expect_error("  standoff_m: 10\n", "task.standoff_m (line 8)", "unit mistake");
   const std::string head_without_task = kHead.substr(0, kHead.find("task:"));
-  CellDir d;
-  for (const auto& [task_tail, where, what] :
-       std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"  standoff_m: -0.01\n", "task.standoff_m (line 8)", "expected a number >= 0"},
-           {"  standoff_m: 10\n", "task.standoff_m (line 8)", "unit mistake"}}) {
-    const std::string job = d.write(kHead + task_tail);
-    try {
-      parse_job_file(job);
-      ADD_FAILURE() << task_tail;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.where, where) << e.what();
-      EXPECT_NE(e.detail.find(what), std::string::npos) << e.what();
-    }
-  }
   for (const auto& [tool, where, what] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"{length_m: 0.1, radius_m: -0.02}", "robot.tool.radius_m (line 5)", "expected a number > 0, found -0.02"},
            {"{length_m: 0.1, radius_m: 0}", "robot.tool.radius_m (line 5)", "expected a number > 0"},
-           {"{length_m: 0, radius_m: 0.02}", "robot.tool.radius_m (line 5)", "give the tool a length_m or offset_m > 0"}}) {
-    const std::string job = d.write(head_without_task + "  tool: " + tool + "\n" + kHead.substr(kHead.find("task:")));
-    try {
-      parse_job_file(job);
-      ADD_FAILURE() << tool;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.where, where) << e.what();
-      EXPECT_NE(e.detail.find(what), std::string::npos) << e.what();
-    }
-  }
+           {"{length_m: 0, radius_m: 0.02}", "robot.tool.radius_m (line 5)", "give the tool a length_m or offset_m > 0"}})
+    expect_job_error(head_without_task + "  tool: " + tool + "\n" + kHead.substr(kHead.find("task:")), where, what);
 }
 
 TEST(JobCell, TheCellHoldsTheArmTheToolAndTheSolids) {
