@@ -197,8 +197,8 @@ std::string cell_fingerprint(const Cell& cell) {
   return out;
 }
 
-CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint, const Cell& cell,
-                                const TransferSettings& settings) {
+CacheContext make_cell_cache_context(const std::string& robot_name, const std::string& robot_fingerprint, const Cell& cell,
+                                     const TransferSettings& settings) {
   CacheContext c = make_cache_context(robot_name, robot_fingerprint, cell.planes, settings);
   if (!cell.checks_collision()) return c;
   put_string(c.canonical, cell_fingerprint(cell));

@@ -41,7 +41,7 @@ struct CacheContext {
 
 CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
                                 const std::vector<PlaneObstacle>& obstacles,
-                                const TransferSettings& settings);
+                                     const TransferSettings& settings);
 
 // Everything of the cell beyond its planes that can change a transfer: each solid obstacle's shape
 // (a mesh by its vertex and triangle data exactly, not its file name) and world pose, each link
@@ -50,8 +50,8 @@ CacheContext make_cache_context(const std::string& robot_name, const std::string
 std::string cell_fingerprint(const Cell& cell);
 // The context of a job with a cell: the planes as above, and the cell_fingerprint only when the
 // cell checks collision, so that a job without solids or collision settings keeps its keys.
-CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint, const Cell& cell,
-                                const TransferSettings& settings);
+CacheContext make_cell_cache_context(const std::string& robot_name, const std::string& robot_fingerprint, const Cell& cell,
+                                     const TransferSettings& settings);
 
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb);
 CacheKey transfer_cache_key(const std::string& robot_fingerprint, const std::vector<PlaneObstacle>& obstacles,

@@ -316,9 +316,9 @@ TEST(JobCell, CellFingerprintCoversTheGeometryAndLeavesOtherJobsAlone) {
   const TransferSettings settings;
   const CacheContext planes_only = make_cache_context("r", "fp", cell.planes, settings);
   // Collision off, or on without link geometry: the keys of before.
-  EXPECT_EQ(make_cache_context("r", "fp", cell, settings).canonical, planes_only.canonical);
+  EXPECT_EQ(make_cell_cache_context("r", "fp", cell, settings).canonical, planes_only.canonical);
   cell.settings.enabled = true;
-  EXPECT_EQ(make_cache_context("r", "fp", cell, settings).canonical, planes_only.canonical);
+  EXPECT_EQ(make_cell_cache_context("r", "fp", cell, settings).canonical, planes_only.canonical);
 
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
@@ -327,7 +327,7 @@ TEST(JobCell, CellFingerprintCoversTheGeometryAndLeavesOtherJobsAlone) {
   cell.links = {LinkShape{"link1", 0, Cylinder{0.05, 0.3}, Pose{}}};
   cell.settings.allow = {{"a", "b"}, {"c", "d"}};
   const std::string base = cell_fingerprint(cell);
-  const CacheContext with_cell = make_cache_context("r", "fp", cell, settings);
+  const CacheContext with_cell = make_cell_cache_context("r", "fp", cell, settings);
   EXPECT_NE(with_cell.fingerprint, planes_only.fingerprint);
   EXPECT_EQ(with_cell.canonical.substr(0, planes_only.canonical.size()), planes_only.canonical);
 

@@ -1,6 +1,6 @@
 // libFuzzer harness: the job-file parser (io/job_file) on arbitrary bytes. The job sits in a folder
-// with two points files (points.csv; normals.csv with surface normals, for six-axis jobs) and a
-// URDF robot, so relative references in the input can resolve. A job that parses must describe
+// with two points files (points.csv; normals.csv with surface normals, for six-axis jobs), a
+// URDF robot and an STL part (part.stl), so relative references in the input can resolve. A job that parses must describe
 // itself as YAML that parses again (robotour validate relies on it).
 #include <fstream>
 
@@ -17,6 +17,13 @@ void write_neighbours() {
   write_text("points.csv", "x,y,z\n1.0,0.2,0.3\n1.0,-0.2,0.3\n1.0,0.0,0.5\n");
   // With surface normals, for six-axis jobs (docs/six_axis.md).
   write_text("normals.csv", "x,y,z,nx,ny,nz\n0.5,0.2,0.1,-1,0,0\n0.5,-0.2,0.1,-1,0,0.2\n0.45,0.0,-0.1,-0.94,0,0.34\n");
+  // A closed tetrahedron as ASCII STL, for mesh obstacles (file: part.stl).
+  write_text("part.stl", "solid t\n"
+                         "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                         "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                         "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+                         "facet normal 0 0 0\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                         "endsolid t\n");
   std::ifstream urdf(ROBOTOUR_FUZZ_ROBOT_URDF);
   write_text("robot.urdf", std::string(std::istreambuf_iterator<char>(urdf), {}));
 }
