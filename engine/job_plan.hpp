@@ -10,6 +10,7 @@
 #include "engine/sequencing.hpp"
 #include "engine/tour_export.hpp"
 #include "io/job_file.hpp"
+#include "solvers/collision/cell.hpp"
 #include "solvers/robot/pose_ik.hpp"
 #include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"

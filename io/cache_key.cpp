@@ -8,9 +8,11 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <type_traits>
+#include <variant>
 
 #include "solvers/transfer/transfer_fields.hpp"
 
@@ -129,52 +131,70 @@ CacheContext make_cache_context(const std::string& robot_name, const std::string
 }
 
 namespace {
-void put_pose(std::string& b, const Pose& p) {
-  for (int i = 0; i < 9; ++i) put_double(b, p.rotation.data()[i]);
-  put_vec3(b, p.translation);
+
+void hex_real(std::string& out, double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a ", v == 0.0 ? 0.0 : v);  // −0 and +0 are the same place
+  out += buf;
 }
-void put_shape(std::string& b, const Shape& shape) {
-  put_int(b, static_cast<long long>(shape.index()));
-  if (const auto* x = std::get_if<Box>(&shape)) put_vec3(b, x->size);
-  if (const auto* x = std::get_if<Cylinder>(&shape)) {
-    put_double(b, x->radius);
-    put_double(b, x->length);
-  }
-  if (const auto* x = std::get_if<Sphere>(&shape)) put_double(b, x->radius);
-  if (const auto* x = std::get_if<std::shared_ptr<const TriangleMesh>>(&shape)) {
-    put_int(b, static_cast<long long>((*x)->vertices.size()));
-    for (const Vec3& v : (*x)->vertices) put_vec3(b, v);
-    put_int(b, static_cast<long long>((*x)->triangles.size()));
-    for (const auto& t : (*x)->triangles)
-      for (int i : t) put_int(b, i);
-  }
+void hex_vec3(std::string& out, const Vec3& v) {
+  for (int k = 0; k < 3; ++k) hex_real(out, v[k]);
 }
+void hex_pose(std::string& out, const Pose& p) {
+  out += "pose ";
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) hex_real(out, p.rotation(r, c));
+  hex_vec3(out, p.translation);
+}
+void shape_text(std::string& out, const Shape& shape) {
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Box>) {
+          out += "box ";
+          hex_vec3(out, s.size);
+        } else if constexpr (std::is_same_v<T, Cylinder>) {
+          out += "cylinder ";
+          hex_real(out, s.radius);
+          hex_real(out, s.length);
+        } else if constexpr (std::is_same_v<T, Sphere>) {
+          out += "sphere ";
+          hex_real(out, s.radius);
+        } else {
+          out += "mesh " + std::to_string(s->vertices.size()) + " " + std::to_string(s->triangles.size()) + " ";
+          for (const Vec3& v : s->vertices) hex_vec3(out, v);
+          for (const auto& t : s->triangles) out += std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + " ";
+        }
+      },
+      shape);
+}
+
 }  // namespace
 
 std::string cell_fingerprint(const Cell& cell) {
-  std::string b;
-  put_string(b, "robotour.cell/1");
-  put_int(b, static_cast<long long>(cell.planes.size()));
-  for (const PlaneObstacle& o : cell.planes) {
-    put_vec3(b, o.point);
-    put_vec3(b, o.normal);
-    put_double(b, o.clearance);
+  std::string out = "cell/1;obstacles " + std::to_string(cell.obstacles.size()) + ";";
+  for (const CellObstacle& o : cell.obstacles) {  // the name only labels messages
+    shape_text(out, o.shape);
+    hex_pose(out, o.pose);
+    out += ";";
   }
-  put_int(b, static_cast<long long>(cell.obstacles.size()));
-  for (const CellObstacle& o : cell.obstacles) {
-    put_shape(b, o.shape);
-    put_pose(b, o.pose);
-  }
-  put_int(b, static_cast<long long>(cell.links.size()));
+  out += "links " + std::to_string(cell.links.size()) + ";";
   for (const LinkShape& l : cell.links) {
-    put_string(b, l.link);
-    put_int(b, l.body);
-    put_shape(b, l.shape);
-    put_pose(b, l.pose);
+    out += std::to_string(l.link.size()) + ":" + l.link + " body " + std::to_string(l.body) + " ";
+    shape_text(out, l.shape);
+    hex_pose(out, l.pose);
+    out += ";";
   }
-  put_int(b, cell.settings.self ? 1 : 0);
-  put_double(b, cell.settings.clearance);
-  return b;
+  out += "clearance ";
+  hex_real(out, cell.settings.clearance);
+  out += cell.settings.self ? ";self;" : ";no self;";
+  std::vector<std::pair<std::string, std::string>> allow;
+  for (const auto& [a, b] : cell.settings.allow) allow.emplace_back(std::min(a, b), std::max(a, b));
+  std::sort(allow.begin(), allow.end());
+  allow.erase(std::unique(allow.begin(), allow.end()), allow.end());
+  out += "allow " + std::to_string(allow.size()) + ";";
+  for (const auto& [a, b] : allow) out += std::to_string(a.size()) + ":" + a + " " + std::to_string(b.size()) + ":" + b + ";";
+  return out;
 }
 
 CacheContext make_cell_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
@@ -191,8 +211,9 @@ CacheContext make_cell_cache_context(const std::string& robot_name, const std::s
     put_int(b, p.self ? 1 : 0);
   }
   c.fingerprint = XXH3_64bits(b.data(), b.size());
-  c.description += ", robot cell with " + std::to_string(cell.collision->cell().obstacles.size()) +
-                   " solid obstacle(s) and " + std::to_string(cell.collision->link_count()) + " link shape(s)";
+  c.description += "; collision cell (" + std::to_string(cell.collision->cell().obstacles.size()) + " solid(s), " +
+                   std::to_string(cell.collision->link_count()) + " link shape(s), " +
+                   std::to_string(cell.collision->pairs().size()) + " pair(s) checked)";
   return c;
 }
 

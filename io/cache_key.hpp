@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/collision/cell.hpp"
 #include "solvers/robot/robot_model.hpp"
 #include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
@@ -41,15 +42,18 @@ struct CacheContext {
 
 CacheContext make_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
                                 const std::vector<PlaneObstacle>& obstacles,
-                                const TransferSettings& settings);
+                                     const TransferSettings& settings);
 
-// The same with a robot cell: a cell that checks collision adds its geometry (cell_fingerprint)
-// and the link pairs it checks; a cell of planes alone gives exactly the key above.
+// Everything of the cell beyond its planes that can change a transfer: each solid obstacle's shape
+// (a mesh by its vertex and triangle data exactly, not its file name) and world pose, each link
+// shape's link, body, shape and pose, the clearance, the self-collision flag and the allowed pairs
+// (order-free). Reals as hex floats (−0 as +0), so equal cells give equal text on any host.
+std::string cell_fingerprint(const Cell& cell);
+// The context of a job with a robot cell: the planes as above and, only when the cell checks
+// collision, its cell_fingerprint and the link pairs its allowed-collision matrix left, so that a
+// job without solids or collision settings keeps its keys.
 CacheContext make_cell_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
                                      const CellModel& cell, const TransferSettings& settings);
-// Every value of a cell that can change a transfer, exactly (hex floats): planes, solid
-// obstacles with their poses and mesh data, the link shapes, and the collision settings.
-std::string cell_fingerprint(const Cell& cell);
 
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb);
 CacheKey transfer_cache_key(const std::string& robot_fingerprint, const std::vector<PlaneObstacle>& obstacles,
