@@ -17,7 +17,7 @@ task:
   standoff_m: 0.01
   tour: closed
   ik: all                          # the UR5's numerical IK branches (ik0 ..)
-  tool_rotation: {step_deg: 90}
+  tool_rotation: {angles_deg: [0, 180]}   # the drill's two rotations about its axis (the GA picks one)
 obstacles:
   # the panel: its own frame has the crest along x through the origin (scripts/generate_cell_panel.py)
   - mesh: {file: panel.stl, pose: {xyz: [0.45, 0.0, -0.1], rpy: [0, 0, 0]}, scale: 1.0}
@@ -26,17 +26,9 @@ obstacles:
 collision:
   self: true
   clearance_m: 0.005
-transfer:
-  grid: 50
-  optimize_path: true
-  # the six-axis search settings of jobs/puma560_6dof.yaml
-  starts: 9
-  tolerance: 1.0e-6
-  start_tolerance: 1.0e-3
-  same_basin_distance: 0.03
 sequence:
   matrix: sparse
-  candidates: 8
+  candidates: 6
   seed: 1
 output:
   trajectory_rate: 500

@@ -3,8 +3,10 @@
 #include <fcl/fcl.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -20,14 +22,29 @@ constexpr double kGjkTolerance = 1e-7;
 // up to 5 % at some offsets (an over-estimate, which a certificate cannot accept), while the
 // independent solver is exact on the same cases (tests/test_collision.cpp checks closed forms).
 constexpr fcl::GJKSolverType kSolver = fcl::GST_INDEP;
+// Contacts a penetration query collects; the deepest gives the depth and the direction out.
+constexpr std::size_t kMaxContacts = 8;
 
-// The shape's farthest point from its local origin.
-double bounding_radius(const Shape& s) {
-  if (const auto* b = std::get_if<Box>(&s)) return 0.5 * b->size.norm();
-  if (const auto* c = std::get_if<Cylinder>(&s)) return std::hypot(c->radius, 0.5 * c->length);
-  if (const auto* p = std::get_if<Sphere>(&s)) return p->radius;
+// The centre of a shape's bounding sphere in its own frame: the origin of a primitive (they are
+// centred), the middle of a mesh's bounding box.
+Vec3 bounding_centre(const Shape& s) {
+  const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&s);
+  if (!mesh || (*mesh)->vertices.empty()) return Vec3::Zero();
+  Vec3 lo = (*mesh)->vertices.front(), hi = lo;
+  for (const Vec3& v : (*mesh)->vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The shape's farthest point from `centre` (in its own frame).
+double bounding_radius(const Shape& s, const Vec3& centre = Vec3::Zero()) {
+  if (const auto* b = std::get_if<Box>(&s)) return centre.norm() + 0.5 * b->size.norm();
+  if (const auto* c = std::get_if<Cylinder>(&s)) return centre.norm() + std::hypot(c->radius, 0.5 * c->length);
+  if (const auto* p = std::get_if<Sphere>(&s)) return centre.norm() + p->radius;
   double r = 0.0;
-  for (const Vec3& v : std::get<std::shared_ptr<const TriangleMesh>>(s)->vertices) r = std::max(r, v.norm());
+  for (const Vec3& v : std::get<std::shared_ptr<const TriangleMesh>>(s)->vertices) r = std::max(r, (v - centre).norm());
   return r;
 }
 
@@ -66,6 +83,66 @@ std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const Shape& s, const std
   return bvh;
 }
 
+// A mesh cut into parts of at most kMeshPartTriangles triangles by median splits of the triangle
+// centroids along the longest side of their box (deterministic: the same cell gives the same
+// parts on every process); a primitive is its own single part.
+void split_triangles(const TriangleMesh& mesh, std::vector<int>& triangles, std::vector<std::vector<int>>& out) {
+  if (static_cast<int>(triangles.size()) <= CollisionModel::kMeshPartTriangles) {
+    out.push_back(triangles);
+    return;
+  }
+  auto centroid = [&](int t) {
+    const auto& v = mesh.triangles[static_cast<std::size_t>(t)];
+    return Vec3((mesh.vertices[v[0]] + mesh.vertices[v[1]] + mesh.vertices[v[2]]) / 3.0);
+  };
+  Vec3 lo = centroid(triangles.front()), hi = lo;
+  for (int t : triangles) {
+    lo = lo.cwiseMin(centroid(t));
+    hi = hi.cwiseMax(centroid(t));
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  const auto middle = triangles.begin() + static_cast<std::ptrdiff_t>(triangles.size() / 2);
+  std::nth_element(triangles.begin(), middle, triangles.end(), [&](int a, int b) {
+    const double ca = centroid(a)[axis], cb = centroid(b)[axis];
+    return ca < cb || (ca == cb && a < b);
+  });
+  std::vector<int> left(triangles.begin(), middle), right(middle, triangles.end());
+  split_triangles(mesh, left, out);
+  split_triangles(mesh, right, out);
+}
+
+std::vector<Shape> mesh_parts(const Shape& shape) {
+  const auto* whole = std::get_if<std::shared_ptr<const TriangleMesh>>(&shape);
+  if (!whole || !*whole || static_cast<int>((*whole)->triangles.size()) <= CollisionModel::kMeshPartTriangles) return {shape};
+  const TriangleMesh& mesh = **whole;
+  std::vector<int> all(mesh.triangles.size());
+  for (std::size_t t = 0; t < all.size(); ++t) all[t] = static_cast<int>(t);
+  std::vector<std::vector<int>> groups;
+  split_triangles(mesh, all, groups);
+  std::vector<Shape> parts;
+  for (const std::vector<int>& group : groups) {
+    auto part = std::make_shared<TriangleMesh>();
+    part->source = mesh.source;
+    std::vector<int> index(mesh.vertices.size(), -1);
+    for (int t : group) {
+      std::array<int, 3> tri{};
+      for (int c = 0; c < 3; ++c) {
+        const int v = mesh.triangles[static_cast<std::size_t>(t)][c];
+        if (v < 0 || v >= static_cast<int>(mesh.vertices.size())) throw std::invalid_argument(mesh.source + ": triangle index out of range");
+        if (index[v] < 0) {
+          index[v] = static_cast<int>(part->vertices.size());
+          part->vertices.push_back(mesh.vertices[v]);
+        }
+        tri[c] = index[v];
+      }
+      part->triangles.push_back(tri);
+    }
+    parts.emplace_back(std::shared_ptr<const TriangleMesh>(std::move(part)));
+  }
+  return parts;
+}
+
 fcl::Transform3d to_fcl(const Pose& p) {
   fcl::Transform3d t = fcl::Transform3d::Identity();
   t.linear() = p.rotation;
@@ -96,7 +173,7 @@ CollisionModel::CollisionModel(const RobotModel& model, const Cell& cell, const 
   // property of the cell, not of a transfer, and is left out of the pairs.
   for (int l = 0; l < n; ++l) {
     if (cell_.links[l].body == kBaseBody) continue;
-    for (int o = 0; o < static_cast<int>(cell_.obstacles.size()); ++o) pairs_.push_back({l, o, false, cell_.settings.clearance});
+    for (int o = 0; o < part_count(); ++o) pairs_.push_back({l, o, false, cell_.settings.clearance});
   }
   if (cell_.settings.self)
     for (int a = 0; a < n; ++a)
@@ -109,7 +186,7 @@ CollisionModel::CollisionModel(const RobotModel& model, const Cell& cell, const 
 CollisionModel::CollisionModel(const RobotModel& model, const Cell& cell, std::vector<CollisionPair> pairs)
     : model_(model), cell_(cell), pairs_(std::move(pairs)), geometry_(std::make_unique<Geometry>()) {
   build();
-  const int n = link_count(), solids = static_cast<int>(cell_.obstacles.size());
+  const int n = link_count(), solids = part_count();
   for (const CollisionPair& p : pairs_)
     if (p.link < 0 || p.link >= n || p.other < 0 || p.other >= (p.self ? n : solids))
       throw std::invalid_argument("a collision pair names no link or obstacle of the cell");
@@ -123,10 +200,18 @@ void CollisionModel::build() {
                                   std::to_string(dof) + "-joint model");
     geometry_->links.push_back(make_geometry(l.shape, "link " + l.link));
     geometry_->link_pose.push_back(to_fcl(l.pose));
+    const Vec3 centre = bounding_centre(l.shape);
+    link_sphere_.push_back({l.pose.apply(centre), bounding_radius(l.shape, centre)});
   }
-  for (const CellObstacle& o : cell_.obstacles) {
-    geometry_->obstacles.push_back(make_geometry(o.shape, o.name));
-    geometry_->obstacle_pose.push_back(to_fcl(o.pose));
+  for (int k = 0; k < static_cast<int>(cell_.obstacles.size()); ++k) {
+    const CellObstacle& o = cell_.obstacles[k];
+    for (const Shape& part : mesh_parts(o.shape)) {
+      geometry_->obstacles.push_back(make_geometry(part, o.name));
+      geometry_->obstacle_pose.push_back(to_fcl(o.pose));
+      const Vec3 centre = bounding_centre(part);
+      part_sphere_.push_back({o.pose.apply(centre), bounding_radius(part, centre)});
+      part_obstacle_.push_back(k);
+    }
   }
   const int n = link_count();
   // reach_[l][k]: |p − o_k| ≤ Σ_{m=k+1..body} |origin_m| + (link l's radius about its body's origin).
@@ -147,7 +232,7 @@ CollisionModel::~CollisionModel() = default;
 std::string CollisionModel::describe(const CollisionPair& p) const {
   const std::string& a = cell_.links[p.link].link;
   if (p.self) return "links " + a + " and " + cell_.links[p.other].link;
-  return "link " + a + " and " + cell_.obstacles[p.other].name;
+  return "link " + a + " and " + cell_.obstacles[part_obstacle(p.other)].name;
 }
 
 struct CollisionData::Objects {
@@ -162,6 +247,8 @@ CollisionData::CollisionData(const CollisionModel& model)
   for (auto& o : objects_->obstacles) o.computeAABB();
   origin_.assign(static_cast<std::size_t>(model_.model().dof()), Vec3::Zero());
   axis_.assign(origin_.size(), Vec3::UnitZ());
+  link_centre_.resize(g.links.size());
+  for (std::size_t l = 0; l < g.links.size(); ++l) link_centre_[l] = model_.link_sphere(static_cast<int>(l)).centre;
 }
 
 CollisionData::~CollisionData() = default;
@@ -198,7 +285,15 @@ void CollisionData::set_configuration(const JointVec& q) {
     frame.linear() = data.world_rotation[body];
     frame.translation() = data.world_origin[body];
     objects_->links[l].setTransform(frame * g.link_pose[l]);
+    link_centre_[l] = data.world_origin[body] + data.world_rotation[body] * model_.link_sphere(static_cast<int>(l)).centre;
   }
+}
+
+double CollisionData::distance_lower_bound(const CollisionPair& p) const {
+  const double ra = model_.link_sphere(p.link).radius;
+  if (p.self) return (link_centre_[p.link] - link_centre_[p.other]).norm() - ra - model_.link_sphere(p.other).radius;
+  const CollisionModel::BoundingSphere& o = model_.part_sphere(p.other);
+  return (link_centre_[p.link] - o.centre).norm() - ra - o.radius;
 }
 
 PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) const {
@@ -206,29 +301,73 @@ PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) 
   ++queries_;
   const fcl::CollisionObjectd& a = objects_->links[p.link];
   const fcl::CollisionObjectd& b = p.self ? objects_->links[p.other] : objects_->obstacles[p.other];
-  fcl::DistanceRequestd request(true, signed_depth, 0.0, 0.0, kGjkTolerance, kSolver);
+  // Never FCL's own signed distance: its penetration step asserts when its collision query finds
+  // no contact. A penetration is measured below by a collision query of our own instead.
+  const fcl::DistanceRequestd request(true, false, 0.0, 0.0, kGjkTolerance, kSolver);
   fcl::DistanceResultd result;
   // FCL answers a primitive–mesh query by swapping the two objects without swapping the witness
   // points back, so the mesh goes first and the points are swapped here.
   const bool swap = a.getObjectType() == fcl::OT_GEOM && b.getObjectType() == fcl::OT_BVH;
-  if (swap) fcl::distance(&b, &a, request, result);
-  else fcl::distance(&a, &b, request, result);
+  const fcl::CollisionObjectd& first = swap ? b : a;
+  const fcl::CollisionObjectd& second = swap ? a : b;
+  fcl::distance(&first, &second, request, result);
   PairDistance d;
   d.distance = result.min_distance;
   d.on_link = result.nearest_points[swap ? 1 : 0];
   d.on_other = result.nearest_points[swap ? 0 : 1];
+  if (d.distance > 0.0) {
+    const Vec3 apart = d.on_link - d.on_other;
+    if (apart.norm() > 0.0) d.direction = apart.normalized();
+    return d;
+  }
+  d.distance = 0.0;  // in contact: FCL's value is implementation-defined
+  if (!signed_depth) return d;
+  fcl::CollisionRequestd contact_request(kMaxContacts, true);
+  contact_request.gjk_solver_type = kSolver;
+  fcl::CollisionResultd contacts;
+  fcl::collide(&first, &second, contact_request, contacts);
+  double deepest = -1.0;
+  for (std::size_t k = 0; k < contacts.numContacts(); ++k) {
+    const fcl::Contactd& c = contacts.getContact(k);
+    if (!(c.penetration_depth > deepest)) continue;
+    deepest = c.penetration_depth;
+    d.distance = -c.penetration_depth;
+    d.on_link = d.on_other = c.pos;
+    // The contact normal points from the first object to the second: the link leaves the other
+    // object along it when the link is second, against it when the link is first.
+    const Vec3 n = c.normal;
+    if (n.norm() > 0.0) d.direction = (swap ? n : Vec3(-n)).normalized();
+  }
   return d;
+}
+
+int CollisionData::closest_pair(bool signed_depth, PairDistance& out) const {
+  const std::vector<CollisionPair>& pairs = model_.pairs();
+  order_.clear();
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    order_.emplace_back(distance_lower_bound(pairs[p]) - pairs[p].required, static_cast<int>(p));
+  std::sort(order_.begin(), order_.end());
+  double best = std::numeric_limits<double>::infinity();
+  int closest = -1;
+  for (const auto& [bound, p] : order_) {
+    if (bound >= best) break;  // no pair after this one can be closer
+    const PairDistance d = distance(pairs[static_cast<std::size_t>(p)], signed_depth);
+    const double gap = d.distance - pairs[static_cast<std::size_t>(p)].required;
+    if (gap < best) {
+      best = gap;
+      closest = p;
+      out = d;
+    }
+  }
+  return closest;
 }
 
 JointVec CollisionData::distance_gradient(const CollisionPair& p, const PairDistance& d) const {
   const RobotModel& m = model_.model();
   JointVec w = JointVec::Zero(m.dof());
-  Vec3 n = d.on_link - d.on_other;
-  const double length = n.norm();
-  if (!(length > 1e-12)) return w;  // witnesses coincide (deep contact): no direction to move in
-  n /= length;
-  if (d.distance < 0.0) n = -n;  // in penetration the link's witness lies inside the other
-  // d distance / d q_k = n · (z_k × (x − o_k)) for the joints that move each witness point.
+  // d distance / d q_k = n · (z_k × (x − o_k)) for the joints that move the link's witness
+  // point, minus the same for the other link's in a self pair.
+  const Vec3& n = d.direction;
   const int body_a = model_.cell().links[p.link].body;
   for (int k = 0; k <= body_a; ++k) w[k] += n.dot(axis_[k].cross(d.on_link - origin_[k]));
   if (p.self) {

@@ -22,18 +22,24 @@ struct AllowedPairs {
   bool allows(int a, int b) const;
 };
 
-// One pair that must stay apart: a link and a solid obstacle, or two links.
+// One pair that must stay apart: a link and a part of a solid obstacle, or two links. A mesh
+// obstacle is cut into parts of at most kMeshPartTriangles triangles, each with its own bounding
+// sphere, so that the spheres' cheap bounds leave out the parts far from a link; a primitive
+// obstacle is one part.
 struct CollisionPair {
   int link = 0;
-  int other = 0;        // obstacle index, or the second link when self
+  int other = 0;        // obstacle part index (CollisionModel::part_obstacle), or the second link when self
   bool self = false;
   double required = 0;  // the least distance allowed, m (the clearance; 0 between links)
 };
 
 // The distance of one pair at one configuration, and where it is attained.
 struct PairDistance {
-  double distance = 0;  // signed, m (negative: penetration, as deep as FCL reports it)
+  double distance = 0;  // signed, m (negative: penetration depth, when asked for)
   Vec3 on_link = Vec3::Zero(), on_other = Vec3::Zero();  // the witness points, world frame
+  // Unit direction in which moving the link's witness point increases the distance (zero when
+  // unknown: the shapes touch, or FCL found no contact to measure a penetration by).
+  Vec3 direction = Vec3::Zero();
 };
 
 class CollisionModel {
@@ -61,6 +67,21 @@ class CollisionModel {
   // the chain's rigid offsets and the link's bounding radius, whatever the configuration.
   double reach(int link, int joint) const { return reach_[static_cast<std::size_t>(link)][static_cast<std::size_t>(joint)]; }
 
+  // Bounding spheres (centre in the shape's own frame before its pose, and radius).
+  struct BoundingSphere {
+    Vec3 centre = Vec3::Zero();
+    double radius = 0;
+  };
+  const BoundingSphere& link_sphere(int l) const { return link_sphere_[static_cast<std::size_t>(l)]; }
+  const BoundingSphere& part_sphere(int part) const { return part_sphere_[static_cast<std::size_t>(part)]; }  // world
+  int part_count() const { return static_cast<int>(part_obstacle_.size()); }
+  // The cell obstacle a part belongs to.
+  int part_obstacle(int part) const { return part_obstacle_[static_cast<std::size_t>(part)]; }
+
+  // Triangles per part of a mesh obstacle: parts of 10 cm or so on the example cell's panel, whose
+  // bounding spheres leave out most link–part pairs without a query.
+  static constexpr int kMeshPartTriangles = 128;
+
   struct Geometry;  // the FCL side (collision_model.cpp)
   const Geometry& geometry() const { return *geometry_; }
 
@@ -72,6 +93,8 @@ class CollisionModel {
   Cell cell_;
   std::vector<CollisionPair> pairs_;
   std::vector<std::vector<double>> reach_;
+  std::vector<BoundingSphere> link_sphere_, part_sphere_;
+  std::vector<int> part_obstacle_;
   std::unique_ptr<Geometry> geometry_;
 };
 
@@ -90,6 +113,14 @@ class CollisionData {
   // The distance of pair p at the configuration last set. `signed_depth`: a penetration is
   // measured (slower); otherwise any contact reads as a distance ≤ 0.
   PairDistance distance(const CollisionPair& p, bool signed_depth) const;
+  // The world centre of link l's bounding sphere at the configuration last set.
+  const Vec3& link_centre(int l) const { return link_centre_[static_cast<std::size_t>(l)]; }
+  // A lower bound on that distance from the shapes' bounding spheres: no FCL query, a few flops.
+  double distance_lower_bound(const CollisionPair& p) const;
+  // The pair of least (distance − required) at the configuration last set, found by exact queries
+  // in the order of the pairs' lower bounds until no remaining pair can be closer; -1 without
+  // pairs. `d` receives its distance.
+  int closest_pair(bool signed_depth, PairDistance& d) const;
   // d(distance)/dq of pair p from its witness points (zero when they coincide).
   JointVec distance_gradient(const CollisionPair& p, const PairDistance& d) const;
 
@@ -103,6 +134,8 @@ class CollisionData {
   const CollisionModel& model_;
   std::unique_ptr<Objects> objects_;
   std::vector<Vec3> origin_, axis_;
+  std::vector<Vec3> link_centre_;  // world centres of the links' bounding spheres
+  mutable std::vector<std::pair<double, int>> order_;  // closest_pair's scratch
   mutable long queries_ = 0;
   mutable double seconds_ = 0.0;
 };

@@ -12,6 +12,15 @@ namespace {
 // The path is cut into this many equal pieces, each with its own bound on |dq_k/ds|: the bound
 // follows the path's speed profile (slow at the ends, fast in the middle) at 32 maxima per joint.
 constexpr int kPieces = 32;
+// m: a pair whose bounding spheres are this far beyond its required distance steps on the
+// spheres' bound alone; closer pairs ask FCL for the exact distance.
+constexpr double kSphereGapEnough = 0.02;
+// Evenly spaced samples of the quick look before the certificate: 16 catch nearly every path the
+// optimisers bend too close, at a few queries each (closest_pair culls by bounding spheres).
+constexpr int kQuickSamples = 16;
+// A pair is renewed at a stop of the sweep when its certificate would end within this fraction
+// of its last step: pairs of similar step share a stop instead of each asking for its own.
+constexpr double kRenewAhead = 0.5;
 
 // max |q'_k(s)| over [s0, s1] for each joint: q' is quadratic, so the ends and its vertex.
 JointVec joint_speed_bound(const HermitePath& path, double s0, double s1) {
@@ -35,64 +44,93 @@ JointVec joint_speed_bound(const HermitePath& path, double s0, double s1) {
 
 double ContinuousCheck::margin_at(const JointVec& q, int* pair) {
   data_.set_configuration(q);
-  double worst = std::numeric_limits<double>::infinity();
-  for (int p = 0; p < static_cast<int>(model_.pairs().size()); ++p) {
-    const CollisionPair& cp = model_.pairs()[p];
-    const double m = data_.distance(cp, false).distance - cp.required;
-    if (m < worst) {
-      worst = m;
-      if (pair) *pair = p;
+  PairDistance d;
+  const int closest = data_.closest_pair(false, d);
+  if (pair) *pair = closest;
+  return closest < 0 ? std::numeric_limits<double>::infinity()
+                     : d.distance - model_.pairs()[static_cast<std::size_t>(closest)].required;
+}
+
+double ContinuousCheck::step_for(const CollisionPair& p, double gap, const JointVec& speed) const {
+  // For a point x of a link on body b: |dx/ds| ≤ Σ_{k≤b} d_k(s)·|q_k'|, with d_k its distance to
+  // joint k's axis. At the step's start d_k ≤ ρ_k, the sphere centre's distance to the axis plus
+  // the radius; along the step d_k grows by at most the point's own motion relative to the axis,
+  // itself ≤ R·Δ with R the configuration-free rate (the chain's reach). So the displacement
+  // over Δ is at most B·Δ + C·Δ²/2 with B = Σ ρ_k |q_k'| and C = R·Σ |q_k'|, and the step is the
+  // root of that bound = gap (both links' terms add for a self pair).
+  double b = 0.0, c = 0.0;
+  for (const int link : {p.link, p.self ? p.other : -1}) {
+    if (link < 0) continue;
+    const int body = model_.cell().links[static_cast<std::size_t>(link)].body;
+    const Vec3& centre = data_.link_centre(link);
+    const double radius = model_.link_sphere(link).radius;
+    double rate = 0.0, speed_sum = 0.0;
+    for (int k = 0; k <= body; ++k) {
+      const double to_axis = (centre - data_.joint_origin(k)).cross(data_.joint_axis(k)).norm() + radius;
+      b += to_axis * speed[k];
+      rate += model_.reach(link, k) * speed[k];
+      speed_sum += speed[k];
     }
+    c += rate * speed_sum;
   }
-  return worst;
+  if (!(b > 0.0) && !(c > 0.0)) return 1.0;  // nothing moves
+  return 2.0 * gap / (b + std::sqrt(b * b + 2.0 * c * gap));
 }
 
 ClearanceCheck ContinuousCheck::check(const HermitePath& path) {
   ClearanceCheck out;
   const long before = data_.queries();
-  const int dof = path.dof();
+  // A cheap look first: most paths that collide do so at one of a few evenly spaced samples,
+  // and a violation seen there is a real one.
+  for (int k = 1; k < kQuickSamples; ++k) {
+    const double s = static_cast<double>(k) / kQuickSamples;
+    int pair = -1;
+    const double margin = margin_at(path.position(s), &pair);
+    if (margin - kDistanceAccuracy < kMinimumGap) {
+      out = {false, s, margin, pair, data_.queries() - before};
+      return out;
+    }
+  }
   std::array<JointVec, kPieces> speed;
   for (int i = 0; i < kPieces; ++i) speed[i] = joint_speed_bound(path, double(i) / kPieces, double(i + 1) / kPieces);
-  const int n_links = model_.link_count();
-  // rate[l][i]: how fast (m per unit s) any point of link l can move on piece i.
-  std::vector<std::array<double, kPieces>> rate(static_cast<std::size_t>(n_links));
-  for (int l = 0; l < n_links; ++l)
-    for (int i = 0; i < kPieces; ++i) {
-      double r = 0.0;
-      for (int k = 0; k < dof; ++k) r += model_.reach(l, k) * speed[i][k];
-      rate[l][i] = r;
-    }
   auto piece = [](double s) { return std::min(kPieces - 1, static_cast<int>(s * kPieces)); };
-  for (int p = 0; p < static_cast<int>(model_.pairs().size()); ++p) {
-    const CollisionPair& cp = model_.pairs()[p];
-    auto pair_rate = [&](int i) { return rate[cp.link][i] + (cp.self ? rate[cp.other][i] : 0.0); };
-    double s = 0.0;
-    while (true) {
-      data_.set_configuration(path.position(s));
-      const double gap = data_.distance(cp, false).distance - cp.required - kDistanceAccuracy;
+  // One sweep over s for all pairs: each pair is certified up to safe[p]; the sweep moves to the
+  // least of them, places the arm there once, and renews every pair whose certificate ends
+  // within kRenewAhead of its last step (renewing early is still a certificate from s on, so
+  // the pairs share forward kinematics without a gap in any pair's coverage).
+  const std::size_t n = model_.pairs().size();
+  std::vector<double> safe(n, 0.0), last_step(n, 1.0);
+  double s = 0.0;
+  while (s < 1.0) {
+    data_.set_configuration(path.position(s));
+    const int first = piece(s);
+    for (std::size_t p = 0; p < n; ++p) {
+      if (safe[p] > s + kRenewAhead * last_step[p]) continue;
+      const CollisionPair& cp = model_.pairs()[p];
+      // The bounding spheres' distance bounds the true one from below: where it leaves room
+      // enough, it sets the step without an FCL query (shorter steps, far cheaper ones).
+      const double sphere_gap = data_.distance_lower_bound(cp) - cp.required - kDistanceAccuracy;
+      const double gap =
+          sphere_gap >= kSphereGapEnough ? sphere_gap : data_.distance(cp, false).distance - cp.required - kDistanceAccuracy;
       if (gap < kMinimumGap) {
-        if (out.clear || s < out.s) {
-          out.clear = false;
-          out.s = s;
-          out.margin = gap + kDistanceAccuracy;
-          out.pair = p;
-        }
-        break;
+        out = {false, s, gap + kDistanceAccuracy, static_cast<int>(p), data_.queries() - before};
+        return out;  // the first failure decides; which pair fails first does not matter
       }
-      // The largest step whose stretch has a rate no higher than the one used for it.
-      const int first = piece(s);
-      double r = pair_rate(first), step = r > 0.0 ? gap / r : 1.0;
-      for (int last = piece(std::min(1.0, s + step)); last > first;) {
-        double r_max = r;
-        for (int i = first + 1; i <= last; ++i) r_max = std::max(r_max, pair_rate(i));
-        if (r_max <= r) break;
-        r = r_max;
-        step = gap / r;
-        last = piece(std::min(1.0, s + step));
+      // The step over the pieces it covers: grown until its own stretch's speeds set it.
+      int last = first;
+      double step = 0.0;
+      while (true) {
+        JointVec v = speed[first];
+        for (int i = first + 1; i <= last; ++i) v = v.cwiseMax(speed[i]);
+        step = step_for(cp, gap, v);
+        const int reached = piece(std::min(1.0, s + step));
+        if (reached <= last) break;
+        last = reached;
       }
-      if (s + step >= 1.0) break;
-      s += step;
+      last_step[p] = step;
+      safe[p] = std::max(safe[p], s + step);
     }
+    s = *std::min_element(safe.begin(), safe.end());
   }
   out.queries = data_.queries() - before;
   return out;

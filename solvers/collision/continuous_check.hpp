@@ -36,6 +36,10 @@ class ContinuousCheck {
   CollisionData& data() { return data_; }
 
  private:
+  // The longest step from the configuration last set over which pair p cannot close `gap`, given
+  // bounds on every |dq_k/ds| over that step.
+  double step_for(const CollisionPair& p, double gap, const JointVec& speed) const;
+
   const CollisionModel& model_;
   CollisionData data_;
 };

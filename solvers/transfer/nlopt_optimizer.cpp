@@ -126,8 +126,21 @@ void constraints(unsigned m, double* result, unsigned n, const double* y, double
 }  // namespace
 
 OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, const OptimizerLimits& limits) {
+  OptimizerRun first = run_once(f, start, limits, false);
+  if (!f.geometry().has_collision() || first.abandoned || first.fastest_certified) return first;
+  OptimizerRun second = run_once(f, start, limits, true);
+  second.iterations += first.iterations;
+  if (!second.found || (first.found && first.value <= second.value)) {
+    first.iterations = second.iterations;
+    return first;
+  }
+  return second;
+}
+
+OptimizerRun NloptPathOptimizer::run_once(SlopeEvaluator& f, const Slopes& start, const OptimizerLimits& limits,
+                                          bool collision_rows) {
   OptimizerRun out;
-  SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples);
+  SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples, collision_rows);
   rows.set_endpoints(f.qa(), f.qb());
   rows.drop_unreachable_limits(limits.half_width);
   const int dimension = static_cast<int>(start.size());
@@ -206,6 +219,7 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
       out.found = true;
       out.slopes = u;
       out.value = t;
+      out.fastest_certified = t == p.visited.front().first;
       break;
     }
     failed = &u;

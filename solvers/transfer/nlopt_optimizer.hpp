@@ -18,9 +18,13 @@ class NloptPathOptimizer final : public PathShapeOptimizer {
   enum class Gradients { skip_unread, every };
   explicit NloptPathOptimizer(nlopt::algorithm algorithm, Gradients gradients = Gradients::skip_unread)
       : algorithm_(algorithm), skip_unread_(gradients == Gradients::skip_unread && algorithm == nlopt::LD_SLSQP) {}
+  // In a robot cell the run goes first without the collision rows (most transfers keep clear of
+  // the cell without being told, and the rows cost most of a cell's CPU); only where its fastest
+  // point collides is the start run again with them, and the better certified result kept.
   OptimizerRun run(SlopeEvaluator& objective, const Slopes& start, const OptimizerLimits& limits) override;
 
  private:
+  OptimizerRun run_once(SlopeEvaluator& objective, const Slopes& start, const OptimizerLimits& limits, bool collision_rows);
   nlopt::algorithm algorithm_;
   bool skip_unread_;
 };

@@ -120,21 +120,15 @@ double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, 
 double PathGeometry::collision_row(const JointVec& q, JointVec* gradient) const {
   CollisionData& data = collision_->data();
   data.set_configuration(q);
-  double worst = -kInf;
-  const CollisionPair* worst_pair = nullptr;
-  PairDistance worst_distance;
-  for (const CollisionPair& p : collision_model_->pairs()) {
-    const PairDistance d = data.distance(p, true);
-    const double v = p.required + kCollisionRowMargin - d.distance;
-    if (v > worst) {
-      worst = v;
-      worst_pair = &p;
-      worst_distance = d;
-    }
+  PairDistance d;
+  const int closest = data.closest_pair(true, d);
+  if (closest < 0) {
+    if (gradient) *gradient = JointVec::Zero(model_.dof());
+    return -1.0;  // nothing to keep apart
   }
-  if (gradient)
-    *gradient = worst_pair ? JointVec(-data.distance_gradient(*worst_pair, worst_distance)) : JointVec::Zero(model_.dof());
-  return worst_pair ? worst : -1.0;
+  const CollisionPair& p = collision_model_->pairs()[static_cast<std::size_t>(closest)];
+  if (gradient) *gradient = -data.distance_gradient(p, d);
+  return p.required + kCollisionRowMargin - d.distance;
 }
 
 double PathGeometry::sampled_violation(const HermitePath& path, int intervals) const {

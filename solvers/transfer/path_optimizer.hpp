@@ -32,6 +32,9 @@ struct OptimizerRun {
   bool abandoned = false;   // stopped by the screening cutoff
   int iterations = 0;
   std::string failure;      // why not converged
+  // The fastest point visited passed the certified check (so no constraint the optimiser did not
+  // carry was in its way).
+  bool fastest_certified = false;
 };
 
 class PathShapeOptimizer {

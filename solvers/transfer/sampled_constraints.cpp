@@ -5,15 +5,20 @@
 
 namespace robotour {
 
-SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples)
-    : model_(model), geometry_(geometry), samples_(std::max(1, samples)), batched_(model) {
+SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples,
+                                       bool collision_rows)
+    : model_(model),
+      geometry_(geometry),
+      samples_(std::max(1, samples)),
+      collision_rows_(collision_rows && geometry.has_collision()),
+      batched_(model) {
   batched_.resize(kinematics_, samples_);
   sample_q_.assign(model_.dof(), std::vector<double>(kinematics_.padded, 0.0));
   // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
   const int n_obs = static_cast<int>(geometry_.obstacles().size()) * geometry_.guarded_count();
   const int dof = model_.dof();
-  const int collision_rows = geometry_.has_collision() ? samples_ : 0;
-  const int rows = samples_ * dof + n_obs * (samples_ + 2) + collision_rows;
+  const int collision_row_count = collision_rows_ ? samples_ : 0;
+  const int rows = samples_ * dof + n_obs * (samples_ + 2) + collision_row_count;
   lower_.assign(rows, -kNoBound);
   upper_.assign(rows, kNoBound);
   int row = 0;
@@ -38,7 +43,7 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
         jac_col_.push_back(end * dof + j);
       }
   }
-  for (int i = 0; i < collision_rows; ++i, ++row) {  // the closest pair at each sample, after the planes
+  for (int i = 0; i < collision_row_count; ++i, ++row) {  // the closest pair at each sample, after the planes
     upper_[row] = 0.0;
     for (int c = 0; c < 2 * dof; ++c) {
       jac_row_.push_back(row);
@@ -99,7 +104,7 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   }
   if (!geometry_.has_obstacles()) return;
   if (!geometry_.obstacles().empty()) evaluate_planes(u, g, values, row, v);
-  if (!geometry_.has_collision()) return;
+  if (!collision_rows_) return;
   JointVec w;
   for (int i = 0; i < samples_; ++i) {
     const double value = geometry_.collision_row(path.position(sample(i)), values ? &w : nullptr);

@@ -20,7 +20,8 @@ class SampledConstraints {
   // A bound at least this large is no bound (Ipopt treats |bound| ≥ 1e19 as none).
   static constexpr double kNoBound = 1e20;
 
-  SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples);
+  // `collision_rows`: carry the cell's collision rows (when the geometry has a cell).
+  SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples, bool collision_rows = true);
   void set_endpoints(const JointVec& qa, const JointVec& qb);
   // After set_endpoints: removes the bounds of the joint-limit rows that no slopes with
   // |u_i| ≤ half_width_i can reach (q(s) is linear in u, so its range over the box is exact).
@@ -50,6 +51,7 @@ class SampledConstraints {
   const RobotModel& model_;
   const PathGeometry& geometry_;
   int samples_;
+  bool collision_rows_;
   JointVec qa_, qb_;
   // nᵀ d x / d q at qa and qb, per (obstacle, guarded point) block: the end-slope rows.
   std::vector<JointVec> end_gradient_a_, end_gradient_b_;

@@ -1,0 +1,66 @@
+// The robot cell's cost (bench/RESULTS.md, "Robot cell"): transfers of a cell job solved with
+// the whole-arm check and, on the same pairs, with the planes alone; the collision share of the
+// CPU from CollisionData's own clock. Not a Google Benchmark: one pass over a fixed pair set.
+//   bench_cell JOB.yaml [PAIRS]     (default jobs/cell_ur5/cell_ur5.yaml, 40 pairs)
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "engine/configurations.hpp"
+#include "engine/job_plan.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
+
+using namespace robotour;
+
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string job = argc > 1 ? argv[1] : "jobs/cell_ur5/cell_ur5.yaml";
+  const int wanted = argc > 2 ? std::atoi(argv[2]) : 40;
+  const JobPlan plan = load_job_plan(job, RunOverrides{});
+  const std::vector<Configuration> configs = compute_configurations(plan);
+  // Pairs between neighbouring holes (the transfers a tour uses most): the first configuration
+  // of hole i to the first of hole i + 1.
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<int> first(plan.points.size(), -1);
+  for (int c = 0; c < static_cast<int>(configs.size()); ++c)
+    if (first[configs[c].point] < 0) first[configs[c].point] = c;
+  for (std::size_t i = 0; i + 1 < first.size() && static_cast<int>(pairs.size()) < wanted; ++i)
+    pairs.emplace_back(first[i], first[i + 1]);
+  TransferSolver cell(plan.model, plan.cell.planes, plan.transfer, plan.cell.collision);
+  TransferSolver planes(plan.model, plan.cell.planes, plan.transfer);
+  std::vector<double> with_ms, without_ms;
+  double with_total = 0, collision_total = 0;
+  int infeasible = 0, slower = 0;
+  for (const auto& [a, b] : pairs) {
+    const double before = cell.collision_seconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    const TransferResult r = cell.solve(configs[a].q, configs[b].q);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto t1 = std::chrono::steady_clock::now();
+    const TransferResult free_space = planes.solve(configs[a].q, configs[b].q);
+    without_ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    with_ms.push_back(1e3 * s);
+    with_total += s;
+    collision_total += cell.collision_seconds() - before;
+    if (!std::isfinite(r.time)) ++infeasible;
+    else if (r.time > free_space.time) ++slower;
+  }
+  fmt::print("{}: {} pairs, {} configurations, {} pairs checked per path\n", job, pairs.size(), configs.size(),
+             plan.cell.collision ? plan.cell.collision->pairs().size() : 0);
+  fmt::print("  with the cell   median {:.2f} ms per pair, {:.1f} s in all; collision {:.1f} % of it\n", median(with_ms),
+             with_total, 100.0 * collision_total / std::max(with_total, 1e-12));
+  fmt::print("  planes only     median {:.2f} ms per pair\n", median(without_ms));
+  fmt::print("  infeasible with the cell: {}; slower than without it: {}\n", infeasible, slower);
+  return 0;
+}
