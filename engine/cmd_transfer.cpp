@@ -34,7 +34,7 @@ struct TransferOptions {
   bool json = false;
   std::string method = "hermite";  // hermite, or collocation: the free-path reference as well
   int knots = 0;                   // 0: CollocationSettings' intervals
-  int refine_grid = 0;             // > grid: the chosen path re-timed on this grid as well
+  int refine_grid = 0;             // > grid: the chosen path re-timed on this grid as well (0: the job's)
 };
 
 // The free-path reference of the pair, warm-started from the Hermite result `r`.
@@ -55,6 +55,7 @@ int run_transfer(const TransferOptions& opts) {
   CellModel cell;
   TransferSettings settings;
   JointVec qa, qb;
+  int refine_grid = opts.refine_grid;  // a job that refines its tours reports the refined transfer too
   const bool preset_form = !opts.robot.empty() || !opts.qa.empty() || !opts.qb.empty();
   if (!opts.job.empty()) {
     if (preset_form)
@@ -67,6 +68,7 @@ int run_transfer(const TransferOptions& opts) {
     settings = t.settings;
     qa = t.qa;
     qb = t.qb;
+    if (refine_grid == 0) refine_grid = t.refine_grid;
   } else {
     if (opts.robot.empty() || opts.qa.empty() || opts.qb.empty())
       throw InputError("command line", "transfer",
@@ -89,12 +91,14 @@ int run_transfer(const TransferOptions& opts) {
   }
   TransferSolver solver(model, cell.planes, settings, cell.collision);
   const TransferResult r = solver.solve(qa, qb);
-  if (opts.refine_grid != 0 && opts.refine_grid <= settings.grid)
-    throw InputError("command line", "--refine-grid",
-                     "must be an integer above the transfer grid (" + std::to_string(settings.grid) + ")");
-  const bool refine = opts.refine_grid != 0;
+  if (refine_grid != 0 && refine_grid <= settings.grid)
+    throw InputError("command line", opts.refine_grid != 0 ? "--refine-grid" : "--grid",
+                     "the refine grid (" + std::to_string(refine_grid) + (opts.refine_grid != 0 ? "" : ", the job's transfer.refine_grid") +
+                         ") must be above the transfer grid (" + std::to_string(settings.grid) + ")");
+  const bool refine = refine_grid != 0;
   const RefinedTransfer refined =
-      refine ? TransferRefiner(model, cell.planes, settings, opts.refine_grid).refine(qa, qb, r) : RefinedTransfer{};
+      refine ? TransferRefiner(model, cell.planes, settings, refine_grid, cell.collision).refine(qa, qb, r)
+             : RefinedTransfer{};
   const bool reference = opts.method == "collocation";
   // The free path is checked against the planes only; a robot cell's solids would need the
   // whole-arm check at every knot, which the reference does not have.
@@ -174,7 +178,8 @@ void add_transfer_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember({"hermite", "collocation"}));
   cmd->add_option("--knots", opts->knots, "Collocation: time intervals K (default 40)");
   cmd->add_option("--refine-grid", opts->refine_grid,
-                  "Also re-time the chosen path on this finer grid, verified as every candidate (e.g. 200)");
+                  "Also re-time the chosen path on this finer grid, verified as every candidate (e.g. 200); "
+                  "default: the job's transfer.refine_grid");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts, &action] { action = [opts] { return run_transfer(*opts); }; });
 }

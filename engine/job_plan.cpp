@@ -148,6 +148,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.start_home = job.task.start.kind == TourStart::Kind::home;
   plan.cell = cell_model_from_job(job, plan.model);
   plan.transfer = job.transfer;
+  plan.refine_grid = job.refine_grid;
   const SequenceConfig& s = job.sequence;
   plan.ga.islands = s.islands;
   plan.ga.population = s.population;

@@ -34,6 +34,7 @@ struct JobPlan {
   bool start_home = false;              // tour starts (and, closed, ends) at q = 0
   CellModel cell;                       // the planes and, in a robot cell, its collision model
   TransferSettings transfer;
+  int refine_grid = 0;                  // transfer.refine_grid: the tours' sharp grid, 0 = off
   GaSettings ga;
   MatrixMode matrix_mode = MatrixMode::automatic;  // sequence.matrix as written (matrix_plan.hpp resolves it)
   int candidates = kDefaultCandidates;             // sequence.candidates (K)

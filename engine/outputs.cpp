@@ -104,9 +104,29 @@ nlohmann::json collision_summary(const RunRecord& run) {
           {"transfers_infeasible", run.stats.failed}};
 }
 
+// Tour refinement's part of the summary: the tours' matrix times next to the refined ones.
+void add_refinement_summary(nlohmann::json& out, const RunRecord& run) {
+  const RefinementSummary& r = run.refinement;
+  for (int i = 0; i < 3; ++i) out["methods"][kMethods[i]]["matrix_total_time"] = r.matrix_time[i];
+  const double refined = run.tours.min_time.total_time;
+  out["refinement"] = {{"grid", r.grid},
+                       {"matrix_tour_time", r.matrix_time[0]},
+                       {"refined_tour_time", refined},
+                       {"gain", r.matrix_time[0] > 0 ? (r.matrix_time[0] - refined) / r.matrix_time[0] : 0.0},
+                       {"rounds", r.rounds},
+                       {"converged", r.converged},
+                       {"resequenced", r.resequenced},
+                       {"tour_changes", r.tour_changes},
+                       {"transfers", r.transfers},
+                       {"faster", r.faster},
+                       {"from_cache", r.from_cache},
+                       {"seconds", r.seconds}};
+}
+
 nlohmann::json summary_json(const RunRecord& run) {
   nlohmann::json out = summary_body(run);
   if (run.cell.checks_collision()) out["collision"] = collision_summary(run);
+  if (run.refinement.grid > 0) add_refinement_summary(out, run);
   return out;
 }
 
@@ -210,12 +230,33 @@ void write_sparse_matrix(h5::Group& mat, const RunRecord& run) {
 }
 
 // The tour's transfers in order, one dataset per TransferResult field ([transfers], slopes
-// [transfers, 2·dof]): what `robotour export` resamples, whatever the matrix layout.
+// [transfers, 2·dof]): what `robotour export` resamples, whatever the matrix layout. With tour
+// refinement, the refined transfers and `grid` int32[transfers], each one's TOPP-RA grid.
 void write_tour_transfers(h5::Group& tour_group, const RunRecord& run, const MethodTour& tour) {
   std::vector<TransferResult> results;
-  for (const TourLeg& leg : tour_legs(run, tour)) results.push_back(leg.result);
+  std::vector<std::int32_t> grids;
+  for (const TourLeg& leg : tour_legs(run, tour)) {
+    results.push_back(leg.result);
+    grids.push_back(leg.grid != 0 ? leg.grid : run.transfer.grid);
+  }
   h5::Group g = tour_group.create_group("transfers");
   write_transfer_columns(g, results, ColumnOptions{{results.size()}, StatusEncoding::names, {}, true});
+  if (run.refinement.grid > 0) g.write("grid", grids);
+}
+
+// Tour refinement (docs/tour_refinement.md): what it did, as attributes.
+void write_refinement_group(h5::File& file, const RunRecord& run) {
+  const RefinementSummary& r = run.refinement;
+  h5::Group g = file.create_group("refinement");
+  g.set_attribute("grid", r.grid);
+  g.set_attribute("matrix_tour_time", r.matrix_time[0]);
+  g.set_attribute("refined_tour_time", run.tours.min_time.total_time);
+  g.set_attribute("rounds", r.rounds);
+  g.set_attribute("converged", r.converged ? 1 : 0);
+  g.set_attribute("resequenced", r.resequenced ? 1 : 0);
+  g.set_attribute("transfers", static_cast<int>(r.transfers));
+  g.set_attribute("faster", static_cast<int>(r.faster));
+  g.set_attribute("seconds", r.seconds);
 }
 
 // A baseline's motion (t, segment, q, tip); no group for a tour that was not sampled.
@@ -265,6 +306,7 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
     g.set_attribute("total_time", t.total_time);
     g.set_attribute("path_length", t.path_length);
     g.set_attribute("angular_travel", t.angular_travel);
+    if (run.refinement.grid > 0) g.set_attribute("matrix_total_time", run.refinement.matrix_time[i]);
     g.write("order", std::vector<std::int32_t>(t.order.begin(), t.order.end()));
     g.write("configs", std::vector<std::int32_t>(t.configs.begin(), t.configs.end()));
     g.write("transfer_times", t.transfer_times);
@@ -299,6 +341,8 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   traj.write("qdd", flatten(qdd), {s, dof});
   traj.write("tau", flatten(tau), {s, dof});
   traj.write("tip", flatten(tip), {s, 3});
+
+  if (run.refinement.grid > 0) write_refinement_group(file, run);
 
   h5::Group robot = file.create_group("robot");
   robot.set_attribute("name", run.robot);
@@ -456,7 +500,11 @@ std::vector<TourLeg> tour_legs(const RunRecord& run, const MethodTour& tour) {
   std::vector<TourLeg> legs;
   for (std::size_t i = 0; i < transfers; ++i) {
     const int a = tour.configs[i], b = tour.configs[(i + 1) % n];
-    legs.push_back({run.configs[a].q, run.configs[b].q, run.matrix.at(a, b)});
+    const RefinedTransfer* refined = run.refined.find(run.matrix.index(a, b));
+    if (refined)
+      legs.push_back({run.configs[a].q, run.configs[b].q, refined->result, refined->grid});
+    else
+      legs.push_back({run.configs[a].q, run.configs[b].q, run.matrix.at(a, b)});
   }
   return legs;
 }

@@ -23,7 +23,8 @@ void check_output_dir(const std::string& dir);
 // Writes everything; `render_report` runs scripts/report.py on the staged directory.
 void write_outputs(const std::string& dir, const RunRecord& run, bool render_report);
 
-// A tour's transfers in order, from the run's matrix.
+// A tour's transfers in order, from the run's matrix; the refined ones (with their grid) where
+// the run refined its tours.
 std::vector<TourLeg> tour_legs(const RunRecord& run, const MethodTour& tour);
 
 // Sampled min_time tour: each transfer sampled at `rate` Hz, times offset to run back to back.

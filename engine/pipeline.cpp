@@ -17,6 +17,7 @@
 #include "engine/cli.hpp"
 #include "engine/matrix_plan.hpp"
 #include "engine/outputs.hpp"
+#include "engine/refine_tour.hpp"
 #include "engine/scheduler.hpp"
 #include "engine/signals.hpp"
 #include "io/input_error.hpp"
@@ -255,6 +256,12 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   if (interrupt_requested())
     throw InterruptedError("interrupted during sequencing; no output was written. The transfer matrix is " +
                            std::string(cache ? "cached: rerun the same command to resume." : "not cached (--cache none)."));
+  // ---- Tour refinement (engine/refine_tour.hpp; transfer.refine_grid, 0 = off) ----
+  if (plan.refine_grid > 0) {
+    refine_run_tours({plan, tour, cache ? &*cache : nullptr}, run);
+    std::cout << describe(run.refinement, run.tours.min_time.total_time);
+  }
+  // ---- end of tour refinement ----
   run.trajectory_rate = plan.trajectory_rate;
   run.trajectory = sample_tour(run, plan.transfer, plan.trajectory_rate);
   run.min_distance_motion = sample_baseline_motion(run, run.tours.min_distance, plan.transfer, plan.trajectory_rate);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/refine_tour.hpp"
 #include "engine/sequencing.hpp"
 #include "engine/tour_export.hpp"
 #include "engine/tour_motion.hpp"
@@ -35,7 +36,11 @@ struct RunRecord {
   TransferMatrix matrix;
   MatrixStats stats;
   int candidates = 0;  // sparse: K (sequence.candidates); 0: dense
-  SequencingOutcome tours;
+  SequencingOutcome tours;  // with tour refinement: the refined tours, timed on the refined transfers
+  // Tour refinement (transfer.refine_grid; refinement.grid == 0: off, `refined` empty): the refined
+  // transfers of the tours by matrix slot, and what the refinement did.
+  RefinedTransfers refined;
+  RefinementSummary refinement;
   bool closed = true;
   std::vector<TourSample> trajectory;
   double trajectory_rate = 500;

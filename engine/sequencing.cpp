@@ -56,6 +56,11 @@ bool complete_tour_pairs(TransferMatrix& matrix, const std::vector<int>& nodes, 
 
 }  // namespace
 
+TourProblem time_tour_problem(const TransferMatrix& matrix, const std::vector<Configuration>& configs,
+                              const TourOptions& tour) {
+  return config_problem(time_matrix(matrix, configs), configs, tour);
+}
+
 std::vector<ConfigPair> missing_tour_pairs(const TransferMatrix& matrix, const std::vector<int>& nodes, bool closed) {
   std::vector<ConfigPair> need;
   const std::size_t n = nodes.size();
@@ -98,7 +103,7 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
   SequencingOutcome out;
   std::vector<JointVec> qs;
   for (const Configuration& c : configs) qs.push_back(c.q);
-  TourProblem time_problem = config_problem(time_matrix(matrix, configs), configs, tour);
+  TourProblem time_problem = time_tour_problem(matrix, configs, tour);
   // The angular-travel baseline only uses transfers that exist: an infeasible pair is forbidden
   // for it too, so a baseline is never "better" by way of a motion the robot cannot make. (A
   // sparse matrix's unsolved pairs are not known to be infeasible: the baseline may use them.)

@@ -54,6 +54,11 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
 // The pairs of a tour (nodes in visiting order) that `matrix` does not hold yet.
 std::vector<ConfigPair> missing_tour_pairs(const TransferMatrix& matrix, const std::vector<int>& nodes, bool closed);
 
+// The min_time GA's problem on a dense matrix: the held pairs' times as node costs (+inf for an
+// infeasible pair or one the matrix does not hold), the tour's closure and start.
+TourProblem time_tour_problem(const TransferMatrix& matrix, const std::vector<Configuration>& configs,
+                              const TourOptions& tour);
+
 // Times a fixed tour (order + configurations) on the matrix.
 MethodTour evaluate_tour(const std::string& method, const std::vector<int>& order, const std::vector<int>& configs,
                          const TransferMatrix& matrix, bool closed);

@@ -62,6 +62,15 @@ LoadedTour load_tour(const std::string& results, const std::string& tour) {
     const h5::Group transfers = g.open_group("transfers");
     const std::size_t count = transfers.open_dataset("time").shape().at(0);
     const std::vector<TransferResult> results_of_tour = read_transfer_columns(transfers, count, StatusEncoding::names);
+    // A refined tour's transfers carry their own TOPP-RA grid; the others use /trajectory's.
+    std::vector<std::int32_t> grids;
+    if (transfers.has("grid")) {
+      grids = transfers.read_int("grid").data;
+      if (grids.size() != count)
+        throw InputError(results, "/tours/" + tour + "/transfers/grid", "expected one grid per transfer");
+      for (const std::int32_t g : grids)
+        if (g < 2) throw InputError(results, "/tours/" + tour + "/transfers/grid", "expected grids >= 2");
+    }
     const h5::Array<double> q = file.open_group("configurations").read_double("q");
     const std::vector<std::int32_t> point = file.open_group("configurations").read_int("point").data;
     const std::vector<std::string> branch = file.open_group("configurations").read_string("branch").data;
@@ -79,7 +88,7 @@ LoadedTour load_tour(const std::string& results, const std::string& tour) {
     };
     for (std::size_t i = 0; i < count; ++i) {
       const std::int32_t a = configs[i], b = configs[(i + 1) % configs.size()];
-      t.legs.push_back({config_q(a), config_q(b), results_of_tour[i]});
+      t.legs.push_back({config_q(a), config_q(b), results_of_tour[i], grids.empty() ? 0 : grids[i]});
       t.meta.transfer_times.push_back(results_of_tour[i].time);
       t.meta.transfer_labels.push_back(fmt::format("P{} ({}) -> P{} ({})", point[a] + 1, branch[a], point[b] + 1, branch[b]));
     }

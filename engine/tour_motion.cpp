@@ -7,7 +7,9 @@ void for_each_tour_sample(const RobotModel& model, const std::vector<TourLeg>& l
   double offset = 0;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const TourLeg& leg = legs[i];
-    for (TrajectorySample s : sample_transfer(model, leg.qa, leg.qb, leg.result, settings, rate_hz)) {
+    TransferSettings leg_settings = settings;
+    if (leg.grid != 0) leg_settings.grid = leg.grid;
+    for (TrajectorySample s : sample_transfer(model, leg.qa, leg.qb, leg.result, leg_settings, rate_hz)) {
       s.t += offset;
       visit(static_cast<int>(i), s);
     }

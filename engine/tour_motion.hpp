@@ -15,10 +15,14 @@ namespace robotour {
 struct TourLeg {
   JointVec qa, qb;
   TransferResult result;
+  // The TOPP-RA grid of result's time law: 0 = the settings' grid (a matrix transfer); a refined
+  // transfer's own grid otherwise (docs/tour_refinement.md).
+  int grid = 0;
 };
 
 // Calls visit(leg index, sample) for every sample of every leg in order, sample.t counted from the
-// tour's start: leg i's samples are offset by the times of legs 0..i−1. Consecutive legs share a
+// tour's start: leg i's samples are offset by the times of legs 0..i−1. Each leg is sampled on its
+// own grid (TourLeg::grid), the other settings as given. Consecutive legs share a
 // time (the end of one and the start of the next, both at rest on the same configuration).
 // Throws what sample_transfer throws (an infeasible leg is std::invalid_argument).
 void for_each_tour_sample(const RobotModel& model, const std::vector<TourLeg>& legs, const TransferSettings& settings,

@@ -15,6 +15,7 @@ struct JobTransfer {
   RobotModel model;
   CellModel cell;
   TransferSettings settings;
+  int refine_grid = 0;  // transfer.refine_grid: the job refines its tours' transfers on this grid (0: off)
   JointVec qa, qb;
   std::string from, to;  // "P3:front_up", for messages and output
 };

@@ -217,6 +217,15 @@ CacheContext make_cell_cache_context(const std::string& robot_name, const std::s
   return c;
 }
 
+CacheContext make_refined_cache_context(const CacheContext& matrix_context, int refine_grid) {
+  CacheContext c = matrix_context;
+  put_string(c.canonical, "refined-grid");
+  put_int(c.canonical, refine_grid);
+  c.fingerprint = XXH3_64bits(c.canonical.data(), c.canonical.size());
+  c.description += "; refined on grid " + std::to_string(refine_grid);
+  return c;
+}
+
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb) {
   // One value per joint; the joint count is in the context (the robot's fingerprint), so a
   // 3-joint arm's keys are those of before.

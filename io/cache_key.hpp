@@ -55,6 +55,11 @@ std::string cell_fingerprint(const Cell& cell);
 CacheContext make_cell_cache_context(const std::string& robot_name, const std::string& robot_fingerprint,
                                      const CellModel& cell, const TransferSettings& settings);
 
+// The context of the refined transfers of a job (docs/tour_refinement.md): the job's own context
+// (make_cell_cache_context) and the refine grid, so a refined record never shares a key with the
+// matrix record it refines, nor with one refined on another grid.
+CacheContext make_refined_cache_context(const CacheContext& matrix_context, int refine_grid);
+
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb);
 CacheKey transfer_cache_key(const std::string& robot_fingerprint, const std::vector<PlaneObstacle>& obstacles,
                             const TransferSettings& settings, const JointVec& qa, const JointVec& qb);

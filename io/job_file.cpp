@@ -206,6 +206,10 @@ bool has_urdf_extension(const std::string& model) {
 // the arm a metre away from everything.
 constexpr double kMaxClearance = 1.0;  // m
 
+// The finest refine grid: the grid field's own bound (a typo such as 1e6 would otherwise cost
+// minutes per transfer of the tour).
+constexpr int kMaxRefineGrid = 10000;
+
 // A tool longer than this is a unit mistake (millimetres written as metres), not a drill or a gun.
 constexpr double kMaxToolLength = 5.0;  // m
 
@@ -602,9 +606,11 @@ void parse_collision(const Reader& r, const YAML::Node& n, CollisionSettings& c)
 }
 
 // Every key and bound comes from the TransferSettings field table, so a new setting is a job key.
-void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t) {
+// Besides the table's keys: refine_grid (JobConfig::refine_grid), 0 or above the grid.
+void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, int& refine_grid) {
   std::vector<std::string> keys;
   for_each_setting_field([&](const auto& field) { keys.emplace_back(field.name); });
+  keys.emplace_back("refine_grid");
   r.check_map(n, "transfer", keys);
   for_each_setting_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
@@ -633,6 +639,12 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t) {
       static_assert(kUnhandledKind<T>, "parse_transfer: a TransferSettings field of a new kind");
     }
   });
+  if (const YAML::Node v = n["refine_grid"]) {
+    refine_grid = r.small_integer(v, "transfer.refine_grid", 0, kMaxRefineGrid);
+    if (refine_grid != 0 && refine_grid <= t.grid)
+      r.fail("transfer.refine_grid", v, "expected 0 (off) or a grid finer than transfer.grid (" + std::to_string(t.grid) +
+                                            "), found " + v.Scalar());
+  }
 }
 
 void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
@@ -799,7 +811,7 @@ JobConfig parse_job_file(const std::string& path) {
   if (root["collision"]) parse_collision(r, root["collision"], job.collision);
   // Solid obstacles keep the whole arm out: they turn collision checking on, with the defaults.
   job.collision.enabled = root["collision"] || !job.solids.empty();
-  if (root["transfer"]) parse_transfer(r, root["transfer"], job.transfer);
+  if (root["transfer"]) parse_transfer(r, root["transfer"], job.transfer, job.refine_grid);
   if (root["sequence"]) parse_sequence(r, root["sequence"], job.sequence);
   if (root["output"]) parse_output(r, root["output"], job_dir, job.output);
   const int n_points = static_cast<int>(job.task.points.size());
@@ -1001,6 +1013,8 @@ std::string describe_job(const JobConfig& job) {
     else
       e << v;
   });
+  e << YAML::Key << "refine_grid" << YAML::Value << job.refine_grid
+    << YAML::Comment(job.refine_grid == 0 ? "tour refinement off" : "the tours' transfers re-timed on this grid");
   e << YAML::EndMap;
 
   const SequenceConfig& s = job.sequence;

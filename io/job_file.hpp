@@ -173,6 +173,10 @@ struct JobConfig {
   // The collision section; enabled when the section or any solid obstacle is present.
   CollisionSettings collision;
   TransferSettings transfer;
+  // transfer.refine_grid (docs/tour_refinement.md): after sequencing, the tours' transfers are
+  // re-timed on this finer grid and the min_time tour re-sequenced on the refined times; 0 = off.
+  // Not a TransferSettings field: the matrix and its cache keys do not depend on it.
+  int refine_grid = 0;
   SequenceConfig sequence;
   OutputConfig output;
 };

@@ -10,6 +10,7 @@
 // fine grid does not verify faster, the result is kept as it is, with its own grid); without
 // friction T(a→b) = T(b→a) for refined times too (the verifier solves the canonical direction);
 // the refined trajectory passes the same verification (sample_transfer with the refined grid).
+#include <memory>
 #include <vector>
 
 #include "solvers/robot/robot_model.hpp"
@@ -29,9 +30,12 @@ struct RefinedTransfer {
 
 class TransferRefiner {
  public:
-  // `refine_grid` > settings.grid. Throws std::invalid_argument otherwise.
+  // `refine_grid` > settings.grid. Throws std::invalid_argument otherwise. `collision` is the
+  // solver's (TransferSolver's argument of the same name): the refiner only re-times a path whose
+  // geometry the solve certified against every plane and, in a robot cell, every collision pair,
+  // and its geometry object carries the same obstacles so that nothing it holds describes fewer.
   TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles, const TransferSettings& settings,
-                  int refine_grid);
+                  int refine_grid, std::shared_ptr<const CollisionModel> collision = nullptr);
   TransferRefiner(const TransferRefiner&) = delete;
   TransferRefiner& operator=(const TransferRefiner&) = delete;
 
