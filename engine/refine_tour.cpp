@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -24,6 +25,29 @@ std::vector<ConfigPair> tour_pairs(const std::vector<int>& nodes, bool closed) {
   const std::size_t n = nodes.size();
   const std::size_t transfers = closed ? n : (n ? n - 1 : 0);
   for (std::size_t i = 0; i < transfers; ++i) pairs.emplace_back(nodes[i], nodes[(i + 1) % n]);
+  return pairs;
+}
+
+// The transfers to and from the kRefineNeighbours fastest (on the matrix) configurations of other
+// points, for every configuration of `nodes`; a dense matrix (every pair held).
+std::vector<ConfigPair> neighbour_pairs(const RunRecord& run, const std::vector<int>& nodes) {
+  std::vector<ConfigPair> pairs;
+  std::vector<std::pair<double, int>> by_time;
+  for (const int a : nodes) {
+    by_time.clear();
+    for (int b = 0; b < run.matrix.size; ++b) {
+      if (run.configs[a].point == run.configs[b].point) continue;
+      const std::size_t slot = run.matrix.index(a, b);
+      if (run.matrix.solved[slot] && is_feasible(run.matrix.results[slot].status))
+        by_time.emplace_back(run.matrix.results[slot].time, b);
+    }
+    const std::size_t keep = std::min<std::size_t>(kRefineNeighbours, by_time.size());
+    std::partial_sort(by_time.begin(), by_time.begin() + static_cast<std::ptrdiff_t>(keep), by_time.end());
+    for (std::size_t i = 0; i < keep; ++i) {
+      pairs.emplace_back(a, by_time[i].second);
+      pairs.emplace_back(by_time[i].second, a);
+    }
+  }
   return pairs;
 }
 
@@ -130,6 +154,7 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
   summary.resequenced = !run.matrix.is_sparse();
   if (summary.resequenced) {
     TourProblem problem = time_tour_problem(run.matrix, run.configs, job.tour);
+    refiner.refine(neighbour_pairs(run, run.tours.min_time.configs));
     for (int round = 0; round < kRefineRounds; ++round) {
       for (const auto& [slot, t] : run.refined.by_slot) {
         const auto [a, b] = run.matrix.pair_of(slot);
@@ -148,6 +173,7 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
       }
       ++summary.tour_changes;
       refiner.refine(tour_pairs(ga.best.nodes, run.closed));
+      refiner.refine(neighbour_pairs(run, ga.best.nodes));
       run.tours.min_time = retimed(evaluate_tour("min_time", ga.best.order, ga.best.nodes, run.matrix, run.closed), run,
                                    refiner);
     }

@@ -26,7 +26,17 @@ class TransferCache;
 // rounds, and a round's gain falls by an order of magnitude from one round to the next.
 inline constexpr int kRefineRounds = 4;
 
-// The refined transfers of a run by matrix slot: every transfer of the three reported tours.
+// Besides its own transfers, each configuration of the min_time tour has its transfers to and from
+// this many configurations refined, the fastest on the matrix: the pairs a local search over the
+// tour (2-opt, Or-opt) joins it by. The re-sequencing GA then weighs a refined tour against
+// refined alternatives, not against matrix times that the sharp grid would lower too. The same
+// number as the sparse matrix's default candidate successors (sequence.candidates), for the same
+// reason: a good tour joins each point to one of its few nearest. Refining a pair costs ~0.2 ms
+// (bench/RESULTS.md), so the neighbours cost far less than one re-sequencing GA run.
+inline constexpr int kRefineNeighbours = 8;
+
+// The refined transfers of a run by matrix slot: every transfer of the three reported tours and,
+// on a dense matrix, the neighbours of the min_time tour's configurations.
 struct RefinedTransfers {
   std::map<std::size_t, RefinedTransfer> by_slot;
   const RefinedTransfer* find(std::size_t slot) const {
@@ -42,7 +52,7 @@ struct RefinementSummary {
   bool converged = false;          // the tour stopped changing within kRefineRounds
   bool resequenced = false;        // false: a sparse matrix, whose tours are re-timed only
   int tour_changes = 0;            // rounds that kept a different, faster min_time tour
-  std::size_t transfers = 0;       // distinct transfers re-timed (all tours)
+  std::size_t transfers = 0;       // distinct transfers re-timed (all tours and the neighbours)
   std::size_t faster = 0;          // of which the fine grid verified faster
   std::size_t from_cache = 0;      // of which the cache held the refined record
   double seconds = 0;              // wall time of the refinement, re-sequencing included

@@ -1,0 +1,251 @@
+// Tour refinement end to end (docs/tour_refinement.md): with transfer.refine_grid the refined tour
+// is never slower than the matrix tour and no refined transfer is slower than its matrix entry,
+// the refined trajectory passes the same verification as every trajectory (τ recomputed from the
+// samples, bound ratios ≤ 1 + 1e-9), `robotour export` reproduces it sample for sample, results
+// do not depend on the thread count, the cache keeps refined records under their own key, and
+// `robotour transfer` on the job reports the refined transfer next to the matrix one.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/hdf5_util.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/presets.hpp"
+#include "tests/cli_run.hpp"
+
+using namespace robotour;
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test_support::CliRun;
+using test_support::run_robotour;
+
+namespace {
+
+// The sharp grid of these tests (transfer.grid is 30).
+constexpr int kRefineGrid = 200;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+class TourRefinement : public ::testing::Test {
+ protected:
+  void SetUp() override { write_job(kRefineGrid); }
+
+  // Seven of the paper's plane points, a short GA; `refine_grid` 0 turns refinement off.
+  void write_job(int refine_grid) {
+    std::ofstream(dir / "job.yaml") << "name: refine\n"
+                                       "robot: {model: elbow3}\n"
+                                       "task:\n  points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15], [1.0, 0.50, 0.25],\n"
+                                       "           [1.0, 0.05, 0.65], [1.0, -0.30, 1.10], [1.0, 0.40, 0.90],\n"
+                                       "           [1.0, -0.60, 0.70]]\n"
+                                       "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
+                                       "transfer: {grid: 30, starts: 2, refine_grid: "
+                                    << refine_grid
+                                    << "}\n"
+                                       "sequence: {generations: 60, stall_generations: 30, islands: 2, population: 16}\n"
+                                       "output: {trajectory_rate: 500, export: [csv]}\n";
+  }
+  // The report is rendered by its own test; here it would only cost seconds per run.
+  CliRun run(const std::string& command, const std::string& out, const std::string& extra) {
+    return test_support::run_command("env ROBOTOUR_SCRIPTS_DIR=" + (dir / "no-scripts").string() + " " ROBOTOUR_BINARY " " +
+                                     command + " " + (dir / "job.yaml").string() + " --out " + (dir / out).string() +
+                                     " --progress never " + extra);
+  }
+  json summary(const std::string& out) {
+    json j;
+    std::ifstream(dir / out / "summary.json") >> j;
+    return j;
+  }
+  test_support::TempDir scratch{"robotour-refine"};
+  const fs::path dir = scratch.path;
+};
+
+json without_timing(json j) {
+  j.erase("timing");
+  j.erase("threads");
+  j["refinement"].erase("seconds");
+  return j;
+}
+
+}  // namespace
+
+TEST_F(TourRefinement, NeverSlowerThanTheMatrixAndEveryTransferRefinedOnItsOwnGrid) {
+  const CliRun r = run("run", "out", "--cache none");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json s = summary("out");
+  const json& ref = s["refinement"];
+  EXPECT_EQ(ref["grid"], kRefineGrid);
+  EXPECT_TRUE(ref["resequenced"].get<bool>());
+  EXPECT_GE(ref["rounds"].get<int>(), 1);
+  EXPECT_LE(ref["refined_tour_time"].get<double>(), ref["matrix_tour_time"].get<double>());
+  EXPECT_EQ(ref["refined_tour_time"], s["methods"]["min_time"]["total_time"]);
+  EXPECT_GT(ref["faster"].get<int>(), 0) << "the sharp grid verified no transfer faster: the test proves nothing";
+  for (const char* m : {"min_time", "min_distance", "min_angle"}) {
+    const json& t = s["methods"][m];
+    EXPECT_LE(t["total_time"].get<double>(), t["matrix_total_time"].get<double>()) << m;
+    double sum = 0;
+    for (double x : t["transfer_times"]) sum += x;
+    EXPECT_NEAR(sum, t["total_time"].get<double>(), 1e-9) << m;
+  }
+  // The refined min_time tour is still no slower than either baseline timed the same way.
+  for (const char* m : {"min_distance", "min_angle"})
+    EXPECT_LE(s["methods"]["min_time"]["total_time"].get<double>(), s["methods"][m]["total_time"].get<double>() + 1e-12);
+
+  // Each tour transfer against the same pair in /matrix: never above it, on the refine grid
+  // exactly when it is below it.
+  h5::File file = h5::File::open_read((dir / "out" / "results.h5").string());
+  const auto matrix_time = file.open_group("matrix").read_double("time");
+  const int k = 7;
+  for (const char* m : {"min_time", "min_distance", "min_angle"}) {
+    const h5::Group tour = file.open_group("tours").open_group(m);
+    const auto configs = tour.read_int("configs").data;
+    const h5::Group transfers = tour.open_group("transfers");
+    const auto time = transfers.read_double("time").data;
+    const auto grid = transfers.read_int("grid").data;
+    ASSERT_EQ(time.size(), configs.size());
+    ASSERT_EQ(grid.size(), configs.size());
+    for (std::size_t i = 0; i < time.size(); ++i) {
+      const double before = matrix_time.data[configs[i] * k + configs[(i + 1) % configs.size()]];
+      EXPECT_LE(time[i], before) << m << " transfer " << i;
+      EXPECT_EQ(grid[i], time[i] < before ? kRefineGrid : 30) << m << " transfer " << i;
+    }
+  }
+  EXPECT_EQ(file.open_group("refinement").int_attribute("grid"), kRefineGrid);
+
+  // trajectory.csv: τ recomputed from the samples, every bound within 1 + 1e-9, the tour's time.
+  const RobotModel model = make_elbow3();
+  std::ifstream csv(dir / "out" / "trajectory.csv");
+  std::string line;
+  std::getline(csv, line);
+  double last_t = 0, max_tau = 0, max_qd = 0;
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 17u);
+    const Vec3 q(v[2], v[3], v[4]), qd(v[5], v[6], v[7]), qdd(v[8], v[9], v[10]), tau(v[11], v[12], v[13]);
+    EXPECT_LT((inverse_dynamics<double>(model, q, qd, qdd) - tau).norm(), 1e-6);
+    for (int j = 0; j < 3; ++j) {
+      max_tau = std::max(max_tau, std::abs(tau[j]) / model.torque_limits[j]);
+      max_qd = std::max(max_qd, std::abs(qd[j]) / model.velocity_limits[j]);
+    }
+    last_t = v[0];
+    ++rows;
+  }
+  ASSERT_GT(rows, 100u);
+  EXPECT_LE(max_tau, 1 + 1e-9);
+  EXPECT_LE(max_qd, 1 + 1e-9);
+  EXPECT_GT(max_tau, 0.99);  // time-optimal: some joint rides its torque bound
+  EXPECT_NEAR(last_t, s["methods"]["min_time"]["total_time"].get<double>(), 1e-6);
+
+  // The export written with the run (same rate) is the trajectory itself, and so is a later one.
+  EXPECT_EQ(slurp(dir / "out" / "export" / "min_time_500hz.csv"), slurp(dir / "out" / "trajectory.csv"));
+  const CliRun e = run_robotour("export " + (dir / "out").string() + " --format csv --out " + (dir / "again.csv").string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_EQ(slurp(dir / "again.csv"), slurp(dir / "out" / "trajectory.csv"));
+}
+
+TEST_F(TourRefinement, SameResultForOneAndTwoThreads) {
+  ASSERT_EQ(run("run", "t1", "--cache none --threads 1").exit_code, 0);
+  ASSERT_EQ(run("run", "t2", "--cache none --threads 2").exit_code, 0);
+  EXPECT_EQ(without_timing(summary("t1")).dump(), without_timing(summary("t2")).dump());
+  EXPECT_EQ(slurp(dir / "t1" / "trajectory.csv"), slurp(dir / "t2" / "trajectory.csv"));
+}
+
+TEST_F(TourRefinement, CacheKeepsRefinedRecordsUnderTheirOwnKey) {
+  const std::string cache = "--cache " + (dir / "cache.h5").string();
+  ASSERT_EQ(run("run", "a", cache).exit_code, 0);
+  const json a = summary("a");
+  EXPECT_EQ(a["refinement"]["from_cache"], 0);
+  ASSERT_EQ(run("run", "b", cache).exit_code, 0);
+  const json b = summary("b");
+  EXPECT_EQ(b["pairs"]["from_cache"], 42);
+  EXPECT_EQ(b["refinement"]["from_cache"], b["refinement"]["transfers"]);
+  EXPECT_EQ(a["methods"].dump(), b["methods"].dump());
+  EXPECT_EQ(slurp(dir / "a" / "trajectory.csv"), slurp(dir / "b" / "trajectory.csv"));
+
+  // Another refine grid is another key: nothing of it is cached yet, the matrix is.
+  write_job(300);
+  ASSERT_EQ(run("run", "c", cache).exit_code, 0);
+  EXPECT_EQ(summary("c")["pairs"]["from_cache"], 42);
+  EXPECT_EQ(summary("c")["refinement"]["from_cache"], 0);
+
+  // Off: the matrix tours exactly, the refined records never read as matrix ones.
+  write_job(0);
+  ASSERT_EQ(run("run", "off", cache).exit_code, 0);
+  const json off = summary("off");
+  EXPECT_FALSE(off.contains("refinement"));
+  for (const char* m : {"min_time", "min_distance", "min_angle"}) {
+    EXPECT_FALSE(off["methods"][m].contains("matrix_total_time"));
+    EXPECT_EQ(off["methods"][m]["total_time"], a["methods"][m]["matrix_total_time"]) << m;
+  }
+  EXPECT_FALSE(h5::File::open_read((dir / "off" / "results.h5").string())
+                   .open_group("tours").open_group("min_time").open_group("transfers").has("grid"));
+
+  // `sequence` reads the cache and never writes it: its refinement is recomputed, not stored.
+  write_job(400);
+  const auto cache_files = [&] {
+    std::size_t n = 0;
+    for (const auto& f : fs::directory_iterator(dir)) n += f.path().filename().string().rfind("cache.h5", 0) == 0;
+    return n;
+  };
+  const std::size_t files = cache_files();
+  const auto bytes = fs::file_size(dir / "cache.h5");
+  ASSERT_EQ(run("sequence", "seq", cache).exit_code, 0);
+  EXPECT_EQ(summary("seq")["refinement"]["from_cache"], 0);
+  ASSERT_EQ(run("sequence", "seq2", cache).exit_code, 0);
+  EXPECT_EQ(summary("seq2")["refinement"]["from_cache"], 0);
+  EXPECT_EQ(cache_files(), files);
+  EXPECT_EQ(fs::file_size(dir / "cache.h5"), bytes);
+}
+
+TEST_F(TourRefinement, TransferOfARefiningJobReportsBothTimes) {
+  ASSERT_EQ(run("run", "out", "--cache none").exit_code, 0);
+  const CliRun r = run_robotour("transfer " + (dir / "job.yaml").string() + " --from 1 --to 5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json t = json::parse(r.output);
+  ASSERT_TRUE(t.contains("refined")) << r.output;
+  EXPECT_EQ(t["refined"]["matrix_time"], t["time"]);
+  EXPECT_LE(t["refined"]["time"].get<double>(), t["time"].get<double>());
+  // The same pair (configuration 0 → 4) in the run: its matrix entry, and its refined time
+  // wherever a tour uses it.
+  h5::File file = h5::File::open_read((dir / "out" / "results.h5").string());
+  EXPECT_EQ(file.open_group("matrix").read_double("time").data[0 * 7 + 4], t["time"].get<double>());
+  bool seen = false;
+  for (const char* m : {"min_time", "min_distance", "min_angle"}) {
+    const h5::Group tour = file.open_group("tours").open_group(m);
+    const auto configs = tour.read_int("configs").data;
+    const auto time = tour.open_group("transfers").read_double("time").data;
+    for (std::size_t i = 0; i < time.size(); ++i)
+      if (configs[i] == 0 && configs[(i + 1) % configs.size()] == 4) {
+        EXPECT_EQ(time[i], t["refined"]["time"].get<double>()) << m;
+        seen = true;
+      }
+  }
+  if (!seen) GTEST_LOG_(INFO) << "no tour uses P1 -> P5; only the matrix time was compared";
+  const CliRun text = run_robotour("transfer " + (dir / "job.yaml").string() + " --from 1 --to 5");
+  EXPECT_NE(text.output.find("refined time"), std::string::npos) << text.output;
+}
+
+TEST_F(TourRefinement, JobKeyIsCheckedAndEchoed) {
+  const CliRun v = run_robotour("validate " + (dir / "job.yaml").string());
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("refine_grid: 200"), std::string::npos) << v.output;
+  write_job(30);  // not finer than transfer.grid
+  const CliRun bad = run_robotour("validate " + (dir / "job.yaml").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("transfer.refine_grid"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("finer than transfer.grid (30)"), std::string::npos) << bad.output;
+  write_job(-1);
+  EXPECT_EQ(run_robotour("validate " + (dir / "job.yaml").string()).exit_code, 2);
+}
