@@ -98,6 +98,12 @@ transfer:                          # the point-to-point minimum-time transfers
                                    # the promising ones are then polished to `tolerance`
   same_basin_distance: 0.2         # a start ending this close (max-norm, in box half-widths) to an
                                    # already polished one is not polished again (> 0, <= 2)
+  refine_grid: 0                   # tour refinement (docs/tour_refinement.md): 0 = off (default), or
+                                   # a grid finer than `grid` (e.g. 200, <= 10000): after sequencing
+                                   # the tours' transfers are re-timed on it (same certified path,
+                                   # verified as every transfer) and the min_time tour re-sequenced
+                                   # on the refined times until it settles; ~0.2 % faster tours on
+                                   # task25/task100 for ~25 % more wall time (bench/RESULTS.md)
 
 sequence:                          # the island-model genetic algorithm
   matrix: auto                     # dense (all n² transfers), sparse (K candidate successors per

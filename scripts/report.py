@@ -122,7 +122,12 @@ def load_results(outdir):
             tour = {d: g[d][()] for d in ("order", "configs", "transfer_times", "transfer_lengths")}
             for key in ("total_time", "path_length", "angular_travel"):
                 tour[key] = float(scalar(g.attrs[key]))
+            if "matrix_total_time" in g.attrs:  # tour refinement: the time on the matrix transfers
+                tour["matrix_total_time"] = float(scalar(g.attrs["matrix_total_time"]))
             r["tours"][m] = tour
+        # Tour refinement (docs/tour_refinement.md), when the run refined its tours.
+        r["refinement"] = ({k: float(scalar(v)) for k, v in f["refinement"].attrs.items()}
+                           if "refinement" in f else None)
         traj = f["trajectory"]
         r["rate"] = float(scalar(traj.attrs["rate"])) if "rate" in traj.attrs else None
         r["traj"] = {d: traj[d][()] for d in ("t", "segment", "q", "qd", "tau") if d in traj}
@@ -267,6 +272,20 @@ def markdown(r):
     out += table(["Method", "Schedule", "Motion time (s)", "Path length (m)", "Angular travel (rad)"], [
         [m, schedule_cell(r, m), fmt(tours[m]["total_time"], 4),
          fmt(tours[m]["path_length"], 4), fmt(tours[m]["angular_travel"], 4)] for m in METHODS])
+
+    ref = r.get("refinement")
+    if ref:
+        out += ["", "## Tour refinement", "",
+                f"The tours' transfers were re-timed on the sharp grid ({int(ref['grid'])} intervals, the same "
+                f"certified paths, verified as every transfer) and min_time re-sequenced on the refined times "
+                f"({int(ref['rounds'])} round(s), {'settled' if ref['converged'] else 'stopped at the round cap'}"
+                f"{'' if ref['resequenced'] else '; sparse matrix: re-timed only'}); {int(ref['faster'])} of "
+                f"{int(ref['transfers'])} re-timed transfers got faster, in {fmt(ref['seconds'], 2)} s. The "
+                "schedules above and below use the refined times.", ""]
+        out += table(["Method", "Matrix motion time (s)", "Refined motion time (s)", "Gain (%)"], [
+            [m, fmt(tours[m]["matrix_total_time"], 4), fmt(tours[m]["total_time"], 4),
+             fmt(percent(tours[m]["total_time"], tours[m]["matrix_total_time"]), 3)]
+            for m in METHODS if "matrix_total_time" in tours[m]])
 
     mt = tours["min_time"]
     out += ["", "## Improvement of min_time", "",

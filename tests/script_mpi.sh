@@ -40,7 +40,7 @@ def summary(d):  # the file's bytes with the timing block blanked
     text = open(f"{d}/summary.json").read()
     blanked, n = re.subn(r'"timing": \{[^}]*\}', '"timing": {}', text)
     assert n == 1, f"{d}/summary.json: no timing block"
-    return blanked
+    return re.sub(r'"seconds": [^,\n}]*', '"seconds": 0', blanked)  # the refinement's wall time
 def matrix(d):
     with h5py.File(f"{d}/results.h5", "r") as f:
         g = f["matrix"]
@@ -62,6 +62,20 @@ compare "$tmp/r1" "$tmp/r2" "$tmp/r3"
 import json, sys
 s = json.load(open(sys.argv[1]))
 assert s["stop_reason"] in ("stall", "generations"), f"the GA did not run ({s['stop_reason']}): the island spread is untested"
+PY
+
+# Tour refinement: its re-sequencing GA spreads over the ranks like the sequencing one, the
+# re-timing stays on rank 0; the refined tours are the same on 1 and 2 ranks.
+refined="$tmp/refined.yaml"
+write_task_job "$refined" mpi 20 "sequence: {generations: 150, stall_generations: 60, migration_interval: 10, islands: 5}" \
+  "transfer: {refine_grid: 200}"
+"$bin" run "$refined" --out "$tmp/f1" --cache "$tmp/c1.h5" "${common[@]}" > "$tmp/f1.log"
+"${mpi[@]}" -n 2 "$bin" run "$refined" --out "$tmp/f2" --cache "$tmp/c2.h5" "${common[@]}" > "$tmp/f2.log"
+compare "$tmp/f1" "$tmp/f2"
+"$py" - "$tmp/f1/summary.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))["refinement"]
+assert r["resequenced"] and r["rounds"] >= 1 and r["refined_tour_time"] <= r["matrix_tour_time"], r
 PY
 
 # kill -9 of rank 1 once rank 0 has written two batches.
