@@ -42,8 +42,9 @@ class TourRefinement : public ::testing::Test {
  protected:
   void SetUp() override { write_job(kRefineGrid); }
 
-  // Seven of the paper's plane points, a short GA; `refine_grid` 0 turns refinement off.
-  void write_job(int refine_grid) {
+  // Seven of the paper's plane points, a short GA; `refine_grid` 0 turns refinement off;
+  // `sequence_extra` adds sequence keys.
+  void write_job(int refine_grid, const std::string& sequence_extra = "") {
     std::ofstream(dir / "job.yaml") << "name: refine\n"
                                        "robot: {model: elbow3}\n"
                                        "task:\n  points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15], [1.0, 0.50, 0.25],\n"
@@ -53,7 +54,9 @@ class TourRefinement : public ::testing::Test {
                                        "transfer: {grid: 30, starts: 2, refine_grid: "
                                     << refine_grid
                                     << "}\n"
-                                       "sequence: {generations: 60, stall_generations: 30, islands: 2, population: 16}\n"
+                                       "sequence: {generations: 60, stall_generations: 30, islands: 2, population: 16"
+                                    << sequence_extra
+                                    << "}\n"
                                        "output: {trajectory_rate: 500, export: [csv]}\n";
   }
   // The report is rendered by its own test; here it would only cost seconds per run.
@@ -159,8 +162,19 @@ TEST_F(TourRefinement, NeverSlowerThanTheMatrixAndEveryTransferRefinedOnItsOwnGr
 }
 
 TEST_F(TourRefinement, SameResultForOneAndTwoThreads) {
+  // 16 of task25's points: beyond Held–Karp's 12 clusters, so the GA itself re-sequences.
+  std::ifstream csv(fs::path(ROBOTOUR_SOURCE_DIR) / "jobs" / "points" / "task25.csv");
+  std::string line, points;
+  std::getline(csv, line);  // header
+  for (int i = 0; i < 16 && std::getline(csv, line); ++i) points += (i ? ", [" : "[") + line + "]";
+  std::ofstream(dir / "job.yaml") << "name: refine16\nrobot: {model: elbow3}\ntask:\n  points: [" << points
+                                  << "]\nobstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
+                                     "transfer: {grid: 30, starts: 2, refine_grid: 200}\n"
+                                     "sequence: {generations: 80, stall_generations: 30, islands: 3, population: 16}\n";
   ASSERT_EQ(run("run", "t1", "--cache none --threads 1").exit_code, 0);
   ASSERT_EQ(run("run", "t2", "--cache none --threads 2").exit_code, 0);
+  EXPECT_NE(summary("t1")["stop_reason"], "exact");
+  EXPECT_GE(summary("t1")["refinement"]["rounds"].get<int>(), 1);
   EXPECT_EQ(without_timing(summary("t1")).dump(), without_timing(summary("t2")).dump());
   EXPECT_EQ(slurp(dir / "t1" / "trajectory.csv"), slurp(dir / "t2" / "trajectory.csv"));
 }
@@ -251,6 +265,21 @@ TEST_F(TourRefinement, JobKeyIsCheckedAndEchoed) {
   EXPECT_NE(bad.output.find("finer than transfer.grid (30)"), std::string::npos) << bad.output;
   write_job(-1);
   EXPECT_EQ(run_robotour("validate " + (dir / "job.yaml").string()).exit_code, 2);
+}
+
+TEST_F(TourRefinement, SparseMatrixToursAreRetimedNotResequenced) {
+  write_job(kRefineGrid, ", matrix: sparse, candidates: 3");
+  const CliRun r = run("run", "out", "--cache none");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json s = summary("out");
+  EXPECT_EQ(s["matrix"]["layout"], "sparse");
+  EXPECT_FALSE(s["refinement"]["resequenced"].get<bool>());
+  EXPECT_EQ(s["refinement"]["rounds"], 0);
+  EXPECT_GT(s["refinement"]["faster"].get<int>(), 0);
+  for (const char* m : {"min_time", "min_distance", "min_angle"})
+    EXPECT_LE(s["methods"][m]["total_time"].get<double>(), s["methods"][m]["matrix_total_time"].get<double>()) << m;
+  EXPECT_EQ(s["refinement"]["refined_tour_time"], s["methods"]["min_time"]["total_time"]);
+  EXPECT_EQ(slurp(dir / "out" / "export" / "min_time_500hz.csv"), slurp(dir / "out" / "trajectory.csv"));
 }
 
 TEST_F(TourRefinement, ReportGivesTheMatrixAndTheRefinedTourTime) {
