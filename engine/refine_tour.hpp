@@ -23,7 +23,7 @@ class TransferCache;
 // Re-sequencing rounds at most. Every kept round is strictly faster and adds refined pairs, so the
 // loop ends on its own; the cap bounds its cost (one GA run per round) for the rare tour that
 // keeps changing by a few refined microseconds: on task25/task100 the tour settles in one or two
-// rounds, and a round's gain falls by an order of magnitude from one round to the next.
+// rounds (bench/RESULTS.md), and the whole refinement gains ~0.2 %.
 inline constexpr int kRefineRounds = 4;
 
 // Besides its own transfers, each configuration of the min_time tour has its transfers to and from

@@ -19,6 +19,7 @@
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/presets.hpp"
 #include "tests/cli_run.hpp"
+#include "tests/csv_rows.hpp"
 
 using namespace robotour;
 namespace fs = std::filesystem;
@@ -65,11 +66,7 @@ class TourRefinement : public ::testing::Test {
                                      command + " " + (dir / "job.yaml").string() + " --out " + (dir / out).string() +
                                      " --progress never " + extra);
   }
-  json summary(const std::string& out) {
-    json j;
-    std::ifstream(dir / out / "summary.json") >> j;
-    return j;
-  }
+  json summary(const std::string& out) { return json::parse(slurp(dir / out / "summary.json")); }
   test_support::TempDir scratch{"robotour-refine"};
   const fs::path dir = scratch.path;
 };
@@ -128,16 +125,10 @@ TEST_F(TourRefinement, NeverSlowerThanTheMatrixAndEveryTransferRefinedOnItsOwnGr
 
   // trajectory.csv: τ recomputed from the samples, every bound within 1 + 1e-9, the tour's time.
   const RobotModel model = make_elbow3();
-  std::ifstream csv(dir / "out" / "trajectory.csv");
-  std::string line;
-  std::getline(csv, line);
+  const test_support::CsvRows csv = test_support::read_csv_rows(dir / "out" / "trajectory.csv");
   double last_t = 0, max_tau = 0, max_qd = 0;
-  std::size_t rows = 0;
-  while (std::getline(csv, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<double> v;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+  const std::size_t rows = csv.rows.size();
+  for (const std::vector<double>& v : csv.rows) {
     ASSERT_EQ(v.size(), 17u);
     const Vec3 q(v[2], v[3], v[4]), qd(v[5], v[6], v[7]), qdd(v[8], v[9], v[10]), tau(v[11], v[12], v[13]);
     EXPECT_LT((inverse_dynamics<double>(model, q, qd, qdd) - tau).norm(), 1e-6);
@@ -146,7 +137,6 @@ TEST_F(TourRefinement, NeverSlowerThanTheMatrixAndEveryTransferRefinedOnItsOwnGr
       max_qd = std::max(max_qd, std::abs(qd[j]) / model.velocity_limits[j]);
     }
     last_t = v[0];
-    ++rows;
   }
   ASSERT_GT(rows, 100u);
   EXPECT_LE(max_tau, 1 + 1e-9);
