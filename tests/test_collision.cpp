@@ -11,6 +11,8 @@
 #include "solvers/collision/continuous_check.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/transfer/trajectory_sampler.hpp"
+#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 using namespace robotour;
@@ -211,4 +213,21 @@ TEST(Collision, ATransferBendsAroundABoxOnItsStraightLine) {
   // Without the box the same pair is faster or equal: the detour costs time.
   TransferSolver free_space(m, {}, TransferSettings{});
   EXPECT_LE(free_space.solve(qa, qb).time, r.time);
+
+  // The sharp grid (as tour refinement runs it in a cell): the same certified path, re-timed, no
+  // slower, and its trajectory within every bound.
+  TransferRefiner refiner(m, {}, TransferSettings{}, 200, collision);
+  const RefinedTransfer refined = refiner.refine(qa, qb, r);
+  EXPECT_EQ(refined.result.slopes, r.slopes);
+  EXPECT_LE(refined.result.time, r.time);
+  EXPECT_TRUE(refined.refined) << "the fine grid verified this transfer no faster: the check below proves little";
+  const std::vector<TrajectorySample> samples =
+      sample_transfer(m, qa, qb, refined.result, settings_of(refined, TransferSettings{}), 20000.0);
+  ASSERT_FALSE(samples.empty());
+  EXPECT_NEAR(samples.back().t, refined.result.time, 1e-9);
+  for (const TrajectorySample& x : samples)
+    for (int j = 0; j < m.dof(); ++j) {
+      EXPECT_LE(std::abs(x.tau[j]), m.torque_limits[j] * (1 + 1e-9));
+      EXPECT_LE(std::abs(x.qd[j]), m.velocity_limits[j] * (1 + 1e-9));
+    }
 }
