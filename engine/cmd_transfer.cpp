@@ -93,7 +93,8 @@ int run_transfer(const TransferOptions& opts) {
   const TransferResult r = solver.solve(qa, qb);
   if (refine_grid != 0 && refine_grid <= settings.grid)
     throw InputError("command line", opts.refine_grid != 0 ? "--refine-grid" : "--grid",
-                     "the refine grid (" + std::to_string(refine_grid) + (opts.refine_grid != 0 ? "" : ", the job's transfer.refine_grid") +
+                     "the refine grid (" + std::to_string(refine_grid) +
+                         (opts.refine_grid != 0 ? "" : ", the job's transfer.refine_grid") +
                          ") must be above the transfer grid (" + std::to_string(settings.grid) + ")");
   const bool refine = refine_grid != 0;
   const RefinedTransfer refined =

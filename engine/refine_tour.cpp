@@ -65,10 +65,11 @@ class PairRefiner {
         refined_(refined),
         summary_(summary),
         settings_(job.plan.transfer),
-        refiner_(job.plan.model, job.plan.cell.planes, job.plan.transfer, job.plan.refine_grid, job.plan.cell.collision),
-        context_(make_refined_cache_context(
-            make_cell_cache_context(job.plan.model.name, job.plan.model.fingerprint(), job.plan.cell, job.plan.transfer),
-            job.plan.refine_grid)),
+        refiner_(job.plan.model, job.plan.cell.planes, job.plan.transfer, job.plan.refine_grid,
+                 job.plan.cell.collision),
+        context_(make_refined_cache_context(make_cell_cache_context(job.plan.model.name, job.plan.model.fingerprint(),
+                                                                    job.plan.cell, job.plan.transfer),
+                                            job.plan.refine_grid)),
         cache_(job.cache) {}
 
   // Refines every transfer of `pairs` not refined yet; new records go to the cache as one batch.
@@ -166,7 +167,8 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
       const GaResult ga = solve_tour_on_cluster(problem, job.plan.ga, seeds, job.plan.threads);
       ++summary.rounds;
       if (interrupt_requested())
-        throw InterruptedError("interrupted during the tour refinement; no output was written. Rerun the same command.");
+        throw InterruptedError(
+            "interrupted during the tour refinement; no output was written. Rerun the same command.");
       if (!(ga.best.cost < seeds.front().cost)) {
         summary.converged = true;
         break;
@@ -174,8 +176,8 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
       ++summary.tour_changes;
       refiner.refine(tour_pairs(ga.best.nodes, run.closed));
       refiner.refine(neighbour_pairs(run, ga.best.nodes));
-      run.tours.min_time = retimed(evaluate_tour("min_time", ga.best.order, ga.best.nodes, run.matrix, run.closed), run,
-                                   refiner);
+      run.tours.min_time =
+          retimed(evaluate_tour("min_time", ga.best.order, ga.best.nodes, run.matrix, run.closed), run, refiner);
     }
   }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -191,9 +193,9 @@ std::string describe(const RefinementSummary& r, double refined_time) {
       r.grid, matrix_time, refined_time, matrix_time > 0 ? 100.0 * (matrix_time - refined_time) / matrix_time : 0.0,
       r.transfers, r.faster, r.from_cache,
       !r.resequenced ? std::string("sparse matrix: re-timed, not re-sequenced")
-      : r.converged  ? fmt::format("the tour settled after {} re-sequencing round(s), {} change(s)", r.rounds, r.tour_changes)
-                     : fmt::format("stopped at the cap of {} re-sequencing rounds, {} change(s)", kRefineRounds,
-                                   r.tour_changes),
+      : r.converged
+          ? fmt::format("the tour settled after {} re-sequencing round(s), {} change(s)", r.rounds, r.tour_changes)
+          : fmt::format("stopped at the cap of {} re-sequencing rounds, {} change(s)", kRefineRounds, r.tour_changes),
       r.seconds);
 }
 

@@ -46,16 +46,16 @@ struct RefinedTransfers {
 };
 
 struct RefinementSummary {
-  int grid = 0;                    // transfer.refine_grid; 0: refinement off
+  int grid = 0;                       // transfer.refine_grid; 0: refinement off
   double matrix_time[3] = {0, 0, 0};  // min_time, min_distance, min_angle on the matrix times, before
-  int rounds = 0;                  // re-sequencing GA runs
-  bool converged = false;          // the tour stopped changing within kRefineRounds
-  bool resequenced = false;        // false: a sparse matrix, whose tours are re-timed only
-  int tour_changes = 0;            // rounds that kept a different, faster min_time tour
-  std::size_t transfers = 0;       // distinct transfers re-timed (all tours and the neighbours)
-  std::size_t faster = 0;          // of which the fine grid verified faster
-  std::size_t from_cache = 0;      // of which the cache held the refined record
-  double seconds = 0;              // wall time of the refinement, re-sequencing included
+  int rounds = 0;                     // re-sequencing GA runs
+  bool converged = false;             // the tour stopped changing within kRefineRounds
+  bool resequenced = false;           // false: a sparse matrix, whose tours are re-timed only
+  int tour_changes = 0;               // rounds that kept a different, faster min_time tour
+  std::size_t transfers = 0;          // distinct transfers re-timed (all tours and the neighbours)
+  std::size_t faster = 0;             // of which the fine grid verified faster
+  std::size_t from_cache = 0;         // of which the cache held the refined record
+  double seconds = 0;                 // wall time of the refinement, re-sequencing included
 };
 
 // Inputs besides the run: everything is read from the job plan.

@@ -642,8 +642,8 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, i
   if (const YAML::Node v = n["refine_grid"]) {
     refine_grid = r.small_integer(v, "transfer.refine_grid", 0, kMaxRefineGrid);
     if (refine_grid != 0 && refine_grid <= t.grid)
-      r.fail("transfer.refine_grid", v, "expected 0 (off) or a grid finer than transfer.grid (" + std::to_string(t.grid) +
-                                            "), found " + v.Scalar());
+      r.fail("transfer.refine_grid", v,
+             "expected 0 (off) or a grid finer than transfer.grid (" + std::to_string(t.grid) + "), found " + v.Scalar());
   }
 }
 

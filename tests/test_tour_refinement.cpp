@@ -4,6 +4,7 @@
 // samples, bound ratios ≤ 1 + 1e-9), `robotour export` reproduces it sample for sample, results
 // do not depend on the thread count, the cache keeps refined records under their own key, and
 // `robotour transfer` on the job reports the refined transfer next to the matrix one.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,8 +12,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "io/cache_key.hpp"
 #include "io/hdf5_util.hpp"
@@ -62,9 +61,9 @@ class TourRefinement : public ::testing::Test {
   }
   // The report is rendered by its own test; here it would only cost seconds per run.
   CliRun run(const std::string& command, const std::string& out, const std::string& extra) {
-    return test_support::run_command("env ROBOTOUR_SCRIPTS_DIR=" + (dir / "no-scripts").string() + " " ROBOTOUR_BINARY " " +
-                                     command + " " + (dir / "job.yaml").string() + " --out " + (dir / out).string() +
-                                     " --progress never " + extra);
+    return test_support::run_command("env ROBOTOUR_SCRIPTS_DIR=" + (dir / "no-scripts").string() +
+                                     " " ROBOTOUR_BINARY " " + command + " " + (dir / "job.yaml").string() + " --out " +
+                                     (dir / out).string() + " --progress never " + extra);
   }
   json summary(const std::string& out) { return json::parse(slurp(dir / out / "summary.json")); }
   test_support::TempDir scratch{"robotour-refine"};
@@ -100,7 +99,8 @@ TEST_F(TourRefinement, NeverSlowerThanTheMatrixAndEveryTransferRefinedOnItsOwnGr
   }
   // The refined min_time tour is still no slower than either baseline timed the same way.
   for (const char* m : {"min_distance", "min_angle"})
-    EXPECT_LE(s["methods"]["min_time"]["total_time"].get<double>(), s["methods"][m]["total_time"].get<double>() + 1e-12);
+    EXPECT_LE(s["methods"]["min_time"]["total_time"].get<double>(),
+              s["methods"][m]["total_time"].get<double>() + 1e-12);
 
   // Each tour transfer against the same pair in /matrix: never above it, on the refine grid
   // exactly when it is below it.
@@ -146,7 +146,8 @@ TEST_F(TourRefinement, NeverSlowerThanTheMatrixAndEveryTransferRefinedOnItsOwnGr
 
   // The export written with the run (same rate) is the trajectory itself, and so is a later one.
   EXPECT_EQ(slurp(dir / "out" / "export" / "min_time_500hz.csv"), slurp(dir / "out" / "trajectory.csv"));
-  const CliRun e = run_robotour("export " + (dir / "out").string() + " --format csv --out " + (dir / "again.csv").string());
+  const CliRun e =
+      run_robotour("export " + (dir / "out").string() + " --format csv --out " + (dir / "again.csv").string());
   ASSERT_EQ(e.exit_code, 0) << e.output;
   EXPECT_EQ(slurp(dir / "again.csv"), slurp(dir / "out" / "trajectory.csv"));
 }
@@ -197,7 +198,10 @@ TEST_F(TourRefinement, CacheKeepsRefinedRecordsUnderTheirOwnKey) {
     EXPECT_EQ(off["methods"][m]["total_time"], a["methods"][m]["matrix_total_time"]) << m;
   }
   EXPECT_FALSE(h5::File::open_read((dir / "off" / "results.h5").string())
-                   .open_group("tours").open_group("min_time").open_group("transfers").has("grid"));
+                   .open_group("tours")
+                   .open_group("min_time")
+                   .open_group("transfers")
+                   .has("grid"));
 
   // `sequence` reads the cache and never writes it: its refinement is recomputed, not stored.
   write_job(400);
@@ -280,8 +284,9 @@ TEST_F(TourRefinement, ReportGivesTheMatrixAndTheRefinedTourTime) {
   const std::string md = slurp(dir / "out" / "report.md");
   ASSERT_NE(md.find("## Tour refinement"), std::string::npos) << md;
   // The min_time row: matrix time, then the refined one (4 decimals, as report.md prints them).
-  const std::string row = fmt::format("| min_time | {:.4f} | {:.4f} |", s["refinement"]["matrix_tour_time"].get<double>(),
-                                      s["refinement"]["refined_tour_time"].get<double>());
+  const std::string row =
+      fmt::format("| min_time | {:.4f} | {:.4f} |", s["refinement"]["matrix_tour_time"].get<double>(),
+                  s["refinement"]["refined_tour_time"].get<double>());
   EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
 }
 

@@ -10,7 +10,10 @@ namespace robotour {
 TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles,
                                  const TransferSettings& settings, int refine_grid,
                                  std::shared_ptr<const CollisionModel> collision)
-    : model_(model), geometry_(model_, std::move(obstacles), std::move(collision)), settings_(settings), refine_grid_(refine_grid),
+    : model_(model),
+      geometry_(model_, std::move(obstacles), std::move(collision)),
+      settings_(settings),
+      refine_grid_(refine_grid),
       verifier_(model_, geometry_, refine_grid, settings.check_factor) {
   if (refine_grid <= settings.grid) throw std::invalid_argument("the refined grid must be finer than transfer.grid");
 }
