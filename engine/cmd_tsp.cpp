@@ -1,11 +1,14 @@
 // `robotour tsp FILE.tsp|FILE.atsp|FILE.gtsp`: runs the sequencer on a TSPLIB / GTSPLIB instance (a
 // direct check of the GA against published optima) and prints the tour length, the tour in 1-based
-// node ids, the time, the generations and why the GA stopped; --json prints one JSON object
-// instead, --tour-out writes the tour as a TSPLIB .tour file.
+// node ids, the time, the generations, why the GA stopped, and the tour's gap to a certified lower
+// bound (docs/lower_bounds.md; --target-gap stops the GA at that gap); --json prints one JSON
+// object instead, --tour-out writes the tour as a TSPLIB .tour file.
 // Large coordinate instances run sparse (--mode sparse, or auto above kAutoSparseCities): no n²
 // matrix, distances from the coordinates, local search and EAX on K-nearest candidate lists.
 #include <tbb/global_control.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +23,10 @@
 #include "engine/commands.hpp"
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"
+#include "engine/tour_gap_json.hpp"
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/one_tree_bound.hpp"
+#include "solvers/tour/tour_gap.hpp"
 
 namespace robotour {
 
@@ -45,7 +51,27 @@ struct TspOptions {
   bool progress = false;
   int generations = GaSettings{}.generations;
   int stall_generations = GaSettings{}.stall_generations;
+  double target_gap = 0.0;  // stop once the tour is within this fraction of the lower bound; 0 = off
 };
+
+// The lower bound of the instance, before the GA (it draws no random numbers and the GA's clock
+// starts after it, so the tour is the same with or without it): the sparse planar form has no
+// matrix, so its 1-trees are taken on its candidate lists and the value on every pair's distance.
+TourBound instance_bound(const TsplibInstance& instance, const SymmetricTsp* planar) {
+  if (!planar) return tour_lower_bound(instance.problem);
+  BoundGraph g;
+  g.n = planar->n;
+  g.cost = [planar](int a, int b) { return planar->dist(a, b); };
+  g.candidates.resize(static_cast<std::size_t>(g.n));
+  for (int a = 0; a < g.n; ++a) g.candidates[static_cast<std::size_t>(a)].assign(planar->neighbours_of(a), planar->neighbours_of(a) + planar->k);
+  const OneTreeBound b = held_karp_bound(g);
+  TourBound out;
+  out.value = b.value;
+  out.method = "1-tree";
+  out.iterations = b.iterations;
+  out.nodes = g.n;
+  return out;
+}
 
 // Writes the tour (1-based ids) as a TSPLIB .tour file, through a temporary file and a rename so
 // that an earlier file is never left half-written.
@@ -91,18 +117,21 @@ int run_tsp(const TspOptions& opt) {
   settings.generations = opt.generations;
   settings.stall_generations = opt.stall_generations;
   if (opt.target) settings.target_cost = *opt.target;
+  settings.target_gap = opt.target_gap;
+  std::optional<SymmetricTsp> planar;
+  if (sparse) planar = make_planar_symmetric_tsp(std::move(instance.x), std::move(instance.y), *instance.metric, opt.candidates);
+  else build_planar_matrix(instance);
+  const auto bound_start = std::chrono::steady_clock::now();
+  const TourBound bound = instance_bound(instance, planar ? &*planar : nullptr);
+  const double bound_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bound_start).count();
+  settings.lower_bound = bound.value;
   if (opt.progress)
-    settings.on_epoch = [](int generation, double seconds, double best) {
-      std::fprintf(stderr, "tsp: generation %d  %.1f s  best %.17g\n", generation, seconds, best);
+    settings.on_epoch = [bound = bound.value](int generation, double seconds, double best) {
+      std::fprintf(stderr, "tsp: generation %d  %.1f s  best %.17g  gap %.4f %%\n", generation, seconds, best,
+                   100.0 * relative_gap(best, bound));
     };
-  GaResult r;
-  if (sparse) {
-    const SymmetricTsp tsp = make_planar_symmetric_tsp(std::move(instance.x), std::move(instance.y), *instance.metric, opt.candidates);
-    r = solve_symmetric_tsp(tsp, settings);
-  } else {
-    build_planar_matrix(instance);
-    r = solve_tour_on_cluster(instance.problem, settings, {}, opt.threads);
-  }
+  GaResult r = planar ? solve_symmetric_tsp(*planar, settings) : solve_tour_on_cluster(instance.problem, settings, {}, opt.threads);
+  const TourGap gap = make_tour_gap(r.best.cost, bound, bound_seconds);
   std::vector<int> tour_ids;
   for (int v : r.best.nodes) tour_ids.push_back(v + 1);
   if (!opt.tour_out.empty()) write_tour_file(opt.tour_out, instance.name, tour_ids, r.best.cost);
@@ -120,6 +149,7 @@ int run_tsp(const TspOptions& opt) {
     j["generations"] = r.generations;
     j["stop_reason"] = r.stop_reason;
     j["seed"] = opt.seed;
+    j.update(tour_gap_json(gap));  // tour_cost, lower_bound, gap, bound_method, ...
     std::cout << j.dump() << "\n";
     return kExitOk;
   }
@@ -133,6 +163,10 @@ int run_tsp(const TspOptions& opt) {
   std::cout << "\nseconds:     " << r.seconds << "\n";
   std::cout << "generations: " << r.generations << "\n";
   std::cout << "stop reason: " << r.stop_reason << "\n";
+  std::cout << "bound:       " << gap.lower_bound << " (" << gap.bound_method << ", " << gap.bound_iterations
+            << " iterations, " << gap.bound_seconds << " s)\n";
+  std::cout << "gap:         " << (std::isnan(gap.gap) ? std::string("unknown") : std::to_string(100.0 * gap.gap) + " %")
+            << "\n";
   return kExitOk;
 }
 
@@ -149,6 +183,9 @@ void add_tsp_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--stall-generations", opts->stall_generations, "stop after this many generations without improvement")
       ->check(CLI::Range(1, 100000000));
   cmd->add_option("--target", opts->target, "stop as soon as a tour of at most this length is found");
+  cmd->add_option("--target-gap", opts->target_gap,
+                  "stop once the tour is within this fraction of the lower bound (0.001 = 0.1 %; 0 = no target)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--mode", opts->mode, "dense (n² matrix), sparse (candidate lists) or auto (sparse above " +
                                             std::to_string(kAutoSparseCities) + " coordinate cities)")
       ->check(CLI::IsMember({"dense", "sparse", "auto"}));

@@ -156,6 +156,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.ga.migrants = s.migrants;
   plan.ga.time_limit = s.time_limit;
   plan.ga.seed = s.seed;
+  plan.ga.target_gap = s.target_gap;
   plan.ga.stop = &interrupt_flag();  // Ctrl-C ends the GA at its next epoch (then exit 4)
   plan.matrix_mode = s.matrix;
   plan.candidates = s.candidates;

@@ -21,6 +21,7 @@
 #include "io/transfer_columns.hpp"
 #include "engine/commands.hpp"
 #include "engine/signals.hpp"
+#include "engine/tour_gap_json.hpp"
 #include "io/input_error.hpp"
 #include "robotour/version.hpp"
 
@@ -88,7 +89,8 @@ nlohmann::json summary_json(const RunRecord& run) {
           {"threads", run.threads},
           {"seed", run.seed},
           {"generations", run.tours.ga.generations},
-          {"stop_reason", run.tours.ga.stop_reason}};
+          {"stop_reason", run.tours.ga.stop_reason},
+          {"gap", tour_gap_json(run.tours.gap)}};
 }
 
 void write_text(const fs::path& path, const std::string& text) { write_file_bytes(path.string(), text); }
@@ -284,6 +286,10 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   for (const auto& island : conv)
     for (std::size_t g = 0; g < gens; ++g) flat.push_back(g < island.size() ? island[g] : island.empty() ? inf : island.back());
   ga.write("convergence", flat, {conv.size(), gens});
+
+  // One attribute per field of the gap's field table (NaN / -inf where the JSON has null).
+  h5::Group gap = file.create_group("gap");
+  for_each_gap_field([&](const auto& f) { gap.set_attribute(f.name, run.tours.gap.*f.member); });
 
   h5::Group timing = file.create_group("timing");
   timing.set_attribute("ik_s", run.timing.ik_s);

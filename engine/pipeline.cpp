@@ -19,6 +19,7 @@
 #include "engine/outputs.hpp"
 #include "engine/scheduler.hpp"
 #include "engine/signals.hpp"
+#include "engine/tour_gap_json.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
 #include "solvers/robot/dynamics.hpp"
@@ -132,9 +133,9 @@ void print_tours(const JobPlan& plan, const SequencingOutcome& tours) {
     return std::isfinite(base) && base > 0 ? fmt::format("{:.2f} % faster", 100.0 * (base - tours.min_time.total_time) / base)
                                            : std::string("infinitely faster (the baseline uses an infeasible transfer)");
   };
-  std::cout << fmt::format("min_time is {} than min_distance and {} than min_angle (GA: {} generations, stopped by {})\n",
+  std::cout << fmt::format("min_time is {} than min_distance and {} than min_angle (GA: {} generations, stopped by {}); {}\n",
                            pct(tours.min_distance.total_time), pct(tours.min_angle.total_time), tours.ga.generations,
-                           tours.ga.stop_reason);
+                           tours.ga.stop_reason, tour_gap_text(tours.gap, " s"));
 }
 
 }  // namespace

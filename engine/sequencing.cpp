@@ -10,6 +10,7 @@
 #include "engine/sparse_sequencing.hpp"
 #include "solvers/tour/baseline_tours.hpp"
 #include "solvers/tour/cluster_decoder.hpp"
+#include "solvers/tour/tour_lower_bound.hpp"
 
 namespace robotour {
 
@@ -37,6 +38,17 @@ Eigen::MatrixXd time_matrix(const TransferMatrix& m, const std::vector<Configura
   return t;
 }
 
+// The time problem with a pair not solved (the time matrix's +inf) at 0, a lower bound of any
+// time: every pair of a finished dense matrix is solved, and then it is the time problem itself.
+TourProblem dense_bound_problem(const TourProblem& time_problem, const TransferMatrix& m,
+                                const std::vector<Configuration>& configs) {
+  TourProblem p = time_problem;
+  for (int a = 0; a < m.size; ++a)
+    for (int b = 0; b < m.size; ++b)
+      if (configs[a].point != configs[b].point && !(m.contains(a, b) && m.solved[m.index(a, b)])) p.cost(a, b) = 0.0;
+  return p;
+}
+
 // True where the pair is known to be infeasible (solved, time +inf); unknown pairs are not.
 bool known_infeasible(const TransferMatrix& m, int a, int b) {
   const std::size_t s = m.index(a, b);
@@ -55,6 +67,18 @@ bool complete_tour_pairs(TransferMatrix& matrix, const std::vector<int>& nodes, 
 }
 
 }  // namespace
+
+BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga) {
+  const auto start = std::chrono::steady_clock::now();
+  BoundedGa b;
+  b.bound = tour_lower_bound(bound_problem);
+  b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  b.ga = ga;
+  b.ga.lower_bound = b.bound.value;
+  spdlog::info("lower bound of min_time: {:.6g} s ({}, {} iterations, {:.1f} s)", b.bound.value, b.bound.method,
+               b.bound.iterations, b.seconds);
+  return b;
+}
 
 std::vector<ConfigPair> missing_tour_pairs(const TransferMatrix& matrix, const std::vector<int>& nodes, bool closed) {
   std::vector<ConfigPair> need;
@@ -129,14 +153,15 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
     s.cost = tour_cost(time_problem, s.nodes);
     seeds.push_back(std::move(s));
   }
-  out.ga = solve_tour_on_cluster(time_problem, ga, seeds, threads);
+  const BoundedGa bounded = bound_min_time(dense_bound_problem(time_problem, matrix, configs), ga);
+  out.ga = solve_tour_on_cluster(time_problem, bounded.ga, seeds, threads);
   for (int round = 0; round < kOnDemandRounds &&
                       complete_tour_pairs(matrix, out.ga.best.nodes, tour.closed, solve_on_demand, time_problem.cost);
        ++round) {
     Tour best = out.ga.best;
     best.cost = tour_cost(time_problem, best.nodes);
     seeds.push_back(std::move(best));
-    out.ga = solve_tour_on_cluster(time_problem, ga, seeds, threads);
+    out.ga = solve_tour_on_cluster(time_problem, bounded.ga, seeds, threads);
   }
   if (!std::isfinite(out.ga.best.cost))
     throw InfeasibleError("no tour with finite motion time exists: some task points cannot be connected "
@@ -144,6 +169,7 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
   out.min_time = evaluate_tour("min_time", out.ga.best.order, out.ga.best.nodes, matrix, tour.closed);
   out.min_distance = evaluate_tour("min_distance", distance_tour.order, distance_tour.nodes, matrix, tour.closed);
   out.min_angle = evaluate_tour("min_angle", by_angle.best.order, by_angle.best.nodes, matrix, tour.closed);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, bounded.seconds);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing: min_time {:.4f} s, min_distance {:.4f} s, min_angle {:.4f} s ({} generations, {})",
                out.min_time.total_time, out.min_distance.total_time, out.min_angle.total_time, out.ga.generations,

@@ -8,6 +8,7 @@
 
 #include "engine/transfer_matrix.hpp"
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/tour_gap.hpp"
 
 namespace robotour {
 
@@ -31,8 +32,19 @@ struct TourOptions {
 struct SequencingOutcome {
   MethodTour min_time, min_distance, min_angle;
   GaResult ga;  // the min_time GA run (convergence, stop reason, generations)
+  TourGap gap;  // min_time's cost against the lower bound of the min_time problem
   double seconds = 0;
 };
+
+// The lower bound of a min_time problem (whose costs are each pair's time or a value below it)
+// and the GA settings that carry it for sequence.target_gap. The bound is computed before the
+// GA, without random numbers and outside the GA's clock, so tours are the same with or without it.
+struct BoundedGa {
+  TourBound bound;
+  double seconds = 0;
+  GaSettings ga;
+};
+BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga);
 
 // Adds `pairs` to a sparse matrix and solves them exactly (verified, cached) before returning;
 // throws InterruptedError when interrupted. The sparse sequencer calls it for every transfer a

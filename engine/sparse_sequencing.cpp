@@ -1,5 +1,6 @@
 #include "engine/sparse_sequencing.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "solvers/tour/cluster_decoder.hpp"
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/nearest_points.hpp"
+#include "solvers/tour/tour_gap.hpp"
 
 namespace robotour {
 
@@ -37,11 +39,14 @@ constexpr double kGaProgressInterval = 5.0;
 GaSettings with_progress(const GaSettings& ga, const char* label) {
   GaSettings s = ga;
   auto last = std::make_shared<double>(-kGaProgressInterval);
-  s.on_epoch = [label, last, limit = ga.time_limit, generations = ga.generations](int g, double seconds, double best) {
+  s.on_epoch = [label, last, limit = ga.time_limit, generations = ga.generations, bound = ga.lower_bound](
+                   int g, double seconds, double best) {
     if (seconds - *last < kGaProgressInterval) return;
     *last = seconds;
-    spdlog::info("{}: generation {}/{}, best {:.4f}, {:.0f} s elapsed, ETA at most {:.0f} s (time limit)", label, g,
-                 generations, best, seconds, std::max(0.0, limit - seconds));
+    const double gap = relative_gap(best, bound);
+    spdlog::info("{}: generation {}/{}, best {:.4f}{}, {:.0f} s elapsed, ETA at most {:.0f} s (time limit)", label, g,
+                 generations, best, std::isnan(gap) ? std::string() : fmt::format(" (gap {:.3f} %)", 100.0 * gap),
+                 seconds, std::max(0.0, limit - seconds));
   };
   return s;
 }
@@ -59,6 +64,10 @@ std::vector<int> canonical(std::vector<int> order, const TourOptions& tour) {
   std::rotate(order.begin(), std::find(order.begin(), order.end(), first), order.end());
   return order;
 }
+
+// The bound problem of min_time on the sparse matrix (defined with its pieces below).
+TourProblem min_time_bound_problem(const TransferMatrix& m, const std::vector<Configuration>& configs,
+                                   const TourOptions& tour);
 
 // The time form of the held pairs: costs from the matrix (+inf: forbidden), unlisted pairs the
 // penalty, each node's neighbours its kTimeNeighbours fastest held successors.
@@ -156,10 +165,11 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
 
   // The minimum-time tour, seeded with both baselines; then on-demand rounds (see kOnDemandRounds).
   std::vector<std::vector<int>> seeds{distance_order, angle_order};
+  const BoundedGa bounded = bound_min_time(min_time_bound_problem(matrix, configs, tour), ga);
   // The pairs the last rerun's tour needs are solved too (a 10,000-point run whose third rerun
   // found two new ones ended with exit 3 before), so the reported tour is timed on exact ones.
   for (int round = 0;; ++round) {
-    out.ga = solve_symmetric_tsp(time_form(matrix), with_progress(ga, "min_time GA"), seeds);
+    out.ga = solve_symmetric_tsp(time_form(matrix), with_progress(bounded.ga, "min_time GA"), seeds);
     const std::vector<ConfigPair> need = missing_tour_pairs(matrix, out.ga.best.order, true);
     if (need.empty() || !solve_on_demand) break;
     spdlog::info("sequencing: the tour needs {} transfers outside the candidate set; solving them", need.size());
@@ -178,6 +188,7 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
                           "`robotour inspect`, or raise sequence.candidates)");
   out.min_distance = evaluate_tour("min_distance", distance_order, distance_order, matrix, true);
   out.min_angle = evaluate_tour("min_angle", angle_order, angle_order, matrix, true);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, bounded.seconds);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing (sparse): min_time {:.4f} s, min_distance {:.4f} s, min_angle {:.4f} s ({} generations, {})",
                out.min_time.total_time, out.min_distance.total_time, out.min_angle.total_time, out.ga.generations,
@@ -242,57 +253,96 @@ bool held_times_symmetric(const TransferMatrix& m) {
   return true;
 }
 
-// The time problem on the held pairs: solved ones at their time (+inf infeasible), mirrored for
-// a frictionless model (a held pair's reverse has the same time), every other pair the
-// pessimistic estimate above; neighbour lists are each configuration's held partners. With
-// friction the times are asymmetric and the GA takes the doubled embedding of the sparse form.
-TourProblem time_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour,
-                         const SpeedBound& bound) {
-  const int n = m.size;
+// The held pairs of the sparse time problems: solved ones between different points at their time
+// (+inf infeasible), mirrored for a frictionless model (a held pair's reverse has the same time);
+// neighbour lists are each configuration's held partners.
+struct HeldPairs {
   std::vector<ListedCost> pairs;
-  std::vector<std::vector<int>> neighbours(u(n));
-  std::vector<double> ratios;
-  double largest = 0.0;
+  std::vector<std::vector<int>> neighbours;
+  std::vector<double> ratios;  // exact time / velocity-limit bound of the feasible held pairs
+  double largest = 0.0;        // the largest finite held time
+  double widest = 0.0;         // the largest velocity-limit bound any pair can have
+};
+
+HeldPairs held_pairs(const TransferMatrix& m, const std::vector<Configuration>& configs, const SpeedBound& bound) {
+  const int n = m.size;
+  HeldPairs h;
+  h.neighbours.resize(u(n));
   const bool mirror = held_times_symmetric(m);
   for (int a = 0; a < n; ++a)
     for (std::size_t s = m.row_start[u(a)]; s < m.row_start[u(a) + 1]; ++s) {
       const int b = m.column[s];
       if (!m.solved[s] || configs[u(a)].point == configs[u(b)].point) continue;
       const double t = m.results[s].time;
-      pairs.emplace_back(a, b, t);
-      if (mirror) pairs.emplace_back(b, a, t);  // the same time as a held b → a
-      neighbours[u(a)].push_back(b);
-      neighbours[u(b)].push_back(a);
+      h.pairs.emplace_back(a, b, t);
+      if (mirror) h.pairs.emplace_back(b, a, t);  // the same time as a held b → a
+      h.neighbours[u(a)].push_back(b);
+      h.neighbours[u(b)].push_back(a);
       if (std::isfinite(t)) {
-        largest = std::max(largest, t);
-        if (bound(a, b) > 0.0) ratios.push_back(t / bound(a, b));
+        h.largest = std::max(h.largest, t);
+        if (bound(a, b) > 0.0) h.ratios.push_back(t / bound(a, b));
       }
     }
-  double ratio = 1.0;
-  if (!ratios.empty()) {
-    const auto q = ratios.begin() + static_cast<std::ptrdiff_t>(kRatioQuantile * static_cast<double>(ratios.size() - 1));
-    std::nth_element(ratios.begin(), q, ratios.end());
-    ratio = *q;
-  }
-  const double scale = kUnlistedMargin * ratio;
-  double widest = 0.0;  // the largest bound any pair can have: the per-joint ranges
-  {
-    Eigen::VectorXd lo = bound.scaled.front(), hi = bound.scaled.front();
-    for (const auto& q : bound.scaled) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-    widest = (hi - lo).maxCoeff();
-  }
-  for (auto& row : neighbours) {
+  Eigen::VectorXd lo = bound.scaled.front(), hi = bound.scaled.front();
+  for (const auto& q : bound.scaled) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  h.widest = (hi - lo).maxCoeff();
+  for (auto& row : h.neighbours) {
     std::sort(row.begin(), row.end());
     row.erase(std::unique(row.begin(), row.end()), row.end());
   }
+  return h;
+}
+
+// The time problem on the held pairs, every other pair at the pessimistic estimate above. With
+// friction the times are asymmetric and the GA takes the doubled embedding of the sparse form.
+TourProblem time_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour,
+                         const SpeedBound& bound) {
+  const int n = m.size;
+  HeldPairs h = held_pairs(m, configs, bound);
+  double ratio = 1.0;
+  if (!h.ratios.empty()) {
+    const auto q = h.ratios.begin() + static_cast<std::ptrdiff_t>(kRatioQuantile * static_cast<double>(h.ratios.size() - 1));
+    std::nth_element(h.ratios.begin(), q, h.ratios.end());
+    ratio = *q;
+  }
+  const double scale = kUnlistedMargin * ratio;
   TourProblem p;
   p.cluster = cluster_ids(configs);
   p.closed = tour.closed;
   p.start_cluster = tour.start_point;
   p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(
-      n, std::move(pairs), [bound, scale](int a, int b) { return scale * bound(a, b); }, std::move(neighbours),
-      std::max(largest, scale * widest), true));
+      n, std::move(h.pairs), [bound, scale](int a, int b) { return scale * bound(a, b); }, std::move(h.neighbours),
+      std::max(h.largest, scale * h.widest), true));
   return p;
+}
+
+// Verified transfers keep |q̇_j| ≤ q̇_max,j at every point the verification checks (verification.hpp),
+// peaks between the nodes included; this margin covers a peak it might still miss, so that the
+// velocity-limit time below is a lower bound of every verified transfer.
+constexpr double kVelocityBoundMargin = 1e-6;
+
+// The bound problem of min_time (docs/lower_bounds.md): the held pairs at their exact times and
+// every other pair at max_j |Δq_j| / q̇_max,j / (1 + margin), a lower bound of any rest-to-rest
+// motion that respects the velocity limits (joint j must travel |Δq_j| at no more than q̇_max,j).
+// Without the joints' velocity limits only 0 is known to be below a time.
+TourProblem bound_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour,
+                          const SpeedBound& bound) {
+  const bool have_limits = !configs.empty() && tour.velocity_limits.size() == configs.front().q.size();
+  const double factor = have_limits ? 1.0 / (1.0 + kVelocityBoundMargin) : 0.0;
+  HeldPairs h = held_pairs(m, configs, bound);
+  TourProblem p;
+  p.cluster = cluster_ids(configs);
+  p.closed = tour.closed;
+  p.start_cluster = tour.start_point;
+  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(
+      m.size, std::move(h.pairs), [bound, factor](int a, int b) { return factor * bound(a, b); },
+      std::move(h.neighbours), std::max(h.largest, factor * h.widest), true));
+  return p;
+}
+
+TourProblem min_time_bound_problem(const TransferMatrix& m, const std::vector<Configuration>& configs,
+                                   const TourOptions& tour) {
+  return bound_problem(m, configs, tour, speed_bound(configs, tour.velocity_limits));
 }
 
 // Least joint travel Σ|Δq| (the min_angle baseline and the configurations of min_distance):
@@ -368,8 +418,9 @@ SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, con
   // the matrix is solved before the next round (and after the last), so the reported tour is
   // timed on exact transfers only.
   std::vector<Tour> seeds{distance_tour, by_angle.best};
+  const BoundedGa bounded = bound_min_time(bound_problem(matrix, configs, tour, bound), ga);
   for (int round = 0;; ++round) {
-    out.ga = solve_tour(time_problem(matrix, configs, tour, bound), with_progress(ga, "min_time GA"), seeds);
+    out.ga = solve_tour(time_problem(matrix, configs, tour, bound), with_progress(bounded.ga, "min_time GA"), seeds);
     const std::vector<ConfigPair> need = missing_tour_pairs(matrix, out.ga.best.nodes, tour.closed);
     if (need.empty() || !solve_on_demand) break;
     spdlog::info("sequencing: the tour needs {} transfers outside the candidate set; solving them", need.size());
@@ -385,6 +436,7 @@ SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, con
                           "`robotour inspect`, or raise sequence.candidates)");
   out.min_distance = evaluate_tour("min_distance", distance_tour.order, distance_tour.nodes, matrix, tour.closed);
   out.min_angle = evaluate_tour("min_angle", by_angle.best.order, by_angle.best.nodes, matrix, tour.closed);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, bounded.seconds);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing (sparse, {} configurations of {} points): min_time {:.4f} s, min_distance {:.4f} s, "
                "min_angle {:.4f} s ({} generations, {})",

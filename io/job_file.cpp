@@ -530,7 +530,7 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t) {
 void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
   r.check_map(n, "sequence",
               {"matrix", "candidates", "islands", "population", "generations", "stall_generations",
-               "migration_interval", "migrants", "time_limit", "seed"});
+               "migration_interval", "migrants", "time_limit", "seed", "target_gap"});
   if (n["matrix"]) {
     const std::string m = r.text(n["matrix"], "sequence.matrix");
     if (m == "dense") s.matrix = MatrixMode::dense;
@@ -553,6 +553,12 @@ void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
            "expected migrants < population, found migrants " + std::to_string(s.migrants) +
                " with population " + std::to_string(s.population));
   if (n["time_limit"]) s.time_limit = r.positive(n["time_limit"], "sequence.time_limit");
+  if (n["target_gap"]) {
+    s.target_gap = r.nonnegative(n["target_gap"], "sequence.target_gap");
+    if (s.target_gap > 1.0)
+      r.fail("sequence.target_gap", n["target_gap"],
+             "expected a fraction in [0, 1] (0.005 = 0.5 %; 0 = no target), found " + n["target_gap"].Scalar());
+  }
   if (n["seed"]) {
     const YAML::Node v = n["seed"];
     const std::string text = v.IsScalar() ? v.Scalar() : "";
@@ -840,6 +846,7 @@ std::string describe_job(const JobConfig& job) {
   e << YAML::Key << "migrants" << YAML::Value << s.migrants;
   e << YAML::Key << "time_limit" << YAML::Value << exact_text(s.time_limit);
   e << YAML::Key << "seed" << YAML::Value << std::to_string(s.seed);
+  e << YAML::Key << "target_gap" << YAML::Value << exact_text(s.target_gap);
   e << YAML::EndMap;
 
   const OutputConfig& o = job.output;

@@ -132,6 +132,8 @@ struct SequenceConfig {
   int migrants = 2;
   double time_limit = 60.0;  // seconds, > 0
   std::uint64_t seed = 1;
+  // Stop the min_time GA once its tour is within this fraction of the lower bound (0 = off, ≤ 1).
+  double target_gap = 0.0;
 };
 
 struct OutputConfig {

@@ -90,6 +90,9 @@ sequence:                          # the island-model genetic algorithm
   migrants: 2                      # best individuals sent per migration (0 <= migrants < population)
   time_limit: 60                   # ... or after this many seconds (> 0)
   seed: 1                          # RNG seed; a run is bit-identical for any thread count
+  target_gap: 0                    # ... or once min_time is within this fraction of its lower
+                                   # bound (0.005 = 0.5 %; checked at migration epochs, so the
+                                   # same for any thread count); 0 = no target (docs/lower_bounds.md)
 
 output:
   # dir: out/example_annotated     # default out/<name>, relative to the current directory

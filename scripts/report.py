@@ -121,6 +121,11 @@ def load_results(outdir):
             for key in ("total_time", "path_length", "angular_travel"):
                 tour[key] = float(scalar(g.attrs[key]))
             r["tours"][m] = tour
+        # The min_time tour against its lower bound (absent in files written before the gap existed).
+        r["gap"] = None
+        if "gap" in f:
+            g = f["gap"].attrs
+            r["gap"] = {k: (text(g[k]) if k == "bound_method" else float(scalar(g[k]))) for k in g}
         traj = f["trajectory"]
         r["rate"] = float(scalar(traj.attrs["rate"])) if "rate" in traj.attrs else None
         r["traj"] = {d: traj[d][()] for d in ("t", "segment", "q", "qd", "tau") if d in traj}
@@ -243,6 +248,20 @@ def write_transfer_csvs(r, outdir):
             w.writerows(transfer_rows(r, m))
 
 
+def gap_rows(r):
+    """The min_time tour's certified gap: its cost, the lower bound of the min_time problem, the gap."""
+    g = r["gap"]
+    if g is None:
+        return []
+    bound, gap = g.get("lower_bound", float("nan")), g.get("gap", float("nan"))
+    rows = [["Lower bound of min_time (s)",
+             f"{bound:.6g} ({g.get('bound_method', '?')}, {int(g.get('bound_iterations', 0))} iterations, "
+             f"{g.get('bound_seconds', 0.0):.1f} s)" if math.isfinite(bound) else f"none ({g.get('bound_method', '?')})"]]
+    rows.append(["Gap of min_time to the bound",
+                 f"{100 * gap:.3f} % (the tour is at most this far above the optimum)" if math.isfinite(gap) else "unknown"])
+    return rows
+
+
 def markdown(r):
     tours, closed = r["tours"], r["closed"]
     n, k = len(r["points"]), len(r["q"])
@@ -252,7 +271,7 @@ def markdown(r):
     out += table(["Field", "Value"], [
         ["Job", r["job"]], ["Robot", r["robot"]], ["Points", n], ["Configurations", k],
         ["Tour", "closed" if closed else "open"], ["Threads", r["threads"]], ["Seed", r["seed"]],
-        ["GA stop reason", r["stop_reason"]]])
+        ["GA stop reason", r["stop_reason"]]] + gap_rows(r))
     if len(r["planes"]):
         out += ["", "Obstacle planes (the tool tip stays on the side opposite the normal):", ""]
         out += table(["Point (m)", "Normal", "Clearance (m)"], [
@@ -504,6 +523,10 @@ def plot_convergence(r, plt, path):
                    label=f"{m} baseline ({r['tours'][m]['total_time']:.3f} s)")
     ax.axhline(r["tours"]["min_time"]["total_time"], color="k", ls=":", lw=1.1,
                label=f"final min_time ({r['tours']['min_time']['total_time']:.3f} s)")
+    g = r["gap"]
+    if g is not None and math.isfinite(g.get("lower_bound", float("nan"))) and g["lower_bound"] > 0:
+        ax.axhline(g["lower_bound"], color="tab:red", ls="--", lw=1.1,
+                   label=f"lower bound ({g['lower_bound']:.3f} s, gap {100 * g['gap']:.2f} %)")
     ax.set_xlabel("generation")
     ax.set_ylabel("best tour motion time (s)")
     ax.set_title(f"{r['job']}: GA convergence per island (stop: {r['stop_reason']})", fontsize=12)

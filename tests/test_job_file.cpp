@@ -206,7 +206,7 @@ obstacles:
 transfer: {grid: 80, optimize_path: false, starts: 5, check_factor: 4, tolerance: 1e-8, max_iterations: 30,
            optimizer: ipopt}
 sequence: {islands: 2, population: 10, generations: 50, stall_generations: 20, migration_interval: 5,
-           migrants: 1, time_limit: 2.5, seed: 18446744073709551615}
+           migrants: 1, time_limit: 2.5, seed: 18446744073709551615, target_gap: 0.005}
 output: {dir: results/here, cache: caches/t.h5, trajectory_rate: 250}
 )"));
   EXPECT_TRUE(job.robot.is_urdf());
@@ -232,6 +232,8 @@ output: {dir: results/here, cache: caches/t.h5, trajectory_rate: 250}
   EXPECT_EQ(job.transfer.optimizer, PathOptimizer::ipopt);
   EXPECT_EQ(job.sequence.seed, 18446744073709551615ull);
   EXPECT_EQ(job.sequence.time_limit, 2.5);
+  EXPECT_EQ(job.sequence.target_gap, 0.005);
+  EXPECT_NE(describe_job(job).find("target_gap: 0.005"), std::string::npos);
   EXPECT_EQ(job.output.dir, (dir.path / "results" / "here").string());
   EXPECT_EQ(job.output.cache, (dir.path / "caches" / "t.h5").string());
   EXPECT_EQ(job.output.trajectory_rate, 250.0);
@@ -271,7 +273,7 @@ TEST(JobFile, DescribeRoundTrips) {
   for (const char* key :
        {"grid: 50", "optimize_path: true", "starts: 4", "check_factor: 10", "tolerance: 1e-07",
         "max_iterations: 200", "optimizer: slsqp", "islands: 4", "population: 64", "generations: 2000", "stall_generations: 300",
-        "migration_interval: 50", "migrants: 2", "time_limit: 60", "seed: 1", "trajectory_rate: 500",
+        "migration_interval: 50", "migrants: 2", "time_limit: 60", "seed: 1", "target_gap: 0", "trajectory_rate: 500",
         "tour: closed", "ik: front_up", "3 points", "plane_tolerance: 1e-05"})
     EXPECT_NE(d.find(key), std::string::npos) << key << "\n" << d;
 }
@@ -395,6 +397,9 @@ TEST(JobFile, ObstacleTransferSequenceOutputErrors) {
                "migrants < population");
   expect_error(kMinimal + "sequence: {population: 2}\n", "sequence.population", "migrants < population");
   expect_error(kMinimal + "sequence: {time_limit: 0}\n", "sequence.time_limit", "> 0");
+  expect_error(kMinimal + "sequence: {target_gap: -0.01}\n", "sequence.target_gap", ">= 0");
+  expect_error(kMinimal + "sequence: {target_gap: 5}\n", "sequence.target_gap", "fraction in [0, 1]");
+  expect_error(kMinimal + "sequence: {target_gap: 1%}\n", "sequence.target_gap", "expected a number");
   expect_error(kMinimal + "sequence: {seed: -1}\n", "sequence.seed", "[0, 2^64)");
   expect_error(kMinimal + "output: {trajectory_rate: -500}\n", "output.trajectory_rate", "> 0");
   expect_error(kMinimal + "output: {dir: [a]}\n", "output.dir", "expected a string");

@@ -76,6 +76,8 @@ TEST(Wire, RobotObstaclesSettingsAndTourProblemRoundTrip) {
   ga.islands = 3;
   ga.seed = 99;
   ga.target_cost = 12.5;
+  ga.target_gap = 0.005;
+  ga.lower_bound = 11.75;
 
   wire::Writer w;
   wire::put(w, model);
@@ -100,6 +102,8 @@ TEST(Wire, RobotObstaclesSettingsAndTourProblemRoundTrip) {
   EXPECT_EQ(g.islands, 3);
   EXPECT_EQ(g.seed, 99u);
   EXPECT_EQ(g.target_cost, 12.5);
+  EXPECT_EQ(g.target_gap, 0.005);
+  EXPECT_EQ(g.lower_bound, 11.75);
   EXPECT_EQ(g.population, ga.population);
   EXPECT_TRUE(r.at_end());
 }

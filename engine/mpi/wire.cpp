@@ -22,7 +22,7 @@ static_assert(sizeof(Tour) == 56, "Tour changed: update Fields<Tour>");
 static_assert(sizeof(Genome) == 32, "Genome changed: update Fields<Genome>");
 static_assert(sizeof(PlaneObstacle) == 56, "PlaneObstacle changed: update Fields<PlaneObstacle>");
 static_assert(std::is_trivially_copyable_v<TransferSettings>);
-static_assert(sizeof(GaSettings) == 104, "GaSettings changed: update Fields<GaSettings>");
+static_assert(sizeof(GaSettings) == 120, "GaSettings changed: update Fields<GaSettings>");
 
 template <class T>
 struct Fields;  // no list: the value travels as its bytes (trivially copyable types only)
@@ -110,6 +110,8 @@ struct Fields<GaSettings> {
     f(s.children);
     f(s.exact_max_clusters);
     f(s.target_cost);
+    f(s.target_gap);
+    f(s.lower_bound);
   }
 };
 

@@ -32,10 +32,10 @@ using Clock = std::chrono::steady_clock;
 
 void check_settings(const GaSettings& s) {
   if (s.islands < 1 || s.population < 2 || s.generations < 0 || s.stall_generations < 1 ||
-      s.migration_interval < 1 || s.migrants < 0 || s.children < 1 || !(s.time_limit >= 0.0))
+      s.migration_interval < 1 || s.migrants < 0 || s.children < 1 || !(s.time_limit >= 0.0) || !(s.target_gap >= 0.0))
     throw std::invalid_argument(
         "GA settings: need islands ≥ 1, population ≥ 2, generations ≥ 0, stall_generations ≥ 1, "
-        "migration_interval ≥ 1, migrants ≥ 0, children ≥ 1, time_limit ≥ 0");
+        "migration_interval ≥ 1, migrants ≥ 0, children ≥ 1, time_limit ≥ 0, target_gap ≥ 0");
 }
 
 // The cluster-level matrix of a problem with one node per cluster.
@@ -148,9 +148,15 @@ std::vector<int> evolve_islands(std::vector<std::unique_ptr<Island>>& islands, c
   };
   int generation = account(0);
   if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
+  const bool gap_rule = settings.target_gap > 0.0 && settings.lower_bound > 0.0 && std::isfinite(settings.lower_bound);
+  const double gap_cost = settings.lower_bound * (1.0 + settings.target_gap);
   while (true) {
     if (view.votes.target_hit) {
       result.stop_reason = "target";
+      break;
+    }
+    if (gap_rule && global_best <= gap_cost) {  // global_best: from the gathered histories
+      result.stop_reason = "target_gap";
       break;
     }
     if (generation >= settings.generations) {

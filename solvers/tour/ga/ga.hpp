@@ -45,6 +45,13 @@ struct GaSettings {
   int exact_max_clusters = 12;
   // Stop (stop_reason "target") as soon as an island holds a tour this good (benchmarks).
   double target_cost = -std::numeric_limits<double>::infinity();
+  // Stop (stop_reason "target_gap") at the first epoch boundary where the best tour is within
+  // this fraction of `lower_bound` (cost ≤ lower_bound · (1 + target_gap)); 0 = no target. It is
+  // decided on the gathered global best at epoch boundaries, never on wall time, so it stops at
+  // the same generation for any thread or rank count. `lower_bound` ≤ every tour's cost (in the
+  // reported units; tour_lower_bound.hpp); the rule is off unless it is positive and finite.
+  double target_gap = 0.0;
+  double lower_bound = -std::numeric_limits<double>::infinity();
   // Set by the caller (e.g. on SIGINT) to stop at the next epoch boundary: stop_reason "interrupted".
   const std::atomic<bool>* stop = nullptr;
   // Called after the initial populations and after every epoch with the generation, the seconds
@@ -57,7 +64,7 @@ struct GaSettings {
 
 struct GaResult {
   Tour best;
-  std::string stop_reason;  // "generations" | "stall" | "time_limit" | "target" | "exact" | "interrupted"
+  std::string stop_reason;  // "generations" | "stall" | "time_limit" | "target" | "target_gap" | "exact" | "interrupted"
   int generations = 0;
   double seconds = 0.0;
   // [island][g]: island's best cost after g generations (g = 0: initial population). Exact for
