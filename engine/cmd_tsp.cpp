@@ -131,7 +131,7 @@ int run_tsp(const TspOptions& opt) {
                    100.0 * relative_gap(best, bound));
     };
   GaResult r = planar ? solve_symmetric_tsp(*planar, settings) : solve_tour_on_cluster(instance.problem, settings, {}, opt.threads);
-  const TourGap gap = make_tour_gap(r.best.cost, bound, bound_seconds);
+  const TourGap gap = make_tour_gap(r.best.cost, bound);
   std::vector<int> tour_ids;
   for (int v : r.best.nodes) tour_ids.push_back(v + 1);
   if (!opt.tour_out.empty()) write_tour_file(opt.tour_out, instance.name, tour_ids, r.best.cost);
@@ -149,7 +149,8 @@ int run_tsp(const TspOptions& opt) {
     j["generations"] = r.generations;
     j["stop_reason"] = r.stop_reason;
     j["seed"] = opt.seed;
-    j.update(tour_gap_json(gap));  // tour_cost, lower_bound, gap, bound_method, ...
+    j.update(tour_gap_json(gap));  // tour_cost, lower_bound, gap, bound_method, bound_iterations
+    j["bound_seconds"] = bound_seconds;
     std::cout << j.dump() << "\n";
     return kExitOk;
   }
@@ -164,7 +165,7 @@ int run_tsp(const TspOptions& opt) {
   std::cout << "generations: " << r.generations << "\n";
   std::cout << "stop reason: " << r.stop_reason << "\n";
   std::cout << "bound:       " << gap.lower_bound << " (" << gap.bound_method << ", " << gap.bound_iterations
-            << " iterations, " << gap.bound_seconds << " s)\n";
+            << " iterations, " << bound_seconds << " s)\n";
   std::cout << "gap:         " << (std::isnan(gap.gap) ? std::string("unknown") : std::to_string(100.0 * gap.gap) + " %")
             << "\n";
   return kExitOk;

@@ -80,6 +80,7 @@ nlohmann::json summary_json(const RunRecord& run) {
             {"sequence_s", run.timing.sequence_s},
             {"candidates_s", run.timing.candidates_s},
             {"on_demand_s", run.timing.on_demand_s},
+            {"bound_s", run.tours.bound_seconds},
             {"total_s", run.timing.total_s}}},
           {"matrix",
            {{"layout", run.matrix.is_sparse() ? "sparse" : "dense"},
@@ -297,6 +298,7 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   timing.set_attribute("sequence_s", run.timing.sequence_s);
   timing.set_attribute("candidates_s", run.timing.candidates_s);
   timing.set_attribute("on_demand_s", run.timing.on_demand_s);
+  timing.set_attribute("bound_s", run.tours.bound_seconds);
   timing.set_attribute("total_s", run.timing.total_s);
   h5::Group pairs = file.create_group("pairs");
   pairs.set_attribute("total", static_cast<int>(run.stats.total));

@@ -33,6 +33,7 @@ struct SequencingOutcome {
   MethodTour min_time, min_distance, min_angle;
   GaResult ga;  // the min_time GA run (convergence, stop reason, generations)
   TourGap gap;  // min_time's cost against the lower bound of the min_time problem
+  double bound_seconds = 0;  // wall time of that bound (part of `seconds`)
   double seconds = 0;
 };
 

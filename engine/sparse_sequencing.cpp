@@ -188,7 +188,8 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
                           "`robotour inspect`, or raise sequence.candidates)");
   out.min_distance = evaluate_tour("min_distance", distance_order, distance_order, matrix, true);
   out.min_angle = evaluate_tour("min_angle", angle_order, angle_order, matrix, true);
-  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, bounded.seconds);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound);
+  out.bound_seconds = bounded.seconds;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing (sparse): min_time {:.4f} s, min_distance {:.4f} s, min_angle {:.4f} s ({} generations, {})",
                out.min_time.total_time, out.min_distance.total_time, out.min_angle.total_time, out.ga.generations,
@@ -436,7 +437,8 @@ SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, con
                           "`robotour inspect`, or raise sequence.candidates)");
   out.min_distance = evaluate_tour("min_distance", distance_tour.order, distance_tour.nodes, matrix, tour.closed);
   out.min_angle = evaluate_tour("min_angle", by_angle.best.order, by_angle.best.nodes, matrix, tour.closed);
-  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, bounded.seconds);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound);
+  out.bound_seconds = bounded.seconds;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing (sparse, {} configurations of {} points): min_time {:.4f} s, min_distance {:.4f} s, "
                "min_angle {:.4f} s ({} generations, {})",

@@ -161,6 +161,15 @@ def check(outdir):
             expected = len(expected)
         same(run.get(field), expected, f"Run/{field}", problems)
 
+    # The certified gap (summary.json "gap", docs/formats.md): the report's percentage is its own.
+    gap = (s.get("gap") or {}).get("gap")
+    if "gap" in s:
+        printed = (run.get("Gap of min_time to the bound") or "").split(" ")[0]
+        if gap is None:
+            same(printed, "unknown", "Run/Gap", problems)
+        else:
+            matches(printed, gap, "Run/Gap", problems, scale=100.0)
+
     methods = s["methods"]
     # A closed tour has as many transfers as points, an open one one fewer; the engine also states
     # the kind in "tour" (not part of the documented schema, so it is only cross-checked).

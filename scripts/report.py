@@ -255,8 +255,8 @@ def gap_rows(r):
         return []
     bound, gap = g.get("lower_bound", float("nan")), g.get("gap", float("nan"))
     rows = [["Lower bound of min_time (s)",
-             f"{bound:.6g} ({g.get('bound_method', '?')}, {int(g.get('bound_iterations', 0))} iterations, "
-             f"{g.get('bound_seconds', 0.0):.1f} s)" if math.isfinite(bound) else f"none ({g.get('bound_method', '?')})"]]
+             f"{bound:.6g} ({g.get('bound_method', '?')}, {int(g.get('bound_iterations', 0))} iterations)"
+             if math.isfinite(bound) else f"none ({g.get('bound_method', '?')})"]]
     rows.append(["Gap of min_time to the bound",
                  f"{100 * gap:.3f} % (the tour is at most this far above the optimum)" if math.isfinite(gap) else "unknown"])
     return rows

@@ -89,6 +89,19 @@ TEST_F(EngineE2E, OutputsExistAgreeAndRespectBounds) {
               best["total_time"].get<double>(), 1e-12);
   const auto points = file.read_double("points");
 
+  // The gap: 5 points, so the bound is the DP optimum of the min_time problem and the GA's tour
+  // (exact too) has gap 0; results.h5 carries the same numbers as summary.json.
+  const json& gap = s["gap"];
+  EXPECT_EQ(gap["bound_method"], "exact");
+  EXPECT_EQ(gap["tour_cost"].get<double>(), best["total_time"].get<double>());
+  EXPECT_LE(gap["lower_bound"].get<double>(), best["total_time"].get<double>() * (1 + 1e-12));
+  EXPECT_NEAR(gap["gap"].get<double>(), 0.0, 1e-12);
+  const h5::Group g = file.open_group("gap");
+  EXPECT_EQ(g.double_attribute("lower_bound"), gap["lower_bound"].get<double>());
+  EXPECT_EQ(g.double_attribute("gap"), gap["gap"].get<double>());
+  EXPECT_EQ(g.string_attribute("bound_method"), "exact");
+  EXPECT_NE(r.output.find("; gap 0.000 % (lower bound"), std::string::npos) << r.output;
+
   // trajectory.csv: recompute τ with the model, check bounds, rest at each segment's ends.
   RobotModel model = make_elbow3();
   std::ifstream csv(dir / "out" / "trajectory.csv");

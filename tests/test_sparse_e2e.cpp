@@ -5,7 +5,9 @@
 // its per-transfer tables in CSV files (checked by scripts/check_report.py).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -104,6 +106,25 @@ class SparseE2E : public ::testing::Test {
       }
     }
   }
+  // Two runs of the same job, sparse and dense, bound the same min_time problem: each run's lower
+  // bound is ≤ the optimum ≤ either run's tour (the sparse bound holds unsolved pairs at the
+  // velocity-limit bound, the dense one every pair exactly), and each gap is the one of its tour.
+  static void expect_bounds_below_both_tours(const json& sparse, const json& dense) {
+    const double ts = sparse["methods"]["min_time"]["total_time"], td = dense["methods"]["min_time"]["total_time"];
+    for (const json* j : {&sparse, &dense}) {
+      const json& g = (*j)["gap"];
+      ASSERT_TRUE(g["lower_bound"].is_number()) << g.dump();
+      const double bound = g["lower_bound"];
+      EXPECT_GT(bound, 0.0);
+      EXPECT_LE(bound, std::min(ts, td)) << g.dump();
+      const double cost = (*j)["methods"]["min_time"]["total_time"];
+      EXPECT_NEAR(g["gap"].get<double>(), (cost - bound) / bound, 1e-12);
+    }
+    std::printf("bounds: sparse %.6f (%s), dense %.6f (%s); tours sparse %.6f, dense %.6f\n",
+                sparse["gap"]["lower_bound"].get<double>(), sparse["gap"]["bound_method"].get<std::string>().c_str(),
+                dense["gap"]["lower_bound"].get<double>(), dense["gap"]["bound_method"].get<std::string>().c_str(), ts, td);
+  }
+
   test_support::TempDir scratch{"robotour-sparse"};
   const fs::path dir = scratch.path;
 };
@@ -126,6 +147,7 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
   EXPECT_LT(js["matrix"]["pairs_held"].get<int>(), jd["pairs"]["total"].get<int>());
   const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
   EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+  expect_bounds_below_both_tours(js, jd);
 
   expect_legs_verified("s", sparse_job, cache, 14, true);
   // The rendered report of the sparse run is faithful to summary.json.
@@ -158,6 +180,7 @@ TEST_F(SparseE2E, IkAllAndOpenToursUseOnlyVerifiedTransfersAndMatchDense) {
     EXPECT_LT(js["matrix"]["pairs_held"].get<int>(), jd["pairs"]["total"].get<int>());
     const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
     EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+    expect_bounds_below_both_tours(js, jd);
     expect_legs_verified("s" + t, sparse_job, cache, configs, t == "closed");
   }
 }
@@ -185,6 +208,7 @@ TEST_F(SparseE2E, FrictionSequencesOnTheSparseGraphAndMatchesDense) {
     const json js = summary("s" + t), jd = summary("d" + t);
     const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
     EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+    expect_bounds_below_both_tours(js, jd);
     expect_legs_verified("s" + t, sparse_job, cache, js["configs"].get<int>(), std::string(tour) == "closed");
   }
   // The times really are asymmetric: some held pair differs from its reverse.

@@ -22,7 +22,6 @@ struct TourGap {
   double gap = std::numeric_limits<double>::quiet_NaN();
   std::string bound_method = "none";
   int bound_iterations = 0;
-  double bound_seconds = 0.0;
 };
 
 // (cost − bound) / bound, NaN unless bound > 0 is finite and cost is finite.
@@ -31,8 +30,9 @@ inline double relative_gap(double cost, double bound) {
   return (cost - bound) / bound;
 }
 
-inline TourGap make_tour_gap(double tour_cost, const TourBound& bound, double seconds) {
-  return {tour_cost, bound.value, relative_gap(tour_cost, bound.value), bound.method, bound.iterations, seconds};
+// (The bound's wall time is not part of it: results compare equal across runs without timings.)
+inline TourGap make_tour_gap(double tour_cost, const TourBound& bound) {
+  return {tour_cost, bound.value, relative_gap(tour_cost, bound.value), bound.method, bound.iterations};
 }
 
 template <class T>
@@ -52,8 +52,7 @@ inline constexpr auto kTourGapFields = std::make_tuple(
                          &TourGap::gap},
     TourGapField<std::string>{"bound_method", "", "exact, 1-tree, cluster 1-tree (+ 2n transform) or none",
                               &TourGap::bound_method},
-    TourGapField<int>{"bound_iterations", "1", "subgradient iterations of the bound", &TourGap::bound_iterations},
-    TourGapField<double>{"bound_seconds", "s", "wall time of the bound", &TourGap::bound_seconds});
+    TourGapField<int>{"bound_iterations", "1", "subgradient iterations of the bound", &TourGap::bound_iterations});
 
 template <class F>
 constexpr void for_each_gap_field(F&& f) {
