@@ -131,7 +131,8 @@ int run_tsp(const TspOptions& opt) {
                    100.0 * relative_gap(best, bound));
     };
   GaResult r = planar ? solve_symmetric_tsp(*planar, settings) : solve_tour_on_cluster(instance.problem, settings, {}, opt.threads);
-  const TourGap gap = make_tour_gap(r.best.cost, bound);
+  // Every distance is known exactly, so the bound on all tours is the candidate graph's too.
+  const TourGap gap = make_tour_gap(r.best.cost, bound, bound.value);
   std::vector<int> tour_ids;
   for (int v : r.best.nodes) tour_ids.push_back(v + 1);
   if (!opt.tour_out.empty()) write_tour_file(opt.tour_out, instance.name, tour_ids, r.best.cost);

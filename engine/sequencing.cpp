@@ -169,7 +169,7 @@ SequencingOutcome sequence_tours(const std::vector<Vec3>& points, const std::vec
   out.min_time = evaluate_tour("min_time", out.ga.best.order, out.ga.best.nodes, matrix, tour.closed);
   out.min_distance = evaluate_tour("min_distance", distance_tour.order, distance_tour.nodes, matrix, tour.closed);
   out.min_angle = evaluate_tour("min_angle", by_angle.best.order, by_angle.best.nodes, matrix, tour.closed);
-  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, bounded.bound.value);  // every pair is held
   out.bound_seconds = bounded.seconds;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing: min_time {:.4f} s, min_distance {:.4f} s, min_angle {:.4f} s ({} generations, {})",

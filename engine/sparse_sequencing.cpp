@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -68,6 +69,7 @@ std::vector<int> canonical(std::vector<int> order, const TourOptions& tour) {
 // The bound problem of min_time on the sparse matrix (defined with its pieces below).
 TourProblem min_time_bound_problem(const TransferMatrix& m, const std::vector<Configuration>& configs,
                                    const TourOptions& tour);
+double candidate_bound(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour);
 
 // The time form of the held pairs: costs from the matrix (+inf: forbidden), unlisted pairs the
 // penalty, each node's neighbours its kTimeNeighbours fastest held successors.
@@ -188,7 +190,7 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
                           "`robotour inspect`, or raise sequence.candidates)");
   out.min_distance = evaluate_tour("min_distance", distance_order, distance_order, matrix, true);
   out.min_angle = evaluate_tour("min_angle", angle_order, angle_order, matrix, true);
-  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, candidate_bound(matrix, configs, tour));
   out.bound_seconds = bounded.seconds;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing (sparse): min_time {:.4f} s, min_distance {:.4f} s, min_angle {:.4f} s ({} generations, {})",
@@ -326,8 +328,10 @@ constexpr double kVelocityBoundMargin = 1e-6;
 // every other pair at max_j |Δq_j| / q̇_max,j / (1 + margin), a lower bound of any rest-to-rest
 // motion that respects the velocity limits (joint j must travel |Δq_j| at no more than q̇_max,j).
 // Without the joints' velocity limits only 0 is known to be below a time.
+// `held_only`: the pairs not held are forbidden instead, the problem of the candidate bound
+// (tours over the held pairs only).
 TourProblem bound_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour,
-                          const SpeedBound& bound) {
+                          const SpeedBound& bound, bool held_only = false) {
   const bool have_limits = !configs.empty() && tour.velocity_limits.size() == configs.front().q.size();
   const double factor = have_limits ? 1.0 / (1.0 + kVelocityBoundMargin) : 0.0;
   HeldPairs h = held_pairs(m, configs, bound);
@@ -335,10 +339,20 @@ TourProblem bound_problem(const TransferMatrix& m, const std::vector<Configurati
   p.cluster = cluster_ids(configs);
   p.closed = tour.closed;
   p.start_cluster = tour.start_point;
-  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(
-      m.size, std::move(h.pairs), [bound, factor](int a, int b) { return factor * bound(a, b); },
-      std::move(h.neighbours), std::max(h.largest, factor * h.widest), true));
+  std::function<double(int, int)> unlisted;  // empty: +inf
+  if (!held_only) unlisted = [bound, factor](int a, int b) { return factor * bound(a, b); };
+  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(m.size, std::move(h.pairs), std::move(unlisted),
+                                                                   std::move(h.neighbours),
+                                                                   std::max(h.largest, factor * h.widest), true));
   return p;
+}
+
+// The candidate bound of the final matrix (after every on-demand round): after the GA, so it
+// cannot change the tour.
+double candidate_bound(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour) {
+  const TourBound b = tour_lower_bound(bound_problem(m, configs, tour, speed_bound(configs, tour.velocity_limits), true));
+  spdlog::info("lower bound of min_time on the held pairs only: {:.6g} s ({})", b.value, b.method);
+  return b.value;
 }
 
 TourProblem min_time_bound_problem(const TransferMatrix& m, const std::vector<Configuration>& configs,
@@ -437,7 +451,7 @@ SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, con
                           "`robotour inspect`, or raise sequence.candidates)");
   out.min_distance = evaluate_tour("min_distance", distance_tour.order, distance_tour.nodes, matrix, tour.closed);
   out.min_angle = evaluate_tour("min_angle", by_angle.best.order, by_angle.best.nodes, matrix, tour.closed);
-  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound);
+  out.gap = make_tour_gap(out.min_time.total_time, bounded.bound, candidate_bound(matrix, configs, tour));
   out.bound_seconds = bounded.seconds;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("sequencing (sparse, {} configurations of {} points): min_time {:.4f} s, min_distance {:.4f} s, "

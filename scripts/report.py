@@ -259,6 +259,11 @@ def gap_rows(r):
              if math.isfinite(bound) else f"none ({g.get('bound_method', '?')})"]]
     rows.append(["Gap of min_time to the bound",
                  f"{100 * gap:.3f} % (the tour is at most this far above the optimum)" if math.isfinite(gap) else "unknown"])
+    cbound, cgap = g.get("candidate_bound", bound), g.get("candidate_gap", float("nan"))
+    if cbound != bound and math.isfinite(cgap):
+        rows.append(["Gap on the held pairs only",
+                     f"{100 * cgap:.3f} % (bound {cbound:.6g} s on the tours over the sparse matrix's pairs; "
+                     "not a bound on every tour)"])
     return rows
 
 

@@ -120,6 +120,12 @@ class SparseE2E : public ::testing::Test {
       const double cost = (*j)["methods"]["min_time"]["total_time"];
       EXPECT_NEAR(g["gap"].get<double>(), (cost - bound) / bound, 1e-12);
     }
+    // The bound on the held pairs only holds for the sparse run's own tour (it uses only those).
+    const double held = sparse["gap"]["candidate_bound"];
+    EXPECT_LE(held, ts);
+    EXPECT_GE(held, sparse["gap"]["lower_bound"].get<double>() * (1 - 1e-9));
+    EXPECT_EQ(dense["gap"]["candidate_bound"], dense["gap"]["lower_bound"]);
+    std::printf("held pairs only: %.6f\n", held);
     std::printf("bounds: sparse %.6f (%s), dense %.6f (%s); tours sparse %.6f, dense %.6f\n",
                 sparse["gap"]["lower_bound"].get<double>(), sparse["gap"]["bound_method"].get<std::string>().c_str(),
                 dense["gap"]["lower_bound"].get<double>(), dense["gap"]["bound_method"].get<std::string>().c_str(), ts, td);

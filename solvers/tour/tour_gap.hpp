@@ -22,6 +22,11 @@ struct TourGap {
   double gap = std::numeric_limits<double>::quiet_NaN();
   std::string bound_method = "none";
   int bound_iterations = 0;
+  // A lower bound on the tours that use only the pairs the sparse matrix holds (exact times), and
+  // the tour's gap to it: how well the GA did on its own graph, not a bound on every tour. A
+  // dense matrix holds every pair, and then these equal lower_bound and gap.
+  double candidate_bound = -std::numeric_limits<double>::infinity();
+  double candidate_gap = std::numeric_limits<double>::quiet_NaN();
 };
 
 // (cost − bound) / bound, NaN unless bound > 0 is finite and cost is finite.
@@ -31,8 +36,10 @@ inline double relative_gap(double cost, double bound) {
 }
 
 // (The bound's wall time is not part of it: results compare equal across runs without timings.)
-inline TourGap make_tour_gap(double tour_cost, const TourBound& bound) {
-  return {tour_cost, bound.value, relative_gap(tour_cost, bound.value), bound.method, bound.iterations};
+inline TourGap make_tour_gap(double tour_cost, const TourBound& bound, double candidate_bound) {
+  return {tour_cost,         bound.value,     relative_gap(tour_cost, bound.value),
+          bound.method,      bound.iterations, candidate_bound,
+          relative_gap(tour_cost, candidate_bound)};
 }
 
 template <class T>
@@ -52,7 +59,12 @@ inline constexpr auto kTourGapFields = std::make_tuple(
                          &TourGap::gap},
     TourGapField<std::string>{"bound_method", "", "exact, 1-tree, cluster 1-tree (+ 2n transform) or none",
                               &TourGap::bound_method},
-    TourGapField<int>{"bound_iterations", "1", "subgradient iterations of the bound", &TourGap::bound_iterations});
+    TourGapField<int>{"bound_iterations", "1", "subgradient iterations of the bound", &TourGap::bound_iterations},
+    TourGapField<double>{"candidate_bound", "s",
+                         "lower bound on the tours over the held pairs only (sparse; dense: = lower_bound)",
+                         &TourGap::candidate_bound},
+    TourGapField<double>{"candidate_gap", "1", "(tour_cost - candidate_bound) / candidate_bound",
+                         &TourGap::candidate_gap});
 
 template <class F>
 constexpr void for_each_gap_field(F&& f) {
