@@ -245,7 +245,7 @@ OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s) {
   last_v = v;
   const double first_step = kInitialStepFraction * first.magnitude / n;
   double step = first_step;
-  const int initial_period = std::max(n / 2, kMinInitialPeriod);
+  const int initial_period = std::min(std::max(n / 2, kMinInitialPeriod), std::max(s.max_initial_period, 1));
   int period = initial_period;
   bool initial_phase = true;
   for (; period > 0 && step > kFinalStepFraction * first_step && norm != 0 && out.iterations < s.max_iterations;
