@@ -14,7 +14,7 @@ tail -n +2 "$dir/OPTIMA.tsv" | while read -r name type dim optimum; do
   "$bin" tsp "$dir/$name.tsp" --threads "$threads" --json "$@" | /usr/bin/python3 -c '
 import json, sys
 j, name, opt = json.load(sys.stdin), sys.argv[1], float(sys.argv[2])
-L, B = j["length"], j["lower_bound"]
-print(f"{name:<8} {opt:9.0f} {L:9.0f} {B:12.1f} {100 * j[\"gap\"]:7.3f}% {100 * (L - opt) / opt:7.3f}% "
-      f"{100 * (opt - B) / B:7.3f}% {j[\"bound_seconds\"]:7.2f} {j[\"seconds\"]:7.1f}  {j[\"stop_reason\"]}")' "$name" "$optimum"
+L, B, gap, bs, s, stop = j["length"], j["lower_bound"], j["gap"], j["bound_seconds"], j["seconds"], j["stop_reason"]
+print(f"{name:<8} {opt:9.0f} {L:9.0f} {B:12.1f} {100 * gap:7.3f}% {100 * (L - opt) / opt:7.3f}% "
+      f"{100 * (opt - B) / B:7.3f}% {bs:7.2f} {s:7.1f}  {stop}")' "$name" "$optimum"
 done

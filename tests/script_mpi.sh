@@ -127,7 +127,7 @@ PY
 "$py" - "$tmp/t1.json" "$tmp/t2.json" <<'PY'
 import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:])
-for k in ("seconds",):
+for k in ("seconds", "bound_seconds"):  # wall times
     a.pop(k); b.pop(k)
 assert a == b, f"tsp on 2 ranks differs from 1 rank:\n{a}\n{b}"
 assert a["stop_reason"] in ("stall", "generations"), a["stop_reason"]
