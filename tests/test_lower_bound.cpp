@@ -12,9 +12,12 @@
 #include <sstream>
 
 #include "io/tsplib.hpp"
+#include "solvers/robot/presets.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
 #include "solvers/tour/held_karp.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
 #include "solvers/tour/tour_lower_bound.hpp"
+#include "tests/paper8_fixture.hpp"
 #include "tests/random_tour_problems.hpp"
 #include "tests/tsplib_optima.hpp"
 
@@ -31,8 +34,8 @@ double gap_of(double optimum, double bound) { return (optimum - bound) / bound; 
 
 TEST(LowerBound, NeverAboveTheOptimumOnSmallProblemsOfEveryKind) {
   std::mt19937 rng(11);
-  int plain_symmetric = 0;
-  double plain_symmetric_ratio = 0.0;
+  int plain_symmetric = 0, clustered = 0, noon_bean_better = 0;
+  double plain_symmetric_ratio = 0.0, clustered_ratio = 0.0;
   for (int trial = 0; trial < 300; ++trial) {
     const int clusters = 5 + trial % 5;  // 5..9
     const bool symmetric = trial % 2 == 0;
@@ -48,6 +51,11 @@ TEST(LowerBound, NeverAboveTheOptimumOnSmallProblemsOfEveryKind) {
       ++plain_symmetric;
       plain_symmetric_ratio += b.value / optimum;
     }
+    if (std::isfinite(optimum) && !plain && p.closed && optimum > 0) {
+      ++clustered;
+      clustered_ratio += b.value / optimum;
+      if (b.method.starts_with("Noon-Bean")) ++noon_bean_better;
+    }
     // With the DP allowed the bound is the optimum itself.
     const TourBound exact = tour_lower_bound(p);
     EXPECT_EQ(exact.method, "exact");
@@ -57,6 +65,9 @@ TEST(LowerBound, NeverAboveTheOptimumOnSmallProblemsOfEveryKind) {
   std::printf("mean bound / optimum, closed symmetric plain instances: %.4f (%d)\n",
               plain_symmetric_ratio / plain_symmetric, plain_symmetric);
   EXPECT_GT(plain_symmetric_ratio / plain_symmetric, 0.9);  // the Held–Karp bound is tight on small instances
+  std::printf("mean bound / optimum, closed clustered instances: %.4f (%d; the Noon-Bean bound the larger in %d)\n",
+              clustered_ratio / clustered, clustered, noon_bean_better);
+  EXPECT_GT(noon_bean_better, 0);  // the tightening counts somewhere
 }
 
 TEST(LowerBound, HeldKarpBoundOfARegularPolygonIsItsPerimeter) {
@@ -168,4 +179,49 @@ TEST(LowerBound, GtsplibStaysBelowBestKnown) {
     ++checked;
   }
   EXPECT_EQ(checked, 2);
+}
+
+// The sparse bound problem prices an unsolved pair at max_j |Δq_j| / q̇_max,j (engine/
+// sparse_sequencing.cpp): below every verified transfer's time, for optimised paths round the
+// work plane (elbow3, every paper8 pair) and for straight lines of all six PUMA joints.
+TEST(LowerBound, VelocityLimitTimeIsBelowEveryVerifiedTransfer) {
+  const auto speed_bound = [](const RobotModel& m, const JointVec& a, const JointVec& b) {
+    return (a - b).cwiseAbs().cwiseQuotient(m.velocity_limits).maxCoeff();
+  };
+  double least_ratio = std::numeric_limits<double>::infinity();
+  {
+    const RobotModel m = make_elbow3();
+    TransferSolver solver(m, {test_support::paper8_work_plane()}, TransferSettings{});
+    const auto q = test_support::paper8_configurations();
+    for (std::size_t a = 0; a < q.size(); ++a)
+      for (std::size_t b = 0; b < q.size(); ++b) {
+        if (a == b) continue;
+        const TransferResult r = solver.solve(q[a], q[b]);
+        if (!std::isfinite(r.time)) continue;
+        EXPECT_GE(r.time, speed_bound(m, q[a], q[b])) << a << " → " << b;
+        least_ratio = std::min(least_ratio, r.time / speed_bound(m, q[a], q[b]));
+      }
+  }
+  {
+    const RobotModel m = make_puma560_6dof();
+    TransferSettings straight;
+    straight.optimize_path = false;
+    TransferSolver solver(m, {}, straight);
+    std::mt19937 rng(2);
+    int solved = 0;
+    for (int k = 0; k < 40; ++k) {
+      JointVec a(m.dof()), b(m.dof());
+      for (int j = 0; j < m.dof(); ++j) {
+        std::uniform_real_distribution<double> in(0.8 * m.lower[j], 0.8 * m.upper[j]);
+        a[j] = in(rng), b[j] = in(rng);
+      }
+      const TransferResult r = solver.solve(a, b);
+      if (!std::isfinite(r.time)) continue;
+      ++solved;
+      EXPECT_GE(r.time, speed_bound(m, a, b)) << k;
+      least_ratio = std::min(least_ratio, r.time / speed_bound(m, a, b));
+    }
+    EXPECT_GT(solved, 10);
+  }
+  std::printf("least verified time / velocity-limit bound: %.4f\n", least_ratio);
 }

@@ -70,6 +70,37 @@ TourBound one_tree(const CityGraph& c, const AscentSettings& settings, const std
   return b;
 }
 
+// The Noon–Bean transform of a clustered problem to an asymmetric TSP over its nodes, bounded
+// through the 2n-node transform: each cluster's nodes form a zero-cost cycle x → succ(x), and
+// an arc x → y into another cluster costs c(succ(x), y) + β (leaving from x means the cycle was
+// entered at succ(x)). A clustered tour entering every cluster at its chosen node becomes a
+// tour of cost (its cost + m·β), so the bound − m·β is a bound for any β.
+TourBound noon_bean(const TourProblem& closed, const AscentSettings& settings, double largest) {
+  const int n = closed.n_nodes(), mc = closed.n_clusters();
+  std::vector<int> succ(u(n));
+  for (const auto& members : closed.cluster_nodes())
+    for (std::size_t i = 0; i < members.size(); ++i) succ[u(members[i])] = members[(i + 1) % members.size()];
+  const double beta = largest;  // of 0, ¼, 1 and 4 × the largest cost, the best on random instances
+  CityGraph city;
+  city.n = n;
+  city.symmetric = false;
+  city.cost = [&closed, succ, beta](int x, int y) {
+    if (closed.cluster_of(x) == closed.cluster_of(y)) return succ[u(x)] == y ? 0.0 : kInf;
+    return closed.at(succ[u(x)], y) + beta;
+  };
+  city.largest = 2.0 * largest;
+  if (closed.sparse) {
+    city.candidates.resize(u(n));
+    for (int x = 0; x < n; ++x) {
+      city.candidates[u(x)].push_back(succ[u(x)]);
+      for (int y : closed.sparse->neighbours[u(succ[u(x)])]) city.candidates[u(x)].push_back(y);
+    }
+  }
+  TourBound b = one_tree(city, settings, "Noon-Bean 1-tree");
+  if (std::isfinite(b.value)) b.value -= mc * beta;
+  return b;
+}
+
 }  // namespace
 
 TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& settings, int exact_max_clusters) {
@@ -126,6 +157,12 @@ TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& set
     label = "cluster 1-tree";
   }
   bound = one_tree(city, settings, label);
+  // Both are bounds: the larger counts. The Noon–Bean graph has 2·(nodes) nodes, so it is
+  // skipped where its complete-graph evaluation would dominate.
+  if (!closed.one_node_per_cluster() && std::isfinite(bound.value) && closed.n_nodes() <= kNoonBeanMaxNodes) {
+    const TourBound nb = noon_bean(closed, settings, city.largest);
+    if (nb.value > bound.value) bound = nb;
+  }
   if (std::isfinite(bound.value)) bound.value += reduction.offset;
   return bound;
 }

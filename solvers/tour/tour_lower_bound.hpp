@@ -5,7 +5,9 @@
 //    problem's tours are the original's shifted by the reduction's offset, which is added back;
 //  - clusters (IK branches × tool rotations): the cluster-level graph whose edge costs the least
 //    over the two clusters' node pairs; any clustered tour costs at least its cluster order's
-//    tour in that graph;
+//    tour in that graph. Up to kNoonBeanMaxNodes nodes also the Noon–Bean transform (an
+//    asymmetric TSP over the nodes that enters and leaves each cluster at one node), and the
+//    larger bound counts;
 //  - asymmetric costs: the 2n-node transform (in-node i, out-node i', i–i' at −M, i' – j at
 //    c(i, j), no in–in or out–out edge); every asymmetric tour maps to a Hamiltonian cycle of
 //    cost (its cost − n·M), so the 1-tree bound + n·M is a bound for any M;
@@ -27,7 +29,8 @@ struct TourBound {
   // ≤ the cost of every tour (+inf: no finite tour exists; −inf: no bound was computed).
   double value = -std::numeric_limits<double>::infinity();
   // "exact" (DP optimum), "1-tree", "1-tree, 2n transform", "cluster 1-tree",
-  // "cluster 1-tree, 2n transform", or "none" (the cluster graph would cost too much).
+  // "cluster 1-tree, 2n transform", "Noon-Bean 1-tree, 2n transform", or "none" (the cluster
+  // graph would cost too much).
   std::string method = "none";
   int iterations = 0;  // subgradient iterations
   int nodes = 0;       // nodes of the graph the 1-trees were built on
@@ -36,6 +39,9 @@ struct TourBound {
 // At most this many node-pair costs are read to build a cluster-level graph (about 5 s at
 // 10⁸); a larger clustered problem gets method "none".
 inline constexpr double kClusterGraphMaxPairs = 1e8;
+// The Noon–Bean bound's graph has twice the nodes; above this many its O(nodes²) evaluations
+// (16·10⁷ at the limit, ~10 s) would outweigh the sequencing it measures.
+inline constexpr int kNoonBeanMaxNodes = 4000;
 
 // Up to `exact_max_clusters` clusters (and a cheap DP) the bound is the DP optimum; 0 = always
 // the 1-tree bound (tests). Throws std::invalid_argument for an invalid problem.
