@@ -230,6 +230,23 @@ TEST_F(SparseE2E, FrictionSequencesOnTheSparseGraphAndMatchesDense) {
   EXPECT_GT(asymmetric, 0);
 }
 
+// More clusters than the exact DP takes (14 points, ik: all), open: the sparse run's bound is
+// the cluster 1-tree over exact held times and velocity-limit times elsewhere, the dense run's
+// over every exact time; both stay below both tours.
+TEST_F(SparseE2E, ClusteredOneTreeBoundsStayBelowBothTours) {
+  const std::string cache = (dir / "cache.h5").string();
+  const fs::path sparse_job = write_job("sb", 14, "sparse", 4, "{grid: 30, starts: 2}", true, "all", "open");
+  const fs::path dense_job = write_job("db", 14, "dense", 4, "{grid: 30, starts: 2}", true, "all", "open");
+  for (const auto& [job, out] : {std::pair{sparse_job, "sb"}, std::pair{dense_job, "db"}}) {
+    const CliRun r = run_robotour("run " + job.string() + " --out " + (dir / out).string() + " --cache " + cache +
+                                  " --progress never --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const json js = summary("sb"), jd = summary("db");
+  for (const json* j : {&js, &jd}) EXPECT_NE((*j)["gap"]["bound_method"].get<std::string>().find("1-tree"), std::string::npos);
+  expect_bounds_below_both_tours(js, jd);
+}
+
 TEST_F(SparseE2E, SameResultForOneAndTwoThreads) {
   const fs::path job = write_job("threads", 16, "sparse", 4);
   json a, b;
