@@ -22,6 +22,7 @@
 #include "io/transfer_columns.hpp"
 #include "engine/commands.hpp"
 #include "engine/signals.hpp"
+#include "engine/tour_gap_json.hpp"
 #include "io/input_error.hpp"
 #include "robotour/version.hpp"
 
@@ -80,6 +81,7 @@ nlohmann::json summary_body(const RunRecord& run) {
             {"sequence_s", run.timing.sequence_s},
             {"candidates_s", run.timing.candidates_s},
             {"on_demand_s", run.timing.on_demand_s},
+            {"bound_s", run.tours.bound_seconds},
             {"total_s", run.timing.total_s}}},
           {"matrix",
            {{"layout", run.matrix.is_sparse() ? "sparse" : "dense"},
@@ -89,7 +91,8 @@ nlohmann::json summary_body(const RunRecord& run) {
           {"threads", run.threads},
           {"seed", run.seed},
           {"generations", run.tours.ga.generations},
-          {"stop_reason", run.tours.ga.stop_reason}};
+          {"stop_reason", run.tours.ga.stop_reason},
+          {"gap", tour_gap_json(run.tours.gap)}};
 }
 
 // A robot cell's part of the summary: what was checked and what it cost the task.
@@ -372,12 +375,17 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
     for (std::size_t g = 0; g < gens; ++g) flat.push_back(g < island.size() ? island[g] : island.empty() ? inf : island.back());
   ga.write("convergence", flat, {conv.size(), gens});
 
+  // One attribute per field of the gap's field table (NaN / -inf where the JSON has null).
+  h5::Group gap = file.create_group("gap");
+  for_each_gap_field([&](const auto& f) { gap.set_attribute(f.name, run.tours.gap.*f.member); });
+
   h5::Group timing = file.create_group("timing");
   timing.set_attribute("ik_s", run.timing.ik_s);
   timing.set_attribute("matrix_s", run.timing.matrix_s);
   timing.set_attribute("sequence_s", run.timing.sequence_s);
   timing.set_attribute("candidates_s", run.timing.candidates_s);
   timing.set_attribute("on_demand_s", run.timing.on_demand_s);
+  timing.set_attribute("bound_s", run.tours.bound_seconds);
   timing.set_attribute("total_s", run.timing.total_s);
   h5::Group pairs = file.create_group("pairs");
   pairs.set_attribute("total", static_cast<int>(run.stats.total));

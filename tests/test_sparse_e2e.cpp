@@ -5,7 +5,9 @@
 // its per-transfer tables in CSV files (checked by scripts/check_report.py).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -104,6 +106,31 @@ class SparseE2E : public ::testing::Test {
       }
     }
   }
+  // Two runs of the same job, sparse and dense, bound the same min_time problem: each run's lower
+  // bound is ≤ the optimum ≤ either run's tour (the sparse bound holds unsolved pairs at the
+  // velocity-limit bound, the dense one every pair exactly), and each gap is the one of its tour.
+  static void expect_bounds_below_both_tours(const json& sparse, const json& dense) {
+    const double ts = sparse["methods"]["min_time"]["total_time"], td = dense["methods"]["min_time"]["total_time"];
+    for (const json* j : {&sparse, &dense}) {
+      const json& g = (*j)["gap"];
+      ASSERT_TRUE(g["lower_bound"].is_number()) << g.dump();
+      const double bound = g["lower_bound"];
+      EXPECT_GT(bound, 0.0);
+      EXPECT_LE(bound, std::min(ts, td)) << g.dump();
+      const double cost = (*j)["methods"]["min_time"]["total_time"];
+      EXPECT_NEAR(g["gap"].get<double>(), (cost - bound) / bound, 1e-12);
+    }
+    // The bound on the held pairs only holds for the sparse run's own tour (it uses only those).
+    const double held = sparse["gap"]["candidate_bound"];
+    EXPECT_LE(held, ts);
+    EXPECT_GE(held, sparse["gap"]["lower_bound"].get<double>() * (1 - 1e-9));
+    EXPECT_EQ(dense["gap"]["candidate_bound"], dense["gap"]["lower_bound"]);
+    std::printf("held pairs only: %.6f\n", held);
+    std::printf("bounds: sparse %.6f (%s), dense %.6f (%s); tours sparse %.6f, dense %.6f\n",
+                sparse["gap"]["lower_bound"].get<double>(), sparse["gap"]["bound_method"].get<std::string>().c_str(),
+                dense["gap"]["lower_bound"].get<double>(), dense["gap"]["bound_method"].get<std::string>().c_str(), ts, td);
+  }
+
   test_support::TempDir scratch{"robotour-sparse"};
   const fs::path dir = scratch.path;
 };
@@ -126,6 +153,7 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
   EXPECT_LT(js["matrix"]["pairs_held"].get<int>(), jd["pairs"]["total"].get<int>());
   const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
   EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+  expect_bounds_below_both_tours(js, jd);
 
   expect_legs_verified("s", sparse_job, cache, 14, true);
   // The rendered report of the sparse run is faithful to summary.json.
@@ -158,6 +186,7 @@ TEST_F(SparseE2E, IkAllAndOpenToursUseOnlyVerifiedTransfersAndMatchDense) {
     EXPECT_LT(js["matrix"]["pairs_held"].get<int>(), jd["pairs"]["total"].get<int>());
     const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
     EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+    expect_bounds_below_both_tours(js, jd);
     expect_legs_verified("s" + t, sparse_job, cache, configs, t == "closed");
   }
 }
@@ -185,6 +214,7 @@ TEST_F(SparseE2E, FrictionSequencesOnTheSparseGraphAndMatchesDense) {
     const json js = summary("s" + t), jd = summary("d" + t);
     const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
     EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
+    expect_bounds_below_both_tours(js, jd);
     expect_legs_verified("s" + t, sparse_job, cache, js["configs"].get<int>(), std::string(tour) == "closed");
   }
   // The times really are asymmetric: some held pair differs from its reverse.
@@ -198,6 +228,23 @@ TEST_F(SparseE2E, FrictionSequencesOnTheSparseGraphAndMatchesDense) {
       if (from[i] == to[j] && to[i] == from[j] && std::isfinite(time[i]) && std::abs(time[i] - time[j]) > 1e-6 * time[i])
         ++asymmetric;
   EXPECT_GT(asymmetric, 0);
+}
+
+// More clusters than the exact DP takes (14 points, ik: all), open: the sparse run's bound is
+// the cluster 1-tree over exact held times and velocity-limit times elsewhere, the dense run's
+// over every exact time; both stay below both tours.
+TEST_F(SparseE2E, ClusteredOneTreeBoundsStayBelowBothTours) {
+  const std::string cache = (dir / "cache.h5").string();
+  const fs::path sparse_job = write_job("sb", 14, "sparse", 4, "{grid: 30, starts: 2}", true, "all", "open");
+  const fs::path dense_job = write_job("db", 14, "dense", 4, "{grid: 30, starts: 2}", true, "all", "open");
+  for (const auto& [job, out] : {std::pair{sparse_job, "sb"}, std::pair{dense_job, "db"}}) {
+    const CliRun r = run_robotour("run " + job.string() + " --out " + (dir / out).string() + " --cache " + cache +
+                                  " --progress never --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const json js = summary("sb"), jd = summary("db");
+  for (const json* j : {&js, &jd}) EXPECT_NE((*j)["gap"]["bound_method"].get<std::string>().find("1-tree"), std::string::npos);
+  expect_bounds_below_both_tours(js, jd);
 }
 
 TEST_F(SparseE2E, SameResultForOneAndTwoThreads) {

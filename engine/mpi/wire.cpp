@@ -26,7 +26,7 @@ static_assert(sizeof(Tour) == 56, "Tour changed: update Fields<Tour>");
 static_assert(sizeof(Genome) == 32, "Genome changed: update Fields<Genome>");
 static_assert(sizeof(PlaneObstacle) == 56, "PlaneObstacle changed: update Fields<PlaneObstacle>");
 static_assert(std::is_trivially_copyable_v<TransferSettings>);
-static_assert(sizeof(GaSettings) == 104, "GaSettings changed: update Fields<GaSettings>");
+static_assert(sizeof(GaSettings) == 120, "GaSettings changed: update Fields<GaSettings>");
 static_assert(std::is_trivially_copyable_v<CollisionPair>);
 static_assert(std::variant_size_v<Shape> == 4, "Shape changed: update write/read(Shape)");
 // The cell's records by member count (aggregate_arity), which a member hidden in padding cannot
@@ -123,6 +123,8 @@ struct Fields<GaSettings> {
     f(s.children);
     f(s.exact_max_clusters);
     f(s.target_cost);
+    f(s.target_gap);
+    f(s.lower_bound);
   }
 };
 
