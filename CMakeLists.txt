@@ -6,6 +6,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library goes into the shared librobotour (the installed package) and the Python module,
+# so every object is position-independent; -fno-semantic-interposition keeps GCC inlining calls
+# within a library as it does without -fPIC (no symbol of ours is meant to be interposed).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -15,6 +19,9 @@ option(ROBOTOUR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROBOTOUR_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(ROBOTOUR_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -70,12 +77,47 @@ if(ROBOTOUR_MPI AND NOT MPI_C_FOUND)
 endif()
 message(STATUS "robotour: MPI cluster runs ${ROBOTOUR_MPI}")
 
+include(GNUInstallDirs)
+# Where the installed library and executable find the installed scripts (report.py and the
+# viewer's files), relative to their own folder, so an installed tree can be moved as a whole.
+set(ROBOTOUR_INSTALL_SCRIPTS_DIR ${CMAKE_INSTALL_DATADIR}/robotour/scripts)
+file(RELATIVE_PATH ROBOTOUR_SCRIPTS_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${ROBOTOUR_INSTALL_SCRIPTS_DIR})
+file(RELATIVE_PATH ROBOTOUR_SCRIPTS_FROM_LIB ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}
+     ${CMAKE_INSTALL_PREFIX}/${ROBOTOUR_INSTALL_SCRIPTS_DIR})
+
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/engine/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/robotour/version.hpp @ONLY)
 
 add_subdirectory(solvers)
 add_subdirectory(io)
 add_subdirectory(engine)
+add_subdirectory(api)
+
+# The Python module `robotour` (python/, docs/python.md): on when pybind11 and the Python
+# headers are found (Debian: pybind11-dev, python3-dev).
+# Debian's interpreter, as the report scripts use (engine/outputs.cpp), not one first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+set(ROBOTOUR_PYTHON_DEFAULT OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(ROBOTOUR_PYTHON_DEFAULT ON)
+endif()
+option(ROBOTOUR_PYTHON "Build the Python module robotour (needs pybind11-dev and python3-dev)" ${ROBOTOUR_PYTHON_DEFAULT})
+if(ROBOTOUR_PYTHON AND NOT ROBOTOUR_PYTHON_DEFAULT)
+  message(FATAL_ERROR "ROBOTOUR_PYTHON is ON but pybind11 or the Python headers were not found: install pybind11-dev and python3-dev")
+endif()
+message(STATUS "robotour: Python module ${ROBOTOUR_PYTHON}")
+if(ROBOTOUR_PYTHON)
+  add_subdirectory(python)
+endif()
+
+include(cmake/install.cmake)
 
 if(ROBOTOUR_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,9 @@
 # One Google Benchmark executable per bench/bench_*.cpp. Results go to bench/RESULTS.md.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+# The library API's benchmark links the installed library's target alone (as a consumer would).
+list(REMOVE_ITEM BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench_api.cpp)
+add_executable(bench_api bench_api.cpp)
+target_link_libraries(bench_api PRIVATE robotour::robotour benchmark::benchmark)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -11,6 +11,10 @@ add_library(robotour_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(robotour_engine PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(robotour_engine PUBLIC robotour_io robotour_solvers spdlog::spdlog CLI11::CLI11 TBB::tbb)
 target_compile_definitions(robotour_engine PUBLIC ROBOTOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# outputs.cpp finds report.py in an installed tree through these (CMakeLists.txt, install layout).
+set_source_files_properties(outputs.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ROBOTOUR_SCRIPTS_FROM_BIN=\"${ROBOTOUR_SCRIPTS_FROM_BIN}\";ROBOTOUR_SCRIPTS_FROM_LIB=\"${ROBOTOUR_SCRIPTS_FROM_LIB}\"")
+target_link_libraries(robotour_engine PRIVATE ${CMAKE_DL_LIBS})
 if(ROBOTOUR_MPI)
   target_link_libraries(robotour_engine PUBLIC MPI::MPI_C)
   # The C API only: without these, mpi.h drags in the deprecated C++ bindings (and their library).

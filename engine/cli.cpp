@@ -2,14 +2,11 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
-#include <new>
 #include <iostream>
-#include <system_error>
 
 #include "engine/commands.hpp"
-#include "io/input_error.hpp"
+#include "engine/error_report.hpp"
 #include "robotour/version.hpp"
-#include "solvers/robot/robot_model.hpp"
 
 namespace robotour {
 
@@ -30,28 +27,10 @@ int run_cli(int argc, char** argv) {
   if (!action) return kExitOk;
   try {
     return action();
-  } catch (const InputError& e) {
-    std::cerr << "robotour: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ModelError& e) {
-    std::cerr << "robotour: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const InfeasibleError& e) {
-    std::cerr << "robotour: infeasible: " << e.what() << "\n";
-    return kExitInfeasible;
-  } catch (const InterruptedError& e) {
-    std::cerr << "robotour: " << e.what() << "\n";
-    return kExitInterrupted;
-  } catch (const std::system_error& e) {
-    // The environment, not a bug: a full disk, an I/O error, a permission (the message names the file).
-    std::cerr << "robotour: error: " << e.what() << "\n";
-    return kExitInternal;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "robotour: out of memory (is a size in the job file, e.g. grid or trajectory_rate, far too large?)\n";
-    return kExitInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "robotour: internal error: " << e.what() << "\n";
-    return kExitInternal;
+  } catch (...) {
+    const ErrorReport report = report_error(std::current_exception());
+    std::cerr << report.line << "\n";
+    return report.exit_code;
   }
 }
 

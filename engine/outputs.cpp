@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <spdlog/spdlog.h>
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "io/file_bytes.hpp"
@@ -351,8 +353,20 @@ void fsync_path(const fs::path& p) {
   }
 }
 
+// Where report.py lives: $ROBOTOUR_SCRIPTS_DIR; else, in an installed tree, the scripts folder
+// beside the library (librobotour, the Python module) or the executable running this code; else
+// the source tree it was built from.
 fs::path scripts_dir() {
   if (const char* env = std::getenv("ROBOTOUR_SCRIPTS_DIR")) return env;
+  std::vector<fs::path> installed;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&scripts_dir), &info) != 0 && info.dli_fname != nullptr && *info.dli_fname)
+    installed.push_back(fs::path(info.dli_fname).parent_path() / ROBOTOUR_SCRIPTS_FROM_LIB);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) installed.push_back(exe.parent_path() / ROBOTOUR_SCRIPTS_FROM_BIN);
+  for (const fs::path& dir : installed)
+    if (fs::exists(dir / "report.py", ec)) return dir.lexically_normal();
   return fs::path(ROBOTOUR_SOURCE_DIR) / "scripts";
 }
 

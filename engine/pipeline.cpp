@@ -147,9 +147,10 @@ void print_tours(const JobPlan& plan, const SequencingOutcome& tours) {
 
 }  // namespace
 
-int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides) {
+int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides, JobOutcome* outcome) {
   const auto t_start = std::chrono::steady_clock::now();
   const JobPlan plan = load_job_plan(job_file, overrides);
+  if (outcome) outcome->out_dir = plan.out_dir;
   InterruptGuard guard;  // from here on, SIGINT/SIGTERM end the run with exit 4, never half-written
   const int threads = plan.threads > 0 ? plan.threads : tbb::info::default_concurrency();
   tbb::global_control pool_size(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));

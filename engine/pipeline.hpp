@@ -16,7 +16,12 @@ namespace robotour {
 
 enum class Stage { validate, matrix, sequence, run };
 
+// What a run tells its caller beyond the exit code (the library API reads summary.json there).
+struct JobOutcome {
+  std::string out_dir;  // the job's output folder (written by `run` and `sequence`), as resolved
+};
+
 // Returns the process exit code (docs/cli.md); throws the errors run_cli maps to exit codes.
-int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides);
+int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides, JobOutcome* outcome = nullptr);
 
 }  // namespace robotour

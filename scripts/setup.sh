@@ -8,6 +8,7 @@ packages=(
   libboost-dev libcli11-dev libyaml-cpp-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libxxhash-dev
   liburdfdom-dev libfcl-dev liborocos-kdl-dev libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
   python3-matplotlib python3-h5py python3-numpy python3-yaml
+  pybind11-dev python3-dev python3-pytest
   chromium
   libopenmpi-dev openmpi-bin
 )

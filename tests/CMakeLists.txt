@@ -22,3 +22,11 @@ foreach(script ${SCRIPT_TESTS})
   # Exit 77: the machine lacks what the script needs (e.g. tmpfs mounts); ctest reports it skipped.
   set_tests_properties(${name} PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()
+# The Python module's tests (tests/python, pytest) against the CLI: one ctest case. pytest's exit
+# code 5 (no tests collected) fails it like any other, so a broken collection cannot pass.
+if(ROBOTOUR_PYTHON)
+  add_test(NAME python_api
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_api PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROBOTOUR_BINARY=$<TARGET_FILE:robotour>;ROBOTOUR_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+endif()

@@ -1,0 +1,40 @@
+#pragma once
+// What the public types of include/robotour/robotour.hpp hold: the engine's own values. Only
+// api/*.cpp sees this header, so the installed header needs Eigen alone.
+#include <memory>
+#include <optional>
+
+#include "api/reporting_errors.hpp"
+#include "io/transfer_cache.hpp"
+#include "robotour/robotour.hpp"
+#include "solvers/collision/cell_model.hpp"
+#include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/transfer_types.hpp"
+
+namespace robotour::api {
+
+struct Robot::Impl {
+  RobotModel model;
+};
+
+struct Obstacles::Impl {
+  CellModel cell;
+};
+
+struct Transfer::Context {
+  RobotModel model;
+  robotour::TransferSettings settings;
+  TransferResult result;
+};
+
+struct Cache::Impl {
+  std::optional<TransferCache> cache;
+};
+
+// The engine's settings: the command line's defaults with what `s` sets.
+robotour::TransferSettings engine_settings(const TransferSettings& s);
+
+// An InputError (exit 2) naming the argument, when `q` does not have one angle per joint.
+void check_configuration(const RobotModel& model, const Eigen::VectorXd& q, const char* argument);
+
+}  // namespace robotour::api

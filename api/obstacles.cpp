@@ -1,0 +1,51 @@
+// The public Obstacles: planes, or a job's whole robot cell.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "api/api_internal.hpp"
+#include "engine/job_plan.hpp"
+#include "io/input_error.hpp"
+
+namespace robotour::api {
+
+Obstacles::Obstacles() : impl_(std::make_shared<Impl>()) {}
+
+Obstacles::Obstacles(const std::vector<Plane>& planes) {
+  impl_ = reporting_errors([&] {
+    auto impl = std::make_shared<Impl>();
+    for (std::size_t k = 0; k < planes.size(); ++k) {
+      const Plane& p = planes[k];
+      const std::string where = fmt::format("obstacles[{}]", k);
+      if (!p.point.allFinite() || !p.normal.allFinite() || !(p.normal.norm() > 0.0))
+        throw InputError("argument", where, "expected a finite point and a finite, nonzero normal");
+      if (!(p.clearance >= 0.0) || !std::isfinite(p.clearance))
+        throw InputError("argument", where, "expected a finite clearance >= 0 (metres)");
+      // As the job file reads a plane (io/job_file.cpp): an already-unit normal is kept bit for bit.
+      const bool unit = std::abs(p.normal.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
+      impl->cell.planes.push_back({p.point, unit ? p.normal : p.normal.normalized(), p.clearance});
+    }
+    return std::shared_ptr<const Impl>(std::move(impl));
+  });
+}
+
+Obstacles Obstacles::from_job(const std::string& job_path) {
+  Obstacles out;
+  out.impl_ = reporting_errors([&] {
+    auto impl = std::make_shared<Impl>();
+    impl->cell = load_job_plan(job_path, {}).cell;
+    return std::shared_ptr<const Impl>(std::move(impl));
+  });
+  return out;
+}
+
+std::vector<Plane> Obstacles::planes() const {
+  std::vector<Plane> out;
+  for (const PlaneObstacle& p : impl_->cell.planes) out.push_back({p.point, p.normal, p.clearance});
+  return out;
+}
+
+bool Obstacles::checks_collision() const { return impl_->cell.checks_collision(); }
+
+}  // namespace robotour::api

@@ -1,0 +1,111 @@
+// solve_transfer and Transfer::sample: one pair through the engine's TransferSolver, exactly as
+// `robotour transfer` solves it.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "api/api_internal.hpp"
+#include "engine/commands.hpp"
+#include "io/input_error.hpp"
+#include "solvers/transfer/trajectory_sampler.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
+
+namespace robotour::api {
+
+robotour::TransferSettings engine_settings(const TransferSettings& s) {
+  robotour::TransferSettings out;  // the command line's defaults
+  if (s.grid) {
+    if (*s.grid < 2) throw InputError("argument", "grid", "must be an integer >= 2");
+    out.grid = *s.grid;
+  }
+  if (s.optimize_path) out.optimize_path = *s.optimize_path;
+  if (s.starts) out.starts = *s.starts;
+  if (s.check_factor) out.check_factor = *s.check_factor;
+  if (s.tolerance) out.tolerance = *s.tolerance;
+  if (s.max_iterations) out.max_iterations = *s.max_iterations;
+  if (s.optimizer) {
+    try {
+      out.optimizer = path_optimizer_from_string(*s.optimizer);
+    } catch (const std::invalid_argument&) {
+      throw InputError("argument", "optimizer", "expected slsqp, pattern or ipopt, got '" + *s.optimizer + "'");
+    }
+  }
+  if (s.start_tolerance) out.start_tolerance = *s.start_tolerance;
+  if (s.same_basin_distance) out.same_basin_distance = *s.same_basin_distance;
+  return out;
+}
+
+Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
+                        const Obstacles& obstacles, const TransferSettings& settings) {
+  return reporting_errors([&] {
+    const RobotModel& model = robot.impl().model;
+    check_configuration(model, qa, "qa");
+    check_configuration(model, qb, "qb");
+    const CellModel& cell = obstacles.impl().cell;
+    auto context = std::make_shared<Transfer::Context>();
+    context->model = model;
+    context->settings = engine_settings(settings);
+    // The solver checks the remaining ranges (starts, tolerances) and throws invalid_argument.
+    std::optional<TransferSolver> solver;
+    try {
+      solver.emplace(model, cell.planes, context->settings, cell.collision);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("argument", "settings", e.what());
+    }
+    const TransferResult r = solver->solve(qa, qb);
+    context->result = r;
+    Transfer t;
+    t.time = r.time;
+    t.straight_time = r.straight_time;
+    t.slopes = Eigen::Map<const Eigen::VectorXd>(r.slopes.data(), r.slopes.size());
+    t.status = to_string(r.status);
+    t.message = r.message;
+    t.iterations = r.iterations;
+    t.evaluations = r.evaluations;
+    t.solve_seconds = r.solve_seconds;
+    t.path_length = r.path_length;
+    t.angular_travel = r.angular_travel;
+    t.alpha = r.alpha;
+    t.max_torque_ratio = r.max_torque_ratio;
+    t.max_velocity_ratio = r.max_velocity_ratio;
+    t.grid = context->settings.grid;
+    t.check_factor = context->settings.check_factor;
+    t.qa = qa;
+    t.qb = qb;
+    t.context = std::move(context);
+    return t;
+  });
+}
+
+Trajectory Transfer::sample(double rate_hz) const {
+  return reporting_errors([&] {
+    if (!context) throw InputError("argument", "transfer", "this transfer was not made by solve_transfer");
+    if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
+      throw InputError("argument", "rate", fmt::format("expected a positive sample rate in Hz, got {}", rate_hz));
+    if (!feasible()) throw InfeasibleError("the transfer is infeasible (" + message + "); it has no trajectory to sample");
+    const RobotModel& model = context->model;
+    const std::vector<TrajectorySample> samples = sample_transfer(model, qa, qb, context->result, context->settings, rate_hz);
+    const auto n = static_cast<Eigen::Index>(samples.size());
+    const int dof = model.dof();
+    Trajectory out;
+    out.t.resize(n);
+    out.q.resize(n, dof);
+    out.qd.resize(n, dof);
+    out.qdd.resize(n, dof);
+    out.tau.resize(n, dof);
+    out.tip.resize(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const TrajectorySample& s = samples[static_cast<std::size_t>(i)];
+      out.t[i] = s.t;
+      out.q.row(i) = s.q.transpose();
+      out.qd.row(i) = s.qd.transpose();
+      out.qdd.row(i) = s.qdd.transpose();
+      out.tau.row(i) = s.tau.transpose();
+      out.tip.row(i) = s.tip.transpose();
+    }
+    return out;
+  });
+}
+
+}  // namespace robotour::api

@@ -1,0 +1,237 @@
+#pragma once
+// robotour as a library: value types in, results out (docs/api.md). This is the only public
+// header of the installed package (find_package(robotour), target robotour::robotour); it needs
+// Eigen and the standard library only. Every default left unset here is the command line's, so a
+// call with default settings gives what the same `robotour` command prints, bit for bit.
+//
+// Errors are robotour::api::Error, carrying the message and exit code the command line would
+// print and return (2 bad input, 3 infeasible, 4 interrupted, 1 internal).
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace robotour::api {
+
+// The command line's exit codes (docs/cli.md).
+enum ExitCode : int { kOk = 0, kInternal = 1, kBadInput = 2, kInfeasible = 3, kInterrupted = 4 };
+
+class Error : public std::runtime_error {
+ public:
+  Error(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  int code() const { return code_; }
+
+ private:
+  int code_;
+};
+
+struct IkSolution {
+  std::string branch;  // front_up, ..., or front_up_noflip, ... for a six-axis arm
+  Eigen::VectorXd q;
+};
+
+// A robot model: a preset, a URDF chain or a job's robot (with the job's bounds, friction,
+// payload and tool). Cheap to copy (the model is shared and never changed).
+class Robot {
+ public:
+  explicit Robot(const std::string& preset);  // elbow3, puma560, puma560_6dof
+  // joints: the moving joints, base to tip (empty: the first three revolute ones, docs/robots.md);
+  // tool_offset: the tool tip in the flange frame (zero: no tool); the flange then stays guarded.
+  static Robot from_urdf(const std::string& path, const std::string& base_link = "", const std::string& tip_link = "",
+                         const Eigen::Vector3d& tool_offset = Eigen::Vector3d::Zero(),
+                         const std::vector<std::string>& joints = {});
+  static Robot from_job(const std::string& job_path);
+  static std::vector<std::string> presets();
+
+  std::string name() const;
+  int dof() const;
+  std::vector<std::string> joint_names() const;
+  Eigen::VectorXd torque_limits() const;
+  Eigen::VectorXd velocity_limits() const;
+  Eigen::VectorXd lower() const;  // joint position limits, rad
+  Eigen::VectorXd upper() const;
+
+  Eigen::Vector3d fk(const Eigen::VectorXd& q) const;  // the tool tip in the world
+  Eigen::Matrix3d flange_rotation(const Eigen::VectorXd& q) const;
+  // Tool-point IK (three-joint arms): every branch that reaches `tip` within the joint limits.
+  std::vector<IkSolution> ik(const Eigen::Vector3d& tip) const;
+  // Pose IK (six or more joints): the tip and the flange rotation.
+  std::vector<IkSolution> ik(const Eigen::Vector3d& tip, const Eigen::Matrix3d& flange_rotation) const;
+  // Motor torques (friction included) of the motion (q, qd, qdd).
+  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const;
+  Eigen::VectorXd gravity_torques(const Eigen::VectorXd& q) const;
+  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  explicit Robot(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  std::shared_ptr<const Impl> impl_;
+};
+
+// Keeps the tool tip (and a tool's flange) on the side opposite to `normal`, `clearance` away.
+struct Plane {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // need not be unit; made unit
+  double clearance = 0.0;
+};
+
+// What a transfer must avoid: planes, or a job's whole cell (planes, solids, self-collision).
+class Obstacles {
+ public:
+  Obstacles();  // none
+  explicit Obstacles(const std::vector<Plane>& planes);
+  // The job's cell, built for the job's robot (pass Robot::from_job of the same file).
+  static Obstacles from_job(const std::string& job_path);
+  std::vector<Plane> planes() const;
+  bool checks_collision() const;  // solid obstacles or self-collision
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+// The transfer solver's settings; unset: the command line's default (docs/transfer.md).
+struct TransferSettings {
+  std::optional<int> grid;               // TOPP-RA intervals N
+  std::optional<bool> optimize_path;     // false: the straight joint line only
+  std::optional<int> starts;
+  std::optional<int> check_factor;       // verification grid = check_factor × grid
+  std::optional<double> tolerance;
+  std::optional<int> max_iterations;
+  std::optional<std::string> optimizer;  // slsqp, pattern, ipopt
+  std::optional<double> start_tolerance;
+  std::optional<double> same_basin_distance;
+};
+
+// A trajectory sampled in time: one row per sample, one column per joint (tip: x, y, z).
+struct Trajectory {
+  Eigen::VectorXd t;
+  Eigen::MatrixXd q, qd, qdd, tau, tip;
+};
+
+// One solved, verified transfer between two configurations at rest.
+class Transfer {
+ public:
+  double time = 0;           // verified α·T, s (+inf: infeasible)
+  double straight_time = 0;  // the verified straight joint line's time, s
+  Eigen::VectorXd slopes;    // Hermite end slopes (ra, rb), 2·dof values
+  std::string status;        // optimal, straight, fallback, infeasible, degenerate
+  std::string message;
+  int iterations = 0, evaluations = 0;
+  double solve_seconds = 0, path_length = 0, angular_travel = 0;
+  double alpha = 1, max_torque_ratio = 0, max_velocity_ratio = 0;  // certification figures
+  int grid = 0, check_factor = 0;                                   // the settings used
+  Eigen::VectorXd qa, qb;
+
+  bool feasible() const { return status != "infeasible"; }
+  // The verified trajectory at t = 0, 1/rate, ... and exactly `time`; Error (2) for an
+  // infeasible transfer or a non-positive rate.
+  Trajectory sample(double rate_hz) const;
+
+  struct Context;
+  std::shared_ptr<const Context> context;  // what sample() needs (robot, settings)
+};
+
+Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
+                        const Obstacles& obstacles = Obstacles(), const TransferSettings& settings = {});
+
+// The content-addressed transfer cache of docs/cache.md (shared with `robotour matrix/run`).
+class Cache {
+ public:
+  explicit Cache(const std::string& path);  // opens or creates
+  ~Cache();
+  Cache(Cache&&) noexcept;
+  Cache& operator=(Cache&&) noexcept;
+  std::size_t entries() const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+struct MatrixOptions {
+  // clusters[i]: the task point of configuration i (pairs within one are not solved, +inf);
+  // empty: every configuration its own point.
+  std::vector<int> clusters;
+  int threads = 0;            // 0: all cores
+  Cache* cache = nullptr;     // none: nothing kept
+  bool progress = false;      // the progress line on stderr
+  // Install the command line's SIGINT/SIGTERM handlers for the call: the first signal finishes
+  // the batch in flight, caches it and ends the call with Error(kInterrupted).
+  bool handle_signals = false;
+};
+
+struct MatrixResult {
+  Eigen::MatrixXd time;  // time(a, b) of a → b, s; 0 on the diagonal, +inf infeasible or within a cluster
+  std::size_t solved = 0, from_cache = 0, failed = 0;
+  double seconds = 0;
+};
+
+MatrixResult solve_matrix(const Robot& robot, const std::vector<Eigen::VectorXd>& configurations,
+                          const Obstacles& obstacles = Obstacles(), const TransferSettings& settings = {},
+                          const MatrixOptions& options = {});
+
+// The sequencer (island GA, Held–Karp for few clusters) on any cost matrix.
+struct SequenceOptions {
+  std::vector<int> clusters;      // node → cluster; empty: one node per cluster (plain TSP)
+  bool closed = true;
+  int start = -1;                 // fixed first cluster, −1: free
+  std::uint64_t seed = 1;
+  std::optional<double> time_limit;  // s; unset: the command line's
+  std::optional<int> generations;
+  std::optional<int> stall_generations;
+  int threads = 0;
+  bool handle_signals = false;    // as MatrixOptions::handle_signals (the GA stops at its next epoch)
+};
+
+struct SequenceResult {
+  std::vector<int> order;  // clusters in visiting order
+  std::vector<int> nodes;  // the node chosen at each position
+  double cost = 0;
+  std::string stop_reason;
+  int generations = 0;
+  double seconds = 0;
+};
+
+// Dense costs (+inf: forbidden arc; the diagonal is ignored).
+SequenceResult sequence(const Eigen::MatrixXd& cost, const SequenceOptions& options = {});
+// Sparse costs: the listed arcs (from, to, cost) of n nodes; every other arc is forbidden.
+SequenceResult sequence(int n, const std::vector<std::tuple<int, int, double>>& arcs, const SequenceOptions& options = {});
+
+// A TSPLIB / GTSPLIB instance as `robotour tsp` reads it: its full cost matrix and clusters.
+struct TsplibProblem {
+  std::string name, type;
+  Eigen::MatrixXd cost;
+  std::vector<int> clusters;  // empty unless GTSP
+};
+TsplibProblem read_tsplib(const std::string& path);
+
+// A whole job, as `robotour run JOB` (or `matrix`, `sequence`).
+struct RunOptions {
+  std::string stage = "run";       // run | matrix | sequence
+  std::optional<int> threads;
+  std::optional<std::string> out;  // output folder instead of the job's output.dir
+  std::optional<std::string> cache;  // a path, or "none"
+  std::optional<std::uint64_t> seed;
+  bool progress = false;
+};
+
+struct RunSummary {
+  std::string out_dir;       // absolute
+  std::string summary_json;  // summary.json's content (empty for the matrix stage)
+};
+
+RunSummary run_job(const std::string& job_path, const RunOptions& options = {});
+
+}  // namespace robotour::api

@@ -1,0 +1,342 @@
+// The Python module `robotour` (docs/python.md): every function is one call of the library API
+// (include/robotour/robotour.hpp) with numpy arrays in and out; long calls release the GIL, and
+// errors arrive as robotour.Error carrying the command line's message and exit code (.code).
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "robotour/robotour.hpp"
+
+namespace py = pybind11;
+namespace api = robotour::api;
+
+namespace {
+
+// Python's own exception classes, defined in the module: Error(message, code) and
+// Interrupted, which is also a KeyboardInterrupt, so Ctrl-C in a long call ends like Ctrl-C.
+constexpr const char* kExceptionClasses = R"(
+class Error(Exception):
+    """A robotour error: str(e) is the command line's message, e.code its exit code
+    (2 bad input, 3 infeasible, 4 interrupted, 1 internal)."""
+    def __init__(self, message, code=1):
+        super().__init__(message)
+        self.code = code
+
+class Interrupted(Error, KeyboardInterrupt):
+    """A long call stopped by SIGINT/SIGTERM (exit code 4); finished work is cached."""
+)";
+
+api::TransferSettings transfer_settings(const py::kwargs& kwargs) {
+  api::TransferSettings s;
+  for (const auto& [key, value] : kwargs) {
+    const std::string k = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (k == "grid") s.grid = py::cast<int>(value);
+    else if (k == "optimize_path") s.optimize_path = py::cast<bool>(value);
+    else if (k == "straight_only") s.optimize_path = !py::cast<bool>(value);
+    else if (k == "starts") s.starts = py::cast<int>(value);
+    else if (k == "check_factor") s.check_factor = py::cast<int>(value);
+    else if (k == "tolerance") s.tolerance = py::cast<double>(value);
+    else if (k == "max_iterations") s.max_iterations = py::cast<int>(value);
+    else if (k == "optimizer") s.optimizer = py::cast<std::string>(value);
+    else if (k == "start_tolerance") s.start_tolerance = py::cast<double>(value);
+    else if (k == "same_basin_distance") s.same_basin_distance = py::cast<double>(value);
+    else
+      throw api::Error(api::kBadInput, "robotour: error: argument: " + k +
+                                           ": unknown transfer setting; expected grid, straight_only, optimize_path, "
+                                           "starts, check_factor, tolerance, max_iterations, optimizer, "
+                                           "start_tolerance or same_basin_distance");
+  }
+  return s;
+}
+
+// obstacles=: None, an Obstacles, or a list of Plane / (point, normal[, clearance]).
+api::Obstacles obstacles_of(const py::object& obstacles) {
+  if (obstacles.is_none()) return api::Obstacles();
+  if (py::isinstance<api::Obstacles>(obstacles)) return py::cast<api::Obstacles>(obstacles);
+  std::vector<api::Plane> planes;
+  for (const py::handle item : obstacles) {
+    if (py::isinstance<api::Plane>(item)) {
+      planes.push_back(py::cast<api::Plane>(item));
+      continue;
+    }
+    const py::tuple t = py::tuple(py::reinterpret_borrow<py::object>(item));
+    api::Plane p;
+    p.point = t[0].cast<Eigen::Vector3d>();
+    p.normal = t[1].cast<Eigen::Vector3d>();
+    if (t.size() > 2) p.clearance = t[2].cast<double>();
+    planes.push_back(p);
+  }
+  return api::Obstacles(planes);
+}
+
+Eigen::Vector3d tool_offset_of(const py::object& tool) {
+  if (tool.is_none()) return Eigen::Vector3d::Zero();
+  if (py::isinstance<py::float_>(tool) || py::isinstance<py::int_>(tool))
+    return Eigen::Vector3d(0.0, 0.0, py::cast<double>(tool));  // a length along the flange z axis, as robot.tool's length_m
+  return py::cast<Eigen::Vector3d>(tool);
+}
+
+std::vector<Eigen::VectorXd> rows_of(const Eigen::MatrixXd& m) {
+  std::vector<Eigen::VectorXd> rows;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.emplace_back(m.row(i).transpose());
+  return rows;
+}
+
+py::dict sequence_dict(const api::SequenceResult& r) {
+  py::dict d;
+  d["order"] = r.order;
+  d["nodes"] = r.nodes;
+  d["cost"] = r.cost;
+  d["stop_reason"] = r.stop_reason;
+  d["generations"] = r.generations;
+  d["seconds"] = r.seconds;
+  return d;
+}
+
+api::SequenceOptions sequence_options(std::optional<std::vector<int>> clusters, bool closed, int start,
+                                      std::uint64_t seed, std::optional<double> time_limit,
+                                      std::optional<int> generations, std::optional<int> stall_generations, int threads) {
+  api::SequenceOptions o;
+  if (clusters) o.clusters = *clusters;
+  o.closed = closed;
+  o.start = start;
+  o.seed = seed;
+  o.time_limit = time_limit;
+  o.generations = generations;
+  o.stall_generations = stall_generations;
+  o.threads = threads;
+  o.handle_signals = true;
+  return o;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(robotour, m) {
+  m.doc() = "Minimum-time transfers and tours for industrial robot arms (docs/python.md)";
+  py::exec(kExceptionClasses, m.attr("__dict__"));
+  // Kept for the interpreter's lifetime (never destroyed after it has finalised).
+  static const auto* error_class = new py::object(m.attr("Error"));
+  static const auto* interrupted_class = new py::object(m.attr("Interrupted"));
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const api::Error& e) {
+      const py::object& cls = e.code() == api::kInterrupted ? *interrupted_class : *error_class;
+      const py::object exc = cls(e.what(), e.code());
+      PyErr_SetObject(cls.ptr(), exc.ptr());
+    }
+  });
+
+  py::class_<api::Robot>(m, "Robot", "A robot model: a preset, a URDF chain or a job's robot")
+      .def(py::init<const std::string&>(), py::arg("preset"))
+      .def_static(
+          "from_urdf",
+          [](const std::string& path, const std::string& base_link, const std::string& tip_link, const py::object& tool,
+             const std::vector<std::string>& joints) {
+            return api::Robot::from_urdf(path, base_link, tip_link, tool_offset_of(tool), joints);
+          },
+          py::arg("path"), py::arg("base_link") = "", py::arg("tip_link") = "", py::arg("tool") = py::none(),
+          py::arg("joints") = std::vector<std::string>{},
+          "tool: a length along the flange z axis (m) or an offset [x, y, z] in the flange frame; joints: the moving "
+          "joints, base to tip (default: the first three revolute ones)")
+      .def_static("from_job", &api::Robot::from_job, py::arg("job_path"))
+      .def_static("presets", &api::Robot::presets)
+      .def_property_readonly("name", &api::Robot::name)
+      .def_property_readonly("dof", &api::Robot::dof)
+      .def_property_readonly("joint_names", &api::Robot::joint_names)
+      .def_property_readonly("torque_limits", &api::Robot::torque_limits)
+      .def_property_readonly("velocity_limits", &api::Robot::velocity_limits)
+      .def_property_readonly("lower", &api::Robot::lower)
+      .def_property_readonly("upper", &api::Robot::upper)
+      .def("fk", &api::Robot::fk, py::arg("q"), "The tool tip of configuration q (world frame, m)")
+      .def("flange_rotation", &api::Robot::flange_rotation, py::arg("q"))
+      .def(
+          "ik",
+          [](const api::Robot& r, const Eigen::Vector3d& tip, const std::optional<Eigen::Matrix3d>& rotation) {
+            const std::vector<api::IkSolution> s = rotation ? r.ik(tip, *rotation) : r.ik(tip);
+            py::list out;
+            for (const api::IkSolution& x : s) out.append(py::make_tuple(x.branch, x.q));
+            return out;
+          },
+          py::arg("tip"), py::arg("flange_rotation") = py::none(),
+          "[(branch, q)] of every IK branch reaching tip (and, six-axis, the flange rotation)")
+      .def("inverse_dynamics", &api::Robot::inverse_dynamics, py::arg("q"), py::arg("qd"), py::arg("qdd"))
+      .def("gravity_torques", &api::Robot::gravity_torques, py::arg("q"))
+      .def("mass_matrix", &api::Robot::mass_matrix, py::arg("q"))
+      .def("__repr__", [](const api::Robot& r) { return "<robotour.Robot '" + r.name() + "', " + std::to_string(r.dof()) + " joints>"; });
+
+  py::class_<api::Plane>(m, "Plane", "Keeps the tool tip on the side opposite to normal, clearance away")
+      .def(py::init([](const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double clearance) {
+             return api::Plane{point, normal, clearance};
+           }),
+           py::arg("point"), py::arg("normal"), py::arg("clearance") = 0.0)
+      .def_readonly("point", &api::Plane::point)
+      .def_readonly("normal", &api::Plane::normal)
+      .def_readonly("clearance", &api::Plane::clearance);
+
+  py::class_<api::Obstacles>(m, "Obstacles", "Planes, or a job's whole robot cell")
+      .def(py::init([](const std::vector<api::Plane>& planes) { return api::Obstacles(planes); }), py::arg("planes"))
+      .def_static("from_job", &api::Obstacles::from_job, py::arg("job_path"))
+      .def_property_readonly("planes", &api::Obstacles::planes)
+      .def_property_readonly("checks_collision", &api::Obstacles::checks_collision);
+
+  py::class_<api::Trajectory>(m, "Trajectory", "A sampled trajectory: one row per sample")
+      .def_readonly("t", &api::Trajectory::t)
+      .def_readonly("q", &api::Trajectory::q)
+      .def_readonly("qd", &api::Trajectory::qd)
+      .def_readonly("qdd", &api::Trajectory::qdd)
+      .def_readonly("tau", &api::Trajectory::tau)
+      .def_readonly("tip", &api::Trajectory::tip);
+
+  py::class_<api::Transfer>(m, "Transfer", "One solved, verified transfer")
+      .def_readonly("time", &api::Transfer::time)
+      .def_readonly("straight_time", &api::Transfer::straight_time)
+      .def_readonly("slopes", &api::Transfer::slopes)
+      .def_readonly("status", &api::Transfer::status)
+      .def_readonly("message", &api::Transfer::message)
+      .def_readonly("iterations", &api::Transfer::iterations)
+      .def_readonly("evaluations", &api::Transfer::evaluations)
+      .def_readonly("solve_seconds", &api::Transfer::solve_seconds)
+      .def_readonly("path_length", &api::Transfer::path_length)
+      .def_readonly("angular_travel", &api::Transfer::angular_travel)
+      .def_readonly("alpha", &api::Transfer::alpha)
+      .def_readonly("max_torque_ratio", &api::Transfer::max_torque_ratio)
+      .def_readonly("max_velocity_ratio", &api::Transfer::max_velocity_ratio)
+      .def_readonly("grid", &api::Transfer::grid)
+      .def_readonly("check_factor", &api::Transfer::check_factor)
+      .def_readonly("qa", &api::Transfer::qa)
+      .def_readonly("qb", &api::Transfer::qb)
+      .def_property_readonly("feasible", &api::Transfer::feasible)
+      .def("sample", &api::Transfer::sample, py::arg("rate") = 500.0, py::call_guard<py::gil_scoped_release>(),
+           "The verified trajectory at rate Hz: t, q, qd, qdd, tau, tip")
+      .def("__repr__", [](const api::Transfer& t) {
+        return "<robotour.Transfer " + t.status + ", time " + py::repr(py::float_(t.time)).cast<std::string>() + " s>";
+      });
+
+  py::class_<api::Cache>(m, "Cache", "The transfer cache (HDF5), shared with robotour matrix/run")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def_property_readonly("entries", &api::Cache::entries);
+
+  m.def(
+      "transfer",
+      [](const api::Robot& robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, const py::object& obstacles,
+         const py::kwargs& settings) {
+        const api::Obstacles o = obstacles_of(obstacles);
+        const api::TransferSettings s = transfer_settings(settings);
+        py::gil_scoped_release release;
+        return api::solve_transfer(robot, qa, qb, o, s);
+      },
+      py::arg("robot"), py::arg("qa"), py::arg("qb"), py::arg("obstacles") = py::none(),
+      "The minimum-time transfer qa → qb; settings (grid=, straight_only=, optimizer=, ...) default to the CLI's");
+
+  m.def(
+      "solve_matrix",
+      [](const api::Robot& robot, const Eigen::MatrixXd& configurations, const py::object& obstacles,
+         std::optional<std::vector<int>> clusters, int threads, const py::object& cache, bool progress,
+         const py::kwargs& settings) {
+        const api::Obstacles o = obstacles_of(obstacles);
+        const api::TransferSettings s = transfer_settings(settings);
+        std::optional<api::Cache> own_cache;  // a path: opened for this call
+        api::MatrixOptions options;
+        if (clusters) options.clusters = *clusters;
+        options.threads = threads;
+        options.progress = progress;
+        options.handle_signals = true;
+        if (py::isinstance<api::Cache>(cache))
+          options.cache = &py::cast<api::Cache&>(cache);
+        else if (!cache.is_none()) {
+          const std::string path = py::cast<std::string>(cache);
+          py::gil_scoped_release release;
+          own_cache.emplace(path);
+          options.cache = &*own_cache;
+        }
+        const std::vector<Eigen::VectorXd> rows = rows_of(configurations);
+        py::gil_scoped_release release;
+        return api::solve_matrix(robot, rows, o, s, options).time;
+      },
+      py::arg("robot"), py::arg("configurations"), py::arg("obstacles") = py::none(), py::arg("clusters") = py::none(),
+      py::arg("threads") = 0, py::arg("cache") = py::none(), py::arg("progress") = false,
+      "The time matrix of every transfer between the rows of configurations (0 on the diagonal, inf infeasible)");
+
+  m.def(
+      "sequence",
+      [](const Eigen::MatrixXd& cost, std::optional<std::vector<int>> clusters, bool closed, int start,
+         std::uint64_t seed, std::optional<double> time_limit, std::optional<int> generations,
+         std::optional<int> stall_generations, int threads) {
+        const api::SequenceOptions o =
+            sequence_options(clusters, closed, start, seed, time_limit, generations, stall_generations, threads);
+        api::SequenceResult r;
+        {
+          py::gil_scoped_release release;
+          r = api::sequence(cost, o);
+        }
+        return sequence_dict(r);
+      },
+      py::arg("cost"), py::arg("clusters") = py::none(), py::arg("closed") = true, py::arg("start") = -1,
+      py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("generations") = py::none(),
+      py::arg("stall_generations") = py::none(), py::arg("threads") = 0,
+      "The best tour over a dense cost matrix (inf: forbidden): {order, nodes, cost, stop_reason, generations, seconds}");
+  m.def(
+      "sequence",
+      [](int n, const std::vector<std::tuple<int, int, double>>& arcs, std::optional<std::vector<int>> clusters,
+         bool closed, int start, std::uint64_t seed, std::optional<double> time_limit, std::optional<int> generations,
+         std::optional<int> stall_generations, int threads) {
+        const api::SequenceOptions o =
+            sequence_options(clusters, closed, start, seed, time_limit, generations, stall_generations, threads);
+        api::SequenceResult r;
+        {
+          py::gil_scoped_release release;
+          r = api::sequence(n, arcs, o);
+        }
+        return sequence_dict(r);
+      },
+      py::arg("n"), py::arg("arcs"), py::arg("clusters") = py::none(), py::arg("closed") = true, py::arg("start") = -1,
+      py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("generations") = py::none(),
+      py::arg("stall_generations") = py::none(), py::arg("threads") = 0,
+      "The best tour over sparse costs: n nodes and the listed arcs [(from, to, cost)]; every other arc is forbidden");
+
+  m.def(
+      "read_tsplib",
+      [](const std::string& path) {
+        const api::TsplibProblem p = api::read_tsplib(path);
+        py::dict d;
+        d["name"] = p.name;
+        d["type"] = p.type;
+        d["cost"] = p.cost;
+        d["clusters"] = p.clusters;
+        return d;
+      },
+      py::arg("path"), "A TSPLIB/GTSPLIB instance as robotour tsp reads it: {name, type, cost, clusters}");
+
+  m.def(
+      "run",
+      [](const std::string& job_path, std::optional<int> threads, std::optional<std::string> out,
+         std::optional<std::string> cache, std::optional<std::uint64_t> seed, const std::string& stage, bool progress) {
+        api::RunOptions o;
+        o.stage = stage;
+        o.threads = threads;
+        o.out = out;
+        o.cache = cache;
+        o.seed = seed;
+        o.progress = progress;
+        api::RunSummary s;
+        {
+          py::gil_scoped_release release;
+          s = api::run_job(job_path, o);
+        }
+        if (s.summary_json.empty()) {
+          py::dict d;
+          d["out_dir"] = s.out_dir;
+          return py::object(d);
+        }
+        return py::module_::import("json").attr("loads")(s.summary_json);
+      },
+      py::arg("job_path"), py::arg("threads") = py::none(), py::arg("out") = py::none(), py::arg("cache") = py::none(),
+      py::arg("seed") = py::none(), py::arg("stage") = "run", py::arg("progress") = false,
+      "The whole job as robotour run (or matrix, sequence): summary.json's content as a dict");
+}

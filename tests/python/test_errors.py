@@ -1,0 +1,88 @@
+"""Bad input: robotour.Error with the command line's message and exit code."""
+import json
+
+import numpy as np
+import pytest
+
+import robotour
+from conftest import cli, cli_error_line
+
+
+def expect_cli_error(call, *cli_args):
+    code, line = cli_error_line(*cli_args)
+    with pytest.raises(robotour.Error) as e:
+        call()
+    assert (e.value.code, str(e.value)) == (code, line)
+    return e.value
+
+
+def test_unknown_preset():
+    err = expect_cli_error(lambda: robotour.Robot("nope"), "transfer", "--robot", "nope", "--qa", "0,0,0", "--qb", "1,1,1")
+    assert err.code == 2 and "elbow3" in str(err)
+
+
+def test_bad_job_file(tmp_path, source):
+    job = tmp_path / "bad.yaml"
+    job.write_text("name: bad\nrobot: {model: elbow3}\ntask: {points: [[1.0, 0.0]]}\n")
+    expect_cli_error(lambda: robotour.run(str(job)), "run", str(job))
+    expect_cli_error(lambda: robotour.Robot.from_job(str(tmp_path / "missing.yaml")), "validate",
+                     str(tmp_path / "missing.yaml"))
+
+
+def test_missing_urdf(tmp_path):
+    path = str(tmp_path / "none.urdf")
+    with pytest.raises(robotour.Error) as e:
+        robotour.Robot.from_urdf(path)
+    assert e.value.code == 2 and path in str(e.value)
+
+
+def test_wrong_configuration_size_names_the_argument():
+    with pytest.raises(robotour.Error) as e:
+        robotour.transfer(robotour.Robot("elbow3"), np.zeros(2), np.ones(3))
+    assert e.value.code == 2
+    assert str(e.value) == "robotour: error: argument: qa: expected 3 joint angles (robot 'elbow3' has 3 joints), got 2"
+    with pytest.raises(robotour.Error) as e:
+        robotour.solve_matrix(robotour.Robot("elbow3"), np.zeros((3, 4)))
+    assert e.value.code == 2 and "configurations" in str(e.value)
+
+
+def test_bad_settings():
+    robot = robotour.Robot("elbow3")
+    for kwargs, word in (({"grid": 1}, "grid"), ({"optimizer": "newton"}, "optimizer"), ({"gird": 40}, "gird")):
+        with pytest.raises(robotour.Error) as e:
+            robotour.transfer(robot, np.zeros(3), np.ones(3), **kwargs)
+        assert e.value.code == 2 and word in str(e.value), kwargs
+    code, line = cli_error_line("transfer", "--robot", "elbow3", "--qa", "0,0,0", "--qb", "1,1,1", "--grid", "1")
+    with pytest.raises(robotour.Error) as e:
+        robotour.transfer(robot, np.zeros(3), np.ones(3), grid=1)
+    assert e.value.code == code and line.endswith("must be an integer >= 2") and str(e.value).endswith(
+        "must be an integer >= 2")
+
+
+def test_bad_plane():
+    with pytest.raises(robotour.Error) as e:
+        robotour.transfer(robotour.Robot("elbow3"), np.zeros(3), np.ones(3), obstacles=[([0, 0, 0], [0, 0, 0])])
+    assert e.value.code == 2 and "obstacles[0]" in str(e.value)
+
+
+def test_an_infeasible_transfer_cannot_be_sampled(tmp_path):
+    # Torque bounds of 1 N·m: gravity alone breaks them on every path, as the CLI says (exit 3).
+    job = tmp_path / "weak.yaml"
+    job.write_text("name: weak\nrobot: {model: elbow3, torque_limits: [1, 1, 1]}\n"
+                   "task: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]], ik: front_up}\n")
+    j = cli("transfer", str(job), "--from", 1, "--to", 2, "--json", check=False)
+    assert j.returncode == 3
+    t = robotour.transfer(robotour.Robot.from_job(str(job)), np.array(json.loads(j.stdout)["qa"]),
+                          np.array(json.loads(j.stdout)["qb"]))
+    assert not t.feasible and t.status == "infeasible" and t.time == np.inf
+    with pytest.raises(robotour.Error) as e:
+        t.sample(100.0)
+    assert e.value.code == 3 and "infeasible" in str(e.value)
+
+
+def test_bad_rate():
+    t = robotour.transfer(robotour.Robot("elbow3"), np.array([0.3, 0.6, -1.0]), np.array([-0.5, 1.1, -0.4]),
+                          straight_only=True)
+    with pytest.raises(robotour.Error) as e:
+        t.sample(0.0)
+    assert e.value.code == 2 and "rate" in str(e.value)

@@ -1,0 +1,80 @@
+"""solve_matrix(): every pair bit for bit the CLI's transfer, the cache, and Ctrl-C."""
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+
+import robotour
+from conftest import cli_json, joined
+
+CONFIGS = np.array([[0.3, 0.6, -1.0], [-0.5, 1.1, -0.4], [0.9, 0.2, -1.3]])
+
+
+def test_every_pair_is_the_clis_transfer():
+    m = robotour.solve_matrix(robotour.Robot("elbow3"), CONFIGS, threads=2)
+    assert m.shape == (3, 3)
+    for a in range(3):
+        assert m[a, a] == 0.0
+        for b in range(3):
+            if a != b:
+                j = cli_json("transfer", "--robot", "elbow3", "--qa", joined(CONFIGS[a]), "--qb", joined(CONFIGS[b]),
+                             "--json")
+                assert m[a, b] == j["time"], (a, b)
+
+
+def test_thread_count_and_cache_do_not_change_the_matrix(tmp_path):
+    robot = robotour.Robot("elbow3")
+    one = robotour.solve_matrix(robot, CONFIGS, threads=1)
+    cache = str(tmp_path / "cache.h5")
+    first = robotour.solve_matrix(robot, CONFIGS, threads=2, cache=cache)
+    again = robotour.solve_matrix(robot, CONFIGS, cache=robotour.Cache(cache))
+    assert np.array_equal(one, first) and np.array_equal(first, again)
+    assert robotour.Cache(cache).entries > 0
+
+
+def test_clusters_leave_pairs_within_a_point_unsolved():
+    m = robotour.solve_matrix(robotour.Robot("elbow3"), CONFIGS, clusters=[0, 0, 1])
+    assert m[0, 1] == np.inf and m[1, 0] == np.inf
+    assert np.isfinite(m[0, 2]) and np.isfinite(m[2, 1])
+
+
+# A subprocess: SIGINT arrives while solve_matrix runs with the GIL released; the call ends with
+# robotour.Interrupted (a KeyboardInterrupt, code 4) after caching the finished batches.
+INTERRUPTED = textwrap.dedent("""
+    import os, signal, sys, threading, time
+    import numpy as np
+    import robotour
+    rng = np.random.default_rng(5)
+    configs = rng.uniform([-1.5, 0.2, -2.0], [1.5, 1.4, -0.3], size=(int(sys.argv[2]), 3))
+    threading.Timer(float(sys.argv[3]), lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    t0 = time.monotonic()
+    try:
+        robotour.solve_matrix(robotour.Robot("elbow3"), configs, threads=2, cache=sys.argv[1])
+        print("completed")
+    except robotour.Interrupted as e:
+        assert isinstance(e, KeyboardInterrupt) and e.code == 4, e
+        print("interrupted", time.monotonic() - t0, str(e))
+""")
+
+
+def test_ctrl_c_stops_the_matrix_and_keeps_the_cache(tmp_path):
+    cache = str(tmp_path / "cache.h5")
+    n = 14  # 182 pairs: far longer than the second before the signal
+    run = subprocess.run([sys.executable, "-c", INTERRUPTED, cache, str(n), "1.0"], capture_output=True, text=True,
+                         timeout=600, env=os.environ)
+    assert run.returncode == 0, run.stderr
+    words = run.stdout.split()
+    assert words[0] == "interrupted", run.stdout
+    assert "they are cached" in run.stdout
+    kept = robotour.Cache(cache).entries
+    assert 0 < kept < n * (n - 1)
+    # The cache is whole: the rerun resumes from it and gives the matrix of an uninterrupted run.
+    rng = np.random.default_rng(5)
+    configs = rng.uniform([-1.5, 0.2, -2.0], [1.5, 1.4, -0.3], size=(n, 3))
+    resumed = robotour.solve_matrix(robotour.Robot("elbow3"), configs, threads=2, cache=cache)
+    probe = [(0, 1), (n - 1, 0), (3, 7)]
+    for a, b in probe:
+        assert resumed[a, b] == robotour.transfer(robotour.Robot("elbow3"), configs[a], configs[b]).time
