@@ -40,11 +40,11 @@ def main(outdir):
     configurations = np.array(configurations)
 
     # A few transfers, each verified; the first one's torques over time.
-    for a, b in [(0, 1), (1, 2), (0, 3)]:
-        t = robotour.transfer(robot, configurations[a], configurations[b])
+    transfers = [robotour.transfer(robot, configurations[a], configurations[b]) for a, b in [(0, 1), (1, 2), (0, 3)]]
+    for (a, b), t in zip([(0, 1), (1, 2), (0, 3)], transfers):
         print(f"hole {a + 1} -> {b + 1}: {t.time:.4f} s ({t.status}; straight line {t.straight_time:.4f} s, "
               f"max |tau|/tau_b {t.max_torque_ratio:.4f})")
-    first = robotour.transfer(robot, configurations[0], configurations[1])
+    first = transfers[0]
     s = first.sample(500.0)
     fig, ax = plt.subplots(figsize=(7, 4))
     for j in range(robot.dof):
@@ -54,6 +54,7 @@ def main(outdir):
     ax.set_title(f"UR5, hole 1 -> 2: {first.time:.3f} s")
     ax.legend(fontsize="small")
     fig.tight_layout()
+    os.makedirs(outdir, exist_ok=True)
     plot = os.path.join(outdir, "ur5_torques.png")
     fig.savefig(plot, dpi=100)
     print(f"wrote {plot}")

@@ -2,6 +2,7 @@
 // (include/robotour/robotour.hpp) with numpy arrays in and out; long calls release the GIL, and
 // errors arrive as robotour.Error carrying the command line's message and exit code (.code).
 #include <pybind11/eigen.h>
+#include <pybind11/eval.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 

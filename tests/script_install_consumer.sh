@@ -73,10 +73,13 @@ mv "$prefix" "$work/moved/prefix"
 test -s "$work/results/report.md"
 test -f "$work/results/installed_report_py_ran" || { echo "the installed robotour ran another report.py"; exit 1; }
 
-if ls "$work/moved/prefix"/lib*/robotour/python/robotour*.so >/dev/null 2>&1; then
-  PYTHONPATH="$(dirname "$(ls "$work/moved/prefix"/lib*/robotour/python/robotour*.so)")" /usr/bin/python3 -c '
+# The Python module, when the build has it: installed, it finds its library and gives the same time.
+if ls "$build"/python/robotour*.so >/dev/null 2>&1; then
+  module="$(ls "$work/moved/prefix"/lib*/robotour/python/robotour*.so)"
+  py_time="$(PYTHONPATH="$(dirname "$module")" /usr/bin/python3 -c '
 import numpy as np, robotour
 t = robotour.transfer(robotour.Robot("elbow3"), np.array([0.3, 0.6, -1.0]), np.array([-0.5, 1.1, -0.4]))
-print("%.17g" % t.time)' | grep -qx "$theirs"
+print("%.17g" % t.time)')"
+  [ "$py_time" = "$theirs" ] || { echo "installed module: time $py_time, robotour transfer $theirs"; exit 1; }
 fi
 echo "install consumer: ok (time $mine)"

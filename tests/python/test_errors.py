@@ -1,6 +1,4 @@
 """Bad input: robotour.Error with the command line's message and exit code."""
-import json
-
 import numpy as np
 import pytest
 
@@ -70,10 +68,10 @@ def test_an_infeasible_transfer_cannot_be_sampled(tmp_path):
     job = tmp_path / "weak.yaml"
     job.write_text("name: weak\nrobot: {model: elbow3, torque_limits: [1, 1, 1]}\n"
                    "task: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]], ik: front_up}\n")
-    j = cli("transfer", str(job), "--from", 1, "--to", 2, "--json", check=False)
-    assert j.returncode == 3
-    t = robotour.transfer(robotour.Robot.from_job(str(job)), np.array(json.loads(j.stdout)["qa"]),
-                          np.array(json.loads(j.stdout)["qb"]))
+    assert cli("transfer", str(job), "--from", 1, "--to", 2, "--json", check=False).returncode == 3
+    elbow = robotour.Robot("elbow3")
+    qa, qb = (dict(elbow.ik(p))["front_up"] for p in ([1.0, -0.55, 0.20], [1.0, -0.05, 0.15]))
+    t = robotour.transfer(robotour.Robot.from_job(str(job)), qa, qb)
     assert not t.feasible and t.status == "infeasible" and t.time == np.inf
     with pytest.raises(robotour.Error) as e:
         t.sample(100.0)

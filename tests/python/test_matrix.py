@@ -62,13 +62,13 @@ INTERRUPTED = textwrap.dedent("""
 
 def test_ctrl_c_stops_the_matrix_and_keeps_the_cache(tmp_path):
     cache = str(tmp_path / "cache.h5")
-    n = 14  # 182 pairs: far longer than the second before the signal
-    run = subprocess.run([sys.executable, "-c", INTERRUPTED, cache, str(n), "1.0"], capture_output=True, text=True,
+    n = 60  # 3,540 pairs (1,770 solves, ~3 ms each): far longer than the time before the signal
+    run = subprocess.run([sys.executable, "-c", INTERRUPTED, cache, str(n), "0.5"], capture_output=True, text=True,
                          timeout=600, env=os.environ)
     assert run.returncode == 0, run.stderr
-    words = run.stdout.split()
-    assert words[0] == "interrupted", run.stdout
-    assert "they are cached" in run.stdout
+    last = run.stdout.strip().splitlines()[-1]  # after the engine's log line
+    assert last.startswith("interrupted "), run.stdout
+    assert "they are cached" in last
     kept = robotour.Cache(cache).entries
     assert 0 < kept < n * (n - 1)
     # The cache is whole: the rerun resumes from it and gives the matrix of an uninterrupted run.

@@ -43,10 +43,11 @@ def test_sparse_arcs_give_the_dense_optimum(source):
     problem = robotour.read_tsplib(f"{source}/tests/data/tsplib/eil51.tsp")
     cost = problem["cost"]
     n = cost.shape[0]
-    # Each city's 10 nearest neighbours (both directions): the optimal tour uses only such arcs.
+    # Each city's 8 nearest neighbours (both directions; the engine's default candidate count):
+    # the optimal tour uses only such arcs.
     arcs = set()
     for a in range(n):
-        for b in np.argsort(cost[a])[1:11]:
+        for b in np.argsort(cost[a], kind="stable")[1:9]:
             arcs.add((a, int(b)))
             arcs.add((int(b), a))
     r = robotour.sequence(n, [(a, b, float(cost[a, b])) for a, b in sorted(arcs)], seed=3, threads=2)
