@@ -3,10 +3,11 @@
 (bench_api's BM_SolveTransfer, same pair, grid N = 50), and solve_matrix() against
 `robotour matrix` on the same configurations.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/run_python_overhead.py build [REPEATS]
+    PYTHONPATH=build/python /usr/bin/python3 bench/run_python_overhead.py build [ROUNDS]
 """
 import json
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -20,26 +21,25 @@ import robotour
 QA, QB = np.array([0.3, 0.6, -1.0]), np.array([-0.5, 1.1, -0.4])
 
 
-def python_transfer_ms(repeats, **settings):
+def python_transfer_ms(calls, **settings):
+    """The fastest of `calls` robotour.transfer() calls, ms (on a shared machine noise only adds)."""
     robot = robotour.Robot("elbow3")
     robotour.transfer(robot, QA, QB, **settings)  # warm
     times = []
-    for _ in range(repeats):
+    for _ in range(calls):
         t0 = time.perf_counter()
         robotour.transfer(robot, QA, QB, **settings)
         times.append((time.perf_counter() - t0) * 1e3)
-    return statistics.median(times), min(times)
+    return min(times)
 
 
-def cpp_transfer_ms(build, repeats):
+def cpp_transfer_ms(build, calls):
+    """The fastest of bench_api's repetitions of the same call, ms, per argument (1: optimised, 0: straight)."""
     out = subprocess.run([f"{build}/bench/bench_api", "--benchmark_format=json",
-                          f"--benchmark_repetitions={repeats}", "--benchmark_min_time=0.01"],
+                          f"--benchmark_repetitions={calls}", "--benchmark_min_time=0.001"],
                          capture_output=True, text=True, check=True).stdout
-    rows = json.loads(out)["benchmarks"]
-    pick = lambda name, agg: next(r["real_time"] for r in rows if r["name"].startswith(name) and
-                                  r.get("aggregate_name") == agg)
-    return {arg: (pick(f"BM_SolveTransfer/{arg}", "median"), pick(f"BM_SolveTransfer/{arg}", "mean"))
-            for arg in (1, 0)}
+    rows = [r for r in json.loads(out)["benchmarks"] if r.get("run_type") == "iteration"]
+    return {arg: min(r["real_time"] for r in rows if r["name"].startswith(f"BM_SolveTransfer/{arg}")) for arg in (1, 0)}
 
 
 def matrix_seconds(build, n):
@@ -54,28 +54,41 @@ def matrix_seconds(build, n):
                     "obstacles:\n  - plane: {point: [1.0, 0.0, 0.0], normal: [1.0, 0.0, 0.0]}\n"
                     f"output: {{dir: {work}/out, cache: none}}\n")
         t0 = time.perf_counter()
-        subprocess.run([f"{build}/robotour", "matrix", job, "--threads", "2", "--progress", "never"], check=True,
-                       capture_output=True)
+        out = subprocess.run([f"{build}/robotour", "matrix", job, "--threads", "2", "--progress", "never"], check=True,
+                             capture_output=True, text=True).stdout
         cli = time.perf_counter() - t0
+        # The CLI's own figure for the matrix stage alone: "transfers: ... (S s)".
+        stage = float(re.search(r"^transfers: .*\(([0-9.]+) s\)", out, re.M).group(1))
         robot = robotour.Robot.from_job(job)
-        configs = np.array([robot.ik(p)[0][1] for p in pts])  # front_up is the first branch
+        configs = np.array([dict(robot.ik(p))["front_up"] for p in pts])  # the job's task.ik
         t0 = time.perf_counter()
         robotour.solve_matrix(robot, configs, obstacles=robotour.Obstacles.from_job(job), threads=2)
-        return cli, time.perf_counter() - t0
+        return cli, stage, time.perf_counter() - t0
 
 
 def main():
     build = sys.argv[1]
-    repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 30
-    cpp = cpp_transfer_ms(build, repeats)
-    for arg, label, settings in ((1, "optimised path", {}), (0, "straight line", {"straight_only": True})):
-        med, best = python_transfer_ms(repeats, **settings)
-        print(f"transfer ({label}, N = 50): Python median {med:.3f} ms (min {best:.3f}), C++ median "
-              f"{cpp[arg][0]:.3f} ms (mean {cpp[arg][1]:.3f}); extra {100 * (med / cpp[arg][0] - 1):+.2f} %")
+    rounds = int(sys.argv[2]) if len(sys.argv) > 2 else 10
+    # Rounds alternate the C++ program and the module, so both see the same machine load; each
+    # round keeps its fastest call, the figures are the median of the rounds.
+    cpp = {1: [], 0: []}
+    py = {1: [], 0: []}
+    for _ in range(rounds):
+        c = cpp_transfer_ms(build, 20)
+        for arg in (1, 0):
+            cpp[arg].append(c[arg])
+        py[1].append(python_transfer_ms(20))
+        py[0].append(python_transfer_ms(20, straight_only=True))
+    for arg, label in ((1, "optimised path"), (0, "straight line")):
+        p, c = statistics.median(py[arg]), statistics.median(cpp[arg])
+        print(f"transfer ({label}, N = 50): Python {p:.4f} ms, C++ {c:.4f} ms (medians of {rounds} rounds' fastest "
+              f"calls); extra {1e3 * (p - c):+.1f} us = {100 * (p / c - 1):+.2f} %")
     for n in (20, 40):
-        cli, py = matrix_seconds(build, n)
-        print(f"matrix of {n} points ({n * (n - 1)} transfers, 2 threads): robotour matrix {cli:.2f} s, "
-              f"solve_matrix {py:.2f} s ({100 * (py / cli - 1):+.1f} %)")
+        runs = [matrix_seconds(build, n) for _ in range(3)]  # the fastest of three, each
+        cli, stage, pyt = (min(r[k] for r in runs) for k in range(3))
+        print(f"matrix of {n} points ({n * (n - 1)} transfers, 2 threads, fastest of 3): robotour matrix {cli:.2f} s "
+              f"(the process; its matrix stage {stage:.2f} s), solve_matrix {pyt:.2f} s "
+              f"({100 * (pyt / stage - 1):+.1f} % against the stage)")
 
 
 if __name__ == "__main__":
