@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -39,6 +40,10 @@ SequenceResult solve(TourProblem problem, const SequenceOptions& options) {
   if (options.generations) settings.generations = *options.generations;
   if (options.stall_generations) settings.stall_generations = *options.stall_generations;
   if (options.handle_signals) settings.stop = &interrupt_flag();
+  if (options.progress)  // the lines of `robotour tsp --progress`
+    settings.on_epoch = [](int generation, double seconds, double best) {
+      std::fprintf(stderr, "sequence: generation %d  %.1f s  best %.17g\n", generation, seconds, best);
+    };
   std::optional<tbb::global_control> pool;
   if (options.threads > 0)
     pool.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(options.threads));

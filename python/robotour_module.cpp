@@ -101,7 +101,8 @@ py::dict sequence_dict(const api::SequenceResult& r) {
 
 api::SequenceOptions sequence_options(std::optional<std::vector<int>> clusters, bool closed, int start,
                                       std::uint64_t seed, std::optional<double> time_limit,
-                                      std::optional<int> generations, std::optional<int> stall_generations, int threads) {
+                                      std::optional<int> generations, std::optional<int> stall_generations, int threads,
+                                      bool progress) {
   api::SequenceOptions o;
   if (clusters) o.clusters = *clusters;
   o.closed = closed;
@@ -111,6 +112,7 @@ api::SequenceOptions sequence_options(std::optional<std::vector<int>> clusters, 
   o.generations = generations;
   o.stall_generations = stall_generations;
   o.threads = threads;
+  o.progress = progress;
   o.handle_signals = true;
   return o;
 }
@@ -268,9 +270,9 @@ PYBIND11_MODULE(robotour, m) {
       "sequence",
       [](const Eigen::MatrixXd& cost, std::optional<std::vector<int>> clusters, bool closed, int start,
          std::uint64_t seed, std::optional<double> time_limit, std::optional<int> generations,
-         std::optional<int> stall_generations, int threads) {
-        const api::SequenceOptions o =
-            sequence_options(clusters, closed, start, seed, time_limit, generations, stall_generations, threads);
+         std::optional<int> stall_generations, int threads, bool progress) {
+        const api::SequenceOptions o = sequence_options(clusters, closed, start, seed, time_limit, generations,
+                                                        stall_generations, threads, progress);
         api::SequenceResult r;
         {
           py::gil_scoped_release release;
@@ -280,15 +282,15 @@ PYBIND11_MODULE(robotour, m) {
       },
       py::arg("cost"), py::arg("clusters") = py::none(), py::arg("closed") = true, py::arg("start") = -1,
       py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("generations") = py::none(),
-      py::arg("stall_generations") = py::none(), py::arg("threads") = 0,
+      py::arg("stall_generations") = py::none(), py::arg("threads") = 0, py::arg("progress") = false,
       "The best tour over a dense cost matrix (inf: forbidden): {order, nodes, cost, stop_reason, generations, seconds}");
   m.def(
       "sequence",
       [](int n, const std::vector<std::tuple<int, int, double>>& arcs, std::optional<std::vector<int>> clusters,
          bool closed, int start, std::uint64_t seed, std::optional<double> time_limit, std::optional<int> generations,
-         std::optional<int> stall_generations, int threads) {
-        const api::SequenceOptions o =
-            sequence_options(clusters, closed, start, seed, time_limit, generations, stall_generations, threads);
+         std::optional<int> stall_generations, int threads, bool progress) {
+        const api::SequenceOptions o = sequence_options(clusters, closed, start, seed, time_limit, generations,
+                                                        stall_generations, threads, progress);
         api::SequenceResult r;
         {
           py::gil_scoped_release release;
@@ -298,7 +300,7 @@ PYBIND11_MODULE(robotour, m) {
       },
       py::arg("n"), py::arg("arcs"), py::arg("clusters") = py::none(), py::arg("closed") = true, py::arg("start") = -1,
       py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("generations") = py::none(),
-      py::arg("stall_generations") = py::none(), py::arg("threads") = 0,
+      py::arg("stall_generations") = py::none(), py::arg("threads") = 0, py::arg("progress") = false,
       "The best tour over sparse costs: n nodes and the listed arcs [(from, to, cost)]; every other arc is forbidden");
 
   m.def(

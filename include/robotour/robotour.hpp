@@ -192,6 +192,7 @@ struct SequenceOptions {
   std::optional<int> generations;
   std::optional<int> stall_generations;
   int threads = 0;
+  bool progress = false;          // the best cost after every GA epoch on stderr
   bool handle_signals = false;    // as MatrixOptions::handle_signals (the GA stops at its next epoch)
 };
 

@@ -78,3 +78,8 @@ def test_ctrl_c_stops_the_matrix_and_keeps_the_cache(tmp_path):
     probe = [(0, 1), (n - 1, 0), (3, 7)]
     for a, b in probe:
         assert resumed[a, b] == robotour.transfer(robotour.Robot("elbow3"), configs[a], configs[b]).time
+
+
+def test_progress_when_asked(capfd):
+    robotour.solve_matrix(robotour.Robot("elbow3"), CONFIGS, progress=True)
+    assert "transfers" in capfd.readouterr().err

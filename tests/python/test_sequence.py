@@ -75,3 +75,12 @@ def test_missing_tsplib_file_has_the_clis_message(tmp_path):
     with pytest.raises(robotour.Error) as e:
         robotour.read_tsplib(path)
     assert (e.value.code, str(e.value)) == (code, line)
+
+
+def test_progress_when_asked(source, capfd):
+    cost = robotour.read_tsplib(f"{source}/tests/data/tsplib/st70.tsp")["cost"]
+    robotour.sequence(cost, seed=1, threads=2)
+    assert "generation" not in capfd.readouterr().err
+    robotour.sequence(cost, seed=1, threads=2, progress=True)
+    lines = [l for l in capfd.readouterr().err.splitlines() if l.startswith("sequence: generation ")]
+    assert len(lines) >= 2 and lines[0].startswith("sequence: generation 0 ")
