@@ -32,18 +32,33 @@ CMAKE
 cat > "$work/consumer/main.cpp" <<'CPP'
 #include <robotour/robotour.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 int main() {
   namespace api = robotour::api;
   const api::Robot robot("elbow3");
-  Eigen::VectorXd qa(3), qb(3);
+  Eigen::VectorXd qa(3), qb(3), qc(3);
   qa << 0.3, 0.6, -1.0;
   qb << -0.5, 1.1, -0.4;
+  qc << 0.9, 0.2, -1.3;
   const api::Transfer t = api::solve_transfer(robot, qa, qb);
   std::printf("%.17g\n", t.time);
+  const api::Trajectory s = t.sample(500.0);
+  if (s.t[s.t.size() - 1] != t.time || s.tau.cols() != 3) return 1;
+  api::MatrixOptions m;
+  m.threads = 2;
+  const api::MatrixResult times = api::solve_matrix(robot, {qa, qb, qc}, api::Obstacles(), {}, m);
+  if (times.time(0, 1) != t.time) return 1;
+  const api::SequenceResult tour = api::sequence(times.time);
+  if (tour.order.size() != 3 || !std::isfinite(tour.cost)) return 1;
   try {
     api::Robot unknown("no_such_robot");
+  } catch (const api::Error& e) {
+    std::printf("error %d\n", e.code());
+  }
+  try {
+    api::run_job("/nonexistent/job.yaml", {.out = "/nonexistent/out"});
   } catch (const api::Error& e) {
     std::printf("error %d\n", e.code());
   }
@@ -55,7 +70,7 @@ cmake --build "$work/consumer/build" >/dev/null
 [ "$(cat "$work/consumer/build/scripts_dir.txt")" = "$prefix/share/robotour/scripts" ]
 out="$("$work/consumer/build/consumer")"
 mine="$(echo "$out" | head -1)"
-[ "$(echo "$out" | tail -1)" = "error 2" ] || { echo "consumer: no Error with code 2: $out"; exit 1; }
+[ "$(echo "$out" | tail -2 | tr '\n' ' ')" = "error 2 error 2 " ] || { echo "consumer: no Error with code 2: $out"; exit 1; }
 theirs="$("$prefix/bin/robotour" transfer --robot elbow3 --qa 0.3,0.6,-1.0 --qb -0.5,1.1,-0.4 --json |
           /usr/bin/python3 -c 'import json,sys; print("%.17g" % json.load(sys.stdin)["time"])')"
 [ "$mine" = "$theirs" ] || { echo "consumer time $mine, robotour transfer $theirs"; exit 1; }

@@ -1,4 +1,8 @@
 """sequence(): the CLI's `robotour tsp` on the same instance, and a TSPLIB optimum."""
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -84,3 +88,28 @@ def test_progress_when_asked(source, capfd):
     robotour.sequence(cost, seed=1, threads=2, progress=True)
     lines = [l for l in capfd.readouterr().err.splitlines() if l.startswith("sequence: generation ")]
     assert len(lines) >= 2 and lines[0].startswith("sequence: generation 0 ")
+
+
+# SIGINT during the GA (a280: far longer than the second before the signal) ends the call at the
+# GA's next epoch with robotour.Interrupted.
+INTERRUPTED = """
+import os, signal, sys, threading, time
+import robotour
+cost = robotour.read_tsplib(sys.argv[1])["cost"]
+threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+t0 = time.monotonic()
+try:
+    robotour.sequence(cost, seed=1, threads=2, time_limit=120)
+    print("completed")
+except robotour.Interrupted as e:
+    print("interrupted", e.code, round(time.monotonic() - t0))
+"""
+
+
+def test_ctrl_c_stops_the_sequencer(source):
+    run = subprocess.run([sys.executable, "-c", INTERRUPTED, f"{source}/tests/data/tsplib/a280.tsp"],
+                         capture_output=True, text=True, timeout=300, env=os.environ)
+    assert run.returncode == 0, run.stderr
+    words = run.stdout.split()
+    assert words[:2] == ["interrupted", "4"], run.stdout
+    assert int(words[2]) < 30
