@@ -4,6 +4,8 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
+import time
 
 import numpy as np
 
@@ -83,3 +85,26 @@ def test_ctrl_c_stops_the_matrix_and_keeps_the_cache(tmp_path):
 def test_progress_when_asked(capfd):
     robotour.solve_matrix(robotour.Robot("elbow3"), CONFIGS, progress=True)
     assert "transfers" in capfd.readouterr().err
+
+
+def test_the_gil_is_released_while_solving():
+    # Python code keeps running in another thread while solve_matrix works in C++.
+    rng = np.random.default_rng(7)
+    configs = rng.uniform([-1.5, 0.2, -2.0], [1.5, 1.4, -0.3], size=(30, 3))
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.005)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    t0 = time.monotonic()
+    robotour.solve_matrix(robotour.Robot("elbow3"), configs, threads=1)
+    t1 = time.monotonic()
+    done.set()
+    counter.join()
+    during = [t for t in ticks if t0 < t < t1]
+    assert t1 - t0 > 0.2 and len(during) >= 0.1 * (t1 - t0) / 0.005, (t1 - t0, len(during))

@@ -29,6 +29,9 @@ def test_pose_ik_matches_the_cli():
     r = robotour.Robot("puma560_6dof")
     q = np.array([0.2, -0.4, 0.3, 0.5, -0.6, 0.7])
     j = cli_json("ik", "--robot", "puma560_6dof", "--q", joined(q), "--json")
+    # fk and the flange rotation: the pose the CLI computed from --q.
+    assert list(r.fk(q)) == j["tip"]
+    assert r.flange_rotation(q).tolist() == j["flange_rotation"]
     solutions = r.ik(r.fk(q), r.flange_rotation(q))
     assert [b for b, _ in solutions] == [s["branch"] for s in j["solutions"]]
     for (_, mine), theirs in zip(solutions, j["solutions"]):
