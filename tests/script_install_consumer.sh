@@ -14,6 +14,8 @@ build="$(cd "$(dirname "$robotour")" && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
+# A sanitizer build's library cannot serve an uninstrumented consumer (the runtime must load first).
+if grep -q '^ROBOTOUR_SANITIZE:STRING=.' "$build/CMakeCache.txt"; then echo "sanitizer build: skipped"; exit 77; fi
 
 cmake --install "$build" --prefix "$prefix" >/dev/null
 test -f "$prefix/include/robotour/robotour.hpp"
