@@ -34,6 +34,10 @@ struct Cache::Impl {
 // The engine's settings: the command line's defaults with what `s` sets.
 robotour::TransferSettings engine_settings(const TransferSettings& s);
 
+// The cell as the solvers take it, for `model`: an InputError (exit 2) when a job's collision model
+// was built for another robot (its link shapes ride on that robot's joints).
+const CellModel& cell_for(const RobotModel& model, const Obstacles& obstacles);
+
 // An InputError (exit 2) naming the argument, when `q` does not have one angle per joint.
 void check_configuration(const RobotModel& model, const Eigen::VectorXd& q, const char* argument);
 

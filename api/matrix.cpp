@@ -53,7 +53,7 @@ MatrixResult solve_matrix(const Robot& robot, const std::vector<Eigen::VectorXd>
     MatrixOutcome outcome;
     {
       SignalScope signals(options.handle_signals);
-      outcome = solve_transfer_matrix(model, obstacles.impl().cell, engine, configs, run);
+      outcome = solve_transfer_matrix(model, cell_for(model, obstacles), engine, configs, run);
     }
     const MatrixStats& st = outcome.stats;
     if (outcome.interrupted) {

@@ -40,6 +40,16 @@ Obstacles Obstacles::from_job(const std::string& job_path) {
   return out;
 }
 
+const CellModel& cell_for(const RobotModel& model, const Obstacles& obstacles) {
+  const CellModel& cell = obstacles.impl().cell;
+  if (cell.checks_collision() && cell.collision->model().fingerprint() != model.fingerprint())
+    throw InputError("argument", "obstacles",
+                     fmt::format("the job's robot cell was built for robot '{}' as that job describes it; give the "
+                                 "robot of the same job (Robot::from_job), not '{}'",
+                                 cell.collision->model().name, model.name));
+  return cell;
+}
+
 std::vector<Plane> Obstacles::planes() const {
   std::vector<Plane> out;
   for (const PlaneObstacle& p : impl_->cell.planes) out.push_back({p.point, p.normal, p.clearance});

@@ -42,7 +42,7 @@ Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eig
     const RobotModel& model = robot.impl().model;
     check_configuration(model, qa, "qa");
     check_configuration(model, qb, "qb");
-    const CellModel& cell = obstacles.impl().cell;
+    const CellModel& cell = cell_for(model, obstacles);
     auto context = std::make_shared<Transfer::Context>();
     context->model = model;
     context->settings = engine_settings(settings);

@@ -84,3 +84,16 @@ def test_bad_rate():
     with pytest.raises(robotour.Error) as e:
         t.sample(0.0)
     assert e.value.code == 2 and "rate" in str(e.value)
+
+
+def test_a_jobs_cell_takes_the_jobs_robot(source):
+    job = f"{source}/jobs/cell_ur5/cell_ur5.yaml"
+    cell = robotour.Obstacles.from_job(job)
+    assert cell.checks_collision
+    with pytest.raises(robotour.Error) as e:
+        robotour.transfer(robotour.Robot("puma560_6dof"), np.zeros(6), np.ones(6), obstacles=cell)
+    assert e.value.code == 2 and "Robot::from_job" in str(e.value)
+    # The job's own robot is accepted (qa = qb: the degenerate transfer, time 0).
+    q = np.array([0.1, -1.2, 1.4, -1.8, -1.57, 0.3])
+    t = robotour.transfer(robotour.Robot.from_job(job), q, q, obstacles=cell)
+    assert (t.status, t.time) == ("degenerate", 0.0)
