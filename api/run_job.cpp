@@ -5,6 +5,7 @@
 
 #include "api/api_internal.hpp"
 #include "engine/commands.hpp"
+#include "engine/log_level.hpp"
 #include "engine/pipeline.hpp"
 #include "io/input_error.hpp"
 
@@ -43,6 +44,13 @@ RunSummary run_job(const std::string& job_path, const RunOptions& options) {
       summary.summary_json = text.str();
     }
     return summary;
+  });
+}
+
+void set_log_level(const std::string& level) {
+  reporting_errors([&] {
+    apply_log_level(level, "log_level");
+    return 0;
   });
 }
 

@@ -1,11 +1,9 @@
 // `robotour run | matrix | sequence | validate JOB.yaml`: the batch pipeline subcommands.
-#include <spdlog/spdlog.h>
-
 #include <memory>
 
 #include "engine/commands.hpp"
+#include "engine/log_level.hpp"
 #include "engine/pipeline.hpp"
-#include "io/input_error.hpp"
 
 namespace robotour {
 
@@ -18,13 +16,6 @@ struct RunCommandOptions {
   std::uint64_t seed = 0;
   bool seed_given = false;
 };
-
-void apply_log_level(const std::string& level) {
-  const auto l = spdlog::level::from_str(level);
-  if (l == spdlog::level::off && level != "off")
-    throw InputError("", "--log-level", "expected trace, debug, info, warn, error, critical or off, got '" + level + "'");
-  spdlog::set_level(l);
-}
 
 void add_pipeline_command(CLI::App& app, CommandAction& action, const std::string& name, const std::string& help,
                           Stage stage) {

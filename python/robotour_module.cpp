@@ -342,4 +342,8 @@ PYBIND11_MODULE(robotour, m) {
       py::arg("job_path"), py::arg("threads") = py::none(), py::arg("out") = py::none(), py::arg("cache") = py::none(),
       py::arg("seed") = py::none(), py::arg("stage") = "run", py::arg("progress") = false,
       "The whole job as robotour run (or matrix, sequence): summary.json's content as a dict");
+
+  m.def("set_log_level", &api::set_log_level, py::arg("level"),
+        "The engine's log lines on stdout (the CLI's --log-level): trace, debug, info (default), warn, error, "
+        "critical or off");
 }

@@ -235,4 +235,8 @@ struct RunSummary {
 
 RunSummary run_job(const std::string& job_path, const RunOptions& options = {});
 
+// The engine's log lines (stdout; the CLI's --log-level): trace, debug, info (the default), warn,
+// error, critical or off.
+void set_log_level(const std::string& level);
+
 }  // namespace robotour::api

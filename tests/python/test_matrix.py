@@ -1,6 +1,5 @@
 """solve_matrix(): every pair bit for bit the CLI's transfer, the cache, and Ctrl-C."""
 import os
-import signal
 import subprocess
 import sys
 import textwrap
@@ -8,6 +7,7 @@ import threading
 import time
 
 import numpy as np
+import pytest
 
 import robotour
 from conftest import cli_json, joined
@@ -108,3 +108,18 @@ def test_the_gil_is_released_while_solving():
     counter.join()
     during = [t for t in ticks if t0 < t < t1]
     assert t1 - t0 > 0.2 and len(during) >= 0.1 * (t1 - t0) / 0.005, (t1 - t0, len(during))
+
+
+def test_log_level(capfd):
+    robot = robotour.Robot("elbow3")
+    robotour.solve_matrix(robot, CONFIGS)
+    assert "[info] transfers:" in capfd.readouterr().out
+    robotour.set_log_level("warn")
+    try:
+        robotour.solve_matrix(robot, CONFIGS)
+        assert "[info]" not in capfd.readouterr().out
+    finally:
+        robotour.set_log_level("info")
+    with pytest.raises(robotour.Error) as e:
+        robotour.set_log_level("loud")
+    assert e.value.code == 2 and "log_level" in str(e.value)
