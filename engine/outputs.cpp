@@ -354,8 +354,8 @@ void fsync_path(const fs::path& p) {
 }
 
 // Where report.py lives: $ROBOTOUR_SCRIPTS_DIR; else, in an installed tree, the scripts folder
-// beside the library (librobotour, the Python module) or the executable running this code; else
-// the source tree it was built from.
+// beside the library running this code (librobotour, which the Python module loads) or beside the
+// executable; else the source tree it was built from.
 fs::path scripts_dir() {
   if (const char* env = std::getenv("ROBOTOUR_SCRIPTS_DIR")) return env;
   std::vector<fs::path> installed;
