@@ -268,40 +268,31 @@ PYBIND11_MODULE(robotour, m) {
 
   m.def(
       "sequence",
-      [](const Eigen::MatrixXd& cost, std::optional<std::vector<int>> clusters, bool closed, int start,
-         std::uint64_t seed, std::optional<double> time_limit, std::optional<int> generations,
-         std::optional<int> stall_generations, int threads, bool progress) {
+      [](const py::object& cost, const std::optional<std::vector<std::tuple<int, int, double>>>& arcs,
+         std::optional<std::vector<int>> clusters, bool closed, int start, std::uint64_t seed,
+         std::optional<double> time_limit, std::optional<int> generations, std::optional<int> stall_generations,
+         int threads, bool progress) {
         const api::SequenceOptions o = sequence_options(clusters, closed, start, seed, time_limit, generations,
                                                         stall_generations, threads, progress);
         api::SequenceResult r;
-        {
+        if (arcs) {  // sequence(n, arcs): the sparse form
+          const int n = cost.cast<int>();
           py::gil_scoped_release release;
-          r = api::sequence(cost, o);
+          r = api::sequence(n, *arcs, o);
+        } else {
+          const Eigen::MatrixXd matrix = cost.cast<Eigen::MatrixXd>();
+          py::gil_scoped_release release;
+          r = api::sequence(matrix, o);
         }
         return sequence_dict(r);
       },
-      py::arg("cost"), py::arg("clusters") = py::none(), py::arg("closed") = true, py::arg("start") = -1,
-      py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("generations") = py::none(),
-      py::arg("stall_generations") = py::none(), py::arg("threads") = 0, py::arg("progress") = false,
-      "The best tour over a dense cost matrix (inf: forbidden): {order, nodes, cost, stop_reason, generations, seconds}");
-  m.def(
-      "sequence",
-      [](int n, const std::vector<std::tuple<int, int, double>>& arcs, std::optional<std::vector<int>> clusters,
-         bool closed, int start, std::uint64_t seed, std::optional<double> time_limit, std::optional<int> generations,
-         std::optional<int> stall_generations, int threads, bool progress) {
-        const api::SequenceOptions o = sequence_options(clusters, closed, start, seed, time_limit, generations,
-                                                        stall_generations, threads, progress);
-        api::SequenceResult r;
-        {
-          py::gil_scoped_release release;
-          r = api::sequence(n, arcs, o);
-        }
-        return sequence_dict(r);
-      },
-      py::arg("n"), py::arg("arcs"), py::arg("clusters") = py::none(), py::arg("closed") = true, py::arg("start") = -1,
-      py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("generations") = py::none(),
-      py::arg("stall_generations") = py::none(), py::arg("threads") = 0, py::arg("progress") = false,
-      "The best tour over sparse costs: n nodes and the listed arcs [(from, to, cost)]; every other arc is forbidden");
+      py::arg("cost"), py::arg("arcs") = py::none(), py::arg("clusters") = py::none(), py::arg("closed") = true,
+      py::arg("start") = -1, py::arg("seed") = 1, py::arg("time_limit") = py::none(),
+      py::arg("generations") = py::none(), py::arg("stall_generations") = py::none(), py::arg("threads") = 0,
+      py::arg("progress") = false,
+      "The best tour: sequence(matrix) over a dense cost matrix (inf: forbidden arc), or sequence(n, arcs) over n "
+      "nodes and the listed arcs [(from, to, cost)] (every other arc forbidden). Returns {order, nodes, cost, "
+      "stop_reason, generations, seconds}");
 
   m.def(
       "read_tsplib",
