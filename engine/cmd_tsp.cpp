@@ -70,7 +70,7 @@ bool use_sparse(const TspOptions& opt, const TsplibInstance& inst) {
   if (opt.mode == "sparse") {
     if (!can)
       throw InputError(opt.file, "--mode sparse",
-                       "sparse mode needs a TYPE TSP instance with EUC_2D, CEIL_2D or ATT coordinates");
+                       "sparse mode needs a TYPE TSP instance without GTSP sets, with EUC_2D, CEIL_2D or ATT coordinates");
     return true;
   }
   return can && n > kAutoSparseCities;

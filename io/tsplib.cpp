@@ -1,6 +1,10 @@
 // TSPLIB95 parsing: "KEY : value" specification lines, then data sections of whitespace-separated
 // numbers that may span lines. Every token remembers its line for the error messages. GTSPLIB
 // files add GTSP_SETS and a GTSP_SET_SECTION ("set node node … -1" per set).
+// Files come in the dialects of the collections that distribute them (docs/formats.md, "TSPLIB"):
+// CRLF line ends, a UTF-8 byte-order mark, a section name followed by ':' ("GTSP_SET_SECTION:"),
+// and GTSPLIB sets under TYPE TSP or ATSP (GLNS's "TYPE: TSP (M.~Hofmeister)"); GTSP_SETS makes
+// any of them a clustered problem.
 #include "io/tsplib.hpp"
 
 #include <cerrno>
@@ -20,6 +24,9 @@ namespace robotour {
 
 namespace {
 
+// Some editors on Windows start a text file with this mark; it is not part of the first keyword.
+const std::string kUtf8Bom = "\xEF\xBB\xBF";
+
 struct Token {
   std::string text;
   int line;
@@ -37,6 +44,7 @@ class TokenStream {
     while (std::getline(in, line)) {
       ++number;
       if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (number == 1 && line.rfind(kUtf8Bom, 0) == 0) line.erase(0, kUtf8Bom.size());
       const auto colon = line.find(':');
       if (colon != std::string::npos) {
         // "KEY : value": the key, a ':' token, the value (which may contain spaces, e.g. COMMENT).
@@ -75,6 +83,16 @@ class TokenStream {
     return static_cast<int>(v);
   }
   [[noreturn]] void fail(int line, const std::string& what) const { throw InputError(path_, "line " + std::to_string(line), what); }
+  // A section name may carry a ':' on its own line ("GTSP_SET_SECTION:", as GLNS and GLKH write
+  // it): the colon is skipped, anything after it is refused, the data start on the next line.
+  void skip_section_colon(const Token& section) {
+    if (done() || tokens_[next_].text != ":" || tokens_[next_].line != section.line) return;
+    ++next_;
+    const Token value = take("a value");
+    if (!value.text.empty())
+      fail(section.line, "expected nothing after '" + section.text + ":' (the section's data start on the next line), found '" +
+                             value.text + "'");
+  }
   int last_line() const { return last_line_; }
   // A section of `count` values is refused before anything is allocated for it when the file
   // has fewer tokens left: memory stays proportional to the file, whatever DIMENSION claims
@@ -140,6 +158,7 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
   int n_sets = -1;
   std::vector<int> set_of;  // node → 0-based set (GTSP)
   int set_section_line = 0;
+  int n_sets_line = 0;
   const auto need_dimension = [&](int line) {
     if (dimension <= 0) ts.fail(line, "DIMENSION must come before the data sections");
   };
@@ -150,6 +169,7 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
     const Token key = ts.take("a keyword");
     if (key.text == "EOF") break;
     if (key.text == "NODE_COORD_SECTION") {
+      ts.skip_section_colon(key);
       need_dimension(key.line);
       ts.need_tokens(key.line, 3LL * dimension, "NODE_COORD_SECTION");
       x.assign(static_cast<std::size_t>(dimension), 0.0);
@@ -167,6 +187,7 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
       continue;
     }
     if (key.text == "EDGE_WEIGHT_SECTION") {
+      ts.skip_section_colon(key);
       need_dimension(key.line);
       const long long n = dimension;
       long long count = 0;
@@ -180,6 +201,7 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
       continue;
     }
     if (key.text == "GTSP_SET_SECTION") {
+      ts.skip_section_colon(key);
       need_dimension(key.line);
       if (n_sets <= 0) ts.fail(key.line, "GTSP_SETS must come before GTSP_SET_SECTION");
       if (n_sets > dimension)
@@ -212,6 +234,7 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
       continue;
     }
     if (key.text == "DISPLAY_DATA_SECTION") {
+      ts.skip_section_colon(key);
       need_dimension(key.line);
       for (int i = 0; i < dimension; ++i) {
         ts.integer("a node number");
@@ -229,10 +252,11 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
       ts.fail(key.line, key.text + " is given twice");
     if (key.text == "NAME") inst.name = value.text;
     else if (key.text == "TYPE") {
-      // GTSPLIB writes e.g. "GTSP (M.~Hofmeister)": the first word is the type.
+      // GTSPLIB writes e.g. "GTSP (M.~Hofmeister)": the first word is the type. AGTSP is GLKH's
+      // name for an asymmetric GTSPLIB instance.
       const std::string word = value.text.substr(0, value.text.find_first_of(" \t"));
-      if (word != "TSP" && word != "ATSP" && word != "GTSP")
-        ts.fail(key.line, "TYPE must be TSP, ATSP or GTSP, found '" + value.text + "'");
+      if (word != "TSP" && word != "ATSP" && word != "GTSP" && word != "AGTSP")
+        ts.fail(key.line, "TYPE must be TSP, ATSP, GTSP or AGTSP, found '" + value.text + "'");
       inst.type = word;
     } else if (key.text == "DIMENSION") {
       dimension = ts.positive_int(key, value);
@@ -243,6 +267,7 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
       weight_type_line = key.line;
     } else if (key.text == "GTSP_SETS") {
       n_sets = ts.positive_int(key, value);
+      n_sets_line = key.line;
     } else if (key.text == "EDGE_WEIGHT_FORMAT") {
       weight_format = value.text;
     } else if (key.text == "COMMENT" || key.text == "NODE_COORD_TYPE" || key.text == "DISPLAY_DATA_TYPE") {
@@ -252,17 +277,20 @@ TsplibInstance read_tsplib_instance(const std::string& path, TsplibMatrix matrix
     }
   }
   const int end_line = ts.last_line();
-  if (inst.type.empty()) ts.fail(end_line, "missing TYPE (TSP, ATSP or GTSP)");
+  if (inst.type.empty()) ts.fail(end_line, "missing TYPE (TSP, ATSP, GTSP or AGTSP)");
   if (dimension <= 0) ts.fail(end_line, "missing DIMENSION");
-  if (inst.type == "GTSP") {
-    if (n_sets <= 0) ts.fail(end_line, "missing GTSP_SETS for TYPE GTSP");
-    if (set_of.empty()) ts.fail(end_line, "missing GTSP_SET_SECTION for TYPE GTSP");
+  // The sets make a clustered problem whatever TYPE says: GLNS distributes GTSPLIB instances as
+  // "TYPE: TSP" with a GTSP_SETS line. (A GTSP_SET_SECTION without GTSP_SETS failed at its line.)
+  if (inst.type == "GTSP" || inst.type == "AGTSP" || n_sets > 0) {
+    if (n_sets <= 0) ts.fail(end_line, "missing GTSP_SETS for TYPE " + inst.type);
+    if (set_of.empty())
+      ts.fail(end_line, "missing GTSP_SET_SECTION for the " + std::to_string(n_sets) + " GTSP_SETS of line " +
+                            std::to_string(n_sets_line));
     for (int v = 0; v < dimension; ++v)
       if (set_of[static_cast<std::size_t>(v)] < 0)
         ts.fail(set_section_line, "node " + std::to_string(v + 1) + " is in no set of GTSP_SET_SECTION");
     inst.problem.cluster = set_of;
-  } else if (n_sets > 0 || !set_of.empty()) {
-    ts.fail(end_line, "GTSP_SETS / GTSP_SET_SECTION need TYPE GTSP");
+    inst.type = "GTSP";
   }
   if (weight_type.empty()) ts.fail(end_line, "missing EDGE_WEIGHT_TYPE");
   const int n = dimension;
@@ -315,6 +343,7 @@ std::vector<int> read_tsplib_tour(const std::string& path) {
     const Token key = ts.take("a keyword");
     if (key.text == "EOF") break;
     if (key.text == "TOUR_SECTION") {
+      ts.skip_section_colon(key);
       std::vector<int> tour;
       // A set, not a vector indexed by node: without DIMENSION a node number near INT_MAX would
       // make the vector gigabytes long (fuzz_tsplib).

@@ -1,9 +1,10 @@
 #pragma once
 // TSPLIB95 reader: TSP and ATSP instances (EUC_2D, CEIL_2D, ATT, GEO, and EXPLICIT matrices in
 // FULL_MATRIX, UPPER_ROW, LOWER_ROW, UPPER_DIAG_ROW, LOWER_DIAG_ROW), with TSPLIB95's integer
-// distance rules, and .tour files; GTSPLIB instances (TYPE GTSP, GTSP_SETS, GTSP_SET_SECTION) give
-// a clustered problem (every node in exactly one set). A malformed file raises InputError naming
-// the line.
+// distance rules, and .tour files; GTSPLIB instances (GTSP_SETS and a GTSP_SET_SECTION, under
+// TYPE GTSP, AGTSP, or TSP/ATSP as GLNS distributes them) give a clustered problem (every node in
+// exactly one set). CRLF line ends and "SECTION:" headers are read (docs/formats.md, "TSPLIB").
+// A malformed file raises InputError naming the line.
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ namespace robotour {
 
 struct TsplibInstance {
   std::string name;
-  std::string type;  // "TSP", "ATSP" or "GTSP"
+  std::string type;  // "TSP", "ATSP" or "GTSP" (any file with GTSPLIB sets, whatever its TYPE line)
   TourProblem problem;  // cost is empty for a coordinate instance read with TsplibMatrix::skip
   // Coordinate instances (NODE_COORD_SECTION): the coordinates and their metric, so that a large
   // instance can be priced edge by edge instead of through an n² matrix.
