@@ -1,5 +1,5 @@
 #pragma once
-// The tool's orientation at a task point (six-axis arms, docs/robots.md "Six-axis arms"): the
+// The tool's orientation at a task point (six-axis arms, docs/six_axis.md "The tool axis at a point"): the
 // approach axis (the flange z axis) points into the surface, along −n for the surface normal n,
 // and the rotation about it is sampled (task.tool_rotation). Each sampled rotation is one flange
 // orientation the pose IK is asked for.

@@ -1,6 +1,6 @@
 #pragma once
 // The small interface every path-shape optimiser implements (pattern search, Ipopt, NLopt): one
-// local run from one start over the six Hermite end slopes, minimising the SlopeEvaluator's
+// local run from one start over the 2·dof Hermite end slopes, minimising the SlopeEvaluator's
 // barrier objective inside the box |u_i| ≤ half_width_i. The TransferSolver owns the starts, the
 // verification and the choice of the best; an optimiser only turns a start into a candidate.
 #include <limits>

@@ -1,6 +1,6 @@
 #pragma once
 // The path-shape optimisation of one transfer as an Ipopt problem (docs/path_optimisers.md): minimise the
-// TOPP-RA time T*(u) over the six Hermite end slopes u, inside a box, subject to path-geometry
+// TOPP-RA time T*(u) over the 2·dof Hermite end slopes u, inside a box, subject to path-geometry
 // constraints sampled along s (joint limits, obstacle planes). T*(u) is an exact inner solve with
 // kinks where the active set changes; its gradient is exact along the active branches
 // (toppra_sensitivity.hpp) and the Hessian is Ipopt's limited-memory approximation. Variables are scaled by the box half-widths
