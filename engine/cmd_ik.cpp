@@ -5,50 +5,29 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "engine/cli.hpp"
 #include "engine/cli_numbers.hpp"
+#include "engine/cli_robot.hpp"
 #include "engine/commands.hpp"
 #include "io/input_error.hpp"
-#include "io/urdf_loader.hpp"
 #include "solvers/robot/pose_ik.hpp"
-#include "solvers/robot/presets.hpp"
 
 namespace robotour {
 
 namespace {
 
 struct IkOptions {
-  std::string robot, urdf, joints;  // a preset, or a URDF file and its moving joints
-  std::string q, tip, rpy;          // the pose: a configuration, or tip position + flange rotation
+  CliRobot robot;           // a preset, or a URDF file and its moving joints
+  std::string q, tip, rpy;  // the pose: a configuration, or tip position + flange rotation
   bool json = false;
 };
 
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(item);
-  return out;
-}
-
 RobotModel ik_robot(const IkOptions& opts) {
-  if (opts.robot.empty() == opts.urdf.empty())
-    throw InputError("command line", "ik", "give either --robot PRESET or --urdf FILE.urdf --joints J1,...,J6");
-  RobotModel model;
-  if (!opts.robot.empty()) {
-    model = make_preset(opts.robot);
-  } else {
-    UrdfChainSpec spec;
-    spec.file = opts.urdf;
-    spec.joints = split_names(opts.joints);
-    model = load_urdf_model(spec);
-  }
-  model.validate();
+  const RobotModel model = cli_robot_model(opts.robot, "ik");
   if (model.dof() < kPoseDof)
-    throw InputError("command line", opts.robot.empty() ? "--joints" : "--robot",
+    throw InputError("command line", opts.robot.preset.empty() ? "--joints" : "--robot",
                      "robot '" + model.name + "' has " + std::to_string(model.dof()) +
                          " moving joints; pose IK needs 6 or 7 (e.g. --robot puma560_6dof, or name six joints)");
   return model;
@@ -117,9 +96,7 @@ int run_ik(const IkOptions& opts) {
 void add_ik_command(CLI::App& app, CommandAction& action) {
   auto opts = std::make_shared<IkOptions>();
   CLI::App* cmd = app.add_subcommand("ik", "Every pose-IK solution of one tool pose of a 6- or 7-joint arm");
-  cmd->add_option("--robot", opts->robot, "Robot preset with 6 or 7 joints (puma560_6dof)");
-  cmd->add_option("--urdf", opts->urdf, "URDF file (with --joints)");
-  cmd->add_option("--joints", opts->joints, "The URDF's moving joints J1,...,J6 (base to tip)");
+  add_robot_options(*cmd, opts->robot, "one with 6 or 7 joints: puma560_6dof", "J1,...,J6");
   cmd->add_option("--q", opts->q, "The pose of this configuration A,B,C,... (rad, one angle per joint)");
   cmd->add_option("--tip", opts->tip, "Tip position X,Y,Z (m, world frame)");
   cmd->add_option("--rpy", opts->rpy, "Flange rotation as roll, pitch, yaw R,P,Y (rad, URDF convention)");

@@ -1,22 +1,23 @@
 // `robotour transfer`: solve one pair and print its figures (human-readable or one JSON object).
 // Two forms: JOB.yaml --from P[:BRANCH] --to P[:BRANCH] (the job's robot, obstacles and settings),
-// or --robot PRESET --qa A,B,C,... --qb A,B,C,... (one angle per joint) (no obstacles, default settings).
+// or --robot PRESET | --urdf FILE --joints J1,... with --qa A,B,C,... --qb A,B,C,... (one angle per
+// joint; no obstacles, default settings).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include "engine/cli.hpp"
 #include "engine/cli_numbers.hpp"
+#include "engine/cli_robot.hpp"
 #include "engine/commands.hpp"
 #include "engine/transfer_from_job.hpp"
 #include "io/collocation_json.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_json.hpp"
-#include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
 #include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
@@ -27,7 +28,8 @@ namespace {
 
 struct TransferOptions {
   std::string job, from, to;  // job-file form
-  std::string robot, qa, qb;  // preset form
+  CliRobot robot;             // robot form: a preset or a URDF chain
+  std::string qa, qb;
   int grid = 0;               // 0: the job's (or the default) grid
   bool straight_only = false;
   std::string optimizer;      // empty: the job's (or the default) optimiser
@@ -55,10 +57,11 @@ int run_transfer(const TransferOptions& opts) {
   CellModel cell;
   TransferSettings settings;
   JointVec qa, qb;
-  const bool preset_form = !opts.robot.empty() || !opts.qa.empty() || !opts.qb.empty();
+  const bool robot_form = robot_given(opts.robot) || !opts.qa.empty() || !opts.qb.empty();
   if (!opts.job.empty()) {
-    if (preset_form)
-      throw InputError("command line", "transfer", "give either JOB.yaml --from/--to or --robot/--qa/--qb, not both");
+    if (robot_form)
+      throw InputError("command line", "transfer",
+                       "give either JOB.yaml --from/--to or --robot (or --urdf)/--qa/--qb, not both");
     if (opts.from.empty() || opts.to.empty())
       throw InputError("command line", "--from/--to", "the job-file form needs --from P[:BRANCH] and --to P[:BRANCH]");
     JobTransfer t = resolve_job_transfer(opts.job, opts.from, opts.to);
@@ -68,11 +71,11 @@ int run_transfer(const TransferOptions& opts) {
     qa = t.qa;
     qb = t.qb;
   } else {
-    if (opts.robot.empty() || opts.qa.empty() || opts.qb.empty())
+    if (!robot_given(opts.robot) || opts.qa.empty() || opts.qb.empty())
       throw InputError("command line", "transfer",
-                       "give either JOB.yaml --from P[:BRANCH] --to P[:BRANCH], or --robot PRESET --qa A,B,C --qb A,B,C");
-    model = make_preset(opts.robot);
-    model.validate();
+                       "give either JOB.yaml --from P[:BRANCH] --to P[:BRANCH], or --robot PRESET (or --urdf FILE "
+                       "--joints J1,...) --qa A,B,C --qb A,B,C");
+    model = cli_robot_model(opts.robot, "transfer");
     qa = parse_configuration(opts.qa, "--qa", model);
     qb = parse_configuration(opts.qb, "--qb", model);
   }
@@ -160,14 +163,17 @@ void add_transfer_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("JOB", opts->job, "Job file: take robot, obstacles, settings and points from it");
   cmd->add_option("--from", opts->from, "Start point P[:BRANCH] of the job (1-based point number)");
   cmd->add_option("--to", opts->to, "Goal point P[:BRANCH] of the job");
-  cmd->add_option("--robot", opts->robot, "Robot preset (elbow3, puma560, puma560_6dof)");
+  add_robot_options(*cmd, opts->robot, "elbow3, puma560, puma560_6dof", "J1,...");
   cmd->add_option("--qa", opts->qa, "Start configuration A,B,C,... (rad, one angle per joint)");
   cmd->add_option("--qb", opts->qb, "Goal configuration A,B,C,... (rad, one angle per joint)");
   cmd->add_option("--grid", opts->grid, "TOPP-RA grid intervals N");
   cmd->add_flag("--straight-only", opts->straight_only, "Straight joint line only (no path optimisation)");
-  cmd->add_option("--optimizer", opts->optimizer, "Path-shape optimiser: slsqp (default), pattern or ipopt")
-      ->check(CLI::IsMember({to_string(PathOptimizer::slsqp), to_string(PathOptimizer::pattern),
-                             to_string(PathOptimizer::ipopt)}));
+  std::vector<std::string> optimizers;
+  for (PathOptimizer o : kPathOptimizers) optimizers.emplace_back(to_string(o));
+  cmd->add_option("--optimizer", opts->optimizer,
+                  "Path-shape optimiser, as transfer.optimizer of a job (default " +
+                      std::string(to_string(TransferSettings{}.optimizer)) + ")")
+      ->check(CLI::IsMember(optimizers));
   cmd->add_option("--method", opts->method,
                   "hermite (default), or collocation: also the free-path minimum-time reference (multiple shooting "
                   "through Ipopt, warm-started from the Hermite result, checked by forward integration)")

@@ -21,6 +21,7 @@
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 
 namespace robotour {
 
@@ -29,8 +30,6 @@ namespace {
 // Above this many cities `auto` goes sparse: the dense path holds several n² double matrices
 // (the problem, its working copy, the GA's), 640 MB at fnl4461, which would be ~3 GB at 10⁴.
 constexpr int kAutoSparseCities = 5000;
-// Candidate neighbours per city in sparse mode: the dense GA's neighbour-list length.
-constexpr int kDefaultCandidates = 10;
 
 struct TspOptions {
   std::string file;
@@ -40,7 +39,9 @@ struct TspOptions {
   bool json = false;
   std::optional<double> target;  // stop as soon as a tour this short is found (benchmarks)
   std::string mode = "auto";     // dense | sparse | auto
-  int candidates = kDefaultCandidates;
+  // Candidate neighbours per city in sparse mode: the dense GA's neighbour-list length. (A job's
+  // sequence.candidates, kDefaultCandidates, counts transfers solved per configuration instead.)
+  int candidates = SymmetricTspOptions{}.neighbours;
   std::string tour_out;
   bool progress = false;
   int generations = GaSettings{}.generations;

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -295,8 +297,12 @@ INSTANTIATE_TEST_SUITE_P(TransferSolver, OptimizerCloseToIpopt,
                          [](const ::testing::TestParamInfo<PathOptimizer>& info) { return std::string(to_string(info.param)); });
 
 TEST(TransferSolver, OptimizerNamesRoundTrip) {
-  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::mma,
-                         PathOptimizer::ccsaq, PathOptimizer::cobyla, PathOptimizer::pattern_slsqp})
-    EXPECT_EQ(path_optimizer_from_string(to_string(o)), o);
+  const std::set<PathOptimizer> every = {PathOptimizer::pattern, PathOptimizer::ipopt,  PathOptimizer::slsqp,
+                                         PathOptimizer::mma,     PathOptimizer::ccsaq,  PathOptimizer::cobyla,
+                                         PathOptimizer::pattern_slsqp};
+  for (PathOptimizer o : every) EXPECT_EQ(path_optimizer_from_string(to_string(o)), o);
+  // The list that parse and `transfer --optimizer` offer holds each of them once.
+  EXPECT_EQ(std::set<PathOptimizer>(std::begin(kPathOptimizers), std::end(kPathOptimizers)), every);
+  EXPECT_EQ(std::size(kPathOptimizers), every.size());
   EXPECT_THROW(path_optimizer_from_string("newton"), std::invalid_argument);
 }

@@ -17,6 +17,7 @@
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/ga/ga_eax.hpp"
 #include "solvers/tour/ga/ga_planar_start.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 #include "solvers/tour/local_search.hpp"
 
 using namespace robotour;
@@ -203,6 +204,9 @@ TEST(TspCli, SparseOptionsEndToEnd) {
   const auto at = out.find("\"length\":");
   ASSERT_NE(at, std::string::npos);
   EXPECT_EQ(tour_cost(dense, written), std::stod(out.substr(at + 9)));
+  // Without --candidates: the dense GA's neighbour-list length, declared once.
+  ASSERT_EQ(run("tsp " + file + " --mode sparse --time-limit 0 --threads 1 --json", out), 0) << out;
+  EXPECT_NE(out.find("\"candidates\":" + std::to_string(SymmetricTspOptions{}.neighbours)), std::string::npos) << out;
   // A time limit stops the run and the best tour so far is still written.
   fs::remove(tour);
   ASSERT_EQ(run("tsp " + file + " --mode sparse --time-limit 0 --threads 2 --json --tour-out " + tour, out), 0) << out;

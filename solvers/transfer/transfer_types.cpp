@@ -36,11 +36,12 @@ const char* to_string(PathOptimizer o) {
 }
 
 PathOptimizer path_optimizer_from_string(const std::string& s) {
-  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::cobyla,
-                          PathOptimizer::pattern_slsqp, PathOptimizer::mma, PathOptimizer::ccsaq})
+  std::string names;
+  for (PathOptimizer o : kPathOptimizers) {
     if (s == to_string(o)) return o;
-  throw std::invalid_argument("unknown path optimizer '" + s +
-                              "' (expected pattern, ipopt, slsqp, mma, ccsaq, cobyla or pattern+slsqp)");
+    names += std::string(names.empty() ? "" : ", ") + to_string(o);
+  }
+  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected one of " + names + ")");
 }
 
 }  // namespace robotour
