@@ -19,12 +19,14 @@ void add_report_command(CLI::App& app, CommandAction& action) {
       const std::string results = (std::filesystem::path(*dir) / "results.h5").string();
       if (!h5::File::is_hdf5(results))
         throw InputError(results, "", "missing or not an HDF5 file (run `robotour run JOB.yaml` first)");
-      // /1 to /3 are what earlier versions wrote; report.py reads them all.
+      // Earlier schemas are still rendered: report.py reads every one of kReportableResultsSchemas.
       const std::string schema = h5::File::open_read(results).string_attribute("schema");
-      if (schema != kResultsSchema && schema != "robotour.results/3" && schema != "robotour.results/2" &&
-          schema != "robotour.results/1")
-        throw InputError(results, "schema", std::string("expected ") + kResultsSchema + " (or /3, /2, /1), found " + schema);
-      return render_report(*dir) ? kExitOk : kExitInternal;
+      std::string readable;
+      for (const char* s : kReportableResultsSchemas) {
+        if (schema == s) return render_report(*dir) ? kExitOk : kExitInternal;
+        readable += std::string(readable.empty() ? "" : ", ") + s;
+      }
+      throw InputError(results, "schema", "expected one of " + readable + ", found " + schema);
     };
   });
 }

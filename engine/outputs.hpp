@@ -9,10 +9,14 @@
 
 namespace robotour {
 
-// results.h5's schema: /2 added the matrix group's `layout` (dense | sparse) and the sparse
-// layout (docs/formats.md); a dense /2 matrix is laid out exactly as in /1.
+// results.h5's schema (docs/formats.md): /2 added the matrix group's `layout` (dense | sparse)
+// and the sparse layout, a dense /2 matrix is laid out exactly as in /1; /3 made the joint arrays
+// dof wide; /4 added the /cell group, each tour's transfers and the baselines' motion.
 inline constexpr const char* kResultsSchema = "robotour.results/4";
-// /3: joint arrays dof wide; /4: the /cell group, each tour's transfers and the baselines' motion
+// The schemas `robotour report` re-renders, newest first: exactly those scripts/report.py reads
+// (its SCHEMAS; tests/script_report_synthetic.sh checks that the two lists agree).
+inline constexpr const char* kReportableResultsSchemas[] = {kResultsSchema, "robotour.results/3", "robotour.results/2",
+                                                           "robotour.results/1"};
 
 // Every output directory holds this file; only such a directory (or an empty one) is replaced.
 inline constexpr const char* kOutputMarker = ".robotour-output";

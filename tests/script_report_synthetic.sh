@@ -64,6 +64,23 @@ if "$robotour" --help 2>/dev/null | grep -qE '^ +report'; then
   rm "$work/open/report.md" "$work/open/"*.png
   "$robotour" report "$work/open"
   "$py" "$scripts/check_report.py" "$work/open"
+  # `robotour report` takes exactly the schemas report.py reads (report.py's SCHEMAS): each of them
+  # passes robotour's own check (report.py may then refuse the synthetic /1 layout under a newer
+  # label: exit 1, never robotour's exit 2), and robotour's refusal of another lists the same ones.
+  schemas=$(cd "$scripts" && "$py" -c 'import report; print(", ".join(report.SCHEMAS))')
+  relabel() { "$py" -c 'import h5py, sys; h5py.File(sys.argv[1], "r+").attrs["schema"] = sys.argv[2]' "$work/relabelled/results.h5" "$1"; }
+  cp -r "$work/closed" "$work/relabelled"
+  IFS=', ' read -r -a readable <<<"$schemas"
+  for schema in "${readable[@]}"; do
+    relabel "$schema"
+    rc=0
+    "$robotour" report "$work/relabelled" >"$work/log" 2>&1 || rc=$?
+    [ "$rc" -ne 2 ] || { cat "$work/log"; fail "robotour report refuses $schema, which report.py reads"; }
+  done
+  relabel "robotour.results/99"
+  expect_exit 2 "$work/log" "$robotour" report "$work/relabelled"
+  grep -qF "expected one of $schemas, found robotour.results/99" "$work/log" ||
+    { cat "$work/log"; fail "robotour report's schemas differ from report.py's ($schemas)"; }
 else
   echo "note: $robotour has no 'report' subcommand yet; rendered with scripts/report.py only"
 fi
