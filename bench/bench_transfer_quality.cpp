@@ -11,7 +11,7 @@
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
 // tilted 15° about z with a 2 cm clearance (380 pairs); validation sets: random200b/c and
-// tilted20b/c (other seeds; the c sets were held out while the transfer/9 defaults were chosen,
+// tilted20b/c (other seeds; the c sets were held out while the current defaults were chosen,
 // the b sets were not), puma6 (200 six-axis pairs of jobs/puma560_6dof.yaml), and any job of
 // jobs/ by name. "Best known" is the minimum over the
 // default result, the stored table (--best-known, one line per pair: set, a, b, time) and, with
@@ -176,7 +176,8 @@ struct Solved {
 
 // As the engine does (engine/pair_batch.cpp), one solver per thread is reused for all its pairs,
 // so a pair's CPU time excludes building the solver's workspaces (their first page faults cost
-// ~10 % of a pair); --solver-per-pair builds one per pair, as this benchmark did up to transfer/6.
+// ~10 % of a pair); --solver-per-pair builds one per pair, as the oldest figures of the log were
+// measured.
 Solved solve_all(const PairSet& s, const TransferSettings& settings, bool solver_per_pair) {
   Solved out{std::vector<TransferResult>(s.pairs.size()), std::vector<double>(s.pairs.size())};
   tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The issue #13 benchmark: a 100-point six-axis job (PUMA 560, all six joints, a 0.1 m drill)
+# The six-axis benchmark: a 100-point six-axis job (PUMA 560, all six joints, a 0.1 m drill)
 # with every pose-IK branch (task.ik: all, up to 8) × 12 tool rotations (step 30°) per point,
 # sparse matrix (K = 8), end to end on THREADS threads under /usr/bin/time -v: time per phase
 # (summary.json timing) and peak RSS. Target (the issue): <= 30 min on 2 threads.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `robotour tsp` past 10,000 cities (issue #10): the gap against time and the peak RSS of one run.
+# `robotour tsp` past 10,000 cities: the gap against time and the peak RSS of one run.
 #   bench/run_tsp_at_scale.sh grid      a 100 x 100 lattice (scripts/generate_tsp.py --grid), whose
 #                                       optimum is known exactly (1,000,000; the proof is in the
 #                                       generator): gaps are against the OPTIMUM, and the run stops

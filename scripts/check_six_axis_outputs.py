@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks the sampled trajectory of a finished six-axis run against issue #13's properties.
+"""Checks the sampled trajectory of a finished six-axis run against the properties it must have.
 
   /usr/bin/python3 scripts/check_six_axis_outputs.py JOB.yaml OUTDIR [--robotour BIN]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ctest case: scripts/check_six_axis_outputs.py (issue #13's trajectory properties, checked from a
+# ctest case: scripts/check_six_axis_outputs.py (a six-axis trajectory's properties, checked from a
 # run's outputs) passes a real six-axis run and catches each kind of violation planted in a copy
 # of its trajectory.csv: a velocity over its bound, a tool tip beyond the work plane, a tool axis
 # off the normal at a task point.

@@ -1,7 +1,7 @@
 // The fold start (solvers/transfer/start_slopes.hpp, start 3): fast and folding out of the higher
-// end, slow and unfolding into the lower one. It reaches the basin that transfer/6's eight starts
-// (and the three starts before it) missed on its worst bench pairs (bench/RESULTS.md, "Transfer solver: the worst pairs (branch
-// basin)"), and it is built so that reversing the pair reverses the start.
+// end, slow and unfolding into the lower one. It reaches the basin that eight starts of the other
+// kinds (and the three starts before it) miss on the worst bench pairs (bench/RESULTS.md,
+// "Transfer solver: the worst pairs"), and it is built so that reversing the pair reverses it.
 #include <gtest/gtest.h>
 
 #include "solvers/robot/presets.hpp"
@@ -11,8 +11,8 @@ using namespace robotour;
 
 namespace {
 
-// jobs/task25.yaml, points 7 and 17 (1-based): the worst pair of transfer/6 (1.76 % above the best
-// known), a move with the shoulder going down on the work plane x = 1 m.
+// jobs/task25.yaml, points 7 and 17 (1-based): the worst pair without the fold start (1.76 % above
+// the best known), a move with the shoulder going down on the work plane x = 1 m.
 const Vec3 kHigh(-0.17363375408247705, 1.187744797603775, -1.6493696115602319);
 const Vec3 kLow(-0.5260326440153525, 0.47124463088605956, -1.4543905534110835);
 // Points 12 and 18: a sideways move (mostly the base joint), gravity's share of the work 0.02.
@@ -45,7 +45,7 @@ TEST(FoldStart, ReachesTheFastBasinOfTransfer6sWorstPair) {
   const double with_fold = solve(defaults.starts, kHigh, kLow);
   EXPECT_LE(with_fold, kBestKnown * (1.0 + kWorstPairTarget));
   EXPECT_EQ(solve(defaults.starts, kLow, kHigh), with_fold);
-  // The starts before it (straight line and chords) stay in the wide basin, as transfer/6's eight did.
+  // The starts before it (straight line and chords) stay in the wide basin, as eight starts without it did.
   EXPECT_GT(solve(StartSlopes::kFoldStart, kHigh, kLow), kBestKnown * (1.0 + kWorstPairTarget));
 }
 

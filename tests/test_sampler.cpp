@@ -16,7 +16,7 @@ using namespace robotour;
 
 namespace {
 
-// The bound every trajectory sample must respect (issue #13: ratios ≤ 1 + 1e-9): rounding only.
+// The bound every trajectory sample must respect (ratios ≤ 1 + 1e-9): rounding only.
 constexpr double kSampledBoundSlack = 1e-9;
 
 struct Solved {

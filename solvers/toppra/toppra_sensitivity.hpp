@@ -12,8 +12,8 @@
 // relative; central differences were 1.4× slower for no measurable gain in the optimiser, and
 // the templated RNEA on AutoDiff scalars, tried first, made the gradient 29× the value); q' is
 // exact. The kinks of T* all live in the TOPP-RA passes, and those are differentiated exactly.
-// Up to transfer/9 the passes ran forward on 2·dof-wide AutoDiff tangents; the reverse sweep
-// gives the same derivative with scalar adjoints (bench/RESULTS.md, "the reverse sweep").
+// Forward AutoDiff tangents 2·dof wide through the passes give the same derivative; the reverse
+// sweep gets it with scalar adjoints, for less (bench/RESULTS.md, "the reverse sweep").
 // The value kernels are not touched: the cost is paid only where a gradient is asked for.
 //
 // At a point where two branches tie (a kink of T*) the result is the derivative of the branch the

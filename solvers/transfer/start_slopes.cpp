@@ -35,7 +35,7 @@ constexpr std::uint64_t kStartSeed = 0x5eed7a5f3e5c0ffeULL;
 // largest joint move along the inertia descent, the low end's kFoldMoveLow × Δq and half the fold.
 // The magnitudes form a small family ranked by the optimiser's own T*: on the pairs that need
 // this basin no single magnitude reached it every time, and the fastest member did (RESULTS.md,
-// "Transfer solver: the worst pairs (branch basin)").
+// "Transfer solver: the worst pairs").
 constexpr double kFoldMoveHigh[] = {1.8, 2.2, 2.6};
 constexpr double kFoldHigh[] = {1.2, 1.6, 2.0};
 constexpr double kFoldMoveLow = 0.3;
@@ -159,7 +159,9 @@ Slopes StartSlopes::start(int index, const JointVec& qa, const JointVec& qb, con
   const Slopes straight = HermitePath::straight_slopes(qa, qb);
   if (index == 0) return straight;
   if (index == kFoldStart) return fold_start(qa, qb, w, time_of);
-  if (index > kFoldStart) --index;  // the perturbations keep their transfer/8 numbers (and seeds)
+  // The perturbations are numbered without the fold start: their seeds, and so the paths of the
+  // jobs' cached pairs, do not depend on where it sits.
+  if (index > kFoldStart) --index;
   int perturbation = index;
   if (geometry_.has_obstacles()) {
     if (index <= kTaskSpaceStarts) return task_space_start(kRetreats[index - 1], qa, qb, w);

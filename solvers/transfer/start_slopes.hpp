@@ -7,7 +7,7 @@
 //   1, 2   with obstacles: end slopes that follow the task-space chord, tilted away from every
 //          plane an end point touches (the straight joint line usually bulges through the plane);
 //   3      the fold start: fast and folding out of the higher end, slow into the lower one (the
-//          basin of the worst pairs of transfer/6, which none of the others reaches); only for
+//          basin of the worst bench pairs, which none of the others reaches); only for
 //          moves that go up or down enough (fold_applies), skipped for the others;
 //   then   seeded perturbations, alternately of the straight line and of the best path so far.
 // The default (4) is the first four: further starts found better basins on a few pairs only,
@@ -23,7 +23,7 @@ namespace robotour {
 class StartSlopes {
  public:
   // The index of the fold start: right after the starts that need no search (straight line and
-  // chords), ahead of the perturbations, whose seeds (and paths) are those of transfer/8.
+  // chords), ahead of the perturbations (which are numbered without it, start_slopes.cpp).
   static constexpr int kFoldStart = 3;
   // The optimiser's objective (coarse T*, +inf without a time law): the fold start is the fastest
   // of a small family.

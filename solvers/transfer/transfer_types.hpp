@@ -24,8 +24,8 @@ struct PlaneObstacle {
 // SQP with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled
 // constraints) is the default: with 4 starts (the fourth is the fold start, start_slopes.hpp) it
 // meets the quality targets on the bench sets at less CPU than the 3-start pattern search it
-// replaced (bench/RESULTS.md, "Transfer solver v3", "the worst pairs (branch basin)" and "four
-// starts, each run further"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
+// replaced (bench/RESULTS.md, "exact gradient of T*(u), SLSQP default", "the worst pairs"
+// and "four starts, each run further"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
 // interior-point reference; `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured.
 enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, mma, ccsaq };
 // Every value, in the enum's order: the one list that names parse and the CLI offer.
@@ -56,7 +56,7 @@ struct TransferSettings {
   double start_tolerance = 3e-4;
   // A start whose coarse optimum lies within this distance (max-norm, in box half-widths) of an
   // earlier polished start's coarse optimum is taken to be in that basin and is not polished.
-  // 0.2 took 0.67–0.77× the CPU per pair of transfer/8's 0.03 on the bench sets, the worst gaps
+  // 0.2 took 0.67–0.77× the CPU per pair of 0.03 on the bench sets, the worst gaps
   // staying within 1 % (0.66–0.98 % against 0.48–0.93 %); 0.3 lost basins (task25 1.5 %).
   double same_basin_distance = 0.2;
 };
