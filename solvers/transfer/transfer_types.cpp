@@ -1,5 +1,6 @@
 #include "solvers/transfer/transfer_types.hpp"
 
+#include <iterator>
 #include <stdexcept>
 
 namespace robotour {
@@ -36,12 +37,13 @@ const char* to_string(PathOptimizer o) {
 }
 
 PathOptimizer path_optimizer_from_string(const std::string& s) {
-  std::string names;
-  for (PathOptimizer o : kPathOptimizers) {
-    if (s == to_string(o)) return o;
-    names += std::string(names.empty() ? "" : ", ") + to_string(o);
+  std::string names;  // "a, b, ... or z"
+  const std::size_t n = std::size(kPathOptimizers);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s == to_string(kPathOptimizers[i])) return kPathOptimizers[i];
+    names += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + to_string(kPathOptimizers[i]);
   }
-  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected one of " + names + ")");
+  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected " + names + ")");
 }
 
 }  // namespace robotour

@@ -28,11 +28,10 @@ struct PlaneObstacle {
 // and "four starts, each run further"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
 // interior-point reference; `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured.
 enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, mma, ccsaq };
-// Every value, in the enum's order: the one list that names parse and the CLI offer.
-inline constexpr PathOptimizer kPathOptimizers[] = {PathOptimizer::pattern, PathOptimizer::ipopt,
-                                                    PathOptimizer::slsqp,   PathOptimizer::cobyla,
-                                                    PathOptimizer::pattern_slsqp, PathOptimizer::mma,
-                                                    PathOptimizer::ccsaq};
+// Every value, as the messages list them: the one list that names parse and the CLI offer.
+inline constexpr PathOptimizer kPathOptimizers[] = {PathOptimizer::pattern, PathOptimizer::ipopt,  PathOptimizer::slsqp,
+                                                    PathOptimizer::mma,     PathOptimizer::ccsaq,  PathOptimizer::cobyla,
+                                                    PathOptimizer::pattern_slsqp};
 const char* to_string(PathOptimizer o);
 // Throws std::invalid_argument for an unknown name.
 PathOptimizer path_optimizer_from_string(const std::string& s);
