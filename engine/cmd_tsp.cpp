@@ -25,6 +25,7 @@
 #include "io/tsplib.hpp"
 #include "engine/tour_gap_json.hpp"
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
 #include "solvers/tour/tour_gap.hpp"
 
@@ -35,8 +36,6 @@ namespace {
 // Above this many cities `auto` goes sparse: the dense path holds several n² double matrices
 // (the problem, its working copy, the GA's), 640 MB at fnl4461, which would be ~3 GB at 10⁴.
 constexpr int kAutoSparseCities = 5000;
-// Candidate neighbours per city in sparse mode: the dense GA's neighbour-list length.
-constexpr int kDefaultCandidates = 10;
 
 struct TspOptions {
   std::string file;
@@ -46,7 +45,9 @@ struct TspOptions {
   bool json = false;
   std::optional<double> target;  // stop as soon as a tour this short is found (benchmarks)
   std::string mode = "auto";     // dense | sparse | auto
-  int candidates = kDefaultCandidates;
+  // Candidate neighbours per city in sparse mode: the dense GA's neighbour-list length. (A job's
+  // sequence.candidates, kDefaultCandidates, counts transfers solved per configuration instead.)
+  int candidates = SymmetricTspOptions{}.neighbours;
   std::string tour_out;
   bool progress = false;
   int generations = GaSettings{}.generations;
@@ -96,7 +97,7 @@ bool use_sparse(const TspOptions& opt, const TsplibInstance& inst) {
   if (opt.mode == "sparse") {
     if (!can)
       throw InputError(opt.file, "--mode sparse",
-                       "sparse mode needs a TYPE TSP instance with EUC_2D, CEIL_2D or ATT coordinates");
+                       "sparse mode needs a TYPE TSP instance without GTSP sets, with EUC_2D, CEIL_2D or ATT coordinates");
     return true;
   }
   return can && n > kAutoSparseCities;

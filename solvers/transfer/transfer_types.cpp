@@ -1,5 +1,6 @@
 #include "solvers/transfer/transfer_types.hpp"
 
+#include <iterator>
 #include <stdexcept>
 
 namespace robotour {
@@ -36,11 +37,13 @@ const char* to_string(PathOptimizer o) {
 }
 
 PathOptimizer path_optimizer_from_string(const std::string& s) {
-  for (PathOptimizer o : {PathOptimizer::pattern, PathOptimizer::ipopt, PathOptimizer::slsqp, PathOptimizer::cobyla,
-                          PathOptimizer::pattern_slsqp, PathOptimizer::mma, PathOptimizer::ccsaq})
-    if (s == to_string(o)) return o;
-  throw std::invalid_argument("unknown path optimizer '" + s +
-                              "' (expected pattern, ipopt, slsqp, mma, ccsaq, cobyla or pattern+slsqp)");
+  std::string names;  // "a, b, ... or z"
+  const std::size_t n = std::size(kPathOptimizers);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s == to_string(kPathOptimizers[i])) return kPathOptimizers[i];
+    names += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + to_string(kPathOptimizers[i]);
+  }
+  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected " + names + ")");
 }
 
 }  // namespace robotour
