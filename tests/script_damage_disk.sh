@@ -52,7 +52,8 @@ rm "$tmp/d1/filler"
 echo "ok: full disk while writing a segment"
 
 # 2. Full disk while the outputs are written, with an earlier complete output in place.
-small_disk "$tmp/d2" 4m || fail "mount"
+# Room for one complete output (report.html inlines the viewer: about 2.4 MB) but not two.
+small_disk "$tmp/d2" 8m || fail "mount"
 "$bin" run "$job" --out "$tmp/d2/out" --cache "$tmp/seed/transfers.h5" "${common[@]}" > "$tmp/d2a.log"
 earlier="$(sums "$tmp/d2/out")"
 fill_to "$tmp/d2" 64

@@ -21,7 +21,7 @@ roots=(.ci CMakeLists.txt README.md bench docs engine io jobs scripts solvers te
 excluded=(
   bench/log/          # the chronological log: history by design
   bench/RESULTS.md    # being rewritten as a current page (its log moves to bench/log/); drop this line then
-  README.md           # being rewritten for users; drop this line then
+  docs/history.md     # how the figures moved from one solver version to the next: history by design
   tests/fuzz/corpus/  # fuzzer inputs: bytes, not prose
 )
 # Allowed lines (file, then an exact substring of the line), each for its reason:

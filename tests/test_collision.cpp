@@ -37,6 +37,23 @@ Cell sphere_arm_cell(const RobotModel& m, double radius) {
   return cell;
 }
 
+// The least distance between the spheres of sphere_arm_cell and an axis-aligned box along a path,
+// from the closed form at 20,001 samples: the second method the continuous check is held to.
+double least_sphere_box_distance(const RobotModel& m, const Cell& cell, const HermitePath& path, const Vec3& centre,
+                                 const Vec3& size) {
+  RobotData fk;
+  double least = 1e9;
+  const int last = m.dof() - 1;
+  for (int k = 0; k <= 20000; ++k) {
+    forward_kinematics(m, fk, path.position(k / 20000.0));
+    for (const LinkShape& l : cell.links) {
+      const Vec3 x = fk.world_origin[last] + fk.world_rotation[last] * l.pose.translation;
+      least = std::min(least, box_distance(x, centre, size) - std::get<Sphere>(l.shape).radius);
+    }
+  }
+  return least;
+}
+
 CellObstacle box_obstacle(const Vec3& centre, const Vec3& size) {
   return {"box", Box{size}, Pose{Mat3::Identity(), centre}};
 }
@@ -129,15 +146,7 @@ TEST(Collision, TheContinuousCheckAgreesWithDenseClosedFormSampling) {
     for (int i = 0; i < 6; ++i) slopes[i] = 2 * u(rng);
     const HermitePath path(qa, qb, slopes);
     const ClearanceCheck c = check.check(path);
-    double least = 1e9;
-    for (int k = 0; k <= 20000; ++k) {
-      forward_kinematics(m, fk, path.position(k / 20000.0));
-      const int last = m.dof() - 1;
-      for (const LinkShape& l : cell.links) {
-        const Vec3 x = fk.world_origin[last] + fk.world_rotation[last] * l.pose.translation;
-        least = std::min(least, box_distance(x, centre, size) - kRadius);
-      }
-    }
+    const double least = least_sphere_box_distance(m, cell, path, centre, size);
     if (c.clear) {
       ++certified;
       EXPECT_GE(least, kClearance - 1e-9) << "trial " << trial << ": certified but too close";
@@ -200,15 +209,7 @@ TEST(Collision, ATransferBendsAroundABoxOnItsStraightLine) {
   EXPECT_FALSE(std::isfinite(r.straight_time)) << "the straight line must collide";
   ASSERT_TRUE(std::isfinite(r.time)) << r.message;
   const HermitePath path(qa, qb, r.slopes);
-  double least = 1e9;
-  for (int k = 0; k <= 20000; ++k) {
-    forward_kinematics(m, fk, path.position(k / 20000.0));
-    const int last = m.dof() - 1;
-    for (const LinkShape& l : cell.links) {
-      const Vec3 x = fk.world_origin[last] + fk.world_rotation[last] * l.pose.translation;
-      least = std::min(least, box_distance(x, centre, size) - kRadius);
-    }
-  }
+  const double least = least_sphere_box_distance(m, cell, path, centre, size);
   EXPECT_GE(least, kClearance);
   // The sharp grid (as tour refinement runs it in a cell): the same certified path, re-timed, no
   // slower, and its trajectory within every bound.
