@@ -410,8 +410,12 @@ AllowedPairs allowed_collision_pairs(const RobotModel& model, const Cell& cell, 
       q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
     }
     data.set_configuration(q);
-    for (std::size_t p = 0; p < probe.pairs().size(); ++p)
-      if (data.distance(probe.pairs()[p], false).distance <= 0.0) ++contacts[p];
+    for (std::size_t p = 0; p < probe.pairs().size(); ++p) {
+      const CollisionPair& pair = probe.pairs()[p];
+      // Apart by their bounding spheres: not in contact, no query needed.
+      if (data.distance_lower_bound(pair) > 0.0) continue;
+      if (data.distance(pair, false).distance <= 0.0) ++contacts[p];
+    }
   }
   for (std::size_t p = 0; p < probe.pairs().size(); ++p)
     if (contacts[p] == 0 || contacts[p] == samples) out.pairs.emplace_back(probe.pairs()[p].link, probe.pairs()[p].other);

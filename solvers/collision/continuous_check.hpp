@@ -1,12 +1,13 @@
 #pragma once
 // The certified whole-arm check of a path (docs/collision.md, "What is guaranteed"): conservative
-// advancement on the distance bound. For each pair that must stay apart, FCL measures the distance
-// d at s; no point of a link moves faster in s than L = Σ_k reach(link, k) · max |dq_k/ds| (the
-// maximum taken over the stretch ahead), so the pair stays at least `required` apart up to
-// s + (d − required − ε)/L, where the next measurement is made. Nothing between the measurements
-// can be missed: the bound holds for every s, not only at samples. A pair that comes within
-// kMinimumGap of its required distance is reported as not certified (it may be clear, but the
-// steps would shrink without end).
+// advancement on a distance bound. For each pair that must stay apart the distance d is measured at
+// s (by FCL, or by the bounding spheres' lower bound where that leaves room enough); no point of a
+// link moves faster along the path than a bound from the configuration at s and the joints' speed
+// bounds over the stretch ahead (step_for), so the pair stays `required` apart over the step at
+// which that motion reaches d − required − ε, where it is measured again. Nothing between the
+// measurements can be missed: the bound holds for every s, not only at samples. One sweep serves
+// every pair. A pair that comes within kMinimumGap of its required distance is reported as not
+// certified (it may be clear, but the steps would shrink without end).
 #include <string>
 
 #include "solvers/collision/collision_model.hpp"
@@ -16,7 +17,7 @@ namespace robotour {
 
 struct ClearanceCheck {
   bool clear = true;
-  double s = 0.0;          // where the first failing pair failed
+  double s = 0.0;          // where the failure was found (the first one the sweep met)
   double margin = 0.0;     // its distance minus the required one there, m (≤ kMinimumGap)
   int pair = -1;           // index into CollisionModel::pairs()
   long queries = 0;        // FCL distance queries made
