@@ -31,6 +31,18 @@ MAX_SAMPLES = 60000
 ON_PLANE = 1e-6  # m: a task point this close to a plane lies on it (its surface normal is the plane's)
 
 
+def finite_or_null(v):
+    """The scene with every non-finite number (an infeasible transfer's time) as null: JSON has
+    no infinity, and the viewer shows null as "∞"."""
+    if isinstance(v, float):
+        return v if np.isfinite(v) else None
+    if isinstance(v, dict):
+        return {k: finite_or_null(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [finite_or_null(x) for x in v]
+    return v
+
+
 def text(v):
     if isinstance(v, np.ndarray):
         return [text(x) for x in v.tolist()] if v.shape else text(v[()])
@@ -154,7 +166,7 @@ def script_block(element_id, source):
 
 
 def write_report_html(outdir):
-    data = json.dumps(scene_data(outdir), separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    data = json.dumps(finite_or_null(scene_data(outdir)), separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
     with open(os.path.join(HERE, "report_viewer.js"), encoding="utf-8") as fh:
         app = fh.read()
     with open(os.path.join(HERE, "report_viewer.html"), encoding="utf-8") as fh:

@@ -157,12 +157,17 @@ const dof = data.joints ? data.joints.origin.length : (data.configurations[0] ||
 function colour(x) {  // 0 → blue, 0.5 → green, 1 → red: the transfer's time within the tour's range
   return new THREE.Color().setHSL((1 - x) * 0.66, 0.85, 0.45);
 }
+// A time or length, or "∞" where it is not finite (an infeasible transfer, written as null).
+const shown = (x, digits) => (Number.isFinite(x) ? x.toFixed(digits) : "∞");
+
 const tours = {};
 for (const [name, t] of Object.entries(data.tours)) {
   const tour = { name, info: t, group: new THREE.Group() };
   const times = t.transfer_times.filter(Number.isFinite);
   const lo = Math.min(...times), hi = Math.max(...times);
-  tour.colourOf = (i) => colour(hi > lo ? (t.transfer_times[i] - lo) / (hi - lo) : 0.5);
+  // An infeasible transfer takes the slowest colour.
+  tour.colourOf = (i) =>
+    colour(!Number.isFinite(t.transfer_times[i]) ? 1 : hi > lo ? (t.transfer_times[i] - lo) / (hi - lo) : 0.5);
   if (t.motion) {
     tour.t = floats(t.motion.t);
     tour.segment = ints(t.motion.segment, Int32Array);
@@ -210,7 +215,7 @@ for (const name of Object.keys(tours)) {
   const t = tours[name].info;
   const o = document.createElement("option");
   o.value = name;
-  o.textContent = `${name} (${t.total_time.toFixed(4)} s, ${t.path_length.toFixed(3)} m)`;
+  o.textContent = `${name} (${shown(t.total_time, 4)} s, ${shown(t.path_length, 3)} m)`;
   tourSelect.appendChild(o);
 }
 tourSelect.value = current;
@@ -226,7 +231,7 @@ function buildTable() {
     const tr = document.createElement("tr");
     const sw = `<span class="swatch" style="background:#${tour.colourOf(i).getHexString()}"></span>`;
     tr.innerHTML = `<td>${sw}${i + 1}</td><td>${label(cfg[i])}</td><td>${label(cfg[(i + 1) % n])}</td>` +
-                   `<td>${t.transfer_times[i].toFixed(4)}</td><td>${t.transfer_lengths[i].toFixed(3)}</td>`;
+                   `<td>${shown(t.transfer_times[i], 4)}</td><td>${shown(t.transfer_lengths[i], 3)}</td>`;
     tr.addEventListener("click", () => jumpTo(i));
     rows.push(tr);
   }
