@@ -78,6 +78,22 @@ double ContinuousCheck::step_for(const CollisionPair& p, double gap, const Joint
 }
 
 ClearanceCheck ContinuousCheck::check(const HermitePath& path) {
+  for (const Verdict& v : remembered_)
+    if (v.start.size() == path.dof() && v.start == path.start() && v.end == path.end() && v.slopes == path.slopes()) {
+      ClearanceCheck again = v.check;
+      again.queries = 0;
+      return again;
+    }
+  Verdict& v = remembered_[static_cast<std::size_t>(next_remembered_)];
+  next_remembered_ = (next_remembered_ + 1) % kRemembered;
+  v.check = certify(path);
+  v.start = path.start();
+  v.end = path.end();
+  v.slopes = path.slopes();
+  return v.check;
+}
+
+ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
   ClearanceCheck out;
   const long before = data_.queries();
   // A cheap look first: most paths that collide do so at one of a few evenly spaced samples,

@@ -8,6 +8,10 @@
 // measurements can be missed: the bound holds for every s, not only at samples. One sweep serves
 // every pair. A pair that comes within kMinimumGap of its required distance is reported as not
 // certified (it may be clear, but the steps would shrink without end).
+//
+// The verdicts of the last few paths are remembered: the transfer solver's verification checks
+// again the very path an optimiser's run has just certified.
+#include <array>
 #include <string>
 
 #include "solvers/collision/collision_model.hpp"
@@ -32,6 +36,8 @@ class ContinuousCheck {
 
   explicit ContinuousCheck(const CollisionModel& model) : model_(model), data_(model) {}
   ClearanceCheck check(const HermitePath& path);
+  // Paths whose verdict is remembered (the optimiser's certified pick, then its verification).
+  static constexpr int kRemembered = 4;
   // The least (distance − required) over every pair at one configuration, and that pair.
   double margin_at(const JointVec& q, int* pair = nullptr);
   CollisionData& data() { return data_; }
@@ -41,8 +47,17 @@ class ContinuousCheck {
   // bounds on every |dq_k/ds| over that step.
   double step_for(const CollisionPair& p, double gap, const JointVec& speed) const;
 
+  ClearanceCheck certify(const HermitePath& path);  // the quick look, then the sweep
+
+  struct Verdict {
+    JointVec start, end;
+    Slopes slopes;
+    ClearanceCheck check;
+  };
   const CollisionModel& model_;
   CollisionData data_;
+  std::array<Verdict, kRemembered> remembered_;
+  int next_remembered_ = 0;
 };
 
 }  // namespace robotour

@@ -213,8 +213,13 @@ OptimizerRun NloptPathOptimizer::run_once(SlopeEvaluator& f, const Slopes& start
   // A point evaluated twice (SLSQP's line search, then its gradient at the accepted point) sits
   // twice in a row after the sort, with the same time: a failed check is not repeated on it.
   const Slopes* failed = nullptr;
+  // Without the cell's rows only the fastest point is worth a check: when it collides, the slower
+  // points mostly cut through the same obstacle, and the run with the rows (run()) finds a
+  // faster certified path than the rest of this list would.
+  const bool fastest_only = !collision_rows && f.geometry().has_collision();
   for (const auto& [t, u] : p.visited) {
     if (failed && same_bits(*failed, u)) continue;
+    if (failed && fastest_only) break;
     if (f.certified(u)) {
       out.found = true;
       out.slopes = u;
