@@ -9,18 +9,26 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <string>
+
+#include <unistd.h>
 
 #include "io/input_error.hpp"
 #include "io/urdf_loader.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "tests/stl_files.hpp"
 
+#include <unistd.h>
+
 namespace fs = std::filesystem;
 using namespace robotour;
 
 namespace {
 
-const fs::path kDir = fs::path(::testing::TempDir()) / "robotour_test_urdf_collision";
+// One folder per process: ctest runs the cases of this file in parallel, each writing its own
+// URDF and mesh variants.
+const fs::path kDir =
+    fs::path(::testing::TempDir()) / ("robotour_test_urdf_collision." + std::to_string(::getpid()));
 
 // Three positioning joints, a locked joint between the first two, fixed side links on the base and
 // on body 0, a mesh with a scale, several collisions on one link and a tip link beyond the last joint.
@@ -60,6 +68,12 @@ std::string write(const fs::path& rel, const std::string& text) {
   return p.string();
 }
 
+// The mesh kUrdf names, beside it.
+void write_part_mesh() {
+  fs::create_directories(kDir / "meshes");
+  robotour::testing::write_bytes((kDir / "meshes/part.stl").string(), robotour::testing::binary_stl(robotour::testing::tetrahedron()));
+}
+
 UrdfChainSpec spec_for(const std::string& file) {
   UrdfChainSpec spec;
   spec.file = file;
@@ -89,7 +103,7 @@ Pose link_world_pose(const urdf::ModelInterface& m, const std::string& link, con
 
 TEST(UrdfCollision, ShapesRideOnTheirBodiesAtTheForwardKinematicsPose) {
   const std::string urdf = write("arm.urdf", kUrdf);
-  robotour::testing::write_bytes((kDir / "meshes/part.stl").string(), robotour::testing::binary_stl(robotour::testing::tetrahedron()));
+  write_part_mesh();
   const UrdfChainSpec spec = spec_for(urdf);
   const RobotModel model = load_urdf_model(spec);
   const std::vector<LinkShape> shapes = load_urdf_link_shapes(spec);
@@ -152,7 +166,7 @@ void expect_error(const std::string& from, const std::string& to, const std::str
   ASSERT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
   const std::string urdf = write("bad.urdf", text);
-  robotour::testing::write_bytes((kDir / "meshes/part.stl").string(), robotour::testing::binary_stl(robotour::testing::tetrahedron()));
+  write_part_mesh();
   try {
     load_urdf_link_shapes(spec_for(urdf));
     ADD_FAILURE() << "accepted " << to;
@@ -193,7 +207,7 @@ TEST(UrdfCollision, BadGeometryNamesTheLinkAndTheFile) {
 TEST(UrdfCollision, NonUniformMeshScaleStretchesEachAxis) {
   std::string text = kUrdf;
   text.replace(text.find("scale=\"0.5 0.5 0.5\""), 19, "scale=\"1 2 3\"");
-  robotour::testing::write_bytes((kDir / "meshes/part.stl").string(), robotour::testing::binary_stl(robotour::testing::tetrahedron()));
+  write_part_mesh();
   const auto shapes = load_urdf_link_shapes(spec_for(write("stretched.urdf", text)));
   const auto& mesh = std::get<std::shared_ptr<const TriangleMesh>>(shapes[5].shape);
   EXPECT_EQ(mesh->vertices[1], Vec3(0, 2, 0));
