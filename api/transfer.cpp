@@ -59,6 +59,8 @@ Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eig
     t.time = r.time;
     t.straight_time = r.straight_time;
     t.slopes = Eigen::Map<const Eigen::VectorXd>(r.slopes.data(), r.slopes.size());
+    t.via = Eigen::Map<const Eigen::VectorXd>(r.via.data(), r.via.size());
+    t.via_slopes = Eigen::Map<const Eigen::VectorXd>(r.via_slopes.data(), r.via_slopes.size());
     t.status = to_string(r.status);
     t.message = r.message;
     t.iterations = r.iterations;

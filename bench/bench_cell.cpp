@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   TransferSolver planes(plan.model, plan.cell.planes, plan.transfer);
   std::vector<double> with_ms, without_ms;
   double with_total = 0, collision_total = 0;
-  int infeasible = 0, slower = 0;
+  int infeasible = 0, slower = 0, detours = 0;
+  double certified_sum = 0.0, detour_seconds = 0.0;
   for (const auto& [a, b] : pairs) {
     const double before = cell.collision_seconds();
     const auto t0 = std::chrono::steady_clock::now();
@@ -53,14 +54,24 @@ int main(int argc, char** argv) {
     with_ms.push_back(1e3 * s);
     with_total += s;
     collision_total += cell.collision_seconds() - before;
-    if (!std::isfinite(r.time)) ++infeasible;
-    else if (r.time > free_space.time) ++slower;
+    if (r.has_detour()) {
+      ++detours;
+      detour_seconds += s;
+    }
+    if (!std::isfinite(r.time)) {
+      ++infeasible;
+      continue;
+    }
+    certified_sum += r.time;
+    if (r.time > free_space.time) ++slower;
   }
   fmt::print("{}: {} pairs, {} configurations, {} pairs checked per path\n", job, pairs.size(), configs.size(),
              plan.cell.collision ? plan.cell.collision->pairs().size() : 0);
   fmt::print("  with the cell   median {:.2f} ms per pair, {:.1f} s in all; collision {:.1f} % of it\n", median(with_ms),
              with_total, 100.0 * collision_total / std::max(with_total, 1e-12));
   fmt::print("  planes only     median {:.2f} ms per pair\n", median(without_ms));
-  fmt::print("  infeasible with the cell: {}; slower than without it: {}\n", infeasible, slower);
+  fmt::print("  infeasible with the cell: {}; slower than without it: {}; sum of the certified times {:.6f} s\n",
+             infeasible, slower, certified_sum);
+  fmt::print("  detours: {} ({:.1f} s of the solve time)\n", detours, detour_seconds);
   return 0;
 }

@@ -45,6 +45,8 @@ CollocationResult reference_of(const RobotModel& model, const std::vector<PlaneO
                                const CollocationSettings& settings) {
   if (r.status == TransferStatus::degenerate || !std::isfinite(r.time))
     throw InfeasibleError("collocation needs a feasible Hermite transfer between two different configurations");
+  if (r.has_detour())
+    throw InfeasibleError("collocation needs a single Hermite path to start from; this transfer is a detour with a stop");
   const HermitePath path(qa, qb, r.slopes);
   const PathGeometry geometry(model, obstacles);
   return solve_collocation(model, geometry,
@@ -131,10 +133,17 @@ int run_transfer(const TransferOptions& opts) {
     if (std::isfinite(r.time) && std::isfinite(r.straight_time) && r.straight_time > 0.0)
       std::cout << "gain            " << 100.0 * (1.0 - r.time / r.straight_time) << " %\n";
     const int dof = static_cast<int>(r.slopes.size()) / 2;
-    for (int end = 0; end < 2; ++end) {
-      std::cout << (end == 0 ? "slopes ra       " : "slopes rb       ");
-      for (int j = 0; j < dof; ++j) std::cout << (j ? ", " : "") << r.slopes[end * dof + j];
+    const auto print_values = [](const char* label, const auto& v, int first, int count) {
+      std::cout << label;
+      for (int j = 0; j < count; ++j) std::cout << (j ? ", " : "") << v[first + j];
       std::cout << "\n";
+    };
+    print_values(r.has_detour() ? "slopes ra (1st) " : "slopes ra       ", r.slopes, 0, dof);
+    print_values(r.has_detour() ? "slopes rb (1st) " : "slopes rb       ", r.slopes, dof, dof);
+    if (r.has_detour()) {
+      print_values("detour stop     ", r.via, 0, dof);
+      print_values("slopes ra (2nd) ", r.via_slopes, 0, dof);
+      print_values("slopes rb (2nd) ", r.via_slopes, dof, dof);
     }
     std::cout << "alpha           " << r.alpha << "\n"
               << "max |tau|/tau_b " << r.max_torque_ratio << "\n"

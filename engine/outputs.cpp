@@ -102,6 +102,8 @@ nlohmann::json collision_summary(const RunRecord& run) {
   const CollisionModel& c = *run.cell.collision;
   return {{"clearance_m", c.cell().settings.clearance},
           {"self", c.cell().settings.self},
+          {"detour_samples", c.cell().settings.detour_samples},
+          {"transfers_with_detour", run.stats.detours},
           {"solid_obstacles", c.cell().obstacles.size()},
           {"link_shapes", c.link_count()},
           {"pairs_checked", c.pairs().size()},

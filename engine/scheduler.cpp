@@ -86,7 +86,7 @@ bool fill_transfer_matrix(const RobotModel& model, const CellModel& cell,
   stats.total = total;
 
   const auto recount = [&] {
-    std::size_t available = 0, failed = 0, on_demand = 0;
+    std::size_t available = 0, failed = 0, detours = 0, on_demand = 0;
     for (std::size_t slot = 0; slot < m.slots(); ++slot) {
       const auto [a, b] = m.pair_of(slot);
       if (configs[a].point == configs[b].point) continue;
@@ -94,8 +94,10 @@ bool fill_transfer_matrix(const RobotModel& model, const CellModel& cell,
       if (!m.solved[slot]) continue;
       ++available;
       if (!is_feasible(m.results[slot].status)) ++failed;
+      if (m.results[slot].has_detour()) ++detours;
     }
     stats.failed = failed;
+    stats.detours = detours;
     stats.missing = stats.total - available;
     stats.on_demand = on_demand;
   };

@@ -61,6 +61,7 @@ struct MatrixStats {
   std::size_t solved = 0;      // solved by this run (mirrored directions count as solved)
   std::size_t from_cache = 0;  // taken from the cache
   std::size_t failed = 0;      // infeasible pairs among all
+  std::size_t detours = 0;     // robot cell: pairs solved by a detour through a sampled stop
   std::size_t missing = 0;     // not available (interrupted run, or `sequence` on an incomplete cache)
   std::size_t on_demand = 0;   // sparse: pairs a tour needed outside the candidate set
 };

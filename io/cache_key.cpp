@@ -188,6 +188,7 @@ std::string cell_fingerprint(const Cell& cell) {
   out += "clearance ";
   hex_real(out, cell.settings.clearance);
   out += cell.settings.self ? ";self;" : ";no self;";
+  out += "detour samples " + std::to_string(cell.settings.detour_samples) + ";";
   std::vector<std::pair<std::string, std::string>> allow;
   for (const auto& [a, b] : cell.settings.allow) allow.emplace_back(std::min(a, b), std::max(a, b));
   std::sort(allow.begin(), allow.end());

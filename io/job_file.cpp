@@ -205,6 +205,8 @@ bool has_urdf_extension(const std::string& model) {
 // A collision clearance above this is a unit mistake (millimetres written as metres): no cell keeps
 // the arm a metre away from everything.
 constexpr double kMaxClearance = 1.0;  // m
+// Each sample may cost two transfer solves; more than this would be a typo, not a search.
+constexpr int kMaxDetourSamples = 1000;
 
 // The finest refine grid: the grid field's own bound (a typo such as 1e6 would otherwise cost
 // minutes per transfer of the tour).
@@ -578,10 +580,12 @@ void parse_obstacles(const Reader& r, const YAML::Node& n, const fs::path& job_d
   }
 }
 
-// collision: {self, clearance_m, allow: [[link_a, link_b], ...]}.
+// collision: {self, clearance_m, allow: [[link_a, link_b], ...], detour_samples}.
 void parse_collision(const Reader& r, const YAML::Node& n, CollisionSettings& c) {
-  r.check_map(n, "collision", {"self", "clearance_m", "allow"});
+  r.check_map(n, "collision", {"self", "clearance_m", "allow", "detour_samples"});
   if (n["self"]) c.self = r.boolean(n["self"], "collision.self");
+  if (n["detour_samples"])
+    c.detour_samples = r.small_integer(n["detour_samples"], "collision.detour_samples", 0, kMaxDetourSamples);
   if (n["clearance_m"]) {
     c.clearance = r.nonnegative(n["clearance_m"], "collision.clearance_m");
     if (c.clearance > kMaxClearance)
@@ -999,6 +1003,8 @@ std::string describe_job(const JobConfig& job) {
     e << YAML::Key << "allow" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const auto& [a, b] : c.allow) e << YAML::Flow << YAML::BeginSeq << a << b << YAML::EndSeq;
     e << YAML::EndSeq << YAML::Comment("adjacent links may touch anyway");
+    e << YAML::Key << "detour_samples" << YAML::Value << c.detour_samples
+      << YAML::Comment("stops tried where no single path clears the cell (0: none)");
     e << YAML::EndMap;
   } else {
     e << YAML::Newline << YAML::Comment("collision: off (no collision section and no solid obstacle)");

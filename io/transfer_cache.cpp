@@ -67,7 +67,7 @@ std::string records_checksum(const std::vector<CacheRecord>& records) {
       const T& v = r.result.*field.member;
       if constexpr (std::is_same_v<T, double>) {
         put_d(v);
-      } else if constexpr (std::is_same_v<T, TransferSlopes>) {
+      } else if constexpr (std::is_same_v<T, TransferSlopes> || std::is_same_v<T, JointVec>) {
         for (double x : v) put_d(x);
       } else if constexpr (std::is_same_v<T, TransferStatus>) {
         const char* name = to_string(v);
@@ -140,8 +140,9 @@ FileContents read_cache_file(const std::string& path) {
   const h5::File f = h5::File::open_read(path);
   if (!f.has_attribute("schema")) throw std::runtime_error("not a robotour cache (no schema attribute)");
   const std::string schema = f.string_attribute("schema");
-  if (schema != kCacheSchema)
-    throw std::runtime_error("schema is '" + schema + "', this robotour reads '" + kCacheSchema + "'");
+  if (schema != kCacheSchema && schema != kPreviousCacheSchema)
+    throw std::runtime_error("schema is '" + schema + "', this robotour reads '" + kCacheSchema + "' and '" +
+                             kPreviousCacheSchema + "'");
   const int count = f.int_attribute("count");
   const std::string checksum = f.string_attribute("checksum");
   if (count < 0) throw std::runtime_error("negative record count");

@@ -10,14 +10,15 @@
 // cannot be read is ignored (and reported by warnings()), a main file that is not a robotour
 // cache or is damaged is an InputError and is never overwritten.
 //
-// Layout of a cache file (main or segment), schema "robotour.cache/2", sealed (io/file_seal.hpp):
+// Layout of a cache file (main or segment), schema "robotour.cache/3", sealed (io/file_seal.hpp):
 //   / attrs schema, kind ("main"|"segment"), solver_version, count, checksum (XXH3-64, hex)
 //   /records/key uint64[n,2] (hi, lo), context uint64[n], and one dataset per TransferResult
 //            field of kTransferResultFields (solvers/transfer/transfer_fields.hpp, written by
 //            io/transfer_columns.*): time, straight_time, solve_seconds, path_length,
 //            angular_travel, alpha, max_torque_ratio, max_velocity_ratio float64[n],
 //            slopes float64[n,6], status int8[n] (index into status_names str[k]),
-//            iterations, evaluations int32[n], message str[n]
+//            iterations, evaluations int32[n], message str[n], via float64[n,3] and
+//            via_slopes float64[n,6] (NaN: no detour; absent from robotour.cache/2 files)
 //   The checksum hashes the fields in table order, each kind as robotour.cache/1 always did, so
 //   files written before the table existed still verify. A new field means a new schema.
 //   /contexts/fingerprint uint64[m], description str[m]   (CacheContext labels for inspect)
@@ -35,7 +36,10 @@
 
 namespace robotour {
 
-inline constexpr const char* kCacheSchema = "robotour.cache/2";
+inline constexpr const char* kCacheSchema = "robotour.cache/3";
+// Files of the previous schema lack the detour columns (optional fields): they read as results
+// without detours, which is what that schema's writers produced.
+inline constexpr const char* kPreviousCacheSchema = "robotour.cache/2";
 
 struct CacheRecord {
   CacheKey key;

@@ -52,9 +52,20 @@ void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>&
         std::vector<std::int32_t> column(n);
         for (std::size_t i = 0; i < n; ++i) column[i] = results[i].*field.member;
         return group.write(field.name, column, options.shape);
+      } else if constexpr (std::is_same_v<T, JointVec>) {
+        // Always NaN-padded: a row of NaN is a record without the value.
+        const std::size_t width = slope_width(results) / 2;
+        std::vector<double> column(width * n, std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t i = 0; i < n; ++i) {
+          const JointVec& v = results[i].*field.member;
+          if (static_cast<std::size_t>(v.size()) > width)
+            throw std::invalid_argument(std::string("write_transfer_columns: ") + field.name + " wider than the slopes");
+          std::copy(v.begin(), v.end(), column.begin() + static_cast<std::ptrdiff_t>(width * i));
+        }
+        return group.write(field.name, column, with_trailing(options.shape, width));
       } else if constexpr (std::is_same_v<T, TransferSlopes>) {
         const std::size_t width = slope_width(results);
-        const bool nan = options.slope_padding == ColumnOptions::SlopePadding::nan;
+        const bool nan = options.slope_padding == ColumnOptions::SlopePadding::nan || field.optional;
         for (const TransferResult& r : results)
           if (!nan && r.slopes.size() != 0 && static_cast<std::size_t>(r.slopes.size()) != width)
             throw std::invalid_argument("write_transfer_columns: results of robots with different joint counts");
@@ -101,7 +112,10 @@ std::vector<TransferResult> read_transfer_columns(const h5::Group& group, std::s
   for_each_transfer_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
     const std::string name = field.name;
-    if (!group.has(name)) throw std::runtime_error("dataset " + name + " is missing");
+    if (!group.has(name)) {
+      if (field.optional) return;
+      throw std::runtime_error("dataset " + name + " is missing");
+    }
     if constexpr (std::is_same_v<T, double>) {
       const std::vector<double> column = group.read_double(name).data;
       check_length(name, column.size(), n);
@@ -110,6 +124,21 @@ std::vector<TransferResult> read_transfer_columns(const h5::Group& group, std::s
       const std::vector<std::int32_t> column = group.read_int(name).data;
       check_length(name, column.size(), n);
       for (std::size_t i = 0; i < n; ++i) results[i].*field.member = column[i];
+    } else if constexpr (std::is_same_v<T, JointVec>) {
+      const std::vector<double> column = group.read_double(name).data;
+      const std::size_t width = n == 0 ? 0 : column.size() / n;
+      if (width > static_cast<std::size_t>(kMaxDof))
+        throw std::runtime_error(name + " has " + std::to_string(width) + " values per transfer, expected one per joint (at most " +
+                                 std::to_string(kMaxDof) + ")");
+      check_length(name, column.size(), width * n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto first = column.begin() + static_cast<std::ptrdiff_t>(width * i);
+        std::size_t count = width;
+        while (count > 0 && std::isnan(first[static_cast<std::ptrdiff_t>(count) - 1])) --count;
+        JointVec& v = results[i].*field.member;
+        v.resize(static_cast<Eigen::Index>(count));
+        std::copy_n(first, count, v.begin());
+      }
     } else if constexpr (std::is_same_v<T, TransferSlopes>) {
       const std::vector<double> column = group.read_double(name).data;
       const std::size_t width = n == 0 ? 0 : column.size() / n;

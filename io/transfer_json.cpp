@@ -24,7 +24,7 @@ nlohmann::json transfer_result_json(const TransferResult& r) {
     const T& v = r.*field.member;
     if constexpr (std::is_same_v<T, double>) {
       j[field.name] = finite_or_null(v);
-    } else if constexpr (std::is_same_v<T, TransferSlopes>) {
+    } else if constexpr (std::is_same_v<T, TransferSlopes> || std::is_same_v<T, JointVec>) {
       nlohmann::json a = nlohmann::json::array();
       for (double x : v) a.push_back(finite_or_null(x));
       j[field.name] = a;

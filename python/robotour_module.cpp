@@ -200,6 +200,8 @@ PYBIND11_MODULE(robotour, m) {
       .def_readonly("time", &api::Transfer::time)
       .def_readonly("straight_time", &api::Transfer::straight_time)
       .def_readonly("slopes", &api::Transfer::slopes)
+      .def_readonly("via", &api::Transfer::via)
+      .def_readonly("via_slopes", &api::Transfer::via_slopes)
       .def_readonly("status", &api::Transfer::status)
       .def_readonly("message", &api::Transfer::message)
       .def_readonly("iterations", &api::Transfer::iterations)

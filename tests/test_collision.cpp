@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "solvers/collision/collision_model.hpp"
@@ -227,4 +228,93 @@ TEST(Collision, ATransferBendsAroundABoxOnItsStraightLine) {
       EXPECT_LE(std::abs(x.tau[j]), m.torque_limits[j] * (1 + 1e-9));
       EXPECT_LE(std::abs(x.qd[j]), m.velocity_limits[j] * (1 + 1e-9));
     }
+}
+
+namespace {
+
+// The least distance, from the closed form, along both legs of a detour (or the one path).
+double least_distance_of(const RobotModel& m, const Cell& cell, const JointVec& qa, const JointVec& qb,
+                         const TransferResult& r, const Vec3& centre, const Vec3& size) {
+  if (!r.has_detour()) return least_sphere_box_distance(m, cell, HermitePath(qa, qb, r.slopes), centre, size);
+  return std::min(least_sphere_box_distance(m, cell, HermitePath(qa, r.via, r.slopes), centre, size),
+                  least_sphere_box_distance(m, cell, HermitePath(r.via, qb, r.via_slopes), centre, size));
+}
+
+}  // namespace
+
+// Straight joint lines only (no path optimisation): the line through the box collides, so without
+// detours the pair is infeasible; with them the arm goes qa → via → qb on two straight lines,
+// stopping at a sampled collision-free configuration. Checked by the closed form on both legs,
+// by the trajectory (at rest at the stop, within every bound), and by the mirrored direction.
+TEST(Collision, ADetourThroughASampledStopGoesAroundWhatNoSinglePathClears) {
+  const RobotModel m = make_elbow3();
+  constexpr double kRadius = 0.03, kClearance = 0.005;
+  Cell cell = sphere_arm_cell(m, kRadius);
+  cell.settings.clearance = kClearance;
+  const JointVec qa = joint_values({-0.4, 0.3, 0.6}), qb = joint_values({0.4, 0.3, 0.6});
+  RobotData fk;
+  forward_kinematics(m, fk, 0.5 * (qa + qb));
+  const Vec3 centre = fk.tip, size(0.06, 0.06, 0.06);
+  cell.obstacles.push_back(box_obstacle(centre, size));
+  TransferSettings straight;
+  straight.optimize_path = false;
+
+  cell.settings.detour_samples = 0;
+  TransferSolver without(m, {}, straight, std::make_shared<const CollisionModel>(m, cell, AllowedPairs{}));
+  const TransferResult blocked = without.solve(qa, qb);
+  EXPECT_EQ(blocked.status, TransferStatus::infeasible);
+  EXPECT_FALSE(blocked.has_detour());
+
+  cell.settings.detour_samples = 8;
+  TransferSolver with(m, {}, straight, std::make_shared<const CollisionModel>(m, cell, AllowedPairs{}));
+  const TransferResult r = with.solve(qa, qb);
+  ASSERT_TRUE(std::isfinite(r.time)) << r.message;
+  ASSERT_TRUE(r.has_detour());
+  EXPECT_EQ(r.status, TransferStatus::straight);
+  EXPECT_EQ(r.via.size(), m.dof());
+  EXPECT_GE(least_distance_of(m, cell, qa, qb, r, centre, size), kClearance);
+  // Its time is the sum of its legs' verified times.
+  const double legs = with.verify(qa, r.via, r.slopes).time + with.verify(r.via, qb, r.via_slopes).time;
+  EXPECT_NEAR(r.time, legs, 1e-12 * r.time);
+
+  const std::vector<TrajectorySample> samples = sample_transfer(m, qa, qb, r, straight, 5000.0);
+  ASSERT_GT(samples.size(), 2u);
+  EXPECT_NEAR(samples.back().t, r.time, 1e-9);
+  EXPECT_TRUE(samples.back().q.isApprox(qb, 1e-12));
+  bool stopped_at_via = false;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (i > 0) {
+      EXPECT_GT(samples[i].t, samples[i - 1].t) << "times must increase (no repeated instant at the stop)";
+    }
+    if ((samples[i].q - r.via).norm() < 1e-12 && samples[i].qd.norm() < 1e-12) stopped_at_via = true;
+    for (int j = 0; j < m.dof(); ++j) {
+      EXPECT_LE(std::abs(samples[i].tau[j]), m.torque_limits[j] * (1 + 1e-9));
+      EXPECT_LE(std::abs(samples[i].qd[j]), m.velocity_limits[j] * (1 + 1e-9));
+    }
+  }
+  EXPECT_TRUE(stopped_at_via) << "the trajectory must come to rest at the detour's stop";
+
+  // The other direction: the same detour run backwards, to the bit.
+  const TransferResult back = with.solve(qb, qa);
+  EXPECT_EQ(back.time, r.time);
+  EXPECT_EQ(back.via, r.via);
+  EXPECT_EQ(mirror_result(back).slopes, r.slopes);
+  EXPECT_EQ(mirror_result(back).via_slopes, r.via_slopes);
+
+  // A detour keeps its time under tour refinement (each leg would need its own law).
+  TransferRefiner refiner(m, {}, straight, 200, std::make_shared<const CollisionModel>(m, cell, AllowedPairs{}));
+  const RefinedTransfer refined = refiner.refine(qa, qb, r);
+  EXPECT_FALSE(refined.refined);
+  EXPECT_EQ(refined.result.time, r.time);
+
+  // More samples are never slower: a smaller count's candidates are a prefix of a larger one's.
+  double previous = std::numeric_limits<double>::infinity();
+  for (int samples_tried : {1, 2, 8, 32}) {
+    cell.settings.detour_samples = samples_tried;
+    TransferSolver solver(m, {}, straight, std::make_shared<const CollisionModel>(m, cell, AllowedPairs{}));
+    const double t = solver.solve(qa, qb).time;
+    EXPECT_LE(t, previous) << samples_tried << " samples";
+    previous = t;
+  }
+  EXPECT_LE(previous, r.time) << "32 samples against the 8 above";
 }

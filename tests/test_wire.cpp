@@ -33,6 +33,8 @@ TransferResult distinct_result() {
   r.iterations = 17;
   r.evaluations = 311;
   r.message = "start 2 crossed plane 1";
+  r.via = joint_values({0.7, -0.8, 0.9});
+  r.via_slopes = slope_values({1.1, -1.2, 1.3, -1.4, 1.5, -1.6});
   return r;
 }
 

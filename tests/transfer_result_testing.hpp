@@ -30,6 +30,9 @@ inline TransferResult distinct_result(int seed) {
     else if constexpr (std::is_same_v<T, TransferSlopes>) {
       v = TransferSlopes::Zero(6);  // a 3-joint arm's six slopes
       for (double& x : v) x = -next();
+    } else if constexpr (std::is_same_v<T, JointVec>) {
+      v = JointVec::Zero(3);  // a 3-joint arm's configuration
+      for (double& x : v) x = -next();
     }
     else if constexpr (std::is_same_v<T, TransferStatus>)
       v = kAllTransferStatuses[static_cast<std::size_t>(seed) % 2 == 0 ? 2 : 4];  // fallback / degenerate
@@ -52,6 +55,8 @@ inline std::string first_difference(const TransferResult& a, const TransferResul
     bool same;
     if constexpr (std::is_same_v<T, double>)
       same = std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+    else if constexpr (std::is_same_v<T, TransferSlopes> || std::is_same_v<T, JointVec>)
+      same = x.size() == y.size() && x == y;
     else
       same = x == y;
     if (!same && diff.empty()) diff = field.name;

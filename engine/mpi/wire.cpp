@@ -31,7 +31,7 @@ static_assert(std::is_trivially_copyable_v<CollisionPair>);
 static_assert(std::variant_size_v<Shape> == 4, "Shape changed: update write/read(Shape)");
 // The cell's records by member count (aggregate_arity), which a member hidden in padding cannot
 // slip past.
-static_assert(aggregate_arity<Cell>() == 4 && aggregate_arity<CollisionSettings>() == 4 &&
+static_assert(aggregate_arity<Cell>() == 4 && aggregate_arity<CollisionSettings>() == 5 &&
                   aggregate_arity<LinkShape>() == 4 && aggregate_arity<CellObstacle>() == 3 &&
                   aggregate_arity<TriangleMesh>() == 4 && aggregate_arity<Pose>() == 2 && aggregate_arity<Box>() == 1 &&
                   aggregate_arity<Cylinder>() == 2 && aggregate_arity<Sphere>() == 1,
@@ -210,6 +210,7 @@ struct Fields<CollisionSettings> {
     f(s.self);
     f(s.clearance);
     f(s.allow);
+    f(s.detour_samples);
   }
 };
 

@@ -123,7 +123,9 @@ class Transfer {
  public:
   double time = 0;           // verified α·T, s (+inf: infeasible)
   double straight_time = 0;  // the verified straight joint line's time, s
-  Eigen::VectorXd slopes;    // Hermite end slopes (ra, rb), 2·dof values
+  Eigen::VectorXd slopes;    // Hermite end slopes (ra, rb), 2·dof values (a detour: its first leg's)
+  // A detour in a robot cell: the stop between the legs and the second leg's slopes (empty: none).
+  Eigen::VectorXd via, via_slopes;
   std::string status;        // optimal, straight, fallback, infeasible, degenerate
   std::string message;
   int iterations = 0, evaluations = 0;

@@ -35,6 +35,8 @@ class PathGeometry {
   const std::vector<PlaneObstacle>& obstacles() const { return obstacles_; }
   bool has_obstacles() const { return !obstacles_.empty() || has_collision(); }
   bool has_collision() const { return collision_ != nullptr; }
+  // The robot cell's collision model (null: planes only).
+  const CollisionModel* collision_model() const { return collision_model_.get(); }
 
   // m: the optimisers' collision rows ask for this much more than the clearance, so that an
   // optimum resting on its rows keeps room for the continuous check between the samples.

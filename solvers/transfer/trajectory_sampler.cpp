@@ -49,12 +49,33 @@ std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const Joi
   // The time law does not depend on the obstacles (the solve already certified the geometry).
   const PathGeometry free_space(model, {});
   Verifier verifier(model, free_space, settings.grid, settings.check_factor);
-  const HermitePath path(qa, qb, r.slopes);
-  const VerifiedProfile profile = verifier.verify(path);
-  if (!profile.feasible) throw std::logic_error("transfer result does not match its path: no time law found");
-  if (std::abs(profile.time - r.time) > kConsistentTime * r.time)
+  std::vector<HermitePath> legs;  // one path, or a detour's two legs with a stop between them
+  if (r.has_detour()) {
+    legs.emplace_back(qa, r.via, r.slopes);
+    legs.emplace_back(r.via, qb, r.via_slopes);
+  } else {
+    legs.emplace_back(qa, qb, r.slopes);
+  }
+  std::vector<VerifiedProfile> profiles;
+  double total = 0.0;
+  for (const HermitePath& leg : legs) {
+    profiles.push_back(verifier.verify(leg));
+    if (!profiles.back().feasible) throw std::logic_error("transfer result does not match its path: no time law found");
+    total += profiles.back().time;
+  }
+  if (std::abs(total - r.time) > kConsistentTime * r.time)
     throw std::logic_error("transfer result does not match its path: inconsistent time");
-  return sample_profile(model, path, profile, rate_hz);
+  std::vector<TrajectorySample> out = sample_profile(model, legs[0], profiles[0], rate_hz);
+  if (legs.size() == 2) {
+    // The second leg starts at rest where the first ends: its first sample repeats that instant.
+    const double offset = profiles[0].time;
+    const std::vector<TrajectorySample> second = sample_profile(model, legs[1], profiles[1], rate_hz);
+    for (std::size_t i = 1; i < second.size(); ++i) {
+      out.push_back(second[i]);
+      out.back().t += offset;
+    }
+  }
+  return out;
 }
 
 std::vector<TrajectorySample> sample_profile(const RobotModel& model, const HermitePath& path,

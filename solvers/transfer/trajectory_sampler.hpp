@@ -25,7 +25,8 @@ std::vector<TrajectorySample> sample_profile(const RobotModel& model, const Herm
                                              const VerifiedProfile& profile, double rate_hz);
 
 // The trajectory of a solved transfer `r`: its path verified again (the computation of the solve,
-// so the same profile, bit for bit), then sampled by sample_profile. A degenerate transfer gives
+// so the same profile, bit for bit), then sampled by sample_profile; a detour's two legs one
+// after the other, the arm at rest at the stop between them. A degenerate transfer gives
 // one sample at rest on qa. Throws std::invalid_argument for an infeasible result or a
 // non-positive rate, and std::logic_error if r does not belong to (model, qa, qb, settings).
 std::vector<TrajectorySample> sample_transfer(const RobotModel& model, const JointVec& qa, const JointVec& qb,

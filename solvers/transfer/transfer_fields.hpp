@@ -16,8 +16,9 @@
 //
 // Adding a TransferResult field: append it at the END of kTransferResultFields (the order is the
 // cache checksum's order, so appending keeps the checksum of the existing fields), give it a kind
-// the column/JSON writers know (double, int, Slopes, TransferStatus, std::string) and bump
-// kCacheSchema in io/transfer_cache.hpp (files of the old schema lack the new dataset).
+// the column/JSON writers know (double, int, JointVec, Slopes, TransferStatus, std::string) and
+// bump kCacheSchema in io/transfer_cache.hpp (files of the old schema lack the new dataset: make
+// the field optional to keep reading them).
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -46,6 +47,9 @@ struct TransferResultField {
   const char* unit;         // SI unit; "1" for ratios and counts, "" for names and text
   const char* description;  // one line, for the unit attributes of results.h5 and for docs
   T TransferResult::*member;
+  // An optional field is empty in most records (written as NaN) and absent from files written
+  // before it existed (read as empty).
+  bool optional = false;
 };
 
 inline constexpr auto kTransferResultFields = std::make_tuple(
@@ -72,7 +76,11 @@ inline constexpr auto kTransferResultFields = std::make_tuple(
     TransferResultField<int>{"iterations", "1", "optimiser iterations, all starts", &TransferResult::iterations},
     TransferResultField<int>{"evaluations", "1", "TOPP-RA solves, all starts", &TransferResult::evaluations},
     TransferResultField<std::string>{"message", "", "why infeasible or why the optimiser fell back",
-                                     &TransferResult::message});
+                                     &TransferResult::message},
+    TransferResultField<JointVec>{"via", "rad", "the detour's stop between qa and qb (empty or NaN: no detour)",
+                                  &TransferResult::via, true},
+    TransferResultField<TransferSlopes>{"via_slopes", "rad", "the detour's second leg's Hermite end slopes",
+                                        &TransferResult::via_slopes, true});
 
 inline constexpr std::size_t kTransferResultFieldCount = std::tuple_size_v<decltype(kTransferResultFields)>;
 

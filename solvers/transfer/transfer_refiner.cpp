@@ -20,7 +20,9 @@ TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObsta
 
 RefinedTransfer TransferRefiner::refine(const JointVec& qa, const JointVec& qb, const TransferResult& r) {
   RefinedTransfer out{r, settings_.grid, false};
-  if (r.status == TransferStatus::degenerate || !is_feasible(r.status) || !std::isfinite(r.time)) return out;
+  // A detour keeps its time: each of its legs would need its own law, and such pairs are rare.
+  if (r.status == TransferStatus::degenerate || !is_feasible(r.status) || !std::isfinite(r.time) || r.has_detour())
+    return out;
   // The solve certified this path's geometry on a check grid at least as fine as the one the
   // certificate needs (its bound holds between any samples), so only the time law is redone.
   const VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, r.slopes), Verifier::Geometry::certified, r.time);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/transfer/detour_search.hpp"
 #include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/nlopt_optimizer.hpp"
 #include "solvers/transfer/pattern_optimizer.hpp"
@@ -94,6 +95,12 @@ TransferResult TransferSolver::solve(const JointVec& qa, const JointVec& qb) {
 }
 
 TransferResult TransferSolver::solve_canonical(const JointVec& qa, const JointVec& qb) {
+  TransferResult out = solve_path(qa, qb);
+  if (!is_feasible(out.status)) try_detour(qa, qb, out);
+  return out;
+}
+
+TransferResult TransferSolver::solve_path(const JointVec& qa, const JointVec& qb) {
   evaluator_.set_pair(qa, qb);
   coarse_evaluator_.set_pair(qa, qb);
   verifications_ = 0;
@@ -247,9 +254,58 @@ std::vector<Slopes> TransferSolver::start_slopes(const JointVec& qa, const Joint
   return out;
 }
 
+void TransferSolver::try_detour(const JointVec& qa, const JointVec& qb, TransferResult& out) {
+  const CollisionModel* cell = geometry_.collision_model();
+  if (cell == nullptr || cell->cell().settings.detour_samples <= 0) return;
+  // A detour cannot help a pair whose own ends collide or leave the limits.
+  if (!qa.allFinite() || !qb.allFinite() || geometry_.endpoint_violation(qa, qb, nullptr) > PathGeometry::kTolerance)
+    return;
+  const auto is_clear = [this](const JointVec& via) {
+    return geometry_.endpoint_violation(via, via, nullptr) <= PathGeometry::kTolerance;
+  };
+  TransferResult best;
+  for (const DetourCandidate& c : detour_candidates(model_, qa, qb, cell->cell().settings.detour_samples, is_clear)) {
+    if (!(c.time_bound < best.time)) break;  // sorted by the bound: no later one can win
+    const TransferResult first = solve_path(qa, c.via);
+    out.iterations += first.iterations;
+    out.evaluations += first.evaluations;
+    if (!is_feasible(first.status) || !(first.time + c.second_leg_bound < best.time)) continue;
+    const TransferResult second = solve_path(c.via, qb);
+    out.iterations += second.iterations;
+    out.evaluations += second.evaluations;
+    if (!is_feasible(second.status) || !(first.time + second.time < best.time)) continue;
+    best = first;
+    best.time = first.time + second.time;
+    // Both legs optimal (or both straight, without path optimisation): the detour is too.
+    best.status = first.status == second.status ? first.status : TransferStatus::fallback;
+    best.alpha = std::max(first.alpha, second.alpha);
+    best.max_torque_ratio = std::max(first.max_torque_ratio, second.max_torque_ratio);
+    best.max_velocity_ratio = std::max(first.max_velocity_ratio, second.max_velocity_ratio);
+    best.path_length = first.path_length + second.path_length;
+    best.angular_travel = first.angular_travel + second.angular_travel;
+    best.via = c.via;
+    best.via_slopes = second.slopes;
+  }
+  if (!best.has_detour()) {
+    out.message += "; no detour found through " + std::to_string(cell->cell().settings.detour_samples) +
+                   " sampled stops";
+    return;
+  }
+  best.straight_time = out.straight_time;
+  best.iterations = out.iterations;
+  best.evaluations = out.evaluations;
+  best.message = "detour: no single path clears the cell (" + out.message + ")";
+  out = std::move(best);
+}
+
 TransferResult mirror_result(const TransferResult& r) {
   TransferResult m = r;
-  m.slopes = HermitePath::reversed_slopes(r.slopes);
+  if (r.has_detour()) {
+    m.slopes = HermitePath::reversed_slopes(r.via_slopes);
+    m.via_slopes = HermitePath::reversed_slopes(r.slopes);
+  } else {
+    m.slopes = HermitePath::reversed_slopes(r.slopes);
+  }
   return m;
 }
 

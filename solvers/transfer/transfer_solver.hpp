@@ -11,6 +11,10 @@
 //     verified result competes for the best;
 //   - for a model without friction T(a→b) = T(b→a) exactly: the solver works in the canonical
 //     direction and mirrors the result.
+//
+// In a robot cell, a pair that no single path clears gets a detour: the fastest of the paths
+// qa → via → qb, stopping at `via`, over sampled collision-free candidates (detour_search.hpp),
+// each leg solved and certified as above. Without a cell nothing changes.
 #include <memory>
 #include <vector>
 
@@ -52,6 +56,10 @@ class TransferSolver {
 
  private:
   TransferResult solve_canonical(const JointVec& qa, const JointVec& qb);
+  // One path qa → qb (no detour).
+  TransferResult solve_path(const JointVec& qa, const JointVec& qb);
+  // Replaces the infeasible `out` by the fastest detour found, if any (robot cells only).
+  void try_detour(const JointVec& qa, const JointVec& qb, TransferResult& out);
   bool degenerate(const JointVec& qa, const JointVec& qb, TransferResult& out) const;
   bool endpoints_infeasible(const JointVec& qa, const JointVec& qb, TransferResult& out) const;
   void optimise(const JointVec& qa, const JointVec& qb, TransferResult& out);
@@ -74,7 +82,7 @@ class TransferSolver {
 };
 
 // The qb → qa result of a model without friction, from the qa → qb one: the same trajectory run
-// backwards, slopes (−rb, −ra), every time and measure unchanged.
+// backwards, slopes (−rb, −ra) (a detour's legs swapped), every time and measure unchanged.
 TransferResult mirror_result(const TransferResult& r);
 
 }  // namespace robotour

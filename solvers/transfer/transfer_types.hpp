@@ -86,6 +86,12 @@ struct TransferResult {
   double max_torque_ratio = 0;    // max |τ|/τ_b on the verification grid, after α
   double max_velocity_ratio = 0;  // max |q̇|/q̇_b on the verification grid, after α
   std::string message;       // why infeasible / why the optimiser fell back (empty when optimal)
+  // A detour (robot cells only, detour_search.hpp): when no single path clears the cell, the arm
+  // goes qa → via → qb, stopping at `via`. `slopes` is then the first leg's, `via_slopes` the
+  // second leg's, and every time and measure above covers both legs. Empty when there is none.
+  JointVec via;
+  Slopes via_slopes;
+  bool has_detour() const { return via.size() != 0; }
 };
 
 }  // namespace robotour

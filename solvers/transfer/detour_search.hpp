@@ -1,0 +1,41 @@
+#pragma once
+// Candidate stops for a detour (docs/collision.md, "Detours"): when no single Hermite path between
+// qa and qb clears the robot cell, the transfer solver tries paths qa → via → qb that stop at a
+// collision-free configuration `via` found by sampling, the role a BiRRT plays in RoboTSP.
+//
+// The samples are spread around the joint-space midpoint of qa and qb, in boxes that grow over
+// kDetourReachSteps candidates from a small fraction of each joint's range to kDetourReach of it,
+// so that near stops (short detours) come first and far ones (around a large obstacle) are still
+// reached. They are drawn from a generator seeded by the bits of qa and qb alone: the same pair
+// gets the same candidates on any thread or rank, and the candidates of a smaller `count` are a
+// prefix of a larger one's, so more samples never give a slower detour. Each candidate comes
+// with a lower bound on the time of the detour through it (the velocity bounds alone), by which
+// the solver orders them and stops early.
+#include <functional>
+#include <vector>
+
+#include "solvers/robot/robot_model.hpp"
+
+namespace robotour {
+
+struct DetourCandidate {
+  JointVec via;
+  // s: no detour through `via` is faster (0 without velocity bounds); the part of it for via → qb.
+  double time_bound = 0.0;
+  double second_leg_bound = 0.0;
+};
+
+// Half-width of the widest sampling box, as a fraction of each joint's range (limited to one
+// turn): 0.5 reaches every configuration within the limits from the midpoint's neighbourhood.
+inline constexpr double kDetourReach = 0.5;
+// Candidates over which the box grows to its widest; later ones all use the widest box.
+inline constexpr int kDetourReachSteps = 8;
+// Draws per candidate before it is given up (a cell where most of the box collides).
+inline constexpr int kDetourDrawsPerCandidate = 16;
+
+// Up to `count` configurations within the joint limits for which `is_clear(via)` holds, sorted by
+// their time bound (ties in draw order).
+std::vector<DetourCandidate> detour_candidates(const RobotModel& model, const JointVec& qa, const JointVec& qb,
+                                               int count, const std::function<bool(const JointVec&)>& is_clear);
+
+}  // namespace robotour
