@@ -20,7 +20,6 @@ roots=(.ci CMakeLists.txt README.md bench docs engine io jobs scripts solvers te
 # Excluded, each for its reason:
 excluded=(
   bench/log/          # the chronological log: history by design
-  bench/RESULTS.md    # being rewritten as a current page (its log moves to bench/log/); drop this line then
   docs/history.md     # how the figures moved from one solver version to the next: history by design
   tests/fuzz/corpus/  # fuzzer inputs: bytes, not prose
 )
