@@ -1,5 +1,5 @@
 // Benchmarks of the transfer cache: key hashing, lookups, durable batch appends (fsync'ed
-// segment files), opening a large cache, and compaction. Results: bench/RESULTS.md (io section).
+// segment files), opening a large cache, and compaction. Results: bench/RESULTS.md, "Transfer cache".
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 

@@ -14,7 +14,7 @@
 namespace robotour {
 
 // TOPP-RA stages of the estimate: with 12 the K = 8 candidates hold every leg of task100's dense
-// tour, and pricing the pool costs ~1/60 of the exact candidate solves (bench/RESULTS.md,
+// tour, and pricing the pool costs ~1/60 of the exact candidate solves (bench/log/large_jobs.md,
 // "sparse matrix").
 inline constexpr int kEstimateGrid = 12;
 // Joint-space neighbours priced per configuration, per candidate kept: 3·K lets the estimate

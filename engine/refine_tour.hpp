@@ -23,7 +23,8 @@ class TransferCache;
 // Re-sequencing rounds at most. Every kept round is strictly faster and adds refined pairs, so the
 // loop ends on its own; the cap bounds its cost (one GA run per round) for the rare tour that
 // keeps changing by a few refined microseconds: on task25/task100 the tour settles in one or two
-// rounds (bench/RESULTS.md), and the whole refinement gains ~0.2 %.
+// rounds (bench/RESULTS.md, "Tour refinement in the engine"), and the whole refinement gains
+// ~0.2 %.
 inline constexpr int kRefineRounds = 4;
 
 // Besides its own transfers, each configuration of the min_time tour has its transfers to and from
@@ -32,7 +33,8 @@ inline constexpr int kRefineRounds = 4;
 // refined alternatives, not against matrix times that the sharp grid would lower too. The same
 // number as the sparse matrix's default candidate successors (sequence.candidates), for the same
 // reason: a good tour joins each point to one of its few nearest. Refining a pair costs ~0.2 ms
-// (bench/RESULTS.md), so the neighbours cost far less than one re-sequencing GA run.
+// (bench/RESULTS.md, "Free-path reference and sharp grid"), so the neighbours cost far less than
+// one re-sequencing GA run.
 inline constexpr int kRefineNeighbours = 8;
 
 // The refined transfers of a run by matrix slot: every transfer of the three reported tours and,

@@ -103,7 +103,8 @@ transfer:                          # the point-to-point minimum-time transfers
                                    # the tours' transfers are re-timed on it (same certified path,
                                    # verified as every transfer) and the min_time tour re-sequenced
                                    # on the refined times until it settles; ~0.2 % faster tours on
-                                   # task25/task100 for up to ~28 % more wall time (bench/RESULTS.md)
+                                   # task25/task100 for up to ~28 % more wall time (bench/RESULTS.md,
+                                   # "Tour refinement in the engine")
 
 sequence:                          # the island-model genetic algorithm
   matrix: auto                     # dense (all n² transfers), sparse (K candidate successors per

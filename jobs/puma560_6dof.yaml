@@ -22,8 +22,9 @@ obstacles:
 transfer:
   grid: 50
   optimize_path: true
-  # Six joints: nine starts polished to 1e-6 measure better than the 3-joint defaults (bench/RESULTS.md,
-  # "four starts": 200 six-axis pairs, p95 0.64 % against 1.8 % above the best known).
+  # Six joints: nine starts polished to 1e-6 measure better than the 3-joint defaults
+  # (bench/log/transfer_solver.md, "four starts": 200 six-axis pairs, p95 0.64 % against 1.8 %
+  # above the best known).
   starts: 9
   tolerance: 1.0e-6
   start_tolerance: 1.0e-3

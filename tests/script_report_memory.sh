@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest case: report.py's work-plane projection stays linear in memory for thousands of points.
 # It once took a full SVD of the n × 3 point matrix, which also forms the n × n matrix U: 1.65 GiB
-# of report.py's peak at 10,000 points (bench/RESULTS.md, "10,000 points with exact transfers").
+# of report.py's peak at 10,000 points (bench/log/large_jobs.md, "10,000 points with exact
+# transfers").
 # Here 5,000 points on a tilted plane and on the plane x = const: numpy's allocations, traced by
 # tracemalloc, must stay below 20 MB (the full SVD's U alone is 200 MB), and the projection must
 # be the plane's own coordinates (distances between points kept).

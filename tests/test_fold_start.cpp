@@ -1,6 +1,6 @@
 // The fold start (solvers/transfer/start_slopes.hpp, start 3): fast and folding out of the higher
 // end, slow and unfolding into the lower one. It reaches the basin that eight starts of the other
-// kinds (and the three starts before it) miss on the worst bench pairs (bench/RESULTS.md,
+// kinds (and the three starts before it) miss on the worst bench pairs (bench/log/transfer_solver.md,
 // "Transfer solver: the worst pairs"), and it is built so that reversing the pair reverses it.
 #include <gtest/gtest.h>
 

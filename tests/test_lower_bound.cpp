@@ -1,7 +1,8 @@
 // Lower bounds of tour problems (solvers/tour/one_tree_bound, tour_lower_bound): never above the
 // optimum (brute force by Held–Karp DP on small instances of every kind, the proven optima of the
 // bundled TSPLIB instances, the best known GTSPLIB tours), and close to it where the Held–Karp
-// bound is known to be tight. The gaps are printed (bench/RESULTS.md quotes them).
+// bound is known to be tight. The gaps are printed (bench/RESULTS.md, "Lower bounds and the
+// certified gap", quotes them).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -250,7 +250,7 @@ TEST(TransferSolver, ResultsAreDeterministicAcrossObjectsOrderAndThreads) {
 // The default (SLSQP with the exact gradient) and the pattern search against the Ipopt reference
 // on docs/problem.md pairs with the work plane: never slower than the best start path, the plane
 // never crossed on a grid 10× finer than the verification's, and within a few % of Ipopt's
-// verified time (bench/RESULTS.md "exact gradient of T*(u), SLSQP default" measures the gaps over
+// verified time (bench/log/transfer_solver.md "exact gradient of T*(u), SLSQP default" measures the gaps over
 // all 56 ordered pairs; these are the pairs of the plane test above).
 class OptimizerCloseToIpopt : public ::testing::TestWithParam<PathOptimizer> {};
 

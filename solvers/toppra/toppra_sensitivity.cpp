@@ -20,7 +20,8 @@ using Kind = Toppra::BoundSource::Kind;
 // the basis functions are at most 4/27 in q). RNEA is analytic, and m, c are linear in q'' and at
 // most quadratic in q', so the truncation error (~ε·curvature) and the rounding (~1e-16/ε) are
 // both ~1e-9 relative. Forward differences take 1 + 2·dof kernel points per node instead of the
-// 4·dof of central ones (which were ~1e-10): the gradient costs 1.4× less (bench/RESULTS.md, v4).
+// 4·dof of central ones (which were ~1e-10): the gradient costs 1.4× less (bench/log/transfer_solver.md,
+// "coarse starts, fine polish, forward-difference dynamics").
 constexpr double kDynamicsStep = 1e-7;
 struct Basis {
   double h, dh, ddh;

@@ -13,7 +13,7 @@
 // the templated RNEA on AutoDiff scalars, tried first, made the gradient 29× the value); q' is
 // exact. The kinks of T* all live in the TOPP-RA passes, and those are differentiated exactly.
 // Forward AutoDiff tangents 2·dof wide through the passes give the same derivative; the reverse
-// sweep gets it with scalar adjoints, for less (bench/RESULTS.md, "the reverse sweep").
+// sweep gets it with scalar adjoints, for less (bench/log/transfer_solver.md, "the reverse sweep").
 // The value kernels are not touched: the cost is paid only where a gradient is asked for.
 //
 // At a point where two branches tie (a kink of T*) the result is the derivative of the branch the

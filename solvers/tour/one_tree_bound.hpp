@@ -36,7 +36,8 @@ struct AscentSettings {
   int max_iterations = 1000;
   // LKH's initial period is n / 2 (at least 100). Capped at 100: on pcb1173 and pr2392 that
   // gives the same bound (within 0.4 %) in a fifth to a tenth of the iterations, so the ascent
-  // ends by its own rule long before max_iterations (bench/RESULTS.md, "lower bounds").
+  // ends by its own rule long before max_iterations (bench/log/tsp.md, "lower bounds and the
+  // certified gap").
   int max_initial_period = 100;
   // Above this many nodes the ascent runs on the candidate edges (the final value never does).
   int complete_ascent_max_nodes = 400;

@@ -35,7 +35,7 @@ struct RepairObjective final : SearchObjective {
 // Where T*(u) is smooth (quadratic near the optimum) a relative change of T of the tolerance
 // corresponds to a step of about its square root; T*(u) is kinked and its valleys are narrow, so
 // the search continues to kMinStepPerRootTolerance·√tol (with 1.0 it stopped 0.3 % above the
-// best known on paper8, bench/RESULTS.md "path-optimiser quality against the best known").
+// best known on paper8, bench/log/transfer_solver.md "path-optimiser quality against the best known").
 constexpr double kMinStepPerRootTolerance = 0.03;
 // A successful poll doubles the step: with a constant step the search shrank it to the minimum
 // before reaching the end of a long curved valley.

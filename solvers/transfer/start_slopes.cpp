@@ -34,8 +34,8 @@ constexpr std::uint64_t kStartSeed = 0x5eed7a5f3e5c0ffeULL;
 // braking against gravity is the bottleneck there. The high end's slopes are kFoldMoveHigh × Δq plus a fold of kFoldHigh × the
 // largest joint move along the inertia descent, the low end's kFoldMoveLow × Δq and half the fold.
 // The magnitudes form a small family ranked by the optimiser's own T*: on the pairs that need
-// this basin no single magnitude reached it every time, and the fastest member did (RESULTS.md,
-// "Transfer solver: the worst pairs").
+// this basin no single magnitude reached it every time, and the fastest member did
+// (bench/log/transfer_solver.md, "Transfer solver: the worst pairs").
 constexpr double kFoldMoveHigh[] = {1.8, 2.2, 2.6};
 constexpr double kFoldHigh[] = {1.2, 1.6, 2.0};
 constexpr double kFoldMoveLow = 0.3;

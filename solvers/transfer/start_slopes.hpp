@@ -11,7 +11,7 @@
 //          moves that go up or down enough (fold_applies), skipped for the others;
 //   then   seeded perturbations, alternately of the straight line and of the best path so far.
 // The default (4) is the first four: further starts found better basins on a few pairs only,
-// at about 0.2 ms each (bench/RESULTS.md, "Transfer solver: four starts, each run further").
+// at about 0.2 ms each (bench/log/transfer_solver.md, "Transfer solver: four starts, each run further").
 #include <functional>
 
 #include "solvers/path/hermite_path.hpp"

@@ -25,7 +25,7 @@ constexpr double kScreeningMargin = 0.02;
 // The starts optimise T* on a grid this many times coarser than transfer.grid (TOPP-RA and the
 // gradient cost O(N)), but not below kMinimumOptimiserGrid stages. Basins and their ranking
 // carry over from N/2 to N; the optima themselves move by up to ~1 %, which the polish on the
-// full grid takes back (bench/RESULTS.md, "coarse starts, fine polish").
+// full grid takes back (bench/log/transfer_solver.md, "coarse starts, fine polish").
 constexpr int kOptimiserGridDivisor = 2;
 constexpr int kMinimumOptimiserGrid = 10;
 // A start is polished when its verified time is at most this much (relative) above the best

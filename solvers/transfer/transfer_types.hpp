@@ -24,7 +24,7 @@ struct PlaneObstacle {
 // SQP with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled
 // constraints) is the default: with 4 starts (the fourth is the fold start, start_slopes.hpp) it
 // meets the quality targets on the bench sets at less CPU than the 3-start pattern search it
-// replaced (bench/RESULTS.md, "exact gradient of T*(u), SLSQP default", "the worst pairs"
+// replaced (bench/log/transfer_solver.md, "exact gradient of T*(u), SLSQP default", "the worst pairs"
 // and "four starts, each run further"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
 // interior-point reference; `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured.
 enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, mma, ccsaq };
@@ -44,14 +44,14 @@ struct TransferSettings {
   // Relative, on T: where the polish stops. SLSQP stops on one iteration that gains less than this,
   // and T*(u) has kinked valleys where a step is short long before the valley ends: 1e-6 left the
   // worst pair of task25 at 1.03 % above the best known where 1e-7 reaches 0.68 % (with four
-  // starts; bench/RESULTS.md, "Transfer solver: four starts, each run further").
+  // starts; bench/log/transfer_solver.md, "Transfer solver: four starts, each run further").
   double tolerance = 1e-7;
   int max_iterations = 200;    // per optimiser start (pattern search: polls' worth of evaluations)
   PathOptimizer optimizer = PathOptimizer::slsqp;
   // Relative, on T: where each start's run on the coarse grid stops. It only has to show the
   // start's basin; the polish reaches `tolerance` from the promising ones. On the 3-joint bench
   // sets 3e-4 reached better basins than 1e-3 with four starts; on the six-axis pairs 1e-3 did
-  // (bench/RESULTS.md, "Transfer solver: four starts, each run further").
+  // (bench/log/transfer_solver.md, "Transfer solver: four starts, each run further").
   double start_tolerance = 3e-4;
   // A start whose coarse optimum lies within this distance (max-norm, in box half-widths) of an
   // earlier polished start's coarse optimum is taken to be in that basin and is not polished.

@@ -1,7 +1,8 @@
 // Proves what the TSan build can see at robotour's TBB boundary (docs/testing.md, "Sanitizers").
 //   tsan_tbb_probe join  A parallel_for writes one slot per iteration and the caller reads every
 //                        slot after it returns: ordered by TBB's join, so TSan must stay silent.
-//                        With an uninstrumented libtbb it reports a race here (bench/RESULTS.md).
+//                        With an uninstrumented libtbb it reports a race here
+//                        (bench/log/sanitizers_and_ci.md, "TSan with a TSan-built oneTBB").
 //   tsan_tbb_probe race  Two iterations that are sure to run at once on two threads write one
 //                        plain variable: a real race inside a parallel_for body, which TSan must
 //                        report. Guards against a TBB or a suppression that hides races in our code.
