@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
       detour_seconds += s;
     }
     if (!std::isfinite(r.time)) {
+      fmt::print("  infeasible {} -> {} ({:.1f} s): {}\n", a, b, s, r.message);
       ++infeasible;
       continue;
     }

@@ -81,7 +81,7 @@ obstacles:                         # default: none. The tool tip stays on the no
 #   clearance_m: 0.0               # least distance between the arm (links and tool) and any solid, m (0 .. 1)
 #   allow: [[link4, link6]]        # extra link pairs that may touch (URDF link names, or tool);
 #                                  # adjacent links may touch anyway
-#   detour_samples: 8              # sampled stops tried for a pair no single path clears (0: none)
+#   detour_samples: 32             # sampled stops tried for a pair no single path clears (0: none)
 
 transfer:                          # the point-to-point minimum-time transfers
   grid: 50                         # TOPP-RA stages N on s in [0, 1] (>= 2)

@@ -73,9 +73,10 @@ struct CollisionSettings {
   bool self = true;         // links that are not adjacent must not touch
   double clearance = 0.0;   // m: least distance between the arm (links and tool) and any solid obstacle
   std::vector<std::pair<std::string, std::string>> allow;  // extra link pairs that may touch
-  // Sampled stops tried for a pair that no single path clears (0: no detours). 8 found a detour
-  // for every such pair of the example cell's bench set, 4 missed some (bench/RESULTS.md, "Robot cell").
-  int detour_samples = 8;
+  // Sampled stops tried for a pair that no single path clears (0: no detours). On the example
+  // cell's 100 neighbour pairs 32 found detours for 2 of the 3 such pairs, 16 for 1, at 26 % more
+  // CPU than none (bench/RESULTS.md, "Robot cell").
+  int detour_samples = 32;
 };
 
 struct Cell {

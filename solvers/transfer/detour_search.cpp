@@ -42,7 +42,8 @@ double velocity_bound(const RobotModel& model, const JointVec& a, const JointVec
 }  // namespace
 
 std::vector<DetourCandidate> detour_candidates(const RobotModel& model, const JointVec& qa, const JointVec& qb,
-                                               int count, const std::function<bool(const JointVec&)>& is_clear) {
+                                               int count, const JointVec& escape,
+                                               const std::function<bool(const JointVec&)>& is_clear) {
   std::vector<DetourCandidate> out;
   if (count <= 0) return out;
   const Eigen::Index dof = qa.size();
@@ -50,14 +51,19 @@ std::vector<DetourCandidate> detour_candidates(const RobotModel& model, const Jo
   JointVec half_range(dof);
   for (Eigen::Index j = 0; j < dof; ++j)
     half_range[j] = 0.5 * std::min(model.upper[j] - model.lower[j], 2.0 * std::numbers::pi);
+  const double escape_norm = escape.size() == dof ? escape.norm() : 0.0;
+  const bool escapes = std::isfinite(escape_norm) && escape_norm > 0.0;
   std::mt19937_64 generator(pair_seed(qa, qb));
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int k = 0; k < count; ++k) {
     const double reach = kDetourReach * std::min(1.0, static_cast<double>(k + 1) / kDetourReachSteps);
     for (int draw = 0; draw < kDetourDrawsPerCandidate; ++draw) {
+      JointVec offset(dof);
+      for (Eigen::Index j = 0; j < dof; ++j) offset[j] = reach * half_range[j] * unit(generator);
+      if (escapes && k % 2 == 0)
+        offset = (kEscapeStep * (k / 2 + 1) / escape_norm) * escape + kEscapeJitter * offset;
       JointVec via(dof);
-      for (Eigen::Index j = 0; j < dof; ++j)
-        via[j] = std::clamp(mid[j] + reach * half_range[j] * unit(generator), model.lower[j], model.upper[j]);
+      for (Eigen::Index j = 0; j < dof; ++j) via[j] = std::clamp(mid[j] + offset[j], model.lower[j], model.upper[j]);
       if (!is_clear(via)) continue;
       const double second = velocity_bound(model, via, qb);
       out.push_back({via, velocity_bound(model, qa, via) + second, second});

@@ -19,6 +19,9 @@ namespace robotour {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDegenerateMove = 1e-12;  // rad: qa == qb below this
+// Detour stops solved per pair (detour_search.hpp), at most. On the example cell's neighbour
+// pairs 2 found every detour that no limit found, and a pair without one cost 3 s instead of 10 s.
+constexpr int kDetourSolvedStops = 2;
 // A start whose screening value is this much (relative) above the best optimised value so far is
 // in a clearly worse basin and abandoned. The verification stretch α of the best path is below
 // 1 + 1e-2 on every benchmark pair, so an abandoned start could not have won.
@@ -263,9 +266,27 @@ void TransferSolver::try_detour(const JointVec& qa, const JointVec& qb, Transfer
   const auto is_clear = [this](const JointVec& via) {
     return geometry_.endpoint_violation(via, via, nullptr) <= PathGeometry::kTolerance;
   };
+  // A stop is worth two solves only if the straight line to it or from it is certified clear
+  // (then that leg is feasible: the straight line is every solve's first candidate), and only
+  // kDetourSolvedStops stops are solved: near a part most stops fail, and a failed stop costs two
+  // sweeps instead of two solves.
+  const int check_intervals = settings_.grid * settings_.check_factor;
+  const auto line_is_clear = [&](const JointVec& a, const JointVec& b) {
+    return geometry_.certified_violation(HermitePath(a, b, HermitePath::straight_slopes(a, b)), check_intervals,
+                                         nullptr) <= PathGeometry::kTolerance;
+  };
+  // The way out of the closest contact at both ends: minus the gradients of their collision rows.
+  JointVec at_a, at_b;
+  geometry_.collision_row(qa, &at_a);
+  geometry_.collision_row(qb, &at_b);
+  const JointVec escape = -(at_a.normalized() + at_b.normalized());
   TransferResult best;
-  for (const DetourCandidate& c : detour_candidates(model_, qa, qb, cell->cell().settings.detour_samples, is_clear)) {
-    if (!(c.time_bound < best.time)) break;  // sorted by the bound: no later one can win
+  int solved = 0;
+  for (const DetourCandidate& c :
+       detour_candidates(model_, qa, qb, cell->cell().settings.detour_samples, escape, is_clear)) {
+    if (!(c.time_bound < best.time) || solved == kDetourSolvedStops) break;  // sorted by the bound
+    if (!line_is_clear(qa, c.via) && !line_is_clear(c.via, qb)) continue;
+    ++solved;
     const TransferResult first = solve_path(qa, c.via);
     out.iterations += first.iterations;
     out.evaluations += first.evaluations;
