@@ -1,6 +1,7 @@
 // The TransferResult field table (solvers/transfer/transfer_fields.hpp) and everything built on it:
 // a result with every field set to a distinct value survives the cache, results.h5 and JSON
-// unchanged, and the table cannot silently miss a member of the struct.
+// unchanged, and the table cannot silently miss a member of the struct. Likewise the GaSettings
+// table (solvers/tour/ga/ga_fields.hpp) names every member.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <tuple>
 #include <type_traits>
 
 #include "engine/outputs.hpp"
@@ -19,6 +21,7 @@
 #include "io/transfer_columns.hpp"
 #include "io/transfer_json.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/tour/ga/ga_fields.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 #include "tests/transfer_result_testing.hpp"
 
@@ -81,6 +84,45 @@ TEST(FieldTable, NamesAndMembersAreUnique) {
   std::set<std::string> setting_names;
   for_each_setting_field([&](const auto& field) { EXPECT_TRUE(setting_names.insert(field.name).second); });
   EXPECT_EQ(setting_names.size(), kTransferSettingFieldCount);
+}
+
+// GaSettings: its field table and the process-local members together name every member once.
+TEST(FieldTable, GaSettingsTableAndProcessLocalMembersCoverEveryMemberOnce) {
+  static_assert(aggregate_arity<GaSettings>() ==
+                kGaSettingFieldCount + std::tuple_size_v<decltype(kGaProcessLocalMembers)>);
+  const GaSettings probe;
+  auto offset_of = [&](const auto& member) {
+    return static_cast<std::size_t>(reinterpret_cast<const char*>(&(probe.*member)) -
+                                    reinterpret_cast<const char*>(&probe));
+  };
+  std::set<std::string> names;
+  std::set<std::size_t> offsets;
+  for_each_ga_setting_field([&](const auto& field) {
+    EXPECT_TRUE(names.insert(field.name).second) << field.name;
+    EXPECT_TRUE(offsets.insert(offset_of(field.member)).second) << field.name;
+    EXPECT_NE(std::string(field.description), "") << field.name;
+  });
+  std::apply([&](const auto&... member) { (offsets.insert(offset_of(member)), ...); }, kGaProcessLocalMembers);
+  EXPECT_EQ(offsets.size(), aggregate_arity<GaSettings>());  // no member named twice
+}
+
+// Every default a job file can set lies in the range the job file accepts, so the echo of
+// `validate` (which writes every job key) parses back.
+TEST(FieldTable, GaSettingDefaultsAreAcceptedJobValues) {
+  const GaSettings d;
+  for_each_ga_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    if (field.scope != GaSettingScope::job) return;
+    const T v = d.*field.member;
+    if constexpr (std::is_same_v<T, double>) {
+      EXPECT_TRUE(field.min_inclusive ? v >= field.min : v > field.min) << field.name;
+      EXPECT_LE(v, field.max) << field.name;
+    } else if constexpr (std::is_same_v<T, int>) {
+      EXPECT_GE(v, field.min) << field.name;
+      EXPECT_LE(v, field.max) << field.name;
+    }
+  });
+  EXPECT_LT(d.migrants, d.population);  // the job file's cross-field rule
 }
 
 TEST(FieldTable, DistinctResultsReallyDifferInEveryField) {

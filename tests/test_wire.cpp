@@ -5,11 +5,14 @@
 
 #ifdef ROBOTOUR_WITH_MPI
 
+#include <atomic>
 #include <cstring>
+#include <type_traits>
 
 #include "engine/mpi/wire.hpp"
 #include "io/cache_key.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/tour/ga/ga_fields.hpp"
 #include "solvers/tour/ga/ga_island.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 
@@ -109,6 +112,34 @@ TEST(Wire, RobotObstaclesSettingsAndTourProblemRoundTrip) {
   EXPECT_EQ(g.lower_bound, 11.75);
   EXPECT_EQ(g.population, ga.population);
   EXPECT_TRUE(r.at_end());
+}
+
+// Every setting of the GaSettings table travels (the table is the wire's list), each set to a
+// value other than its default; the process-local members stay behind.
+TEST(Wire, GaSettingsRoundTripEveryFieldOfItsTable) {
+  const GaSettings defaults;
+  GaSettings sent;
+  int k = 0;
+  for_each_ga_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    sent.*field.member = static_cast<T>(defaults.*field.member == T(100 + k) ? 200 + k : 100 + k);
+    ++k;
+  });
+  const std::atomic<bool> flag{false};
+  sent.stop = &flag;
+  sent.on_epoch = [](int, double, double) {};
+  wire::Writer w;
+  wire::put(w, sent);
+  wire::Reader r(w.bytes());
+  const GaSettings got = wire::get_ga_settings(r);
+  EXPECT_TRUE(r.at_end());
+  for_each_ga_setting_field([&](const auto& field) {
+    EXPECT_NE(sent.*field.member, defaults.*field.member) << field.name << ": make the test value distinct";
+    EXPECT_EQ(got.*field.member, sent.*field.member) << field.name;
+  });
+  EXPECT_EQ(got.stop, nullptr);
+  EXPECT_FALSE(got.on_epoch);
+  EXPECT_EQ(got.exchange, nullptr);
 }
 
 TEST(Wire, ToursAndGenomesRoundTrip) {

@@ -5,6 +5,7 @@
 #include <utility>
 #include <variant>
 
+#include "solvers/tour/ga/ga_fields.hpp"
 #include "solvers/tour/ga/ga_island.hpp"
 #include "solvers/transfer/aggregate_arity.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
@@ -16,9 +17,9 @@ namespace {
 // The fields of every record that travels, listed once: `Fields<T>::each(record, f)` calls f on
 // each member, and the same list serves writing (const record) and reading (mutable record).
 // A new member must be added to its list; these sizes make the build fail until it is (then
-// update the size). TransferResult follows its field table (transfer_fields.hpp), whose own
-// static_assert catches a missing member. TransferSettings travels as raw bytes, which carries
-// new plain fields along.
+// update the size). TransferResult and GaSettings follow their field tables (transfer_fields.hpp,
+// ga_fields.hpp), whose own static_asserts (aggregate_arity) catch a missing member.
+// TransferSettings travels as raw bytes, which carries new plain fields along.
 // TourProblem::sparse does not travel (its unlisted-pair function points into the sender's
 // memory): put() refuses a sparse problem, and solve_tour_on_cluster keeps those on rank 0.
 static_assert(sizeof(TourProblem) == 72, "TourProblem changed: update Fields<TourProblem>");
@@ -26,7 +27,6 @@ static_assert(sizeof(Tour) == 56, "Tour changed: update Fields<Tour>");
 static_assert(sizeof(Genome) == 32, "Genome changed: update Fields<Genome>");
 static_assert(sizeof(PlaneObstacle) == 56, "PlaneObstacle changed: update Fields<PlaneObstacle>");
 static_assert(std::is_trivially_copyable_v<TransferSettings>);
-static_assert(sizeof(GaSettings) == 120, "GaSettings changed: update Fields<GaSettings>");
 static_assert(std::is_trivially_copyable_v<CollisionPair>);
 static_assert(std::variant_size_v<Shape> == 4, "Shape changed: update write/read(Shape)");
 // The cell's records by member count (aggregate_arity), which a member hidden in padding cannot
@@ -106,25 +106,14 @@ struct Fields<TourProblem> {
   }
 };
 
-// Only what means the same on another rank: not the stop flag, the progress callback or the
-// exchange, which point into the sender's memory.
+// Every setting of its field table (ga_fields.hpp), of job and code scope alike; not the members
+// kGaProcessLocalMembers lists (the stop flag, the progress callback, the exchange), which point
+// into the sender's memory.
 template <>
 struct Fields<GaSettings> {
   template <class R, class F>
   static void each(R& s, F&& f) {
-    f(s.islands);
-    f(s.population);
-    f(s.generations);
-    f(s.stall_generations);
-    f(s.migration_interval);
-    f(s.migrants);
-    f(s.time_limit);
-    f(s.seed);
-    f(s.children);
-    f(s.exact_max_clusters);
-    f(s.target_cost);
-    f(s.target_gap);
-    f(s.lower_bound);
+    for_each_ga_setting_field([&](const auto& field) { f(s.*field.member); });
   }
 };
 
