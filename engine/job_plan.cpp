@@ -117,7 +117,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   JobConfig job = parse_job_file(job_file);
   if (overrides.out_dir) job.output.dir = *overrides.out_dir;
   if (overrides.cache) job.output.cache = *overrides.cache == "none" ? std::string() : *overrides.cache;
-  if (overrides.seed) job.sequence.seed = *overrides.seed;
+  if (overrides.seed) job.sequence.ga.seed = *overrides.seed;
 
   JobPlan plan;
   plan.job_file = job.job_file;
@@ -150,15 +150,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.transfer = job.transfer;
   plan.refine_grid = job.refine_grid;
   const SequenceConfig& s = job.sequence;
-  plan.ga.islands = s.islands;
-  plan.ga.population = s.population;
-  plan.ga.generations = s.generations;
-  plan.ga.stall_generations = s.stall_generations;
-  plan.ga.migration_interval = s.migration_interval;
-  plan.ga.migrants = s.migrants;
-  plan.ga.time_limit = s.time_limit;
-  plan.ga.seed = s.seed;
-  plan.ga.target_gap = s.target_gap;
+  plan.ga = s.ga;  // the whole record: a setting added to GaSettings cannot be left behind here
   plan.ga.stop = &interrupt_flag();  // Ctrl-C ends the GA at its next epoch (then exit 4)
   plan.matrix_mode = s.matrix;
   plan.candidates = s.candidates;

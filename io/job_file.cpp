@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -21,6 +22,7 @@
 #include "io/points_csv.hpp"
 #include "io/stl_reader.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/tour/ga/ga_fields.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 
 namespace robotour {
@@ -647,10 +649,14 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, i
   }
 }
 
+// Besides matrix and candidates, every key and bound comes from the GaSettings field table (its
+// entries of scope job), so a new GA setting of the table is a job key.
 void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
-  r.check_map(n, "sequence",
-              {"matrix", "candidates", "islands", "population", "generations", "stall_generations",
-               "migration_interval", "migrants", "time_limit", "seed", "target_gap"});
+  std::vector<std::string> keys{"matrix", "candidates"};
+  for_each_ga_setting_field([&](const auto& field) {
+    if (field.scope == GaSettingScope::job) keys.emplace_back(field.name);
+  });
+  r.check_map(n, "sequence", keys);
   if (n["matrix"]) {
     const std::string m = r.text(n["matrix"], "sequence.matrix");
     if (m == "dense") s.matrix = MatrixMode::dense;
@@ -659,35 +665,42 @@ void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
     else r.fail("sequence.matrix", n["matrix"], "expected dense, sparse or auto, found " + Reader::found(n["matrix"]));
   }
   if (n["candidates"]) s.candidates = r.small_integer(n["candidates"], "sequence.candidates", 1, 1000);
-  if (n["islands"]) s.islands = r.small_integer(n["islands"], "sequence.islands", 1, 256);
-  if (n["population"]) s.population = r.small_integer(n["population"], "sequence.population", 2, 100000);
-  if (n["generations"]) s.generations = r.small_integer(n["generations"], "sequence.generations", 1);
-  if (n["stall_generations"])
-    s.stall_generations = r.small_integer(n["stall_generations"], "sequence.stall_generations", 1);
-  if (n["migration_interval"])
-    s.migration_interval = r.small_integer(n["migration_interval"], "sequence.migration_interval", 1);
-  if (n["migrants"]) s.migrants = r.small_integer(n["migrants"], "sequence.migrants", 0);
-  if (s.migrants >= s.population)
+  for_each_ga_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    if (field.scope != GaSettingScope::job) return;
+    const YAML::Node v = n[field.name];
+    if (!v) return;
+    const std::string key = std::string("sequence.") + field.name;
+    T& out = s.ga.*field.member;
+    if constexpr (std::is_same_v<T, int>) {
+      out = r.small_integer(v, key, field.min, field.max);
+    } else if constexpr (std::is_same_v<T, double>) {
+      out = r.number(v, key);
+      if (field.min_inclusive ? !(out >= field.min) : !(out > field.min))
+        r.fail(key, v,
+               std::string("expected a number ") + (field.min_inclusive ? ">= " : "> ") + exact_text(field.min) +
+                   ", found " + v.Scalar());
+      if (!(out <= field.max))
+        r.fail(key, v,
+               "expected " + (field.above_max ? std::string(field.above_max) : "a number <= " + exact_text(field.max)) +
+                   ", found " + v.Scalar());
+    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      const std::string text = v.IsScalar() ? v.Scalar() : "";
+      std::uint64_t value = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+        r.fail(key, v, "expected an integer in [0, 2^64), found " + Reader::found(v));
+      out = value;
+    } else {
+      static_assert(kUnhandledKind<T>, "parse_sequence: a GaSettings field of a new kind");
+    }
+  });
+  const GaSettings& ga = s.ga;
+  if (ga.migrants >= ga.population)
     r.fail(n["migrants"] ? "sequence.migrants" : "sequence.population",
            n["migrants"] ? n["migrants"] : n["population"],
-           "expected migrants < population, found migrants " + std::to_string(s.migrants) +
-               " with population " + std::to_string(s.population));
-  if (n["time_limit"]) s.time_limit = r.positive(n["time_limit"], "sequence.time_limit");
-  if (n["target_gap"]) {
-    s.target_gap = r.nonnegative(n["target_gap"], "sequence.target_gap");
-    if (s.target_gap > 1.0)
-      r.fail("sequence.target_gap", n["target_gap"],
-             "expected a fraction in [0, 1] (0.005 = 0.5 %; 0 = no target), found " + n["target_gap"].Scalar());
-  }
-  if (n["seed"]) {
-    const YAML::Node v = n["seed"];
-    const std::string text = v.IsScalar() ? v.Scalar() : "";
-    std::uint64_t seed = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size())
-      r.fail("sequence.seed", v, "expected an integer in [0, 2^64), found " + Reader::found(v));
-    s.seed = seed;
-  }
+           "expected migrants < population, found migrants " + std::to_string(ga.migrants) +
+               " with population " + std::to_string(ga.population));
 }
 
 void parse_output(const Reader& r, const YAML::Node& n, const fs::path& job_dir, OutputConfig& o) {
@@ -1027,15 +1040,18 @@ std::string describe_job(const JobConfig& job) {
   e << YAML::Key << "sequence" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "matrix" << YAML::Value << to_string(s.matrix);
   e << YAML::Key << "candidates" << YAML::Value << s.candidates;
-  e << YAML::Key << "islands" << YAML::Value << s.islands;
-  e << YAML::Key << "population" << YAML::Value << s.population;
-  e << YAML::Key << "generations" << YAML::Value << s.generations;
-  e << YAML::Key << "stall_generations" << YAML::Value << s.stall_generations;
-  e << YAML::Key << "migration_interval" << YAML::Value << s.migration_interval;
-  e << YAML::Key << "migrants" << YAML::Value << s.migrants;
-  e << YAML::Key << "time_limit" << YAML::Value << exact_text(s.time_limit);
-  e << YAML::Key << "seed" << YAML::Value << std::to_string(s.seed);
-  e << YAML::Key << "target_gap" << YAML::Value << exact_text(s.target_gap);
+  for_each_ga_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    if (field.scope != GaSettingScope::job) return;
+    const T& v = s.ga.*field.member;
+    e << YAML::Key << field.name << YAML::Value;
+    if constexpr (std::is_same_v<T, double>)
+      e << exact_text(v);
+    else if constexpr (std::is_same_v<T, std::uint64_t>)
+      e << std::to_string(v);
+    else
+      e << v;
+  });
   e << YAML::EndMap;
 
   const OutputConfig& o = job.output;

@@ -2,7 +2,8 @@
 // The job file (docs/formats.md): a YAML description of one planning job, parsed strictly (unknown
 // keys, wrong types, out-of-range values are InputErrors naming the key path and line) into a
 // JobConfig with every default filled in. The defaults live in one place: the member
-// initialisers below (and TransferSettings' in solvers/transfer/transfer_types.hpp). describe_job()
+// initialisers below (and TransferSettings' in solvers/transfer/transfer_types.hpp, GaSettings' in
+// solvers/tour/ga/ga_settings.hpp). describe_job()
 // renders the effective configuration back as YAML for `robotour validate`.
 //
 // Paths: every path in a JobConfig is absolute. Paths in the file are relative to the job file;
@@ -16,6 +17,7 @@
 
 #include "solvers/collision/cell.hpp"
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/tour/ga/ga_settings.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
@@ -142,16 +144,9 @@ inline constexpr int kDefaultCandidates = 8;
 struct SequenceConfig {
   MatrixMode matrix = MatrixMode::automatic;
   int candidates = kDefaultCandidates;  // K, sparse mode only; must be < the number of points
-  int islands = 4;
-  int population = 64;
-  int generations = 2000;
-  int stall_generations = 300;
-  int migration_interval = 50;
-  int migrants = 2;
-  double time_limit = 60.0;  // seconds, > 0
-  std::uint64_t seed = 1;
-  // Stop the min_time GA once its tour is within this fraction of the lower bound (0 = off, ≤ 1).
-  double target_gap = 0.0;
+  // The GA's settings with GaSettings' defaults: a job file sets those of scope job in the table
+  // solvers/tour/ga/ga_fields.hpp (sequence.islands, ...), the others keep their defaults.
+  GaSettings ga;
 };
 
 struct OutputConfig {
