@@ -7,10 +7,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <sstream>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
+#include "solvers/tour/ga/ga_fields.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 
 namespace fs = std::filesystem;
@@ -52,6 +57,21 @@ void expect_error(const std::string& text, const std::string& where, const std::
     EXPECT_NE(e.where.find(where), std::string::npos) << "where: " << e.where << "\n" << e.what();
     EXPECT_NE(e.detail.find(what), std::string::npos) << e.what();
   }
+}
+
+// The keys of the top-level mapping `section` of a YAML text in the order written: the lines
+// "  key: ..." after "section:" up to the next top-level key (comments and deeper lines skipped).
+std::vector<std::string> section_keys(const std::string& text, const std::string& section) {
+  std::vector<std::string> keys;
+  std::istringstream in(text);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') inside = line.rfind(section + ":", 0) == 0;
+    else if (inside && line.size() > 2 && line.compare(0, 2, "  ") == 0 && line[2] != ' ' && line[2] != '#')
+      keys.push_back(line.substr(2, line.find(':') - 2));
+  }
+  return keys;
 }
 
 }  // namespace
@@ -107,6 +127,70 @@ TEST(JobFile, AnnotatedExampleDocumentsEveryTransferSetting) {
     EXPECT_NE(text.find(std::string("\n  ") + field.name + ":"), std::string::npos) << field.name;
   });
   EXPECT_NE(text.find("\n  plane_tolerance:"), std::string::npos);
+}
+
+// The keys the annotated example documents under `sequence:` are exactly those describe_job echoes,
+// in the same order: a GA setting added to the table with scope job must be documented there too.
+TEST(JobFile, AnnotatedExampleDocumentsEverySequenceKeyInEchoOrder) {
+  std::ifstream in(kJobs / "example_annotated.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string echo = describe_job(parse_job_file((kJobs / "example_annotated.yaml").string()));
+  EXPECT_EQ(section_keys(text, "sequence"), section_keys(echo, "sequence")) << echo;
+  std::vector<std::string> job_keys{"matrix", "candidates"};
+  for_each_ga_setting_field([&](const auto& field) {
+    if (field.scope == GaSettingScope::job) job_keys.emplace_back(field.name);
+  });
+  EXPECT_EQ(section_keys(echo, "sequence"), job_keys);
+}
+
+// Every sequence key set to a value other than its default (derived from the GaSettings table, so a
+// new job setting is covered without editing this test) is read into the job's GaSettings and
+// echoed by describe_job with the same value, and the echo parses back to the same settings.
+TEST(JobFile, EverySequenceKeyIsReadAndEchoed) {
+  const GaSettings defaults;
+  GaSettings expected;
+  std::string yaml = kMinimal + "sequence:\n  matrix: dense\n  candidates: 2\n";
+  std::vector<std::string> echoed;  // "key: value" lines the echo must contain
+  for_each_ga_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    if (field.scope != GaSettingScope::job) return;
+    const T d = defaults.*field.member;
+    T v{};
+    std::string written;
+    if constexpr (std::is_same_v<T, int>) {
+      v = d + 1 <= field.max ? d + 1 : d - 1;
+      written = std::to_string(v);
+    } else if constexpr (std::is_same_v<T, double>) {
+      v = std::isfinite(field.max) ? (d + field.max) / 2 : d + 0.5;  // in range, exact in binary
+      std::ostringstream os;
+      os << v;
+      written = os.str();
+    } else {
+      v = std::numeric_limits<T>::max();
+      written = std::to_string(v);
+    }
+    ASSERT_NE(v, d) << field.name;
+    expected.*field.member = v;
+    yaml += std::string("  ") + field.name + ": " + written + "\n";
+    echoed.push_back(std::string(field.name) + ": " + written);
+  });
+  JobDir dir;
+  const JobConfig job = parse_job_file(dir.write(yaml));
+  EXPECT_EQ(job.sequence.matrix, MatrixMode::dense);
+  EXPECT_EQ(job.sequence.candidates, 2);
+  const std::string echo = describe_job(job);
+  const JobConfig again = parse_job_file(dir.write(echo, "echo.yaml"));
+  for_each_ga_setting_field([&](const auto& field) {
+    // Keys of code scope are not in the job file: they keep their defaults.
+    EXPECT_EQ(job.sequence.ga.*field.member, expected.*field.member) << field.name << "\n" << yaml;
+    EXPECT_EQ(again.sequence.ga.*field.member, expected.*field.member) << field.name << "\n" << echo;
+  });
+  const std::size_t begin = echo.find("\nsequence:\n"), end = echo.find("\noutput:\n");
+  ASSERT_NE(begin, std::string::npos) << echo;
+  ASSERT_NE(end, std::string::npos) << echo;
+  const std::string section = echo.substr(begin, end + 1 - begin);  // each line ends in '\n'
+  EXPECT_EQ(section_keys(echo, "sequence").size(), echoed.size() + 2);  // + matrix, candidates
+  for (const std::string& line : echoed) EXPECT_NE(section.find("\n  " + line + "\n"), std::string::npos) << line << "\n" << echo;
 }
 
 TEST(JobFile, EveryBundledJobParses) {
