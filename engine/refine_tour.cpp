@@ -54,7 +54,9 @@ std::vector<ConfigPair> neighbour_pairs(const RunRecord& run, const std::vector<
 // A cached refined record is used only when it refines this very matrix result: the same path and
 // status, and a time not above it (a record from a damaged or foreign cache is redone instead).
 bool refines(const TransferResult& cached, const TransferResult& base) {
-  return cached.status == base.status && cached.slopes == base.slopes && cached.time <= base.time;
+  return cached.status == base.status && cached.slopes == base.slopes && cached.via.size() == base.via.size() &&
+         cached.via == base.via && cached.via_slopes.size() == base.via_slopes.size() &&
+         cached.via_slopes == base.via_slopes && cached.time <= base.time;
 }
 
 // Re-times transfers with one TransferRefiner, the cache in front of it.

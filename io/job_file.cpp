@@ -207,7 +207,8 @@ bool has_urdf_extension(const std::string& model) {
 // A collision clearance above this is a unit mistake (millimetres written as metres): no cell keeps
 // the arm a metre away from everything.
 constexpr double kMaxClearance = 1.0;  // m
-// Each sample may cost two transfer solves; more than this would be a typo, not a search.
+// Each sample costs collision checks on every pair no single path clears; more than this would be
+// a typo, not a search.
 constexpr int kMaxDetourSamples = 1000;
 
 // The finest refine grid: the grid field's own bound (a typo such as 1e6 would otherwise cost

@@ -43,6 +43,13 @@ void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>&
     throw std::invalid_argument("write_transfer_columns: one status label per result expected");
   for_each_transfer_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
+    // An optional field that no record has is not written: the reader takes it as empty, and a
+    // file of results without detours keeps the layout it always had.
+    if constexpr (requires(const T& v) { v.size(); }) {
+      if (field.optional && std::none_of(results.begin(), results.end(),
+                                         [&](const TransferResult& r) { return (r.*field.member).size() != 0; }))
+        return;
+    }
     h5::Dataset written = [&] {
       if constexpr (std::is_same_v<T, double>) {
         std::vector<double> column(n);
@@ -72,6 +79,8 @@ void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>&
         std::vector<double> column(width * n, nan ? std::numeric_limits<double>::quiet_NaN() : 0.0);
         for (std::size_t i = 0; i < n; ++i) {
           const TransferSlopes& v = results[i].*field.member;
+          if (static_cast<std::size_t>(v.size()) > width)
+            throw std::invalid_argument(std::string("write_transfer_columns: ") + field.name + " wider than the slopes");
           std::copy(v.begin(), v.end(), column.begin() + static_cast<std::ptrdiff_t>(width * i));
         }
         return group.write(field.name, column, with_trailing(options.shape, width));

@@ -6,7 +6,8 @@
 #     rank, the batches rank 0 received are cached, and a rerun without MPI gives the reference;
 #  3. SIGTERM to scripts/robotour.sbatch, i.e. SIGUSR1 to mpirun (which it forwards to every rank),
 #     stops with exit 4 and a rerun of the same command resumes to the reference;
-#  4. `tsp` on 2 ranks matches its 1-rank result.
+#  4. `tsp` on 2 ranks matches its 1-rank result;
+#  5. a robot cell (four holes of the example cell) on 2 ranks matches its 1-rank result.
 # Invoked by ctest as: bash script_mpi.sh <robotour-binary> <source-dir>
 set -euo pipefail
 . "$(dirname "$0")/resume_lib.sh"
@@ -147,4 +148,27 @@ assert a == b, f"tsp on 2 ranks differs from 1 rank:\n{a}\n{b}"
 assert a["stop_reason"] in ("stall", "generations"), a["stop_reason"]
 print(f"tsp: 2 ranks = 1 rank (length {a['length']}, {a['generations']} generations)")
 PY
+
+# A robot cell (the example cell's first four holes, one drill rotation): the cell travels to
+# every rank whole (the panel mesh, the clamp, the link shapes, the allowed pairs, the detour
+# settings), so 2 ranks give the results of 1.
+cell="$tmp/cell"
+mkdir -p "$cell"
+head -n 6 "$src/jobs/cell_ur5/holes.csv" > "$cell/holes.csv"  # a comment, the header, 4 holes
+sed -e "s|model: ../robots/ur5.urdf|model: $src/jobs/robots/ur5.urdf|" \
+    -e "s|file: panel.stl|file: $src/jobs/cell_ur5/panel.stl|" \
+    -e "s|tool_rotation: {angles_deg: \[0, 180\]}|tool_rotation: {angles_deg: [0]}|" \
+    -e "s|candidates: 6|candidates: 2|" "$src/jobs/cell_ur5/cell_ur5.yaml" > "$cell/cell.yaml"
+grep -q "angles_deg: \[0\]}" "$cell/cell.yaml" && grep -q "candidates: 2" "$cell/cell.yaml" ||
+  { echo "the example cell's job changed: update the substitutions above"; exit 1; }
+"$bin" run "$cell/cell.yaml" --out "$tmp/cell1" --cache "$tmp/cell1.h5" "${common[@]}" > "$tmp/cell1.log"
+"${mpi[@]}" -n 2 "$bin" run "$cell/cell.yaml" --out "$tmp/cell2" --cache "$tmp/cell2.h5" "${common[@]}" > "$tmp/cell2.log"
+compare "$tmp/cell1" "$tmp/cell2"
+"$py" - "$tmp/cell1/summary.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))["collision"]
+assert c["pairs_checked"] > 0 and c["solid_obstacles"] == 2, c
+print(f"robot cell on 2 ranks = 1 rank ({c['pairs_checked']} pairs checked per path)")
+PY
+
 echo "mpi ok"

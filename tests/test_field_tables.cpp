@@ -190,6 +190,44 @@ TEST(FieldTable, ColumnsRoundTripInAnyShapeAndStatusEncoding) {
   EXPECT_THROW(read_transfer_columns(f.open_group("codes"), 5, StatusEncoding::codes), std::runtime_error);
 }
 
+// The optional detour columns: rows without a detour read back empty beside rows with one (NaN
+// padding, also in results.h5's zero-padded layout), and a set without any detour writes no
+// such dataset at all, which reads back as empty too (the files written before detours existed).
+TEST(FieldTable, OptionalColumnsAreNaNWhereEmptyAndAbsentWhenNoRecordHasOne) {
+  TempDir dir;
+  const std::string file = (dir.path / "optional.h5").string();
+  std::vector<TransferResult> mixed;
+  for (int i = 1; i <= 4; ++i) mixed.push_back(distinct_result(i));
+  mixed[1].via.resize(0);
+  mixed[1].via_slopes.resize(0);
+  mixed[3].via.resize(0);
+  mixed[3].via_slopes.resize(0);
+  std::vector<TransferResult> none = mixed;
+  for (TransferResult& r : none) {
+    r.via.resize(0);
+    r.via_slopes.resize(0);
+  }
+  {
+    h5::File f = h5::File::create(file);
+    {
+      h5::Group a = f.create_group("mixed");
+      write_transfer_columns(a, mixed, ColumnOptions{{4}, StatusEncoding::names, {}, false});
+      h5::Group b = f.create_group("none");
+      write_transfer_columns(b, none, ColumnOptions{{4}, StatusEncoding::names, {}, false});
+    }
+    f.close();
+  }
+  const h5::File f = h5::File::open_read(file);
+  const std::vector<TransferResult> back = read_transfer_columns(f.open_group("mixed"), 4, StatusEncoding::names);
+  for (std::size_t i = 0; i < mixed.size(); ++i) EXPECT_EQ(first_difference(back[i], mixed[i]), "") << i;
+  EXPECT_FALSE(back[1].has_detour());
+  EXPECT_TRUE(back[0].has_detour());
+  EXPECT_FALSE(f.open_group("none").has("via"));
+  EXPECT_FALSE(f.open_group("none").has("via_slopes"));
+  const std::vector<TransferResult> plain = read_transfer_columns(f.open_group("none"), 4, StatusEncoding::names);
+  for (std::size_t i = 0; i < none.size(); ++i) EXPECT_EQ(first_difference(plain[i], none[i]), "") << i;
+}
+
 TEST(FieldTable, ResultsH5MatrixHoldsEveryFieldOfEveryPair) {
   TempDir dir;
   constexpr int k = 3;

@@ -144,8 +144,18 @@ TEST(JobCell, DefaultsAndWhatTurnsCollisionOn) {
   const std::string echoed = describe_job(solid);
   EXPECT_NE(echoed.find("collision:\n  self: true\n  clearance_m: 0\n  allow: []"), std::string::npos) << echoed;
 
+  EXPECT_EQ(solid.collision.detour_samples, CollisionSettings{}.detour_samples);
+  EXPECT_NE(echoed.find("detour_samples: " + std::to_string(CollisionSettings{}.detour_samples)), std::string::npos)
+      << echoed;
+
   // So does a collision section alone (self-collision).
   EXPECT_TRUE(parse_job_file(d.write(kHead + "collision: {}\n")).collision.enabled);
+
+  // The detour samples are read, echoed, and read back from the echo.
+  const JobConfig detours = parse_job_file(d.write(kHead + "collision: {detour_samples: 5}\n", "e.yaml"));
+  EXPECT_EQ(detours.collision.detour_samples, 5);
+  EXPECT_EQ(parse_job_file(d.write(describe_job(detours), "f.yaml")).collision.detour_samples, 5);
+  EXPECT_EQ(parse_job_file(d.write(kHead + "collision: {detour_samples: 0}\n", "g.yaml")).collision.detour_samples, 0);
 }
 
 TEST(JobCell, OpenMeshIsAcceptedWithAWarning) {
@@ -201,6 +211,9 @@ TEST(JobCell, BadCollisionStandoffAndToolRadius) {
   expect_error("collision: {clearance_m: -0.001}\n", "collision.clearance_m (line 8)", "expected a number >= 0");
   expect_error("collision: {clearance_m: 5}\n", "collision.clearance_m (line 8)", "unit mistake");
   expect_error("collision: {margin: 1}\n", "collision.margin (line 8)", "unknown key 'margin'");
+  expect_error("collision: {detour_samples: -1}\n", "collision.detour_samples (line 8)", "expected an integer >= 0");
+  expect_error("collision: {detour_samples: 100000}\n", "collision.detour_samples (line 8)", "<= 1000");
+  expect_error("collision: {detour_samples: 2.5}\n", "collision.detour_samples (line 8)", "expected an integer");
   expect_error("collision: {allow: [[link1, link1]]}\n", "collision.allow[0] (line 8)", "two different links");
   expect_error("collision: {allow: [[link1]]}\n", "collision.allow[0] (line 8)", "expected a pair");
   expect_error("collision: {allow: [[link1, link2], [link2, link1]]}\n", "collision.allow[1] (line 8)", "listed twice");
@@ -350,6 +363,7 @@ TEST(JobCell, CellFingerprintCoversTheGeometryAndLeavesOtherJobsAlone) {
   EXPECT_TRUE(changed([](Cell& c) { c.settings.clearance = 0.005; }));
   EXPECT_TRUE(changed([](Cell& c) { c.settings.self = false; }));
   EXPECT_TRUE(changed([](Cell& c) { c.settings.allow.pop_back(); }));
+  EXPECT_TRUE(changed([](Cell& c) { c.settings.detour_samples = 0; }));
   // What does not change a transfer does not change the key: labels, the mesh's file name, pair order.
   EXPECT_FALSE(changed([](Cell& c) { c.obstacles[0].name = "renamed"; }));
   EXPECT_FALSE(changed([](Cell& c) { c.settings.allow = {{"d", "c"}, {"b", "a"}}; }));

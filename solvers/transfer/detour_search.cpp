@@ -5,19 +5,22 @@
 #include <cstdint>
 #include <cstring>
 #include <numbers>
-#include <random>
+
+#include "solvers/transfer/splitmix.hpp"
 
 namespace robotour {
 
 namespace {
 
-// FNV-1a over the bytes of both configurations: the generator's seed depends on the pair only.
+// FNV-1a over the values of both configurations: the generator's seed depends on the pair only
+// (−0 taken as +0, as the cache key does, so that one key never stands for two detours).
 std::uint64_t pair_seed(const JointVec& qa, const JointVec& qb) {
   std::uint64_t h = 14695981039346656037ull;
   auto mix = [&](const JointVec& q) {
     for (Eigen::Index j = 0; j < q.size(); ++j) {
+      const double value = q[j] + 0.0;
       std::uint64_t bits;
-      std::memcpy(&bits, &q[j], sizeof bits);
+      std::memcpy(&bits, &value, sizeof bits);
       for (int b = 0; b < 8; ++b) {
         h ^= (bits >> (8 * b)) & 0xffu;
         h *= 1099511628211ull;
@@ -53,13 +56,12 @@ std::vector<DetourCandidate> detour_candidates(const RobotModel& model, const Jo
     half_range[j] = 0.5 * std::min(model.upper[j] - model.lower[j], 2.0 * std::numbers::pi);
   const double escape_norm = escape.size() == dof ? escape.norm() : 0.0;
   const bool escapes = std::isfinite(escape_norm) && escape_norm > 0.0;
-  std::mt19937_64 generator(pair_seed(qa, qb));
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  SplitMix64 generator{pair_seed(qa, qb)};
   for (int k = 0; k < count; ++k) {
     const double reach = kDetourReach * std::min(1.0, static_cast<double>(k + 1) / kDetourReachSteps);
     for (int draw = 0; draw < kDetourDrawsPerCandidate; ++draw) {
       JointVec offset(dof);
-      for (Eigen::Index j = 0; j < dof; ++j) offset[j] = reach * half_range[j] * unit(generator);
+      for (Eigen::Index j = 0; j < dof; ++j) offset[j] = reach * half_range[j] * generator.symmetric();
       if (escapes && k % 2 == 0)
         offset = (kEscapeStep * (k / 2 + 1) / escape_norm) * escape + kEscapeJitter * offset;
       JointVec via(dof);
@@ -70,8 +72,6 @@ std::vector<DetourCandidate> detour_candidates(const RobotModel& model, const Jo
       break;
     }
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const DetourCandidate& a, const DetourCandidate& b) { return a.time_bound < b.time_bound; });
   return out;
 }
 

@@ -7,13 +7,12 @@
 // direction (the caller's: the way out of the cell's closest contact at both ends), by
 // kEscapeStep more each time: near a part, a straight joint line leaving a task pose collides
 // unless it moves away from the part first. The others are spread around the midpoint in boxes
-// that grow over kDetourReachSteps candidates from a small fraction of each joint's range to
-// kDetourReach of it, so that near stops (short detours) come first and far ones (around a large
-// obstacle) are still reached. They are drawn from a generator seeded by the bits of qa and qb alone: the same pair
-// gets the same candidates on any thread or rank, and the candidates of a smaller `count` are a
-// prefix of a larger one's, so more samples never give a slower detour. Each candidate comes
-// with a lower bound on the time of the detour through it (the velocity bounds alone), by which
-// the solver orders them and stops early.
+// that grow over kDetourReachSteps candidates from a small fraction of each joint's range to a
+// quarter of it, so that near stops (short detours) come first and far ones (around a large
+// obstacle) are still reached. They are drawn from a generator seeded by the values of qa and qb
+// alone (splitmix.hpp): the same pair gets the same candidates on any thread, rank or build, and
+// the candidates of a smaller `count` are a prefix of a larger one's. Each candidate comes with a
+// lower bound on the time of the detour through it (the velocity bounds alone).
 #include <functional>
 #include <vector>
 
@@ -28,8 +27,8 @@ struct DetourCandidate {
   double second_leg_bound = 0.0;
 };
 
-// Half-width of the widest sampling box, as a fraction of each joint's range (limited to one
-// turn): 0.5 reaches every configuration within the limits from the midpoint's neighbourhood.
+// Half-width of the widest sampling box, as a fraction of each joint's half-range (limited to half
+// a turn): a quarter of the range on either side of the midpoint.
 inline constexpr double kDetourReach = 0.5;
 // Candidates over which the box grows to its widest; later ones all use the widest box.
 inline constexpr int kDetourReachSteps = 8;
@@ -41,9 +40,8 @@ inline constexpr int kDetourDrawsPerCandidate = 16;
 inline constexpr double kEscapeStep = 0.3;
 inline constexpr double kEscapeJitter = 0.2;
 
-// Up to `count` configurations within the joint limits for which `is_clear(via)` holds, sorted by
-// their time bound (ties in draw order). `escape` (any length; empty or zero: none) is the
-// direction of the escape candidates.
+// Up to `count` configurations within the joint limits for which `is_clear(via)` holds, in draw
+// order. `escape` (any length; empty or zero: none) is the direction of the escape candidates.
 std::vector<DetourCandidate> detour_candidates(const RobotModel& model, const JointVec& qa, const JointVec& qb,
                                                int count, const JointVec& escape,
                                                const std::function<bool(const JointVec&)>& is_clear);

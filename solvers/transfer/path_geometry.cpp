@@ -117,6 +117,14 @@ double PathGeometry::endpoint_violation(const JointVec& qa, const JointVec& qb, 
   return worst;
 }
 
+double PathGeometry::stop_violation(const JointVec& q) const {
+  double worst = std::max((model_.lower - q).maxCoeff(), (q - model_.upper).maxCoeff());
+  // s = 1/2: where the plane clearance band 4c·s(1−s) is at its full width c.
+  for (const PlaneObstacle& o : obstacles_) worst = std::max(worst, plane_value(o, q, 0.5));
+  if (collision_) worst = std::max(worst, -collision_->margin_at(q));
+  return worst;
+}
+
 double PathGeometry::collision_row(const JointVec& q, JointVec* gradient) const {
   CollisionData& data = collision_->data();
   data.set_configuration(q);

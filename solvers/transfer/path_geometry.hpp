@@ -68,6 +68,10 @@ class PathGeometry {
 
   // Largest violation of the end configurations alone (joint limits, planes); no path can fix it.
   double endpoint_violation(const JointVec& qa, const JointVec& qb, std::string* why) const;
+  // The same for a configuration where the arm stops away from the task points (a detour's
+  // stop): within the limits, the guarded points the full clearance off every plane (not the
+  // band that narrows to the ends of a path), and the cell's clearance.
+  double stop_violation(const JointVec& q) const;
   // Exact joint-range check and the planes at `intervals` + 1 uniform samples: every sampled
   // violation is a true one, so this is the cheap rejection test of the optimisers.
   double sampled_violation(const HermitePath& path, int intervals) const;

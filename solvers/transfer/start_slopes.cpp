@@ -6,6 +6,7 @@
 
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/kinematics.hpp"
+#include "solvers/transfer/splitmix.hpp"
 
 namespace robotour {
 
@@ -48,17 +49,6 @@ constexpr double kFoldMinGravityShare = 0.2;
 // Step of the central differences of Δqᵀ M(q) Δq (rad): M is smooth, a ranking direction only.
 constexpr double kInertiaStep = 1e-6;
 
-// Deterministic uniform numbers in [−1, 1] (splitmix64): identical on every platform.
-struct StartRng {
-  std::uint64_t state;
-  double symmetric() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
-  }
-};
 }  // namespace
 
 StartSlopes::StartSlopes(const RobotModel& model, const PathGeometry& geometry) : model_(model), geometry_(geometry) {}
@@ -145,7 +135,7 @@ Slopes StartSlopes::fold_start(const JointVec& qa, const JointVec& qb, const Slo
 }
 
 Slopes StartSlopes::perturbed(int index, const Slopes& centre, const Slopes& w) const {
-  StartRng rng{kStartSeed + static_cast<std::uint64_t>(index) * 0x632be59bd9b4e019ULL};  // one stream per start
+  SplitMix64 rng{kStartSeed + static_cast<std::uint64_t>(index) * 0x632be59bd9b4e019ULL};  // one stream per start
   Slopes u(centre.size());
   for (int i = 0; i < u.size(); ++i) {
     const double y = centre[i] / w[i] * (1.0 + kRelativeSpread * rng.symmetric()) + kAbsoluteSpread * rng.symmetric();

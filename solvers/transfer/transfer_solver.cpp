@@ -264,7 +264,7 @@ void TransferSolver::try_detour(const JointVec& qa, const JointVec& qb, Transfer
   if (!qa.allFinite() || !qb.allFinite() || geometry_.endpoint_violation(qa, qb, nullptr) > PathGeometry::kTolerance)
     return;
   const auto is_clear = [this](const JointVec& via) {
-    return geometry_.endpoint_violation(via, via, nullptr) <= PathGeometry::kTolerance;
+    return geometry_.stop_violation(via) <= PathGeometry::kTolerance;
   };
   // A stop is worth two solves only if the straight line to it or from it is certified clear
   // (then that leg is feasible: the straight line is every solve's first candidate), and only
@@ -280,11 +280,15 @@ void TransferSolver::try_detour(const JointVec& qa, const JointVec& qb, Transfer
   geometry_.collision_row(qa, &at_a);
   geometry_.collision_row(qb, &at_b);
   const JointVec escape = -(at_a.normalized() + at_b.normalized());
+  const std::vector<DetourCandidate> candidates =
+      detour_candidates(model_, qa, qb, cell->cell().settings.detour_samples, escape, is_clear);
   TransferResult best;
   int solved = 0;
-  for (const DetourCandidate& c :
-       detour_candidates(model_, qa, qb, cell->cell().settings.detour_samples, escape, is_clear)) {
-    if (!(c.time_bound < best.time) || solved == kDetourSolvedStops) break;  // sorted by the bound
+  // In draw order, so that the stops solved for a smaller sample count are solved for a larger
+  // one too: more samples never give a slower detour.
+  for (const DetourCandidate& c : candidates) {
+    if (solved == kDetourSolvedStops) break;
+    if (!(c.time_bound < best.time)) continue;
     if (!line_is_clear(qa, c.via) && !line_is_clear(c.via, qb)) continue;
     ++solved;
     const TransferResult first = solve_path(qa, c.via);
@@ -306,16 +310,18 @@ void TransferSolver::try_detour(const JointVec& qa, const JointVec& qb, Transfer
     best.angular_travel = first.angular_travel + second.angular_travel;
     best.via = c.via;
     best.via_slopes = second.slopes;
+    best.message = first.message.empty() ? second.message : first.message;
   }
   if (!best.has_detour()) {
-    out.message += "; no detour found through " + std::to_string(cell->cell().settings.detour_samples) +
-                   " sampled stops";
+    out.message += "; no detour found (" + std::to_string(candidates.size()) + " clear stops sampled, " +
+                   std::to_string(solved) + " solved)";
     return;
   }
   best.straight_time = out.straight_time;
   best.iterations = out.iterations;
   best.evaluations = out.evaluations;
-  best.message = "detour: no single path clears the cell (" + out.message + ")";
+  best.message = "detour: no single path was found (" + out.message + ")" +
+                 (best.message.empty() ? "" : "; " + best.message);
   out = std::move(best);
 }
 
