@@ -1,7 +1,8 @@
 // The robot cell's cost (bench/RESULTS.md, "Robot cell"): transfers of a cell job solved with
 // the whole-arm check and, on the same pairs, with the planes alone; the collision share of the
 // CPU from CollisionData's own clock. Not a Google Benchmark: one pass over a fixed pair set.
-//   bench_cell JOB.yaml [PAIRS]     (default jobs/cell_ur5/cell_ur5.yaml, 40 pairs)
+//   bench_cell JOB.yaml [PAIRS [STRIDE]]   (default jobs/cell_ur5/cell_ur5.yaml, 40 pairs, stride 1)
+// STRIDE s pairs hole i with hole i + s: longer moves, more of them blocked (what detours are for).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -27,6 +28,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const std::string job = argc > 1 ? argv[1] : "jobs/cell_ur5/cell_ur5.yaml";
   const int wanted = argc > 2 ? std::atoi(argv[2]) : 40;
+  const std::size_t stride = argc > 3 ? static_cast<std::size_t>(std::max(1, std::atoi(argv[3]))) : 1;
   const JobPlan plan = load_job_plan(job, RunOverrides{});
   const std::vector<Configuration> configs = compute_configurations(plan);
   // Pairs between neighbouring holes (the transfers a tour uses most): the first configuration
@@ -35,8 +37,8 @@ int main(int argc, char** argv) {
   std::vector<int> first(plan.points.size(), -1);
   for (int c = 0; c < static_cast<int>(configs.size()); ++c)
     if (first[configs[c].point] < 0) first[configs[c].point] = c;
-  for (std::size_t i = 0; i + 1 < first.size() && static_cast<int>(pairs.size()) < wanted; ++i)
-    pairs.emplace_back(first[i], first[i + 1]);
+  for (std::size_t i = 0; i + stride < first.size() && static_cast<int>(pairs.size()) < wanted; ++i)
+    pairs.emplace_back(first[i], first[i + stride]);
   TransferSolver cell(plan.model, plan.cell.planes, plan.transfer, plan.cell.collision);
   TransferSolver planes(plan.model, plan.cell.planes, plan.transfer);
   std::vector<double> with_ms, without_ms;

@@ -59,6 +59,26 @@ CellObstacle box_obstacle(const Vec3& centre, const Vec3& size) {
   return {"box", Box{size}, Pose{Mat3::Identity(), centre}};
 }
 
+// elbow3 with spheres on its last body, and a box on the tip's path halfway along the straight
+// joint line from qa to qb.
+struct BoxOnTheLine {
+  static constexpr double kRadius = 0.03, kClearance = 0.005;
+  RobotModel m = make_elbow3();
+  Cell cell;
+  JointVec qa = joint_values({-0.4, 0.3, 0.6}), qb = joint_values({0.4, 0.3, 0.6});
+  Vec3 centre, size = Vec3(0.06, 0.06, 0.06);
+};
+BoxOnTheLine box_on_the_straight_line() {
+  BoxOnTheLine b;
+  b.cell = sphere_arm_cell(b.m, BoxOnTheLine::kRadius);
+  b.cell.settings.clearance = BoxOnTheLine::kClearance;
+  RobotData fk;
+  forward_kinematics(b.m, fk, 0.5 * (b.qa + b.qb));
+  b.centre = fk.tip;
+  b.cell.obstacles.push_back(box_obstacle(b.centre, b.size));
+  return b;
+}
+
 }  // namespace
 
 TEST(Collision, DistancesMatchClosedForms) {
@@ -195,15 +215,12 @@ TEST(Collision, TheContinuousCheckFindsAThinPlateBetweenSamples) {
 // the path around it (the clearance is a constraint of the search, not only a filter), and the
 // reported path keeps the clearance at every one of 20,001 samples of the closed form.
 TEST(Collision, ATransferBendsAroundABoxOnItsStraightLine) {
-  const RobotModel m = make_elbow3();
-  constexpr double kRadius = 0.03, kClearance = 0.005;
-  Cell cell = sphere_arm_cell(m, kRadius);
-  cell.settings.clearance = kClearance;
-  const JointVec qa = joint_values({-0.4, 0.3, 0.6}), qb = joint_values({0.4, 0.3, 0.6});
-  RobotData fk;
-  forward_kinematics(m, fk, 0.5 * (qa + qb));
-  const Vec3 centre = fk.tip, size(0.06, 0.06, 0.06);
-  cell.obstacles.push_back(box_obstacle(centre, size));
+  const BoxOnTheLine b = box_on_the_straight_line();
+  const RobotModel& m = b.m;
+  Cell cell = b.cell;
+  const JointVec &qa = b.qa, &qb = b.qb;
+  const Vec3 &centre = b.centre, &size = b.size;
+  constexpr double kClearance = BoxOnTheLine::kClearance;
   auto collision = std::make_shared<const CollisionModel>(m, cell, AllowedPairs{});
   TransferSolver solver(m, {}, TransferSettings{}, collision);
   const TransferResult r = solver.solve(qa, qb);
@@ -247,15 +264,12 @@ double least_distance_of(const RobotModel& m, const Cell& cell, const JointVec& 
 // stopping at a sampled collision-free configuration. Checked by the closed form on both legs,
 // by the trajectory (at rest at the stop, within every bound), and by the mirrored direction.
 TEST(Collision, ADetourThroughASampledStopGoesAroundWhatNoSinglePathClears) {
-  const RobotModel m = make_elbow3();
-  constexpr double kRadius = 0.03, kClearance = 0.005;
-  Cell cell = sphere_arm_cell(m, kRadius);
-  cell.settings.clearance = kClearance;
-  const JointVec qa = joint_values({-0.4, 0.3, 0.6}), qb = joint_values({0.4, 0.3, 0.6});
-  RobotData fk;
-  forward_kinematics(m, fk, 0.5 * (qa + qb));
-  const Vec3 centre = fk.tip, size(0.06, 0.06, 0.06);
-  cell.obstacles.push_back(box_obstacle(centre, size));
+  const BoxOnTheLine b = box_on_the_straight_line();
+  const RobotModel& m = b.m;
+  Cell cell = b.cell;
+  const JointVec &qa = b.qa, &qb = b.qb;
+  const Vec3 &centre = b.centre, &size = b.size;
+  constexpr double kClearance = BoxOnTheLine::kClearance;
   TransferSettings straight;
   straight.optimize_path = false;
 

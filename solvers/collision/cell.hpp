@@ -74,8 +74,9 @@ struct CollisionSettings {
   double clearance = 0.0;   // m: least distance between the arm (links and tool) and any solid obstacle
   std::vector<std::pair<std::string, std::string>> allow;  // extra link pairs that may touch
   // Sampled stops tried for a pair that no single path clears (0: no detours). On the example
-  // cell's 100 neighbour pairs 32 found detours for 2 of the 3 such pairs, 16 for 1, at 26 % more
-  // CPU than none (bench/RESULTS.md, "Robot cell").
+  // cell's 100 neighbour pairs 16 and 32 both found detours for 2 of the 3 such pairs, at 13 %
+  // more CPU than none (bench/RESULTS.md, "Robot cell"): the cap on solved stops bounds the cost,
+  // and more samples reach the wider boxes.
   int detour_samples = 32;
 };
 
