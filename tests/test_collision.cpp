@@ -215,11 +215,7 @@ TEST(Collision, TheContinuousCheckFindsAThinPlateBetweenSamples) {
 // the path around it (the clearance is a constraint of the search, not only a filter), and the
 // reported path keeps the clearance at every one of 20,001 samples of the closed form.
 TEST(Collision, ATransferBendsAroundABoxOnItsStraightLine) {
-  const BoxOnTheLine b = box_on_the_straight_line();
-  const RobotModel& m = b.m;
-  Cell cell = b.cell;
-  const JointVec &qa = b.qa, &qb = b.qb;
-  const Vec3 &centre = b.centre, &size = b.size;
+  auto [m, cell, qa, qb, centre, size] = box_on_the_straight_line();
   constexpr double kClearance = BoxOnTheLine::kClearance;
   auto collision = std::make_shared<const CollisionModel>(m, cell, AllowedPairs{});
   TransferSolver solver(m, {}, TransferSettings{}, collision);
@@ -264,11 +260,7 @@ double least_distance_of(const RobotModel& m, const Cell& cell, const JointVec& 
 // stopping at a sampled collision-free configuration. Checked by the closed form on both legs,
 // by the trajectory (at rest at the stop, within every bound), and by the mirrored direction.
 TEST(Collision, ADetourThroughASampledStopGoesAroundWhatNoSinglePathClears) {
-  const BoxOnTheLine b = box_on_the_straight_line();
-  const RobotModel& m = b.m;
-  Cell cell = b.cell;
-  const JointVec &qa = b.qa, &qb = b.qb;
-  const Vec3 &centre = b.centre, &size = b.size;
+  auto [m, cell, qa, qb, centre, size] = box_on_the_straight_line();
   constexpr double kClearance = BoxOnTheLine::kClearance;
   TransferSettings straight;
   straight.optimize_path = false;
