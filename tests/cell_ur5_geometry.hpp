@@ -35,6 +35,18 @@ inline double box_distance(const Box& box, const Pose& pose, const Vec3& world) 
   return (p.cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
 }
 
+// Distance from a world point to a primitive solid placed at `pose` (0 inside), in closed form:
+// the second method for the arm's own pairs. Meshes are not link shapes of the example cell.
+inline double shape_distance(const Shape& shape, const Pose& pose, const Vec3& world) {
+  const Vec3 p = pose.rotation.transpose() * (world - pose.translation);
+  if (const auto* b = std::get_if<Box>(&shape)) return (p.cwiseAbs() - 0.5 * b->size).cwiseMax(0.0).norm();
+  if (const auto* s = std::get_if<Sphere>(&shape)) return std::max(p.norm() - s->radius, 0.0);
+  const auto& c = std::get<Cylinder>(shape);
+  const double radial = std::max(std::hypot(p.x(), p.y()) - c.radius, 0.0);
+  const double axial = std::max(std::abs(p.z()) - 0.5 * c.length, 0.0);
+  return std::hypot(radial, axial);
+}
+
 // Points on the surface of a link shape, in its own frame, about kSampleStep apart.
 inline std::vector<Vec3> surface_samples(const Shape& shape) {
   std::vector<Vec3> out;

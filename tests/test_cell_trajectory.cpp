@@ -5,17 +5,21 @@
 // and no certificate involved. Points on a shape's surface are never closer to an obstacle than
 // the shape itself, so every sampled distance must keep the clearance; what the samples can
 // miss (between surface points 10 mm apart, between time samples 0.5 ms apart) is what the
-// certificate covers.
+// certificate covers. The arm's own pairs (those the allowed-collision matrix leaves to check) are
+// checked the same way: the surface points of each link shape against the other's closed-form
+// solid, both ways round.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/job_plan.hpp"
+#include "solvers/collision/collision_model.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "tests/cell_ur5_geometry.hpp"
 #include "tests/cli_run.hpp"
@@ -77,6 +81,20 @@ TEST(CellTrajectory, TheTourKeepsTheClearanceAtEverySampleByASecondMethod) {
   std::vector<std::pair<const LinkShape*, std::vector<Vec3>>> samples;
   for (const LinkShape& s : cell.links)
     if (s.body != kBaseBody) samples.emplace_back(&s, surface_samples(s.shape));
+  std::vector<std::pair<int, int>> self_pairs;
+  for (const CollisionPair& p : plan.cell.collision->pairs())
+    if (p.self) self_pairs.emplace_back(p.link, p.other);
+  ASSERT_FALSE(self_pairs.empty()) << "the example cell checks the arm against itself";
+  std::vector<std::vector<Vec3>> link_points;
+  for (const LinkShape& s : cell.links) link_points.push_back(surface_samples(s.shape));
+  double least_self = std::numeric_limits<double>::infinity();
+  // Shapes on neighbouring bodies overlap at their joint (an allowed pair): the same measure must
+  // see that contact, or it could not see one between the checked pairs either.
+  std::vector<std::pair<int, int>> adjacent_pairs;
+  for (std::size_t a = 0; a < cell.links.size(); ++a)
+    for (std::size_t b = 0; b < cell.links.size(); ++b)
+      if (cell.links[b].body == cell.links[a].body + 1) adjacent_pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+  double least_adjacent = std::numeric_limits<double>::infinity();
 
   std::ifstream csv(dir / "out" / "trajectory.csv");
   std::string line;
@@ -101,12 +119,31 @@ TEST(CellTrajectory, TheTourKeepsTheClearanceAtEverySampleByASecondMethod) {
         least = std::min({least, panel_distance(w), box_distance(clamp, cell.obstacles[1].pose, w)});
       }
     }
+    std::vector<Pose> placed;  // every link shape in the world at this sample
+    for (const LinkShape& s : cell.links)
+      placed.push_back(s.body == kBaseBody ? s.pose
+                                           : Pose{data.world_rotation[s.body], data.world_origin[s.body]}.then(s.pose));
+    const auto least_between = [&](const std::vector<std::pair<int, int>>& pairs) {
+      double least_here = std::numeric_limits<double>::infinity();
+      for (const auto& [a, b] : pairs)
+        for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}})
+          for (const Vec3& p : link_points[static_cast<std::size_t>(from)])
+            least_here = std::min(least_here, shape_distance(cell.links[static_cast<std::size_t>(to)].shape,
+                                                             placed[static_cast<std::size_t>(to)],
+                                                             placed[static_cast<std::size_t>(from)].apply(p)));
+      return least_here;
+    };
+    least_self = std::min(least_self, least_between(self_pairs));
+    if (rows == 0) least_adjacent = least_between(adjacent_pairs);
     t_end = values[0];
     ++rows;
   }
   ASSERT_GT(rows, static_cast<long>(kRate / 4));  // a tour of the close holes: about 0.4 s of motion
   EXPECT_GE(least, clearance) << "a sampled point of the arm came within the clearance";
-  std::printf("[ measure  ] %ld samples over %.3f s: least sampled distance %.4f m (clearance %.3f m)\n", rows, t_end,
-              least, clearance);
+  EXPECT_GT(least_self, 0.0) << "a sampled point of one link shape lies inside another it must not touch";
+  EXPECT_EQ(least_adjacent, 0.0) << "the closed-form measure did not see the contact of neighbouring links";
+  std::printf("[ measure  ] %ld samples over %.3f s: least sampled distance %.4f m (clearance %.3f m); "
+              "%zu self pairs, least %.4f m\n",
+              rows, t_end, least, clearance, self_pairs.size(), least_self);
   std::filesystem::remove_all(dir);
 }
