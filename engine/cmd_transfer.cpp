@@ -45,8 +45,6 @@ CollocationResult reference_of(const RobotModel& model, const std::vector<PlaneO
                                const CollocationSettings& settings) {
   if (r.status == TransferStatus::degenerate || !std::isfinite(r.time))
     throw InfeasibleError("collocation needs a feasible Hermite transfer between two different configurations");
-  if (r.has_detour())
-    throw InfeasibleError("collocation needs a single Hermite path to start from; this transfer is a detour with a stop");
   const HermitePath path(qa, qb, r.slopes);
   const PathGeometry geometry(model, obstacles);
   return solve_collocation(model, geometry,
