@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -78,8 +79,14 @@ double ContinuousCheck::step_for(const CollisionPair& p, double gap, const Joint
 }
 
 ClearanceCheck ContinuousCheck::check(const HermitePath& path) {
+  // Bit for bit, as a cache would: a verdict never stands for a path that only compares equal
+  // (−0 against +0), so it does not matter which pair a thread solved before.
+  const auto same = [](const auto& a, const auto& b) {
+    return a.size() == b.size() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  };
   for (const Verdict& v : remembered_)
-    if (v.start.size() == path.dof() && v.start == path.start() && v.end == path.end() && v.slopes == path.slopes()) {
+    if (same(v.start, path.start()) && same(v.end, path.end()) && same(v.slopes, path.slopes())) {
       ClearanceCheck again = v.check;
       again.queries = 0;
       return again;
