@@ -58,9 +58,9 @@ Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eig
     Transfer t;
     t.time = r.time;
     t.straight_time = r.straight_time;
-    t.slopes = Eigen::Map<const Eigen::VectorXd>(r.slopes.data(), r.slopes.size());
-    t.via = Eigen::Map<const Eigen::VectorXd>(r.via.data(), r.via.size());
-    t.via_slopes = Eigen::Map<const Eigen::VectorXd>(r.via_slopes.data(), r.via_slopes.size());
+    t.slopes = r.slopes;  // Eigen copies between capacities: the public type has no size cap
+    t.via = r.via;
+    t.via_slopes = r.via_slopes;
     t.status = to_string(r.status);
     t.message = r.message;
     t.iterations = r.iterations;
