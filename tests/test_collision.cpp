@@ -10,6 +10,7 @@
 
 #include "solvers/collision/collision_model.hpp"
 #include "solvers/collision/continuous_check.hpp"
+#include "solvers/collision/segment_distance.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
@@ -323,4 +324,85 @@ TEST(Collision, ADetourThroughASampledStopGoesAroundWhatNoSinglePathClears) {
     previous = t;
   }
   EXPECT_LE(previous, r.time) << "32 samples against the 8 above";
+}
+
+namespace {
+// A closed box as 12 triangles (a mesh obstacle with a known shape).
+std::shared_ptr<const TriangleMesh> box_mesh(const Vec3& size) {
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->source = "box.stl";
+  for (int corner = 0; corner < 8; ++corner)
+    mesh->vertices.push_back(0.5 * Vec3((corner & 1) ? size.x() : -size.x(), (corner & 2) ? size.y() : -size.y(),
+                                        (corner & 4) ? size.z() : -size.z()));
+  // Two triangles per face, from the corners' bit patterns.
+  mesh->triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                     {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  mesh->closed = true;
+  return mesh;
+}
+}  // namespace
+
+TEST(Collision, SegmentDistanceMatchesDenseSampling) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto point = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  constexpr int kSteps = 400;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 p0 = point(), q0 = point();
+    // Every tenth pair degenerate (a point), every tenth parallel: the cases a closed form trips on.
+    const Vec3 p1 = trial % 10 == 0 ? p0 : point();
+    const Vec3 q1 = trial % 10 == 1 ? Vec3(q0 + 0.7 * (p1 - p0)) : point();
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= kSteps; ++i)
+      for (int j = 0; j <= kSteps; ++j) {
+        const Vec3 x = p0 + (p1 - p0) * (double(i) / kSteps), y = q0 + (q1 - q0) * (double(j) / kSteps);
+        sampled = std::min(sampled, (x - y).norm());
+      }
+    const double d = segment_distance(p0, p1, q0, q1);
+    // Never above a sampled distance, and within the grid's spacing of the sampled least.
+    EXPECT_LE(d, sampled + 1e-12) << trial;
+    EXPECT_GE(d, sampled - 2.0 * std::sqrt(3.0) * 2.0 / kSteps) << trial;
+    EXPECT_NEAR(segment_distance(q0, q1, p0, p1), d, 1e-12) << "symmetric";
+  }
+  // Closed forms: skew perpendicular lines 1 apart, and collinear segments 0.5 apart end to end.
+  EXPECT_NEAR(segment_distance(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, 1), Vec3(0, 1, 1)), 1.0, 1e-15);
+  EXPECT_NEAR(segment_distance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1.5, 0, 0), Vec3(3, 0, 0)), 0.5, 1e-15);
+}
+
+TEST(Collision, BoundingBoundsNeverExceedTheDistance) {
+  // Long links and a long bar, where a capsule is far tighter than a sphere, and a mesh obstacle:
+  // at random configurations no pair's cheap bound may exceed FCL's distance (the sweep steps on
+  // it without a query), and the capsules must tighten the spheres' bound somewhere.
+  const RobotModel m = make_elbow3();
+  const int last = m.dof() - 1;
+  Cell cell;
+  cell.settings.enabled = true;
+  cell.settings.self = true;
+  const Mat3 along_tip = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), m.tip.normalized()).toRotationMatrix();
+  cell.links.push_back({"forearm", last, Cylinder{0.04, 0.9 * m.tip.norm()}, Pose{along_tip, 0.5 * m.tip}});
+  cell.links.push_back({"hand", last, Box{Vec3(0.03, 0.05, 0.2)}, Pose{along_tip, m.tip}});
+  cell.links.push_back({"shoulder", 0, Sphere{0.08}, Pose{}});
+  cell.obstacles.push_back({"bar", Box{Vec3(1.6, 0.05, 0.05)}, Pose{Mat3::Identity(), Vec3(0.3, 0.4, 0.3)}});
+  cell.obstacles.push_back({"post", Cylinder{0.05, 1.2}, Pose{Mat3::Identity(), Vec3(-0.5, -0.3, 0.0)}});
+  cell.obstacles.push_back({"mesh box.stl", box_mesh(Vec3(0.3, 0.2, 0.1)), Pose{Mat3::Identity(), Vec3(0.2, -0.6, 0.4)}});
+  const CollisionModel model(m, cell, AllowedPairs{});
+  CollisionData data(model);
+  std::mt19937_64 rng(11);
+  int tighter = 0, checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    JointVec q(m.dof());
+    for (int j = 0; j < m.dof(); ++j) q[j] = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    data.set_configuration(q);
+    for (const CollisionPair& p : model.pairs()) {
+      const double bound = data.distance_lower_bound(p), exact = data.distance(p, false).distance;
+      ++checked;
+      EXPECT_LE(bound, exact + 1e-9) << model.describe(p) << " at trial " << trial;
+      const Vec3 other = p.self ? data.link_centre(p.other) : model.part_sphere(p.other).centre;
+      const double other_radius = p.self ? model.link_sphere(p.other).radius : model.part_sphere(p.other).radius;
+      const double spheres = (data.link_centre(p.link) - other).norm() - model.link_sphere(p.link).radius - other_radius;
+      if (bound > spheres + 0.05) ++tighter;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(tighter, checked / 10) << "the capsules should tighten the spheres' bound by 5 cm on many pairs";
 }

@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "solvers/collision/segment_distance.hpp"
 #include "solvers/robot/kinematics.hpp"
 
 namespace robotour {
@@ -46,6 +47,46 @@ double bounding_radius(const Shape& s, const Vec3& centre = Vec3::Zero()) {
   double r = 0.0;
   for (const Vec3& v : std::get<std::shared_ptr<const TriangleMesh>>(s)->vertices) r = std::max(r, (v - centre).norm());
   return r;
+}
+
+// A capsule around the shape, in its own frame: the segment runs through the middle of the shape's
+// box along its longest side, and the radius is the farthest point's distance to it.
+CollisionModel::BoundingCapsule bounding_capsule(const Shape& s) {
+  Vec3 half = Vec3::Zero(), middle = Vec3::Zero();
+  const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&s);
+  if (const auto* b = std::get_if<Box>(&s)) half = 0.5 * b->size;
+  if (const auto* c = std::get_if<Cylinder>(&s)) half = Vec3(c->radius, c->radius, 0.5 * c->length);
+  if (const auto* p = std::get_if<Sphere>(&s)) return {Vec3::Zero(), Vec3::Zero(), p->radius};
+  if (mesh && !(*mesh)->vertices.empty()) {
+    Vec3 lo = (*mesh)->vertices.front(), hi = lo;
+    for (const Vec3& v : (*mesh)->vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    middle = 0.5 * (lo + hi);
+    half = 0.5 * (hi - lo);
+  }
+  int axis = 0;
+  half.maxCoeff(&axis);
+  CollisionModel::BoundingCapsule out;
+  out.a = out.b = middle;
+  out.a[axis] -= half[axis];
+  out.b[axis] += half[axis];
+  if (mesh) {
+    // The vertices' hull holds every triangle, and the capsule is convex.
+    for (const Vec3& v : (*mesh)->vertices) out.radius = std::max(out.radius, segment_distance(v, v, out.a, out.b));
+  } else if (std::holds_alternative<Cylinder>(s)) {
+    out.radius = half.x();
+  } else {
+    Vec3 across = half;
+    across[axis] = 0.0;
+    out.radius = across.norm();  // the box's far edges
+  }
+  return out;
+}
+
+CollisionModel::BoundingCapsule placed(const Pose& pose, const CollisionModel::BoundingCapsule& c) {
+  return {pose.apply(c.a), pose.apply(c.b), c.radius};
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const Shape& s, const std::string& what) {
@@ -202,6 +243,7 @@ void CollisionModel::build() {
     geometry_->link_pose.push_back(to_fcl(l.pose));
     const Vec3 centre = bounding_centre(l.shape);
     link_sphere_.push_back({l.pose.apply(centre), bounding_radius(l.shape, centre)});
+    link_capsule_.push_back(placed(l.pose, bounding_capsule(l.shape)));
   }
   for (int k = 0; k < static_cast<int>(cell_.obstacles.size()); ++k) {
     const CellObstacle& o = cell_.obstacles[k];
@@ -210,6 +252,7 @@ void CollisionModel::build() {
       geometry_->obstacle_pose.push_back(to_fcl(o.pose));
       const Vec3 centre = bounding_centre(part);
       part_sphere_.push_back({o.pose.apply(centre), bounding_radius(part, centre)});
+      part_capsule_.push_back(placed(o.pose, bounding_capsule(part)));
       part_obstacle_.push_back(k);
     }
   }
@@ -248,7 +291,13 @@ CollisionData::CollisionData(const CollisionModel& model)
   origin_.assign(static_cast<std::size_t>(model_.model().dof()), Vec3::Zero());
   axis_.assign(origin_.size(), Vec3::UnitZ());
   link_centre_.resize(g.links.size());
-  for (std::size_t l = 0; l < g.links.size(); ++l) link_centre_[l] = model_.link_sphere(static_cast<int>(l)).centre;
+  link_axis_a_.resize(g.links.size());
+  link_axis_b_.resize(g.links.size());
+  for (std::size_t l = 0; l < g.links.size(); ++l) {
+    link_centre_[l] = model_.link_sphere(static_cast<int>(l)).centre;
+    link_axis_a_[l] = model_.link_capsule(static_cast<int>(l)).a;
+    link_axis_b_[l] = model_.link_capsule(static_cast<int>(l)).b;
+  }
 }
 
 CollisionData::~CollisionData() = default;
@@ -285,15 +334,27 @@ void CollisionData::set_configuration(const JointVec& q) {
     frame.linear() = data.world_rotation[body];
     frame.translation() = data.world_origin[body];
     objects_->links[l].setTransform(frame * g.link_pose[l]);
-    link_centre_[l] = data.world_origin[body] + data.world_rotation[body] * model_.link_sphere(static_cast<int>(l)).centre;
+    const Pose frame_pose{data.world_rotation[body], data.world_origin[body]};
+    link_centre_[l] = frame_pose.apply(model_.link_sphere(static_cast<int>(l)).centre);
+    link_axis_a_[l] = frame_pose.apply(model_.link_capsule(static_cast<int>(l)).a);
+    link_axis_b_[l] = frame_pose.apply(model_.link_capsule(static_cast<int>(l)).b);
   }
 }
 
 double CollisionData::distance_lower_bound(const CollisionPair& p) const {
-  const double ra = model_.link_sphere(p.link).radius;
-  if (p.self) return (link_centre_[p.link] - link_centre_[p.other]).norm() - ra - model_.link_sphere(p.other).radius;
+  // Both the spheres and the capsules hold the shapes, so the greater of their bounds holds.
+  const double ra = model_.link_sphere(p.link).radius, ca = model_.link_capsule(p.link).radius;
+  const Vec3 &a0 = link_axis_a_[p.link], &a1 = link_axis_b_[p.link];
+  if (p.self) {
+    const double spheres = (link_centre_[p.link] - link_centre_[p.other]).norm() - ra - model_.link_sphere(p.other).radius;
+    const double capsules = segment_distance(a0, a1, link_axis_a_[p.other], link_axis_b_[p.other]) - ca -
+                            model_.link_capsule(p.other).radius;
+    return std::max(spheres, capsules);
+  }
   const CollisionModel::BoundingSphere& o = model_.part_sphere(p.other);
-  return (link_centre_[p.link] - o.centre).norm() - ra - o.radius;
+  const CollisionModel::BoundingCapsule& oc = model_.part_capsule(p.other);
+  return std::max((link_centre_[p.link] - o.centre).norm() - ra - o.radius,
+                  segment_distance(a0, a1, oc.a, oc.b) - ca - oc.radius);
 }
 
 PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) const {

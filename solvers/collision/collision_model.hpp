@@ -73,6 +73,15 @@ class CollisionModel {
     double radius = 0;
   };
   const BoundingSphere& link_sphere(int l) const { return link_sphere_[static_cast<std::size_t>(l)]; }
+  // Bounding capsules: every point of the shape within `radius` of the segment [a, b]. Long links
+  // and bars are far tighter in a capsule than in a sphere, so the capsules' bound leaves out
+  // most pairs the spheres cannot (bench/RESULTS.md, "Robot cell").
+  struct BoundingCapsule {
+    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+    double radius = 0;
+  };
+  const BoundingCapsule& link_capsule(int l) const { return link_capsule_[static_cast<std::size_t>(l)]; }  // body frame
+  const BoundingCapsule& part_capsule(int part) const { return part_capsule_[static_cast<std::size_t>(part)]; }  // world
   const BoundingSphere& part_sphere(int part) const { return part_sphere_[static_cast<std::size_t>(part)]; }  // world
   int part_count() const { return static_cast<int>(part_obstacle_.size()); }
   // The cell obstacle a part belongs to.
@@ -94,6 +103,7 @@ class CollisionModel {
   std::vector<CollisionPair> pairs_;
   std::vector<std::vector<double>> reach_;
   std::vector<BoundingSphere> link_sphere_, part_sphere_;
+  std::vector<BoundingCapsule> link_capsule_, part_capsule_;
   std::vector<int> part_obstacle_;
   std::unique_ptr<Geometry> geometry_;
 };
@@ -115,7 +125,8 @@ class CollisionData {
   PairDistance distance(const CollisionPair& p, bool signed_depth) const;
   // The world centre of link l's bounding sphere at the configuration last set.
   const Vec3& link_centre(int l) const { return link_centre_[static_cast<std::size_t>(l)]; }
-  // A lower bound on that distance from the shapes' bounding spheres: no FCL query, a few flops.
+  // A lower bound on that distance from the shapes' bounding spheres and capsules: no FCL query,
+  // a few dozen flops.
   double distance_lower_bound(const CollisionPair& p) const;
   // The pair of least (distance − required) at the configuration last set, found by exact queries
   // in the order of the pairs' lower bounds until no remaining pair can be closer; -1 without
@@ -135,6 +146,7 @@ class CollisionData {
   std::unique_ptr<Objects> objects_;
   std::vector<Vec3> origin_, axis_;
   std::vector<Vec3> link_centre_;  // world centres of the links' bounding spheres
+  std::vector<Vec3> link_axis_a_, link_axis_b_;  // world ends of the links' capsule segments
   mutable std::vector<std::pair<double, int>> order_;  // closest_pair's scratch
   mutable long queries_ = 0;
   mutable double seconds_ = 0.0;
