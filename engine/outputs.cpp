@@ -23,6 +23,7 @@
 #include "io/hdf5_util.hpp"
 #include "io/transfer_columns.hpp"
 #include "engine/commands.hpp"
+#include "engine/run_stats_fields.hpp"
 #include "engine/signals.hpp"
 #include "engine/tour_gap_json.hpp"
 #include "io/input_error.hpp"
@@ -42,6 +43,18 @@ constexpr const char* kMethods[] = {"min_time", "min_distance", "min_angle"};
 // (baseline − best) / baseline; null when the baseline tour itself is infeasible.
 nlohmann::json improvement(double baseline, double best) {
   return std::isfinite(baseline) && baseline > 0 ? nlohmann::json((baseline - best) / baseline) : nlohmann::json(nullptr);
+}
+
+// summary.json's "timing" and "pairs": one key per field of their tables (run_stats_fields.hpp).
+nlohmann::json timing_json(const RunRecord& run) {
+  nlohmann::json out = nlohmann::json::object();
+  for_each_timing_field([&](const auto& f) { out[f.name] = run_stat(run, f); });
+  return out;
+}
+nlohmann::json pair_counts_json(const RunRecord& run) {
+  nlohmann::json out = nlohmann::json::object();
+  for_each_pair_count_field([&](const auto& f) { out[f.name] = run_stat(run, f); });
+  return out;
 }
 
 nlohmann::json summary_body(const RunRecord& run) {
@@ -68,28 +81,16 @@ nlohmann::json summary_body(const RunRecord& run) {
           {"points", run.points.size()},
           {"configs", run.configs.size()},
           {"tour", run.closed ? "closed" : "open"},
-          {"pairs",
-           {{"total", run.stats.total},
-            {"solved", run.stats.solved},
-            {"from_cache", run.stats.from_cache},
-            {"failed", run.stats.failed}}},
+          {"pairs", pair_counts_json(run)},
           {"methods", methods},
           {"improvement",
            {{"vs_min_distance", improvement(run.tours.min_distance.total_time, best)},
             {"vs_min_angle", improvement(run.tours.min_angle.total_time, best)}}},
-          {"timing",
-           {{"ik_s", run.timing.ik_s},
-            {"matrix_s", run.timing.matrix_s},
-            {"sequence_s", run.timing.sequence_s},
-            {"candidates_s", run.timing.candidates_s},
-            {"on_demand_s", run.timing.on_demand_s},
-            {"bound_s", run.tours.bound_seconds},
-            {"total_s", run.timing.total_s}}},
+          {"timing", timing_json(run)},
           {"matrix",
            {{"layout", run.matrix.is_sparse() ? "sparse" : "dense"},
             {"pairs_held", run.matrix.slots()},
-            {"candidates", run.candidates},
-            {"on_demand", run.stats.on_demand}}},
+            {"candidates", run.candidates}}},
           {"threads", run.threads},
           {"seed", run.seed},
           {"generations", run.tours.ga.generations},
@@ -164,6 +165,13 @@ void write_trajectory_csv(const fs::path& path, const RunRecord& run) {
 }
 
 void write_results_groups(h5::File& file, const RunRecord& run);
+
+// results.h5 stores the pair counts as int32 attributes, as it always has (a matrix within the
+// memory guard holds far fewer than 2^31 pairs), and the timings as float64.
+void set_stat_attribute(h5::Group& g, const char* name, std::size_t count) {
+  g.set_attribute(name, static_cast<int>(count));
+}
+void set_stat_attribute(h5::Group& g, const char* name, double seconds) { g.set_attribute(name, seconds); }
 
 // Row after row: Cartesian points (3 wide) or joint vectors (dof wide).
 template <class V>
@@ -383,20 +391,11 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   h5::Group gap = file.create_group("gap");
   for_each_gap_field([&](const auto& f) { gap.set_attribute(f.name, run.tours.gap.*f.member); });
 
+  // One attribute per field of the timing and pair-count tables, the groups of summary.json.
   h5::Group timing = file.create_group("timing");
-  timing.set_attribute("ik_s", run.timing.ik_s);
-  timing.set_attribute("matrix_s", run.timing.matrix_s);
-  timing.set_attribute("sequence_s", run.timing.sequence_s);
-  timing.set_attribute("candidates_s", run.timing.candidates_s);
-  timing.set_attribute("on_demand_s", run.timing.on_demand_s);
-  timing.set_attribute("bound_s", run.tours.bound_seconds);
-  timing.set_attribute("total_s", run.timing.total_s);
+  for_each_timing_field([&](const auto& f) { set_stat_attribute(timing, f.name, run_stat(run, f)); });
   h5::Group pairs = file.create_group("pairs");
-  pairs.set_attribute("total", static_cast<int>(run.stats.total));
-  pairs.set_attribute("solved", static_cast<int>(run.stats.solved));
-  pairs.set_attribute("from_cache", static_cast<int>(run.stats.from_cache));
-  pairs.set_attribute("failed", static_cast<int>(run.stats.failed));
-  pairs.set_attribute("on_demand", static_cast<int>(run.stats.on_demand));
+  for_each_pair_count_field([&](const auto& f) { set_stat_attribute(pairs, f.name, run_stat(run, f)); });
 }
 
 void fsync_path(const fs::path& p) {

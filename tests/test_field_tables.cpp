@@ -1,7 +1,8 @@
 // The TransferResult field table (solvers/transfer/transfer_fields.hpp) and everything built on it:
 // a result with every field set to a distinct value survives the cache, results.h5 and JSON
 // unchanged, and the table cannot silently miss a member of the struct. Likewise the GaSettings
-// table (solvers/tour/ga/ga_fields.hpp) names every member.
+// table (solvers/tour/ga/ga_fields.hpp) names every member, and the run's timings and pair counts
+// (engine/run_stats_fields.hpp) reach summary.json and results.h5 under the same names.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <set>
 #include <string>
@@ -16,6 +18,7 @@
 #include <type_traits>
 
 #include "engine/outputs.hpp"
+#include "engine/run_stats_fields.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/transfer_cache.hpp"
 #include "io/transfer_columns.hpp"
@@ -282,6 +285,41 @@ TEST(FieldTable, UnsolvedMatrixCellsAreMarkedMissing) {
   const auto status = f.open_group("matrix").read_string("status").data;
   EXPECT_EQ(status, (std::vector<std::string>{"degenerate", "fallback", "missing", "degenerate"}));
   EXPECT_TRUE(std::isinf(f.open_group("matrix").read_double("time").data[2]));
+}
+
+// Every timing and pair count, set to a value of its own, is in summary.json and in results.h5,
+// in the group of the same name and with the same value (counts: int32 in results.h5).
+TEST(FieldTable, TimingsAndPairCountsAreWrittenToBothFilesAlike) {
+  TempDir dir;
+  RunRecord run;
+  run.model = make_elbow3();
+  run.points = {Vec3(1, 0, 0.5), Vec3(1, 0.2, 0.5)};
+  run.configs = {{0, "front_up", Vec3::Zero()}, {1, "front_up", Vec3(0.1, 0, 0)}};
+  run.matrix = TransferMatrix(2);
+  double next_time = 0.25;
+  for_each_timing_field([&](const auto& f) { (run.*f.part).*f.member = next_time += 1.0; });
+  std::size_t next_count = 3;
+  for_each_pair_count_field([&](const auto& f) { (run.*f.part).*f.member = next_count += 7; });
+  write_outputs((dir.path / "out").string(), run, false);
+
+  std::ifstream json_file(dir.path / "out" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  const h5::File f = h5::File::open_read((dir.path / "out" / "results.h5").string());
+  const h5::Group timing = f.open_group("timing"), pairs = f.open_group("pairs");
+  std::set<std::string> names;
+  for_each_timing_field([&](const auto& field) {
+    EXPECT_TRUE(names.insert(field.name).second) << field.name;
+    EXPECT_EQ(summary["timing"][field.name].template get<double>(), run_stat(run, field)) << field.name;
+    EXPECT_EQ(timing.double_attribute(field.name), run_stat(run, field)) << field.name;
+  });
+  for_each_pair_count_field([&](const auto& field) {
+    EXPECT_TRUE(names.insert(field.name).second) << field.name;
+    EXPECT_EQ(summary["pairs"][field.name].template get<std::size_t>(), run_stat(run, field)) << field.name;
+    EXPECT_EQ(static_cast<std::size_t>(pairs.int_attribute(field.name)), run_stat(run, field)) << field.name;
+  });
+  EXPECT_EQ(summary["timing"].size(), std::tuple_size_v<decltype(kTimingFields)>);
+  EXPECT_EQ(summary["pairs"].size(), std::tuple_size_v<decltype(kPairCountFields)>);
+  EXPECT_FALSE(summary["matrix"].contains("on_demand"));  // a pair count: summary.json's "pairs", as in results.h5
 }
 
 TEST(FieldTable, JsonHasEveryFieldOnceWithNullForInfinity) {
