@@ -36,8 +36,9 @@ if(ROBOTOUR_SANITIZE)
     message(FATAL_ERROR "ROBOTOUR_SANITIZE: thread cannot be combined with address")
   endif()
   # -O2 -g1 instead of Release's -O3 -g: the instrumented build costs half the compile time (GCC 12
-  # with ASan + UBSan on solvers/toppra/toppra.cpp: 10.4 s of CPU against 21.7 s) and the tests
-  # run at nearly Release speed; -g1 keeps the line tables that the reports' stack traces need.
+  # with ASan + UBSan on the TOPP-RA solver, then one 900-line file: 10.4 s of CPU against 21.7 s)
+  # and the tests run at nearly Release speed; -g1 keeps the line tables that the reports' stack
+  # traces need.
   set(ROBOTOUR_SANITIZE_FLAGS "-O2 -g1" CACHE STRING "Optimisation and debug flags of sanitizer builds")
   separate_arguments(sanitize_flags UNIX_COMMAND "${ROBOTOUR_SANITIZE_FLAGS}")
   add_compile_options(-fsanitize=${ROBOTOUR_SANITIZE} -fno-sanitize-recover=all

@@ -22,6 +22,11 @@
 // friction pushes τ towards the bound, and 0 where friction pulls τ away from it. Every profile of
 // these linearised passes is feasible for the exact friction model; if one is infeasible, the
 // last profile found is kept and the verification stretch α (transfer_solver) makes it exact.
+//
+// One algorithm per file: toppra.cpp (the driver: velocity bounds, viscous passes),
+// toppra_passes.cpp (rows, backward and greedy forward pass, certificate), toppra_envelope.cpp and
+// toppra_fourier_motzkin.cpp (a stage's elimination of y), toppra_polish.cpp (the polish's start
+// and safeguards), toppra_primal_dual.cpp and toppra_barrier.cpp (its two methods).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -114,6 +119,11 @@ class Toppra {
   };
   static bool project_envelope(const double* ur, const double* uq, int nu, const double* lr, const double* lq, int nl,
                                double& xl, double& xu, bool& empty, EnvelopeCrossings& crossings);
+  // A stage's interval for x while its rows are applied (toppra_stage.hpp).
+  struct StageBounds;
+  // Fourier–Motzkin: every pair of a lower row (p < 0) and an upper row (p > 0) bounds x.
+  static void eliminate_pairs(const Row* lower, const std::int8_t* lower_row, int nl, const Row* upper,
+                              const std::int8_t* upper_row, int nu, StageBounds& bounds);
   bool polish(int n);
   bool polish_primal_dual(int n, double greedy_time);
   void polish_barrier(int n, double greedy_time);
