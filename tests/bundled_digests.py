@@ -10,12 +10,15 @@ and why; any other difference is a regression. `write` runs every job twice, wit
 threads, and refuses to write a reference that depends on the thread count.
 
 Each job runs with `--cache none` (every transfer is solved again, not read back) and without the
-report (the report only draws what results.h5 holds). Every object of its results.h5 is one
-reference line: a scalar attribute exactly (floats as hex, so every bit counts), an array as its
-type, shape and the SHA-256 of its bytes. Left out, each for its reason: the wall-clock times
-(/timing, every `solve_seconds`, /refinement's `seconds`), the program's version and the thread
-count (an input that must not change results: the check runs with 2 threads).
+report (the report only draws what results.h5 holds). Every object of its results.h5 and every
+key of its summary.json is one reference line: a scalar exactly (floats as hex, so every bit
+counts), an array as its type, shape and the SHA-256 of its bytes (a JSON list: of its JSON text,
+whose floats round-trip); trajectory.csv is one line, the SHA-256 of the file. Left out, each for
+its reason: the wall-clock times (/timing and summary.json's `timing`, every `solve_seconds`, the
+refinement's `seconds`), the program's version and the thread count (an input that must not
+change results: the check runs with 2 threads).
 """
+import json
 import hashlib
 import os
 import subprocess
@@ -40,6 +43,7 @@ THREADS = 2
 SKIPPED_GROUPS = ("timing",)
 SKIPPED_DATASETS = ("solve_seconds",)
 SKIPPED_ATTRIBUTES = {"": ("version", "threads"), "refinement": ("seconds",)}
+SKIPPED_JSON = ("/timing", "/version", "/threads", "/refinement/seconds")
 # A dataset's field-table text (its `unit` and `description` attributes) documents the format, it
 # is no result.
 DOCUMENTATION_ATTRIBUTES = ("unit", "description")
@@ -48,7 +52,7 @@ LONGEST_STRING = 80
 
 
 def run_job(binary, source, job, out, threads):
-    """Runs jobs/JOB.yaml into OUT; the report is skipped by pointing robotour at a folder without report.py."""
+    """Runs jobs/JOB.yaml into OUT/JOB; the report is skipped by pointing robotour at a folder without report.py."""
     no_scripts = os.path.join(out, "no-scripts")
     os.makedirs(no_scripts, exist_ok=True)
     env = dict(os.environ, ROBOTOUR_SCRIPTS_DIR=no_scripts)
@@ -57,11 +61,15 @@ def run_job(binary, source, job, out, threads):
     done = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if done.returncode != 0:
         sys.exit(f"FAIL: {' '.join(command)} exited {done.returncode}:\n{done.stdout}")
-    return os.path.join(out, job, "results.h5")
+    return os.path.join(out, job)
 
 
 def exact(value):
     """A scalar as text that round-trips every bit: floats in hex (with a decimal for the reader)."""
+    if value is None:
+        return "null"
+    if isinstance(value, (bool, np.bool_)):
+        return f"bool {bool(value)}"
     if isinstance(value, bytes):
         value = value.decode()
     if isinstance(value, str):
@@ -91,6 +99,7 @@ def array_digest(data):
 def digest_file(path):
     """{object name: exact value or digest} of one results.h5, without the wall-clock values."""
     out = {}
+    prefix = "results.h5:"
 
     def attributes(name, obj):
         skipped = SKIPPED_ATTRIBUTES.get(name, ()) + (DOCUMENTATION_ATTRIBUTES if isinstance(obj, h5py.Dataset) else ())
@@ -98,14 +107,14 @@ def digest_file(path):
             if key in skipped:
                 continue
             shaped = np.asarray(value)
-            out[f"/{name}@{key}"] = exact(value) if shaped.ndim == 0 else array_digest(shaped)
+            out[f"{prefix}/{name}@{key}"] = exact(value) if shaped.ndim == 0 else array_digest(shaped)
 
     def visit(name, obj):
         parts = name.split("/")
         if parts[0] in SKIPPED_GROUPS or parts[-1] in SKIPPED_DATASETS:
             return
         if isinstance(obj, h5py.Dataset):
-            out["/" + name] = array_digest(obj[()])
+            out[f"{prefix}/{name}"] = array_digest(obj[()])
         attributes(name, obj)
 
     with h5py.File(path, "r") as f:
@@ -114,12 +123,42 @@ def digest_file(path):
     return out
 
 
+def digest_summary(path):
+    """{key path: exact value or digest} of one summary.json, without the wall-clock values."""
+    out = {}
+
+    def walk(name, value):
+        if name in SKIPPED_JSON:
+            return
+        if isinstance(value, dict):
+            for key, item in value.items():
+                walk(f"{name}/{key}", item)
+        elif isinstance(value, list):
+            text = json.dumps(value).encode()
+            out["summary.json:" + name] = f"list[{len(value)}] sha256:{hashlib.sha256(text).hexdigest()[:32]}"
+        else:
+            out["summary.json:" + name] = exact(value)
+
+    with open(path, encoding="utf-8") as f:
+        walk("", json.load(f))
+    return out
+
+
+def digest_output(folder):
+    """Every reference line of one job's output folder."""
+    out = digest_file(os.path.join(folder, "results.h5"))
+    out.update(digest_summary(os.path.join(folder, "summary.json")))
+    with open(os.path.join(folder, "trajectory.csv"), "rb") as f:
+        out["trajectory.csv"] = "file sha256:" + hashlib.sha256(f.read()).hexdigest()[:32]
+    return out
+
+
 def digest_jobs(binary, source, threads):
     rows = {}
     with tempfile.TemporaryDirectory() as out:
         for job in JOBS:
             start = time.monotonic()
-            digests = digest_file(run_job(binary, source, job, out, threads))
+            digests = digest_output(run_job(binary, source, job, out, threads))
             print(f"{job}: {len(digests)} values, {time.monotonic() - start:.1f} s with {threads} threads", flush=True)
             for name, value in digests.items():
                 rows[(job, name)] = value
@@ -139,7 +178,8 @@ def read_reference(path):
 
 def write_reference(path, rows):
     with open(path, "w", encoding="utf-8") as f:
-        f.write("# The results of the quick bundled jobs, one line per object of their results.h5:\n"
+        f.write("# The results of the quick bundled jobs, one line per object of their results.h5 and\n"
+                "# summary.json and one for trajectory.csv:\n"
                 "# job, object (@ an attribute), exact value or type, shape and SHA-256 (tab-separated).\n"
                 "# Checked by tests/bundled_digests.py; regenerate it with that script's `write` (its header\n"
                 "# says when that is right).\n")
