@@ -94,9 +94,12 @@ constexpr void for_each_pair_count_field(F&& f) {
 // How many fields of a table come from the part `Part`.
 template <class Part, class Table>
 constexpr std::size_t fields_from() {
-  return std::apply([](const auto&... field) {
-    return (std::size_t{0} + ... + std::size_t{std::is_same_v<typename std::decay_t<decltype(field)>::part_type, Part>});
-  }, Table{});
+  return std::apply(
+      [](const auto&... field) {
+        return (std::size_t{0} + ... +
+                std::size_t{std::is_same_v<typename std::decay_t<decltype(field)>::part_type, Part>});
+      },
+      Table{});
 }
 
 static_assert(aggregate_arity<PhaseTimes>() == fields_from<PhaseTimes, decltype(kTimingFields)>(),
