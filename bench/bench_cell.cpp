@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
              plan.cell.collision ? plan.cell.collision->pairs().size() : 0);
   fmt::print("  with the cell   median {:.2f} ms per pair, {:.1f} s in all; collision {:.1f} % of it\n", median(with_ms),
              with_total, 100.0 * collision_total / std::max(with_total, 1e-12));
+  fmt::print("  FCL distance queries {} ({:.0f} per pair)\n", cell.collision_queries(),
+             static_cast<double>(cell.collision_queries()) / std::max<std::size_t>(pairs.size(), 1));
   fmt::print("  planes only     median {:.2f} ms per pair\n", median(without_ms));
   fmt::print("  infeasible with the cell: {}; slower than without it: {}; sum of the certified times {:.6f} s\n",
              infeasible, slower, certified_sum);

@@ -52,30 +52,50 @@ double ContinuousCheck::margin_at(const JointVec& q, int* pair) {
                      : d.distance - model_.pairs()[static_cast<std::size_t>(closest)].required;
 }
 
-double ContinuousCheck::step_for(const CollisionPair& p, double gap, const JointVec& speed) const {
-  // For a point x of a link on body b: |dx/ds| ≤ Σ_{k≤b} d_k(s)·|q_k'|, with d_k its distance to
-  // joint k's axis. At the step's start d_k ≤ ρ_k, the sphere centre's distance to the axis plus
-  // the radius; along the step d_k grows by at most the point's own motion relative to the axis,
-  // itself ≤ R·Δ with R the configuration-free rate (the chain's reach). So the displacement
-  // over Δ is at most B·Δ + C·Δ²/2 with B = Σ ρ_k |q_k'| and C = R·Σ |q_k'|, and the step is the
-  // root of that bound = gap (both links' terms add for a self pair).
-  double b = 0.0, c = 0.0;
+double ContinuousCheck::step_for(const CollisionPair& p, double gap, const StepMotion& motion) const {
+  // Two bounds on how far any point of the link(s) can move over a step Δ, each of the form
+  // b·Δ + c·Δ²/2; the step is the longer of the two roots of bound = gap.
+  //
+  // Per joint: for a point x of a link on body b, |dx/ds| ≤ Σ_{k≤b} d_k(s)·|q_k'|, with d_k its
+  // distance to joint k's axis. At the step's start d_k ≤ ρ_k, the sphere centre's distance to
+  // the axis plus the radius; along the step d_k grows by at most the point's own motion relative
+  // to the axis, itself ≤ R·Δ with R the configuration-free rate (the chain's reach). So
+  // b = Σ ρ_k |q_k'| and c = R·Σ |q_k'|.
+  //
+  // From the twist: the link's velocity at the start is exact — the sphere centre's ċ = Σ z_k ×
+  // (c − o_k)·q_k' and the rotation rate ω = Σ z_k·q_k', so every point moves at most |ċ| + |ω|·r
+  // there, which sees joints whose motions cancel — and every point's acceleration along the
+  // step is at most Σ r_k·|q_k''| + 2·r_max·W² (r_k the reach from joint k, W = Σ |q_k'|: the
+  // axes turn at most W, and a point moves relative to any joint's origin at most r_max·W). So
+  // b = |ċ| + |ω|·r and c = Σ r_k|q_k''| + 2·r_max·W². Both terms add for a self pair.
+  double b_joints = 0.0, c_joints = 0.0, b_twist = 0.0, c_twist = 0.0;
   for (const int link : {p.link, p.self ? p.other : -1}) {
     if (link < 0) continue;
     const int body = model_.cell().links[static_cast<std::size_t>(link)].body;
     const Vec3& centre = data_.link_centre(link);
     const double radius = model_.link_sphere(link).radius;
-    double rate = 0.0, speed_sum = 0.0;
+    double rate = 0.0, speed_sum = 0.0, reach_max = 0.0, reach_acceleration = 0.0;
+    Vec3 centre_velocity = Vec3::Zero(), spin = Vec3::Zero();
     for (int k = 0; k <= body; ++k) {
-      const double to_axis = (centre - data_.joint_origin(k)).cross(data_.joint_axis(k)).norm() + radius;
-      b += to_axis * speed[k];
-      rate += model_.reach(link, k) * speed[k];
-      speed_sum += speed[k];
+      const Vec3 arm = centre - data_.joint_origin(k);
+      const double to_axis = arm.cross(data_.joint_axis(k)).norm() + radius;
+      b_joints += to_axis * motion.speed[k];
+      rate += model_.reach(link, k) * motion.speed[k];
+      speed_sum += motion.speed[k];
+      centre_velocity += data_.joint_axis(k).cross(arm) * motion.velocity[k];
+      spin += data_.joint_axis(k) * motion.velocity[k];
+      reach_max = std::max(reach_max, model_.reach(link, k));
+      reach_acceleration += model_.reach(link, k) * motion.acceleration[k];
     }
-    c += rate * speed_sum;
+    c_joints += rate * speed_sum;
+    b_twist += centre_velocity.norm() + spin.norm() * radius;
+    c_twist += reach_acceleration + 2.0 * reach_max * speed_sum * speed_sum;
   }
-  if (!(b > 0.0) && !(c > 0.0)) return 1.0;  // nothing moves
-  return 2.0 * gap / (b + std::sqrt(b * b + 2.0 * c * gap));
+  auto root = [gap](double b, double c) {
+    if (!(b > 0.0) && !(c > 0.0)) return 1.0;  // nothing moves
+    return 2.0 * gap / (b + std::sqrt(b * b + 2.0 * c * gap));
+  };
+  return std::max(root(b_joints, c_joints), root(b_twist, c_twist));
 }
 
 ClearanceCheck ContinuousCheck::check(const HermitePath& path) {
@@ -114,8 +134,13 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
       return out;
     }
   }
-  std::array<JointVec, kPieces> speed;
-  for (int i = 0; i < kPieces; ++i) speed[i] = joint_speed_bound(path, double(i) / kPieces, double(i + 1) / kPieces);
+  std::array<JointVec, kPieces> speed, acceleration;
+  for (int i = 0; i < kPieces; ++i) {
+    const double s0 = double(i) / kPieces, s1 = double(i + 1) / kPieces;
+    speed[i] = joint_speed_bound(path, s0, s1);
+    // q'' is linear in s: its ends bound it over the piece.
+    acceleration[i] = path.second_derivative(s0).cwiseAbs().cwiseMax(path.second_derivative(s1).cwiseAbs());
+  }
   auto piece = [](double s) { return std::min(kPieces - 1, static_cast<int>(s * kPieces)); };
   // One sweep over s for all pairs: each pair is certified up to safe[p]; the sweep moves to the
   // least of them, places the arm there once, and renews every pair whose certificate ends
@@ -127,6 +152,8 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
   while (s < 1.0) {
     data_.set_configuration(path.position(s));
     const int first = piece(s);
+    StepMotion motion;
+    motion.velocity = path.first_derivative(s);
     for (std::size_t p = 0; p < n; ++p) {
       if (safe[p] > s + kRenewAhead * last_step[p]) continue;
       const CollisionPair& cp = model_.pairs()[p];
@@ -143,9 +170,13 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
       int last = first;
       double step = 0.0;
       while (true) {
-        JointVec v = speed[first];
-        for (int i = first + 1; i <= last; ++i) v = v.cwiseMax(speed[i]);
-        step = step_for(cp, gap, v);
+        motion.speed = speed[first];
+        motion.acceleration = acceleration[first];
+        for (int i = first + 1; i <= last; ++i) {
+          motion.speed = motion.speed.cwiseMax(speed[i]);
+          motion.acceleration = motion.acceleration.cwiseMax(acceleration[i]);
+        }
+        step = step_for(cp, gap, motion);
         const int reached = piece(std::min(1.0, s + step));
         if (reached <= last) break;
         last = reached;

@@ -43,9 +43,13 @@ class ContinuousCheck {
   CollisionData& data() { return data_; }
 
  private:
-  // The longest step from the configuration last set over which pair p cannot close `gap`, given
-  // bounds on every |dq_k/ds| over that step.
-  double step_for(const CollisionPair& p, double gap, const JointVec& speed) const;
+  // The joint motion a step may rely on: bounds on every |dq_k/ds| and |d²q_k/ds²| over the
+  // step, and dq/ds exactly at its start.
+  struct StepMotion {
+    JointVec speed, acceleration, velocity;
+  };
+  // The longest step from the configuration last set over which pair p cannot close `gap`.
+  double step_for(const CollisionPair& p, double gap, const StepMotion& motion) const;
 
   ClearanceCheck certify(const HermitePath& path);  // the quick look, then the sweep
 

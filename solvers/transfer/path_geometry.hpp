@@ -47,6 +47,7 @@ class PathGeometry {
   double collision_row(const JointVec& q, JointVec* gradient) const;
   // Seconds this object has spent in collision queries (0 without a cell), for the cost figures.
   double collision_seconds() const { return collision_ ? collision_->data().seconds() : 0.0; }
+  long collision_queries() const { return collision_ ? collision_->data().queries() : 0; }
 
   // The points the planes keep out: the tip and the model's guarded points.
   int guarded_count() const { return 1 + static_cast<int>(model_.guarded_points.size()); }

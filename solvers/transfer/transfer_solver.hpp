@@ -53,6 +53,7 @@ class TransferSolver {
   const TransferSettings& settings() const { return settings_; }
   // Seconds spent in the robot cell's collision queries so far (0 without a cell).
   double collision_seconds() const { return geometry_.collision_seconds(); }
+  long collision_queries() const { return geometry_.collision_queries(); }  // FCL distance queries
 
  private:
   TransferResult solve_canonical(const JointVec& qa, const JointVec& qb);
