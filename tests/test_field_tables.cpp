@@ -271,13 +271,22 @@ TEST(FieldTable, ResultsH5MatrixHoldsEveryFieldOfEveryPair) {
   EXPECT_TRUE(mat.has("from_cache"));
 }
 
-TEST(FieldTable, UnsolvedMatrixCellsAreMarkedMissing) {
-  TempDir dir;
+namespace {
+// A run of elbow3 over two points with one configuration each, its matrix unsolved.
+RunRecord two_point_run() {
   RunRecord run;
   run.model = make_elbow3();
   run.points = {Vec3(1, 0, 0.5), Vec3(1, 0.2, 0.5)};
   run.configs = {{0, "front_up", Vec3::Zero()}, {1, "front_up", Vec3(0.1, 0, 0)}};
   run.matrix = TransferMatrix(2);
+  return run;
+}
+
+}  // namespace
+
+TEST(FieldTable, UnsolvedMatrixCellsAreMarkedMissing) {
+  TempDir dir;
+  RunRecord run = two_point_run();
   run.matrix.at(0, 1) = distinct_result(2);  // status fallback
   run.matrix.solved[run.matrix.index(0, 1)] = 1;
   write_outputs((dir.path / "out").string(), run, false);
@@ -291,11 +300,7 @@ TEST(FieldTable, UnsolvedMatrixCellsAreMarkedMissing) {
 // in the group of the same name and with the same value (counts: int32 in results.h5).
 TEST(FieldTable, TimingsAndPairCountsAreWrittenToBothFilesAlike) {
   TempDir dir;
-  RunRecord run;
-  run.model = make_elbow3();
-  run.points = {Vec3(1, 0, 0.5), Vec3(1, 0.2, 0.5)};
-  run.configs = {{0, "front_up", Vec3::Zero()}, {1, "front_up", Vec3(0.1, 0, 0)}};
-  run.matrix = TransferMatrix(2);
+  RunRecord run = two_point_run();
   double next_time = 0.25;
   for_each_timing_field([&](const auto& f) { (run.*f.part).*f.member = next_time += 1.0; });
   std::size_t next_count = 3;
