@@ -226,3 +226,60 @@ TEST(LowerBound, VelocityLimitTimeIsBelowEveryVerifiedTransfer) {
   }
   std::printf("least verified time / velocity-limit bound: %.4f\n", least_ratio);
 }
+
+// The node multipliers of the clustered bound (tour_lower_bound.cpp, docs/lower_bounds.md
+// "Clusters, one node in and out"): on small random clustered problems, never above the DP
+// optimum and never below the cluster graph alone (its first round is that graph), and tighter on
+// some.
+TEST(LowerBound, NodeMultipliersNeverLoosenTheClusterBoundNorPassTheOptimum) {
+  std::mt19937 rng(29);
+  AscentSettings plain_graph;
+  plain_graph.cluster_rounds = 0;
+  int clustered = 0, tighter = 0;
+  double ratio_before = 0.0, ratio_after = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int clusters = 4 + trial % 5;  // 4..8
+    TourProblem p = test_support::random_tour_problem(rng, clusters, 2 + trial % 3, true, trial % 5 == 0 ? 0.2 : 0.0);
+    if (p.one_node_per_cluster()) continue;
+    const double optimum = held_karp(p).cost;
+    const TourBound before = tour_lower_bound(p, plain_graph, 0);
+    const TourBound after = tour_lower_bound(p, {}, 0);
+    ASSERT_LE(after.value, optimum) << "trial " << trial << " " << after.method;
+    ASSERT_GE(after.value, before.value) << "trial " << trial;
+    if (!std::isfinite(optimum)) continue;
+    ++clustered;
+    ratio_before += before.value / optimum;
+    ratio_after += after.value / optimum;
+    if (after.value > before.value) ++tighter;
+  }
+  ASSERT_GT(clustered, 100);
+  std::printf("mean bound / optimum over %d clustered instances: %.4f without, %.4f with node multipliers "
+              "(tighter on %d)\n",
+              clustered, ratio_before / clustered, ratio_after / clustered, tighter);
+  EXPECT_GT(tighter, clustered / 4);
+}
+
+TEST(LowerBound, NodeMultipliersForbidEnteringAndLeavingByDifferentNodes) {
+  // Five clusters on a ring, two nodes each: "in" and "out". Only out(i) → in(i + 1) is cheap (1),
+  // every other pair costs 10. The cluster graph sees a ring of cheap edges (bound 5), but a tour
+  // uses one node per cluster for both of its edges, so at most two ring edges are cheap: the
+  // optimum is 2·1 + 3·10 = 32. The multipliers must recover most of that.
+  const int m = 5;
+  TourProblem p;
+  for (int c = 0; c < m; ++c) p.cluster.push_back(c), p.cluster.push_back(c);
+  p.cost = Eigen::MatrixXd::Constant(2 * m, 2 * m, 10.0);
+  for (int c = 0; c < m; ++c) {
+    const int out = 2 * c + 1, in_next = 2 * ((c + 1) % m);
+    p.cost(out, in_next) = p.cost(in_next, out) = 1.0;
+  }
+  const double optimum = held_karp(p).cost;
+  ASSERT_EQ(optimum, 32.0);
+  AscentSettings plain_graph;
+  plain_graph.cluster_rounds = 0;
+  const TourBound before = tour_lower_bound(p, plain_graph, 0);
+  const TourBound after = tour_lower_bound(p, {}, 0);
+  std::printf("ring of in/out clusters: optimum %.1f, cluster graph %.3f (%s), node multipliers %.3f (%s)\n", optimum,
+              before.value, before.method.c_str(), after.value, after.method.c_str());
+  EXPECT_LE(after.value, optimum);
+  EXPECT_GT(after.value, 2.0 * before.value);
+}

@@ -33,6 +33,7 @@ struct OneTree {
   double weight = kInf;     // Σ penalised costs of its edges (before − 2·Σπ)
   double magnitude = 0.0;   // Σ |penalised cost|, for the rounding margin and the first step
   std::vector<int> degree;
+  int leaf = -1, other = -1;  // the edge added to the spanning tree
 };
 
 // Adds the leaf edge of LKH's minimum 1-tree to a spanning tree: at the leaf whose cheapest
@@ -57,6 +58,8 @@ void close_one_tree(OneTree& t, const std::vector<int>& tree_neighbour, Second&&
   }
   t.weight += extra;
   t.magnitude += std::abs(extra);
+  t.leaf = leaf;
+  t.other = other;
   ++t.degree[u(leaf)];
   ++t.degree[u(other)];
 }
@@ -211,7 +214,7 @@ double penalty_sum(const std::vector<double>& pi) { return std::accumulate(pi.be
 
 }  // namespace
 
-OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s) {
+OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s, OneTreeWitness* witness) {
   if (g.n < 0 || !g.cost) throw std::invalid_argument("held_karp_bound: need n ≥ 0 and a cost function");
   OneTreeBound out;
   const int n = g.n;
@@ -278,7 +281,16 @@ OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s) {
   double magnitude = final_tree.magnitude + 2.0 * std::accumulate(best_pi.begin(), best_pi.end(), 0.0, [](double a, double b) {
                        return a + std::abs(b);
                      });
-  if (!(value >= first.weight)) value = first.weight, magnitude = first.magnitude, final_tree = first;
+  const bool unpenalised = !(value >= first.weight);
+  if (unpenalised) value = first.weight, magnitude = first.magnitude, final_tree = first;
+  if (witness && std::isfinite(value)) {
+    witness->penalties = unpenalised ? std::vector<double>(u(n), 0.0) : best_pi;
+    std::vector<int> parent;
+    const OneTree t = complete_one_tree(g, witness->penalties, &parent);  // the same tree: Prim is deterministic
+    witness->edges.clear();
+    for (int v = 1; v < n; ++v) witness->edges.emplace_back(v, parent[u(v)]);
+    witness->edges.emplace_back(t.leaf, t.other);
+  }
   out.is_tour = std::all_of(final_tree.degree.begin(), final_tree.degree.end(), [](int d) { return d == 2; });
   out.value = value - kRoundingMargin * magnitude;
   return out;

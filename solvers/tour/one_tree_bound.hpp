@@ -19,6 +19,7 @@
 //    final w(best π) on the complete graph is, at O(n²) cost evaluations.
 #include <functional>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace robotour {
@@ -44,6 +45,10 @@ struct AscentSettings {
   // Candidates per node when the graph gives none (the nearest by cost): LKH's default of 5
   // α-nearest is comparable to 10 nearest by cost.
   int candidates = 10;
+  // Clustered symmetric problems: rounds of the node-multiplier ascent (tour_lower_bound.cpp,
+  // docs/lower_bounds.md "Clusters, one node in and out"), each a cluster graph and its 1-tree
+  // bound; 0 = the cluster graph alone.
+  int cluster_rounds = 100;
 };
 
 struct OneTreeBound {
@@ -54,7 +59,17 @@ struct OneTreeBound {
   bool is_tour = false;    // the best 1-tree is a Hamiltonian cycle: the value is its cost, optimal
 };
 
-// Throws std::invalid_argument for n < 0 or a missing cost function.
-OneTreeBound held_karp_bound(const BoundGraph& graph, const AscentSettings& settings = {});
+// The minimum 1-tree behind a bound's value: its node penalties π and its edges (node pairs).
+// Callers that refine the graph from the tree (the node multipliers of tour_lower_bound.cpp) ask
+// for it; it costs one more complete-graph 1-tree.
+struct OneTreeWitness {
+  std::vector<double> penalties;
+  std::vector<std::pair<int, int>> edges;
+};
+
+// Throws std::invalid_argument for n < 0 or a missing cost function. `witness` (optional) receives
+// the 1-tree of the value when that is finite.
+OneTreeBound held_karp_bound(const BoundGraph& graph, const AscentSettings& settings = {},
+                             OneTreeWitness* witness = nullptr);
 
 }  // namespace robotour

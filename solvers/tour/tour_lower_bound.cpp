@@ -101,6 +101,147 @@ TourBound noon_bean(const TourProblem& closed, const AscentSettings& settings, d
   return b;
 }
 
+// Clustered symmetric problems: the cluster graph under node multipliers (docs/lower_bounds.md,
+// "Clusters, one node in and out"). A tour that visits node x_A of every cluster A enters and
+// leaves A through x_A. For any μ (per node) and any λ ≥ 0 (per node a and other cluster B), with
+// Λ(a) = Σ_{B ≠ cluster(a)} λ(a, B):
+//   Σ_tour c(x_A, x_B) = Σ_tour [c(x_A, x_B) + λ(x_A, B) + λ(x_B, A) − μ(x_A) − μ(x_B)]
+//                        + Σ_A [2·μ(x_A) − Σ_{B next to A in the tour} λ(x_A, B)]
+//                      ≥ Σ_tour D(A, B) + Σ_A min_{a ∈ A} [2·μ(a) − Λ(a)]
+// (each node has two tour edges; λ ≥ 0, so the λ of clusters not next to A only lower the second
+// sum), where D(A, B) = min over a ∈ A, b ∈ B of c(a, b) + λ(a, B) + λ(b, A) − μ(a) − μ(b) is a
+// symmetric cluster graph; its 1-tree bound plus the second sum is a bound for every μ and λ ≥ 0.
+// μ = λ = 0 is the plain cluster graph. The multipliers are those of the Lagrangian relaxation of
+// "node a carries 2·y(a) edge ends" and "at most y(a) of a's edges go to cluster B" (y(a) = 1 for
+// the visited node): μ alone can never beat the cluster graph's Held–Karp value (its 1-trees meet
+// the first with y = degree / 2), λ is what forbids a cluster to enter by one node and leave by
+// another. Both are raised by subgradient steps on the 1-tree of each round's graph, with its
+// penalties π folded into μ (μ(a) −= π(cluster(a)) changes neither the graph's trees nor the value).
+constexpr double kMultiplierMaxPairs = 3e7;   // the costs are cached as floats: 120 MB at the limit
+constexpr double kMultiplierWork = 1e9;       // node-pair reads over all rounds (~2 s)
+constexpr double kMultiplierFirstStep = 0.25; // the first step, as a fraction of the mean tour edge
+// Rounds without a better bound before the step is halved (one halving per failure stalled at a
+// fifth of the ring test's optimum).
+constexpr int kMultiplierPatience = 3;
+constexpr double kMultiplierLastStep = 1.0 / 64.0;  // of the first: six halvings
+constexpr double kFloatRange = 1e30;          // costs beyond this are not cached as floats
+// The round's value adds about 4m rounded terms to the 1-tree's; this fraction of their scale
+// covers their rounding error many times over.
+constexpr double kMultiplierRoundingMargin = 1e-9;
+
+TourBound node_multiplier_bound(const TourProblem& closed, const AscentSettings& settings, double plain) {
+  TourBound out;
+  const int n = closed.n_nodes(), mc = closed.n_clusters();
+  const double pairs = static_cast<double>(n) * n;
+  const int rounds = static_cast<int>(std::min<double>(settings.cluster_rounds, std::floor(kMultiplierWork / pairs)));
+  if (rounds <= 0 || pairs > kMultiplierMaxPairs || !(plain > 0.0) || !std::isfinite(plain)) return out;
+  const std::vector<std::vector<int>> members = closed.cluster_nodes();
+  // c(a, b) for cluster(a) < cluster(b), rounded down: a float below the cost keeps the bound valid.
+  std::vector<float> c(u(n) * u(n), std::numeric_limits<float>::infinity());
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      if (closed.cluster_of(a) >= closed.cluster_of(b)) continue;
+      const double d = closed.at(a, b);
+      if (!(d < kInf)) continue;
+      if (std::abs(d) > kFloatRange) return out;
+      float f = static_cast<float>(d);
+      if (f > d) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+      c[u(a) * u(n) + u(b)] = f;
+    }
+  std::vector<double> mu(u(n), 0.0), lambda(u(n) * u(mc), 0.0), d(u(mc) * u(mc), kInf);
+  std::vector<std::pair<int, int>> arg(u(mc) * u(mc), {-1, -1});
+  std::vector<double> key(u(n)), pa(u(n));
+  std::vector<int> degree(u(n)), chosen(u(mc));
+  std::vector<int> to(u(n) * u(mc));
+  const double first_step = kMultiplierFirstStep * plain / mc;
+  double step = first_step;
+  int failures = 0;
+  BoundGraph g{mc, [&d, mc](int x, int y) { return d[u(x) * u(mc) + u(y)]; }, {}};
+  for (int round = 0; round < rounds && step >= kMultiplierLastStep * first_step; ++round) {
+    double scale = 0.0;  // the largest |term| of an edge's cost, for the rounding margin
+    for (int A = 0; A < mc; ++A)
+      for (int B = A + 1; B < mc; ++B) {
+        for (int b : members[u(B)]) pa[u(b)] = lambda[u(b) * u(mc) + u(A)] - mu[u(b)];
+        double best = kInf;
+        std::pair<int, int> at{-1, -1};
+        for (int a : members[u(A)]) {
+          const double la = lambda[u(a) * u(mc) + u(B)] - mu[u(a)];
+          const float* row = &c[u(a) * u(n)];
+          for (int b : members[u(B)]) {
+            const double v = static_cast<double>(row[b]) + la + pa[u(b)];
+            if (v < best) best = v, at = {a, b};
+          }
+        }
+        d[u(A) * u(mc) + u(B)] = d[u(B) * u(mc) + u(A)] = best;
+        arg[u(A) * u(mc) + u(B)] = at;
+        arg[u(B) * u(mc) + u(A)] = {at.second, at.first};
+        if (at.first >= 0) {
+          const auto [a, b] = at;
+          scale = std::max(scale, std::abs(static_cast<double>(c[u(a) * u(n) + u(b)])) +
+                                      std::abs(lambda[u(a) * u(mc) + u(B)] - mu[u(a)]) + std::abs(pa[u(b)]));
+        }
+      }
+    OneTreeWitness tree;
+    const OneTreeBound hk = held_karp_bound(g, settings, &tree);
+    out.iterations += hk.iterations;
+    if (!std::isfinite(hk.value)) return out;  // no finite cluster tour under these multipliers
+    // Σ_A min_a [2μ(a) − Λ(a)], the visited node y_A of the subgradient its minimiser.
+    std::fill(degree.begin(), degree.end(), 0);
+    std::fill(to.begin(), to.end(), 0);
+    for (const auto& [A, B] : tree.edges) {
+      const auto [a, b] = arg[u(A) * u(mc) + u(B)];
+      ++degree[u(a)], ++degree[u(b)];
+      ++to[u(a) * u(mc) + u(B)], ++to[u(b) * u(mc) + u(A)];
+    }
+    double visit = 0.0, visit_scale = 0.0;
+    for (int A = 0; A < mc; ++A) {
+      int best = -1;
+      for (int a : members[u(A)]) {
+        double lam = 0.0;
+        for (int B = 0; B < mc; ++B) lam += lambda[u(a) * u(mc) + u(B)];
+        key[u(a)] = 2.0 * mu[u(a)] - lam;
+        // Ties (all multipliers start at 0): the node the 1-tree uses most, then the lowest.
+        if (best < 0 || key[u(a)] < key[u(best)] || (key[u(a)] == key[u(best)] && degree[u(a)] > degree[u(best)])) best = a;
+      }
+      chosen[u(A)] = best;
+      visit += key[u(best)];
+      visit_scale += std::abs(2.0 * mu[u(best)]) + std::abs(key[u(best)]);
+    }
+    const double margin = kMultiplierRoundingMargin * (mc * scale + visit_scale);
+    const double value = hk.value + visit - margin;
+    if (value > out.value) {
+      out.value = value;
+      out.nodes = mc;
+      failures = 0;
+    } else if (++failures == kMultiplierPatience) {
+      step /= 2;
+      failures = 0;
+    }
+    // Fold π into μ, then step along the subgradient: 2·y(a) − degree(a) for μ, (edges of a to B)
+    // − y(a) for λ, projected on λ ≥ 0.
+    bool moved = false;
+    for (int A = 0; A < mc; ++A)
+      for (int a : members[u(A)]) {
+        const int y = chosen[u(A)] == a ? 1 : 0;
+        mu[u(a)] -= tree.penalties[u(A)];
+        const int gm = 2 * y - degree[u(a)];
+        if (gm != 0) mu[u(a)] += step * gm, moved = true;
+        for (int B = 0; B < mc; ++B) {
+          if (B == A) continue;
+          double& l = lambda[u(a) * u(mc) + u(B)];
+          const int gl = to[u(a) * u(mc) + u(B)] - y;
+          if (gl > 0 || l > 0.0) {
+            const double next = std::max(0.0, l + step * gl);
+            if (next != l) l = next, moved = true;
+          }
+        }
+      }
+    if (!moved) break;  // the 1-tree enters and leaves every cluster by its visited node
+  }
+  out.method = "cluster 1-tree, node multipliers";
+  return out;
+}
+
 }  // namespace
 
 TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& settings, int exact_max_clusters) {
@@ -157,6 +298,13 @@ TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& set
     label = "cluster 1-tree";
   }
   bound = one_tree(city, settings, label);
+  if (!closed.one_node_per_cluster() && city.symmetric && std::isfinite(bound.value)) {
+    TourBound nm = node_multiplier_bound(closed, settings, bound.value);
+    if (nm.value > bound.value) {
+      nm.iterations += bound.iterations;
+      bound = nm;
+    }
+  }
   // Both are bounds: the larger counts. The Noon–Bean graph has 2·(nodes) nodes, so it is
   // skipped where its complete-graph evaluation would dominate.
   if (!closed.one_node_per_cluster() && std::isfinite(bound.value) && closed.n_nodes() <= kNoonBeanMaxNodes) {

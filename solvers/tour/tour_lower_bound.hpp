@@ -7,7 +7,8 @@
 //    over the two clusters' node pairs; any clustered tour costs at least its cluster order's
 //    tour in that graph. Up to kNoonBeanMaxNodes nodes also the Noon–Bean transform (an
 //    asymmetric TSP over the nodes that enters and leaves each cluster at one node), and the
-//    larger bound counts;
+//    larger bound counts; with symmetric costs also the cluster graph under node multipliers,
+//    which forbid a cluster to enter by one node and leave by another (tour_lower_bound.cpp);
 //  - asymmetric costs: the 2n-node transform (in-node i, out-node i', i–i' at −M, i' – j at
 //    c(i, j), no in–in or out–out edge); every asymmetric tour maps to a Hamiltonian cycle of
 //    cost (its cost − n·M), so the 1-tree bound + n·M is a bound for any M;
@@ -29,8 +30,8 @@ struct TourBound {
   // ≤ the cost of every tour (+inf: no finite tour exists; −inf: no bound was computed).
   double value = -std::numeric_limits<double>::infinity();
   // "exact" (DP optimum), "1-tree", "1-tree, 2n transform", "cluster 1-tree",
-  // "cluster 1-tree, 2n transform", "Noon-Bean 1-tree, 2n transform", or "none" (the cluster
-  // graph would cost too much).
+  // "cluster 1-tree, 2n transform", "cluster 1-tree, node multipliers", "Noon-Bean 1-tree, 2n
+  // transform", or "none" (the cluster graph would cost too much).
   std::string method = "none";
   int iterations = 0;  // subgradient iterations
   int nodes = 0;       // nodes of the graph the 1-trees were built on
