@@ -120,10 +120,12 @@ TourBound noon_bean(const TourProblem& closed, const AscentSettings& settings, d
 constexpr double kMultiplierMaxPairs = 3e7;   // the costs are cached as floats: 120 MB at the limit
 constexpr double kMultiplierWork = 1e9;       // node-pair reads over all rounds (~2 s)
 constexpr double kMultiplierFirstStep = 0.25; // the first step, as a fraction of the mean tour edge
-// Rounds without a better bound before the step is halved (one halving per failure stalled at a
-// fifth of the ring test's optimum).
+// Rounds without a better bound before the step is halved (one halving per such round, from a
+// first step of 5 %, stalled at 5.3 of the ring test's optimum 32).
 constexpr int kMultiplierPatience = 3;
-constexpr double kMultiplierLastStep = 1.0 / 64.0;  // of the first: six halvings
+// The last step, as a fraction of the first: ten halvings (six left 107si535 at a gap of 3.09 % to
+// its best known tour instead of 1.86 %).
+constexpr double kMultiplierLastStep = 1.0 / 1024.0;
 constexpr double kFloatRange = 1e30;          // costs beyond this are not cached as floats
 // The round's value adds about 4m rounded terms to the 1-tree's; this fraction of their scale
 // covers their rounding error many times over.
