@@ -41,9 +41,6 @@ std::string exact_text(double v) {
   return std::string(buf, res.ptr);
 }
 
-// Minimum distance between two task points; closer ones are the same point entered twice.
-constexpr double kDuplicatePointDistance = 1e-9;
-
 std::string join_names(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -210,10 +207,6 @@ constexpr double kMaxClearance = 1.0;  // m
 // Each sample costs collision checks on every pair no single path clears; more than this would be
 // a typo, not a search.
 constexpr int kMaxDetourSamples = 1000;
-
-// The finest refine grid: the grid field's own bound (a typo such as 1e6 would otherwise cost
-// minutes per transfer of the tour).
-constexpr int kMaxRefineGrid = 10000;
 
 // A tool longer than this is a unit mistake (millimetres written as metres), not a drill or a gun.
 constexpr double kMaxToolLength = 5.0;  // m
@@ -669,7 +662,7 @@ void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
     else if (m == "auto") s.matrix = MatrixMode::automatic;
     else r.fail("sequence.matrix", n["matrix"], "expected dense, sparse or auto, found " + Reader::found(n["matrix"]));
   }
-  if (n["candidates"]) s.candidates = r.small_integer(n["candidates"], "sequence.candidates", 1, 1000);
+  if (n["candidates"]) s.candidates = r.small_integer(n["candidates"], "sequence.candidates", 1, kMaxCandidates);
   for_each_ga_setting_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
     if (field.scope != GaSettingScope::job) return;

@@ -25,6 +25,13 @@ namespace robotour {
 inline constexpr std::array<const char*, 4> kIkBranchNames = {"front_up", "front_down", "back_up",
                                                               "back_down"};
 
+// Minimum distance between two task points; closer ones are the same point entered twice.
+inline constexpr double kDuplicatePointDistance = 1e-9;
+
+// The finest refine grid (transfer.refine_grid): the grid field's own bound (a typo such as 1e6
+// would otherwise cost minutes per transfer of the tour).
+inline constexpr int kMaxRefineGrid = 10000;
+
 struct RobotConfig {
   std::string model;     // preset name, or absolute path of a .urdf file
   bool is_urdf() const;  // model names a .urdf file (else a preset)
@@ -140,6 +147,8 @@ inline constexpr int kSparseAutoPoints = 250;
 // Candidate successors per configuration in sparse mode: 8 keeps the min_time tours of the
 // 100/200-point plane tasks within 0.3 % of the dense ones (bench/RESULTS.md, "sparse matrix").
 inline constexpr int kDefaultCandidates = 8;
+// Their bound (sequence.candidates): a matrix with more successors per configuration is no longer sparse.
+inline constexpr int kMaxCandidates = 1000;
 
 struct SequenceConfig {
   MatrixMode matrix = MatrixMode::automatic;
