@@ -11,22 +11,14 @@
 #include <filesystem>
 #include <iostream>
 
-#include "engine/candidate_set.hpp"
-#include "engine/configurations.hpp"
 #include "engine/commands.hpp"
 #include "engine/cli.hpp"
-#include "engine/matrix_plan.hpp"
 #include "engine/outputs.hpp"
-#include "engine/refine_tour.hpp"
-#include "engine/scheduler.hpp"
 #include "engine/signals.hpp"
 #include "engine/tour_gap_json.hpp"
+#include "engine/tour_planner.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
-#include "solvers/robot/dynamics.hpp"
-#include "solvers/robot/ik.hpp"
-#include "solvers/robot/kinematics.hpp"
-#include "solvers/transfer/path_geometry.hpp"
 
 namespace robotour {
 
@@ -47,27 +39,6 @@ void print_tour_line(const JobPlan& plan, const MethodTour& t) {
 }  // namespace
 
 namespace {
-
-// `start: home`: the home pose q = 0 joins as one more "point" (the last) where the tour starts.
-void add_home_start(const JobPlan& plan, std::vector<Vec3>& points, std::vector<Configuration>& configs,
-                    TourOptions& tour) {
-  const int home = static_cast<int>(points.size());
-  const JointVec zero = JointVec::Zero(plan.model.dof());
-  const Vec3 tip = tip_position(plan.model, zero);
-  const PathGeometry geometry(plan.model, plan.cell.planes, plan.cell.collision);  // the tip and, behind a tool, the flange
-  for (std::size_t k = 0; k < plan.cell.planes.size(); ++k)
-    if (geometry.plane_value(plan.cell.planes[k], zero, 0.0) > PathGeometry::kTolerance)
-      throw InputError(plan.job_file, "task.start",
-                       fmt::format("the home configuration q = 0 puts the tool (tip at ({:.3f}, {:.3f}, {:.3f})) on the "
-                                   "forbidden side of obstacles[{}]; no transfer can start there",
-                                   tip.x(), tip.y(), tip.z(), k));
-  for (int j = 0; j < plan.model.dof(); ++j)
-    if (plan.model.lower[j] > 0.0 || plan.model.upper[j] < 0.0)
-      throw InputError(plan.job_file, "task.start", fmt::format("the home configuration q = 0 is outside joint {}'s limits", j + 1));
-  points.push_back(tip);
-  configs.push_back({home, "home", zero});
-  tour.start_point = home;
-}
 
 // Task points plus the home start, if any (the home configuration's point index is the last).
 std::size_t points_with_home(const JobPlan& plan) { return plan.points.size() + (plan.start_home ? 1 : 0); }
@@ -157,51 +128,27 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   const int threads = plan.threads > 0 ? plan.threads : tbb::info::default_concurrency();
   tbb::global_control pool_size(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
-  // 1. Configurations.
-  const auto t_ik = std::chrono::steady_clock::now();
-  int dropped_for_collision = 0;
-  std::vector<Configuration> configs = compute_configurations(plan, &dropped_for_collision);
-  std::vector<Vec3> points = plan.points;
-  TourOptions tour = plan.tour;
-  tour.velocity_limits = plan.model.velocity_limits;
-  if (plan.start_home) add_home_start(plan, points, configs, tour);
-  const double ik_s = seconds_since(t_ik);
-  const MatrixPlan matrix_plan = plan_matrix(plan, configs, tour);  // the memory guard: before any transfer
+  // 1. Configurations and the dense/sparse choice (the memory guard: before any transfer).
+  TourPlanner planner(plan);
   if (stage == Stage::validate) {
-    print_validation(job_file, plan, configs, matrix_plan, dropped_for_collision);
+    print_validation(job_file, plan, planner.configurations(), planner.matrix_plan(), planner.dropped_for_collision());
     return kExitOk;
   }
-  spdlog::info("{}", describe(matrix_plan, plan));
+  spdlog::info("{}", describe(planner.matrix_plan(), plan));
 
   // 2. Transfer matrix: every pair (dense) or the candidate pairs (sparse).
   if (stage != Stage::matrix) check_output_dir(plan.out_dir);
   std::optional<TransferCache> cache = open_cache(job_file, plan, stage);
-  MatrixRunOptions options;
-  options.cache = cache ? &*cache : nullptr;
-  options.progress = overrides.progress;
-  options.solve_missing = stage != Stage::sequence;
-  options.threads = plan.threads;
-  const auto t_matrix = std::chrono::steady_clock::now();
-  CandidateSet candidates;
-  MatrixOutcome matrix;
-  if (matrix_plan.sparse) {
-    candidates = choose_candidates(plan.model, plan.cell, plan.transfer, configs, points, plan.candidates,
-                                   overrides.progress);
-    if (candidates.interrupted) {
-      std::cerr << "robotour: interrupted while choosing the candidate transfers; nothing was solved yet. Rerun the "
-                   "same command.\n";
-      clear_interrupt();
-      return kExitInterrupted;
-    }
-    matrix.matrix = TransferMatrix::sparse(static_cast<int>(configs.size()), candidates.pairs);
-    matrix.interrupted =
-        !fill_transfer_matrix(plan.model, plan.cell, plan.transfer, configs, options, matrix.matrix, matrix.stats);
-    matrix.seconds = seconds_since(t_matrix);
-  } else {
-    matrix = solve_transfer_matrix(plan.model, plan.cell, plan.transfer, configs, options);
+  const MatrixStop stop = planner.solve_matrix(cache ? &*cache : nullptr, overrides.progress, stage != Stage::sequence);
+  if (stop == MatrixStop::interrupted_choosing) {
+    std::cerr << "robotour: interrupted while choosing the candidate transfers; nothing was solved yet. Rerun the "
+                 "same command.\n";
+    clear_interrupt();
+    return kExitInterrupted;
   }
+  const MatrixOutcome& matrix = planner.matrix();
   const MatrixStats& st = matrix.stats;
-  if (matrix.interrupted) {
+  if (stop == MatrixStop::interrupted_solving) {
     std::cerr << fmt::format("robotour: interrupted: {} of {} transfers available ({} solved now, {} from cache); {}\n",
                              st.total - st.missing, st.total, st.solved, st.from_cache,
                              cache ? "they are cached. Rerun the same command to resume."
@@ -209,71 +156,27 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
     clear_interrupt();
     return kExitInterrupted;
   }
+  const CandidateSet& candidates = planner.candidates();
   std::cout << fmt::format("transfers: {} total, {} solved, {} from cache, {} infeasible ({:.2f} s){}\n", st.total, st.solved,
                            st.from_cache, st.failed, matrix.seconds,
-                           matrix_plan.sparse ? fmt::format(" [sparse: {} candidate pairs of {} configurations, "
-                                                            "{:.2f} s choosing them]",
-                                                            candidates.pairs.size(), configs.size(), candidates.seconds)
-                                              : std::string());
+                           planner.matrix_plan().sparse ? fmt::format(" [sparse: {} candidate pairs of {} configurations, "
+                                                                      "{:.2f} s choosing them]",
+                                                                      candidates.pairs.size(), planner.configurations().size(),
+                                                                      candidates.seconds)
+                                                        : std::string());
   if (stage == Stage::matrix) return kExitOk;
-  if (st.missing > 0)
-    throw InputError(plan.cache_path, "", fmt::format("the cached matrix is incomplete ({} of {} transfers missing); "
-                                                      "run `robotour matrix {}` first", st.missing, st.total, job_file));
 
-  // 3. Tours, trajectory, outputs.
-  RunRecord run;
-  run.job = plan.name;
-  run.robot = plan.model.name;
-  run.model = plan.model;
-  run.points = points;
-  run.configs = configs;
-  run.cell = plan.cell;
-  run.dropped_for_collision = dropped_for_collision;
-  run.closed = plan.tour.closed;
-  run.threads = threads;
-  run.seed = plan.ga.seed;
-  run.matrix = std::move(matrix.matrix);
-  run.stats = matrix.stats;
-  run.candidates = matrix_plan.sparse ? plan.candidates : 0;
-  // Sparse: a tour's transfer outside the candidate set is solved exactly here, then cached.
-  // `sequence` only looks them up: it never writes the cache.
-  double on_demand_s = 0;
-  const SolveOnDemand on_demand = [&](TransferMatrix& m, const std::vector<ConfigPair>& pairs) {
-    const auto t0 = std::chrono::steady_clock::now();
-    m.add_pairs(pairs);
-    MatrixRunOptions more = options;
-    more.label = "on-demand transfers";
-    const bool complete = fill_transfer_matrix(plan.model, plan.cell, plan.transfer, configs, more, m, run.stats);
-    on_demand_s += seconds_since(t0);
-    if (!complete)
-      throw InterruptedError("interrupted while solving the transfers a tour needs outside the candidate set; " +
-                             std::string(cache ? "the finished ones are cached: rerun the same command to resume."
-                                               : "the cache is disabled (--cache none), so nothing was kept."));
-    if (run.stats.missing > 0)
-      throw InputError(plan.cache_path, "",
-                       fmt::format("the tours need {} transfers outside the candidate set that the cache does not hold; "
-                                   "`sequence` never solves: use `robotour run {}`", run.stats.missing, job_file));
-  };
-  run.tours = sequence_tours(points, configs, run.matrix, tour, plan.ga, plan.threads, on_demand);
-  if (interrupt_requested())
-    throw InterruptedError("interrupted during sequencing; no output was written. The transfer matrix is " +
-                           std::string(cache ? "cached: rerun the same command to resume." : "not cached (--cache none)."));
-  // ---- Tour refinement (engine/refine_tour.hpp; transfer.refine_grid, 0 = off) ----
-  if (plan.refine_grid > 0) {
-    refine_run_tours({plan, tour, cache ? &*cache : nullptr}, run);
-    std::cout << describe(run.refinement, run.tours.min_time.total_time);
-  }
-  // ---- end of tour refinement ----
+  // 3. Tours (refined when the job asks), trajectory, outputs.
+  planner.sequence(job_file);
+  RunRecord run = planner.take_record();
+  if (plan.refine_grid > 0) std::cout << describe(run.refinement, run.tours.min_time.total_time);
   run.trajectory_rate = plan.trajectory_rate;
   run.trajectory = sample_tour(run, plan.transfer, plan.trajectory_rate);
   run.min_distance_motion = sample_baseline_motion(run, run.tours.min_distance, plan.transfer, plan.trajectory_rate);
   run.min_angle_motion = sample_baseline_motion(run, run.tours.min_angle, plan.transfer, plan.trajectory_rate);
-  run.transfer = plan.transfer;
   run.exports = plan.exports;
   run.export_rate = plan.export_rate;
-  run.timing = {ik_s, matrix.seconds, run.tours.seconds - on_demand_s, seconds_since(t_start)};
-  run.timing.candidates_s = candidates.seconds;
-  run.timing.on_demand_s = on_demand_s;
+  run.timing.total_s = seconds_since(t_start);
   print_tours(plan, run.tours);
   write_outputs(plan.out_dir, run, true);
   std::cout << "results: " << plan.out_dir << " (summary.json, trajectory.csv, results.h5, report.md)\n";

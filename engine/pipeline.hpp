@@ -1,8 +1,9 @@
 #pragma once
-// The batch pipeline, one plain function per stage:
-//   job → configurations (IK) → transfer matrix (scheduler + cache) → tours (GA + baselines)
-//   → sampled trajectory → outputs.
-// run_job() wires the stages for the run / matrix / sequence / validate subcommands.
+// The batch pipeline: job file → plan → tours → sampled trajectory → outputs. The planning
+// stages (configurations, dense or sparse matrix, sequencing) are TourPlanner's
+// (engine/tour_planner.hpp), the same the library's plan_tour runs; run_job() reads the job,
+// prints between the stages, stops after the one its subcommand (run / matrix / sequence /
+// validate) asks for, writes the outputs and returns the exit code.
 #include <string>
 #include <vector>
 
