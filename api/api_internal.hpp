@@ -9,6 +9,7 @@
 #include "robotour/robotour.hpp"
 #include "solvers/collision/cell_model.hpp"
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/trajectory_sampler.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour::api {
@@ -40,5 +41,18 @@ const CellModel& cell_for(const RobotModel& model, const Obstacles& obstacles);
 
 // An InputError (exit 2) naming the argument, when `q` does not have one angle per joint.
 void check_configuration(const RobotModel& model, const Eigen::VectorXd& q, const char* argument);
+
+// An InputError (exit 2) for a sample rate that is not positive and finite.
+void check_rate(double rate_hz);
+
+// A direction made unit as the job file makes an obstacle normal: a unit one is kept bit for bit.
+Eigen::Vector3d unit_direction(const Eigen::Vector3d& v);
+
+// The public record of a transfer the engine solved (sampleable: it keeps the model and settings).
+Transfer transfer_of(const RobotModel& model, const robotour::TransferSettings& settings, const Eigen::VectorXd& qa,
+                     const Eigen::VectorXd& qb, const TransferResult& result);
+
+// Samples as the public Trajectory, one row each.
+Trajectory trajectory_of(const std::vector<TrajectorySample>& samples, int dof);
 
 }  // namespace robotour::api

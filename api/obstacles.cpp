@@ -22,9 +22,7 @@ Obstacles::Obstacles(const std::vector<Plane>& planes) {
         throw InputError("argument", where, "expected a finite point and a finite, nonzero normal");
       if (!(p.clearance >= 0.0) || !std::isfinite(p.clearance))
         throw InputError("argument", where, "expected a finite clearance >= 0 (metres)");
-      // As the job file reads a plane (io/job_file.cpp): an already-unit normal is kept bit for bit.
-      const bool unit = std::abs(p.normal.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
-      impl->cell.planes.push_back({p.point, unit ? p.normal : p.normal.normalized(), p.clearance});
+      impl->cell.planes.push_back({p.point, unit_direction(p.normal), p.clearance});
     }
     return std::shared_ptr<const Impl>(std::move(impl));
   });
@@ -38,6 +36,12 @@ Obstacles Obstacles::from_job(const std::string& job_path) {
     return std::shared_ptr<const Impl>(std::move(impl));
   });
   return out;
+}
+
+Eigen::Vector3d unit_direction(const Eigen::Vector3d& v) {
+  // As the job file reads a plane (io/job_file.cpp): an already-unit normal is kept bit for bit.
+  const bool unit = std::abs(v.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
+  return unit ? v : v.normalized();
 }
 
 const CellModel& cell_for(const RobotModel& model, const Obstacles& obstacles) {

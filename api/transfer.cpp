@@ -36,6 +36,36 @@ robotour::TransferSettings engine_settings(const TransferSettings& s) {
   return out;
 }
 
+Transfer transfer_of(const RobotModel& model, const robotour::TransferSettings& settings, const Eigen::VectorXd& qa,
+                     const Eigen::VectorXd& qb, const TransferResult& r) {
+  auto context = std::make_shared<Transfer::Context>();
+  context->model = model;
+  context->settings = settings;
+  context->result = r;
+  Transfer t;
+  t.time = r.time;
+  t.straight_time = r.straight_time;
+  t.slopes = r.slopes;  // Eigen copies between capacities: the public type has no size cap
+  t.via = r.via;
+  t.via_slopes = r.via_slopes;
+  t.status = to_string(r.status);
+  t.message = r.message;
+  t.iterations = r.iterations;
+  t.evaluations = r.evaluations;
+  t.solve_seconds = r.solve_seconds;
+  t.path_length = r.path_length;
+  t.angular_travel = r.angular_travel;
+  t.alpha = r.alpha;
+  t.max_torque_ratio = r.max_torque_ratio;
+  t.max_velocity_ratio = r.max_velocity_ratio;
+  t.grid = settings.grid;
+  t.check_factor = settings.check_factor;
+  t.qa = qa;
+  t.qb = qb;
+  t.context = std::move(context);
+  return t;
+}
+
 Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                         const Obstacles& obstacles, const TransferSettings& settings) {
   return reporting_errors([&] {
@@ -43,70 +73,52 @@ Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eig
     check_configuration(model, qa, "qa");
     check_configuration(model, qb, "qb");
     const CellModel& cell = cell_for(model, obstacles);
-    auto context = std::make_shared<Transfer::Context>();
-    context->model = model;
-    context->settings = engine_settings(settings);
+    const robotour::TransferSettings engine = engine_settings(settings);
     // The solver checks the remaining ranges (starts, tolerances) and throws invalid_argument.
     std::optional<TransferSolver> solver;
     try {
-      solver.emplace(model, cell.planes, context->settings, cell.collision);
+      solver.emplace(model, cell.planes, engine, cell.collision);
     } catch (const std::invalid_argument& e) {
       throw InputError("argument", "settings", e.what());
     }
-    const TransferResult r = solver->solve(qa, qb);
-    context->result = r;
-    Transfer t;
-    t.time = r.time;
-    t.straight_time = r.straight_time;
-    t.slopes = r.slopes;  // Eigen copies between capacities: the public type has no size cap
-    t.via = r.via;
-    t.via_slopes = r.via_slopes;
-    t.status = to_string(r.status);
-    t.message = r.message;
-    t.iterations = r.iterations;
-    t.evaluations = r.evaluations;
-    t.solve_seconds = r.solve_seconds;
-    t.path_length = r.path_length;
-    t.angular_travel = r.angular_travel;
-    t.alpha = r.alpha;
-    t.max_torque_ratio = r.max_torque_ratio;
-    t.max_velocity_ratio = r.max_velocity_ratio;
-    t.grid = context->settings.grid;
-    t.check_factor = context->settings.check_factor;
-    t.qa = qa;
-    t.qb = qb;
-    t.context = std::move(context);
-    return t;
+    return transfer_of(model, engine, qa, qb, solver->solve(qa, qb));
   });
+}
+
+void check_rate(double rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
+    throw InputError("argument", "rate", fmt::format("expected a positive sample rate in Hz, got {}", rate_hz));
+}
+
+Trajectory trajectory_of(const std::vector<TrajectorySample>& samples, int dof) {
+  const auto n = static_cast<Eigen::Index>(samples.size());
+  Trajectory out;
+  out.t.resize(n);
+  out.q.resize(n, dof);
+  out.qd.resize(n, dof);
+  out.qdd.resize(n, dof);
+  out.tau.resize(n, dof);
+  out.tip.resize(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const TrajectorySample& s = samples[static_cast<std::size_t>(i)];
+    out.t[i] = s.t;
+    out.q.row(i) = s.q.transpose();
+    out.qd.row(i) = s.qd.transpose();
+    out.qdd.row(i) = s.qdd.transpose();
+    out.tau.row(i) = s.tau.transpose();
+    out.tip.row(i) = s.tip.transpose();
+  }
+  return out;
 }
 
 Trajectory Transfer::sample(double rate_hz) const {
   return reporting_errors([&] {
     if (!context) throw InputError("argument", "transfer", "this transfer was not made by solve_transfer");
-    if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
-      throw InputError("argument", "rate", fmt::format("expected a positive sample rate in Hz, got {}", rate_hz));
+    check_rate(rate_hz);
     if (!feasible()) throw InfeasibleError("the transfer is infeasible (" + message + "); it has no trajectory to sample");
     const RobotModel& model = context->model;
     const std::vector<TrajectorySample> samples = sample_transfer(model, qa, qb, context->result, context->settings, rate_hz);
-    const auto n = static_cast<Eigen::Index>(samples.size());
-    const int dof = model.dof();
-    Trajectory out;
-    out.t.resize(n);
-    out.q.resize(n, dof);
-    out.qd.resize(n, dof);
-    out.qdd.resize(n, dof);
-    out.tau.resize(n, dof);
-    out.tip.resize(n, 3);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const TrajectorySample& s = samples[static_cast<std::size_t>(i)];
-      out.t[i] = s.t;
-      out.q.row(i) = s.q.transpose();
-      out.qd.row(i) = s.qd.transpose();
-      out.qdd.row(i) = s.qdd.transpose();
-      out.tau.row(i) = s.tau.transpose();
-      out.tip.row(i) = s.tip.transpose();
-    }
-    return out;
+    return trajectory_of(samples, model.dof());
   });
 }
 
