@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "api/reporting_errors.hpp"
+#include "engine/run_record.hpp"
 #include "io/transfer_cache.hpp"
 #include "robotour/robotour.hpp"
 #include "solvers/collision/cell_model.hpp"
@@ -26,6 +27,10 @@ struct Transfer::Context {
   RobotModel model;
   robotour::TransferSettings settings;
   TransferResult result;
+};
+
+struct Plan::Impl {
+  RunRecord run;  // the planner's record: configurations, matrix, tours, refined transfers
 };
 
 struct Cache::Impl {
@@ -54,5 +59,8 @@ Transfer transfer_of(const RobotModel& model, const robotour::TransferSettings& 
 
 // Samples as the public Trajectory, one row each.
 Trajectory trajectory_of(const std::vector<TrajectorySample>& samples, int dof);
+
+// The public plan of a planner's record; `seconds`: the call's wall time.
+Plan plan_of(RunRecord run, double seconds);
 
 }  // namespace robotour::api

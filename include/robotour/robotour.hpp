@@ -1,6 +1,6 @@
 #pragma once
-// robotour as a library: value types in, results out (docs/api.md). This is the only public
-// header of the installed package (find_package(robotour), target robotour::robotour); it needs
+// robotour as a library: value types in, results out (docs/python.md, "The C++ API"). It is the only
+// public header of the installed package (find_package(robotour), target robotour::robotour); it needs
 // Eigen and the standard library only. Every default left unset here is the command line's, so a
 // call with default settings gives what the same `robotour` command prints, bit for bit.
 //
@@ -116,6 +116,8 @@ struct TransferSettings {
 struct Trajectory {
   Eigen::VectorXd t;
   Eigen::MatrixXd q, qd, qdd, tau, tip;
+  // A tour's: the transfer (0-based position in the tour) of each sample; one transfer's: empty.
+  std::vector<int> segment;
 };
 
 // One solved, verified transfer between two configurations at rest.
@@ -219,6 +221,96 @@ struct TsplibProblem {
   std::vector<int> clusters;  // empty unless GTSP
 };
 TsplibProblem read_tsplib(const std::string& path);
+
+// ---- Tours: plan_tour ----
+
+// What a tour plan needs besides the robot, the points and the obstacles: a job file's task:,
+// sequence: and transfer: keys (docs/formats.md). Every default is the job file's, so
+// plan_tour(Robot::from_job(job), the job's points, its obstacles, these settings) plans the
+// tours `robotour run job` reports, bit for bit.
+struct PlanSettings {
+  TransferSettings transfer;
+  int refine_grid = 0;        // transfer.refine_grid: re-time the tours on this sharp grid; 0: off
+  bool closed = true;         // task.tour: back to the first point (true) or open
+  int start = -1;             // task.start: the first point (0-based); −1: free
+  bool start_home = false;    // task.start: home (q = 0 joins as the last point; points only)
+  // task.ik: the IK branches a point's configurations come from (front_up, front_down, back_up,
+  // back_down; a six-axis arm's wrist branches follow theirs); empty: front_up; {"all"}: every one.
+  std::vector<std::string> ik;
+  // Six-axis arms: the surface normal at each point (the tool approaches along −n; required) and
+  // the tool rotations about it, degrees (task.tool_rotation; empty: 0, 30, ..., 330).
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<double> tool_rotation_deg;
+  double plane_tolerance = 1e-5;  // task.plane_tolerance, m: a point this near a plane is put on it
+  std::string matrix = "auto";    // sequence.matrix: auto, dense or sparse
+  std::optional<int> candidates;  // sequence.candidates: K successors per configuration (sparse)
+  // The GA (sequence.*); unset: the job file's defaults.
+  std::uint64_t seed = 1;
+  std::optional<double> time_limit;  // s
+  std::optional<int> generations, stall_generations, islands, population, migration_interval, migrants;
+  std::optional<double> target_gap;  // stop within this fraction of the lower bound
+  int threads = 0;                   // 0: all cores
+  bool progress = false;             // the progress lines on stderr
+  bool handle_signals = false;       // as MatrixOptions::handle_signals
+};
+
+// One tour, timed on the plan's verified transfers.
+struct Tour {
+  std::string method;                  // min_time, min_distance or min_angle
+  std::vector<int> order;              // points in visiting order, 0-based
+  std::vector<int> configurations;     // the configuration (Plan::configurations) at each position
+  std::vector<double> transfer_times;  // s; closed: one per point (the last back to the first); open: one fewer
+  double time = 0;                     // s, their sum (+inf: the tour uses an infeasible transfer)
+  double path_length = 0;              // m, the tool tip's
+  double angular_travel = 0;           // rad, summed over the joints
+};
+
+// The tours of one plan: the minimum-time tour and the source paper's two baselines (the shortest
+// tool-tip path, the least joint travel), all timed on the same verified transfers.
+class Plan {
+ public:
+  Tour min_time, min_distance, min_angle;
+  // The nodes: every configuration (IK branch) of every point; point_of[i] is configuration i's
+  // point, branch[i] its name. With start_home the home pose is the last, at point points.size() − 1.
+  std::vector<Eigen::VectorXd> configurations;
+  std::vector<int> point_of;
+  std::vector<std::string> branch;
+  std::vector<Eigen::Vector3d> points;  // as planned: moved onto the planes they lie on
+  bool sparse = false;                  // the matrix held the candidate pairs only (docs/sequencer.md)
+  std::size_t transfers = 0, solved = 0, from_cache = 0, infeasible = 0;  // the matrix's pairs
+  std::string stop_reason;              // the min_time GA's
+  int generations = 0;
+  double lower_bound = 0;               // s, below every tour's time (−inf: none computed)
+  double seconds = 0;                   // wall time
+
+  const Tour& tour(const std::string& method) const;  // Error (2) for another name
+  // Whether the plan holds the transfer a → b (configuration indices; a sparse plan holds the
+  // candidate pairs and those its tours needed).
+  bool holds(int a, int b) const;
+  // The held transfer a → b, sampleable; Error (2) for a pair the plan does not hold.
+  Transfer transfer(int a, int b) const;
+  // time(a, b) of every pair: 0 on the diagonal, +inf infeasible or within one point, NaN not held.
+  Eigen::MatrixXd time_matrix() const;
+  // A tour's verified trajectory at `rate_hz`, its transfers back to back (t from the tour's start,
+  // `segment` the transfer of each sample): the trajectory.csv of `robotour run` for min_time.
+  // Error (3) for a tour with an infeasible transfer, (2) for one the plan cannot time.
+  Trajectory sample(const Tour& tour, double rate_hz) const;
+
+  struct Impl;
+  std::shared_ptr<const Impl> impl;  // the engine's record of the plan (what the methods read)
+};
+
+// The tours over task points: every allowed IK configuration of each, the transfer matrix
+// between them (dense, or sparse candidates for many points, as settings.matrix says), the GA and
+// the baselines, each transfer a tour needs solved exactly. The cache keeps and reuses transfers.
+Plan plan_tour(const Robot& robot, const std::vector<Eigen::Vector3d>& points, const Obstacles& obstacles = Obstacles(),
+               const PlanSettings& settings = {}, Cache* cache = nullptr);
+// The tours over given configurations: clusters[i] is configuration i's point (ids 0..m−1, the
+// tour visits each point once through one of its configurations; empty: each its own point). A
+// point's position (for min_distance) is the tool tip of its first configuration. settings.ik,
+// normals, tool_rotation_deg, plane_tolerance and start_home do not apply.
+Plan plan_tour(const Robot& robot, const std::vector<Eigen::VectorXd>& configurations, const std::vector<int>& clusters,
+               const Obstacles& obstacles = Obstacles(), const PlanSettings& settings = {}, Cache* cache = nullptr);
 
 // A whole job, as `robotour run JOB` (or `matrix`, `sequence`).
 struct RunOptions {
