@@ -117,6 +117,46 @@ api::SequenceOptions sequence_options(std::optional<std::vector<int>> clusters, 
   return o;
 }
 
+// plan_tour's keywords: the tour's settings by name (PlanSettings), the rest transfer settings.
+api::PlanSettings plan_settings(py::kwargs kwargs) {
+  api::PlanSettings s;
+  const auto take = [&](const char* key) -> std::optional<py::object> {
+    if (!kwargs.contains(key)) return std::nullopt;
+    py::object v = kwargs[key];
+    PyDict_DelItemString(kwargs.ptr(), key);
+    if (v.is_none()) return std::nullopt;
+    return v;
+  };
+  if (auto v = take("closed")) s.closed = v->cast<bool>();
+  if (auto v = take("start")) s.start = v->cast<int>();
+  if (auto v = take("start_home")) s.start_home = v->cast<bool>();
+  if (auto v = take("ik")) s.ik = py::isinstance<py::str>(*v) ? std::vector<std::string>{v->cast<std::string>()}
+                                                               : v->cast<std::vector<std::string>>();
+  if (auto v = take("normals")) {
+    const Eigen::MatrixXd n = v->cast<Eigen::MatrixXd>();
+    for (Eigen::Index i = 0; i < n.rows(); ++i) s.normals.emplace_back(n.row(i).transpose());
+  }
+  if (auto v = take("tool_rotation")) s.tool_rotation_deg = v->cast<std::vector<double>>();
+  if (auto v = take("plane_tolerance")) s.plane_tolerance = v->cast<double>();
+  if (auto v = take("matrix")) s.matrix = v->cast<std::string>();
+  if (auto v = take("candidates")) s.candidates = v->cast<int>();
+  if (auto v = take("refine_grid")) s.refine_grid = v->cast<int>();
+  if (auto v = take("seed")) s.seed = v->cast<std::uint64_t>();
+  if (auto v = take("time_limit")) s.time_limit = v->cast<double>();
+  if (auto v = take("generations")) s.generations = v->cast<int>();
+  if (auto v = take("stall_generations")) s.stall_generations = v->cast<int>();
+  if (auto v = take("islands")) s.islands = v->cast<int>();
+  if (auto v = take("population")) s.population = v->cast<int>();
+  if (auto v = take("migration_interval")) s.migration_interval = v->cast<int>();
+  if (auto v = take("migrants")) s.migrants = v->cast<int>();
+  if (auto v = take("target_gap")) s.target_gap = v->cast<double>();
+  if (auto v = take("threads")) s.threads = v->cast<int>();
+  if (auto v = take("progress")) s.progress = v->cast<bool>();
+  s.transfer = transfer_settings(kwargs);
+  s.handle_signals = true;
+  return s;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(robotour, m) {
@@ -194,7 +234,8 @@ PYBIND11_MODULE(robotour, m) {
       .def_readonly("qd", &api::Trajectory::qd)
       .def_readonly("qdd", &api::Trajectory::qdd)
       .def_readonly("tau", &api::Trajectory::tau)
-      .def_readonly("tip", &api::Trajectory::tip);
+      .def_readonly("tip", &api::Trajectory::tip)
+      .def_readonly("segment", &api::Trajectory::segment, "A tour's: the transfer of each sample (one transfer's: empty)");
 
   py::class_<api::Transfer>(m, "Transfer", "One solved, verified transfer")
       .def_readonly("time", &api::Transfer::time)
@@ -308,6 +349,102 @@ PYBIND11_MODULE(robotour, m) {
         return d;
       },
       py::arg("path"), "A TSPLIB/GTSPLIB instance as robotour tsp reads it: {name, type, cost, clusters}");
+
+  py::class_<api::Tour>(m, "Tour", "One tour, timed on the plan's verified transfers")
+      .def_readonly("method", &api::Tour::method)
+      .def_readonly("order", &api::Tour::order, "points in visiting order, 0-based")
+      .def_readonly("configurations", &api::Tour::configurations, "the configuration at each position")
+      .def_readonly("transfer_times", &api::Tour::transfer_times)
+      .def_readonly("time", &api::Tour::time)
+      .def_readonly("path_length", &api::Tour::path_length)
+      .def_readonly("angular_travel", &api::Tour::angular_travel)
+      .def("__repr__", [](const api::Tour& t) {
+        return "<robotour.Tour " + t.method + ", " + std::to_string(t.order.size()) + " points, time " +
+               py::repr(py::float_(t.time)).cast<std::string>() + " s>";
+      });
+
+  py::class_<api::Plan>(m, "Plan", "The min_time tour and the two baselines over one verified transfer matrix")
+      .def_readonly("min_time", &api::Plan::min_time)
+      .def_readonly("min_distance", &api::Plan::min_distance)
+      .def_readonly("min_angle", &api::Plan::min_angle)
+      .def_property_readonly("configurations",
+                             [](const api::Plan& p) {
+                               Eigen::MatrixXd q(static_cast<Eigen::Index>(p.configurations.size()),
+                                                 p.configurations.empty() ? 0 : p.configurations.front().size());
+                               for (std::size_t i = 0; i < p.configurations.size(); ++i)
+                                 q.row(static_cast<Eigen::Index>(i)) = p.configurations[i].transpose();
+                               return q;
+                             },
+                             "one row per configuration (the tours' nodes)")
+      .def_readonly("point_of", &api::Plan::point_of)
+      .def_readonly("branch", &api::Plan::branch)
+      .def_readonly("points", &api::Plan::points)
+      .def_readonly("sparse", &api::Plan::sparse)
+      .def_readonly("transfers", &api::Plan::transfers)
+      .def_readonly("solved", &api::Plan::solved)
+      .def_readonly("from_cache", &api::Plan::from_cache)
+      .def_readonly("infeasible", &api::Plan::infeasible)
+      .def_readonly("stop_reason", &api::Plan::stop_reason)
+      .def_readonly("generations", &api::Plan::generations)
+      .def_readonly("lower_bound", &api::Plan::lower_bound)
+      .def_readonly("seconds", &api::Plan::seconds)
+      .def("tour", &api::Plan::tour, py::arg("method"), py::return_value_policy::reference_internal)
+      .def("holds", &api::Plan::holds, py::arg("a"), py::arg("b"))
+      .def("transfer", &api::Plan::transfer, py::arg("a"), py::arg("b"), "The plan's transfer a → b (sampleable)")
+      .def("time_matrix", &api::Plan::time_matrix,
+           "time[a, b] s: 0 on the diagonal, inf infeasible or within one point, nan not held (sparse)")
+      .def(
+          "sample",
+          [](const api::Plan& p, const py::object& tour, double rate) {
+            const api::Tour t = py::isinstance<py::str>(tour) ? p.tour(tour.cast<std::string>()) : tour.cast<api::Tour>();
+            py::gil_scoped_release release;
+            return p.sample(t, rate);
+          },
+          py::arg("tour") = "min_time", py::arg("rate") = 500.0,
+          "A tour's (or a method name's) verified trajectory, its transfers back to back")
+      .def("__repr__", [](const api::Plan& p) {
+        return "<robotour.Plan " + std::to_string(p.points.size()) + " points, min_time " +
+               py::repr(py::float_(p.min_time.time)).cast<std::string>() + " s>";
+      });
+
+  m.def(
+      "plan_tour",
+      [](const api::Robot& robot, const py::object& points, const py::object& configurations,
+         std::optional<std::vector<int>> clusters, const py::object& obstacles, const py::object& cache,
+         const py::kwargs& kwargs) {
+        if (points.is_none() == configurations.is_none())
+          throw api::Error(api::kBadInput, "robotour: error: argument: points: give either points or configurations");
+        const api::Obstacles o = obstacles_of(obstacles);
+        const api::PlanSettings s = plan_settings(kwargs);
+        std::optional<api::Cache> own_cache;  // a path: opened for this call
+        api::Cache* c = nullptr;
+        if (py::isinstance<api::Cache>(cache))
+          c = &py::cast<api::Cache&>(cache);
+        else if (!cache.is_none()) {
+          const std::string path = py::cast<std::string>(cache);
+          py::gil_scoped_release release;
+          own_cache.emplace(path);
+          c = &*own_cache;
+        }
+        if (!points.is_none()) {
+          const Eigen::MatrixXd p = points.cast<Eigen::MatrixXd>();
+          if (p.cols() != 3)
+            throw api::Error(api::kBadInput, "robotour: error: argument: points: expected one row (x, y, z) per point");
+          std::vector<Eigen::Vector3d> rows;
+          for (Eigen::Index i = 0; i < p.rows(); ++i) rows.emplace_back(p.row(i).transpose());
+          py::gil_scoped_release release;
+          return api::plan_tour(robot, rows, o, s, c);
+        }
+        const std::vector<Eigen::VectorXd> rows = rows_of(configurations.cast<Eigen::MatrixXd>());
+        const std::vector<int> ids = clusters.value_or(std::vector<int>{});
+        py::gil_scoped_release release;
+        return api::plan_tour(robot, rows, ids, o, s, c);
+      },
+      py::arg("robot"), py::arg("points") = py::none(), py::kw_only(), py::arg("configurations") = py::none(),
+      py::arg("clusters") = py::none(), py::arg("obstacles") = py::none(), py::arg("cache") = py::none(),
+      "The tours over task points (or configurations=, clusters=): the job file's task/sequence keys and the "
+      "transfer settings as keywords (closed=, start=, ik=, matrix=, seed=, grid=, ...), their defaults the job "
+      "file's");
 
   m.def(
       "run",

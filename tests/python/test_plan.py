@@ -1,0 +1,67 @@
+"""plan_tour(): the tours of a job's robot, points and obstacles are `robotour run`'s bit for bit."""
+import json
+
+import numpy as np
+import pytest
+
+import robotour
+from conftest import SOURCE, cli
+
+JOB = f"{SOURCE}/jobs/paper8.yaml"
+
+
+@pytest.fixture(scope="module")
+def plan():
+    """jobs/paper8.yaml as values: its robot, points, obstacle plane and the keys it sets."""
+    points = np.loadtxt(f"{SOURCE}/jobs/points/paper8.csv", delimiter=",", skiprows=1)
+    return robotour.plan_tour(robotour.Robot.from_job(JOB), points, obstacles=robotour.Obstacles.from_job(JOB),
+                              ik="front_up", grid=50, optimize_path=True, starts=4, seed=1, threads=2)
+
+
+def csv_rows(s):
+    """A sampled tour as trajectory.csv writes it (engine/outputs.cpp: %.9f for t, %.12g for the rest)."""
+    return [f"{t:.9f},{seg}," + ",".join("%.12g" % v for v in np.concatenate([q, qd, qdd, tau, tip]))
+            for t, seg, q, qd, qdd, tau, tip in zip(s.t, s.segment, s.q, s.qd, s.qdd, s.tau, s.tip)]
+
+
+def test_plan_tour_matches_robotour_run(tmp_path, plan):
+    cli("run", JOB, "--threads", 2, "--out", tmp_path, "--cache", "none")
+    with open(tmp_path / "summary.json") as f:
+        methods = json.load(f)["methods"]
+    for tour in (plan.min_time, plan.min_distance, plan.min_angle):
+        theirs = methods[tour.method]
+        assert tour.order == theirs["order"]
+        assert tour.configurations == theirs["configs"]
+        assert tour.transfer_times == theirs["transfer_times"]  # floats compared exactly
+        assert tour.time == theirs["total_time"]
+        assert tour.path_length == theirs["path_length"]
+        assert tour.angular_travel == theirs["angular_travel"]
+    # The sampled min_time tour is trajectory.csv, row for row.
+    with open(tmp_path / "trajectory.csv") as f:
+        assert csv_rows(plan.sample("min_time", 500.0)) == f.read().splitlines()[1:]
+
+
+def test_tours_visit_every_point_once_on_the_plans_transfers(plan):
+    times = plan.time_matrix()
+    for tour in (plan.min_time, plan.min_distance, plan.min_angle):
+        assert sorted(tour.order) == list(range(len(plan.points)))
+        assert [plan.point_of[c] for c in tour.configurations] == tour.order
+        legs = list(zip(tour.configurations, tour.configurations[1:] + tour.configurations[:1]))
+        assert [times[a, b] for a, b in legs] == tour.transfer_times
+        assert plan.min_time.time <= tour.time
+    a, b = legs[0]
+    assert plan.transfer(a, b).time == times[a, b]
+    assert plan.tour("min_angle").order == plan.min_angle.order
+
+
+def test_plan_tour_errors():
+    two = [[1.0, 0.0, 0.5], [1.0, 0.2, 0.5]]
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"), two, matrix="tiled")
+    assert e.value.code == 2 and "matrix" in str(e.value)
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"), two, colour="red")
+    assert e.value.code == 2 and "colour" in str(e.value)
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"))
+    assert e.value.code == 2
