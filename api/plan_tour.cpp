@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <set>
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
@@ -197,14 +196,15 @@ Plan plan_tour(const Robot& robot, const std::vector<Eigen::VectorXd>& configura
     std::vector<Configuration> configs;
     for (std::size_t i = 0; i < configurations.size(); ++i) {
       check_configuration(plan.model, configurations[i], "configurations");
-      configs.push_back({clusters.empty() ? static_cast<int>(i) : clusters[i], "", configurations[i]});
+      const int point = clusters.empty() ? static_cast<int>(i) : clusters[i];
+      if (point < 0) throw InputError("argument", "clusters", fmt::format("expected ids >= 0, got {}", point));
+      configs.push_back({point, "", configurations[i]});
     }
     const int points = configs.empty() ? 0 : std::max_element(configs.begin(), configs.end(), [](const auto& a, const auto& b) {
                                                return a.point < b.point;
                                              })->point + 1;
     plan.points.assign(static_cast<std::size_t>(points), Vec3::Constant(std::nan("")));
     for (const Configuration& c : configs) {
-      if (c.point < 0) throw InputError("argument", "clusters", fmt::format("expected ids >= 0, got {}", c.point));
       Vec3& p = plan.points[static_cast<std::size_t>(c.point)];
       if (std::isnan(p.x())) p = tip_position(plan.model, c.q);  // the first configuration of its point
     }

@@ -154,6 +154,9 @@ TEST(PlanTour, BadSettingsAreBadInput) {
   bad_ga.islands = 0;
   EXPECT_EQ(error_code([&] { api::plan_tour(robot, points, api::Obstacles(), bad_ga); }), api::kBadInput);
   EXPECT_EQ(error_code([&] { api::plan_tour(robot, std::vector<Eigen::Vector3d>{points.front()}); }), api::kBadInput);
+  const std::vector<Eigen::VectorXd> two = {Eigen::Vector3d(0.3, 0.6, -1.0), Eigen::Vector3d(-0.5, 1.1, -0.4)};
+  EXPECT_EQ(error_code([&] { api::plan_tour(robot, two, {0, -3}); }), api::kBadInput);
+  EXPECT_EQ(error_code([&] { api::plan_tour(robot, two, {0, 2}); }), api::kBadInput);  // no configuration of point 1
   const api::Plan& plan = paper8_plan();
   EXPECT_EQ(error_code([&] { plan.transfer(0, 0); }), api::kBadInput);
   EXPECT_EQ(error_code([&] { plan.tour("fastest"); }), api::kBadInput);

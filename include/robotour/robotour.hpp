@@ -241,7 +241,7 @@ struct PlanSettings {
   // the tool rotations about it, degrees (task.tool_rotation; empty: 0, 30, ..., 330).
   std::vector<Eigen::Vector3d> normals;
   std::vector<double> tool_rotation_deg;
-  double plane_tolerance = 1e-5;  // task.plane_tolerance, m: a point this near a plane is put on it
+  double plane_tolerance = 1e-5;  // task.plane_tolerance (its default), m: a point this near a plane is put on it
   std::string matrix = "auto";    // sequence.matrix: auto, dense or sparse
   std::optional<int> candidates;  // sequence.candidates: K successors per configuration (sparse)
   // The GA (sequence.*); unset: the job file's defaults.
