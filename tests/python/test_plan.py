@@ -54,6 +54,14 @@ def test_tours_visit_every_point_once_on_the_plans_transfers(plan):
     assert plan.tour("min_angle").order == plan.min_angle.order
 
 
+def test_given_configurations_plan_the_same_min_time_tour(plan):
+    again = robotour.plan_tour(robotour.Robot.from_job(JOB), configurations=plan.configurations,
+                               clusters=plan.point_of, obstacles=robotour.Obstacles.from_job(JOB), grid=50,
+                               optimize_path=True, starts=4, seed=1, threads=2)
+    assert again.min_time.order == plan.min_time.order
+    assert again.min_time.transfer_times == plan.min_time.transfer_times
+
+
 def test_plan_tour_errors():
     two = [[1.0, 0.0, 0.5], [1.0, 0.2, 0.5]]
     with pytest.raises(robotour.Error) as e:
