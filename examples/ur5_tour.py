@@ -59,11 +59,12 @@ def main(outdir):
     fig.savefig(plot, dpi=100)
     print(f"wrote {plot}")
 
-    # The tour: every transfer between the holes, then the sequencer on the time matrix.
-    times = robotour.solve_matrix(robot, configurations, threads=2)
-    tour = robotour.sequence(times, seed=1)
-    print("tour: " + " -> ".join(str(p + 1) for p in tour["order"]) + f" -> {tour['order'][0] + 1}, "
-          f"{tour['cost']:.4f} s")
+    # The tour: every transfer between the holes, the fastest order and the source paper's two
+    # baselines, all timed on the same verified transfers.
+    plan = robotour.plan_tour(robot, configurations=configurations, seed=1, threads=2)
+    order = plan.min_time.order
+    print("tour: " + " -> ".join(str(p + 1) for p in order) + f" -> {order[0] + 1}, {plan.min_time.time:.4f} s")
+    print(f"shortest tool path {plan.min_distance.time:.4f} s, least joint travel {plan.min_angle.time:.4f} s")
     return 0
 
 
