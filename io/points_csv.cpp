@@ -83,17 +83,20 @@ TaskPointsCsv read_task_points_csv(const std::string& path) {
     out.points.emplace_back(v[0], v[1], v[2]);
     if (with_normals) {
       const Vec3 n(v[3], v[4], v[5]);
-      // Only a direction: any nonzero length will do. Scaling by the largest entry first keeps the
-      // norm of huge (1e200) or tiny (1e-300) finite entries from overflowing or underflowing.
-      const double scale = n.cwiseAbs().maxCoeff();
-      if (!(scale > 0))
+      if (!(n.cwiseAbs().maxCoeff() > 0))
         throw InputError(path, where, "columns nx,ny,nz: expected a nonzero surface normal, found (" + cells[3] + ", " +
                                           cells[4] + ", " + cells[5] + ")");
-      out.normals.push_back((n / scale).normalized());
+      out.normals.push_back(unit_surface_normal(n));
     }
   }
   if (!columns) throw InputError(path, "line 1", "expected the header 'x,y,z' or 'x,y,z,nx,ny,nz', found an empty file");
   return out;
+}
+
+Vec3 unit_surface_normal(const Vec3& n) {
+  // Only a direction: any nonzero length will do. Scaling by the largest entry first keeps the
+  // norm of huge (1e200) or tiny (1e-300) finite entries from overflowing or underflowing.
+  return (n / n.cwiseAbs().maxCoeff()).normalized();
 }
 
 std::vector<Vec3> read_points_csv(const std::string& path) { return read_task_points_csv(path).points; }

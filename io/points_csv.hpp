@@ -22,4 +22,7 @@ TaskPointsCsv read_task_points_csv(const std::string& path);
 // The points alone (the normals, if any, are checked and dropped).
 std::vector<Vec3> read_points_csv(const std::string& path);
 
+// A surface normal as read here: its direction made unit (`n` finite and nonzero).
+Vec3 unit_surface_normal(const Vec3& n);
+
 }  // namespace robotour
