@@ -14,6 +14,7 @@
 #include "engine/signals.hpp"
 #include "engine/tour_planner.hpp"
 #include "io/input_error.hpp"
+#include "io/points_csv.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/pose_ik.hpp"
@@ -77,7 +78,7 @@ void tool_axes(const PlanSettings& settings, JobPlan& plan) {
     const Eigen::Vector3d& n = settings.normals[i];
     if (!n.allFinite() || !(n.norm() > 0.0))
       throw InputError("argument", fmt::format("normals[{}]", i), "expected a finite, nonzero normal");
-    plan.normals.push_back(unit_direction(n));
+    plan.normals.push_back(unit_surface_normal(n));  // as a points CSV's nx, ny, nz
   }
   plan.tool_angles_deg = settings.tool_rotation_deg.empty() ? ToolRotation{}.angles() : settings.tool_rotation_deg;
   if (plan.tool_angles_deg.size() > static_cast<std::size_t>(kMaxToolRotations))

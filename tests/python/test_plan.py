@@ -62,6 +62,34 @@ def test_given_configurations_plan_the_same_min_time_tour(plan):
     assert again.min_time.transfer_times == plan.min_time.transfer_times
 
 
+def test_six_axis_tours_match_robotour_run(tmp_path):
+    """Three holes of jobs/puma560_6dof.yaml (tool poses: point and surface normal), dense, three
+    tool rotations: the same job through plan_tour and through `robotour run`."""
+    rows = np.loadtxt(f"{SOURCE}/jobs/points/puma560_6dof.csv", delimiter=",", skiprows=1)[:3]
+    np.savetxt(tmp_path / "holes.csv", rows, delimiter=",", header="x,y,z,nx,ny,nz", comments="", fmt="%.17g")
+    with open(f"{SOURCE}/jobs/puma560_6dof.yaml") as f:
+        text = f.read()
+    for old, new in [("points/puma560_6dof.csv", str(tmp_path / "holes.csv")), ("step_deg: 60", "step_deg: 120"),
+                     ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", "")]:
+        assert old in text
+        text = text.replace(old, new)
+    job = tmp_path / "job.yaml"
+    job.write_text(text)
+    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), rows[:, :3], normals=rows[:, 3:],
+                              tool_rotation=[0.0, 120.0, 240.0], obstacles=robotour.Obstacles.from_job(str(job)),
+                              ik="front_up", grid=50, optimize_path=True, starts=9, tolerance=1e-6,
+                              start_tolerance=1e-3, same_basin_distance=0.03, seed=1, threads=2)
+    cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
+    with open(tmp_path / "out" / "summary.json") as f:
+        summary = json.load(f)
+    assert len(plan.configurations) == summary["configs"]
+    for tour in (plan.min_time, plan.min_distance, plan.min_angle):
+        theirs = summary["methods"][tour.method]
+        assert (tour.order, tour.configurations) == (theirs["order"], theirs["configs"])
+        assert tour.transfer_times == theirs["transfer_times"]
+    assert [plan.branch[c] for c in plan.min_time.configurations] == summary["methods"]["min_time"]["branches"]
+
+
 def test_plan_tour_errors():
     two = [[1.0, 0.0, 0.5], [1.0, 0.2, 0.5]]
     with pytest.raises(robotour.Error) as e:
