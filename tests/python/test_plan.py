@@ -1,5 +1,9 @@
 """plan_tour(): the tours of a job's robot, points and obstacles are `robotour run`'s bit for bit."""
 import json
+import os
+import subprocess
+import sys
+import textwrap
 
 import numpy as np
 import pytest
@@ -88,6 +92,40 @@ def test_six_axis_tours_match_robotour_run(tmp_path):
         assert (tour.order, tour.configurations) == (theirs["order"], theirs["configs"])
         assert tour.transfer_times == theirs["transfer_times"]
     assert [plan.branch[c] for c in plan.min_time.configurations] == summary["methods"]["min_time"]["branches"]
+
+
+# A subprocess: SIGINT arrives while plan_tour solves its matrix with the GIL released; the call
+# ends with robotour.Interrupted (a KeyboardInterrupt, code 4) after caching the finished batches.
+INTERRUPTED = textwrap.dedent("""
+    import os, signal, sys, threading
+    import numpy as np
+    import robotour
+    configs = np.random.default_rng(5).uniform([-1.5, 0.2, -2.0], [1.5, 1.4, -0.3], size=(int(sys.argv[2]), 3))
+    threading.Timer(float(sys.argv[3]), lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    try:
+        robotour.plan_tour(robotour.Robot("elbow3"), configurations=configs, threads=2, cache=sys.argv[1])
+        print("completed")
+    except robotour.Interrupted as e:
+        assert isinstance(e, KeyboardInterrupt) and e.code == 4, e
+        print("interrupted", str(e))
+""")
+
+
+def test_ctrl_c_stops_the_plan_and_keeps_the_cache(tmp_path):
+    cache = str(tmp_path / "cache.h5")
+    n = 60  # 3,540 pairs (1,770 solves, ~3 ms each): far longer than the time before the signal
+    run = subprocess.run([sys.executable, "-c", INTERRUPTED, cache, str(n), "0.5"], capture_output=True, text=True,
+                         timeout=600, env=os.environ)
+    assert run.returncode == 0, run.stderr
+    last = run.stdout.strip().splitlines()[-1]  # after the engine's log lines
+    assert last.startswith("interrupted ") and "they are cached" in last, run.stdout
+    kept = robotour.Cache(cache).entries
+    assert 0 < kept < n * (n - 1)
+    # The rerun takes what the cache kept and plans the whole tour.
+    configs = np.random.default_rng(5).uniform([-1.5, 0.2, -2.0], [1.5, 1.4, -0.3], size=(n, 3))
+    plan = robotour.plan_tour(robotour.Robot("elbow3"), configurations=configs, threads=2, cache=cache)
+    assert plan.from_cache > 0 and plan.solved > 0
+    assert sorted(plan.min_time.order) == list(range(n))
 
 
 def test_plan_tour_errors():
