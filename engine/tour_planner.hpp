@@ -37,22 +37,20 @@ class TourPlanner {
   const MatrixPlan& matrix_plan() const { return matrix_plan_; }
   const CandidateSet& candidates() const { return candidates_; }
   const MatrixOutcome& matrix() const { return matrix_; }
-  TransferCache* cache() const { return cache_; }
 
   // Solves (or, without solve_missing, only looks up) the dense matrix or the sparse candidates.
   // `cache`: nullptr keeps nothing. MatrixRunOptions::threads is the plan's.
   MatrixStop solve_matrix(TransferCache* cache, ProgressMode progress, bool solve_missing);
 
   // After a complete matrix stage: the three tours, refined when the plan asks for it (the
-  // console line of the refinement is the caller's: describe(record().refinement, ...)). Throws
+  // console line of the refinement is the caller's: describe(RunRecord::refinement, ...)). Throws
   // InputError when the matrix misses pairs (the `sequence` stage, whose messages name
   // `job_file` as the command line was given it), InterruptedError when interrupted,
   // InfeasibleError when no tour has a finite time.
   void sequence(const std::string& job_file);
 
-  // The run so far: what a stage filled (plan, points, configurations, matrix, tours, refinement,
-  // phase times); the trajectories and the output settings are the caller's to add.
-  const RunRecord& record() const { return run_; }
+  // The run, after sequence(): what the stages filled (plan, points, configurations, matrix, tours,
+  // refinement, phase times); the trajectories and the output settings are the caller's to add.
   RunRecord take_record() { return std::move(run_); }
 
  private:
