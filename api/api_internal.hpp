@@ -5,10 +5,12 @@
 #include <optional>
 
 #include "api/reporting_errors.hpp"
+#include "engine/run_record.hpp"
 #include "io/transfer_cache.hpp"
 #include "robotour/robotour.hpp"
 #include "solvers/collision/cell_model.hpp"
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/trajectory_sampler.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour::api {
@@ -27,6 +29,10 @@ struct Transfer::Context {
   TransferResult result;
 };
 
+struct Plan::Impl {
+  RunRecord run;  // the planner's record: configurations, matrix, tours, refined transfers
+};
+
 struct Cache::Impl {
   std::optional<TransferCache> cache;
 };
@@ -40,5 +46,21 @@ const CellModel& cell_for(const RobotModel& model, const Obstacles& obstacles);
 
 // An InputError (exit 2) naming the argument, when `q` does not have one angle per joint.
 void check_configuration(const RobotModel& model, const Eigen::VectorXd& q, const char* argument);
+
+// An InputError (exit 2) for a sample rate that is not positive and finite.
+void check_rate(double rate_hz);
+
+// A direction made unit as the job file makes an obstacle normal: a unit one is kept bit for bit.
+Eigen::Vector3d unit_direction(const Eigen::Vector3d& v);
+
+// The public record of a transfer the engine solved (sampleable: it keeps the model and settings).
+Transfer transfer_of(const RobotModel& model, const robotour::TransferSettings& settings, const Eigen::VectorXd& qa,
+                     const Eigen::VectorXd& qb, const TransferResult& result);
+
+// Samples as the public Trajectory, one row each.
+Trajectory trajectory_of(const std::vector<TrajectorySample>& samples, int dof);
+
+// The public plan of a planner's record; `seconds`: the call's wall time.
+Plan plan_of(RunRecord run, double seconds);
 
 }  // namespace robotour::api

@@ -1,0 +1,141 @@
+"""plan_tour(): the tours of a job's robot, points and obstacles are `robotour run`'s bit for bit."""
+import json
+import os
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+import robotour
+from conftest import SOURCE, cli
+
+JOB = f"{SOURCE}/jobs/paper8.yaml"
+
+
+@pytest.fixture(scope="module")
+def plan():
+    """jobs/paper8.yaml as values: its robot, points, obstacle plane and the keys it sets."""
+    points = np.loadtxt(f"{SOURCE}/jobs/points/paper8.csv", delimiter=",", skiprows=1)
+    return robotour.plan_tour(robotour.Robot.from_job(JOB), points, obstacles=robotour.Obstacles.from_job(JOB),
+                              ik="front_up", grid=50, optimize_path=True, starts=4, seed=1, threads=2)
+
+
+def csv_rows(s):
+    """A sampled tour as trajectory.csv writes it (engine/outputs.cpp: %.9f for t, %.12g for the rest)."""
+    return [f"{t:.9f},{seg}," + ",".join("%.12g" % v for v in np.concatenate([q, qd, qdd, tau, tip]))
+            for t, seg, q, qd, qdd, tau, tip in zip(s.t, s.segment, s.q, s.qd, s.qdd, s.tau, s.tip)]
+
+
+def test_plan_tour_matches_robotour_run(tmp_path, plan):
+    cli("run", JOB, "--threads", 2, "--out", tmp_path, "--cache", "none")
+    with open(tmp_path / "summary.json") as f:
+        methods = json.load(f)["methods"]
+    for tour in (plan.min_time, plan.min_distance, plan.min_angle):
+        theirs = methods[tour.method]
+        assert tour.order == theirs["order"]
+        assert tour.configurations == theirs["configs"]
+        assert tour.transfer_times == theirs["transfer_times"]  # floats compared exactly
+        assert tour.time == theirs["total_time"]
+        assert tour.path_length == theirs["path_length"]
+        assert tour.angular_travel == theirs["angular_travel"]
+    # The sampled min_time tour is trajectory.csv, row for row.
+    with open(tmp_path / "trajectory.csv") as f:
+        assert csv_rows(plan.sample("min_time", 500.0)) == f.read().splitlines()[1:]
+
+
+def test_tours_visit_every_point_once_on_the_plans_transfers(plan):
+    times = plan.time_matrix()
+    for tour in (plan.min_time, plan.min_distance, plan.min_angle):
+        assert sorted(tour.order) == list(range(len(plan.points)))
+        assert [plan.point_of[c] for c in tour.configurations] == tour.order
+        legs = list(zip(tour.configurations, tour.configurations[1:] + tour.configurations[:1]))
+        assert [times[a, b] for a, b in legs] == tour.transfer_times
+        assert plan.min_time.time <= tour.time
+    a, b = legs[0]
+    assert plan.transfer(a, b).time == times[a, b]
+    assert plan.tour("min_angle").order == plan.min_angle.order
+
+
+def test_given_configurations_plan_the_same_min_time_tour(plan):
+    again = robotour.plan_tour(robotour.Robot.from_job(JOB), configurations=plan.configurations,
+                               clusters=plan.point_of, obstacles=robotour.Obstacles.from_job(JOB), grid=50,
+                               optimize_path=True, starts=4, seed=1, threads=2)
+    assert again.min_time.order == plan.min_time.order
+    assert again.min_time.transfer_times == plan.min_time.transfer_times
+
+
+def test_six_axis_tours_match_robotour_run(tmp_path):
+    """Three holes of jobs/puma560_6dof.yaml (tool poses: point and surface normal), dense, three
+    tool rotations: the same job through plan_tour and through `robotour run`."""
+    rows = np.loadtxt(f"{SOURCE}/jobs/points/puma560_6dof.csv", delimiter=",", skiprows=1)[:3]
+    np.savetxt(tmp_path / "holes.csv", rows, delimiter=",", header="x,y,z,nx,ny,nz", comments="", fmt="%.17g")
+    with open(f"{SOURCE}/jobs/puma560_6dof.yaml") as f:
+        text = f.read()
+    for old, new in [("points/puma560_6dof.csv", str(tmp_path / "holes.csv")), ("step_deg: 60", "step_deg: 120"),
+                     ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", "")]:
+        assert old in text
+        text = text.replace(old, new)
+    job = tmp_path / "job.yaml"
+    job.write_text(text)
+    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), rows[:, :3], normals=rows[:, 3:],
+                              tool_rotation=[0.0, 120.0, 240.0], obstacles=robotour.Obstacles.from_job(str(job)),
+                              ik="front_up", grid=50, optimize_path=True, starts=9, tolerance=1e-6,
+                              start_tolerance=1e-3, same_basin_distance=0.03, seed=1, threads=2)
+    cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
+    with open(tmp_path / "out" / "summary.json") as f:
+        summary = json.load(f)
+    assert len(plan.configurations) == summary["configs"]
+    for tour in (plan.min_time, plan.min_distance, plan.min_angle):
+        theirs = summary["methods"][tour.method]
+        assert (tour.order, tour.configurations) == (theirs["order"], theirs["configs"])
+        assert tour.transfer_times == theirs["transfer_times"]
+    assert [plan.branch[c] for c in plan.min_time.configurations] == summary["methods"]["min_time"]["branches"]
+
+
+# A subprocess: SIGINT arrives while plan_tour solves its matrix with the GIL released; the call
+# ends with robotour.Interrupted (a KeyboardInterrupt, code 4) after caching the finished batches.
+INTERRUPTED = textwrap.dedent("""
+    import os, signal, sys, threading
+    import numpy as np
+    import robotour
+    configs = np.random.default_rng(5).uniform([-1.5, 0.2, -2.0], [1.5, 1.4, -0.3], size=(int(sys.argv[2]), 3))
+    threading.Timer(float(sys.argv[3]), lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    try:
+        robotour.plan_tour(robotour.Robot("elbow3"), configurations=configs, threads=2, cache=sys.argv[1])
+        print("completed")
+    except robotour.Interrupted as e:
+        assert isinstance(e, KeyboardInterrupt) and e.code == 4, e
+        print("interrupted", str(e))
+""")
+
+
+def test_ctrl_c_stops_the_plan_and_keeps_the_cache(tmp_path):
+    cache = str(tmp_path / "cache.h5")
+    n = 60  # 3,540 pairs (1,770 solves, ~3 ms each): far longer than the time before the signal
+    run = subprocess.run([sys.executable, "-c", INTERRUPTED, cache, str(n), "0.5"], capture_output=True, text=True,
+                         timeout=600, env=os.environ)
+    assert run.returncode == 0, run.stderr
+    last = run.stdout.strip().splitlines()[-1]  # after the engine's log lines
+    assert last.startswith("interrupted ") and "they are cached" in last, run.stdout
+    kept = robotour.Cache(cache).entries
+    assert 0 < kept < n * (n - 1)
+    # The rerun takes what the cache kept and plans the whole tour.
+    configs = np.random.default_rng(5).uniform([-1.5, 0.2, -2.0], [1.5, 1.4, -0.3], size=(n, 3))
+    plan = robotour.plan_tour(robotour.Robot("elbow3"), configurations=configs, threads=2, cache=cache)
+    assert plan.from_cache > 0 and plan.solved > 0
+    assert sorted(plan.min_time.order) == list(range(n))
+
+
+def test_plan_tour_errors():
+    two = [[1.0, 0.0, 0.5], [1.0, 0.2, 0.5]]
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"), two, matrix="tiled")
+    assert e.value.code == 2 and "matrix" in str(e.value)
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"), two, colour="red")
+    assert e.value.code == 2 and "colour" in str(e.value)
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"))
+    assert e.value.code == 2
