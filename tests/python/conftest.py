@@ -4,6 +4,7 @@ ROBOTOUR_SOURCE_DIR and PYTHONPATH (the built module)."""
 import json
 import os
 import subprocess
+import sys
 
 import pytest
 
@@ -28,6 +29,18 @@ def cli_error_line(*args):
     run = cli(*args, check=False)
     assert run.returncode != 0, f"robotour {' '.join(map(str, args))} succeeded"
     return run.returncode, run.stderr.strip().splitlines()[-1]
+
+
+def interrupted_run(script, cache, n, seconds):
+    """Runs `script` (Python source that sends itself SIGINT after `seconds`) in a subprocess with
+    the arguments cache, n and seconds; returns its last stdout line, after the engine's log lines,
+    which must say that the finished transfers are cached."""
+    run = subprocess.run([sys.executable, "-c", script, cache, str(n), str(seconds)], capture_output=True,
+                         text=True, timeout=600, env=os.environ)
+    assert run.returncode == 0, run.stderr
+    last = run.stdout.strip().splitlines()[-1]
+    assert last.startswith("interrupted ") and "they are cached" in last, run.stdout
+    return last
 
 
 def joined(q):

@@ -1,7 +1,4 @@
 """solve_matrix(): every pair bit for bit the CLI's transfer, the cache, and Ctrl-C."""
-import os
-import subprocess
-import sys
 import textwrap
 import threading
 import time
@@ -10,7 +7,7 @@ import numpy as np
 import pytest
 
 import robotour
-from conftest import cli_json, joined
+from conftest import cli_json, interrupted_run, joined
 
 CONFIGS = np.array([[0.3, 0.6, -1.0], [-0.5, 1.1, -0.4], [0.9, 0.2, -1.3]])
 
@@ -65,12 +62,7 @@ INTERRUPTED = textwrap.dedent("""
 def test_ctrl_c_stops_the_matrix_and_keeps_the_cache(tmp_path):
     cache = str(tmp_path / "cache.h5")
     n = 60  # 3,540 pairs (1,770 solves, ~3 ms each): far longer than the time before the signal
-    run = subprocess.run([sys.executable, "-c", INTERRUPTED, cache, str(n), "0.5"], capture_output=True, text=True,
-                         timeout=600, env=os.environ)
-    assert run.returncode == 0, run.stderr
-    last = run.stdout.strip().splitlines()[-1]  # after the engine's log line
-    assert last.startswith("interrupted "), run.stdout
-    assert "they are cached" in last
+    interrupted_run(INTERRUPTED, cache, n, 0.5)
     kept = robotour.Cache(cache).entries
     assert 0 < kept < n * (n - 1)
     # The cache is whole: the rerun resumes from it and gives the matrix of an uninterrupted run.

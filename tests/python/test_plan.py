@@ -1,15 +1,12 @@
 """plan_tour(): the tours of a job's robot, points and obstacles are `robotour run`'s bit for bit."""
 import json
-import os
-import subprocess
-import sys
 import textwrap
 
 import numpy as np
 import pytest
 
 import robotour
-from conftest import SOURCE, cli
+from conftest import SOURCE, cli, interrupted_run
 
 JOB = f"{SOURCE}/jobs/paper8.yaml"
 
@@ -114,11 +111,7 @@ INTERRUPTED = textwrap.dedent("""
 def test_ctrl_c_stops_the_plan_and_keeps_the_cache(tmp_path):
     cache = str(tmp_path / "cache.h5")
     n = 60  # 3,540 pairs (1,770 solves, ~3 ms each): far longer than the time before the signal
-    run = subprocess.run([sys.executable, "-c", INTERRUPTED, cache, str(n), "0.5"], capture_output=True, text=True,
-                         timeout=600, env=os.environ)
-    assert run.returncode == 0, run.stderr
-    last = run.stdout.strip().splitlines()[-1]  # after the engine's log lines
-    assert last.startswith("interrupted ") and "they are cached" in last, run.stdout
+    interrupted_run(INTERRUPTED, cache, n, 0.5)
     kept = robotour.Cache(cache).entries
     assert 0 < kept < n * (n - 1)
     # The rerun takes what the cache kept and plans the whole tour.

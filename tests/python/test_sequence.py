@@ -90,8 +90,9 @@ def test_progress_when_asked(source, capfd):
     assert len(lines) >= 2 and lines[0].startswith("sequence: generation 0 ")
 
 
-# SIGINT during the GA (a280: far longer than the second before the signal) ends the call at the
-# GA's next epoch with robotour.Interrupted.
+# SIGINT during the GA ends the call at the GA's next epoch with robotour.Interrupted. Only the
+# time limit may end the GA otherwise: a280 stalls within about a second on a quiet machine, so the
+# generation and stall limits are out of reach.
 INTERRUPTED = """
 import os, signal, sys, threading, time
 import robotour
@@ -99,7 +100,7 @@ cost = robotour.read_tsplib(sys.argv[1])["cost"]
 threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
 t0 = time.monotonic()
 try:
-    robotour.sequence(cost, seed=1, threads=2, time_limit=120)
+    robotour.sequence(cost, seed=1, threads=2, time_limit=120, generations=10**8, stall_generations=10**8)
     print("completed")
 except robotour.Interrupted as e:
     print("interrupted", e.code, round(time.monotonic() - t0))
