@@ -83,8 +83,14 @@ void tool_axes(const PlanSettings& settings, JobPlan& plan) {
   plan.tool_angles_deg = settings.tool_rotation_deg.empty() ? ToolRotation{}.angles() : settings.tool_rotation_deg;
   if (plan.tool_angles_deg.size() > static_cast<std::size_t>(kMaxToolRotations))
     throw InputError("argument", "tool_rotation_deg", fmt::format("expected at most {} rotations", kMaxToolRotations));
-  for (double a : plan.tool_angles_deg)
-    if (!std::isfinite(a)) throw InputError("argument", "tool_rotation_deg", "expected finite angles (degrees)");
+  for (std::size_t k = 0; k < plan.tool_angles_deg.size(); ++k) {
+    const std::string key = fmt::format("tool_rotation_deg[{}]", k);
+    const double a = plan.tool_angles_deg[k];
+    if (!std::isfinite(a)) throw InputError("argument", key, "expected a finite angle (degrees)");
+    const std::vector<double> earlier(plan.tool_angles_deg.begin(), plan.tool_angles_deg.begin() + static_cast<std::ptrdiff_t>(k));
+    const std::string problem = tool_angle_problem(a, fmt::format("{}", a), earlier);
+    if (!problem.empty()) throw InputError("argument", key, problem);
+  }
 }
 
 // What both forms share: the robot, the cell, the tour's and the solvers' settings.

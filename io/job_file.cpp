@@ -27,6 +27,14 @@
 
 namespace robotour {
 
+std::string tool_angle_problem(double angle, const std::string& text, const std::vector<double>& earlier) {
+  if (!(angle >= -360.0 && angle <= 360.0)) return "expected an angle in [-360, 360] degrees, found " + text;
+  for (double seen : earlier)
+    if (std::abs(std::remainder(angle - seen, 360.0)) < 1e-9)
+      return "the rotation " + text + "° is listed twice (angles a whole turn apart are one)";
+  return {};
+}
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -379,10 +387,8 @@ ToolRotation parse_tool_rotation(const Reader& r, const YAML::Node& n) {
     for (std::size_t k = 0; k < a.size(); ++k) {
       const std::string akey = key + ".angles_deg[" + std::to_string(k) + "]";
       const double v = r.number(a[k], akey);
-      if (v < -360.0 || v > 360.0) r.fail(akey, a[k], "expected an angle in [-360, 360] degrees, found " + a[k].Scalar());
-      for (double seen : t.angles_deg)
-        if (std::abs(std::remainder(v - seen, 360.0)) < 1e-9)
-          r.fail(akey, a[k], "the rotation " + a[k].Scalar() + "° is listed twice (angles a whole turn apart are one)");
+      const std::string problem = tool_angle_problem(v, a[k].Scalar(), t.angles_deg);
+      if (!problem.empty()) r.fail(akey, a[k], problem);
       t.angles_deg.push_back(v);
     }
     return t;

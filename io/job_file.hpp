@@ -95,6 +95,10 @@ struct ToolRotation {
 // At most this many rotations per point: each one is a configuration per IK branch, and 360
 // (every degree) already makes a GTSP far beyond what the transfer matrix can hold.
 inline constexpr int kMaxToolRotations = 360;
+// Why `angle` (degrees, written `text`) cannot join the listed tool rotations `earlier`: outside
+// [-360, 360], or the same rotation as one of them (angles a whole turn apart are one); empty when
+// it can. The job file and the library's plan_tour both check their angles by it.
+std::string tool_angle_problem(double angle, const std::string& text, const std::vector<double>& earlier);
 
 // Default task.plane_tolerance: CAD exports round coordinates to micrometres, which puts a point
 // meant to lie on a plane up to ~1e-6 m off it; ten times that still reads as "on the plane" and

@@ -132,3 +132,13 @@ def test_plan_tour_errors():
     with pytest.raises(robotour.Error) as e:
         robotour.plan_tour(robotour.Robot("elbow3"))
     assert e.value.code == 2
+
+
+def test_plan_tour_refuses_tool_rotations_a_job_file_refuses():
+    """The same check as the job file's tool_rotation.angles_deg: a whole turn apart is one rotation."""
+    rows = np.loadtxt(f"{SOURCE}/jobs/points/puma560_6dof.csv", delimiter=",", skiprows=1)[:3]
+    robot = robotour.Robot.from_job(f"{SOURCE}/jobs/puma560_6dof.yaml")
+    for angles, words in [([0.0, 360.0], "listed twice"), ([0.0, 400.0], "[-360, 360]")]:
+        with pytest.raises(robotour.Error) as e:
+            robotour.plan_tour(robot, rows[:, :3], normals=rows[:, 3:], tool_rotation=angles)
+        assert e.value.code == 2 and "tool_rotation_deg[1]" in str(e.value) and words in str(e.value), str(e.value)
