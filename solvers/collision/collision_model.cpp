@@ -320,6 +320,7 @@ class Stopwatch {
 void CollisionData::set_configuration(const JointVec& q) {
   const Stopwatch watch(seconds_);
   const RobotModel& m = model_.model();
+  q_ = q;
   RobotData data;
   forward_kinematics(m, data, q);
   for (int k = 0; k < m.dof(); ++k) {
@@ -402,17 +403,44 @@ PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) 
   return d;
 }
 
-int CollisionData::closest_pair(bool signed_depth, PairDistance& out) const {
+int CollisionData::closest_pair(bool signed_depth, PairDistance& out, double enough, DistanceMemory* memory) const {
   const std::vector<CollisionPair>& pairs = model_.pairs();
+  const bool remembered = memory && memory->signed_depth == signed_depth && memory->lower.size() == pairs.size();
+  if (remembered) {
+    // No point of link l has moved more than Σ_k reach(l, k)·|Δq_k| since the memory's
+    // configuration (along the straight joint-space line between them; the reach holds for every
+    // configuration), so no distance has fallen by more than its links' motions.
+    link_motion_.assign(static_cast<std::size_t>(model_.link_count()), 0.0);
+    for (int l = 0; l < model_.link_count(); ++l)
+      for (int k = 0; k <= model_.cell().links[static_cast<std::size_t>(l)].body; ++k)
+        link_motion_[static_cast<std::size_t>(l)] += model_.reach(l, k) * std::abs(q_[k] - memory->q[k]);
+  }
+  if (memory) {
+    memory->q = q_;
+    memory->signed_depth = signed_depth;
+    memory->lower.resize(pairs.size());
+  }
   order_.clear();
-  for (std::size_t p = 0; p < pairs.size(); ++p)
-    order_.emplace_back(distance_lower_bound(pairs[p]) - pairs[p].required, static_cast<int>(p));
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const CollisionPair& cp = pairs[p];
+    double bound = distance_lower_bound(cp);
+    if (remembered) {
+      const double moved = link_motion_[static_cast<std::size_t>(cp.link)] +
+                           (cp.self ? link_motion_[static_cast<std::size_t>(cp.other)] : 0.0);
+      bound = std::max(bound, memory->lower[p] - moved);
+    }
+    if (memory) memory->lower[p] = bound;
+    order_.emplace_back(bound - cp.required, static_cast<int>(p));
+  }
   std::sort(order_.begin(), order_.end());
   double best = std::numeric_limits<double>::infinity();
   int closest = -1;
   for (const auto& [bound, p] : order_) {
-    if (bound >= best) break;  // no pair after this one can be closer
+    if (bound >= best || bound >= enough) break;  // no pair after this one can be closer, or close enough
     const PairDistance d = distance(pairs[static_cast<std::size_t>(p)], signed_depth);
+    // A measured distance is exact to GJK's tolerance; a contact's depth is FCL's estimate, so
+    // a contact keeps the bound it had.
+    if (memory && d.distance > 0.0) memory->lower[static_cast<std::size_t>(p)] = d.distance - kGjkTolerance;
     const double gap = d.distance - pairs[static_cast<std::size_t>(p)].required;
     if (gap < best) {
       best = gap;

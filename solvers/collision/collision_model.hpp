@@ -5,6 +5,7 @@
 // link pairs that self-collision checks), and the motion bounds the continuous check steps with.
 // CollisionData is one thread's state: the FCL objects placed at a configuration (the split
 // Pinocchio makes between GeometryModel and GeometryData). FCL stays inside the .cpp.
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -40,6 +41,17 @@ struct PairDistance {
   // Unit direction in which moving the link's witness point increases the distance (zero when
   // unknown: the shapes touch, or FCL found no contact to measure a penetration by).
   Vec3 direction = Vec3::Zero();
+};
+
+// What a closest-pair search learnt at one configuration: a lower bound on every pair's distance
+// there, exact where it was measured. A later search near that configuration bounds each pair by
+// it less how far the links can have moved in between (CollisionData::closest_pair): an
+// optimiser's next iterate is a small step away, and there the remembered bounds are far tighter
+// than the shapes' spheres and capsules.
+struct DistanceMemory {
+  JointVec q;
+  std::vector<double> lower;  // per CollisionModel::pairs() entry, m; empty: nothing learnt yet
+  bool signed_depth = false;  // what the distances measured (a contact reads 0 unless signed)
 };
 
 class CollisionModel {
@@ -130,8 +142,13 @@ class CollisionData {
   double distance_lower_bound(const CollisionPair& p) const;
   // The pair of least (distance − required) at the configuration last set, found by exact queries
   // in the order of the pairs' lower bounds until no remaining pair can be closer; -1 without
-  // pairs. `d` receives its distance.
-  int closest_pair(bool signed_depth, PairDistance& d) const;
+  // pairs. `d` receives its distance. With `enough`, the search also stops once every remaining
+  // bound is at least `enough`: a margin below it is still exact, and otherwise the pair returned
+  // is the closest measured so far (-1 when none was), every margin being at least `enough`.
+  // With `memory` (of an earlier search of the same kind), its bounds join the shapes' bounds,
+  // and the memory then holds what this search learnt.
+  int closest_pair(bool signed_depth, PairDistance& d, double enough = std::numeric_limits<double>::infinity(),
+                   DistanceMemory* memory = nullptr) const;
   // d(distance)/dq of pair p from its witness points (zero when they coincide).
   JointVec distance_gradient(const CollisionPair& p, const PairDistance& d) const;
 
@@ -144,10 +161,12 @@ class CollisionData {
   struct Objects;
   const CollisionModel& model_;
   std::unique_ptr<Objects> objects_;
+  JointVec q_;  // the configuration last set
   std::vector<Vec3> origin_, axis_;
   std::vector<Vec3> link_centre_;  // world centres of the links' bounding spheres
   std::vector<Vec3> link_axis_a_, link_axis_b_;  // world ends of the links' capsule segments
   mutable std::vector<std::pair<double, int>> order_;  // closest_pair's scratch
+  mutable std::vector<double> link_motion_;              // closest_pair's scratch: per link, m
   mutable long queries_ = 0;
   mutable double seconds_ = 0.0;
 };

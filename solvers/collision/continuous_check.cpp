@@ -16,9 +16,6 @@ constexpr int kPieces = 32;
 // m: a pair whose bounding spheres are this far beyond its required distance steps on the
 // spheres' bound alone; closer pairs ask FCL for the exact distance.
 constexpr double kSphereGapEnough = 0.02;
-// Evenly spaced samples of the quick look before the certificate: 16 catch nearly every path the
-// optimisers bend too close, at a few queries each (closest_pair culls by bounding spheres).
-constexpr int kQuickSamples = 16;
 // A pair is renewed at a stop of the sweep when its certificate would end within this fraction
 // of its last step: pairs of similar step share a stop instead of each asking for its own.
 constexpr double kRenewAhead = 0.5;
@@ -43,13 +40,13 @@ JointVec joint_speed_bound(const HermitePath& path, double s0, double s1) {
 }
 }  // namespace
 
-double ContinuousCheck::margin_at(const JointVec& q, int* pair) {
+double ContinuousCheck::margin_at(const JointVec& q, int* pair, double enough, DistanceMemory* memory) {
   data_.set_configuration(q);
   PairDistance d;
-  const int closest = data_.closest_pair(false, d);
+  const int closest = data_.closest_pair(false, d, enough, memory);
   if (pair) *pair = closest;
-  return closest < 0 ? std::numeric_limits<double>::infinity()
-                     : d.distance - model_.pairs()[static_cast<std::size_t>(closest)].required;
+  if (closest < 0) return model_.pairs().empty() ? std::numeric_limits<double>::infinity() : enough;
+  return std::min(d.distance - model_.pairs()[static_cast<std::size_t>(closest)].required, enough);
 }
 
 double ContinuousCheck::step_for(const CollisionPair& p, double gap, const StepMotion& motion) const {
@@ -128,7 +125,10 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
   for (int k = 1; k < kQuickSamples; ++k) {
     const double s = static_cast<double>(k) / kQuickSamples;
     int pair = -1;
-    const double margin = margin_at(path.position(s), &pair);
+    // Only a failing margin is needed exactly: a clear sample costs the queries of the pairs
+    // whose bounds come within the gap, most often none.
+    const double margin = margin_at(path.position(s), &pair, kMinimumGap + kDistanceAccuracy,
+                                    &quick_memory_[static_cast<std::size_t>(k)]);
     if (margin - kDistanceAccuracy < kMinimumGap) {
       out = {false, s, margin, pair, data_.queries() - before};
       return out;

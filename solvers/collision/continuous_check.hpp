@@ -12,6 +12,7 @@
 // The verdicts of the last few paths are remembered: the transfer solver's verification checks
 // again the very path an optimiser's run has just certified.
 #include <array>
+#include <limits>
 #include <string>
 
 #include "solvers/collision/collision_model.hpp"
@@ -38,8 +39,11 @@ class ContinuousCheck {
   ClearanceCheck check(const HermitePath& path);
   // Paths whose verdict is remembered (the optimiser's certified pick, then its verification).
   static constexpr int kRemembered = 4;
-  // The least (distance − required) over every pair at one configuration, and that pair.
-  double margin_at(const JointVec& q, int* pair = nullptr);
+  // The least (distance − required) over every pair at one configuration, and that pair. A caller
+  // that only needs margins below `enough` exactly passes it: a greater margin then reads as
+  // `enough` (a lower bound on every pair's margin), found with fewer or no FCL queries.
+  double margin_at(const JointVec& q, int* pair = nullptr,
+                   double enough = std::numeric_limits<double>::infinity(), DistanceMemory* memory = nullptr);
   CollisionData& data() { return data_; }
 
  private:
@@ -61,6 +65,12 @@ class ContinuousCheck {
   const CollisionModel& model_;
   CollisionData data_;
   std::array<Verdict, kRemembered> remembered_;
+  // Evenly spaced samples of the quick look before the certificate: 16 catch nearly every path the
+  // optimisers bend too close, at a few queries each.
+  static constexpr int kQuickSamples = 16;
+  // What the quick look learnt at each of its samples on the last path: the next path an optimiser
+  // certifies is most often a small change of it.
+  std::array<DistanceMemory, kQuickSamples> quick_memory_;
   int next_remembered_ = 0;
 };
 

@@ -121,15 +121,15 @@ double PathGeometry::stop_violation(const JointVec& q) const {
   double worst = std::max((model_.lower - q).maxCoeff(), (q - model_.upper).maxCoeff());
   // s = 1/2: where the plane clearance band 4c·s(1−s) is at its full width c.
   for (const PlaneObstacle& o : obstacles_) worst = std::max(worst, plane_value(o, q, 0.5));
-  if (collision_) worst = std::max(worst, -collision_->margin_at(q));
+  if (collision_) worst = std::max(worst, -collision_->margin_at(q, nullptr, -std::max(worst, kTolerance)));
   return worst;
 }
 
-double PathGeometry::collision_row(const JointVec& q, JointVec* gradient) const {
+double PathGeometry::collision_row(const JointVec& q, JointVec* gradient, DistanceMemory* memory) const {
   CollisionData& data = collision_->data();
   data.set_configuration(q);
   PairDistance d;
-  const int closest = data.closest_pair(true, d);
+  const int closest = data.closest_pair(true, d, std::numeric_limits<double>::infinity(), memory);
   if (closest < 0) {
     if (gradient) *gradient = JointVec::Zero(model_.dof());
     return -1.0;  // nothing to keep apart
@@ -139,7 +139,7 @@ double PathGeometry::collision_row(const JointVec& q, JointVec* gradient) const 
   return p.required + kCollisionRowMargin - d.distance;
 }
 
-double PathGeometry::sampled_violation(const HermitePath& path, int intervals) const {
+double PathGeometry::sampled_violation(const HermitePath& path, int intervals, double floor) const {
   JointVec lowest, highest;
   path.joint_range(lowest, highest);
   double worst = std::max((model_.lower - lowest).maxCoeff(), (highest - model_.upper).maxCoeff());
@@ -148,8 +148,12 @@ double PathGeometry::sampled_violation(const HermitePath& path, int intervals) c
       const double s = static_cast<double>(k) / intervals;
       worst = std::max(worst, plane_value(o, path.position(s), s));
     }
+  // A margin needs measuring exactly only where its violation would raise the answer above both
+  // the floor and what is found already: each sample asks for margins below −max(floor, worst).
   if (collision_)
-    for (int k = 0; k <= intervals; ++k) worst = std::max(worst, -collision_->margin_at(path.position(static_cast<double>(k) / intervals)));
+    for (int k = 0; k <= intervals; ++k)
+      worst = std::max(worst, -collision_->margin_at(path.position(static_cast<double>(k) / intervals), nullptr,
+                                                     -std::max(floor, worst)));
   return worst;
 }
 

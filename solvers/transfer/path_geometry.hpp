@@ -8,6 +8,7 @@
 // (drilling points do), so the clearance is zero there and c in the middle of the path. A model
 // with guarded points (RobotModel::guarded_points: the flange behind a tool) has the same
 // condition for each of them too; the guarded points are numbered 0 (the tip), 1, 2, ...
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,9 @@ class PathGeometry {
   static constexpr double kCollisionRowMargin = 2e-3;
   // The optimisers' collision row at configuration q: (required + kCollisionRowMargin − signed
   // distance) of the closest pair, ≤ 0 when clear, and its gradient in q from the witness points.
-  // Only with has_collision().
-  double collision_row(const JointVec& q, JointVec* gradient) const;
+  // Only with has_collision(). `memory`: what the same row learnt at its last configuration
+  // (CollisionData::closest_pair), which spares the queries of the pairs still far.
+  double collision_row(const JointVec& q, JointVec* gradient, DistanceMemory* memory = nullptr) const;
   // Seconds this object has spent in collision queries (0 without a cell), for the cost figures.
   double collision_seconds() const { return collision_ ? collision_->data().seconds() : 0.0; }
   long collision_queries() const { return collision_ ? collision_->data().queries() : 0; }
@@ -72,10 +74,14 @@ class PathGeometry {
   // The same for a configuration where the arm stops away from the task points (a detour's
   // stop): within the limits, the guarded points the full clearance off every plane (not the
   // band that narrows to the ends of a path), and the cell's clearance.
+  // Exact where it is above kTolerance (the only use: whether the stop is clear).
   double stop_violation(const JointVec& q) const;
   // Exact joint-range check and the planes at `intervals` + 1 uniform samples: every sampled
-  // violation is a true one, so this is the cheap rejection test of the optimisers.
-  double sampled_violation(const HermitePath& path, int intervals) const;
+  // violation is a true one, so this is the cheap rejection test of the optimisers. The value is
+  // exact where it is above `floor`; at or below it, it is some value ≤ `floor` (the cell's
+  // distances are then only bounded, which saves most of their queries).
+  double sampled_violation(const HermitePath& path, int intervals,
+                           double floor = -std::numeric_limits<double>::infinity()) const;
   // The certified check of a candidate path: the exact joint range, and every plane bounded by
   // PlaneCertificate (plane_certificate.hpp) down to intervals of 1/`intervals`, below which a
   // golden-section search decides. Returns the largest violation found (the first one on a plane,

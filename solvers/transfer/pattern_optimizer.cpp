@@ -29,7 +29,7 @@ struct RepairObjective final : SearchObjective {
   SlopeEvaluator& f;
   const Slopes& w;
   RepairObjective(SlopeEvaluator& f, const Slopes& w) : f(f), w(w) {}
-  double value(const SearchPoint& y, double) override { return std::max(f.violation(unscale(y, w)), -kRepairMargin); }
+  double value(const SearchPoint& y, double) override { return std::max(f.violation(unscale(y, w), -kRepairMargin), -kRepairMargin); }
 };
 
 // Where T*(u) is smooth (quadratic near the optimum) a relative change of T of the tolerance

@@ -13,6 +13,7 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
       collision_rows_(collision_rows && geometry.has_collision()),
       batched_(model) {
   batched_.resize(kinematics_, samples_);
+  row_memory_.resize(static_cast<std::size_t>(samples_));
   sample_q_.assign(model_.dof(), std::vector<double>(kinematics_.padded, 0.0));
   // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
   const int n_obs = static_cast<int>(geometry_.obstacles().size()) * geometry_.guarded_count();
@@ -107,7 +108,8 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   if (!collision_rows_) return;
   JointVec w;
   for (int i = 0; i < samples_; ++i) {
-    const double value = geometry_.collision_row(path.position(sample(i)), values ? &w : nullptr);
+    const double value = geometry_.collision_row(path.position(sample(i)), values ? &w : nullptr,
+                                                 &row_memory_[static_cast<std::size_t>(i)]);
     if (g) g[row++] = value;
     if (!values) continue;
     const HermiteBasis b = hermite_basis(sample(i));

@@ -74,7 +74,7 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
 
 double SlopeEvaluator::value(const Slopes& u, double incumbent) {
   const HermitePath path(qa_, qb_, u);
-  if (geometry_.sampled_violation(path, kPrefilterIntervals) > PathGeometry::kTolerance) return kInf;
+  if (geometry_.sampled_violation(path, kPrefilterIntervals, PathGeometry::kTolerance) > PathGeometry::kTolerance) return kInf;
   const double t = time(u);
   if (!(t < incumbent) || !geometry_.has_obstacles()) return t;
   return certified(u) ? t : kInf;
@@ -84,8 +84,8 @@ bool SlopeEvaluator::certified(const Slopes& u) const {
   return geometry_.certified_violation(HermitePath(qa_, qb_, u), check_intervals_, nullptr) <= PathGeometry::kTolerance;
 }
 
-double SlopeEvaluator::violation(const Slopes& u) const {
-  return geometry_.sampled_violation(HermitePath(qa_, qb_, u), kRepairSamples);
+double SlopeEvaluator::violation(const Slopes& u, double floor) const {
+  return geometry_.sampled_violation(HermitePath(qa_, qb_, u), kRepairSamples, floor);
 }
 
 }  // namespace robotour

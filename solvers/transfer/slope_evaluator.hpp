@@ -38,8 +38,9 @@ class SlopeEvaluator {
   // Whether the path passes the verification's geometry check.
   bool certified(const Slopes& u) const;
   // Largest joint-limit or plane violation, sampled finely (< 0: strictly inside): the objective
-  // of the repair phase that moves an infeasible start into the free space.
-  double violation(const Slopes& u) const;
+  // of the repair phase that moves an infeasible start into the free space. Exact above `floor`
+  // (PathGeometry::sampled_violation), where the repair's objective stops caring.
+  double violation(const Slopes& u, double floor) const;
 
   int evaluations() const { return evaluations_; }  // TOPP-RA solves since set_pair (not the reused ones)
   int gradients() const { return gradients_; }      // exact gradients since set_pair
