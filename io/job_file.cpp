@@ -27,11 +27,157 @@
 
 namespace robotour {
 
+namespace {
+
+// Shortest text that reads back as the same double.
+std::string exact_text(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+// A plane normal shorter than this is a zero vector written with rounding: no direction to keep.
+constexpr double kMinPlaneNormalLength = 1e-12;
+
+// A direction within this of length 1 is already unit and kept bit for bit (normalising it again
+// could change its last bit, and a described job would then not read back identical).
+constexpr double kUnitLengthTolerance = 4 * std::numeric_limits<double>::epsilon();
+
+}  // namespace
+
 std::string tool_angle_problem(double angle, const std::string& text, const std::vector<double>& earlier) {
   if (!(angle >= -360.0 && angle <= 360.0)) return "expected an angle in [-360, 360] degrees, found " + text;
   for (double seen : earlier)
     if (std::abs(std::remainder(angle - seen, 360.0)) < 1e-9)
       return "the rotation " + text + "° is listed twice (angles a whole turn apart are one)";
+  return {};
+}
+
+std::string integer_range_problem(long long value, long long min, long long max, const std::string& text) {
+  if (value < min) return "expected an integer >= " + std::to_string(min) + ", found " + text;
+  if (value > max) return "expected an integer <= " + std::to_string(max) + ", found " + text;
+  return {};
+}
+
+std::string point_count_problem(std::size_t points) {
+  if (points < static_cast<std::size_t>(kMinTaskPoints))
+    return "expected at least " + std::to_string(kMinTaskPoints) + " points, found " + std::to_string(points);
+  return {};
+}
+
+std::string distinct_points_problem(const std::vector<Vec3>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j)
+      if ((points[i] - points[j]).norm() < kDuplicatePointDistance)
+        return "points " + std::to_string(i) + " and " + std::to_string(j) +
+               " (0-based) coincide; every task point must be distinct";
+  return {};
+}
+
+std::string start_point_problem(long long index, std::size_t points, const std::string& text) {
+  if (index < 0 || index >= static_cast<long long>(points))
+    return "expected a 0-based point index in [0, " + std::to_string(points - 1) + "], found " + text;
+  return {};
+}
+
+std::string ik_branch_problem(const std::string& name, const std::vector<std::string>& earlier) {
+  if (std::find(kIkBranchNames.begin(), kIkBranchNames.end(), name) == kIkBranchNames.end())
+    return "expected all or a branch name (front_up, front_down, back_up, back_down), found '" + name + "'";
+  if (std::find(earlier.begin(), earlier.end(), name) != earlier.end()) return "branch '" + name + "' is listed twice";
+  return {};
+}
+
+std::string plane_tolerance_problem(double tolerance, const std::string& text) {
+  if (!(tolerance >= 0)) return "expected a number >= 0, found " + text;
+  if (!(tolerance <= kMaxPlaneTolerance))
+    return "expected a distance <= " + exact_text(kMaxPlaneTolerance) +
+           " m (a larger one would move task points visibly; fix the points instead), found " + text;
+  return {};
+}
+
+std::string standoff_problem(double standoff, const std::string& text) {
+  if (!(standoff >= 0)) return "expected a number >= 0, found " + text;
+  if (!(standoff <= kMaxStandoff))
+    return "expected a standoff <= " + exact_text(kMaxStandoff) + " m (a larger one is a unit mistake), found " + text;
+  return {};
+}
+
+std::string tool_angle_count_problem(std::size_t count, const std::string& found) {
+  if (count == 0 || count > static_cast<std::size_t>(kMaxToolRotations))
+    return "expected a list of 1 to " + std::to_string(kMaxToolRotations) + " angles in degrees, found " + found;
+  return {};
+}
+
+std::string refine_grid_problem(long long refine_grid, int grid, const std::string& grid_key, const std::string& text) {
+  const std::string range = integer_range_problem(refine_grid, 0, kMaxRefineGrid, text);
+  if (!range.empty()) return range;
+  if (refine_grid != 0 && refine_grid <= grid)
+    return "expected 0 (off) or a grid finer than " + grid_key + " (" + std::to_string(grid) + "), found " + text;
+  return {};
+}
+
+std::string candidates_problem(long long candidates, const std::string& text) {
+  return integer_range_problem(candidates, 1, kMaxCandidates, text);
+}
+
+std::string sparse_candidates_problem(int candidates, int points, MatrixMode matrix, const std::string& matrix_key) {
+  if (resolve_matrix_mode(matrix, points) == MatrixMode::sparse && candidates >= points)
+    return "expected fewer candidate successors than task points (" + std::to_string(points) + "), found " +
+           std::to_string(candidates) + "; lower it or use " + matrix_key + ": dense";
+  return {};
+}
+
+std::string matrix_mode_problem(const std::string& name) {
+  for (MatrixMode m : {MatrixMode::dense, MatrixMode::sparse, MatrixMode::automatic})
+    if (name == to_string(m)) return {};
+  return "expected dense, sparse or auto, found '" + name + "'";
+}
+
+MatrixMode matrix_mode_from_string(const std::string& name) {
+  for (MatrixMode m : {MatrixMode::dense, MatrixMode::sparse})
+    if (name == to_string(m)) return m;
+  return MatrixMode::automatic;
+}
+
+std::string plane_normal_problem(const Vec3& normal) {
+  if (!(normal.norm() >= kMinPlaneNormalLength)) return "expected a nonzero normal, found a zero vector";
+  return {};
+}
+
+Vec3 unit_plane_normal(const Vec3& normal) {
+  return std::abs(normal.norm() - 1.0) <= kUnitLengthTolerance ? normal : normal.normalized();
+}
+
+std::string task_normal_problem(const Vec3& normal) {
+  if (!(normal.cwiseAbs().maxCoeff() > 0)) return "expected a nonzero direction, found a zero vector";
+  return {};
+}
+
+Vec3 unit_task_normal(const Vec3& normal) {
+  if (std::abs(normal.norm() - 1.0) <= kUnitLengthTolerance) return normal;
+  return (normal / normal.cwiseAbs().maxCoeff()).normalized();  // scaled first: no overflow for huge entries
+}
+
+std::string ga_number_problem(double value, double min, bool min_inclusive, double max, const char* above_max,
+                              const std::string& text) {
+  if (min_inclusive ? !(value >= min) : !(value > min))
+    return std::string("expected a number ") + (min_inclusive ? ">= " : "> ") + exact_text(min) + ", found " + text;
+  if (!(value <= max))
+    return "expected " + (above_max ? std::string(above_max) : "a number <= " + exact_text(max)) + ", found " + text;
+  return {};
+}
+
+std::string transfer_number_problem(double value, double min, double max, const std::string& text) {
+  if (!(value > min) || !(value <= max))
+    return "expected a number > " + exact_text(min) + (std::isfinite(max) ? " and <= " + exact_text(max) : std::string()) +
+           ", found " + text;
+  return {};
+}
+
+std::string migrants_problem(const GaSettings& ga) {
+  if (ga.migrants >= ga.population)
+    return "expected migrants < population, found migrants " + std::to_string(ga.migrants) + " with population " +
+           std::to_string(ga.population);
   return {};
 }
 
@@ -41,13 +187,6 @@ namespace {
 
 template <class>
 inline constexpr bool kUnhandledKind = false;
-
-// Shortest text that reads back as the same double.
-std::string exact_text(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 std::string join_names(const std::vector<std::string>& names) {
   std::string out;
@@ -65,6 +204,11 @@ class Reader {
     const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
     if (mark.line >= 0) where += " (line " + std::to_string(mark.line + 1) + ")";
     throw InputError(file_, where, what);
+  }
+
+  // A value's problem (io/job_file.hpp, "One rule per value"), if any, reported at its key.
+  void check(const std::string& problem, const std::string& key, const YAML::Node& at) const {
+    if (!problem.empty()) fail(key, at, problem);
   }
 
   static std::string found(const YAML::Node& n) {
@@ -137,9 +281,14 @@ class Reader {
 
   // Upper bounds keep a typo (grid: 1e9) from becoming an out-of-memory crash or a week-long run.
   int small_integer(const YAML::Node& n, const std::string& key, int min, int max = 1000000000) const {
-    const long long v = integer(n, key, min);
-    if (v > max) fail(key, n, "expected an integer <= " + std::to_string(max) + ", found " + n.Scalar());
+    const long long v = any_integer(n, key);
+    check(integer_range_problem(v, min, max, n.Scalar()), key, n);
     return static_cast<int>(v);
+  }
+
+  // An integer of any size a long long holds: its range is the caller's rule.
+  long long any_integer(const YAML::Node& n, const std::string& key) const {
+    return integer(n, key, std::numeric_limits<long long>::min());
   }
 
   bool boolean(const YAML::Node& n, const std::string& key) const {
@@ -331,44 +480,29 @@ void parse_robot(const Reader& r, const YAML::Node& n, const fs::path& job_dir, 
 }
 
 IkSelection parse_ik(const Reader& r, const YAML::Node& n) {
-  auto branch = [&](const YAML::Node& b, const std::string& key) {
-    const std::string name = r.text(b, key);
-    if (std::find(kIkBranchNames.begin(), kIkBranchNames.end(), name) == kIkBranchNames.end())
-      r.fail(
-          key, b,
-          "expected all or a branch name (front_up, front_down, back_up, back_down), found '" + name + "'");
-    return name;
-  };
+  if (n.IsScalar() && n.Scalar() == "all") return IkSelection::every();
   IkSelection ik;
-  if (n.IsScalar() && n.Scalar() == "all") {
-    ik.all = true;
-    ik.branches.assign(kIkBranchNames.begin(), kIkBranchNames.end());
-    return ik;
-  }
   ik.branches.clear();
+  auto add = [&](const YAML::Node& b, const std::string& key) {
+    const std::string name = r.text(b, key);
+    r.check(ik_branch_problem(name, ik.branches), key, b);
+    ik.branches.push_back(name);
+  };
   if (n.IsScalar()) {
-    ik.branches.push_back(branch(n, "task.ik"));
+    add(n, "task.ik");
     return ik;
   }
   if (!n.IsSequence() || n.size() == 0)
     r.fail("task.ik", n, "expected all, a branch name or a list of branch names, found " + Reader::found(n));
-  for (std::size_t k = 0; k < n.size(); ++k) {
-    const std::string key = "task.ik[" + std::to_string(k) + "]";
-    const std::string name = branch(n[k], key);
-    if (std::find(ik.branches.begin(), ik.branches.end(), name) != ik.branches.end())
-      r.fail(key, n[k], "branch '" + name + "' is listed twice");
-    ik.branches.push_back(name);
-  }
+  for (std::size_t k = 0; k < n.size(); ++k) add(n[k], "task.ik[" + std::to_string(k) + "]");
   return ik;
 }
 
-// A unit direction from a job key; zero is an error naming the key.
-Vec3 unit_direction(const Reader& r, const YAML::Node& n, const std::string& key) {
+// task.normal made unit; zero is an error naming the key.
+Vec3 task_normal(const Reader& r, const YAML::Node& n, const std::string& key) {
   const Vec3 v = r.vec3(n, key);
-  if (!(v.cwiseAbs().maxCoeff() > 0)) r.fail(key, n, "expected a nonzero direction, found a zero vector");
-  const Vec3 scaled = v / v.cwiseAbs().maxCoeff();  // no overflow for huge entries
-  const bool unit = std::abs(v.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
-  return unit ? v : scaled.normalized();  // unit vectors bit for bit, so a described job reads back identical
+  r.check(task_normal_problem(v), key, n);
+  return unit_task_normal(v);
 }
 
 ToolRotation parse_tool_rotation(const Reader& r, const YAML::Node& n) {
@@ -381,14 +515,11 @@ ToolRotation parse_tool_rotation(const Reader& r, const YAML::Node& n) {
         r.fail(key + "." + k, n[k], "angles_deg lists the rotations itself; remove " + std::string(k) +
                                         " (or use step_deg with min_deg/max_deg)");
     const YAML::Node a = n["angles_deg"];
-    if (!a.IsSequence() || a.size() == 0 || a.size() > static_cast<std::size_t>(kMaxToolRotations))
-      r.fail(key + ".angles_deg", a, "expected a list of 1 to " + std::to_string(kMaxToolRotations) +
-                                         " angles in degrees, found " + Reader::found(a));
+    r.check(tool_angle_count_problem(a.IsSequence() ? a.size() : 0, Reader::found(a)), key + ".angles_deg", a);
     for (std::size_t k = 0; k < a.size(); ++k) {
       const std::string akey = key + ".angles_deg[" + std::to_string(k) + "]";
       const double v = r.number(a[k], akey);
-      const std::string problem = tool_angle_problem(v, a[k].Scalar(), t.angles_deg);
-      if (!problem.empty()) r.fail(akey, a[k], problem);
+      r.check(tool_angle_problem(v, a[k].Scalar(), t.angles_deg), akey, a[k]);
       t.angles_deg.push_back(v);
     }
     return t;
@@ -435,14 +566,8 @@ void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, T
     r.fail("task.points", pts,
            "expected a CSV file name or a list of [x, y, z], found " + Reader::found(pts));
   }
-  if (task.points.size() < 2)
-    r.fail("task.points", pts, "expected at least 2 points, found " + std::to_string(task.points.size()));
-  for (std::size_t i = 0; i < task.points.size(); ++i)
-    for (std::size_t j = i + 1; j < task.points.size(); ++j)
-      if ((task.points[i] - task.points[j]).norm() < kDuplicatePointDistance)
-        r.fail("task.points", pts,
-               "points " + std::to_string(i) + " and " + std::to_string(j) +
-                   " (0-based) coincide; every task point must be distinct");
+  r.check(point_count_problem(task.points.size()), "task.points", pts);
+  r.check(distinct_points_problem(task.points), "task.points", pts);
   if (n["tour"]) {
     const std::string tour = r.text(n["tour"], "task.tour");
     if (tour == "closed")
@@ -464,29 +589,21 @@ void parse_task(const Reader& r, const YAML::Node& n, const fs::path& job_dir, T
       const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), index);
       if (v.empty() || ec != std::errc() || end != v.data() + v.size())
         r.fail("task.start", s, "expected home or a 0-based point index, found '" + v + "'");
-      if (index < 0 || index >= static_cast<long long>(task.points.size()))
-        r.fail("task.start", s,
-               "expected a 0-based point index in [0, " + std::to_string(task.points.size() - 1) +
-                   "], found " + v);
+      r.check(start_point_problem(index, task.points.size(), v), "task.start", s);
       task.start.kind = TourStart::Kind::point;
       task.start.point = static_cast<int>(index);
     }
   }
   if (n["ik"]) task.ik = parse_ik(r, n["ik"]);
-  if (n["normal"]) task.normal = unit_direction(r, n["normal"], "task.normal");
+  if (n["normal"]) task.normal = task_normal(r, n["normal"], "task.normal");
   if (n["tool_rotation"]) task.tool_rotation = parse_tool_rotation(r, n["tool_rotation"]);
-  if (n["standoff_m"]) {
-    task.standoff_m = r.nonnegative(n["standoff_m"], "task.standoff_m");
-    if (task.standoff_m > kMaxStandoff)
-      r.fail("task.standoff_m", n["standoff_m"], "expected a standoff <= " + exact_text(kMaxStandoff) +
-                                                     " m (a larger one is a unit mistake), found " + n["standoff_m"].Scalar());
+  if (const YAML::Node v = n["standoff_m"]) {
+    task.standoff_m = r.number(v, "task.standoff_m");
+    r.check(standoff_problem(task.standoff_m, v.Scalar()), "task.standoff_m", v);
   }
-  if (n["plane_tolerance"]) {
-    task.plane_tolerance = r.nonnegative(n["plane_tolerance"], "task.plane_tolerance");
-    if (task.plane_tolerance > kMaxPlaneTolerance)
-      r.fail("task.plane_tolerance", n["plane_tolerance"],
-             "expected a distance <= " + exact_text(kMaxPlaneTolerance) + " m (a larger one would move task points "
-             "visibly; fix the points instead), found " + n["plane_tolerance"].Scalar());
+  if (const YAML::Node v = n["plane_tolerance"]) {
+    task.plane_tolerance = r.number(v, "task.plane_tolerance");
+    r.check(plane_tolerance_problem(task.plane_tolerance, v.Scalar()), "task.plane_tolerance", v);
   }
 }
 
@@ -499,11 +616,8 @@ PlaneObstacle parse_plane(const Reader& r, const YAML::Node& p, const std::strin
   PlaneObstacle o;
   o.point = r.vec3(p["point"], pkey + ".point");
   const Vec3 normal = r.vec3(p["normal"], pkey + ".normal");
-  if (normal.norm() < 1e-12)
-    r.fail(pkey + ".normal", p["normal"], "expected a nonzero normal, found a zero vector");
-  // Already-unit normals are kept bit for bit, so a described job reads back identical.
-  const bool unit = std::abs(normal.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
-  o.normal = unit ? normal : normal.normalized();
+  r.check(plane_normal_problem(normal), pkey + ".normal", p["normal"]);
+  o.normal = unit_plane_normal(normal);
   if (p["clearance"]) o.clearance = r.nonnegative(p["clearance"], pkey + ".clearance");
   return o;
 }
@@ -627,13 +741,12 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, i
     if constexpr (std::is_same_v<T, bool>) {
       out = r.boolean(v, key);
     } else if constexpr (std::is_same_v<T, int>) {
-      out = r.small_integer(v, key, field.min, field.max);
+      const long long value = r.any_integer(v, key);
+      r.check(transfer_setting_problem(field, value, v.Scalar()), key, v);
+      out = static_cast<int>(value);
     } else if constexpr (std::is_same_v<T, double>) {
       out = r.number(v, key);
-      if (!(out > field.min) || !(out <= field.max))
-        r.fail(key, v, "expected a number > " + exact_text(field.min) +
-                           (std::isfinite(field.max) ? " and <= " + exact_text(field.max) : std::string()) +
-                           ", found " + v.Scalar());
+      r.check(transfer_setting_problem(field, out, v.Scalar()), key, v);
     } else if constexpr (std::is_same_v<T, PathOptimizer>) {
       const std::string name = r.text(v, key);
       try {
@@ -646,10 +759,9 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, i
     }
   });
   if (const YAML::Node v = n["refine_grid"]) {
-    refine_grid = r.small_integer(v, "transfer.refine_grid", 0, kMaxRefineGrid);
-    if (refine_grid != 0 && refine_grid <= t.grid)
-      r.fail("transfer.refine_grid", v,
-             "expected 0 (off) or a grid finer than transfer.grid (" + std::to_string(t.grid) + "), found " + v.Scalar());
+    const long long value = r.any_integer(v, "transfer.refine_grid");
+    r.check(refine_grid_problem(value, t.grid, "transfer.grid", v.Scalar()), "transfer.refine_grid", v);
+    refine_grid = static_cast<int>(value);
   }
 }
 
@@ -663,12 +775,14 @@ void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
   r.check_map(n, "sequence", keys);
   if (n["matrix"]) {
     const std::string m = r.text(n["matrix"], "sequence.matrix");
-    if (m == "dense") s.matrix = MatrixMode::dense;
-    else if (m == "sparse") s.matrix = MatrixMode::sparse;
-    else if (m == "auto") s.matrix = MatrixMode::automatic;
-    else r.fail("sequence.matrix", n["matrix"], "expected dense, sparse or auto, found " + Reader::found(n["matrix"]));
+    r.check(matrix_mode_problem(m), "sequence.matrix", n["matrix"]);
+    s.matrix = matrix_mode_from_string(m);
   }
-  if (n["candidates"]) s.candidates = r.small_integer(n["candidates"], "sequence.candidates", 1, kMaxCandidates);
+  if (const YAML::Node v = n["candidates"]) {
+    const long long value = r.any_integer(v, "sequence.candidates");
+    r.check(candidates_problem(value, v.Scalar()), "sequence.candidates", v);
+    s.candidates = static_cast<int>(value);
+  }
   for_each_ga_setting_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
     if (field.scope != GaSettingScope::job) return;
@@ -677,17 +791,12 @@ void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
     const std::string key = std::string("sequence.") + field.name;
     T& out = s.ga.*field.member;
     if constexpr (std::is_same_v<T, int>) {
-      out = r.small_integer(v, key, field.min, field.max);
+      const long long value = r.any_integer(v, key);
+      r.check(ga_setting_problem(field, value, v.Scalar()), key, v);
+      out = static_cast<int>(value);
     } else if constexpr (std::is_same_v<T, double>) {
       out = r.number(v, key);
-      if (field.min_inclusive ? !(out >= field.min) : !(out > field.min))
-        r.fail(key, v,
-               std::string("expected a number ") + (field.min_inclusive ? ">= " : "> ") + exact_text(field.min) +
-                   ", found " + v.Scalar());
-      if (!(out <= field.max))
-        r.fail(key, v,
-               "expected " + (field.above_max ? std::string(field.above_max) : "a number <= " + exact_text(field.max)) +
-                   ", found " + v.Scalar());
+      r.check(ga_setting_problem(field, out, v.Scalar()), key, v);
     } else if constexpr (std::is_same_v<T, std::uint64_t>) {
       const std::string text = v.IsScalar() ? v.Scalar() : "";
       std::uint64_t value = 0;
@@ -699,12 +808,8 @@ void parse_sequence(const Reader& r, const YAML::Node& n, SequenceConfig& s) {
       static_assert(kUnhandledKind<T>, "parse_sequence: a GaSettings field of a new kind");
     }
   });
-  const GaSettings& ga = s.ga;
-  if (ga.migrants >= ga.population)
-    r.fail(n["migrants"] ? "sequence.migrants" : "sequence.population",
-           n["migrants"] ? n["migrants"] : n["population"],
-           "expected migrants < population, found migrants " + std::to_string(ga.migrants) +
-               " with population " + std::to_string(ga.population));
+  r.check(migrants_problem(s.ga), n["migrants"] ? "sequence.migrants" : "sequence.population",
+          n["migrants"] ? n["migrants"] : n["population"]);
 }
 
 void parse_output(const Reader& r, const YAML::Node& n, const fs::path& job_dir, OutputConfig& o) {
@@ -762,6 +867,13 @@ MatrixMode resolve_matrix_mode(MatrixMode m, int points) {
 }
 
 const char* to_string(TourKind k) { return k == TourKind::open ? "open" : "closed"; }
+
+IkSelection IkSelection::every() {
+  IkSelection ik;
+  ik.all = true;
+  ik.branches.assign(kIkBranchNames.begin(), kIkBranchNames.end());
+  return ik;
+}
 
 bool IkSelection::allows(const std::string& branch) const {
   if (all) return true;
@@ -837,13 +949,10 @@ JobConfig parse_job_file(const std::string& path) {
   if (root["transfer"]) parse_transfer(r, root["transfer"], job.transfer, job.refine_grid);
   if (root["sequence"]) parse_sequence(r, root["sequence"], job.sequence);
   if (root["output"]) parse_output(r, root["output"], job_dir, job.output);
-  const int n_points = static_cast<int>(job.task.points.size());
-  if (resolve_matrix_mode(job.sequence.matrix, n_points) == MatrixMode::sparse && job.sequence.candidates >= n_points) {
-    const YAML::Node seq = root["sequence"];
-    r.fail("sequence.candidates", seq && seq["candidates"] ? seq["candidates"] : seq,
-           "expected fewer candidate successors than task points (" + std::to_string(n_points) + "), found " +
-               std::to_string(job.sequence.candidates) + "; lower it or use sequence.matrix: dense");
-  }
+  const YAML::Node seq = root["sequence"];
+  r.check(sparse_candidates_problem(job.sequence.candidates, static_cast<int>(job.task.points.size()), job.sequence.matrix,
+                                    "sequence.matrix"),
+          "sequence.candidates", seq && seq["candidates"] ? seq["candidates"] : seq);
   if (job.output.dir.empty())
     job.output.dir = fs::absolute(fs::path("out") / job.name).lexically_normal().string();
   return job;

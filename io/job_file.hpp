@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "solvers/collision/cell.hpp"
@@ -31,6 +32,9 @@ inline constexpr double kDuplicatePointDistance = 1e-9;
 // The finest refine grid (transfer.refine_grid): the grid field's own bound (a typo such as 1e6
 // would otherwise cost minutes per transfer of the tour).
 inline constexpr int kMaxRefineGrid = 10000;
+
+// A tour visits at least this many points (one point has no transfer to time).
+inline constexpr int kMinTaskPoints = 2;
 
 struct RobotConfig {
   std::string model;     // preset name, or absolute path of a .urdf file
@@ -78,6 +82,7 @@ struct IkSelection {
   bool all = false;
   std::vector<std::string> branches{"front_up"};  // with all: the four branch names
   bool allows(const std::string& branch) const;
+  static IkSelection every();  // task.ik: all
 };
 
 // task.tool_rotation: the sampled rotations of the tool about its approach axis at a point
@@ -190,6 +195,71 @@ struct JobConfig {
   SequenceConfig sequence;
   OutputConfig output;
 };
+
+// ---- One rule per value ----
+// Each function below says why a value cannot be what it is (empty: it can), in the job file's
+// words. The job file reports the reason with the file, line and key; the library's plan_tour with
+// the argument's name; so both refuse the same values for the same reason. `text`: the value as
+// it was written (the job file's scalar, the argument printed).
+std::string integer_range_problem(long long value, long long min, long long max, const std::string& text);
+// task.points: at least kMinTaskPoints (point_count_problem), pairwise kDuplicatePointDistance apart.
+std::string point_count_problem(std::size_t points);
+std::string distinct_points_problem(const std::vector<Vec3>& points);
+// task.start as a point: a 0-based index of one of `points`.
+std::string start_point_problem(long long index, std::size_t points, const std::string& text);
+// One entry of task.ik, after the branches `earlier` in the same list.
+std::string ik_branch_problem(const std::string& name, const std::vector<std::string>& earlier);
+std::string plane_tolerance_problem(double tolerance, const std::string& text);  // task.plane_tolerance
+std::string standoff_problem(double standoff, const std::string& text);          // task.standoff_m
+// task.tool_rotation.angles_deg: how many angles a list may hold; `found` says what was given.
+std::string tool_angle_count_problem(std::size_t count, const std::string& found);
+// transfer.refine_grid, against the transfer grid `grid` (named `grid_key` in the message).
+std::string refine_grid_problem(long long refine_grid, int grid, const std::string& grid_key, const std::string& text);
+// sequence.candidates alone, then against the points of a job in `matrix` mode (the message
+// points to `matrix_key` for the dense alternative).
+std::string candidates_problem(long long candidates, const std::string& text);
+std::string sparse_candidates_problem(int candidates, int points, MatrixMode matrix, const std::string& matrix_key);
+// sequence.matrix: dense, sparse or auto; matrix_mode_from_string gives the mode of a name
+// without a problem.
+std::string matrix_mode_problem(const std::string& name);
+MatrixMode matrix_mode_from_string(const std::string& name);
+// An obstacle plane's normal (any length, not zero), and the unit normal the plane keeps: an
+// already-unit one bit for bit, so a described job reads back identical.
+std::string plane_normal_problem(const Vec3& normal);
+Vec3 unit_plane_normal(const Vec3& normal);
+// task.normal: a direction, not zero; made unit as unit_task_normal does (a unit one bit for bit).
+std::string task_normal_problem(const Vec3& normal);
+Vec3 unit_task_normal(const Vec3& normal);
+// The bounds of the numeric fields of the setting tables: a GA field (solvers/tour/ga/ga_fields.hpp;
+// its minimum inclusive or not, `above_max` the words for too large) and a transfer field
+// (solvers/transfer/transfer_fields.hpp; its minimum exclusive, an infinite maximum: none).
+std::string ga_number_problem(double value, double min, bool min_inclusive, double max, const char* above_max,
+                              const std::string& text);
+std::string transfer_number_problem(double value, double min, double max, const std::string& text);
+// The value of one field of those tables: integers within [min, max], numbers as above, anything
+// else (booleans, the optimiser, the seed) takes every value the type holds.
+template <class Field, class V>
+std::string ga_setting_problem(const Field& field, V value, const std::string& text) {
+  using T = typename Field::type;
+  if constexpr (std::is_same_v<T, int>)
+    return integer_range_problem(static_cast<long long>(value), field.min, field.max, text);
+  else if constexpr (std::is_same_v<T, double>)
+    return ga_number_problem(value, field.min, field.min_inclusive, field.max, field.above_max, text);
+  else
+    return {};
+}
+template <class Field, class V>
+std::string transfer_setting_problem(const Field& field, V value, const std::string& text) {
+  using T = typename Field::type;
+  if constexpr (std::is_same_v<T, int>)
+    return integer_range_problem(static_cast<long long>(value), field.min, field.max, text);
+  else if constexpr (std::is_same_v<T, double>)
+    return transfer_number_problem(value, field.min, field.max, text);
+  else
+    return {};
+}
+// sequence.migrants against sequence.population (GA settings checked field by field first).
+std::string migrants_problem(const GaSettings& ga);
 
 // The defaults of every optional key (name, robot.model and task.points still unset).
 JobConfig default_job();
