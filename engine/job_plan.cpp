@@ -89,29 +89,35 @@ std::string describe_points_beyond(const JobConfig& job, const std::vector<Plane
                 "are meant to lie on it).";
 }
 
-// The surface normal at each point: the CSV's, else task.normal, else (minus) the normal of the
-// first obstacle plane the point lies on (obstacle normals point into the material, away from
-// the free side). Points are already placed on their planes.
-std::vector<Vec3> surface_normals(const JobConfig& job, const std::vector<Vec3>& points) {
-  if (!job.task.normals.empty()) return job.task.normals;
-  if (job.task.normal) return std::vector<Vec3>(points.size(), *job.task.normal);
-  std::vector<Vec3> out;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto on = std::find_if(job.obstacles.begin(), job.obstacles.end(), [&](const PlaneObstacle& o) {
-      return std::abs(o.normal.dot(points[i] - o.point)) <= PathGeometry::kTolerance;
-    });
-    if (on == job.obstacles.end())
-      throw InputError(job.job_file, "task.normal",
-                       fmt::format("P{} ({:.6f}, {:.6f}, {:.6f}) has no surface normal for the tool axis of a six-axis "
-                                   "arm: give the points CSV nx,ny,nz columns, set task.normal, or put the point on an "
-                                   "obstacle plane",
-                                   i + 1, points[i].x(), points[i].y(), points[i].z()));
-    out.push_back(-on->normal);
-  }
-  return out;
-}
-
 }  // namespace
+
+std::optional<std::size_t> place_tool_axes(JobPlan& plan, const TaskNormals& normals,
+                                           const std::vector<PlaneObstacle>& planes, double standoff_m,
+                                           const std::vector<double>& tool_angles_deg) {
+  const bool pose = plan.model.dof() >= kPoseDof;
+  if (!pose && !(standoff_m > 0)) return std::nullopt;
+  std::vector<Vec3> out;
+  if (!normals.per_point.empty()) {
+    out = normals.per_point;
+  } else if (normals.common) {
+    out.assign(plan.points.size(), *normals.common);
+  } else {
+    for (std::size_t i = 0; i < plan.points.size(); ++i) {
+      const auto on = std::find_if(planes.begin(), planes.end(), [&](const PlaneObstacle& o) {
+        return std::abs(o.normal.dot(plan.points[i] - o.point)) <= PathGeometry::kTolerance;
+      });
+      if (on == planes.end()) return i;
+      out.push_back(-on->normal);
+    }
+  }
+  // task.standoff_m: the tool tip visits each point this far out along its surface normal.
+  for (std::size_t i = 0; i < out.size() && standoff_m > 0; ++i) plan.points[i] += standoff_m * out[i];
+  if (pose) {
+    plan.normals = std::move(out);
+    plan.tool_angles_deg = tool_angles_deg;
+  }
+  return std::nullopt;
+}
 
 JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides) {
   JobConfig job = parse_job_file(job_file);
@@ -129,15 +135,16 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.points = std::move(placed.points);
   plan.moved_onto_planes = std::move(placed.moved);
   plan.ik = job.task.ik;
-  const bool pose = plan.model.dof() >= kPoseDof;
-  std::vector<Vec3> normals;
-  if (pose || job.task.standoff_m > 0) normals = surface_normals(job, plan.points);
-  // task.standoff_m: the tool tip visits each point this far out along its surface normal.
-  for (std::size_t i = 0; i < normals.size() && job.task.standoff_m > 0; ++i) plan.points[i] += job.task.standoff_m * normals[i];
-  if (pose) {
-    plan.normals = std::move(normals);
-    plan.tool_angles_deg = job.task.tool_rotation.angles();
-  } else if (plan.model.dof() != kPositioningDof) {
+  if (const std::optional<std::size_t> i = place_tool_axes(plan, {job.task.normals, job.task.normal}, job.obstacles,
+                                                           job.task.standoff_m, job.task.tool_rotation.angles())) {
+    const Vec3& p = plan.points[*i];
+    throw InputError(job.job_file, "task.normal",
+                     fmt::format("P{} ({:.6f}, {:.6f}, {:.6f}) has no surface normal for the tool axis of a six-axis "
+                                 "arm: give the points CSV nx,ny,nz columns, set task.normal, or put the point on an "
+                                 "obstacle plane",
+                                 *i + 1, p.x(), p.y(), p.z()));
+  }
+  if (plan.model.dof() < kPoseDof && plan.model.dof() != kPositioningDof) {
     throw InputError(job.job_file, "robot.model",
                      fmt::format("robot '{}' has {} moving joints; jobs plan for arms of {} joints (the tool point) or "
                                  "of {} or more (the tool pose: point and approach axis)",

@@ -47,6 +47,24 @@ struct JobPlan {
   std::string effective_config;         // the job with every default filled in (YAML), for `validate`
 };
 
+// Where a task's surface normals come from: a points CSV's nx,ny,nz (one per point, unit), else
+// task.normal (unit, every point), else minus the normal of the first obstacle plane the point
+// lies on (obstacle normals point into the material, away from the free side).
+struct TaskNormals {
+  std::vector<Vec3> per_point;  // one per point or empty
+  std::optional<Vec3> common;
+};
+
+// The tool axes of a job's task on plan.points (already placed on their planes), the job file's
+// and the library's plan_tour alike: a six-axis arm, or any arm with `standoff_m` > 0, takes the
+// surface normal at every point (TaskNormals); each point then moves `standoff_m` out along its
+// normal; a six-axis arm keeps the normals and the tool rotations `tool_angles_deg` (plan.normals,
+// plan.tool_angles_deg). Returns the first point (0-based) without a surface normal, leaving the
+// plan as it was, or nullopt.
+std::optional<std::size_t> place_tool_axes(JobPlan& plan, const TaskNormals& normals,
+                                           const std::vector<PlaneObstacle>& planes, double standoff_m,
+                                           const std::vector<double>& tool_angles_deg);
+
 // Command-line options that override the job file (docs/formats.md).
 struct RunOverrides {
   std::optional<int> threads;
