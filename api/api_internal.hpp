@@ -50,9 +50,6 @@ void check_configuration(const RobotModel& model, const Eigen::VectorXd& q, cons
 // An InputError (exit 2) for a sample rate that is not positive and finite.
 void check_rate(double rate_hz);
 
-// A direction made unit as the job file makes an obstacle normal: a unit one is kept bit for bit.
-Eigen::Vector3d unit_direction(const Eigen::Vector3d& v);
-
 // The public record of a transfer the engine solved (sampleable: it keeps the model and settings).
 Transfer transfer_of(const RobotModel& model, const robotour::TransferSettings& settings, const Eigen::VectorXd& qa,
                      const Eigen::VectorXd& qb, const TransferResult& result);

@@ -2,9 +2,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <limits>
 
 #include "api/api_internal.hpp"
+#include "api/plan_settings.hpp"
 #include "engine/job_plan.hpp"
 #include "io/input_error.hpp"
 
@@ -18,11 +18,12 @@ Obstacles::Obstacles(const std::vector<Plane>& planes) {
     for (std::size_t k = 0; k < planes.size(); ++k) {
       const Plane& p = planes[k];
       const std::string where = fmt::format("obstacles[{}]", k);
-      if (!p.point.allFinite() || !p.normal.allFinite() || !(p.normal.norm() > 0.0))
-        throw InputError("argument", where, "expected a finite point and a finite, nonzero normal");
+      if (!p.point.allFinite() || !p.normal.allFinite())
+        throw InputError("argument", where, "expected a finite point and a finite normal");
+      check_argument(plane_normal_problem(p.normal), where + ".normal");  // as a job file's plane
       if (!(p.clearance >= 0.0) || !std::isfinite(p.clearance))
         throw InputError("argument", where, "expected a finite clearance >= 0 (metres)");
-      impl->cell.planes.push_back({p.point, unit_direction(p.normal), p.clearance});
+      impl->cell.planes.push_back({p.point, unit_plane_normal(p.normal), p.clearance});
     }
     return std::shared_ptr<const Impl>(std::move(impl));
   });
@@ -36,12 +37,6 @@ Obstacles Obstacles::from_job(const std::string& job_path) {
     return std::shared_ptr<const Impl>(std::move(impl));
   });
   return out;
-}
-
-Eigen::Vector3d unit_direction(const Eigen::Vector3d& v) {
-  // As the job file reads a plane (io/job_file.cpp): an already-unit normal is kept bit for bit.
-  const bool unit = std::abs(v.norm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon();
-  return unit ? v : v.normalized();
 }
 
 const CellModel& cell_for(const RobotModel& model, const Obstacles& obstacles) {

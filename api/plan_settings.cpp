@@ -10,6 +10,13 @@
 
 namespace robotour::api {
 
+void check_argument(const std::string& problem, const std::string& argument) {
+  if (!problem.empty()) throw InputError("argument", argument, problem);
+}
+
+std::string argument_text(double value) { return fmt::format("{}", value); }
+std::string argument_text(long long value) { return fmt::format("{}", value); }
+
 GaSettings ga_settings(const PlanSettings& s) {
   GaSettings ga;
   ga.seed = s.seed;
@@ -21,36 +28,25 @@ GaSettings ga_settings(const PlanSettings& s) {
   if (s.migration_interval) ga.migration_interval = *s.migration_interval;
   if (s.migrants) ga.migrants = *s.migrants;
   if (s.target_gap) ga.target_gap = *s.target_gap;
-  // The job file's bounds (io/job_file.cpp, parse_sequence), from the same table.
+  // The job file's rules (io/job_file.cpp, parse_sequence), from the same table.
   for_each_ga_setting_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
     if (field.scope != GaSettingScope::job) return;
     const T value = ga.*field.member;
-    if constexpr (std::is_same_v<T, int>) {
-      if (value < field.min || value > field.max)
-        throw InputError("argument", field.name, fmt::format("expected {} to {}, got {}", field.min, field.max, value));
-    } else if constexpr (std::is_same_v<T, double>) {
-      if (field.min_inclusive ? !(value >= field.min) : !(value > field.min))
-        throw InputError("argument", field.name,
-                         fmt::format("expected a number {} {:g}, got {}", field.min_inclusive ? ">=" : ">", field.min, value));
-      if (!(value <= field.max))
-        throw InputError("argument", field.name,
-                         fmt::format("expected {}, got {}", field.above_max ? field.above_max : fmt::format("a number <= {:g}", field.max),
-                                     value));
-    }  // std::uint64_t (the seed) takes its whole range
+    if constexpr (std::is_same_v<T, int>)
+      check_argument(ga_setting_problem(field, value, argument_text(static_cast<long long>(value))), field.name);
+    else if constexpr (std::is_same_v<T, double>)
+      check_argument(ga_setting_problem(field, value, argument_text(value)), field.name);
+    // std::uint64_t (the seed) takes its whole range
   });
-  if (ga.migrants >= ga.population)
-    throw InputError("argument", "migrants",
-                     fmt::format("expected migrants < population, got migrants {} with population {}", ga.migrants,
-                                 ga.population));
+  check_argument(migrants_problem(ga), s.migrants ? "migrants" : "population");
   if (s.handle_signals) ga.stop = &interrupt_flag();  // Ctrl-C ends the GA at its next epoch
   return ga;
 }
 
 MatrixMode matrix_mode(const std::string& name) {
-  for (MatrixMode m : {MatrixMode::automatic, MatrixMode::dense, MatrixMode::sparse})
-    if (name == to_string(m)) return m;
-  throw InputError("argument", "matrix", "expected auto, dense or sparse, got '" + name + "'");
+  check_argument(matrix_mode_problem(name), "matrix");
+  return matrix_mode_from_string(name);
 }
 
 }  // namespace robotour::api

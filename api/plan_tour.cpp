@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
@@ -15,6 +16,7 @@
 #include "engine/tour_planner.hpp"
 #include "io/input_error.hpp"
 #include "io/points_csv.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/pose_ik.hpp"
@@ -23,18 +25,14 @@ namespace robotour::api {
 
 namespace {
 
-// The task points as a job's: finite, distinct, put onto the planes they lie on.
+// The task points as a job's: finite, at least two, distinct, put onto the planes they lie on.
 void place_points(const std::vector<Eigen::Vector3d>& points, const PlanSettings& settings, JobPlan& plan) {
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!points[i].allFinite()) throw InputError("argument", fmt::format("points[{}]", i), "expected a finite point (m)");
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (std::size_t j = i + 1; j < points.size(); ++j)
-      if ((points[i] - points[j]).norm() < kDuplicatePointDistance)
-        throw InputError("argument", "points",
-                         fmt::format("points {} and {} (0-based) coincide; every task point must be distinct", i, j));
-  if (!(settings.plane_tolerance >= 0.0 && settings.plane_tolerance <= kMaxPlaneTolerance))
-    throw InputError("argument", "plane_tolerance",
-                     fmt::format("expected 0 to {:g} m, got {}", kMaxPlaneTolerance, settings.plane_tolerance));
+  check_argument(point_count_problem(points.size()), "points");
+  check_argument(distinct_points_problem(points), "points");
+  check_argument(plane_tolerance_problem(settings.plane_tolerance, argument_text(settings.plane_tolerance)),
+                 "plane_tolerance");
   plan.plane_tolerance = settings.plane_tolerance;
   PointsOnPlanes placed = place_points_on_planes(points, plan.cell.planes, plan.plane_tolerance);
   if (!placed.beyond.empty()) {
@@ -48,49 +46,85 @@ void place_points(const std::vector<Eigen::Vector3d>& points, const PlanSettings
   plan.moved_onto_planes = std::move(placed.moved);
 }
 
+// task.ik as a list of names: one name is the job file's scalar (reported as `ik`), a longer list
+// its list (`ik[k]`).
 IkSelection ik_selection(const std::vector<std::string>& ik) {
-  IkSelection out;  // the job file's default, front_up
-  if (ik.empty()) return out;
-  if (ik.size() == 1 && ik.front() == "all") {
-    out.all = true;
-    out.branches.assign(kIkBranchNames.begin(), kIkBranchNames.end());
-    return out;
-  }
+  if (ik.empty()) return IkSelection{};  // the job file's default, front_up
+  if (ik.size() == 1 && ik.front() == "all") return IkSelection::every();
+  IkSelection out;
   out.branches.clear();
-  for (const std::string& b : ik) {
-    if (std::find(kIkBranchNames.begin(), kIkBranchNames.end(), b) == kIkBranchNames.end())
-      throw InputError("argument", "ik",
-                       "expected all or branch names (front_up, front_down, back_up, back_down), got '" + b + "'");
-    if (std::find(out.branches.begin(), out.branches.end(), b) != out.branches.end())
-      throw InputError("argument", "ik", "branch '" + b + "' is listed twice");
-    out.branches.push_back(b);
+  for (std::size_t k = 0; k < ik.size(); ++k) {
+    check_argument(ik_branch_problem(ik[k], out.branches), ik.size() == 1 ? "ik" : fmt::format("ik[{}]", k));
+    out.branches.push_back(ik[k]);
   }
   return out;
 }
 
-// Six-axis arms: the tool axis at each point and the sampled rotations about it.
-void tool_axes(const PlanSettings& settings, JobPlan& plan) {
-  if (settings.normals.size() != plan.points.size())
-    throw InputError("argument", "normals",
-                     fmt::format("a six-axis arm needs the surface normal at every point ({}), got {}", plan.points.size(),
-                                 settings.normals.size()));
-  for (std::size_t i = 0; i < settings.normals.size(); ++i) {
-    const Eigen::Vector3d& n = settings.normals[i];
-    if (!n.allFinite() || !(n.norm() > 0.0))
-      throw InputError("argument", fmt::format("normals[{}]", i), "expected a finite, nonzero normal");
-    plan.normals.push_back(unit_surface_normal(n));  // as a points CSV's nx, ny, nz
+// The surface normals a task gives (normals, normal) made unit as a job's are (a points CSV's
+// nx, ny, nz; task.normal).
+TaskNormals task_normals(const PlanSettings& settings, std::size_t points) {
+  TaskNormals out;
+  if (!settings.normals.empty()) {
+    if (settings.normals.size() != points)
+      throw InputError("argument", "normals",
+                       fmt::format("expected one surface normal per point ({}), got {}", points, settings.normals.size()));
+    for (std::size_t i = 0; i < points; ++i) {
+      const Eigen::Vector3d& n = settings.normals[i];
+      if (!n.allFinite() || !(n.cwiseAbs().maxCoeff() > 0))
+        throw InputError("argument", fmt::format("normals[{}]", i), "expected a finite, nonzero surface normal");
+      out.per_point.push_back(unit_surface_normal(n));
+    }
   }
-  plan.tool_angles_deg = settings.tool_rotation_deg.empty() ? ToolRotation{}.angles() : settings.tool_rotation_deg;
-  if (plan.tool_angles_deg.size() > static_cast<std::size_t>(kMaxToolRotations))
-    throw InputError("argument", "tool_rotation_deg", fmt::format("expected at most {} rotations", kMaxToolRotations));
-  for (std::size_t k = 0; k < plan.tool_angles_deg.size(); ++k) {
+  if (settings.normal) {
+    if (!settings.normal->allFinite()) throw InputError("argument", "normal", "expected a finite direction");
+    check_argument(task_normal_problem(*settings.normal), "normal");
+    out.common = unit_task_normal(*settings.normal);
+  }
+  return out;
+}
+
+// task.tool_rotation's angles_deg; none given: the job file's default rotations.
+std::vector<double> tool_angles(const PlanSettings& settings) {
+  const std::vector<double>& angles = settings.tool_rotation_deg;
+  if (angles.empty()) return ToolRotation{}.angles();
+  check_argument(tool_angle_count_problem(angles.size(), fmt::format("a list of {} items", angles.size())),
+                 "tool_rotation_deg");
+  for (std::size_t k = 0; k < angles.size(); ++k) {
     const std::string key = fmt::format("tool_rotation_deg[{}]", k);
-    const double a = plan.tool_angles_deg[k];
-    if (!std::isfinite(a)) throw InputError("argument", key, "expected a finite angle (degrees)");
-    const std::vector<double> earlier(plan.tool_angles_deg.begin(), plan.tool_angles_deg.begin() + static_cast<std::ptrdiff_t>(k));
-    const std::string problem = tool_angle_problem(a, fmt::format("{}", a), earlier);
-    if (!problem.empty()) throw InputError("argument", key, problem);
+    if (!std::isfinite(angles[k])) throw InputError("argument", key, "expected a finite angle (degrees)");
+    const std::vector<double> earlier(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(k));
+    check_argument(tool_angle_problem(angles[k], argument_text(angles[k]), earlier), key);
   }
+  return angles;
+}
+
+// The tool axes and the standoff, through the job's engine code (engine/job_plan.hpp).
+void tool_axes(const PlanSettings& settings, JobPlan& plan) {
+  check_argument(standoff_problem(settings.standoff_m, argument_text(settings.standoff_m)), "standoff_m");
+  const TaskNormals normals = task_normals(settings, plan.points.size());
+  const std::vector<double> angles = tool_angles(settings);
+  if (const std::optional<std::size_t> i = place_tool_axes(plan, normals, plan.cell.planes, settings.standoff_m, angles)) {
+    const Vec3& p = plan.points[*i];
+    throw InputError("argument", "normals",
+                     fmt::format("points[{}] ({:.6f}, {:.6f}, {:.6f}) has no surface normal {}: give normals (one per "
+                                 "point) or normal, or put the point on an obstacle plane",
+                                 *i, p.x(), p.y(), p.z(),
+                                 plan.model.dof() >= kPoseDof ? "for the tool axis of a six-axis arm" : "for standoff_m"));
+  }
+}
+
+// The transfer settings as a job's transfer: keys: each within its field table's bounds.
+robotour::TransferSettings job_transfer_settings(const TransferSettings& s) {
+  const robotour::TransferSettings out = engine_settings(s);
+  for_each_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    const T value = out.*field.member;
+    if constexpr (std::is_same_v<T, int>)
+      check_argument(transfer_setting_problem(field, value, argument_text(static_cast<long long>(value))), field.name);
+    else if constexpr (std::is_same_v<T, double>)
+      check_argument(transfer_setting_problem(field, value, argument_text(value)), field.name);
+  });
+  return out;
 }
 
 // What both forms share: the robot, the cell, the tour's and the solvers' settings.
@@ -100,35 +134,33 @@ JobPlan job_plan(const Robot& robot, const Obstacles& obstacles, const PlanSetti
   plan.name = "plan_tour";
   plan.model = robot.impl().model;
   plan.cell = cell_for(plan.model, obstacles);
-  plan.transfer = engine_settings(settings.transfer);
-  if (settings.refine_grid != 0 && !(settings.refine_grid > plan.transfer.grid && settings.refine_grid <= kMaxRefineGrid))
-    throw InputError("argument", "refine_grid",
-                     fmt::format("expected 0 (off) or a grid finer than the transfer grid ({}) up to {}, got {}",
-                                 plan.transfer.grid, kMaxRefineGrid, settings.refine_grid));
+  plan.transfer = job_transfer_settings(settings.transfer);
+  check_argument(refine_grid_problem(settings.refine_grid, plan.transfer.grid, "grid",
+                                     argument_text(static_cast<long long>(settings.refine_grid))),
+                 "refine_grid");
   plan.refine_grid = settings.refine_grid;
   plan.tour.closed = settings.closed;
   plan.ga = ga_settings(settings);
   plan.matrix_mode = matrix_mode(settings.matrix);
-  if (settings.candidates) plan.candidates = *settings.candidates;
+  if (settings.candidates) {
+    check_argument(candidates_problem(*settings.candidates, argument_text(static_cast<long long>(*settings.candidates))),
+                   "candidates");
+    plan.candidates = *settings.candidates;
+  }
   if (settings.threads < 0) throw InputError("argument", "threads", "expected 0 (all cores) or a positive count");
   plan.threads = settings.threads;
   return plan;
 }
 
-// The first point, the candidate count against the number of points: as a job file checks them.
+// The first point and the candidate count against the number of points, as a job file checks them.
 void check_tour(const PlanSettings& settings, JobPlan& plan) {
-  const int n = static_cast<int>(plan.points.size());
-  if (n < 2) throw InputError("argument", "points", fmt::format("a tour needs at least 2 points, got {}", n));
-  if (settings.start < -1 || settings.start >= n)
-    throw InputError("argument", "start", fmt::format("expected -1 (free) or a point index 0..{}, got {}", n - 1, settings.start));
+  const std::size_t n = plan.points.size();
+  check_argument(point_count_problem(n), "points");
+  if (settings.start != -1)  // -1: free
+    check_argument(start_point_problem(settings.start, n, argument_text(static_cast<long long>(settings.start))), "start");
   plan.tour.start_point = settings.start;
-  if (settings.candidates && (*settings.candidates < 1 || *settings.candidates > kMaxCandidates))
-    throw InputError("argument", "candidates", fmt::format("expected 1 to {}, got {}", kMaxCandidates, *settings.candidates));
-  if (resolve_matrix_mode(plan.matrix_mode, n) == MatrixMode::sparse && plan.candidates >= n)
-    throw InputError("argument", "candidates",
-                     fmt::format("expected fewer candidate successors than points ({}), got {}; lower it or use matrix "
-                                 "dense",
-                                 n, plan.candidates));
+  check_argument(sparse_candidates_problem(plan.candidates, static_cast<int>(n), plan.matrix_mode, "matrix"),
+                 "candidates");
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -175,9 +207,8 @@ Plan plan_tour(const Robot& robot, const std::vector<Eigen::Vector3d>& points, c
     place_points(points, settings, plan);
     check_tour(settings, plan);
     plan.ik = ik_selection(settings.ik);
-    if (plan.model.dof() >= kPoseDof)
-      tool_axes(settings, plan);
-    else if (plan.model.dof() != kPositioningDof)
+    tool_axes(settings, plan);
+    if (plan.model.dof() < kPoseDof && plan.model.dof() != kPositioningDof)
       throw InputError("argument", "robot",
                        fmt::format("robot '{}' has {} moving joints; tours over points plan for arms of {} joints (the "
                                    "tool point) or of {} or more (the tool pose); give configurations instead",

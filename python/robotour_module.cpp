@@ -136,7 +136,9 @@ api::PlanSettings plan_settings(py::kwargs kwargs) {
     const Eigen::MatrixXd n = v->cast<Eigen::MatrixXd>();
     for (Eigen::Index i = 0; i < n.rows(); ++i) s.normals.emplace_back(n.row(i).transpose());
   }
+  if (auto v = take("normal")) s.normal = v->cast<Eigen::Vector3d>();
   if (auto v = take("tool_rotation")) s.tool_rotation_deg = v->cast<std::vector<double>>();
+  if (auto v = take("standoff_m")) s.standoff_m = v->cast<double>();
   if (auto v = take("plane_tolerance")) s.plane_tolerance = v->cast<double>();
   if (auto v = take("matrix")) s.matrix = v->cast<std::string>();
   if (auto v = take("candidates")) s.candidates = v->cast<int>();
@@ -415,7 +417,7 @@ PYBIND11_MODULE(robotour, m) {
         if (points.is_none() == configurations.is_none())
           throw api::Error(api::kBadInput, "robotour: error: argument: points: give either points or configurations");
         const api::Obstacles o = obstacles_of(obstacles);
-        const api::PlanSettings s = plan_settings(kwargs);
+        api::PlanSettings s = plan_settings(kwargs);
         std::optional<api::Cache> own_cache;  // a path: opened for this call
         api::Cache* c = nullptr;
         if (py::isinstance<api::Cache>(cache))
@@ -428,10 +430,18 @@ PYBIND11_MODULE(robotour, m) {
         }
         if (!points.is_none()) {
           const Eigen::MatrixXd p = points.cast<Eigen::MatrixXd>();
-          if (p.cols() != 3)
-            throw api::Error(api::kBadInput, "robotour: error: argument: points: expected one row (x, y, z) per point");
+          // As a points CSV: x, y, z, or x, y, z, nx, ny, nz with the surface normal.
+          if (p.cols() != 3 && p.cols() != 6)
+            throw api::Error(api::kBadInput, "robotour: error: argument: points: expected one row (x, y, z) or (x, y, z, "
+                                             "nx, ny, nz) per point");
+          if (p.cols() == 6 && !s.normals.empty())
+            throw api::Error(api::kBadInput, "robotour: error: argument: normals: the points carry their normals "
+                                             "(nx, ny, nz columns); give them there or as normals=, not both");
           std::vector<Eigen::Vector3d> rows;
-          for (Eigen::Index i = 0; i < p.rows(); ++i) rows.emplace_back(p.row(i).transpose());
+          for (Eigen::Index i = 0; i < p.rows(); ++i) {
+            rows.emplace_back(p.block<1, 3>(i, 0).transpose());
+            if (p.cols() == 6) s.normals.emplace_back(p.block<1, 3>(i, 3).transpose());
+          }
           py::gil_scoped_release release;
           return api::plan_tour(robot, rows, o, s, c);
         }
@@ -442,9 +452,9 @@ PYBIND11_MODULE(robotour, m) {
       },
       py::arg("robot"), py::arg("points") = py::none(), py::kw_only(), py::arg("configurations") = py::none(),
       py::arg("clusters") = py::none(), py::arg("obstacles") = py::none(), py::arg("cache") = py::none(),
-      "The tours over task points (or configurations=, clusters=): the job file's task/sequence keys and the "
-      "transfer settings as keywords (closed=, start=, ik=, matrix=, seed=, grid=, ...), their defaults the job "
-      "file's");
+      "The tours over task points (rows x, y, z or x, y, z, nx, ny, nz; or configurations=, clusters=): the job "
+      "file's task/sequence keys and the transfer settings as keywords (closed=, start=, ik=, normal=, standoff_m=, "
+      "matrix=, seed=, grid=, ...), their defaults the job file's");
 
   m.def(
       "run",

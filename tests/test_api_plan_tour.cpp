@@ -162,4 +162,152 @@ TEST(PlanTour, BadSettingsAreBadInput) {
   EXPECT_EQ(error_code([&] { plan.tour("fastest"); }), api::kBadInput);
 }
 
+// jobs/paper8.yaml with its points file made absolute and `task_keys` added under task: (the job
+// then lives in the temporary folder): the summary.json of `robotour run` on it.
+nlohmann::json run_paper8_with(const std::string& name, const std::string& task_keys) {
+  std::ifstream in(kJob);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string job = text.str();
+  const std::string points = "points: points/paper8.csv\n";
+  const std::size_t at = job.find(points);
+  EXPECT_NE(at, std::string::npos) << "jobs/paper8.yaml changed";
+  job.replace(at, points.size(), "points: " + std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/points/paper8.csv\n" + task_keys);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("robotour_test_api_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "job.yaml") << job;
+  api::RunOptions options;
+  options.threads = kThreads;
+  options.out = (dir / "out").string();
+  options.cache = "none";
+  const nlohmann::json summary = nlohmann::json::parse(api::run_job((dir / "job.yaml").string(), options).summary_json);
+  std::filesystem::remove_all(dir);
+  return summary;
+}
+
+void expect_same_plan(const api::Plan& plan, const nlohmann::json& summary) {
+  expect_same_tour(plan.min_time, summary["methods"]["min_time"]);
+  expect_same_tour(plan.min_distance, summary["methods"]["min_distance"]);
+  expect_same_tour(plan.min_angle, summary["methods"]["min_angle"]);
+}
+
+// task.standoff_m with the normals of the plane the points lie on: the tool tip visits each hole
+// 2 cm out, in front of the work plane, in plan_tour as in `robotour run`.
+TEST(PlanTour, AStandoffAlongThePlaneNormalsIsThatOfRobotourRun) {
+  api::PlanSettings settings = paper8_settings();
+  settings.standoff_m = 0.02;
+  const api::Plan plan = api::plan_tour(api::Robot::from_job(kJob), paper8_points(), api::Obstacles::from_job(kJob), settings);
+  expect_same_plan(plan, run_paper8_with("standoff", "  standoff_m: 0.02\n"));
+  // The plane x = 1 has the normal +x (into the material): the points moved to x = 0.98.
+  for (const Eigen::Vector3d& p : plan.points) EXPECT_NEAR(p.x(), 0.98, 1e-12);
+}
+
+// task.normal (one normal, not unit, for every point) and the points given with their own normals
+// (a points CSV's nx, ny, nz): each is the job's.
+TEST(PlanTour, TaskNormalsAndPointNormalsAreThoseOfRobotourRun) {
+  const Eigen::Vector3d tilted(-2.0, 0.0, 0.5);  // out of the plane, tilted up
+  api::PlanSettings one_normal = paper8_settings();
+  one_normal.standoff_m = 0.015;
+  one_normal.normal = tilted;
+  const api::Plan plan =
+      api::plan_tour(api::Robot::from_job(kJob), paper8_points(), api::Obstacles::from_job(kJob), one_normal);
+  expect_same_plan(plan, run_paper8_with("task_normal", "  standoff_m: 0.015\n  normal: [-2.0, 0.0, 0.5]\n"));
+  // The same direction given point by point, as a points CSV's x,y,z,nx,ny,nz rows give it: a CSV
+  // normal and a task.normal that is not unit are made unit alike, so the job's tours again.
+  api::PlanSettings per_point = paper8_settings();
+  per_point.standoff_m = 0.015;
+  per_point.normals.assign(paper8_points().size(), tilted);
+  const api::Plan again =
+      api::plan_tour(api::Robot::from_job(kJob), paper8_points(), api::Obstacles::from_job(kJob), per_point);
+  EXPECT_EQ(again.points, plan.points);
+  EXPECT_EQ(again.min_time.transfer_times, plan.min_time.transfer_times);
+}
+
+// Every value a job file refuses, plan_tour refuses by the same rule, naming its argument
+// (io/job_file.hpp, "One rule per value").
+struct BadValue {
+  const char* what;
+  std::function<void(api::PlanSettings&)> set;
+  std::string argument, words;
+};
+
+std::string error_message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const api::Error& e) {
+    EXPECT_EQ(e.code(), api::kBadInput) << e.what();
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(PlanTour, RefusesEveryBadValueWithItsArgumentName) {
+  const api::Robot robot("elbow3");
+  const std::vector<Eigen::Vector3d> three = {{1.0, 0.0, 0.5}, {1.0, 0.2, 0.5}, {1.0, -0.2, 0.4}};
+  const std::vector<BadValue> cases = {
+      {"refine grid below the grid", [](auto& s) { s.transfer.grid = 50; s.refine_grid = 40; }, "refine_grid",
+       "expected 0 (off) or a grid finer than grid (50), found 40"},
+      {"refine grid too fine", [](auto& s) { s.refine_grid = 20000; }, "refine_grid", "expected an integer <= 10000, found 20000"},
+      {"negative refine grid", [](auto& s) { s.refine_grid = -1; }, "refine_grid", "expected an integer >= 0, found -1"},
+      {"no candidates", [](auto& s) { s.candidates = 0; }, "candidates", "expected an integer >= 1, found 0"},
+      {"too many candidates", [](auto& s) { s.candidates = 1001; }, "candidates", "expected an integer <= 1000, found 1001"},
+      {"as many candidates as points", [](auto& s) { s.matrix = "sparse"; s.candidates = 3; }, "candidates",
+       "expected fewer candidate successors than task points (3), found 3; lower it or use matrix: dense"},
+      {"a matrix mode", [](auto& s) { s.matrix = "tiled"; }, "matrix", "expected dense, sparse or auto, found 'tiled'"},
+      {"an IK branch", [](auto& s) { s.ik = {"sideways"}; }, "ik",
+       "expected all or a branch name (front_up, front_down, back_up, back_down), found 'sideways'"},
+      {"an IK branch twice", [](auto& s) { s.ik = {"front_up", "back_up", "front_up"}; }, "ik[2]",
+       "branch 'front_up' is listed twice"},
+      {"all among branches", [](auto& s) { s.ik = {"front_up", "all"}; }, "ik[1]", "found 'all'"},
+      {"negative plane tolerance", [](auto& s) { s.plane_tolerance = -1e-6; }, "plane_tolerance",
+       "expected a number >= 0, found -1e-06"},
+      {"plane tolerance too large", [](auto& s) { s.plane_tolerance = 0.01; }, "plane_tolerance",
+       "expected a distance <= 0.001 m (a larger one would move task points visibly; fix the points instead), found 0.01"},
+      {"negative standoff", [](auto& s) { s.standoff_m = -0.1; }, "standoff_m", "expected a number >= 0, found -0.1"},
+      {"standoff too large", [](auto& s) { s.standoff_m = 2; }, "standoff_m",
+       "expected a standoff <= 1 m (a larger one is a unit mistake), found 2"},
+      {"standoff without normals", [](auto& s) { s.standoff_m = 0.01; }, "normals",
+       "points[0] (1.000000, 0.000000, 0.500000) has no surface normal for standoff_m"},
+      {"a zero task normal", [](auto& s) { s.normal = Eigen::Vector3d::Zero(); }, "normal",
+       "expected a nonzero direction, found a zero vector"},
+      {"too few point normals", [](auto& s) { s.normals = {Eigen::Vector3d::UnitX()}; }, "normals",
+       "expected one surface normal per point (3), got 1"},
+      {"start beyond the points", [](auto& s) { s.start = 3; }, "start", "expected a 0-based point index in [0, 2], found 3"},
+      {"start below -1", [](auto& s) { s.start = -2; }, "start", "expected a 0-based point index in [0, 2], found -2"},
+      {"no islands", [](auto& s) { s.islands = 0; }, "islands", "expected an integer >= 1, found 0"},
+      {"a target gap", [](auto& s) { s.target_gap = 5.0; }, "target_gap", "found 5"},
+      {"migrants", [](auto& s) { s.migrants = 50; s.population = 40; }, "migrants",
+       "expected migrants < population, found migrants 50 with population 40"},
+      {"a transfer grid", [](auto& s) { s.transfer.grid = 10001; }, "grid", "expected an integer <= 10000, found 10001"},
+      {"a start tolerance", [](auto& s) { s.transfer.start_tolerance = 2.0; }, "start_tolerance",
+       "expected a number > 0 and <= 1, found 2"},
+  };
+  for (const BadValue& c : cases) {
+    SCOPED_TRACE(c.what);
+    api::PlanSettings s;
+    c.set(s);
+    const std::string message = error_message([&] { api::plan_tour(robot, three, api::Obstacles(), s); });
+    EXPECT_NE(message.find("argument: " + c.argument + ": "), std::string::npos) << message;
+    EXPECT_NE(message.find(c.words), std::string::npos) << message;
+  }
+  const std::string one = error_message([&] { api::plan_tour(robot, std::vector<Eigen::Vector3d>{three.front()}); });
+  EXPECT_NE(one.find("argument: points: expected at least 2 points, found 1"), std::string::npos) << one;
+  const std::string twice = error_message([&] { api::plan_tour(robot, {three[0], three[1], three[0]}); });
+  EXPECT_NE(twice.find("argument: points: points 0 and 2 (0-based) coincide"), std::string::npos) << twice;
+  const std::vector<api::Plane> flat_plane = {api::Plane{Eigen::Vector3d::UnitX(), Eigen::Vector3d(1e-13, 0, 0), 0.0}};
+  const std::string flat = error_message([&] { const api::Obstacles planes(flat_plane); });
+  EXPECT_NE(flat.find("argument: obstacles[0].normal: expected a nonzero normal, found a zero vector"), std::string::npos)
+      << flat;
+  // A six-axis arm's tool rotations, listed.
+  const api::Robot six("puma560_6dof");
+  api::PlanSettings rotations;
+  rotations.normal = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  for (int a = 0; a <= 360; ++a) rotations.tool_rotation_deg.push_back(a);
+  const std::string many = error_message([&] { api::plan_tour(six, three, api::Obstacles(), rotations); });
+  EXPECT_NE(many.find("argument: tool_rotation_deg: expected a list of 1 to 360 angles in degrees, found a list of 361 items"),
+            std::string::npos)
+      << many;
+}
+
 }  // namespace

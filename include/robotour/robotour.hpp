@@ -237,10 +237,16 @@ struct PlanSettings {
   // task.ik: the IK branches a point's configurations come from (front_up, front_down, back_up,
   // back_down; a six-axis arm's wrist branches follow theirs); empty: front_up; {"all"}: every one.
   std::vector<std::string> ik;
-  // Six-axis arms: the surface normal at each point (the tool approaches along −n; required) and
-  // the tool rotations about it, degrees (task.tool_rotation; empty: 0, 30, ..., 330).
+  // The surface normal at each point, out of the surface (the tool approaches along −n), any
+  // length: task points with normals (a points CSV's x,y,z,nx,ny,nz), one per point. Empty:
+  // `normal` (task.normal) at every point, else minus the normal of the obstacle plane the point
+  // lies on. A six-axis arm takes its tool axis from them, any arm its standoff.
   std::vector<Eigen::Vector3d> normals;
+  std::optional<Eigen::Vector3d> normal;
+  // Six-axis arms: the tool rotations about the approach axis, degrees (task.tool_rotation's
+  // angles_deg; empty: its default 0, 30, ..., 330).
   std::vector<double> tool_rotation_deg;
+  double standoff_m = 0.0;        // task.standoff_m, m: each point visited this far out along its normal
   double plane_tolerance = 1e-5;  // task.plane_tolerance (its default), m: a point this near a plane is put on it
   std::string matrix = "auto";    // sequence.matrix: auto, dense or sparse
   std::optional<int> candidates;  // sequence.candidates: K successors per configuration (sparse)
@@ -275,7 +281,7 @@ class Plan {
   std::vector<Eigen::VectorXd> configurations;
   std::vector<int> point_of;
   std::vector<std::string> branch;
-  std::vector<Eigen::Vector3d> points;  // as planned: moved onto the planes they lie on
+  std::vector<Eigen::Vector3d> points;  // as planned: moved onto the planes they lie on, then out by the standoff
   bool sparse = false;                  // the matrix held the candidate pairs only (docs/sequencer.md)
   std::size_t transfers = 0, solved = 0, from_cache = 0, infeasible = 0;  // the matrix's pairs
   std::string stop_reason;              // the min_time GA's
@@ -308,7 +314,7 @@ Plan plan_tour(const Robot& robot, const std::vector<Eigen::Vector3d>& points, c
 // The tours over given configurations: clusters[i] is configuration i's point (ids 0..m−1, the
 // tour visits each point once through one of its configurations; empty: each its own point). A
 // point's position (for min_distance) is the tool tip of its first configuration. settings.ik,
-// normals, tool_rotation_deg, plane_tolerance and start_home do not apply.
+// normals, normal, tool_rotation_deg, standoff_m, plane_tolerance and start_home do not apply.
 Plan plan_tour(const Robot& robot, const std::vector<Eigen::VectorXd>& configurations, const std::vector<int>& clusters,
                const Obstacles& obstacles = Obstacles(), const PlanSettings& settings = {}, Cache* cache = nullptr);
 

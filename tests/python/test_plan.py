@@ -1,12 +1,13 @@
 """plan_tour(): the tours of a job's robot, points and obstacles are `robotour run`'s bit for bit."""
 import json
+import re
 import textwrap
 
 import numpy as np
 import pytest
 
 import robotour
-from conftest import SOURCE, cli, interrupted_run
+from conftest import SOURCE, cli, cli_error_line, interrupted_run
 
 JOB = f"{SOURCE}/jobs/paper8.yaml"
 
@@ -63,23 +64,33 @@ def test_given_configurations_plan_the_same_min_time_tour(plan):
     assert again.min_time.transfer_times == plan.min_time.transfer_times
 
 
-def test_six_axis_tours_match_robotour_run(tmp_path):
+@pytest.mark.parametrize("normals", ["points", "plane"])
+def test_six_axis_tours_match_robotour_run(tmp_path, normals):
     """Three holes of jobs/puma560_6dof.yaml (tool poses: point and surface normal), dense, three
-    tool rotations: the same job through plan_tour and through `robotour run`."""
+    tool rotations: the same job through plan_tour and through `robotour run`. The normals come
+    with the points (rows x, y, z, nx, ny, nz, as the job's CSV), or from the work plane the holes
+    lie on, with a standoff (a CSV of x, y, z and task.standoff_m)."""
     rows = np.loadtxt(f"{SOURCE}/jobs/points/puma560_6dof.csv", delimiter=",", skiprows=1)[:3]
-    np.savetxt(tmp_path / "holes.csv", rows, delimiter=",", header="x,y,z,nx,ny,nz", comments="", fmt="%.17g")
+    columns = rows if normals == "points" else rows[:, :3]
+    np.savetxt(tmp_path / "holes.csv", columns, delimiter=",", header="x,y,z,nx,ny,nz" if normals == "points" else "x,y,z",
+               comments="", fmt="%.17g")
     with open(f"{SOURCE}/jobs/puma560_6dof.yaml") as f:
         text = f.read()
-    for old, new in [("points/puma560_6dof.csv", str(tmp_path / "holes.csv")), ("step_deg: 60", "step_deg: 120"),
-                     ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", "")]:
+    edits = [("points/puma560_6dof.csv", str(tmp_path / "holes.csv")), ("step_deg: 60", "step_deg: 120"),
+             ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", "")]
+    keywords = {}
+    if normals == "plane":
+        edits.append(("  ik: front_up\n", "  ik: front_up\n  standoff_m: 0.01\n"))
+        keywords["standoff_m"] = 0.01
+    for old, new in edits:
         assert old in text
         text = text.replace(old, new)
     job = tmp_path / "job.yaml"
     job.write_text(text)
-    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), rows[:, :3], normals=rows[:, 3:],
-                              tool_rotation=[0.0, 120.0, 240.0], obstacles=robotour.Obstacles.from_job(str(job)),
-                              ik="front_up", grid=50, optimize_path=True, starts=9, tolerance=1e-6,
-                              start_tolerance=1e-3, same_basin_distance=0.03, seed=1, threads=2)
+    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), columns, tool_rotation=[0.0, 120.0, 240.0],
+                              obstacles=robotour.Obstacles.from_job(str(job)), ik="front_up", grid=50,
+                              optimize_path=True, starts=9, tolerance=1e-6, start_tolerance=1e-3,
+                              same_basin_distance=0.03, seed=1, threads=2, **keywords)
     cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
     with open(tmp_path / "out" / "summary.json") as f:
         summary = json.load(f)
@@ -88,7 +99,12 @@ def test_six_axis_tours_match_robotour_run(tmp_path):
         theirs = summary["methods"][tour.method]
         assert (tour.order, tour.configurations) == (theirs["order"], theirs["configs"])
         assert tour.transfer_times == theirs["transfer_times"]
+        assert tour.time == theirs["total_time"]
     assert [plan.branch[c] for c in plan.min_time.configurations] == summary["methods"]["min_time"]["branches"]
+    if normals == "plane":  # 1 cm out of the plane, on its free side (the plane's normal points into it)
+        plane = robotour.Obstacles.from_job(str(job)).planes[0]
+        offsets = [float(np.dot(plane.normal, p - plane.point)) for p in plan.points]
+        assert offsets == pytest.approx([-0.01] * 3, abs=1e-12)
 
 
 # A subprocess: SIGINT arrives while plan_tour solves its matrix with the GIL released; the call
@@ -142,3 +158,58 @@ def test_plan_tour_refuses_tool_rotations_a_job_file_refuses():
         with pytest.raises(robotour.Error) as e:
             robotour.plan_tour(robot, rows[:, :3], normals=rows[:, 3:], tool_rotation=angles)
         assert e.value.code == 2 and "tool_rotation_deg[1]" in str(e.value) and words in str(e.value), str(e.value)
+
+
+THREE = [[1.0, 0.0, 0.5], [1.0, 0.2, 0.5], [1.0, -0.2, 0.4]]
+
+# A bad value given to plan_tour, the argument its error names; the same value in a job file, the
+# key that error names. P: THREE as the job's task.points.
+SAME_RULE = [
+    (dict(ik="sideways"), "ik", "task: {points: P, ik: sideways}", "task.ik"),
+    (dict(ik=["front_up", "back_up", "front_up"]), "ik[2]", "task: {points: P, ik: [front_up, back_up, front_up]}",
+     "task.ik[2]"),
+    (dict(start=3), "start", "task: {points: P, start: 3}", "task.start"),
+    (dict(plane_tolerance=0.01), "plane_tolerance", "task: {points: P, plane_tolerance: 0.01}", "task.plane_tolerance"),
+    (dict(standoff_m=2.5), "standoff_m", "task: {points: P, standoff_m: 2.5}", "task.standoff_m"),
+    (dict(standoff_m=-0.5), "standoff_m", "task: {points: P, standoff_m: -0.5}", "task.standoff_m"),
+    (dict(normal=[0, 0, 0]), "normal", "task: {points: P, normal: [0, 0, 0]}", "task.normal"),
+    (dict(refine_grid=20000), "refine_grid", "task: {points: P}\ntransfer: {refine_grid: 20000}", "transfer.refine_grid"),
+    (dict(grid=10001), "grid", "task: {points: P}\ntransfer: {grid: 10001}", "transfer.grid"),
+    (dict(start_tolerance=2.5), "start_tolerance", "task: {points: P}\ntransfer: {start_tolerance: 2.5}",
+     "transfer.start_tolerance"),
+    (dict(matrix="tiled"), "matrix", "task: {points: P}\nsequence: {matrix: tiled}", "sequence.matrix"),
+    (dict(candidates=0), "candidates", "task: {points: P}\nsequence: {candidates: 0}", "sequence.candidates"),
+    (dict(islands=0), "islands", "task: {points: P}\nsequence: {islands: 0}", "sequence.islands"),
+    (dict(target_gap=5.0), "target_gap", "task: {points: P}\nsequence: {target_gap: 5}", "sequence.target_gap"),
+    (dict(migrants=50, population=40), "migrants", "task: {points: P}\nsequence: {migrants: 50, population: 40}",
+     "sequence.migrants"),
+]
+
+
+@pytest.mark.parametrize("keywords, argument, job_keys, key", SAME_RULE, ids=[c[1] + "=" + str(list(c[0].values())[0])
+                                                                             for c in SAME_RULE])
+def test_plan_tour_refuses_what_a_job_file_refuses_in_its_words(tmp_path, keywords, argument, job_keys, key):
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"), THREE, **keywords)
+    assert e.value.code == 2
+    assert f"argument: {argument}: " in str(e.value), str(e.value)
+    theirs = str(e.value).split(f"argument: {argument}: ", 1)[1]
+    job = tmp_path / "job.yaml"
+    job.write_text("name: t\nrobot: {model: elbow3}\n" + job_keys.replace("P", str(THREE)) + "\n")
+    code, line = cli_error_line("validate", job)
+    assert code == 2
+    assert re.split(rf"{re.escape(key)} \(line \d+\): ", line)[1] == theirs, line
+
+
+def test_plan_tour_refuses_points_a_job_file_refuses():
+    for points, words in [(THREE[:1], "expected at least 2 points, found 1"),
+                          (THREE + THREE[:1], "points 0 and 3 (0-based) coincide; every task point must be distinct")]:
+        with pytest.raises(robotour.Error) as e:
+            robotour.plan_tour(robotour.Robot("elbow3"), points)
+        assert e.value.code == 2 and f"argument: points: {words}" in str(e.value), str(e.value)
+    with pytest.raises(robotour.Error) as e:  # a standoff needs a normal at every point
+        robotour.plan_tour(robotour.Robot("elbow3"), THREE, standoff_m=0.01)
+    assert e.value.code == 2 and "argument: normals: points[0] " in str(e.value), str(e.value)
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"), np.hstack([THREE, [[1.0, 0, 0]] * 3]), normals=[[1.0, 0, 0]] * 3)
+    assert e.value.code == 2 and "not both" in str(e.value), str(e.value)
