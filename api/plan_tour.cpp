@@ -35,13 +35,9 @@ void place_points(const std::vector<Eigen::Vector3d>& points, const PlanSettings
                  "plane_tolerance");
   plan.plane_tolerance = settings.plane_tolerance;
   PointsOnPlanes placed = place_points_on_planes(points, plan.cell.planes, plan.plane_tolerance);
-  if (!placed.beyond.empty()) {
-    const PlaneOffset& b = placed.beyond.front();
-    throw InputError("argument", fmt::format("points[{}]", b.point),
-                     fmt::format("{} point(s) beyond an obstacle plane by more than plane_tolerance = {:g} m; the first, "
-                                 "P{}, is {:.3e} m beyond obstacles[{}]",
-                                 placed.beyond.size(), plan.plane_tolerance, b.point + 1, b.distance, b.plane));
-  }
+  if (!placed.beyond.empty())
+    throw InputError("argument", "points",
+                     points_beyond_problem(points, plan.cell.planes, placed.beyond, plan.plane_tolerance, "plane_tolerance"));
   plan.points = std::move(placed.points);
   plan.moved_onto_planes = std::move(placed.moved);
 }

@@ -67,30 +67,6 @@ RobotModel build_robot(const JobConfig& job) {
   return model;
 }
 
-namespace {
-
-// "2 task points lie beyond an obstacle plane by more than ...: P3 (x, y, z) is 1.000e-03 m beyond
-// obstacles[0] (point ..., normal ...); ...". Points are 1-based as everywhere in the CLI.
-std::string describe_points_beyond(const JobConfig& job, const std::vector<PlaneOffset>& beyond) {
-  std::string text = fmt::format(
-      "{} task point{} beyond an obstacle plane by more than task.plane_tolerance = {:g} m, where the tool may "
-      "only touch it:",
-      beyond.size(), beyond.size() == 1 ? " lies" : "s lie", job.task.plane_tolerance);
-  for (const PlaneOffset& b : beyond) {
-    const Vec3& x = job.task.points[b.point];
-    const PlaneObstacle& o = job.obstacles[b.plane];
-    text += fmt::format(
-        "\n  P{} ({:.6f}, {:.6f}, {:.6f}) is {:.3e} m beyond obstacles[{}] (point ({:g}, {:g}, {:g}), normal "
-        "({:.6g}, {:.6g}, {:.6g}))",
-        b.point + 1, x.x(), x.y(), x.z(), b.distance, b.plane, o.point.x(), o.point.y(), o.point.z(), o.normal.x(),
-        o.normal.y(), o.normal.z());
-  }
-  return text + "\nMove these points onto the plane or to its allowed side (or raise task.plane_tolerance if they "
-                "are meant to lie on it).";
-}
-
-}  // namespace
-
 std::optional<std::size_t> place_tool_axes(JobPlan& plan, const TaskNormals& normals,
                                            const std::vector<PlaneObstacle>& planes, double standoff_m,
                                            const std::vector<double>& tool_angles_deg) {
@@ -131,7 +107,10 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.model = build_robot(job);
   plan.plane_tolerance = job.task.plane_tolerance;
   PointsOnPlanes placed = place_points_on_planes(job.task.points, job.obstacles, plan.plane_tolerance);
-  if (!placed.beyond.empty()) throw InputError(job.job_file, "task.points", describe_points_beyond(job, placed.beyond));
+  if (!placed.beyond.empty())
+    throw InputError(job.job_file, "task.points",
+                     points_beyond_problem(job.task.points, job.obstacles, placed.beyond, job.task.plane_tolerance,
+                                           "task.plane_tolerance"));
   plan.points = std::move(placed.points);
   plan.moved_onto_planes = std::move(placed.moved);
   plan.ik = job.task.ik;

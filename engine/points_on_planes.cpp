@@ -1,5 +1,7 @@
 #include "engine/points_on_planes.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/QR>
 #include <cmath>
 
@@ -40,6 +42,26 @@ PointsOnPlanes place_points_on_planes(const std::vector<Vec3>& points, const std
     }
   }
   return out;
+}
+
+std::string points_beyond_problem(const std::vector<Vec3>& points, const std::vector<PlaneObstacle>& planes,
+                                  const std::vector<PlaneOffset>& beyond, double tolerance,
+                                  const std::string& tolerance_key) {
+  std::string text = fmt::format(
+      "{} task point{} beyond an obstacle plane by more than {} = {:g} m, where the tool may only touch it:",
+      beyond.size(), beyond.size() == 1 ? " lies" : "s lie", tolerance_key, tolerance);
+  for (const PlaneOffset& b : beyond) {
+    const Vec3& x = points[b.point];
+    const PlaneObstacle& o = planes[b.plane];
+    text += fmt::format(
+        "\n  P{} ({:.6f}, {:.6f}, {:.6f}) is {:.3e} m beyond obstacles[{}] (point ({:g}, {:g}, {:g}), normal "
+        "({:.6g}, {:.6g}, {:.6g}))",
+        b.point + 1, x.x(), x.y(), x.z(), b.distance, b.plane, o.point.x(), o.point.y(), o.point.z(), o.normal.x(),
+        o.normal.y(), o.normal.z());
+  }
+  return text + fmt::format("\nMove these points onto the plane or to its allowed side (or raise {} if they are meant "
+                            "to lie on it).",
+                            tolerance_key);
 }
 
 }  // namespace robotour

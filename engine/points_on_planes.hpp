@@ -5,6 +5,7 @@
 // micrometres, and a point 2e-7 m beyond a plane would otherwise make every transfer from it
 // infeasible. A point beyond a plane by more than the tolerance is reported, never moved.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "solvers/transfer/transfer_types.hpp"
@@ -27,5 +28,13 @@ struct PointsOnPlanes {
 // them (minimum-norm correction). Planes' normals must be unit.
 PointsOnPlanes place_points_on_planes(const std::vector<Vec3>& points, const std::vector<PlaneObstacle>& planes,
                                       double tolerance);
+
+// Why the points `beyond` cannot be planned, every one listed: "2 task points lie beyond an obstacle
+// plane by more than <tolerance_key> = 1e-05 m, ...: P3 (x, y, z) is 1.000e-03 m beyond obstacles[0]
+// (point ..., normal ...) ...". `points` as given, before placing; points are 1-based as everywhere
+// in the CLI. The job file and plan_tour report it alike.
+std::string points_beyond_problem(const std::vector<Vec3>& points, const std::vector<PlaneObstacle>& planes,
+                                  const std::vector<PlaneOffset>& beyond, double tolerance,
+                                  const std::string& tolerance_key);
 
 }  // namespace robotour

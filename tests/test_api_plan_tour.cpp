@@ -299,6 +299,13 @@ TEST(PlanTour, RefusesEveryBadValueWithItsArgumentName) {
   const std::string flat = error_message([&] { const api::Obstacles planes(flat_plane); });
   EXPECT_NE(flat.find("argument: obstacles[0].normal: expected a nonzero normal, found a zero vector"), std::string::npos)
       << flat;
+  const std::vector<api::Plane> wall = {api::Plane{Eigen::Vector3d(0.95, 0, 0), Eigen::Vector3d::UnitX(), 0.0}};
+  const std::string beyond = error_message([&] { api::plan_tour(robot, three, api::Obstacles(wall)); });
+  EXPECT_NE(beyond.find("argument: points: 3 task points lie beyond an obstacle plane by more than plane_tolerance = "
+                        "1e-05 m, where the tool may only touch it:\n  P1 (1.000000, 0.000000, 0.500000) is 5.000e-02 m "
+                        "beyond obstacles[0]"),
+            std::string::npos)
+      << beyond;
   // A six-axis arm's tool rotations, listed.
   const api::Robot six("puma560_6dof");
   api::PlanSettings rotations;
