@@ -79,19 +79,43 @@ TaskNormals task_normals(const PlanSettings& settings, std::size_t points) {
   return out;
 }
 
-// task.tool_rotation's angles_deg; none given: the job file's default rotations.
+// task.tool_rotation: its angles_deg, else its step over [min_deg, max_deg] (the job file's
+// defaults for what is unset).
 std::vector<double> tool_angles(const PlanSettings& settings) {
   const std::vector<double>& angles = settings.tool_rotation_deg;
-  if (angles.empty()) return ToolRotation{}.angles();
-  check_argument(tool_angle_count_problem(angles.size(), fmt::format("a list of {} items", angles.size())),
-                 "tool_rotation_deg");
-  for (std::size_t k = 0; k < angles.size(); ++k) {
-    const std::string key = fmt::format("tool_rotation_deg[{}]", k);
-    if (!std::isfinite(angles[k])) throw InputError("argument", key, "expected a finite angle (degrees)");
-    const std::vector<double> earlier(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(k));
-    check_argument(tool_angle_problem(angles[k], argument_text(angles[k]), earlier), key);
+  const bool stepped = settings.tool_rotation_step_deg || settings.tool_rotation_min_deg || settings.tool_rotation_max_deg;
+  if (!angles.empty()) {
+    if (stepped)
+      throw InputError("argument", "tool_rotation_deg",
+                       "the angles list the rotations themselves; leave tool_rotation_step_deg, tool_rotation_min_deg "
+                       "and tool_rotation_max_deg unset (or give those instead)");
+    check_argument(tool_angle_count_problem(angles.size(), fmt::format("a list of {} items", angles.size())),
+                   "tool_rotation_deg");
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      const std::string key = fmt::format("tool_rotation_deg[{}]", k);
+      if (!std::isfinite(angles[k])) throw InputError("argument", key, "expected a finite angle (degrees)");
+      const std::vector<double> earlier(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(k));
+      check_argument(tool_angle_problem(angles[k], argument_text(angles[k]), earlier), key);
+    }
+    return angles;
   }
-  return angles;
+  ToolRotation rotation;
+  if (settings.tool_rotation_step_deg) {
+    rotation.step_deg = *settings.tool_rotation_step_deg;
+    check_argument(tool_step_problem(rotation.step_deg, argument_text(rotation.step_deg)), "tool_rotation_step_deg");
+  }
+  if (settings.tool_rotation_min_deg) {
+    rotation.min_deg = *settings.tool_rotation_min_deg;
+    check_argument(tool_angle_problem(rotation.min_deg, argument_text(rotation.min_deg), {}), "tool_rotation_min_deg");
+  }
+  if (settings.tool_rotation_max_deg) {
+    rotation.max_deg = *settings.tool_rotation_max_deg;
+    check_argument(tool_angle_problem(rotation.max_deg, argument_text(rotation.max_deg), {}), "tool_rotation_max_deg");
+  }
+  check_argument(tool_range_problem(rotation.min_deg, rotation.max_deg),
+                 settings.tool_rotation_max_deg ? "tool_rotation_max_deg" : "tool_rotation_min_deg");
+  check_argument(tool_step_count_problem(rotation), "tool_rotation_step_deg");
+  return rotation.angles();
 }
 
 // The tool axes and the standoff, through the job's engine code (engine/job_plan.hpp).

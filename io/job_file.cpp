@@ -108,6 +108,27 @@ std::string tool_angle_count_problem(std::size_t count, const std::string& found
   return {};
 }
 
+std::string tool_step_problem(double step_deg, const std::string& text) {
+  if (!(step_deg > 0)) return "expected a number > 0, found " + text;
+  if (!(step_deg <= 360.0)) return "expected a step <= 360 degrees, found " + text;
+  return {};
+}
+
+std::string tool_range_problem(double min_deg, double max_deg) {
+  if (!(min_deg <= max_deg) || !(max_deg - min_deg <= 360.0))
+    return "expected min_deg <= max_deg at most a whole turn (360°) apart, found [" + exact_text(min_deg) + ", " +
+           exact_text(max_deg) + "]";
+  return {};
+}
+
+std::string tool_step_count_problem(const ToolRotation& rotation) {
+  const std::size_t count = rotation.angles().size();
+  if (count > static_cast<std::size_t>(kMaxToolRotations))
+    return "expected at most " + std::to_string(kMaxToolRotations) + " rotations, found " + std::to_string(count) +
+           " (raise step_deg)";
+  return {};
+}
+
 std::string refine_grid_problem(long long refine_grid, int grid, const std::string& grid_key, const std::string& text) {
   const std::string range = integer_range_problem(refine_grid, 0, kMaxRefineGrid, text);
   if (!range.empty()) return range;
@@ -524,26 +545,17 @@ ToolRotation parse_tool_rotation(const Reader& r, const YAML::Node& n) {
     }
     return t;
   }
-  if (n["step_deg"]) {
-    t.step_deg = r.positive(n["step_deg"], key + ".step_deg");
-    if (t.step_deg > 360.0) r.fail(key + ".step_deg", n["step_deg"], "expected a step <= 360 degrees, found " + n["step_deg"].Scalar());
+  if (const YAML::Node v = n["step_deg"]) {
+    t.step_deg = r.number(v, key + ".step_deg");
+    r.check(tool_step_problem(t.step_deg, v.Scalar()), key + ".step_deg", v);
   }
   if (n["min_deg"]) t.min_deg = r.number(n["min_deg"], key + ".min_deg");
   if (n["max_deg"]) t.max_deg = r.number(n["max_deg"], key + ".max_deg");
-  for (const char* k : {"min_deg", "max_deg"}) {
-    const double v = std::string(k) == "min_deg" ? t.min_deg : t.max_deg;
-    if (n[k] && (v < -360.0 || v > 360.0))
-      r.fail(key + "." + k, n[k], "expected an angle in [-360, 360] degrees, found " + n[k].Scalar());
-  }
-  const YAML::Node at = n["max_deg"] ? n["max_deg"] : n["min_deg"];
-  if (!(t.min_deg <= t.max_deg) || t.max_deg - t.min_deg > 360.0)
-    r.fail(n["max_deg"] ? key + ".max_deg" : key + ".min_deg", at,
-           "expected min_deg <= max_deg at most a whole turn (360°) apart, found [" + exact_text(t.min_deg) + ", " +
-               exact_text(t.max_deg) + "]");
-  if (t.angles().size() > static_cast<std::size_t>(kMaxToolRotations))
-    r.fail(key + ".step_deg", n["step_deg"] ? n["step_deg"] : n,
-           "expected at most " + std::to_string(kMaxToolRotations) + " rotations, found " +
-               std::to_string(t.angles().size()) + " (raise step_deg)");
+  for (const char* k : {"min_deg", "max_deg"})
+    if (n[k]) r.check(tool_angle_problem(std::string(k) == "min_deg" ? t.min_deg : t.max_deg, n[k].Scalar(), {}), key + "." + k, n[k]);
+  r.check(tool_range_problem(t.min_deg, t.max_deg), n["max_deg"] ? key + ".max_deg" : key + ".min_deg",
+          n["max_deg"] ? n["max_deg"] : n["min_deg"]);
+  r.check(tool_step_count_problem(t), key + ".step_deg", n["step_deg"] ? n["step_deg"] : n);
   return t;
 }
 

@@ -213,6 +213,11 @@ std::string plane_tolerance_problem(double tolerance, const std::string& text); 
 std::string standoff_problem(double standoff, const std::string& text);          // task.standoff_m
 // task.tool_rotation.angles_deg: how many angles a list may hold; `found` says what was given.
 std::string tool_angle_count_problem(std::size_t count, const std::string& found);
+// task.tool_rotation as a step over [min_deg, max_deg]: the step (min_deg and max_deg are angles,
+// tool_angle_problem), the range, then how many rotations they give.
+std::string tool_step_problem(double step_deg, const std::string& text);
+std::string tool_range_problem(double min_deg, double max_deg);
+std::string tool_step_count_problem(const ToolRotation& rotation);
 // transfer.refine_grid, against the transfer grid `grid` (named `grid_key` in the message).
 std::string refine_grid_problem(long long refine_grid, int grid, const std::string& grid_key, const std::string& text);
 // sequence.candidates alone, then against the points of a job in `matrix` mode (the message

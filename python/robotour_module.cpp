@@ -137,7 +137,23 @@ api::PlanSettings plan_settings(py::kwargs kwargs) {
     for (Eigen::Index i = 0; i < n.rows(); ++i) s.normals.emplace_back(n.row(i).transpose());
   }
   if (auto v = take("normal")) s.normal = v->cast<Eigen::Vector3d>();
-  if (auto v = take("tool_rotation")) s.tool_rotation_deg = v->cast<std::vector<double>>();
+  if (auto v = take("tool_rotation")) {
+    // As the job file's task.tool_rotation: the angles (a list), or {step_deg, min_deg, max_deg}.
+    if (py::isinstance<py::dict>(*v)) {
+      for (const auto& [key, value] : v->cast<py::dict>()) {
+        const std::string k = py::cast<std::string>(key);
+        if (k == "step_deg") s.tool_rotation_step_deg = value.cast<double>();
+        else if (k == "min_deg") s.tool_rotation_min_deg = value.cast<double>();
+        else if (k == "max_deg") s.tool_rotation_max_deg = value.cast<double>();
+        else if (k == "angles_deg") s.tool_rotation_deg = value.cast<std::vector<double>>();
+        else
+          throw api::Error(api::kBadInput, "robotour: error: argument: tool_rotation: unknown key '" + k +
+                                               "' (expected one of: step_deg, angles_deg, min_deg, max_deg)");
+      }
+    } else {
+      s.tool_rotation_deg = v->cast<std::vector<double>>();
+    }
+  }
   if (auto v = take("standoff_m")) s.standoff_m = v->cast<double>();
   if (auto v = take("plane_tolerance")) s.plane_tolerance = v->cast<double>();
   if (auto v = take("matrix")) s.matrix = v->cast<std::string>();

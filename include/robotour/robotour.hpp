@@ -243,9 +243,11 @@ struct PlanSettings {
   // lies on. A six-axis arm takes its tool axis from them, any arm its standoff.
   std::vector<Eigen::Vector3d> normals;
   std::optional<Eigen::Vector3d> normal;
-  // Six-axis arms: the tool rotations about the approach axis, degrees (task.tool_rotation's
-  // angles_deg; empty: its default 0, 30, ..., 330).
+  // Six-axis arms: the tool rotations about the approach axis, degrees (task.tool_rotation): the
+  // angles themselves (its angles_deg), or else a step over [min, max] (step_deg, min_deg, max_deg;
+  // unset: the job file's 30 over 0..360, that is 0, 30, ..., 330).
   std::vector<double> tool_rotation_deg;
+  std::optional<double> tool_rotation_step_deg, tool_rotation_min_deg, tool_rotation_max_deg;
   double standoff_m = 0.0;        // task.standoff_m, m: each point visited this far out along its normal
   double plane_tolerance = 1e-5;  // task.plane_tolerance (its default), m: a point this near a plane is put on it
   std::string matrix = "auto";    // sequence.matrix: auto, dense or sparse

@@ -78,16 +78,16 @@ def test_six_axis_tours_match_robotour_run(tmp_path, normals):
         text = f.read()
     edits = [("points/puma560_6dof.csv", str(tmp_path / "holes.csv")), ("step_deg: 60", "step_deg: 120"),
              ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", "")]
-    keywords = {}
-    if normals == "plane":
+    keywords = {"tool_rotation": [0.0, 120.0, 240.0]}
+    if normals == "plane":  # and the rotations as the job's step, not as its angles
         edits.append(("  ik: front_up\n", "  ik: front_up\n  standoff_m: 0.01\n"))
-        keywords["standoff_m"] = 0.01
+        keywords = {"standoff_m": 0.01, "tool_rotation": {"step_deg": 120}}
     for old, new in edits:
         assert old in text
         text = text.replace(old, new)
     job = tmp_path / "job.yaml"
     job.write_text(text)
-    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), columns, tool_rotation=[0.0, 120.0, 240.0],
+    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), columns,
                               obstacles=robotour.Obstacles.from_job(str(job)), ik="front_up", grid=50,
                               optimize_path=True, starts=9, tolerance=1e-6, start_tolerance=1e-3,
                               same_basin_distance=0.03, seed=1, threads=2, **keywords)
@@ -173,6 +173,16 @@ SAME_RULE = [
     (dict(standoff_m=2.5), "standoff_m", "task: {points: P, standoff_m: 2.5}", "task.standoff_m"),
     (dict(standoff_m=-0.5), "standoff_m", "task: {points: P, standoff_m: -0.5}", "task.standoff_m"),
     (dict(normal=[0, 0, 0]), "normal", "task: {points: P, normal: [0, 0, 0]}", "task.normal"),
+    (dict(tool_rotation=[0, 360]), "tool_rotation_deg[1]", "task: {points: P, tool_rotation: {angles_deg: [0, 360]}}",
+     "task.tool_rotation.angles_deg[1]"),
+    (dict(tool_rotation={"step_deg": 400}), "tool_rotation_step_deg",
+     "task: {points: P, tool_rotation: {step_deg: 400}}", "task.tool_rotation.step_deg"),
+    (dict(tool_rotation={"step_deg": 0.5}), "tool_rotation_step_deg",
+     "task: {points: P, tool_rotation: {step_deg: 0.5}}", "task.tool_rotation.step_deg"),
+    (dict(tool_rotation={"min_deg": -400}), "tool_rotation_min_deg",
+     "task: {points: P, tool_rotation: {min_deg: -400}}", "task.tool_rotation.min_deg"),
+    (dict(tool_rotation={"min_deg": 90, "max_deg": 10}), "tool_rotation_max_deg",
+     "task: {points: P, tool_rotation: {min_deg: 90, max_deg: 10}}", "task.tool_rotation.max_deg"),
     (dict(refine_grid=20000), "refine_grid", "task: {points: P}\ntransfer: {refine_grid: 20000}", "transfer.refine_grid"),
     (dict(grid=10001), "grid", "task: {points: P}\ntransfer: {grid: 10001}", "transfer.grid"),
     (dict(start_tolerance=2.5), "start_tolerance", "task: {points: P}\ntransfer: {start_tolerance: 2.5}",
