@@ -66,8 +66,9 @@ TaskNormals task_normals(const PlanSettings& settings, std::size_t points) {
                        fmt::format("expected one surface normal per point ({}), got {}", points, settings.normals.size()));
     for (std::size_t i = 0; i < points; ++i) {
       const Eigen::Vector3d& n = settings.normals[i];
-      if (!n.allFinite() || !(n.cwiseAbs().maxCoeff() > 0))
-        throw InputError("argument", fmt::format("normals[{}]", i), "expected a finite, nonzero surface normal");
+      const std::string key = fmt::format("normals[{}]", i);
+      if (!n.allFinite()) throw InputError("argument", key, "expected a finite surface normal");
+      check_argument(surface_normal_problem(n, fmt::format("{}, {}, {}", n.x(), n.y(), n.z())), key);
       out.per_point.push_back(unit_surface_normal(n));
     }
   }
@@ -135,7 +136,11 @@ void tool_axes(const PlanSettings& settings, JobPlan& plan) {
 
 // The transfer settings as a job's transfer: keys: each within its field table's bounds.
 robotour::TransferSettings job_transfer_settings(const TransferSettings& s) {
-  const robotour::TransferSettings out = engine_settings(s);
+  // The grid too goes by its table entry below, not by solve_transfer's own check of it.
+  TransferSettings grid_unchecked = s;
+  grid_unchecked.grid.reset();
+  robotour::TransferSettings out = engine_settings(grid_unchecked);
+  if (s.grid) out.grid = *s.grid;
   for_each_setting_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
     const T value = out.*field.member;

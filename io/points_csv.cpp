@@ -83,14 +83,18 @@ TaskPointsCsv read_task_points_csv(const std::string& path) {
     out.points.emplace_back(v[0], v[1], v[2]);
     if (with_normals) {
       const Vec3 n(v[3], v[4], v[5]);
-      if (!(n.cwiseAbs().maxCoeff() > 0))
-        throw InputError(path, where, "columns nx,ny,nz: expected a nonzero surface normal, found (" + cells[3] + ", " +
-                                          cells[4] + ", " + cells[5] + ")");
+      const std::string problem = surface_normal_problem(n, cells[3] + ", " + cells[4] + ", " + cells[5]);
+      if (!problem.empty()) throw InputError(path, where, "columns nx,ny,nz: " + problem);
       out.normals.push_back(unit_surface_normal(n));
     }
   }
   if (!columns) throw InputError(path, "line 1", "expected the header 'x,y,z' or 'x,y,z,nx,ny,nz', found an empty file");
   return out;
+}
+
+std::string surface_normal_problem(const Vec3& n, const std::string& text) {
+  if (!(n.cwiseAbs().maxCoeff() > 0)) return "expected a nonzero surface normal, found (" + text + ")";
+  return {};
 }
 
 Vec3 unit_surface_normal(const Vec3& n) {

@@ -22,6 +22,9 @@ TaskPointsCsv read_task_points_csv(const std::string& path);
 // The points alone (the normals, if any, are checked and dropped).
 std::vector<Vec3> read_points_csv(const std::string& path);
 
+// Why `n` (written `text`, e.g. "0, 0, 0") is no surface normal: zero (empty when it is one).
+// The points CSV and the library's plan_tour check their normals by it.
+std::string surface_normal_problem(const Vec3& n, const std::string& text);
 // A surface normal as read here: its direction made unit (`n` finite and nonzero).
 Vec3 unit_surface_normal(const Vec3& n);
 

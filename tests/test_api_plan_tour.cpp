@@ -284,6 +284,9 @@ TEST(PlanTour, RefusesEveryBadValueWithItsArgumentName) {
       {"tool rotations as angles and as a step", [](auto& s) { s.tool_rotation_deg = {0.0}; s.tool_rotation_min_deg = 0.0; },
        "tool_rotation_deg", "the angles list the rotations themselves"},
       {"a transfer grid", [](auto& s) { s.transfer.grid = 10001; }, "grid", "expected an integer <= 10000, found 10001"},
+      {"a coarse transfer grid", [](auto& s) { s.transfer.grid = 1; }, "grid", "expected an integer >= 2, found 1"},
+      {"a zero point normal", [](auto& s) { s.normals.assign(3, Eigen::Vector3d::Zero()); }, "normals[0]",
+       "expected a nonzero surface normal, found (0, 0, 0)"},
       {"a start tolerance", [](auto& s) { s.transfer.start_tolerance = 2.0; }, "start_tolerance",
        "expected a number > 0 and <= 1, found 2"},
   };
