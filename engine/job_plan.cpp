@@ -67,51 +67,33 @@ RobotModel build_robot(const JobConfig& job) {
   return model;
 }
 
-namespace {
-
-// "2 task points lie beyond an obstacle plane by more than ...: P3 (x, y, z) is 1.000e-03 m beyond
-// obstacles[0] (point ..., normal ...); ...". Points are 1-based as everywhere in the CLI.
-std::string describe_points_beyond(const JobConfig& job, const std::vector<PlaneOffset>& beyond) {
-  std::string text = fmt::format(
-      "{} task point{} beyond an obstacle plane by more than task.plane_tolerance = {:g} m, where the tool may "
-      "only touch it:",
-      beyond.size(), beyond.size() == 1 ? " lies" : "s lie", job.task.plane_tolerance);
-  for (const PlaneOffset& b : beyond) {
-    const Vec3& x = job.task.points[b.point];
-    const PlaneObstacle& o = job.obstacles[b.plane];
-    text += fmt::format(
-        "\n  P{} ({:.6f}, {:.6f}, {:.6f}) is {:.3e} m beyond obstacles[{}] (point ({:g}, {:g}, {:g}), normal "
-        "({:.6g}, {:.6g}, {:.6g}))",
-        b.point + 1, x.x(), x.y(), x.z(), b.distance, b.plane, o.point.x(), o.point.y(), o.point.z(), o.normal.x(),
-        o.normal.y(), o.normal.z());
-  }
-  return text + "\nMove these points onto the plane or to its allowed side (or raise task.plane_tolerance if they "
-                "are meant to lie on it).";
-}
-
-// The surface normal at each point: the CSV's, else task.normal, else (minus) the normal of the
-// first obstacle plane the point lies on (obstacle normals point into the material, away from
-// the free side). Points are already placed on their planes.
-std::vector<Vec3> surface_normals(const JobConfig& job, const std::vector<Vec3>& points) {
-  if (!job.task.normals.empty()) return job.task.normals;
-  if (job.task.normal) return std::vector<Vec3>(points.size(), *job.task.normal);
+std::optional<std::size_t> place_tool_axes(JobPlan& plan, const TaskNormals& normals,
+                                           const std::vector<PlaneObstacle>& planes, double standoff_m,
+                                           const std::vector<double>& tool_angles_deg) {
+  const bool pose = plan.model.dof() >= kPoseDof;
+  if (!pose && !(standoff_m > 0)) return std::nullopt;
   std::vector<Vec3> out;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto on = std::find_if(job.obstacles.begin(), job.obstacles.end(), [&](const PlaneObstacle& o) {
-      return std::abs(o.normal.dot(points[i] - o.point)) <= PathGeometry::kTolerance;
-    });
-    if (on == job.obstacles.end())
-      throw InputError(job.job_file, "task.normal",
-                       fmt::format("P{} ({:.6f}, {:.6f}, {:.6f}) has no surface normal for the tool axis of a six-axis "
-                                   "arm: give the points CSV nx,ny,nz columns, set task.normal, or put the point on an "
-                                   "obstacle plane",
-                                   i + 1, points[i].x(), points[i].y(), points[i].z()));
-    out.push_back(-on->normal);
+  if (!normals.per_point.empty()) {
+    out = normals.per_point;
+  } else if (normals.common) {
+    out.assign(plan.points.size(), *normals.common);
+  } else {
+    for (std::size_t i = 0; i < plan.points.size(); ++i) {
+      const auto on = std::find_if(planes.begin(), planes.end(), [&](const PlaneObstacle& o) {
+        return std::abs(o.normal.dot(plan.points[i] - o.point)) <= PathGeometry::kTolerance;
+      });
+      if (on == planes.end()) return i;
+      out.push_back(-on->normal);
+    }
   }
-  return out;
+  // task.standoff_m: the tool tip visits each point this far out along its surface normal.
+  for (std::size_t i = 0; i < out.size() && standoff_m > 0; ++i) plan.points[i] += standoff_m * out[i];
+  if (pose) {
+    plan.normals = std::move(out);
+    plan.tool_angles_deg = tool_angles_deg;
+  }
+  return std::nullopt;
 }
-
-}  // namespace
 
 JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides) {
   JobConfig job = parse_job_file(job_file);
@@ -125,19 +107,23 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.model = build_robot(job);
   plan.plane_tolerance = job.task.plane_tolerance;
   PointsOnPlanes placed = place_points_on_planes(job.task.points, job.obstacles, plan.plane_tolerance);
-  if (!placed.beyond.empty()) throw InputError(job.job_file, "task.points", describe_points_beyond(job, placed.beyond));
+  if (!placed.beyond.empty())
+    throw InputError(job.job_file, "task.points",
+                     points_beyond_problem(job.task.points, job.obstacles, placed.beyond, job.task.plane_tolerance,
+                                           "task.plane_tolerance"));
   plan.points = std::move(placed.points);
   plan.moved_onto_planes = std::move(placed.moved);
   plan.ik = job.task.ik;
-  const bool pose = plan.model.dof() >= kPoseDof;
-  std::vector<Vec3> normals;
-  if (pose || job.task.standoff_m > 0) normals = surface_normals(job, plan.points);
-  // task.standoff_m: the tool tip visits each point this far out along its surface normal.
-  for (std::size_t i = 0; i < normals.size() && job.task.standoff_m > 0; ++i) plan.points[i] += job.task.standoff_m * normals[i];
-  if (pose) {
-    plan.normals = std::move(normals);
-    plan.tool_angles_deg = job.task.tool_rotation.angles();
-  } else if (plan.model.dof() != kPositioningDof) {
+  if (const std::optional<std::size_t> i = place_tool_axes(plan, {job.task.normals, job.task.normal}, job.obstacles,
+                                                           job.task.standoff_m, job.task.tool_rotation.angles())) {
+    const Vec3& p = plan.points[*i];
+    throw InputError(job.job_file, "task.normal",
+                     fmt::format("P{} ({:.6f}, {:.6f}, {:.6f}) has no surface normal for the tool axis of a six-axis "
+                                 "arm: give the points CSV nx,ny,nz columns, set task.normal, or put the point on an "
+                                 "obstacle plane",
+                                 *i + 1, p.x(), p.y(), p.z()));
+  }
+  if (plan.model.dof() < kPoseDof && plan.model.dof() != kPositioningDof) {
     throw InputError(job.job_file, "robot.model",
                      fmt::format("robot '{}' has {} moving joints; jobs plan for arms of {} joints (the tool point) or "
                                  "of {} or more (the tool pose: point and approach axis)",
