@@ -340,6 +340,22 @@ std::shared_ptr<const TriangleMesh> box_mesh(const Vec3& size) {
   mesh->closed = true;
   return mesh;
 }
+
+// A flat square plate of side `side` in its own xy-plane, cut into n × n squares of two triangles:
+// a large mesh that the collision model splits into many parts.
+std::shared_ptr<const TriangleMesh> plate_mesh(double side, int n) {
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->source = "plate.stl";
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) mesh->vertices.push_back(Vec3(side * (double(i) / n - 0.5), side * (double(j) / n - 0.5), 0.0));
+  auto at = [n](int i, int j) { return i * (n + 1) + j; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      mesh->triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      mesh->triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return mesh;
+}
 }  // namespace
 
 TEST(Collision, SegmentDistanceMatchesDenseSampling) {
@@ -369,11 +385,9 @@ TEST(Collision, SegmentDistanceMatchesDenseSampling) {
   EXPECT_NEAR(segment_distance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1.5, 0, 0), Vec3(3, 0, 0)), 0.5, 1e-15);
 }
 
-TEST(Collision, BoundingBoundsNeverExceedTheDistance) {
-  // Long links and a long bar, where a capsule is far tighter than a sphere, and a mesh obstacle:
-  // at random configurations no pair's cheap bound may exceed FCL's distance (the sweep steps on
-  // it without a query), and the capsules must tighten the spheres' bound somewhere.
-  const RobotModel m = make_elbow3();
+namespace {
+// Long links and a long bar, where a capsule is far tighter than a sphere, a post and a mesh box.
+Cell long_links_cell(const RobotModel& m) {
   const int last = m.dof() - 1;
   Cell cell;
   cell.settings.enabled = true;
@@ -385,7 +399,15 @@ TEST(Collision, BoundingBoundsNeverExceedTheDistance) {
   cell.obstacles.push_back({"bar", Box{Vec3(1.6, 0.05, 0.05)}, Pose{Mat3::Identity(), Vec3(0.3, 0.4, 0.3)}});
   cell.obstacles.push_back({"post", Cylinder{0.05, 1.2}, Pose{Mat3::Identity(), Vec3(-0.5, -0.3, 0.0)}});
   cell.obstacles.push_back({"mesh box.stl", box_mesh(Vec3(0.3, 0.2, 0.1)), Pose{Mat3::Identity(), Vec3(0.2, -0.6, 0.4)}});
-  const CollisionModel model(m, cell, AllowedPairs{});
+  return cell;
+}
+}  // namespace
+
+TEST(Collision, BoundingBoundsNeverExceedTheDistance) {
+  // At random configurations no pair's cheap bound may exceed FCL's distance (the sweep steps on
+  // it without a query), and the capsules must tighten the spheres' bound somewhere.
+  const RobotModel m = make_elbow3();
+  const CollisionModel model(m, long_links_cell(m), AllowedPairs{});
   CollisionData data(model);
   std::mt19937_64 rng(11);
   int tighter = 0, checked = 0;
@@ -405,4 +427,68 @@ TEST(Collision, BoundingBoundsNeverExceedTheDistance) {
   }
   EXPECT_GT(checked, 1000);
   EXPECT_GT(tighter, checked / 10) << "the capsules should tighten the spheres' bound by 5 cm on many pairs";
+}
+
+TEST(Collision, APenetrationReadsAsANegativeDistance) {
+  // At random configurations of long links crossing a bar, a post and a mesh box, a pair in contact
+  // must read as a penetration (≤ 0) when its depth is asked for, whatever the shapes: FCL reports
+  // some primitive pairs' depths negated, which read as a clearance would let an optimiser's row
+  // believe a link inside the post is clear of it. A pair apart reads the same either way.
+  const RobotModel m = make_elbow3();
+  const CollisionModel model(m, long_links_cell(m), AllowedPairs{});
+  CollisionData data(model);
+  std::mt19937_64 rng(3);
+  int contacts = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    JointVec q(m.dof());
+    for (int j = 0; j < m.dof(); ++j) q[j] = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    data.set_configuration(q);
+    for (const CollisionPair& p : model.pairs()) {
+      const double apart = data.distance(p, false).distance, depth = data.distance(p, true).distance;
+      if (apart > 0.0) {
+        EXPECT_EQ(depth, apart) << model.describe(p) << " at trial " << trial;
+        continue;
+      }
+      ++contacts;
+      EXPECT_LE(depth, 0.0) << model.describe(p) << " at trial " << trial;
+    }
+  }
+  EXPECT_GT(contacts, 20) << "the test should see contacts";
+}
+
+TEST(Collision, RememberedDistancesBoundFromBelowAndLeaveTheClosestPairUnchanged) {
+  // A random walk of small and large steps, as an optimiser's iterates make: at every step the
+  // search with a memory must find the very pair and distance a search without one finds, every
+  // bound it remembers must stay below FCL's distance of its pair, and it must need fewer queries.
+  const RobotModel m = make_elbow3();
+  Cell cell = long_links_cell(m);
+  cell.obstacles.push_back({"mesh plate.stl", plate_mesh(2.0, 48), Pose{Mat3::Identity(), Vec3(0.0, 0.0, -0.3)}});
+  const CollisionModel model(m, cell, AllowedPairs{});
+  ASSERT_GT(model.part_count(), 30);
+  CollisionData data(model);
+  DistanceMemory memory;
+  std::mt19937_64 rng(5);
+  JointVec q = JointVec::Zero(m.dof());
+  long with_memory = 0, without = 0;
+  for (int step = 0; step < 400; ++step) {
+    const double size = step % 10 == 0 ? 0.5 : 0.02;
+    for (int j = 0; j < m.dof(); ++j) q[j] += std::uniform_real_distribution<double>(-size, size)(rng);
+    data.set_configuration(q);
+    PairDistance fresh, remembered;
+    long before = data.queries();
+    const long without_before = without;
+    const int expected = data.closest_pair(true, fresh);
+    without += data.queries() - before;
+    before = data.queries();
+    const int found = data.closest_pair(true, remembered, std::numeric_limits<double>::infinity(), &memory);
+    EXPECT_LE(data.queries() - before, without - without_before) << "step " << step;
+    with_memory += data.queries() - before;
+    ASSERT_EQ(found, expected) << "step " << step;
+    EXPECT_EQ(remembered.distance, fresh.distance) << "step " << step;
+    ASSERT_EQ(memory.lower.size(), model.pairs().size());
+    for (std::size_t p = 0; p < model.pairs().size(); ++p)
+      EXPECT_LE(memory.lower[p], data.distance(model.pairs()[p], false).distance + 1e-9)
+          << model.describe(model.pairs()[p]) << " at step " << step;
+  }
+  EXPECT_LT(with_memory, without * 4 / 5) << "the memory should spare a fifth of the queries or more";
 }

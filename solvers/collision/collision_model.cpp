@@ -391,9 +391,13 @@ PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) 
   double deepest = -1.0;
   for (std::size_t k = 0; k < contacts.numContacts(); ++k) {
     const fcl::Contactd& c = contacts.getContact(k);
-    if (!(c.penetration_depth > deepest)) continue;
-    deepest = c.penetration_depth;
-    d.distance = -c.penetration_depth;
+    // FCL's primitive pairs (cylinder against cylinder, for one) report some depths negated while
+    // their normals point the right way (Collision.APenetrationReadsAsANegativeDistance): a
+    // contact is a penetration of |depth|, never a positive distance.
+    const double depth = std::abs(c.penetration_depth);
+    if (!(depth > deepest)) continue;
+    deepest = depth;
+    d.distance = -depth;
     d.on_link = d.on_other = c.pos;
     // The contact normal points from the first object to the second: the link leaves the other
     // object along it when the link is second, against it when the link is first.
