@@ -11,10 +11,44 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 ClusterDecoder::ClusterDecoder(const TourProblem& problem) : problem_(problem), nodes_of_(problem.cluster_nodes()) {}
 
-// Cheapest path through the layers order[shift], order[shift+1], ... (cyclically), starting at
-// start_node (a node of order[shift]) or, for open tours with start_node < 0, at any node of the
-// first layer. A closed tour adds the return to start_node.
-double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int start_node,
+// Reads the costs between consecutive layers of order[shift], order[shift+1], ... (cyclically)
+// once: a closed tour runs the DP once per node of its first layer over the same costs, and on
+// sparse problems reading a cost (a search in the node's row, or the function of an unlisted
+// pair) is what the DP spends its time on.
+void ClusterDecoder::read_layer_costs(const std::vector<int>& order, int shift) {
+  const int m = static_cast<int>(order.size());
+  const auto layer = [&](int t) -> const std::vector<int>& {
+    return nodes_of_[static_cast<std::size_t>(order[static_cast<std::size_t>((shift + t) % m)])];
+  };
+  block_start_.assign(static_cast<std::size_t>(m) + 1, 0);
+  std::size_t size = 0;
+  for (int t = 1; t < m; ++t) {
+    block_start_[static_cast<std::size_t>(t)] = size;
+    size += layer(t - 1).size() * layer(t).size();
+  }
+  block_start_[static_cast<std::size_t>(m)] = size;
+  size += layer(m - 1).size() * layer(0).size();
+  costs_.resize(size);
+  for (int t = 1; t < m; ++t) {
+    const std::vector<int>& prev = layer(t - 1);
+    const std::vector<int>& cur = layer(t);
+    double* block = costs_.data() + block_start_[static_cast<std::size_t>(t)];
+    for (std::size_t i = 0; i < cur.size(); ++i)
+      for (std::size_t j = 0; j < prev.size(); ++j) block[i * prev.size() + j] = problem_.at(prev[j], cur[i]);
+  }
+  // The closing transfer, last layer → first: block[first index · |last| + last index].
+  const std::vector<int>& last = layer(m - 1);
+  const std::vector<int>& first = layer(0);
+  double* closing = costs_.data() + block_start_[static_cast<std::size_t>(m)];
+  for (std::size_t s = 0; s < first.size(); ++s)
+    for (std::size_t i = 0; i < last.size(); ++i)
+      closing[s * last.size() + i] = problem_.closed && m >= 2 ? problem_.at(last[i], first[s]) : 0.0;
+}
+
+// Cheapest path through the layers of read_layer_costs, starting at the node of index
+// `start_index` in the first layer or, for open tours with start_index < 0, at any node of it.
+// A closed tour adds the return to its start node.
+double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int start_index,
                                   std::vector<int>* nodes_out) {
   const int m = static_cast<int>(order.size());
   const auto layer = [&](int t) -> const std::vector<int>& {
@@ -23,29 +57,33 @@ double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int 
   if (parent_.size() < static_cast<std::size_t>(m)) parent_.resize(static_cast<std::size_t>(m));
   const std::vector<int>& first = layer(0);
   best_.assign(first.size(), 0.0);
-  if (start_node >= 0)
-    for (std::size_t i = 0; i < first.size(); ++i) best_[i] = first[i] == start_node ? 0.0 : kInf;
+  if (start_index >= 0)
+    for (std::size_t i = 0; i < first.size(); ++i) best_[i] = static_cast<int>(i) == start_index ? 0.0 : kInf;
   for (int t = 1; t < m; ++t) {
-    const std::vector<int>& prev = layer(t - 1);
-    const std::vector<int>& cur = layer(t);
-    next_best_.assign(cur.size(), kInf);
+    const std::size_t n_prev = layer(t - 1).size(), n_cur = layer(t).size();
+    const double* block = costs_.data() + block_start_[static_cast<std::size_t>(t)];
+    next_best_.assign(n_cur, kInf);
     std::vector<int>& par = parent_[static_cast<std::size_t>(t)];
-    par.assign(cur.size(), 0);
-    for (std::size_t i = 0; i < cur.size(); ++i)
-      for (std::size_t j = 0; j < prev.size(); ++j) {
-        const double c = best_[j] + problem_.at(prev[j], cur[i]);
+    par.assign(n_cur, 0);
+    for (std::size_t i = 0; i < n_cur; ++i) {
+      const double* row = block + i * n_prev;
+      for (std::size_t j = 0; j < n_prev; ++j) {
+        const double c = best_[j] + row[j];
         if (c < next_best_[i]) {
           next_best_[i] = c;
           par[i] = static_cast<int>(j);
         }
       }
+    }
     best_.swap(next_best_);
   }
   const std::vector<int>& last = layer(m - 1);
+  const double* closing =
+      costs_.data() + block_start_[static_cast<std::size_t>(m)] + static_cast<std::size_t>(start_index < 0 ? 0 : start_index) * last.size();
   double total = kInf;
   int end = 0;
   for (std::size_t i = 0; i < last.size(); ++i) {
-    const double c = best_[i] + (problem_.closed && m >= 2 ? problem_.at(last[i], start_node) : 0.0);
+    const double c = best_[i] + (start_index >= 0 ? closing[i] : 0.0);
     if (c < total) {
       total = c;
       end = static_cast<int>(i);
@@ -57,7 +95,7 @@ double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int 
       (*nodes_out)[static_cast<std::size_t>((shift + t) % m)] = layer(t)[static_cast<std::size_t>(idx)];
       if (t > 0) idx = parent_[static_cast<std::size_t>(t)][static_cast<std::size_t>(idx)];
     }
-    if (start_node >= 0 && m >= 1) (*nodes_out)[static_cast<std::size_t>(shift)] = start_node;
+    if (start_index >= 0 && m >= 1) (*nodes_out)[static_cast<std::size_t>(shift)] = first[static_cast<std::size_t>(start_index)];
   }
   return total;
 }
@@ -67,6 +105,7 @@ double ClusterDecoder::decode(const std::vector<int>& order, std::vector<int>& n
   nodes_out.assign(order.size(), -1);
   if (m == 0) return 0.0;
   if (!problem_.closed) {
+    read_layer_costs(order, 0);
     return layered_dp(order, 0, -1, &nodes_out);
   }
   // A cycle may start anywhere: start at the smallest cluster and try each of its nodes.
@@ -75,11 +114,12 @@ double ClusterDecoder::decode(const std::vector<int>& order, std::vector<int>& n
     if (nodes_of_[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])].size() <
         nodes_of_[static_cast<std::size_t>(order[static_cast<std::size_t>(shift)])].size())
       shift = t;
-  const std::vector<int>& starts = nodes_of_[static_cast<std::size_t>(order[static_cast<std::size_t>(shift)])];
+  read_layer_costs(order, shift);
+  const int starts = static_cast<int>(nodes_of_[static_cast<std::size_t>(order[static_cast<std::size_t>(shift)])].size());
   double best = kInf;
   bool first = true;
   candidate_.assign(order.size(), -1);
-  for (int s : starts) {
+  for (int s = 0; s < starts; ++s) {
     const double c = layered_dp(order, shift, s, &candidate_);
     if (first || c < best) {
       best = c;
