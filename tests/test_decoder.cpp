@@ -56,6 +56,34 @@ TEST(Decoder, EqualsBruteForceOnSmallClusteredInstances) {
   }
 }
 
+// One decoder reused over many orders of one problem, as the GA uses it: the costs it reads once
+// per decode (for every start node of a closed tour) must be those of the order at hand, whatever
+// order and start layer came before.
+TEST(Decoder, ReusedDecoderEqualsBruteForceOnEveryOrder) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int clusters = 2 + trial % 5;
+    TourProblem p = test_support::random_tour_problem(rng, clusters, 4, trial % 2 == 0, trial % 4 == 0 ? 0.3 : 0.0);
+    p.closed = trial % 3 != 0;
+    ClusterDecoder decoder(p);
+    std::vector<int> order(static_cast<std::size_t>(clusters)), nodes;
+    std::iota(order.begin(), order.end(), 0);
+    for (int round = 0; round < 10; ++round) {
+      std::shuffle(order.begin(), order.end(), rng);
+      const double cost = decoder.decode(order, nodes);
+      const double expected = brute_force(p, order);
+      ASSERT_EQ(nodes.size(), order.size());
+      for (std::size_t i = 0; i < order.size(); ++i) ASSERT_EQ(p.cluster_of(nodes[i]), order[i]) << "trial " << trial;
+      if (std::isinf(expected)) {
+        EXPECT_TRUE(std::isinf(cost)) << "trial " << trial << " round " << round;
+      } else {
+        EXPECT_NEAR(cost, expected, 1e-9) << "trial " << trial << " round " << round;
+        EXPECT_NEAR(tour_cost(p, nodes), cost, 1e-9) << "trial " << trial << " round " << round;
+      }
+    }
+  }
+}
+
 TEST(Decoder, PlainTspKeepsTheOnlyNodes) {
   TourProblem p;
   p.cost = Eigen::MatrixXd::Constant(4, 4, 1.0);
