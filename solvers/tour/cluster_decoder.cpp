@@ -1,6 +1,7 @@
 // Layered-graph DP that picks one node per cluster for a fixed cluster order.
 #include "solvers/tour/cluster_decoder.hpp"
 
+#include <cstdint>
 #include <limits>
 
 namespace robotour {
@@ -11,38 +12,33 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 ClusterDecoder::ClusterDecoder(const TourProblem& problem) : problem_(problem), nodes_of_(problem.cluster_nodes()) {}
 
-// Reads the costs between consecutive layers of order[shift], order[shift+1], ... (cyclically)
-// once: a closed tour runs the DP once per node of its first layer over the same costs, and on
-// sparse problems reading a cost (a search in the node's row, or the function of an unlisted
-// pair) is what the DP spends its time on.
+// Finds the costs between consecutive layers of order[shift], order[shift+1], ... (cyclically)
+// before the DP runs: a closed tour runs it once per node of its first layer over the same costs,
+// and on sparse problems reading a cost (a search in the node's row, or the function of an
+// unlisted pair) is what the DP spends its time on. The blocks stay cached by cluster pair, since
+// the orders a GA decodes one after another share most of their consecutive pairs.
 void ClusterDecoder::read_layer_costs(const std::vector<int>& order, int shift) {
   const int m = static_cast<int>(order.size());
-  const auto layer = [&](int t) -> const std::vector<int>& {
-    return nodes_of_[static_cast<std::size_t>(order[static_cast<std::size_t>((shift + t) % m)])];
-  };
-  block_start_.assign(static_cast<std::size_t>(m) + 1, 0);
-  std::size_t size = 0;
-  for (int t = 1; t < m; ++t) {
-    block_start_[static_cast<std::size_t>(t)] = size;
-    size += layer(t - 1).size() * layer(t).size();
+  const auto cluster = [&](int t) { return order[static_cast<std::size_t>((shift + t) % m)]; };
+  if (store_.size() > kMaxCachedCosts) {
+    store_.clear();
+    block_of_.clear();
   }
-  block_start_[static_cast<std::size_t>(m)] = size;
-  size += layer(m - 1).size() * layer(0).size();
-  costs_.resize(size);
-  for (int t = 1; t < m; ++t) {
-    const std::vector<int>& prev = layer(t - 1);
-    const std::vector<int>& cur = layer(t);
-    double* block = costs_.data() + block_start_[static_cast<std::size_t>(t)];
+  const auto block = [&](int from, int to) {
+    const std::uint64_t key = static_cast<std::uint64_t>(from) * static_cast<std::uint64_t>(nodes_of_.size()) +
+                              static_cast<std::uint64_t>(to);
+    const auto [it, inserted] = block_of_.try_emplace(key, store_.size());
+    if (!inserted) return it->second;
+    const std::vector<int>& prev = nodes_of_[static_cast<std::size_t>(from)];
+    const std::vector<int>& cur = nodes_of_[static_cast<std::size_t>(to)];
     for (std::size_t i = 0; i < cur.size(); ++i)
-      for (std::size_t j = 0; j < prev.size(); ++j) block[i * prev.size() + j] = problem_.at(prev[j], cur[i]);
-  }
-  // The closing transfer, last layer → first: block[first index · |last| + last index].
-  const std::vector<int>& last = layer(m - 1);
-  const std::vector<int>& first = layer(0);
-  double* closing = costs_.data() + block_start_[static_cast<std::size_t>(m)];
-  for (std::size_t s = 0; s < first.size(); ++s)
-    for (std::size_t i = 0; i < last.size(); ++i)
-      closing[s * last.size() + i] = problem_.closed && m >= 2 ? problem_.at(last[i], first[s]) : 0.0;
+      for (std::size_t j = 0; j < prev.size(); ++j) store_.push_back(problem_.at(prev[j], cur[i]));
+    return it->second;
+  };
+  block_start_.assign(static_cast<std::size_t>(m) + 1, kNoBlock);
+  for (int t = 1; t < m; ++t) block_start_[static_cast<std::size_t>(t)] = block(cluster(t - 1), cluster(t));
+  // The closing transfer, last layer → first, is the block of that pair: [index in 0][index in m−1].
+  if (problem_.closed && m >= 2) block_start_[static_cast<std::size_t>(m)] = block(cluster(m - 1), cluster(0));
 }
 
 // Cheapest path through the layers of read_layer_costs, starting at the node of index
@@ -61,7 +57,7 @@ double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int 
     for (std::size_t i = 0; i < first.size(); ++i) best_[i] = static_cast<int>(i) == start_index ? 0.0 : kInf;
   for (int t = 1; t < m; ++t) {
     const std::size_t n_prev = layer(t - 1).size(), n_cur = layer(t).size();
-    const double* block = costs_.data() + block_start_[static_cast<std::size_t>(t)];
+    const double* block = store_.data() + block_start_[static_cast<std::size_t>(t)];
     next_best_.assign(n_cur, kInf);
     std::vector<int>& par = parent_[static_cast<std::size_t>(t)];
     par.assign(n_cur, 0);
@@ -78,12 +74,14 @@ double ClusterDecoder::layered_dp(const std::vector<int>& order, int shift, int 
     best_.swap(next_best_);
   }
   const std::vector<int>& last = layer(m - 1);
-  const double* closing =
-      costs_.data() + block_start_[static_cast<std::size_t>(m)] + static_cast<std::size_t>(start_index < 0 ? 0 : start_index) * last.size();
+  const std::size_t closing_start = block_start_[static_cast<std::size_t>(m)];
+  const double* closing = start_index >= 0 && closing_start != kNoBlock
+                              ? store_.data() + closing_start + static_cast<std::size_t>(start_index) * last.size()
+                              : nullptr;
   double total = kInf;
   int end = 0;
   for (std::size_t i = 0; i < last.size(); ++i) {
-    const double c = best_[i] + (start_index >= 0 ? closing[i] : 0.0);
+    const double c = best_[i] + (closing ? closing[i] : 0.0);
     if (c < total) {
       total = c;
       end = static_cast<int>(i);

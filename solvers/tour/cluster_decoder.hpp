@@ -2,8 +2,11 @@
 // Optimal configurations for a fixed point order: dynamic programming over the layered graph whose
 // layer t holds the nodes of the t-th cluster of the order (docs/sequencer.md). A closed tour runs the DP
 // once per node of its smallest cluster, so the cost is O(n · k³) for clusters of k nodes; the
-// n · k² costs it reads are read once per decode, not once per start node.
+// n · k² costs it reads are read once per decode, not once per start node, and kept by cluster
+// pair for the next orders.
 #include <cstddef>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "solvers/tour/tour_problem.hpp"
@@ -31,10 +34,15 @@ class ClusterDecoder {
   std::vector<double> best_, next_best_;   // DP values of the current and the next layer
   std::vector<std::vector<int>> parent_;   // parent_[t][i]: index in layer t−1 of node i's predecessor
   std::vector<int> candidate_;             // node choice of the current start node
-  // Costs between consecutive layers of the order being decoded: block t (from block_start_[t])
-  // holds layer t−1 → t as [index in t][index in t−1]; block m the closing layer m−1 → 0 as
-  // [index in 0][index in m−1].
-  std::vector<double> costs_;
+  // Costs between two clusters, cached by the pair: block (from, to) at store_[block_of_[key]]
+  // holds from → to as [index in to][index in from]. block_start_[t] is the block of layers
+  // t−1 → t of the order being decoded, block_start_[m] that of the closing m−1 → 0 (kNoBlock:
+  // none, an open tour or one cluster). The cache is dropped when it passes kMaxCachedCosts
+  // (16 MiB per decoder, one per GA island).
+  static constexpr std::size_t kMaxCachedCosts = std::size_t{1} << 21;
+  static constexpr std::size_t kNoBlock = static_cast<std::size_t>(-1);
+  std::vector<double> store_;
+  std::unordered_map<std::uint64_t, std::size_t> block_of_;
   std::vector<std::size_t> block_start_;
 };
 
