@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -81,6 +82,30 @@ TEST(Decoder, ReusedDecoderEqualsBruteForceOnEveryOrder) {
         EXPECT_NEAR(tour_cost(p, nodes), cost, 1e-9) << "trial " << trial << " round " << round;
       }
     }
+  }
+}
+
+// Clusters large enough that the decoder's cost cache passes its cap within a few orders and is
+// dropped between decodes: every decode still equals a fresh decoder's (decode_nodes).
+TEST(Decoder, ReusedDecoderPastItsCacheCapEqualsAFreshOne) {
+  constexpr int kClusters = 30, kNodes = 100;  // 870 cluster pairs of 10⁴ costs: > 8·10⁶ costs
+  TourProblem p;
+  for (int c = 0; c < kClusters; ++c)
+    for (int i = 0; i < kNodes - c % 3; ++i) p.cluster.push_back(c);
+  const int n = static_cast<int>(p.cluster.size());
+  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(
+      n, {}, [](int a, int b) { return 1.0 + static_cast<double>((a * 7919 + b * 104729) % 1009) / 1009.0; }, {}, 2.0,
+      false));
+  ClusterDecoder decoder(p);
+  std::mt19937 rng(3);
+  std::vector<int> order(static_cast<std::size_t>(kClusters)), nodes;
+  std::iota(order.begin(), order.end(), 0);
+  for (int round = 0; round < 12; ++round) {
+    std::shuffle(order.begin(), order.end(), rng);
+    const double cost = decoder.decode(order, nodes);
+    const Tour fresh = decode_nodes(p, order);
+    EXPECT_EQ(cost, fresh.cost) << "round " << round;
+    EXPECT_EQ(nodes, fresh.nodes) << "round " << round;
   }
 }
 
