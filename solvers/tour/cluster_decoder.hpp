@@ -19,6 +19,7 @@ namespace robotour {
 Tour decode_nodes(const TourProblem& problem, const std::vector<int>& order);
 
 // The same DP with the per-cluster node lists prepared once, for solvers that decode many orders.
+// It caches the costs it reads, so the problem's costs must not change while it lives.
 class ClusterDecoder {
  public:
   explicit ClusterDecoder(const TourProblem& problem);
