@@ -40,15 +40,102 @@ int interior_roots(double a, double b, double c, double roots[2]) {
 }  // namespace
 
 HermitePath::HermitePath(const JointVec& qa, const JointVec& qb, const Slopes& slopes)
-    : qa_(qa), qb_(qb), slopes_(slopes) {
+    : qa_(qa), qb_(qb), slopes_(slopes), pieces_(1) {
   const int n = static_cast<int>(qa.size());
-  if (qb.size() != n || slopes.size() != 2 * n)
-    throw std::invalid_argument("HermitePath: the end configurations and the 2·dof slopes disagree in size");
-  const JointVec ra = slopes.head(n), rb = slopes.tail(n);
-  c0_ = qa;
-  c1_ = ra;
-  c2_ = 3.0 * (qb - qa) - 2.0 * ra - rb;
-  c3_ = 2.0 * (qa - qb) + ra + rb;
+  const int k = interior_knots_of(static_cast<int>(slopes.size()), n);
+  if (qb.size() != n || k < 0)
+    throw std::invalid_argument("HermitePath: the end configurations and the path parameters disagree in size");
+  if (k > 0 && !slopes.tail(k * n).isZero(0.0)) {
+    build_spline(k);
+    return;
+  }
+  const JointVec ra = slopes.head(n), rb = slopes.segment(n, n);
+  Piece& p = pieces_[0];
+  p.c0 = qa;
+  p.c1 = ra;
+  p.c2 = 3.0 * (qb - qa) - 2.0 * ra - rb;
+  p.c3 = 2.0 * (qa - qb) + ra + rb;
+}
+
+int HermitePath::interior_knots_of(int parameters, int dof) {
+  if (dof <= 0 || parameters % dof != 0) return -1;
+  const int k = parameters / dof - 2;
+  return k >= 0 && k <= kMaxInteriorKnots ? k : -1;
+}
+
+namespace {
+
+// The clamped uniform knot vector of a cubic B-spline with k interior knots: 0 four times, i/(k+1)
+// for i = 1..k, 1 four times (k + 8 values). i/(k+1) is the correctly rounded quotient, the same
+// double as a grid node j/N at the same parameter.
+std::vector<double> clamped_knots(int k) {
+  std::vector<double> t(static_cast<std::size_t>(k) + 8, 0.0);
+  for (int i = 1; i <= k; ++i) t[static_cast<std::size_t>(3 + i)] = static_cast<double>(i) / (k + 1);
+  for (int i = 0; i < 4; ++i) t[static_cast<std::size_t>(k + 4 + i)] = 1.0;
+  return t;
+}
+
+// The blossom (polar form) F(u1, u2, u3) of the cubic with Bézier points b[0..3] on [0, 1]:
+// de Casteljau with a different parameter at each level.
+JointVec bezier_blossom(const std::array<JointVec, 4>& b, double u1, double u2, double u3) {
+  std::array<JointVec, 4> d = b;
+  const double u[3] = {u1, u2, u3};
+  for (int r = 0; r < 3; ++r)
+    for (int i = 0; i + r < 3; ++i) d[i] = (1.0 - u[r]) * d[i] + u[r] * d[i + 1];
+  return d[0];
+}
+
+// The blossom of the B-spline piece on [t_l, t_l+1) (control points p[l−3..l]) at (u1, u2, u3):
+// de Boor's recurrence with a different parameter at each level.
+JointVec spline_blossom(const std::vector<JointVec>& p, const std::vector<double>& t, int l, double u1, double u2,
+                        double u3) {
+  std::array<JointVec, 4> d;
+  for (int i = 0; i < 4; ++i) d[i] = p[static_cast<std::size_t>(l - 3 + i)];
+  const double u[3] = {u1, u2, u3};
+  for (int r = 1; r <= 3; ++r)
+    for (int i = 3; i >= r; --i) {  // d[i] holds the point of knot index l − 3 + i
+      const int g = l - 3 + i;
+      const double alpha = (u[r - 1] - t[static_cast<std::size_t>(g)]) /
+                           (t[static_cast<std::size_t>(g + 4 - r)] - t[static_cast<std::size_t>(g)]);
+      d[i] = (1.0 - alpha) * d[i - 1] + alpha * d[i];
+    }
+  return d[3];
+}
+
+// The control points of the cubic (qa, ra, rb, qb) on the knots t, from its blossom.
+std::vector<JointVec> cubic_control_points(const JointVec& qa, const JointVec& qb, const JointVec& ra,
+                                           const JointVec& rb, const std::vector<double>& t) {
+  const std::array<JointVec, 4> bezier = {qa, qa + ra / 3.0, qb - rb / 3.0, qb};
+  const std::size_t count = t.size() - 4;
+  std::vector<JointVec> p(count);
+  for (std::size_t i = 0; i < count; ++i) p[i] = bezier_blossom(bezier, t[i + 1], t[i + 2], t[i + 3]);
+  p.front() = qa;
+  p.back() = qb;
+  return p;
+}
+
+}  // namespace
+
+void HermitePath::build_spline(int k) {
+  const int n = dof();
+  const std::vector<double> t = clamped_knots(k);
+  std::vector<JointVec> p = cubic_control_points(qa_, qb_, slopes_.head(n), slopes_.segment(n, n), t);
+  for (int i = 0; i < k; ++i) p[static_cast<std::size_t>(2 + i)] += slopes_.segment((2 + i) * n, n);
+  knots_.assign(t.begin() + 4, t.begin() + 4 + k);
+  pieces_.assign(static_cast<std::size_t>(k) + 1, Piece{});
+  for (int span = 0; span <= k; ++span) {
+    const int l = span + 3;
+    const double a = t[static_cast<std::size_t>(l)], b = t[static_cast<std::size_t>(l + 1)], w = b - a;
+    const JointVec c0 = spline_blossom(p, t, l, a, a, a), c1 = spline_blossom(p, t, l, a, a, b),
+                   c2 = spline_blossom(p, t, l, a, b, b), c3 = spline_blossom(p, t, l, b, b, b);
+    Piece& piece = pieces_[static_cast<std::size_t>(span)];
+    piece.start = a;
+    piece.width = w;
+    piece.c0 = span == 0 ? qa_ : c0;  // the path starts at qa to the bit
+    piece.c1 = 3.0 * (c1 - c0) / w;
+    piece.c2 = 3.0 * (c0 - 2.0 * c1 + c2) / (w * w);
+    piece.c3 = (c3 - 3.0 * c2 + 3.0 * c1 - c0) / (w * w * w);
+  }
 }
 
 Slopes HermitePath::straight_slopes(const JointVec& qa, const JointVec& qb) {
@@ -67,16 +154,40 @@ Slopes HermitePath::reversed_slopes(const Slopes& u) {
   return r;
 }
 
+Slopes HermitePath::reversed_parameters(const Slopes& u, int dof) {
+  const int k = interior_knots_of(static_cast<int>(u.size()), dof);
+  if (k < 0) throw std::invalid_argument("reversed_parameters: not a path parameter vector of this joint count");
+  Slopes r(u.size());
+  r.head(dof) = -u.segment(dof, dof);
+  r.segment(dof, dof) = -u.head(dof);
+  // Control point 2 + i of the reversed path is control point k + 1 − i of this one.
+  for (int i = 0; i < k; ++i) r.segment((2 + i) * dof, dof) = u.segment((2 + k - 1 - i) * dof, dof);
+  return r;
+}
+
+Slopes HermitePath::with_interior_knots(const Slopes& slopes, int k) {
+  if (k < 0 || k > kMaxInteriorKnots) throw std::invalid_argument("with_interior_knots: k out of range");
+  const int n = static_cast<int>(slopes.size()) / 2;
+  Slopes u = Slopes::Zero((2 + k) * n);
+  u.head(2 * n) = slopes.head(2 * n);
+  return u;
+}
+
 double HermitePath::angular_travel() const {
   double total = 0.0;
   for (int j = 0; j < dof(); ++j) {
-    double roots[2];
-    const int n = interior_roots(c1_[j], 2.0 * c2_[j], 3.0 * c3_[j], roots);
     double prev_q = qa_[j];  // q'_j keeps its sign between consecutive roots
-    for (int i = 0; i <= n; ++i) {
-      const double q = i < n ? position(roots[i])[j] : qb_[j];
-      total += std::abs(q - prev_q);
-      prev_q = q;
+    for (int span = 0; span <= interior_knots(); ++span) {
+      const Piece& p = piece(span);
+      double roots[2];  // in units of the piece's width
+      const int n = interior_roots(p.c1[j], 2.0 * p.c2[j] * p.width, 3.0 * p.c3[j] * p.width * p.width, roots);
+      const bool last = span == interior_knots();
+      for (int i = 0; i <= n; ++i) {
+        const double q = i < n ? position_in(span, p.start + roots[i] * p.width)[j]
+                               : (last ? qb_[j] : position_in(span + 1, knots_[static_cast<std::size_t>(span)])[j]);
+        total += std::abs(q - prev_q);
+        prev_q = q;
+      }
     }
   }
   return total;
@@ -85,13 +196,20 @@ double HermitePath::angular_travel() const {
 void HermitePath::joint_range(JointVec& lowest, JointVec& highest) const {
   lowest = qa_.cwiseMin(qb_);
   highest = qa_.cwiseMax(qb_);
-  for (int j = 0; j < dof(); ++j) {
-    double roots[2];
-    const int n = interior_roots(c1_[j], 2.0 * c2_[j], 3.0 * c3_[j], roots);
-    for (int i = 0; i < n; ++i) {
-      const double q = position(roots[i])[j];
-      lowest[j] = std::min(lowest[j], q);
-      highest[j] = std::max(highest[j], q);
+  for (int span = 0; span <= interior_knots(); ++span) {
+    const Piece& p = piece(span);
+    if (span > 0) {  // the knot where this piece starts
+      lowest = lowest.cwiseMin(p.c0);
+      highest = highest.cwiseMax(p.c0);
+    }
+    for (int j = 0; j < dof(); ++j) {
+      double roots[2];
+      const int n = interior_roots(p.c1[j], 2.0 * p.c2[j] * p.width, 3.0 * p.c3[j] * p.width * p.width, roots);
+      for (int i = 0; i < n; ++i) {
+        const double q = position_in(span, p.start + roots[i] * p.width)[j];
+        lowest[j] = std::min(lowest[j], q);
+        highest[j] = std::max(highest[j], q);
+      }
     }
   }
 }
@@ -99,6 +217,26 @@ void HermitePath::joint_range(JointVec& lowest, JointVec& highest) const {
 HermiteBasis hermite_basis(double s) {
   const double s2 = s * s, s3 = s2 * s;
   return {2.0 * s3 - 3.0 * s2 + 1.0, s3 - 2.0 * s2 + s, -2.0 * s3 + 3.0 * s2, s3 - s2};
+}
+
+PathWeights path_weights(int k, double s) {
+  // q(s) is linear in (qa, qb, u): each weight is the path of one joint with that input 1 and the
+  // others 0.
+  const int inputs = 2 + k;
+  PathWeights out;
+  auto one_joint = [](double a, double b, const Slopes& u, double at) {
+    return HermitePath(joint_values({a}), joint_values({b}), u).position(at)[0];
+  };
+  const Slopes zero = Slopes::Zero(inputs);
+  out.a = one_joint(1.0, 0.0, zero, s);
+  out.b = one_joint(0.0, 1.0, zero, s);
+  out.w.resize(static_cast<std::size_t>(inputs));
+  for (int i = 0; i < inputs; ++i) {
+    Slopes u = zero;
+    u[i] = 1.0;
+    out.w[static_cast<std::size_t>(i)] = one_joint(0.0, 0.0, u, s);
+  }
+  return out;
 }
 
 double tip_path_length(const RobotModel& model, const HermitePath& path, int intervals) {

@@ -27,8 +27,11 @@ template <class S> using Mat3T = Eigen::Matrix<S, 3, 3>;
 template <class S> using JointVecT = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 using JointVec = JointVecT<double>;
 using JointMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
-// Two joint vectors stacked: the 2·dof Hermite end slopes u = (ra_1..n, rb_1..n) of a path.
-inline constexpr int kMaxSlopes = 2 * kMaxDof;
+// The path parameters u of a transfer: the 2·dof Hermite end slopes (ra_1..n, rb_1..n), followed,
+// for the richer path family of the refinement (hermite_path.hpp), by up to
+// kMaxInteriorKnots joint vectors, the offsets of the cubic B-spline's free control points.
+inline constexpr int kMaxInteriorKnots = 3;
+inline constexpr int kMaxSlopes = (2 + kMaxInteriorKnots) * kMaxDof;
 using Slopes = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSlopes, 1>;
 // Bitwise equality (−0 and +0 apart, NaN equal to itself): the same slopes give the same path,
 // solve and kinematics to the bit, so a result computed for `a` may be reused for `b`.

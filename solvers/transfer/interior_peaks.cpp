@@ -43,19 +43,31 @@ double xs_in_interval(std::span<const double> x, int k, int n, double s) {
 }  // namespace
 
 void locate_interior_peaks(const RobotModel& model, const PathGrid& fine, std::span<const double> x,
-                           std::span<const double> a, double b, std::vector<PeakProbe>& out) {
+                           std::span<const double> a, double b, std::vector<PeakProbe>& out,
+                           std::span<const int> knot_nodes) {
   const int n = static_cast<int>(a.size()), nf = fine.intervals(), factor = nf / n;
   const std::size_t width = static_cast<std::size_t>(factor) + 3;  // nodes lo..hi of one interval
   std::vector<double> xs(width), root(width), f(width);
+  auto is_knot = [&](int coarse_node) {
+    return std::find(knot_nodes.begin(), knot_nodes.end(), coarse_node) != knot_nodes.end();
+  };
   // The vertices of the parabolas through f at the centres first..last (f holds nodes lo..hi).
+  // At a knot of the path on an end of the interval, the parabola centred there would mix two
+  // pieces (the path's third derivative jumps, so f has a kink): it is skipped, and its inner
+  // neighbour looks for vertices up to the knot instead (a whole spacing on that side).
   auto scan = [&](int k, int j, bool is_torque, int lo, int first, int last, int hi) {
+    const bool knot_first = factor >= 2 && is_knot(k), knot_last = factor >= 2 && is_knot(k + 1);
     for (int centre = std::max(lo + 1, first); centre <= std::min(hi - 1, last); ++centre) {
+      if ((knot_first && centre == first) || (knot_last && centre == last)) continue;
+      const double reach_down = knot_first && centre == first + 1 ? 1.0 : kNearestCentre;
+      const double reach_up = knot_last && centre == last - 1 ? 1.0 : kNearestCentre;
       const int c = centre - lo;
-      // |vertex height| ≤ |f1| + kNearestCentre·|slope|/2 for a vertex within kNearestCentre:
-      // most nodes are far from the bound and leave here without a division.
-      if (std::abs(f[c]) + 0.25 * kNearestCentre * std::abs(f[c + 1] - f[c - 1]) < 1.0 - kPeakScreen) continue;
+      // |vertex height| ≤ |f1| + reach·|slope|/2 for a vertex within that reach: most nodes are
+      // far from the bound and leave here without a division.
+      if (std::abs(f[c]) + 0.25 * std::max(reach_down, reach_up) * std::abs(f[c + 1] - f[c - 1]) < 1.0 - kPeakScreen)
+        continue;
       double t, height;
-      if (!max_abs_vertex(f[c - 1], f[c], f[c + 1], t, height) || std::abs(t) >= kNearestCentre) continue;
+      if (!max_abs_vertex(f[c - 1], f[c], f[c + 1], t, height) || t >= reach_up || t <= -reach_down) continue;
       if (std::abs(height) < 1.0 - kPeakScreen) continue;
       const double s = (centre + t) / nf;
       if (s <= static_cast<double>(first) / nf || s >= static_cast<double>(last) / nf) continue;
@@ -85,10 +97,12 @@ PathSample sample_path(const RobotModel& model, const HermitePath& path, std::sp
                        std::span<const double> a, int k, double s) {
   PathSample p;
   p.s = s;
-  p.xs = xs_in_interval(x, k, static_cast<int>(a.size()), s);
+  const int n = static_cast<int>(a.size());
+  p.xs = xs_in_interval(x, k, n, s);
   p.acc = a[k];
   JointVec q, ddq;
-  path.evaluate(s, q, p.dq, ddq);
+  // The interval's own polynomial piece, also at an end of it that is a knot.
+  path.evaluate_in(path.span_of((k + 0.5) / n), s, q, p.dq, ddq);
   PathDynamicsPoint d = path_dynamics(model, q, p.dq, ddq);
   p.m = d.m;
   p.c = d.c;

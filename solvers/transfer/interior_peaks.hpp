@@ -37,8 +37,11 @@ struct PeakProbe {
 // The vertices of node parabolas of every joint's torque (at time scale b = 1/α) and speed that
 // lie inside a coarse interval, are maxima of |τ_j| or |q̇_j|, and reach within kPeakScreen of
 // the bound. `fine` refines the profile's grid (x on N + 1 nodes, a on N intervals). Appends to `out`.
+// `knot_nodes`: the coarse nodes that are knots of the path (hermite_path.hpp; empty for the
+// cubic): the path dynamics have a kink there, and no parabola is laid across one.
 void locate_interior_peaks(const RobotModel& model, const PathGrid& fine, std::span<const double> x,
-                           std::span<const double> a, double b, std::vector<PeakProbe>& out);
+                           std::span<const double> a, double b, std::vector<PeakProbe>& out,
+                           std::span<const int> knot_nodes = {});
 
 // The path dynamics and time law at one path parameter, as a fine-grid node has them.
 struct PathSample {

@@ -140,7 +140,8 @@ OptimizerRun NloptPathOptimizer::run(SlopeEvaluator& f, const Slopes& start, con
 OptimizerRun NloptPathOptimizer::run_once(SlopeEvaluator& f, const Slopes& start, const OptimizerLimits& limits,
                                           bool collision_rows) {
   OptimizerRun out;
-  SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples, collision_rows);
+  SampledConstraints rows(f.model(), f.geometry(), kGeometrySamples, collision_rows,
+                          HermitePath::interior_knots_of(static_cast<int>(start.size()), f.model().dof()));
   rows.set_endpoints(f.qa(), f.qb());
   rows.drop_unreachable_limits(limits.half_width);
   const int dimension = static_cast<int>(start.size());

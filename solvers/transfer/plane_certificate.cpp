@@ -52,15 +52,18 @@ PlaneCertificate::Node PlaneCertificate::node(const Call& c, double s) const {
 
 double PlaneCertificate::curvature_bound(const Call& c, double a, double b) const {
   const int n = static_cast<int>(reach_.size());
-  const JointVec da = c.path.first_derivative(a), db = c.path.first_derivative(b);
-  const JointVec dda = c.path.second_derivative(a), ddb = c.path.second_derivative(b);
+  // [a, b] lies within one polynomial piece (maximum() starts from nodes at every knot), whose
+  // polynomial also holds at an end that is a knot.
+  const int span = c.path.span_of(0.5 * (a + b));
+  const JointVec da = c.path.first_derivative_in(span, a), db = c.path.first_derivative_in(span, b);
+  const JointVec dda = c.path.second_derivative_in(span, a), ddb = c.path.second_derivative_in(span, b);
   JointVec speed(n), accel(n);  // max |q'_j|, max |q''_j| on [a, b]
   for (int j = 0; j < n; ++j) {
     speed[j] = std::max(std::abs(da[j]), std::abs(db[j]));
     // q'_j is a quadratic: its vertex is where the linear q''_j crosses zero.
     if ((dda[j] < 0.0) != (ddb[j] < 0.0)) {
       const double sv = a + (b - a) * dda[j] / (dda[j] - ddb[j]);
-      speed[j] = std::max(speed[j], std::abs(c.path.first_derivative(sv)[j]));
+      speed[j] = std::max(speed[j], std::abs(c.path.first_derivative_in(span, sv)[j]));
     }
     accel[j] = std::max(std::abs(dda[j]), std::abs(ddb[j]));
   }
@@ -117,9 +120,19 @@ PlaneCertificate::Maximum PlaneCertificate::maximum(const RobotModel& model, con
                                                     const HermitePath& path, double tolerance,
                                                     double min_width) const {
   const Call c{model, plane, path, {}, 0};
+  // The uniform nodes and every knot of the path: each interval then lies within one polynomial
+  // piece, where q' is a quadratic and q'' linear, as the curvature bound needs.
+  std::vector<double> at;
+  at.reserve(kInitialIntervals + 1 + path.knots().size());
+  for (int k = 0; k <= kInitialIntervals; ++k) at.push_back(static_cast<double>(k) / kInitialIntervals);
+  if (!path.knots().empty()) {
+    at.insert(at.end(), path.knots().begin(), path.knots().end());
+    std::sort(at.begin(), at.end());
+    at.erase(std::unique(at.begin(), at.end()), at.end());
+  }
   std::vector<Node> nodes;
-  nodes.reserve(kInitialIntervals + 1);
-  for (int k = 0; k <= kInitialIntervals; ++k) nodes.push_back(node(c, static_cast<double>(k) / kInitialIntervals));
+  nodes.reserve(at.size());
+  for (const double s : at) nodes.push_back(node(c, s));
   Maximum worst{-std::numeric_limits<double>::infinity(), 0.0};
   for (const Node& n : nodes) {
     if (std::isnan(n.f)) return {n.f, n.s, c.evaluations};  // a non-finite path is never clear
@@ -127,12 +140,13 @@ PlaneCertificate::Maximum PlaneCertificate::maximum(const RobotModel& model, con
   }
   if (worst.value > tolerance) {
     // A violation: report the largest value near the worst sample, as the dense check did.
+    // (a golden search across a knot still finds a value the path takes: a violation is real)
     const double lo = std::max(0.0, worst.s - 1.0 / kInitialIntervals), hi = std::min(1.0, worst.s + 1.0 / kInitialIntervals);
     const double refined = golden_maximum(c, lo, hi);
     return {std::max(worst.value, refined), worst.s, c.evaluations};
   }
   std::vector<std::pair<Node, Node>> open;
-  for (int k = kInitialIntervals - 1; k >= 0; --k) open.emplace_back(nodes[k], nodes[k + 1]);
+  for (std::size_t k = nodes.size() - 1; k-- > 0;) open.emplace_back(nodes[k], nodes[k + 1]);
   while (!open.empty()) {
     const auto [a, b] = open.back();
     open.pop_back();

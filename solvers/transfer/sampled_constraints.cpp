@@ -6,12 +6,23 @@
 namespace robotour {
 
 SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples,
-                                       bool collision_rows)
+                                       bool collision_rows, int interior_knots)
     : model_(model),
       geometry_(geometry),
       samples_(std::max(1, samples)),
       collision_rows_(collision_rows && geometry.has_collision()),
+      inputs_(2 + interior_knots),
       batched_(model) {
+  // The weights of the parameters at every sample; the cubic's from the Hermite basis itself.
+  weights_.resize(static_cast<std::size_t>(samples_));
+  for (int i = 0; i < samples_; ++i) {
+    if (interior_knots == 0) {
+      const HermiteBasis b = hermite_basis(sample(i));
+      weights_[static_cast<std::size_t>(i)] = PathWeights{b.h00, b.h01, {b.h10, b.h11}};
+    } else {
+      weights_[static_cast<std::size_t>(i)] = path_weights(interior_knots, sample(i));
+    }
+  }
   batched_.resize(kinematics_, samples_);
   sample_q_.assign(model_.dof(), std::vector<double>(kinematics_.padded, 0.0));
   // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
@@ -26,13 +37,15 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
     for (int j = 0; j < dof; ++j, ++row) {
       lower_[row] = model_.lower[j];
       upper_[row] = model_.upper[j];
-      jac_row_.insert(jac_row_.end(), {row, row});
-      jac_col_.insert(jac_col_.end(), {j, dof + j});
+      for (int input = 0; input < inputs_; ++input) {
+        jac_row_.push_back(row);
+        jac_col_.push_back(input * dof + j);
+      }
     }
   for (int o = 0; o < n_obs; ++o) {
     for (int i = 0; i < samples_; ++i, ++row) {
       upper_[row] = 0.0;
-      for (int c = 0; c < 2 * dof; ++c) {
+      for (int c = 0; c < inputs_ * dof; ++c) {
         jac_row_.push_back(row);
         jac_col_.push_back(c);
       }
@@ -45,7 +58,7 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
   }
   for (int i = 0; i < collision_row_count; ++i, ++row) {  // the closest pair at each sample, after the planes
     upper_[row] = 0.0;
-    for (int c = 0; c < 2 * dof; ++c) {
+    for (int c = 0; c < inputs_ * dof; ++c) {
       jac_row_.push_back(row);
       jac_col_.push_back(c);
     }
@@ -75,10 +88,12 @@ void SampledConstraints::drop_unreachable_limits(const Slopes& half_width) {
   const int dof = model_.dof();
   int row = 0;
   for (int i = 0; i < samples_; ++i) {
-    const HermiteBasis b = hermite_basis(sample(i));
+    const PathWeights& b = weights_[static_cast<std::size_t>(i)];
     for (int j = 0; j < dof; ++j, ++row) {
-      const double centre = b.h00 * qa_[j] + b.h01 * qb_[j];
-      const double reach = std::abs(b.h10) * half_width[j] + std::abs(b.h11) * half_width[dof + j];
+      const double centre = b.a * qa_[j] + b.b * qb_[j];
+      double reach = 0.0;
+      for (int input = 0; input < inputs_; ++input)
+        reach += std::abs(b.w[static_cast<std::size_t>(input)]) * half_width[input * dof + j];
       const bool reachable = !(centre - reach > model_.lower[j] && centre + reach < model_.upper[j]);
       lower_[row] = reachable ? model_.lower[j] : -kNoBound;
       upper_[row] = reachable ? model_.upper[j] : kNoBound;
@@ -92,14 +107,12 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   int row = 0, v = 0;
   for (int i = 0; i < samples_; ++i) {
     const JointVec q = path.position(sample(i));
-    const HermiteBasis b = hermite_basis(sample(i));
+    const PathWeights& b = weights_[static_cast<std::size_t>(i)];
     for (int j = 0; j < dof; ++j) {
       sample_q_[j][i] = q[j];  // the kinematics' input below
       if (g) g[row++] = q[j];
-      if (values) {
-        values[v++] = b.h10;
-        values[v++] = b.h11;
-      }
+      if (values)
+        for (const double w : b.w) values[v++] = w;
     }
   }
   if (!geometry_.has_obstacles()) return;
@@ -110,9 +123,8 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
     const double value = geometry_.collision_row(path.position(sample(i)), values ? &w : nullptr);
     if (g) g[row++] = value;
     if (!values) continue;
-    const HermiteBasis b = hermite_basis(sample(i));
-    for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h10;
-    for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h11;
+    for (const double weight : weights_[static_cast<std::size_t>(i)].w)
+      for (int j = 0; j < dof; ++j) values[v++] = w[j] * weight;
   }
 }
 
@@ -133,20 +145,19 @@ void SampledConstraints::evaluate_planes(const Slopes& u, double* g, double* val
         const Vec3 x = at.point_at(p, i);
         if (g) g[row++] = geometry_.point_plane_value(o, x, sample(i));
         if (!values) continue;
-        const HermiteBasis b = hermite_basis(sample(i));
         for (int j = 0; j < dof; ++j) {
           origins[j] = at.origin_at(j, i);
           axes[j] = at.axis_at(j, i);
         }
         const JointVec w = geometry_.point_plane_gradient(o, x, origins, axes);
-        for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h10;
-        for (int j = 0; j < dof; ++j) values[v++] = w[j] * b.h11;
+        for (const double weight : weights_[static_cast<std::size_t>(i)].w)
+          for (int j = 0; j < dof; ++j) values[v++] = w[j] * weight;
       }
       const JointVec& wa = end_gradient_a_[block];
       const JointVec& wb = end_gradient_b_[block];
       if (g) {
         g[row++] = wa.dot(u.head(dof)) + 4.0 * o.clearance;
-        g[row++] = -wb.dot(u.tail(dof)) + 4.0 * o.clearance;
+        g[row++] = -wb.dot(u.segment(dof, dof)) + 4.0 * o.clearance;
       }
       if (values) {
         for (int j = 0; j < dof; ++j) values[v++] = wa[j];

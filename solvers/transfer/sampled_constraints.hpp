@@ -1,7 +1,7 @@
 #pragma once
 // The path geometry as smooth constraint rows g_l ≤ g(u) ≤ g_u for gradient-based optimisers
-// (Ipopt): joint limits at `samples` interior points s_i = i / (samples + 1) (q(s) is linear in
-// u), each obstacle plane at the same points (one block per guarded point: the tip, and the
+// (Ipopt, SLSQP): joint limits at `samples` interior points s_i = i / (samples + 1) (q(s) is
+// linear in u, for either path family), each obstacle plane at the same points (one block per guarded point: the tip, and the
 // flange behind a tool), and, when an end point lies on the plane, the
 // end-slope conditions d/ds[n·tip] ≤ −4c at s = 0 and ≥ 4c at s = 1 (without them a path can dip
 // through the plane between s = 0 and the first sample), and, in a robot cell, the clearance of the
@@ -21,7 +21,10 @@ class SampledConstraints {
   static constexpr double kNoBound = 1e20;
 
   // `collision_rows`: carry the cell's collision rows (when the geometry has a cell).
-  SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples, bool collision_rows = true);
+  // `interior_knots`: the path family of u (hermite_path.hpp): 0 for the cubic's 2·dof end slopes,
+  // k for the B-spline's (2 + k)·dof parameters (q(s) is linear in them too).
+  SampledConstraints(const RobotModel& model, const PathGeometry& geometry, int samples, bool collision_rows = true,
+                     int interior_knots = 0);
   void set_endpoints(const JointVec& qa, const JointVec& qb);
   // After set_endpoints: removes the bounds of the joint-limit rows that no slopes with
   // |u_i| ≤ half_width_i can reach (q(s) is linear in u, so its range over the box is exact).
@@ -52,6 +55,8 @@ class SampledConstraints {
   const PathGeometry& geometry_;
   int samples_;
   bool collision_rows_;
+  int inputs_;  // joint vectors in u: 2 + interior knots
+  std::vector<PathWeights> weights_;  // of u at each sample
   JointVec qa_, qb_;
   // nᵀ d x / d q at qa and qb, per (obstacle, guarded point) block: the end-slope rows.
   std::vector<JointVec> end_gradient_a_, end_gradient_b_;

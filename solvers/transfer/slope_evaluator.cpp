@@ -55,7 +55,9 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   const ToppraResult r = solve_at(u);
   if (!r.ok()) return kInf;
   double t = 0.0;
-  if (sensitivity_.gradient(model_, path_grid_, toppra_, t, grad, &smooth_kernel_)) {
+  // The exact pass differentiates through the cubic's end slopes; the richer family's parameters
+  // take the central differences below.
+  if (u.size() == 2 * model_.dof() && sensitivity_.gradient(model_, path_grid_, toppra_, t, grad, &smooth_kernel_)) {
     ++gradients_;
     return r.time;
   }

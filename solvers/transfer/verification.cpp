@@ -92,6 +92,14 @@ TimeStretch stretch_to_bounds(const RobotModel& model, const HermitePath& path, 
   if (n < 1 || nf % n != 0 || static_cast<int>(a.size()) != n)
     throw std::invalid_argument("stretch_to_bounds: fine grid must refine the profile's grid");
   const int factor = nf / n;
+  // The path's knots, as coarse nodes: each coarse interval then lies within one polynomial piece.
+  std::vector<int> knot_nodes;
+  for (const double knot : path.knots()) {
+    const int node = static_cast<int>(std::lround(knot * n));
+    if (static_cast<double>(node) / n != knot)
+      throw std::invalid_argument("stretch_to_bounds: the path's knots must be nodes of the profile's grid");
+    knot_nodes.push_back(node);
+  }
   TimeStretch out;
   auto for_each_node = [&](auto&& visit) {
     for (int k = 0; k < n; ++k)
@@ -108,7 +116,7 @@ TimeStretch stretch_to_bounds(const RobotModel& model, const HermitePath& path, 
   for (int round = 0; round < kPeakRounds && !st.gravity_broken && st.beta > 0.0; ++round) {
     const double b = scale_of(st);
     probes.clear();
-    locate_interior_peaks(model, fine, x, a, b, probes);
+    locate_interior_peaks(model, fine, x, a, b, probes, knot_nodes);
     const std::size_t first = peaks.size();
     for (const PeakProbe& probe : probes) refine_peak(model, path, x, a, nf, probe, b, peaks);
     for (std::size_t i = first; i < peaks.size(); ++i) visit_exit(model, peaks[i], peaks[i].xs, peaks[i].acc, peaks[i].s, st);
@@ -146,9 +154,9 @@ Verifier::Verifier(const RobotModel& model, const PathGeometry& geometry, int gr
 VerifiedProfile Verifier::verify(const HermitePath& path, Geometry geometry, double cutoff) {
   if (!symmetric_ || is_canonical_direction(path.start(), path.end())) return verify_in_direction(path, geometry, cutoff);
   // The reversed path passes through the same tool positions, so a certificate carries over.
-  VerifiedProfile v =
-      verify_in_direction(HermitePath(path.end(), path.start(), HermitePath::reversed_slopes(path.slopes())), geometry,
-                          cutoff);
+  VerifiedProfile v = verify_in_direction(
+      HermitePath(path.end(), path.start(), HermitePath::reversed_parameters(path.slopes(), path.dof())), geometry,
+      cutoff);
   // The same trajectory run backwards: node k of the reversed path is node N − k of this one.
   std::reverse(v.x.begin(), v.x.end());
   std::reverse(v.a.begin(), v.a.end());
