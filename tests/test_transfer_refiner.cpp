@@ -1,5 +1,5 @@
-// The sharp final grid (solvers/transfer/transfer_refiner.hpp): never above the matrix time,
-// symmetric without friction, and its trajectory within the bounds at 20 kHz.
+// The sharp final grid and the richer path (solvers/transfer/transfer_refiner.hpp): never above
+// the matrix time, symmetric without friction, and its trajectory within the bounds at 20 kHz.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -123,6 +123,86 @@ TEST(TransferRefinementCli, JsonCarriesBothTimesAndIsSymmetric) {
   const test_support::CliRun coarse = test_support::run_robotour("transfer " + job + " --from 3 --to 7 --refine-grid 50");
   EXPECT_EQ(coarse.exit_code, 2) << coarse.output;
   EXPECT_NE(coarse.output.find("--refine-grid"), std::string::npos) << coarse.output;
+}
+
+// ---- the richer path (TransferRefiner with interior knots) --------------------------------------
+
+constexpr int kKnots = 1;  // the richer family of the tests: one interior knot
+
+// Never above the matrix time nor the sharp grid's time of the cubic; the same bits both ways
+// without friction; the kept path's geometry certified against the work plane; and the richer
+// path measurably faster than the cubic on at least one pair of the set.
+TEST(RicherPathRefinement, NeverWorseSymmetricCertifiedAndSometimesFaster) {
+  const Pairs p;
+  TransferSolver solver(p.model, p.planes, p.settings);
+  TransferRefiner sharp(p.model, p.planes, p.settings, kRefineGrid);
+  TransferRefiner rich(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots);
+  const PathGeometry geometry(p.model, p.planes);
+  double best_gain = 0.0;
+  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
+    const JointVec &qa = p.q[a], &qb = p.q[a + 1];
+    const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
+    const RefinedTransfer cubic = sharp.refine(qa, qb, ab);
+    const RefinedTransfer rab = rich.refine(qa, qb, ab), rba = rich.refine(qb, qa, ba);
+    EXPECT_LE(rab.result.time, ab.time) << "pair " << a;
+    EXPECT_LE(rab.result.time, cubic.result.time) << "pair " << a;
+    EXPECT_LE(rba.result.time, ba.time) << "pair " << a;
+    EXPECT_EQ(rab.result.time, rba.result.time) << "pair " << a;  // the same bits both ways
+    EXPECT_EQ(rab.interior_knots, rba.interior_knots);
+    if (rab.interior_knots == 0) {
+      EXPECT_TRUE(same_bits(rab.result.slopes, cubic.result.slopes));
+      EXPECT_EQ(rab.result.time, cubic.result.time);
+      continue;
+    }
+    EXPECT_EQ(rab.interior_knots, kKnots);
+    EXPECT_EQ(rab.grid, kRefineGrid);
+    EXPECT_EQ(rab.result.slopes.size(), (2 + kKnots) * p.model.dof());
+    EXPECT_TRUE(same_bits(HermitePath::reversed_parameters(rab.result.slopes, p.model.dof()), rba.result.slopes));
+    const HermitePath path(qa, qb, rab.result.slopes);
+    EXPECT_LE(geometry.certified_violation(path, kRefineGrid * p.settings.check_factor, nullptr), PathGeometry::kTolerance);
+    EXPECT_LE(rab.result.max_torque_ratio, 1.0 + kSampledBoundSlack);
+    EXPECT_LE(rab.result.max_velocity_ratio, 1.0 + kSampledBoundSlack);
+    best_gain = std::max(best_gain, 1.0 - rab.result.time / cubic.result.time);
+  }
+  // "Measurably": well above the verification's rounding and the grid's share on these pairs.
+  EXPECT_GT(best_gain, 1e-3) << "the richer path never beat the cubic by 0.1 %";
+}
+
+// The refined richer trajectory is rebuilt by sample_transfer on its own grid from the result's
+// parameters: it ends at the refined time and respects every bound with the full inverse dynamics
+// at 20 kHz, across the knot.
+TEST(RicherPathRefinement, RefinedTrajectoryPassesVerification) {
+  const Pairs p;
+  TransferSolver solver(p.model, p.planes, p.settings);
+  TransferRefiner rich(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots);
+  int checked = 0;
+  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
+    const TransferResult r = solver.solve(p.q[a], p.q[a + 1]);
+    const RefinedTransfer refined = rich.refine(p.q[a], p.q[a + 1], r);
+    if (refined.interior_knots == 0) continue;
+    ++checked;
+    const auto samples =
+        sample_transfer(p.model, p.q[a], p.q[a + 1], refined.result, settings_of(refined, p.settings), 20000.0);
+    EXPECT_EQ(samples.back().t, refined.result.time);
+    EXPECT_LT((samples.back().q - p.q[a + 1]).norm(), 1e-12);
+    double worst_tau = 0.0, worst_vel = 0.0;
+    for (const TrajectorySample& s : samples) {
+      const JointVec tau = inverse_dynamics<double>(p.model, s.q, s.qd, s.qdd);
+      worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(p.model.torque_limits).maxCoeff());
+      worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(p.model.velocity_limits).maxCoeff());
+    }
+    EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << "pair " << a;
+    EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << "pair " << a;
+  }
+  EXPECT_GT(checked, 0) << "no pair kept the richer path";
+}
+
+TEST(RicherPathRefinement, KnotsMustBeGridNodesAndInRange) {
+  const Pairs p;
+  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, 2), std::invalid_argument);  // 200 % 3
+  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, kMaxInteriorKnots + 1), std::invalid_argument);
+  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, -1), std::invalid_argument);
+  EXPECT_NO_THROW(TransferRefiner(p.model, p.planes, p.settings, 201, nullptr, 2));
 }
 
 }  // namespace

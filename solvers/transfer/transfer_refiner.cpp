@@ -4,17 +4,32 @@
 #include <stdexcept>
 
 #include "solvers/path/hermite_path.hpp"
+#include "solvers/transfer/start_slopes.hpp"
 
 namespace robotour {
 
+namespace {
+int checked_knots(int interior_knots, int refine_grid) {
+  if (interior_knots < 0 || interior_knots > kMaxInteriorKnots)
+    throw std::invalid_argument("the refined path's interior knots must be 0.." + std::to_string(kMaxInteriorKnots));
+  if (refine_grid % (interior_knots + 1) != 0)
+    throw std::invalid_argument("the refined grid must be a multiple of the refined path's interior knots + 1");
+  return interior_knots;
+}
+}  // namespace
+
 TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles,
                                  const TransferSettings& settings, int refine_grid,
-                                 std::shared_ptr<const CollisionModel> collision)
+                                 std::shared_ptr<const CollisionModel> collision, int interior_knots)
     : model_(model),
       geometry_(model_, std::move(obstacles), std::move(collision)),
       settings_(settings),
       refine_grid_(refine_grid),
-      verifier_(model_, geometry_, refine_grid, settings.check_factor) {
+      interior_knots_(checked_knots(interior_knots, refine_grid)),
+      rich_(interior_knots_ > 0 && !geometry_.has_collision()),
+      verifier_(model_, geometry_, refine_grid, settings.check_factor),
+      evaluator_(model_, geometry_, refine_grid, refine_grid * settings.check_factor),
+      optimizer_(nlopt::LD_SLSQP) {
   if (refine_grid <= settings.grid) throw std::invalid_argument("the refined grid must be finer than transfer.grid");
 }
 
@@ -26,14 +41,56 @@ RefinedTransfer TransferRefiner::refine(const JointVec& qa, const JointVec& qb, 
   // The solve certified this path's geometry on a check grid at least as fine as the one the
   // certificate needs (its bound holds between any samples), so only the time law is redone.
   const VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, r.slopes), Verifier::Geometry::certified, r.time);
-  if (!v.feasible || !(v.time < r.time)) return out;
-  out.result.time = v.time;
-  out.result.alpha = v.alpha;
-  out.result.max_torque_ratio = v.max_torque_ratio;
-  out.result.max_velocity_ratio = v.max_velocity_ratio;
+  if (v.feasible && v.time < r.time) {
+    out.result.time = v.time;
+    out.result.alpha = v.alpha;
+    out.result.max_torque_ratio = v.max_torque_ratio;
+    out.result.max_velocity_ratio = v.max_velocity_ratio;
+    out.grid = refine_grid_;
+    out.refined = true;
+  }
+  if (!rich_) return out;
+  // The richer optimisation runs in the canonical direction, as the verifier does, so that a model
+  // without friction gets the same path (reversed) and the same time both ways.
+  const int dof = model_.dof();
+  const bool reverse = verifier_.symmetric() && !is_canonical_direction(qa, qb);
+  Slopes u;
+  const VerifiedProfile rich = reverse ? rich_path(qb, qa, HermitePath::reversed_slopes(r.slopes), out.result.time, u)
+                                       : rich_path(qa, qb, r.slopes, out.result.time, u);
+  if (!rich.feasible) return out;
+  if (reverse) u = HermitePath::reversed_parameters(u, dof);
+  const HermitePath path(qa, qb, u);
+  out.result.slopes = u;
+  out.result.time = rich.time;
+  out.result.alpha = rich.alpha;
+  out.result.max_torque_ratio = rich.max_torque_ratio;
+  out.result.max_velocity_ratio = rich.max_velocity_ratio;
+  out.result.path_length = tip_path_length(model_, path);
+  out.result.angular_travel = path.angular_travel();
   out.grid = refine_grid_;
   out.refined = true;
+  out.interior_knots = interior_knots_;
   return out;
+}
+
+VerifiedProfile TransferRefiner::rich_path(const JointVec& qa, const JointVec& qb, const Slopes& slopes,
+                                           double incumbent, Slopes& u) {
+  VerifiedProfile none;
+  evaluator_.set_pair(qa, qb);
+  const Slopes start = HermitePath::with_interior_knots(slopes, interior_knots_);
+  OptimizerLimits limits;
+  // The end slopes keep the solve's box; the offsets get the same half-width (the scale of the
+  // move), which also scales them for the optimiser.
+  limits.half_width = Slopes::Constant(start.size(), StartSlopes::box_half_widths(qa, qb)[0]);
+  limits.max_iterations = settings_.max_iterations;
+  limits.tolerance = settings_.tolerance;
+  const OptimizerRun run = optimizer_.run(evaluator_, start, limits);
+  if (!run.found) return none;
+  // The run's point passed the certified check on the fine check grid (SlopeEvaluator::certified).
+  VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified, incumbent);
+  if (!v.feasible || !(v.time < incumbent)) return none;
+  u = run.slopes;
+  return v;
 }
 
 TransferSettings settings_of(const RefinedTransfer& t, const TransferSettings& settings) {

@@ -1,41 +1,59 @@
 #pragma once
-// A sharper final grid for a solved transfer (docs/collocation.md, "The sharp grid"): the chosen
-// path re-timed on a finer uniform grid (TOPP-RA with the exact polish) and verified exactly as
-// every candidate is (the fine check grid check_factor × finer still, with the interior peaks
-// between its nodes). The coarse grid's two-ended torque check is conservative by O(Δs) (the
-// torque is checked at both ends of an interval with one s̈), so the finer grid gives a shorter
-// verified time for the same path; the search itself stays on the coarse grid.
+// A sharper final grid and a richer path for a solved transfer (docs/collocation.md, "The sharp
+// grid"; docs/path_optimisers.md, "The richer path family").
 //
-// Properties, tested: the refined time is never above the time of the result it refines (when the
-// fine grid does not verify faster, the result is kept as it is, with its own grid); without
-// friction T(a→b) = T(b→a) for refined times too (the verifier solves the canonical direction);
-// the refined trajectory passes the same verification (sample_transfer with the refined grid).
+// The sharp grid: the chosen path re-timed on a finer uniform grid (TOPP-RA with the exact
+// polish) and verified exactly as every candidate is (the fine check grid check_factor × finer
+// still, with the interior peaks between its nodes). The coarse grid's two-ended torque check is
+// conservative by O(Δs) (the torque is checked at both ends of an interval with one s̈), so the
+// finer grid gives a shorter verified time for the same path; the search itself stays on the
+// coarse grid.
+//
+// The richer path (interior_knots k > 0): the cubic B-spline with k interior knots
+// (hermite_path.hpp), started from the solve's cubic itself (knot insertion: the same path, zero
+// offsets), optimised by SLSQP over its (2 + k)·dof parameters on the fine grid with the sampled
+// geometry rows (central differences of T*: the exact gradient pass is the cubic's), its best
+// point certified on the fine check grid and verified on the fine grid like any candidate. It
+// replaces the sharp-grid result only when it verifies strictly faster. Not in a robot cell: the
+// cell's continuous collision check certifies cubics only, so there the richer path is not tried.
+//
+// Properties, tested: the refined time is never above the time of the result it refines (when
+// neither the fine grid nor the richer path verifies faster, the result is kept as it is, with its
+// own grid); without friction T(a→b) = T(b→a) for refined times too, to the bit (the verifier and
+// the richer optimisation both work in the canonical direction); the refined trajectory passes the
+// same verification (sample_transfer with the refined grid and the refined path's parameters).
 #include <memory>
 #include <vector>
 
 #include "solvers/robot/robot_model.hpp"
+#include "solvers/transfer/nlopt_optimizer.hpp"
 #include "solvers/transfer/path_geometry.hpp"
+#include "solvers/transfer/slope_evaluator.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 #include "solvers/transfer/verification.hpp"
 
 namespace robotour {
 
-// A refined transfer: the result with the refined time, stretch and bound ratios (the path, its
-// measures, status and counts unchanged), and the grid its time law lives on.
+// A refined transfer: the result with the refined time, stretch and bound ratios (status and
+// counts unchanged; with the richer path, its parameters in `slopes`, (2 + k)·dof values, and its
+// measures), and the grid its time law lives on.
 struct RefinedTransfer {
   TransferResult result;
   int grid = 0;          // the TOPP-RA grid of result's time law (settings.grid when not refined)
-  bool refined = false;  // the fine grid verified faster and its time law was kept
+  bool refined = false;  // the fine grid (or the richer path) verified faster and was kept
+  int interior_knots = 0;  // the richer path was kept: its interior knots (0: the cubic)
 };
 
 class TransferRefiner {
  public:
-  // `refine_grid` > settings.grid. Throws std::invalid_argument otherwise. `collision` is the
-  // solver's (TransferSolver's argument of the same name): the refiner only re-times a path whose
-  // geometry the solve certified against every plane and, in a robot cell, every collision pair,
-  // and its geometry object carries the same obstacles so that nothing it holds describes fewer.
+  // `refine_grid` > settings.grid, and a multiple of interior_knots + 1 (the knots are nodes of
+  // the fine grid); 0 ≤ interior_knots ≤ kMaxInteriorKnots. Throws std::invalid_argument
+  // otherwise. `collision` is the solver's (TransferSolver's argument of the same name): the
+  // refiner only re-times a path whose geometry the solve certified against every plane and, in a
+  // robot cell, every collision pair, and its geometry object carries the same obstacles so that
+  // nothing it holds describes fewer. With a cell, interior_knots is not used (see above).
   TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles, const TransferSettings& settings,
-                  int refine_grid, std::shared_ptr<const CollisionModel> collision = nullptr);
+                  int refine_grid, std::shared_ptr<const CollisionModel> collision = nullptr, int interior_knots = 0);
   TransferRefiner(const TransferRefiner&) = delete;
   TransferRefiner& operator=(const TransferRefiner&) = delete;
 
@@ -43,13 +61,23 @@ class TransferRefiner {
   RefinedTransfer refine(const JointVec& qa, const JointVec& qb, const TransferResult& r);
 
   int grid() const { return refine_grid_; }
+  // The richer family's interior knots this refiner tries (0: the sharp grid alone).
+  int interior_knots() const { return rich_ ? interior_knots_ : 0; }
 
  private:
+  // The richer path qa → qb from the cubic `slopes`, verified on the fine grid; feasible only
+  // when strictly faster than `incumbent`. `u` receives its parameters.
+  VerifiedProfile rich_path(const JointVec& qa, const JointVec& qb, const Slopes& slopes, double incumbent, Slopes& u);
+
   RobotModel model_;
   PathGeometry geometry_;
   TransferSettings settings_;
   int refine_grid_;
+  int interior_knots_;
+  bool rich_;  // interior_knots_ > 0 and no cell
   Verifier verifier_;
+  SlopeEvaluator evaluator_;  // T* of the richer family on the fine grid
+  NloptPathOptimizer optimizer_;
 };
 
 // The settings whose sample_transfer rebuilds `t`'s time law: `settings` with t's grid.
