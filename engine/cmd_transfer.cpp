@@ -37,6 +37,7 @@ struct TransferOptions {
   std::string method = "hermite";  // hermite, or collocation: the free-path reference as well
   int knots = 0;                   // 0: CollocationSettings' intervals
   int refine_grid = 0;             // > grid: the chosen path re-timed on this grid as well (0: the job's)
+  int refine_knots = -1;           // the richer path's interior knots (-1: the job's, else 0)
 };
 
 // The free-path reference of the pair, warm-started from the Hermite result `r`.
@@ -58,6 +59,7 @@ int run_transfer(const TransferOptions& opts) {
   TransferSettings settings;
   JointVec qa, qb;
   int refine_grid = opts.refine_grid;  // a job that refines its tours reports the refined transfer too
+  int refine_knots = 0;
   const bool robot_form = robot_given(opts.robot) || !opts.qa.empty() || !opts.qb.empty();
   if (!opts.job.empty()) {
     if (robot_form)
@@ -72,6 +74,7 @@ int run_transfer(const TransferOptions& opts) {
     qa = t.qa;
     qb = t.qb;
     if (refine_grid == 0) refine_grid = t.refine_grid;
+    refine_knots = t.refine_knots;
   } else {
     if (!robot_given(opts.robot) || opts.qa.empty() || opts.qb.empty())
       throw InputError("command line", "transfer",
@@ -99,9 +102,19 @@ int run_transfer(const TransferOptions& opts) {
                      "the refine grid (" + std::to_string(refine_grid) +
                          (opts.refine_grid != 0 ? "" : ", the job's transfer.refine_grid") +
                          ") must be above the transfer grid (" + std::to_string(settings.grid) + ")");
+  if (opts.refine_knots >= 0) refine_knots = opts.refine_knots;
+  if (refine_knots < 0 || refine_knots > kMaxInteriorKnots)
+    throw InputError("command line", "--refine-knots", "must be 0.." + std::to_string(kMaxInteriorKnots));
+  if (refine_knots != 0 && (refine_grid == 0 || refine_grid % (refine_knots + 1) != 0))
+    throw InputError("command line", "--refine-knots",
+                     "needs a refine grid that is a multiple of the interior knots + 1 (" +
+                         std::to_string(refine_knots + 1) + ")");
+  if (refine_knots != 0 && cell.checks_collision())
+    throw InputError("command line", "--refine-knots",
+                     "the richer path is for jobs without a collision section (the cell's check certifies cubics)");
   const bool refine = refine_grid != 0;
   const RefinedTransfer refined =
-      refine ? TransferRefiner(model, cell.planes, settings, refine_grid, cell.collision).refine(qa, qb, r)
+      refine ? TransferRefiner(model, cell.planes, settings, refine_grid, cell.collision, refine_knots).refine(qa, qb, r)
              : RefinedTransfer{};
   const bool reference = opts.method == "collocation";
   // The free path is checked against the planes only; a robot cell's solids would need the
@@ -194,6 +207,9 @@ void add_transfer_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--refine-grid", opts->refine_grid,
                   "Also re-time the chosen path on this finer grid, verified as every candidate (e.g. 200); "
                   "default: the job's transfer.refine_grid");
+  cmd->add_option("--refine-knots", opts->refine_knots,
+                  "With a refine grid: also try the richer path, the cubic B-spline with this many interior knots "
+                  "(0.." + std::to_string(kMaxInteriorKnots) + "); default: the job's transfer.refine_knots");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts, &action] { action = [opts] { return run_transfer(*opts); }; });
 }

@@ -149,6 +149,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.cell = cell_model_from_job(job, plan.model);
   plan.transfer = job.transfer;
   plan.refine_grid = job.refine_grid;
+  plan.refine_knots = job.refine_knots;
   const SequenceConfig& s = job.sequence;
   plan.ga = s.ga;  // the whole record: a setting added to GaSettings cannot be left behind here
   plan.ga.stop = &interrupt_flag();  // Ctrl-C ends the GA at its next epoch (then exit 4)

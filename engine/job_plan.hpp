@@ -35,6 +35,7 @@ struct JobPlan {
   CellModel cell;                       // the planes and, in a robot cell, its collision model
   TransferSettings transfer;
   int refine_grid = 0;                  // transfer.refine_grid: the tours' sharp grid, 0 = off
+  int refine_knots = 0;                 // transfer.refine_knots: the refined paths' interior knots
   GaSettings ga;
   MatrixMode matrix_mode = MatrixMode::automatic;  // sequence.matrix as written (matrix_plan.hpp resolves it)
   int candidates = kDefaultCandidates;             // sequence.candidates (K)

@@ -14,6 +14,7 @@
 #include "engine/signals.hpp"
 #include "io/cache_key.hpp"
 #include "io/transfer_cache.hpp"
+#include "solvers/path/hermite_path.hpp"
 
 namespace robotour {
 
@@ -51,10 +52,14 @@ std::vector<ConfigPair> neighbour_pairs(const RunRecord& run, const std::vector<
   return pairs;
 }
 
-// A cached refined record is used only when it refines this very matrix result: the same path and
-// status, and a time not above it (a record from a damaged or foreign cache is redone instead).
-bool refines(const TransferResult& cached, const TransferResult& base) {
-  return cached.status == base.status && cached.slopes == base.slopes && cached.via.size() == base.via.size() &&
+// A cached refined record is used only when it refines this very matrix result: the same path (or
+// a richer path of the refinement's knots, hermite_path.hpp) and status, and a time not above it (a
+// record from a damaged or foreign cache is redone instead).
+bool refines(const TransferResult& cached, const TransferResult& base, int knots) {
+  const bool same_path = cached.slopes.size() == base.slopes.size() && cached.slopes == base.slopes;
+  const bool richer = knots > 0 && HermitePath::interior_knots_of(static_cast<int>(cached.slopes.size()),
+                                                                  static_cast<int>(base.slopes.size()) / 2) == knots;
+  return cached.status == base.status && (same_path || richer) && cached.via.size() == base.via.size() &&
          cached.via == base.via && cached.via_slopes.size() == base.via_slopes.size() &&
          cached.via_slopes == base.via_slopes && cached.time <= base.time;
 }
@@ -68,10 +73,10 @@ class PairRefiner {
         summary_(summary),
         settings_(job.plan.transfer),
         refiner_(job.plan.model, job.plan.cell.planes, job.plan.transfer, job.plan.refine_grid,
-                 job.plan.cell.collision),
+                 job.plan.cell.collision, job.plan.refine_knots),
         context_(make_refined_cache_context(make_cell_cache_context(job.plan.model.name, job.plan.model.fingerprint(),
                                                                     job.plan.cell, job.plan.transfer),
-                                            job.plan.refine_grid)),
+                                            job.plan.refine_grid, job.plan.refine_knots)),
         cache_(job.cache) {}
 
   // Refines every transfer of `pairs` not refined yet; new records go to the cache as one batch.
@@ -87,9 +92,11 @@ class PairRefiner {
       const CacheKey key = transfer_cache_key(context_, qa, qb);
       RefinedTransfer t;
       const std::optional<TransferResult> hit = cache_ ? cache_->find(key) : std::nullopt;
-      if (hit && refines(*hit, base)) {
+      if (hit && refines(*hit, base, refiner_.interior_knots())) {
         const bool faster = hit->time < base.time;  // the refiner keeps only a strictly faster law
-        t = RefinedTransfer{*hit, faster ? refiner_.grid() : settings_.grid, faster};
+        const int knots = HermitePath::interior_knots_of(static_cast<int>(hit->slopes.size()),
+                                                         static_cast<int>(base.slopes.size()) / 2);
+        t = RefinedTransfer{*hit, faster ? refiner_.grid() : settings_.grid, faster, knots};
         ++summary_.from_cache;
       } else {
         t = refiner_.refine(qa, qb, base);

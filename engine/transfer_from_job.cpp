@@ -50,6 +50,7 @@ JobTransfer resolve_job_transfer(const std::string& job_file, const std::string&
   t.cell = plan.cell;
   t.settings = plan.transfer;
   t.refine_grid = plan.refine_grid;
+  t.refine_knots = plan.refine_knots;
   t.qa = a.q;
   t.qb = b.q;
   t.from = fmt::format("P{}:{}", a.point + 1, a.branch);

@@ -16,6 +16,7 @@ struct JobTransfer {
   CellModel cell;
   TransferSettings settings;
   int refine_grid = 0;  // transfer.refine_grid: the job refines its tours' transfers on this grid (0: off)
+  int refine_knots = 0;  // transfer.refine_knots: and tries the richer path with this many interior knots
   JointVec qa, qb;
   std::string from, to;  // "P3:front_up", for messages and output
 };

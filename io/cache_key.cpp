@@ -218,12 +218,18 @@ CacheContext make_cell_cache_context(const std::string& robot_name, const std::s
   return c;
 }
 
-CacheContext make_refined_cache_context(const CacheContext& matrix_context, int refine_grid) {
+CacheContext make_refined_cache_context(const CacheContext& matrix_context, int refine_grid, int refine_knots) {
   CacheContext c = matrix_context;
   put_string(c.canonical, "refined-grid");
   put_int(c.canonical, refine_grid);
+  // Only when the richer path is tried: the sharp grid's keys stay those it always had.
+  if (refine_knots != 0) {
+    put_string(c.canonical, "refined-knots");
+    put_int(c.canonical, refine_knots);
+  }
   c.fingerprint = XXH3_64bits(c.canonical.data(), c.canonical.size());
   c.description += "; refined on grid " + std::to_string(refine_grid);
+  if (refine_knots != 0) c.description += " with " + std::to_string(refine_knots) + " interior knots";
   return c;
 }
 

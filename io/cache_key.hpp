@@ -56,9 +56,10 @@ CacheContext make_cell_cache_context(const std::string& robot_name, const std::s
                                      const CellModel& cell, const TransferSettings& settings);
 
 // The context of the refined transfers of a job (docs/tour_refinement.md): the job's own context
-// (make_cell_cache_context) and the refine grid, so a refined record never shares a key with the
-// matrix record it refines, nor with one refined on another grid.
-CacheContext make_refined_cache_context(const CacheContext& matrix_context, int refine_grid);
+// (make_cell_cache_context), the refine grid and, when the richer path is tried, its interior knots
+// (transfer.refine_knots), so a refined record never shares a key with the matrix record it
+// refines, nor with one refined on another grid or with another path family.
+CacheContext make_refined_cache_context(const CacheContext& matrix_context, int refine_grid, int refine_knots = 0);
 
 CacheKey transfer_cache_key(const CacheContext& context, const JointVec& qa, const JointVec& qb);
 CacheKey transfer_cache_key(const std::string& robot_fingerprint, const std::vector<PlaneObstacle>& obstacles,

@@ -612,11 +612,15 @@ void parse_collision(const Reader& r, const YAML::Node& n, CollisionSettings& c)
 }
 
 // Every key and bound comes from the TransferSettings field table, so a new setting is a job key.
-// Besides the table's keys: refine_grid (JobConfig::refine_grid), 0 or above the grid.
-void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, int& refine_grid) {
+// Besides the table's keys: refine_grid (JobConfig::refine_grid), 0 or above the grid, and
+// refine_knots (JobConfig::refine_knots), 0..kMaxInteriorKnots, only with refinement on, with a
+// refine grid it divides into equal pieces and without a collision section.
+void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, int& refine_grid, int& refine_knots,
+                    bool collision) {
   std::vector<std::string> keys;
   for_each_setting_field([&](const auto& field) { keys.emplace_back(field.name); });
   keys.emplace_back("refine_grid");
+  keys.emplace_back("refine_knots");
   r.check_map(n, "transfer", keys);
   for_each_setting_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;
@@ -650,6 +654,19 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, i
     if (refine_grid != 0 && refine_grid <= t.grid)
       r.fail("transfer.refine_grid", v,
              "expected 0 (off) or a grid finer than transfer.grid (" + std::to_string(t.grid) + "), found " + v.Scalar());
+  }
+  if (const YAML::Node v = n["refine_knots"]) {
+    refine_knots = r.small_integer(v, "transfer.refine_knots", 0, kMaxInteriorKnots);
+    if (refine_knots != 0 && refine_grid == 0)
+      r.fail("transfer.refine_knots", v, "expected 0: the richer path is part of tour refinement (transfer.refine_grid)");
+    if (refine_knots != 0 && refine_grid % (refine_knots + 1) != 0)
+      r.fail("transfer.refine_knots", v,
+             "expected a knot count whose pieces are whole stretches of transfer.refine_grid (" +
+                 std::to_string(refine_grid) + " is not a multiple of " + std::to_string(refine_knots + 1) + "), found " +
+                 v.Scalar());
+    if (refine_knots != 0 && collision)
+      r.fail("transfer.refine_knots", v,
+             "expected 0 in a job with a collision section: the cell's continuous check certifies the cubic path only");
   }
 }
 
@@ -834,7 +851,8 @@ JobConfig parse_job_file(const std::string& path) {
   if (root["collision"]) parse_collision(r, root["collision"], job.collision);
   // Solid obstacles keep the whole arm out: they turn collision checking on, with the defaults.
   job.collision.enabled = root["collision"] || !job.solids.empty();
-  if (root["transfer"]) parse_transfer(r, root["transfer"], job.transfer, job.refine_grid);
+  if (root["transfer"])
+    parse_transfer(r, root["transfer"], job.transfer, job.refine_grid, job.refine_knots, job.collision.enabled);
   if (root["sequence"]) parse_sequence(r, root["sequence"], job.sequence);
   if (root["output"]) parse_output(r, root["output"], job_dir, job.output);
   const int n_points = static_cast<int>(job.task.points.size());
@@ -1040,6 +1058,9 @@ std::string describe_job(const JobConfig& job) {
   });
   e << YAML::Key << "refine_grid" << YAML::Value << job.refine_grid
     << YAML::Comment(job.refine_grid == 0 ? "tour refinement off" : "the tours' transfers re-timed on this grid");
+  e << YAML::Key << "refine_knots" << YAML::Value << job.refine_knots
+    << YAML::Comment(job.refine_knots == 0 ? "refined paths: the cubic"
+                                           : "refined paths: cubic B-splines with this many interior knots");
   e << YAML::EndMap;
 
   const SequenceConfig& s = job.sequence;

@@ -187,6 +187,11 @@ struct JobConfig {
   // re-timed on this finer grid and the min_time tour re-sequenced on the refined times; 0 = off.
   // Not a TransferSettings field: the matrix and its cache keys do not depend on it.
   int refine_grid = 0;
+  // transfer.refine_knots (docs/path_optimisers.md, "The richer path family"): the refinement
+  // also tries the cubic B-spline with this many interior knots for each transfer it re-times,
+  // started from the matrix's cubic; 0 = the cubic only (the sharp grid alone). Like refine_grid
+  // not a TransferSettings field; part of the refined transfers' cache key.
+  int refine_knots = 0;
   SequenceConfig sequence;
   OutputConfig output;
 };

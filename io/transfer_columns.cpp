@@ -24,6 +24,15 @@ std::size_t slope_width(const std::vector<TransferResult>& results) {
   return width;
 }
 
+// Whether the cubic's 2·dof slopes (`size` values) may stand, padded with zeros, in a slopes
+// dataset of `width`: the width of the richer path family's parameters of the same joint count,
+// whose zero offsets give the cubic itself (hermite_path.hpp).
+bool pads_to(std::size_t size, std::size_t width) {
+  if (size % 2 != 0 || size == 0) return false;
+  const std::size_t dof = size / 2;
+  return width % dof == 0 && width / dof > 2 && width / dof <= static_cast<std::size_t>(2 + kMaxInteriorKnots);
+}
+
 h5::Shape with_trailing(h5::Shape shape, std::size_t last) {
   shape.push_back(last);
   return shape;
@@ -60,8 +69,9 @@ void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>&
         for (std::size_t i = 0; i < n; ++i) column[i] = results[i].*field.member;
         return group.write(field.name, column, options.shape);
       } else if constexpr (std::is_same_v<T, JointVec>) {
-        // Always NaN-padded: a row of NaN is a record without the value.
-        const std::size_t width = slope_width(results) / 2;
+        // Always NaN-padded: a row of NaN is a record without the value. One value per joint: half
+        // the cubic's slopes (a richer path's parameters are longer, hence the cap).
+        const std::size_t width = std::min(slope_width(results) / 2, static_cast<std::size_t>(kMaxDof));
         std::vector<double> column(width * n, std::numeric_limits<double>::quiet_NaN());
         for (std::size_t i = 0; i < n; ++i) {
           const JointVec& v = results[i].*field.member;
@@ -74,7 +84,8 @@ void write_transfer_columns(h5::Group& group, const std::vector<TransferResult>&
         const std::size_t width = slope_width(results);
         const bool nan = options.slope_padding == ColumnOptions::SlopePadding::nan || field.optional;
         for (const TransferResult& r : results)
-          if (!nan && r.slopes.size() != 0 && static_cast<std::size_t>(r.slopes.size()) != width)
+          if (!nan && r.slopes.size() != 0 && static_cast<std::size_t>(r.slopes.size()) != width &&
+              !pads_to(static_cast<std::size_t>(r.slopes.size()), width))
             throw std::invalid_argument("write_transfer_columns: results of robots with different joint counts");
         std::vector<double> column(width * n, nan ? std::numeric_limits<double>::quiet_NaN() : 0.0);
         for (std::size_t i = 0; i < n; ++i) {
@@ -151,15 +162,15 @@ std::vector<TransferResult> read_transfer_columns(const h5::Group& group, std::s
     } else if constexpr (std::is_same_v<T, TransferSlopes>) {
       const std::vector<double> column = group.read_double(name).data;
       const std::size_t width = n == 0 ? 0 : column.size() / n;
-      if (n > 0 && (width % 2 != 0 || width > static_cast<std::size_t>(kMaxSlopes)))
-        throw std::runtime_error(name + " has " + std::to_string(width) + " values per transfer, expected 2 per joint (at most " +
-                                 std::to_string(kMaxSlopes) + ")");
+      if (n > 0 && width > static_cast<std::size_t>(kMaxSlopes))
+        throw std::runtime_error(name + " has " + std::to_string(width) + " values per transfer, expected at most " +
+                                 std::to_string(kMaxSlopes) + " (2 per joint, more for a refined path)");
       check_length(name, column.size(), width * n);
       for (std::size_t i = 0; i < n; ++i) {
         const auto first = column.begin() + static_cast<std::ptrdiff_t>(width * i);
         std::size_t count = width;  // NaN padding (a record of fewer joints) is stripped
         while (count > 0 && std::isnan(first[static_cast<std::ptrdiff_t>(count) - 1])) --count;
-        count += count % 2;
+        count = std::min(width, count + count % 2);  // a cubic's 2·dof; a refined path's may be odd
         TransferSlopes& v = results[i].*field.member;
         v.resize(static_cast<Eigen::Index>(count));
         std::copy_n(first, count, v.begin());

@@ -43,6 +43,8 @@ nlohmann::json refined_transfer_json(const RefinedTransfer& t, double matrix_tim
   nlohmann::json j = transfer_result_json(t.result);
   j["grid"] = t.grid;
   j["refined"] = t.refined;
+  // The refined path's interior knots: 0 for the cubic (slopes then holds its 2·dof end slopes).
+  j["interior_knots"] = t.interior_knots;
   j["matrix_time"] = finite_or_null(matrix_time);
   return j;
 }

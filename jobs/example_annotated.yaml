@@ -106,6 +106,12 @@ transfer:                          # the point-to-point minimum-time transfers
                                    # on the refined times until it settles; ~0.2 % faster tours on
                                    # task25/task100 for up to ~28 % more wall time (bench/RESULTS.md,
                                    # "Tour refinement in the engine")
+  refine_knots: 0                  # with refine_grid: 0 = the tours keep their cubic paths
+                                   # (default); 1..3 = each re-timed transfer also tries the C2
+                                   # cubic B-spline with that many interior knots, started from
+                                   # the cubic and kept where it verifies faster
+                                   # (docs/path_optimisers.md, "The richer path family"); needs
+                                   # refine_grid a multiple of refine_knots + 1, no collision section
 
 sequence:                          # the island-model genetic algorithm
   matrix: auto                     # dense (all n² transfers), sparse (K candidate successors per

@@ -43,8 +43,8 @@ class TourRefinement : public ::testing::Test {
   void SetUp() override { write_job(kRefineGrid); }
 
   // Seven of the paper's plane points, a short GA; `refine_grid` 0 turns refinement off;
-  // `sequence_extra` adds sequence keys.
-  void write_job(int refine_grid, const std::string& sequence_extra = "") {
+  // `sequence_extra` adds sequence keys, `transfer_extra` transfer keys.
+  void write_job(int refine_grid, const std::string& sequence_extra = "", const std::string& transfer_extra = "") {
     std::ofstream(dir / "job.yaml") << "name: refine\n"
                                        "robot: {model: elbow3}\n"
                                        "task:\n  points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15], [1.0, 0.50, 0.25],\n"
@@ -52,7 +52,7 @@ class TourRefinement : public ::testing::Test {
                                        "           [1.0, -0.60, 0.70]]\n"
                                        "obstacles:\n  - plane: {point: [1.0, 0, 0], normal: [1, 0, 0], clearance: 0}\n"
                                        "transfer: {grid: 30, starts: 2, refine_grid: "
-                                    << refine_grid
+                                    << refine_grid << transfer_extra
                                     << "}\n"
                                        "sequence: {generations: 60, stall_generations: 30, islands: 2, population: 16"
                                     << sequence_extra
@@ -259,6 +259,73 @@ TEST_F(TourRefinement, JobKeyIsCheckedAndEchoed) {
   EXPECT_NE(bad.output.find("finer than transfer.grid (30)"), std::string::npos) << bad.output;
   write_job(-1);
   EXPECT_EQ(run_robotour("validate " + (dir / "job.yaml").string()).exit_code, 2);
+}
+
+// transfer.refine_knots: the richer path where it is faster. The tours stay no slower than the
+// matrix's, the trajectory passes the verification, results.h5's tour transfers (cubic and richer
+// records side by side) export to the trajectory itself, and a second run reads every refined
+// record back from the cache with the same results.
+TEST_F(TourRefinement, RicherPathToursAreVerifiedExportedAndCached) {
+  write_job(kRefineGrid, "", ", refine_knots: 1");
+  const std::string cache = "--cache " + (dir / "cache.h5").string();
+  const CliRun r = run("run", "out", cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json s = summary("out");
+  EXPECT_LE(s["refinement"]["refined_tour_time"].get<double>(), s["refinement"]["matrix_tour_time"].get<double>());
+  h5::File file = h5::File::open_read((dir / "out" / "results.h5").string());
+  const auto slopes = file.open_group("tours").open_group("min_time").open_group("transfers").read_double("slopes");
+  EXPECT_EQ(slopes.shape.back(), 9u) << "no tour transfer kept the richer path: the test proves nothing";
+  const RobotModel model = make_elbow3();
+  const test_support::CsvRows csv = test_support::read_csv_rows(dir / "out" / "trajectory.csv");
+  double max_tau = 0, max_qd = 0, last_t = 0;
+  for (const std::vector<double>& v : csv.rows) {
+    const Vec3 qd(v[5], v[6], v[7]), tau(v[11], v[12], v[13]);
+    for (int j = 0; j < 3; ++j) {
+      max_tau = std::max(max_tau, std::abs(tau[j]) / model.torque_limits[j]);
+      max_qd = std::max(max_qd, std::abs(qd[j]) / model.velocity_limits[j]);
+    }
+    last_t = v[0];
+  }
+  EXPECT_LE(max_tau, 1 + 1e-9);
+  EXPECT_LE(max_qd, 1 + 1e-9);
+  EXPECT_NEAR(last_t, s["methods"]["min_time"]["total_time"].get<double>(), 1e-6);
+  EXPECT_EQ(slurp(dir / "out" / "export" / "min_time_500hz.csv"), slurp(dir / "out" / "trajectory.csv"));
+  const CliRun e =
+      run_robotour("export " + (dir / "out").string() + " --format csv --out " + (dir / "again.csv").string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_EQ(slurp(dir / "again.csv"), slurp(dir / "out" / "trajectory.csv"));
+
+  ASSERT_EQ(run("run", "again", cache).exit_code, 0);
+  const json b = summary("again");
+  EXPECT_EQ(b["refinement"]["from_cache"], b["refinement"]["transfers"]);
+  EXPECT_EQ(s["methods"].dump(), b["methods"].dump());
+  EXPECT_EQ(slurp(dir / "out" / "trajectory.csv"), slurp(dir / "again" / "trajectory.csv"));
+
+  // The sharp grid alone under the same cache: its own key, nothing of it cached yet.
+  write_job(kRefineGrid);
+  ASSERT_EQ(run("run", "cubic", cache).exit_code, 0);
+  EXPECT_EQ(summary("cubic")["refinement"]["from_cache"], 0);
+}
+
+TEST_F(TourRefinement, RefineKnotsIsCheckedAndEchoed) {
+  write_job(kRefineGrid, "", ", refine_knots: 1");
+  const CliRun v = run_robotour("validate " + (dir / "job.yaml").string());
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("refine_knots: 1"), std::string::npos) << v.output;
+  auto rejected = [&](const std::string& why) {
+    const CliRun bad = run_robotour("validate " + (dir / "job.yaml").string());
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("transfer.refine_knots"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find(why), std::string::npos) << bad.output;
+  };
+  write_job(kRefineGrid, "", ", refine_knots: 2");  // 200 is not a multiple of 3
+  rejected("not a multiple of 3");
+  write_job(0, "", ", refine_knots: 1");
+  rejected("transfer.refine_grid");
+  write_job(kRefineGrid, "", ", refine_knots: 4");
+  rejected("refine_knots");
+  write_job(210, "", ", refine_knots: 2");
+  EXPECT_EQ(run_robotour("validate " + (dir / "job.yaml").string()).exit_code, 0);
 }
 
 TEST_F(TourRefinement, SparseMatrixToursAreRetimedNotResequenced) {
