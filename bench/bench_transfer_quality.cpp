@@ -6,7 +6,7 @@
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--optimizer O]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
-//                          [--refine G] [--collocation M]
+//                          [--refine G] [--refine-knots K1,K2,...] [--collocation M]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -26,6 +26,10 @@
 // the matrix time and the refined time lie above the same path timed at N = 400. --collocation M
 // solves the free-path reference (docs/collocation.md) on M pairs of each set, spread evenly over
 // it, and prints the gap of the default (and of the refined) time to it, and its forward checks.
+// --refine-knots K1,K2,... (with --refine) also refines with the richer path of each K interior
+// knots (TransferRefiner's B-spline; K = 0 is the sharp grid alone) on the smallest multiple of
+// K + 1 at or above G, and prints each one's gain, CPU per pair and, with --collocation, its gap
+// to the reference.
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -217,13 +221,15 @@ void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult
   }
 }
 
-// The chosen paths re-timed on `grid` intervals (TransferRefiner), one refiner per thread.
+// The chosen paths re-timed on `grid` intervals (TransferRefiner, with the richer path of `knots`
+// interior knots when knots > 0), one refiner per thread.
 std::vector<RefinedTransfer> refine_all(const PairSet& s, const TransferSettings& settings, int grid,
-                                        const std::vector<TransferResult>& r, std::vector<double>* cpu_seconds) {
+                                        const std::vector<TransferResult>& r, std::vector<double>* cpu_seconds,
+                                        int knots = 0) {
   std::vector<RefinedTransfer> out(r.size());
   if (cpu_seconds) cpu_seconds->assign(r.size(), 0.0);
   tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> per_thread(
-      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid); });
+      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots); });
   tbb::parallel_for(std::size_t{0}, r.size(), [&](std::size_t i) {
     TransferRefiner& refiner = *per_thread.local();
     const double started = thread_cpu_seconds();
@@ -255,9 +261,43 @@ void print_refinement(const PairSet& s, const TransferSettings& settings, int gr
               percentile(after, 1.0), percentile(gain, 0.5), percentile(gain, 1.0), percentile(ms, 0.5));
 }
 
+// One refinement of a set with the richer path of `knots` interior knots.
+struct RichRefinement {
+  int knots = 0, grid = 0;
+  std::vector<RefinedTransfer> refined;
+};
+
+// The refinement with the richer path of each of `knots` interior knots: gain over the matrix
+// time and CPU per pair.
+std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const TransferSettings& settings, int grid,
+                                                   const std::vector<int>& knots, const std::vector<TransferResult>& r) {
+  std::vector<RichRefinement> out;
+  for (const int k : knots) {
+    RichRefinement rich{k, (grid + k) / (k + 1) * (k + 1), {}};
+    std::vector<double> cpu;
+    rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k);
+    std::vector<double> gain, ms;
+    int richer = 0;
+    double total_ms = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (!std::isfinite(r[i].time) || !(r[i].time > 0.0)) continue;
+      gain.push_back(100.0 * (1.0 - rich.refined[i].result.time / r[i].time));
+      ms.push_back(1e3 * cpu[i]);
+      total_ms += ms.back();
+      if (rich.refined[i].interior_knots > 0) ++richer;
+    }
+    std::printf("  refine %s with %d interior knots at N = %d: gain median %.3f %% max %.3f %%; the richer path kept "
+                "on %d of %zu; CPU ms/pair median %.2f mean %.2f\n",
+                s.name.c_str(), k, rich.grid, percentile(gain, 0.5), percentile(gain, 1.0), richer, gain.size(),
+                percentile(ms, 0.5), total_ms / static_cast<double>(std::max<std::size_t>(1, ms.size())));
+    out.push_back(std::move(rich));
+  }
+  return out;
+}
+
 // The free-path reference on `count` pairs spread evenly over the set, warm-started from r.
 void print_collocation(const PairSet& s, const TransferSettings& settings, int count, const std::vector<TransferResult>& r,
-                       const std::vector<RefinedTransfer>& refined) {
+                       const std::vector<RefinedTransfer>& refined, const std::vector<RichRefinement>& rich) {
   std::vector<std::size_t> picked;
   for (int k = 0; k < count && static_cast<std::size_t>(k) < r.size(); ++k)
     picked.push_back(static_cast<std::size_t>(k) * r.size() / static_cast<std::size_t>(std::min<std::size_t>(count, r.size())));
@@ -276,6 +316,7 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
                              cs);
   });
   std::vector<double> gap, gap_refined, seconds, end_error, velocity;
+  std::vector<std::vector<double>> gap_rich(rich.size());
   int passed = 0, solved = 0;
   for (std::size_t k = 0; k < picked.size(); ++k) {
     const std::size_t i = picked[k];
@@ -293,6 +334,8 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
     ++passed;
     gap.push_back(100.0 * (r[i].time / c[k].time - 1.0));
     if (!refined.empty()) gap_refined.push_back(100.0 * (refined[i].result.time / c[k].time - 1.0));
+    for (std::size_t m = 0; m < rich.size(); ++m)
+      gap_rich[m].push_back(100.0 * (rich[m].refined[i].result.time / c[k].time - 1.0));
   }
   std::printf("  collocation %s: %d pairs, %d passed the forward check; default above it median %.3f %% worst %.3f %% "
               "(best %.3f %%)",
@@ -301,6 +344,11 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
     std::printf("; refined median %.3f %% worst %.3f %%", percentile(gap_refined, 0.5), percentile(gap_refined, 1.0));
   std::printf("; median %.2f s/pair, worst end error %.2e rad, worst |qd|/qd_b %.6f\n", percentile(seconds, 0.5),
               percentile(end_error, 1.0), percentile(velocity, 1.0));
+  for (std::size_t m = 0; m < rich.size(); ++m)
+    std::printf("  collocation %s: refined with %d interior knots (N = %d) above it median %.3f %% worst %.3f %% "
+                "(best %.3f %%)\n",
+                s.name.c_str(), rich[m].knots, rich[m].grid, percentile(gap_rich[m], 0.5), percentile(gap_rich[m], 1.0),
+                percentile(gap_rich[m], 0.0));
 }
 
 }  // namespace
@@ -312,6 +360,7 @@ int main(int argc, char** argv) {
   int threads = 2;
   int worst = 0;
   int refine_grid = 0, collocation_pairs = 0;
+  std::vector<int> refine_knots;  // --refine-knots
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
   for (int i = 1; i < argc; ++i) {
@@ -335,6 +384,10 @@ int main(int argc, char** argv) {
     else if (a == "--worst") worst = std::stoi(next());
     else if (a == "--refine") refine_grid = std::stoi(next());
     else if (a == "--collocation") collocation_pairs = std::stoi(next());
+    else if (a == "--refine-knots") {
+      std::stringstream list(next());
+      for (std::string item; std::getline(list, item, ',');) refine_knots.push_back(std::stoi(item));
+    }
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -410,7 +463,9 @@ int main(int argc, char** argv) {
     }
     std::vector<RefinedTransfer> refined;
     if (refine_grid > 0) print_refinement(s, tested, refine_grid, r, refined);
-    if (collocation_pairs > 0) print_collocation(s, tested, collocation_pairs, r, refined);
+    const std::vector<RichRefinement> rich =
+        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r) : std::vector<RichRefinement>{};
+    if (collocation_pairs > 0) print_collocation(s, tested, collocation_pairs, r, refined, rich);
     std::fflush(stdout);
   }
   if (update && !best_file.empty()) {
