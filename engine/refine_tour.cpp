@@ -3,8 +3,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <chrono>
+#include <memory>
+#include <set>
 #include <utility>
 
 #include "engine/cluster.hpp"
@@ -64,7 +70,7 @@ bool refines(const TransferResult& cached, const TransferResult& base, int knots
          cached.via_slopes == base.via_slopes && cached.time <= base.time;
 }
 
-// Re-times transfers with one TransferRefiner, the cache in front of it.
+// Re-times transfers with one TransferRefiner per thread, the cache in front of them.
 class PairRefiner {
  public:
   PairRefiner(const RefineJob& job, const RunRecord& run, RefinedTransfers& refined, RefinementSummary& summary)
@@ -72,39 +78,63 @@ class PairRefiner {
         refined_(refined),
         summary_(summary),
         settings_(job.plan.transfer),
-        refiner_(job.plan.model, job.plan.cell.planes, job.plan.transfer, job.plan.refine_grid,
-                 job.plan.cell.collision, job.plan.refine_knots),
+        refiners_([&plan = job.plan] {
+          return std::make_unique<TransferRefiner>(plan.model, plan.cell.planes, plan.transfer, plan.refine_grid,
+                                                   plan.cell.collision, plan.refine_knots);
+        }),
+        grid_(job.plan.refine_grid),
+        knots_(job.plan.cell.checks_collision() ? 0 : job.plan.refine_knots),
         context_(make_refined_cache_context(make_cell_cache_context(job.plan.model.name, job.plan.model.fingerprint(),
                                                                     job.plan.cell, job.plan.transfer),
                                             job.plan.refine_grid, job.plan.refine_knots)),
         cache_(job.cache) {}
 
   // Refines every transfer of `pairs` not refined yet; new records go to the cache as one batch.
+  // The cache is asked in the pairs' order, the misses are refined in parallel (each on its own,
+  // so the results do not depend on the threads) and kept in the pairs' order.
   void refine(const std::vector<ConfigPair>& pairs) {
-    std::vector<std::pair<CacheKey, TransferResult>> records;
+    struct Miss {
+      std::size_t slot;
+      ConfigPair pair;
+      CacheKey key;
+    };
+    std::vector<Miss> misses;
+    std::set<std::size_t> queued;
     for (const auto& [a, b] : pairs) {
       const std::size_t slot = run_.matrix.index(a, b);
       // A pair the matrix does not hold or did not solve has no path to re-time (its tour is +inf).
-      if (slot == TransferMatrix::npos || !run_.matrix.solved[slot] || refined_.find(slot)) continue;
+      if (slot == TransferMatrix::npos || !run_.matrix.solved[slot] || refined_.find(slot) || queued.count(slot)) continue;
       const TransferResult& base = run_.matrix.results[slot];
-      const JointVec& qa = run_.configs[a].q;
-      const JointVec& qb = run_.configs[b].q;
-      const CacheKey key = transfer_cache_key(context_, qa, qb);
-      RefinedTransfer t;
+      const CacheKey key = transfer_cache_key(context_, run_.configs[a].q, run_.configs[b].q);
       const std::optional<TransferResult> hit = cache_ ? cache_->find(key) : std::nullopt;
-      if (hit && refines(*hit, base, refiner_.interior_knots())) {
+      if (hit && refines(*hit, base, knots_)) {
         const bool faster = hit->time < base.time;  // the refiner keeps only a strictly faster law
         const int knots = HermitePath::interior_knots_of(static_cast<int>(hit->slopes.size()),
                                                          static_cast<int>(base.slopes.size()) / 2);
-        t = RefinedTransfer{*hit, faster ? refiner_.grid() : settings_.grid, faster, knots};
+        RefinedTransfer t{*hit, faster ? grid_ : settings_.grid, faster, knots};
         ++summary_.from_cache;
-      } else {
-        t = refiner_.refine(qa, qb, base);
-        records.emplace_back(key, t.result);
+        ++summary_.transfers;
+        if (t.refined) ++summary_.faster;
+        refined_.by_slot.emplace(slot, std::move(t));
+        continue;
       }
+      queued.insert(slot);
+      misses.push_back({slot, {a, b}, key});
+    }
+    std::vector<RefinedTransfer> done(misses.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, misses.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      TransferRefiner& refiner = *refiners_.local();
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const auto [a, b] = misses[i].pair;
+        done[i] = refiner.refine(run_.configs[a].q, run_.configs[b].q, run_.matrix.results[misses[i].slot]);
+      }
+    });
+    std::vector<std::pair<CacheKey, TransferResult>> records;
+    for (std::size_t i = 0; i < misses.size(); ++i) {
+      records.emplace_back(misses[i].key, done[i].result);
       ++summary_.transfers;
-      if (t.refined) ++summary_.faster;
-      refined_.by_slot.emplace(slot, std::move(t));
+      if (done[i].refined) ++summary_.faster;
+      refined_.by_slot.emplace(misses[i].slot, std::move(done[i]));
     }
     if (cache_ && !cache_->read_only() && !records.empty()) cache_->append_batch(records, context_);
   }
@@ -120,7 +150,9 @@ class PairRefiner {
   RefinedTransfers& refined_;
   RefinementSummary& summary_;
   TransferSettings settings_;
-  TransferRefiner refiner_;
+  tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> refiners_;
+  int grid_;   // transfer.refine_grid
+  int knots_;  // the richer path's interior knots the refiners try (0 in a robot cell)
   CacheContext context_;
   TransferCache* cache_;
 };
