@@ -31,7 +31,9 @@
 
 namespace robotour {
 
-using TransferSlopes = Slopes;  // (ra, rb) Hermite end slopes, as TransferResult::slopes (2·dof values)
+// (ra, rb) Hermite end slopes, as TransferResult::slopes (2·dof values); a refined transfer on the
+// richer path family appends its B-spline offsets ((2 + k)·dof values, hermite_path.hpp).
+using TransferSlopes = Slopes;
 
 // Every TransferStatus, in enum order (the cache stores the index into this list).
 inline constexpr std::array<TransferStatus, 5> kAllTransferStatuses = {
@@ -69,7 +71,7 @@ inline constexpr auto kTransferResultFields = std::make_tuple(
                                 &TransferResult::max_torque_ratio},
     TransferResultField<double>{"max_velocity_ratio", "1", "max |qd|/qd_b on the verification grid, after alpha",
                                 &TransferResult::max_velocity_ratio},
-    TransferResultField<TransferSlopes>{"slopes", "rad", "Hermite end slopes (ra1..ran, rb1..rbn), n = joints",
+    TransferResultField<TransferSlopes>{"slopes", "rad", "Hermite end slopes (ra1..ran, rb1..rbn), n = joints; a refined B-spline appends its offsets",
                                         &TransferResult::slopes},
     TransferResultField<TransferStatus>{"status", "", "optimal, straight, fallback, infeasible or degenerate",
                                         &TransferResult::status},
