@@ -40,7 +40,7 @@ int interior_roots(double a, double b, double c, double roots[2]) {
 }  // namespace
 
 HermitePath::HermitePath(const JointVec& qa, const JointVec& qb, const Slopes& slopes)
-    : qa_(qa), qb_(qb), slopes_(slopes), pieces_(1) {
+    : qa_(qa), qb_(qb), slopes_(slopes) {
   const int n = static_cast<int>(qa.size());
   const int k = interior_knots_of(static_cast<int>(slopes.size()), n);
   if (qb.size() != n || k < 0)
@@ -50,7 +50,7 @@ HermitePath::HermitePath(const JointVec& qa, const JointVec& qb, const Slopes& s
     return;
   }
   const JointVec ra = slopes.head(n), rb = slopes.segment(n, n);
-  Piece& p = pieces_[0];
+  Piece& p = first_;
   p.c0 = qa;
   p.c1 = ra;
   p.c2 = 3.0 * (qb - qa) - 2.0 * ra - rb;
@@ -122,19 +122,19 @@ void HermitePath::build_spline(int k) {
   std::vector<JointVec> p = cubic_control_points(qa_, qb_, slopes_.head(n), slopes_.segment(n, n), t);
   for (int i = 0; i < k; ++i) p[static_cast<std::size_t>(2 + i)] += slopes_.segment((2 + i) * n, n);
   knots_.assign(t.begin() + 4, t.begin() + 4 + k);
-  pieces_.assign(static_cast<std::size_t>(k) + 1, Piece{});
+  later_.assign(static_cast<std::size_t>(k), Piece{});
   for (int span = 0; span <= k; ++span) {
     const int l = span + 3;
     const double a = t[static_cast<std::size_t>(l)], b = t[static_cast<std::size_t>(l + 1)], w = b - a;
     const JointVec c0 = spline_blossom(p, t, l, a, a, a), c1 = spline_blossom(p, t, l, a, a, b),
                    c2 = spline_blossom(p, t, l, a, b, b), c3 = spline_blossom(p, t, l, b, b, b);
-    Piece& piece = pieces_[static_cast<std::size_t>(span)];
-    piece.start = a;
-    piece.width = w;
-    piece.c0 = span == 0 ? qa_ : c0;  // the path starts at qa to the bit
-    piece.c1 = 3.0 * (c1 - c0) / w;
-    piece.c2 = 3.0 * (c0 - 2.0 * c1 + c2) / (w * w);
-    piece.c3 = (c3 - 3.0 * c2 + 3.0 * c1 - c0) / (w * w * w);
+    Piece& out = piece(span);
+    out.start = a;
+    out.width = w;
+    out.c0 = span == 0 ? qa_ : c0;  // the path starts at qa to the bit
+    out.c1 = 3.0 * (c1 - c0) / w;
+    out.c2 = 3.0 * (c0 - 2.0 * c1 + c2) / (w * w);
+    out.c3 = (c3 - 3.0 * c2 + 3.0 * c1 - c0) / (w * w * w);
   }
 }
 

@@ -23,7 +23,7 @@ namespace robotour {
 
 class HermitePath {
  public:
-  HermitePath() : pieces_(1) {}
+  HermitePath() = default;
   // `slopes`: 2·dof values (the cubic) or (2 + k)·dof with 1 ≤ k ≤ kMaxInteriorKnots (the
   // B-spline with k interior knots). Throws std::invalid_argument for any other length.
   HermitePath(const JointVec& qa, const JointVec& qb, const Slopes& slopes);
@@ -107,14 +107,18 @@ class HermitePath {
     double width = 1.0;  // to the next knot (or to 1)
     JointVec c0, c1, c2, c3;
   };
-  const Piece& piece(int span) const { return pieces_[static_cast<std::size_t>(span)]; }
+  // The cubic's one piece lives in the object itself: the matrix search builds a path per
+  // evaluation, and a heap allocation each time would cost it a few per cent.
+  const Piece& piece(int span) const { return span == 0 ? first_ : later_[static_cast<std::size_t>(span - 1)]; }
+  Piece& piece(int span) { return span == 0 ? first_ : later_[static_cast<std::size_t>(span - 1)]; }
   // The pieces of the B-spline with k interior knots from qa_, qb_ and slopes_.
   void build_spline(int k);
 
   JointVec qa_, qb_;
   Slopes slopes_;
   std::vector<double> knots_;
-  std::vector<Piece> pieces_;  // one for the cubic
+  Piece first_;               // the piece from s = 0 (the whole cubic)
+  std::vector<Piece> later_;  // the B-spline's pieces after its knots
 };
 
 // Hermite basis functions at s: q = h00 qa + h10 ra + h01 qb + h11 rb.
