@@ -165,7 +165,11 @@ int run_transfer(const TransferOptions& opts) {
               << r.solve_seconds * 1e3 << " ms\n";
     if (refine)
       std::cout << "refined time    " << refined.result.time << " s (grid " << refined.grid << ", alpha "
-                << refined.result.alpha << "), " << 100.0 * (1.0 - refined.result.time / r.time) << " % below\n";
+                << refined.result.alpha
+                << (refined.interior_knots > 0
+                        ? ", the B-spline with " + std::to_string(refined.interior_knots) + " interior knots"
+                        : std::string())
+                << "), " << 100.0 * (1.0 - refined.result.time / r.time) << " % below\n";
     if (reference) {
       const ForwardCheck& k = c.check;
       std::cout << "collocation     " << c.time << " s (" << reference_settings.intervals << " intervals, " << c.status
