@@ -197,6 +197,30 @@ TEST(RicherPathRefinement, RefinedTrajectoryPassesVerification) {
   EXPECT_GT(checked, 0) << "no pair kept the richer path";
 }
 
+// `robotour transfer JOB --refine-grid 200 --refine-knots 1 --json`: the refined object names its
+// interior knots and carries the B-spline's 9 parameters, the same time both ways, never above the
+// sharp grid's; a grid the knots do not divide is refused.
+TEST(RicherPathRefinementCli, JsonNamesTheKnotsAndIsSymmetric) {
+  const std::string job = std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/task25.yaml";
+  auto refined = [&](const std::string& from, const std::string& to, int knots) {
+    const test_support::CliRun run = test_support::run_robotour("transfer " + job + " --from " + from + " --to " + to +
+                                                                " --refine-grid 200 --refine-knots " +
+                                                                std::to_string(knots) + " --json");
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return nlohmann::json::parse(run.output).at("refined");
+  };
+  const nlohmann::json ab = refined("3", "7", 1), ba = refined("7", "3", 1), cubic = refined("3", "7", 0);
+  EXPECT_EQ(ab.at("interior_knots").get<int>(), 1);
+  EXPECT_EQ(ab.at("slopes").size(), 9u);
+  EXPECT_EQ(ab.at("time").get<double>(), ba.at("time").get<double>());
+  EXPECT_LT(ab.at("time").get<double>(), cubic.at("time").get<double>());
+  EXPECT_EQ(cubic.at("interior_knots").get<int>(), 0);
+  const test_support::CliRun odd =
+      test_support::run_robotour("transfer " + job + " --from 3 --to 7 --refine-grid 200 --refine-knots 2");
+  EXPECT_EQ(odd.exit_code, 2) << odd.output;
+  EXPECT_NE(odd.output.find("--refine-knots"), std::string::npos) << odd.output;
+}
+
 TEST(RicherPathRefinement, KnotsMustBeGridNodesAndInRange) {
   const Pairs p;
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, 2), std::invalid_argument);  // 200 % 3
