@@ -65,11 +65,15 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   for (double v : u) scale = std::max(scale, std::abs(v));
   const double h = kDifferenceStep * scale;
   grad.resize(u.size());
+  // The richer family (more than the 2·dof end slopes) takes forward differences from the value
+  // already solved: half the TOPP-RA solves of central ones, for about the same gaps to the
+  // collocation reference on the bench sets (bench/log/transfer_solver.md, "The richer path family").
+  const bool forward = u.size() != 2 * model_.dof();
   for (int i = 0; i < u.size(); ++i) {
     Slopes up = u, down = u;
     up[i] += h;
     down[i] -= h;
-    grad[i] = (time(up) - time(down)) / (2.0 * h);
+    grad[i] = forward ? (time(up) - r.time) / h : (time(up) - time(down)) / (2.0 * h);
   }
   return r.time;
 }

@@ -28,7 +28,8 @@ class SlopeEvaluator {
   double time(const Slopes& u);
   // T*(u) and dT*/du (ToppraSensitivity: exact along the greedy pass's active branches, one-sided
   // at a kink). Where that does not apply (viscous friction) the gradient is taken by central
-  // differences of time(). grad is left unspecified when the time is +inf.
+  // differences of time(), and for the richer path family's parameters (hermite_path.hpp) by
+  // forward differences. grad is left unspecified when the time is +inf.
   double time_and_gradient(const Slopes& u, Slopes& grad);
   // The barrier objective. A value that is not below `incumbent` cannot be accepted by the
   // caller, so for such points the expensive certified plane check is skipped (the value

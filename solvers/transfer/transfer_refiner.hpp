@@ -12,7 +12,7 @@
 // The richer path (interior_knots k > 0): the cubic B-spline with k interior knots
 // (hermite_path.hpp), started from the solve's cubic itself (knot insertion: the same path, zero
 // offsets), optimised by SLSQP over its (2 + k)·dof parameters on the fine grid with the sampled
-// geometry rows (central differences of T*: the exact gradient pass is the cubic's), its best
+// geometry rows (forward differences of T*: the exact gradient pass is the cubic's), its best
 // point certified on the fine check grid and verified on the fine grid like any candidate. It
 // replaces the sharp-grid result only when it verifies strictly faster. Not in a robot cell: the
 // cell's continuous collision check certifies cubics only, so there the richer path is not tried.
