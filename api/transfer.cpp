@@ -27,8 +27,8 @@ robotour::TransferSettings engine_settings(const TransferSettings& s) {
   if (s.optimizer) {
     try {
       out.optimizer = path_optimizer_from_string(*s.optimizer);
-    } catch (const std::invalid_argument&) {
-      throw InputError("argument", "optimizer", "expected slsqp, pattern or ipopt, got '" + *s.optimizer + "'");
+    } catch (const std::invalid_argument& e) {
+      throw InputError("argument", "optimizer", e.what());  // the job file's words
     }
   }
   if (s.start_tolerance) out.start_tolerance = *s.start_tolerance;

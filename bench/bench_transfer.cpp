@@ -6,19 +6,20 @@
 //   BM_ToppraFixedPathPuma/N/n, BM_ToppraGreedyWithGradientPuma/N/n  the PUMA 560 with n = 3 (wrist
 //                          locked) and n = 6 moving joints: the cost of the joint count;
 //   BM_VerifiedStraight/N  one verified straight-line transfer (TOPP-RA + check_factor 10 stretch);
-// and, before the Google Benchmark runs, the path-optimised transfer statistics for each outer
-// optimiser (pattern search, Ipopt): solve time per pair (median, p90, max), status counts,
-// TOPP-RA solves, verified gain over the best verified start path and over the straight joint
-// line, the per-pair gap of the pattern search to Ipopt, and the discretisation error against
-// N = 1000, over the 56 ordered pairs of the docs/problem.md task and 200 random plane-to-plane pairs,
-// with and without the work plane as an obstacle. `--stats=0` skips them, `--random-pairs=K`
-// changes their number, `--ipopt=0` runs only the pattern search.
+// and, before the Google Benchmark runs, the path-optimised transfer statistics of the default
+// optimiser and of the Ipopt reference (ipopt_optimizer.hpp): solve time per pair (median, p90,
+// max), status counts, TOPP-RA solves, verified gain over the best verified start path and over
+// the straight joint line, the per-pair gap of the default to Ipopt, and the discretisation error
+// against N = 1000, over the 56 ordered pairs of the docs/problem.md task and 200 random
+// plane-to-plane pairs, with and without the work plane as an obstacle. `--stats=0` skips them,
+// `--random-pairs=K` changes their number, `--ipopt=0` runs only the default.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "solvers/robot/presets.hpp"
 #include "solvers/toppra/toppra.hpp"
 #include "solvers/toppra/toppra_sensitivity.hpp"
+#include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 #include "tests/paper8_fixture.hpp"
 
@@ -60,12 +62,15 @@ void print_distribution(const char* what, const std::vector<double>& v) {
               percentile(v, 0.9), percentile(v, 0.0), percentile(v, 1.0));
 }
 
-Outcome report(const char* name, const Pairs& pairs, bool with_plane, PathOptimizer optimizer) {
+// `reference`: the Ipopt reference instead of the default optimiser.
+Outcome report(const char* name, const Pairs& pairs, bool with_plane, bool reference) {
   const RobotModel model = make_elbow3();
   const std::vector<PlaneObstacle> obstacles = with_plane ? std::vector<PlaneObstacle>{test_support::paper8_work_plane()} : std::vector<PlaneObstacle>{};
-  TransferSettings settings;
-  settings.optimizer = optimizer;
-  TransferSolver solver(model, obstacles, settings);
+  const TransferSettings settings;
+  const std::unique_ptr<TransferSolver> solved_by =
+      reference ? std::make_unique<TransferSolver>(model, obstacles, settings, std::make_unique<IpoptPathOptimizer>())
+                : std::make_unique<TransferSolver>(model, obstacles, settings);
+  TransferSolver& solver = *solved_by;
   TransferSettings fine_settings = settings;
   fine_settings.grid = 1000;
   fine_settings.check_factor = 2;
@@ -94,8 +99,9 @@ Outcome report(const char* name, const Pairs& pairs, bool with_plane, PathOptimi
       if (std::isfinite(ref.time)) err.push_back(100.0 * (r.time / ref.time - 1.0));
     }
   }
-  std::printf("%s — %s (%zu pairs, plane %s, N = 50, check_factor 10, starts 3):\n", name, to_string(optimizer),
-              pairs.size(), with_plane ? "on" : "off");
+  std::printf("%s — %s (%zu pairs, plane %s, N = %d, check_factor %d, starts %d):\n", name,
+              reference ? "ipopt" : to_string(settings.optimizer), pairs.size(), with_plane ? "on" : "off", settings.grid,
+              settings.check_factor, settings.starts);
   std::printf("  solve ms: median %.2f  p90 %.2f  max %.2f  total %.2f s;  iterations/pair %.1f, TOPP-RA solves/pair %.1f\n",
               percentile(ms, 0.5), percentile(ms, 0.9), percentile(ms, 1.0), mean(ms) * ms.size() * 1e-3,
               double(iterations) / pairs.size(), double(evaluations) / pairs.size());
@@ -108,18 +114,18 @@ Outcome report(const char* name, const Pairs& pairs, bool with_plane, PathOptimi
   return outcome;
 }
 
-// Per pair: how much slower the pattern search's verified time is than Ipopt's (negative: faster).
-void report_gap(const char* name, const Outcome& pattern, const Outcome& ipopt) {
+// Per pair: how much slower the default's verified time is than Ipopt's (negative: faster).
+void report_gap(const char* name, const Outcome& tested, const Outcome& ipopt) {
   std::vector<double> gap;
   int worse_than_start = 0;
-  for (std::size_t i = 0; i < pattern.results.size(); ++i) {
-    const double tp = pattern.results[i].time, ti = ipopt.results[i].time;
+  for (std::size_t i = 0; i < tested.results.size(); ++i) {
+    const double tp = tested.results[i].time, ti = ipopt.results[i].time;
     if (std::isfinite(tp) && std::isfinite(ti)) gap.push_back(100.0 * (tp / ti - 1.0));
-    if (tp > pattern.best_start[i] * (1.0 + 1e-12)) ++worse_than_start;
+    if (tp > tested.best_start[i] * (1.0 + 1e-12)) ++worse_than_start;
   }
-  std::printf("%s — pattern vs ipopt, %zu pairs both feasible; pattern worse than its best start on %d:\n", name,
+  std::printf("%s — default vs ipopt, %zu pairs both feasible; default worse than its best start on %d:\n", name,
               gap.size(), worse_than_start);
-  print_distribution("gap T_pattern / T_ipopt - 1 %", gap);
+  print_distribution("gap T_default / T_ipopt - 1 %", gap);
   std::fflush(stdout);
 }
 
@@ -140,10 +146,10 @@ void run_statistics(int random_pairs, bool with_ipopt) {
   for (bool plane : {true, false})
     for (const auto& [name, pairs] : {std::pair<const char*, const Pairs*>{"docs/problem.md task, 56 ordered pairs", &task},
                                       {"random plane-to-plane pairs", &random}}) {
-      const Outcome pattern = report(name, *pairs, plane, PathOptimizer::pattern);
+      const Outcome tested = report(name, *pairs, plane, false);
       if (!with_ipopt) continue;
-      const Outcome ipopt = report(name, *pairs, plane, PathOptimizer::ipopt);
-      report_gap(name, pattern, ipopt);
+      const Outcome ipopt = report(name, *pairs, plane, true);
+      report_gap(name, tested, ipopt);
     }
 }
 

@@ -4,7 +4,6 @@
 //   bench_transfer_quality [--sets paper8,task25,random200,tilted20] [--heavy] [--ipopt]
 //                          [--best-known FILE] [--update] [--threads N] [--starts S] [--tolerance T]
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
-//                          [--optimizer O]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
 //                          [--refine G] [--collocation M]
 //
@@ -15,9 +14,9 @@
 // the b sets were not), puma6 (200 six-axis pairs of jobs/puma560_6dof.yaml), and any job of
 // jobs/ by name. "Best known" is the minimum over the
 // default result, the stored table (--best-known, one line per pair: set, a, b, time) and, with
-// --heavy, 32 pattern starts of 400 iterations each and, with --ipopt, 6 Ipopt starts. --update
-// writes the improved table back. Prints, per set, the gap of the default (or of --starts /
-// --max-iterations / --optimizer given here) to the best known: median, p95, worst, and the
+// --heavy, 32 starts of 400 iterations each and, with --ipopt, 6 starts of the Ipopt reference.
+// --update writes the improved table back. Prints, per set, the gap of the default (or of
+// --starts / --max-iterations / ... given here) to the best known: median, p95, worst, and the
 // median solve time (wall and thread CPU) and TOPP-RA evaluations per pair. --pairs keeps only the
 // listed pairs (point indices a-b) of every set, to study single pairs. --worst K lists, after each
 // set's row, its K pairs with the largest gaps and the set's mean evaluations and CPU per pair (the
@@ -49,6 +48,7 @@
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
+#include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
@@ -177,16 +177,18 @@ struct Solved {
 // As the engine does (engine/pair_batch.cpp), one solver per thread is reused for all its pairs,
 // so a pair's CPU time excludes building the solver's workspaces (their first page faults cost
 // ~10 % of a pair); --solver-per-pair builds one per pair, as the oldest figures of the log were
-// measured.
-Solved solve_all(const PairSet& s, const TransferSettings& settings, bool solver_per_pair) {
+// measured. `reference`: the Ipopt reference (ipopt_optimizer.hpp) instead of the default optimiser.
+Solved solve_all(const PairSet& s, const TransferSettings& settings, bool solver_per_pair, bool reference = false) {
   Solved out{std::vector<TransferResult>(s.pairs.size()), std::vector<double>(s.pairs.size())};
-  tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(
-      [&] { return std::make_unique<TransferSolver>(s.model, s.obstacles, settings); });
+  auto make_solver = [&] {
+    return reference ? std::make_unique<TransferSolver>(s.model, s.obstacles, settings, std::make_unique<IpoptPathOptimizer>())
+                     : std::make_unique<TransferSolver>(s.model, s.obstacles, settings);
+  };
+  tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(make_solver);
   tbb::parallel_for(std::size_t{0}, s.pairs.size(), [&](std::size_t i) {
     std::unique_ptr<TransferSolver>& reused = per_thread.local();  // built outside the timed span
     const double started = thread_cpu_seconds();
-    std::unique_ptr<TransferSolver> own =
-        solver_per_pair ? std::make_unique<TransferSolver>(s.model, s.obstacles, settings) : nullptr;
+    std::unique_ptr<TransferSolver> own = solver_per_pair ? make_solver() : nullptr;
     TransferSolver& solver = solver_per_pair ? *own : *reused;
     out.results[i] = solver.solve(s.configs[s.pairs[i].first], s.configs[s.pairs[i].second]);
     out.cpu_seconds[i] = thread_cpu_seconds() - started;
@@ -325,7 +327,6 @@ int main(int argc, char** argv) {
     else if (a == "--threads") threads = std::stoi(next());
     else if (a == "--starts") tested.starts = std::stoi(next());
     else if (a == "--max-iterations") tested.max_iterations = std::stoi(next());
-    else if (a == "--optimizer") tested.optimizer = path_optimizer_from_string(next());
     else if (a == "--tolerance") tested.tolerance = std::stod(next());
     else if (a == "--start-tolerance") tested.start_tolerance = std::stod(next());
     else if (a == "--same-basin-distance") tested.same_basin_distance = std::stod(next());
@@ -378,9 +379,8 @@ int main(int argc, char** argv) {
     }
     if (ipopt) {
       TransferSettings h = base;
-      h.optimizer = PathOptimizer::ipopt;
       h.starts = 6;
-      improve(best, s, solve_all(s, h, solver_per_pair).results);
+      improve(best, s, solve_all(s, h, solver_per_pair, true).results);
     }
     std::vector<double> gaps, ms, cpu_ms, evals;
     std::vector<std::pair<double, std::size_t>> ranked;  // (gap, pair), for --worst

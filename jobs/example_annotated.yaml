@@ -89,12 +89,10 @@ transfer:                          # the point-to-point minimum-time transfers
   starts: 4                        # optimiser starts, the straight line first (>= 1)
   check_factor: 10                 # verification grid = check_factor × grid (>= 1)
   tolerance: 1.0e-7                # optimiser tolerance, relative on T (> 0)
-  max_iterations: 200              # optimiser iterations per start (>= 1); pattern: 12 evaluations each
-  optimizer: slsqp                 # outer optimiser over the end slopes: slsqp (NLopt SQP with the
-                                   # exact gradient, the plane as sampled constraints; default),
-                                   # pattern (derivative-free pattern search), ipopt (interior point,
-                                   # the reference, ~50x slower), mma, ccsaq or cobyla (NLopt), or
-                                   # pattern+slsqp (pattern search, then SLSQP)
+  max_iterations: 200              # optimiser iterations per start (>= 1)
+  optimizer: slsqp                 # outer optimiser over the end slopes, the one value: NLopt's SQP
+                                   # with the exact gradient, the plane as sampled constraints
+                                   # (docs/path_optimisers.md)
   start_tolerance: 3.0e-4          # where each start stops on the coarse grid, relative on T (> 0, <= 1);
                                    # the promising ones are then polished to `tolerance`
   same_basin_distance: 0.2         # a start ending this close (max-norm, in box half-widths) to an

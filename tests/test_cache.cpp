@@ -157,7 +157,7 @@ TEST(CacheKey, NegativeZeroIsNormalised) {
 
 TEST(CacheKey, EveryInputChangesTheKey) {
   const CacheKey base = KeyInputs{}.key();
-  std::vector<KeyInputs> variants(15);
+  std::vector<KeyInputs> variants(14);
   variants[0].robot += " ";
   variants[1].obstacles.clear();
   variants[2].obstacles[0].clearance = 0.01;
@@ -172,8 +172,6 @@ TEST(CacheKey, EveryInputChangesTheKey) {
   variants[11].qa.x() = std::nextafter(0.1, 1.0);  // exact doubles, not rounded text
   variants[12].qb.z() = 0.6000000001;
   std::swap(variants[13].qa, variants[13].qb);  // direction matters (friction makes T asymmetric)
-  variants[14].settings.optimizer =
-      KeyInputs{}.settings.optimizer == PathOptimizer::pattern ? PathOptimizer::ipopt : PathOptimizer::pattern;
   std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.hi, base.lo}};
   for (const KeyInputs& v : variants) {
     const CacheKey k = v.key();
@@ -197,6 +195,8 @@ TEST(CacheKey, EveryTransferSettingChangesTheKey) {
     if constexpr (std::is_same_v<T, bool>) {
       x = !x;
     } else if constexpr (std::is_enum_v<T>) {
+      // The neighbouring value; for transfer.optimizer, which offers one value, a value outside
+      // the enum, named "unknown": the name, not the number, enters the key.
       const T next = static_cast<T>(static_cast<int>(x) + 1);
       x = std::string(to_string(next)) != "unknown" ? next : static_cast<T>(static_cast<int>(x) - 1);
     } else if constexpr (std::is_same_v<T, double>) {

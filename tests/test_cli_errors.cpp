@@ -78,6 +78,9 @@ std::vector<Case> cases() {
       {"grid_too_small", kGood + "transfer: {grid: 1}\n", run, 2, {"job.yaml", "grid"}},
       {"zero_islands", kGood + "sequence: {islands: 0}\n", run, 2, {"job.yaml", "islands"}},
       {"huge_grid", kGood + "transfer: {grid: 1000000000}\n", run, 2, {"job.yaml", "transfer.grid", "10000"}},
+      // An optimiser that was measured against the default, not a job mode: the file, line, key and the accepted value.
+      {"measured_optimizer", kGood + "transfer: {optimizer: ipopt}\n", run, 2,
+       {"job.yaml", "line 6", "transfer.optimizer", "'ipopt'", "expected slsqp"}},
       {"huge_trajectory_rate", kGood + "output: {trajectory_rate: 1e9}\n", run, 2, {"job.yaml", "trajectory_rate"}},
       {"unknown_branch", "name: x\nrobot: {model: elbow3}\ntask: {points: [[1, 0, 0.3], [1, 0.2, 0.3]], ik: sideways}\n",
        run, 2, {"job.yaml", "ik"}},

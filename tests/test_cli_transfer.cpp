@@ -34,9 +34,11 @@ TEST(CliTransfer, OptimizerTakesEveryOptimiserOfTheJobSchema) {
     EXPECT_EQ(j.value("optimizer", ""), name);
     EXPECT_TRUE(std::isfinite(j.value("time", NAN)));
   }
-  const auto unknown = run_robotour("transfer --robot elbow3 --optimizer newton" + kPair3, 60);
-  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
-  EXPECT_NE(unknown.output.find("--optimizer"), std::string::npos) << unknown.output;
+  for (const char* refused : {"newton", "ipopt", "pattern"}) {  // a misspelling, and measured optimisers
+    const auto unknown = run_robotour("transfer --robot elbow3 --optimizer " + std::string(refused) + kPair3, 60);
+    EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+    EXPECT_NE(unknown.output.find("--optimizer"), std::string::npos) << unknown.output;
+  }
 }
 
 TEST(CliTransfer, UrdfChainGivesThePresetsTransfer) {

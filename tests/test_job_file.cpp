@@ -288,7 +288,7 @@ obstacles:
   - plane: {point: [1, 0, 0], normal: [2, 0, 0]}
   - plane: {point: [0, 0, 0.05], normal: [0, 0, -1], clearance: 0.02}
 transfer: {grid: 80, optimize_path: false, starts: 5, check_factor: 4, tolerance: 1e-8, max_iterations: 30,
-           optimizer: ipopt}
+           optimizer: slsqp}
 sequence: {islands: 2, population: 10, generations: 50, stall_generations: 20, migration_interval: 5,
            migrants: 1, time_limit: 2.5, seed: 18446744073709551615, target_gap: 0.005}
 output: {dir: results/here, cache: caches/t.h5, trajectory_rate: 250}
@@ -313,7 +313,7 @@ output: {dir: results/here, cache: caches/t.h5, trajectory_rate: 250}
   EXPECT_EQ(job.transfer.grid, 80);
   EXPECT_FALSE(job.transfer.optimize_path);
   EXPECT_EQ(job.transfer.tolerance, 1e-8);
-  EXPECT_EQ(job.transfer.optimizer, PathOptimizer::ipopt);
+  EXPECT_EQ(job.transfer.optimizer, PathOptimizer::slsqp);
   EXPECT_EQ(job.sequence.ga.seed, 18446744073709551615ull);
   EXPECT_EQ(job.sequence.ga.time_limit, 2.5);
   EXPECT_EQ(job.sequence.ga.target_gap, 0.005);
@@ -473,7 +473,11 @@ TEST(JobFile, ObstacleTransferSequenceOutputErrors) {
   expect_error(kMinimal + "transfer: {check_factor: 0}\n", "transfer.check_factor", ">= 1");
   expect_error(kMinimal + "transfer: {tolerance: 0}\n", "transfer.tolerance", "> 0");
   expect_error(kMinimal + "transfer: {max_iterations: -5}\n", "transfer.max_iterations", ">= 1");
-  expect_error(kMinimal + "transfer: {optimizer: newton}\n", "transfer.optimizer", "cobyla or pattern+slsqp");
+  expect_error(kMinimal + "transfer: {optimizer: newton}\n", "transfer.optimizer (line 6)", "expected slsqp");
+  // The optimisers that were measured against the default are not job modes (docs/path_optimisers.md).
+  for (const char* measured : {"pattern", "ipopt", "mma", "ccsaq", "cobyla", "pattern+slsqp"})
+    expect_error(kMinimal + "transfer: {optimizer: '" + measured + "'}\n", "transfer.optimizer (line 6)",
+                 "unknown path optimizer '" + std::string(measured) + "' (expected slsqp;");
   expect_error(kMinimal + "transfer: {optimizer: [pattern]}\n", "transfer.optimizer", "expected a string");
   expect_error(kMinimal + "sequence: {islands: 0}\n", "sequence.islands", ">= 1");
   expect_error(kMinimal + "sequence: {population: 1}\n", "sequence.population", ">= 2");

@@ -1,15 +1,16 @@
 // The transfer solver end to end: verification bounds, time-reversal symmetry and mirroring,
 // optimised ≤ straight, the docs/problem.md work plane as an obstacle, joint limits, infeasible and
-// degenerate pairs, determinism across solver objects and threads, and the default pattern
-// search against the Ipopt reference.
+// degenerate pairs, determinism across solver objects and threads, and the default optimiser
+// against the Ipopt reference.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
-#include <set>
+#include <memory>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "solvers/path/path_grid.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/toppra/toppra.hpp"
+#include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 #include "tests/paper8_fixture.hpp"
 
@@ -247,34 +249,30 @@ TEST(TransferSolver, ResultsAreDeterministicAcrossObjectsOrderAndThreads) {
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(same(first[i], second[i])) << "pair " << i;
 }
 
-// The default (SLSQP with the exact gradient) and the pattern search against the Ipopt reference
+// The default (SLSQP with the exact gradient) against the Ipopt reference (ipopt_optimizer.hpp)
 // on docs/problem.md pairs with the work plane: never slower than the best start path, the plane
 // never crossed on a grid 10× finer than the verification's, and within a few % of Ipopt's
 // verified time (bench/log/transfer_solver.md "exact gradient of T*(u), SLSQP default" measures the gaps over
 // all 56 ordered pairs; these are the pairs of the plane test above).
-class OptimizerCloseToIpopt : public ::testing::TestWithParam<PathOptimizer> {};
-
-TEST_P(OptimizerCloseToIpopt, OnTheWorkPlane) {
+TEST(TransferSolver, DefaultCloseToIpopt) {
   const RobotModel model = make_elbow3();
   const PlaneObstacle plane = test_support::paper8_work_plane();
-  TransferSettings ipopt_settings, tested;
-  ipopt_settings.optimizer = PathOptimizer::ipopt;
-  tested.optimizer = GetParam();
-  TransferSolver pattern(model, {plane}, tested), ipopt(model, {plane}, ipopt_settings);
-  ASSERT_EQ(TransferSettings{}.optimizer, PathOptimizer::slsqp);
+  const TransferSettings tested;
+  TransferSolver solver(model, {plane}, tested),
+      ipopt(model, {plane}, tested, std::make_unique<IpoptPathOptimizer>());
   const auto q = test_support::paper8_configurations();
   const int pairs[][2] = {{0, 1}, {1, 5}, {3, 6}, {2, 4}, {0, 4}};
   double gap_sum = 0.0, gap_max = -1.0;
   for (const auto& p : pairs) {
     const Vec3 &qa = q[p[0]], &qb = q[p[1]];
-    const TransferResult rp = pattern.solve(qa, qb), ri = ipopt.solve(qa, qb);
+    const TransferResult rp = solver.solve(qa, qb), ri = ipopt.solve(qa, qb);
     ASSERT_EQ(rp.status, TransferStatus::optimal) << p[0] << "->" << p[1] << ": " << rp.message;
     ASSERT_TRUE(ri.status == TransferStatus::optimal || ri.status == TransferStatus::fallback) << ri.message;
     ASSERT_TRUE(std::isfinite(rp.time) && std::isfinite(ri.time));
     EXPECT_GT(rp.iterations, 0);
     double best_start = INFINITY;
-    for (const Slopes& u : pattern.start_slopes(qa, qb))
-      best_start = std::min(best_start, pattern.evaluate_path(qa, qb, u).time);
+    for (const Slopes& u : solver.start_slopes(qa, qb))
+      best_start = std::min(best_start, solver.evaluate_path(qa, qb, u).time);
     ASSERT_TRUE(std::isfinite(best_start));
     EXPECT_LE(rp.time, best_start * (1.0 + 1e-12)) << p[0] << "->" << p[1];
     const HermitePath path(qa, qb, rp.slopes);
@@ -289,20 +287,22 @@ TEST_P(OptimizerCloseToIpopt, OnTheWorkPlane) {
   }
   EXPECT_LE(gap_sum / std::size(pairs), 0.01);
   EXPECT_LE(gap_max, 0.05);
-  std::printf("%s vs ipopt on %zu plane pairs: mean gap %.3f %%, max %.3f %%\n", to_string(GetParam()),
-              std::size(pairs), 100.0 * gap_sum / std::size(pairs), 100.0 * gap_max);
+  std::printf("slsqp vs ipopt on %zu plane pairs: mean gap %.3f %%, max %.3f %%\n", std::size(pairs),
+              100.0 * gap_sum / std::size(pairs), 100.0 * gap_max);
 }
-INSTANTIATE_TEST_SUITE_P(TransferSolver, OptimizerCloseToIpopt,
-                         ::testing::Values(PathOptimizer::slsqp, PathOptimizer::pattern),
-                         [](const ::testing::TestParamInfo<PathOptimizer>& info) { return std::string(to_string(info.param)); });
 
+// `transfer.optimizer` offers the default alone; a name that is not offered (one of the
+// optimisers that were measured against it, or a misspelling) is refused with the accepted list.
 TEST(TransferSolver, OptimizerNamesRoundTrip) {
-  const std::set<PathOptimizer> every = {PathOptimizer::pattern, PathOptimizer::ipopt,  PathOptimizer::slsqp,
-                                         PathOptimizer::mma,     PathOptimizer::ccsaq,  PathOptimizer::cobyla,
-                                         PathOptimizer::pattern_slsqp};
-  for (PathOptimizer o : every) EXPECT_EQ(path_optimizer_from_string(to_string(o)), o);
-  // The list that parse and `transfer --optimizer` offer holds each of them once.
-  EXPECT_EQ(std::set<PathOptimizer>(std::begin(kPathOptimizers), std::end(kPathOptimizers)), every);
-  EXPECT_EQ(std::size(kPathOptimizers), every.size());
-  EXPECT_THROW(path_optimizer_from_string("newton"), std::invalid_argument);
+  for (PathOptimizer o : kPathOptimizers) EXPECT_EQ(path_optimizer_from_string(to_string(o)), o);
+  EXPECT_EQ(std::size(kPathOptimizers), 1u);
+  EXPECT_EQ(kPathOptimizers[0], TransferSettings{}.optimizer);
+  for (const char* refused : {"newton", "pattern", "ipopt", "mma", "ccsaq", "cobyla", "pattern+slsqp"}) {
+    try {
+      path_optimizer_from_string(refused);
+      ADD_FAILURE() << refused << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("expected slsqp"), std::string::npos) << e.what();
+    }
+  }
 }

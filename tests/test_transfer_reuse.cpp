@@ -167,7 +167,7 @@ TEST(TransferReuse, SlsqpWithoutItsUnreadGradientsTakesTheSameIterates) {
   // obstacles; from the straight line and a bent start, on the optimiser's and the full grid.
   const Tilted20Task task = tilted20_task();
   const PathGeometry planes(task.model, task.obstacles), free_space(task.model, {});
-  NloptPathOptimizer lazy(nlopt::LD_SLSQP), every(nlopt::LD_SLSQP, NloptPathOptimizer::Gradients::every);
+  NloptPathOptimizer lazy, every(NloptPathOptimizer::Gradients::every);
   int runs = 0, gradients_lazy = 0, gradients_every = 0;
   for (const PathGeometry* geometry : {&planes, &free_space})
     for (int grid : {25, 50}) {

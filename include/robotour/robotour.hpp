@@ -107,7 +107,7 @@ struct TransferSettings {
   std::optional<int> check_factor;       // verification grid = check_factor × grid
   std::optional<double> tolerance;
   std::optional<int> max_iterations;
-  std::optional<std::string> optimizer;  // slsqp, pattern, ipopt
+  std::optional<std::string> optimizer;  // slsqp (the one path optimiser, docs/path_optimisers.md)
   std::optional<double> start_tolerance;
   std::optional<double> same_basin_distance;
 };

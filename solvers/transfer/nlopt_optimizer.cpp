@@ -18,8 +18,6 @@ constexpr int kGeometrySamples = 20;
 // T is scaled by this objective value at the start so that NLopt sees O(1) numbers; a path
 // without a time law gets this many start times (a wall the optimiser backs off from).
 constexpr double kNoTimeLaw = 10.0;
-// COBYLA's first trust region, in scaled units.
-constexpr double kInitialStep = 0.1;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Problem {
@@ -39,11 +37,11 @@ struct Problem {
   // The start's value (and gradient), computed once for `scale` and handed to the optimiser's
   // first request at the same point instead of solving TOPP-RA there a second time.
   struct Cached {
-    bool valid = false, has_gradient = false;
+    bool valid = false;
     Slopes u, du;
     double t = 0.0;
   } start;
-  // SLSQP only: skips the gradients it never reads (slsqp_line_search.hpp).
+  // Skips the gradients SLSQP never reads (slsqp_line_search.hpp).
   bool lazy_gradient = false;
   SlsqpLineSearch line_search;
   bool gradient_skipped = false;  // at the point of the last objective call
@@ -65,7 +63,7 @@ struct Problem {
     for (int i = 0; i < dimension(); ++i) finite_y = finite_y && std::isfinite(y[i]);
     if (!finite_y) {
       if (lazy_gradient) track(y, kNoTimeLaw, grad);
-    } else if (start.valid && (start.has_gradient || !grad) && u == start.u) {
+    } else if (start.valid && u == start.u) {
       t = start.t;
       du = start.du;
       if (lazy_gradient) track(y, scaled(t), grad);
@@ -97,8 +95,6 @@ struct Problem {
       line_search.value_call(x);
   }
 };
-
-bool uses_gradient(nlopt::algorithm a) { return a == nlopt::LD_SLSQP || a == nlopt::LD_MMA || a == nlopt::LD_CCSAQ; }
 
 double objective(unsigned, const double* y, double* grad, void* data) {
   return static_cast<Problem*>(data)->time_at(y, grad);
@@ -148,16 +144,15 @@ OptimizerRun NloptPathOptimizer::run_once(SlopeEvaluator& f, const Slopes& start
   for (int i = 0; i < dimension; ++i) y[i] = std::clamp(start[i] / limits.half_width[i], -1.0, 1.0);
   Problem p{f, rows, limits.half_width, 1.0, {}, {}, {}, {}, {}, {}, {}, 0, {}, skip_unread_, {}, false};
   // The optimiser's first point is y, at u0 = y·w: where that is the start to the bit (not
-  // clamped, no rounding in u/w·w), its evaluation (with the gradient for the gradient-based
-  // methods, which ask for it there) also gives the scale.
+  // clamped, no rounding in u/w·w), its evaluation (with the gradient, which SLSQP asks for
+  // there) also gives the scale.
   const Slopes u0 = p.unscale(y.data());
   double t_start;
   if (u0 == start) {
     p.start.valid = true;
     p.start.u = u0;
-    p.start.has_gradient = uses_gradient(algorithm_);
     p.start.du = Slopes::Zero(dimension);
-    p.start.t = p.start.has_gradient ? f.time_and_gradient(u0, p.start.du) : f.time(u0);
+    p.start.t = f.time_and_gradient(u0, p.start.du);
     t_start = p.start.t;
   } else {
     t_start = f.time(start);
@@ -182,7 +177,7 @@ OptimizerRun NloptPathOptimizer::run_once(SlopeEvaluator& f, const Slopes& start
   }
   p.g.resize(rows.count());
   p.jac.resize(rows.jacobian_nonzeros());
-  nlopt::opt opt(algorithm_, static_cast<unsigned>(dimension));
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(dimension));
   opt.set_lower_bounds(std::vector<double>(dimension, -1.0));
   opt.set_upper_bounds(std::vector<double>(dimension, 1.0));
   opt.set_min_objective(objective, &p);
@@ -190,7 +185,6 @@ OptimizerRun NloptPathOptimizer::run_once(SlopeEvaluator& f, const Slopes& start
     opt.add_inequality_mconstraint(constraints, &p, std::vector<double>(p.index.size(), PathGeometry::kTolerance));
   opt.set_ftol_rel(limits.tolerance);
   opt.set_maxeval(limits.max_iterations * (dimension + 1));  // evaluations per iteration: one per variable + 1
-  opt.set_initial_step(kInitialStep);
   double value = 0.0;
   try {
     const nlopt::result r = opt.optimize(y, value);

@@ -1,9 +1,7 @@
 #pragma once
-// Path optimisers from NLopt with the path geometry as sampled inequality constraints
-// (sampled_constraints.hpp): the gradient-based SLSQP (sequential quadratic programming), MMA and
-// CCSAQ (conservative convex separable approximations: every outer iterate is feasible for the
-// sampled rows), all with the exact gradient of T*(u) (toppra_sensitivity.hpp), and the
-// derivative-free COBYLA (linear approximations).
+// The path optimiser: NLopt's SLSQP (sequential quadratic programming) with the exact gradient of
+// T*(u) (toppra_sensitivity.hpp) and the path geometry as sampled inequality constraints
+// (sampled_constraints.hpp).
 #include <nlopt.hpp>
 
 #include "solvers/transfer/path_optimizer.hpp"
@@ -16,8 +14,8 @@ class NloptPathOptimizer final : public PathShapeOptimizer {
   // `skip_unread` leaves out those it certainly does not read (slsqp_line_search.hpp), with the
   // same iterates to the bit. `every` computes them all (the tests compare the two).
   enum class Gradients { skip_unread, every };
-  explicit NloptPathOptimizer(nlopt::algorithm algorithm, Gradients gradients = Gradients::skip_unread)
-      : algorithm_(algorithm), skip_unread_(gradients == Gradients::skip_unread && algorithm == nlopt::LD_SLSQP) {}
+  explicit NloptPathOptimizer(Gradients gradients = Gradients::skip_unread)
+      : skip_unread_(gradients == Gradients::skip_unread) {}
   // In a robot cell the run goes first without the collision rows (most transfers keep clear of
   // the cell without being told, and the rows cost most of a cell's CPU); only where its fastest
   // point collides is the start run again with them, and the better certified result kept.
@@ -25,7 +23,6 @@ class NloptPathOptimizer final : public PathShapeOptimizer {
 
  private:
   OptimizerRun run_once(SlopeEvaluator& objective, const Slopes& start, const OptimizerLimits& limits, bool collision_rows);
-  nlopt::algorithm algorithm_;
   bool skip_unread_;
 };
 

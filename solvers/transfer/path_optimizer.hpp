@@ -1,5 +1,5 @@
 #pragma once
-// The small interface every path-shape optimiser implements (pattern search, Ipopt, NLopt): one
+// The small interface every path-shape optimiser implements (NLopt's SLSQP, the Ipopt reference): one
 // local run from one start over the 2·dof Hermite end slopes, minimising the SlopeEvaluator's
 // barrier objective inside the box |u_i| ≤ half_width_i. The TransferSolver owns the starts, the
 // verification and the choice of the best; an optimiser only turns a start into a candidate.
@@ -41,32 +41,6 @@ class PathShapeOptimizer {
  public:
   virtual ~PathShapeOptimizer() = default;
   virtual OptimizerRun run(SlopeEvaluator& objective, const Slopes& start, const OptimizerLimits& limits) = 0;
-};
-
-// Runs `first`, then `second` from first's result (unless it was abandoned or found nothing),
-// and returns the better of the two: a global-ish search followed by a local polish.
-class ChainedPathOptimizer final : public PathShapeOptimizer {
- public:
-  ChainedPathOptimizer(std::unique_ptr<PathShapeOptimizer> first, std::unique_ptr<PathShapeOptimizer> second)
-      : first_(std::move(first)), second_(std::move(second)) {}
-  OptimizerRun run(SlopeEvaluator& objective, const Slopes& start, const OptimizerLimits& limits) override {
-    OptimizerRun a = first_->run(objective, start, limits);
-    if (!a.found || a.abandoned) return a;
-    OptimizerLimits polish = limits;
-    polish.cutoff = std::numeric_limits<double>::infinity();
-    OptimizerRun b = second_->run(objective, a.slopes, polish);
-    b.iterations += a.iterations;
-    b.converged = b.converged || a.converged;
-    if (!b.found || !(b.value < a.value)) {
-      a.iterations = b.iterations;
-      a.converged = b.converged;
-      return a;
-    }
-    return b;
-  }
-
- private:
-  std::unique_ptr<PathShapeOptimizer> first_, second_;
 };
 
 std::unique_ptr<PathShapeOptimizer> make_path_optimizer(PathOptimizer kind);

@@ -8,12 +8,6 @@ namespace robotour {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Plane samples of the cheap pre-check before TOPP-RA: a violation seen here is real, and ten
-// samples already reject most paths that bulge through the plane.
-constexpr int kPrefilterIntervals = 10;
-// Samples of the repair objective: fine enough that a path this far inside at every sample
-// also passes the certified check between them (see kRepairMargin in the optimisers).
-constexpr int kRepairSamples = 100;
 // Central-difference step of the fallback gradient, relative to the largest slope (at least
 // 1 rad): T*(u) is smooth between kinks to ~1e-12 relative, so 1e-6 balances rounding (1e-6
 // relative error) against curvature.
@@ -72,20 +66,8 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   return r.time;
 }
 
-double SlopeEvaluator::value(const Slopes& u, double incumbent) {
-  const HermitePath path(qa_, qb_, u);
-  if (geometry_.sampled_violation(path, kPrefilterIntervals, PathGeometry::kTolerance) > PathGeometry::kTolerance) return kInf;
-  const double t = time(u);
-  if (!(t < incumbent) || !geometry_.has_obstacles()) return t;
-  return certified(u) ? t : kInf;
-}
-
 bool SlopeEvaluator::certified(const Slopes& u) const {
   return geometry_.certified_violation(HermitePath(qa_, qb_, u), check_intervals_, nullptr) <= PathGeometry::kTolerance;
-}
-
-double SlopeEvaluator::violation(const Slopes& u, double floor) const {
-  return geometry_.sampled_violation(HermitePath(qa_, qb_, u), kRepairSamples, floor);
 }
 
 }  // namespace robotour

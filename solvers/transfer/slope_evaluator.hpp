@@ -2,9 +2,8 @@
 // The function every path optimiser minimises: the TOPP-RA time T*(u) of the Hermite path with end
 // slopes u between a fixed pair of configurations, on the coarse grid, with the greedy profile
 // (feasible, and within ~1e-4 of the exact time where it is not certified; the verification of
-// the chosen path is exact). Geometry enters as an extreme barrier: +inf for a path that leaves
-// the joint limits or crosses a plane, so that any finite value belongs to a path that passes the
-// verification's geometry check.
+// the chosen path is exact). The geometry is the optimiser's constraint rows
+// (sampled_constraints.hpp); certified() is the verification's own check of a candidate.
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/path/path_grid.hpp"
 #include "solvers/robot/robot_model.hpp"
@@ -30,17 +29,8 @@ class SlopeEvaluator {
   // at a kink). Where that does not apply (viscous friction) the gradient is taken by central
   // differences of time(). grad is left unspecified when the time is +inf.
   double time_and_gradient(const Slopes& u, Slopes& grad);
-  // The barrier objective. A value that is not below `incumbent` cannot be accepted by the
-  // caller, so for such points the expensive certified plane check is skipped (the value
-  // returned is then still ≥ incumbent). Cheapest test first: the exact joint range and the
-  // planes at a few samples, then TOPP-RA, then the certified check for an improving point.
-  double value(const Slopes& u, double incumbent);
   // Whether the path passes the verification's geometry check.
   bool certified(const Slopes& u) const;
-  // Largest joint-limit or plane violation, sampled finely (< 0: strictly inside): the objective
-  // of the repair phase that moves an infeasible start into the free space. Exact above `floor`
-  // (PathGeometry::sampled_violation), where the repair's objective stops caring.
-  double violation(const Slopes& u, double floor) const;
 
   int evaluations() const { return evaluations_; }  // TOPP-RA solves since set_pair (not the reused ones)
   int gradients() const { return gradients_; }      // exact gradients since set_pair

@@ -10,9 +10,7 @@
 #include <vector>
 
 #include "solvers/transfer/detour_search.hpp"
-#include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/nlopt_optimizer.hpp"
-#include "solvers/transfer/pattern_optimizer.hpp"
 
 namespace robotour {
 
@@ -52,15 +50,7 @@ int optimiser_grid(int grid) { return std::min(grid, std::max(kMinimumOptimiserG
 
 std::unique_ptr<PathShapeOptimizer> make_path_optimizer(PathOptimizer kind) {
   switch (kind) {
-    case PathOptimizer::pattern: return std::make_unique<PatternPathOptimizer>();
-    case PathOptimizer::ipopt: return std::make_unique<IpoptPathOptimizer>();
-    case PathOptimizer::slsqp: return std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP);
-    case PathOptimizer::cobyla: return std::make_unique<NloptPathOptimizer>(nlopt::LN_COBYLA);
-    case PathOptimizer::mma: return std::make_unique<NloptPathOptimizer>(nlopt::LD_MMA);
-    case PathOptimizer::ccsaq: return std::make_unique<NloptPathOptimizer>(nlopt::LD_CCSAQ);
-    case PathOptimizer::pattern_slsqp:
-      return std::make_unique<ChainedPathOptimizer>(std::make_unique<PatternPathOptimizer>(),
-                                                    std::make_unique<NloptPathOptimizer>(nlopt::LD_SLSQP));
+    case PathOptimizer::slsqp: return std::make_unique<NloptPathOptimizer>();
   }
   throw std::invalid_argument("unknown path optimizer");
 }
@@ -80,6 +70,12 @@ const TransferSettings& checked(const TransferSettings& s) {
 
 TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings,
                                std::shared_ptr<const CollisionModel> collision)
+    : TransferSolver(model, std::move(obstacles), settings,
+                     settings.optimize_path ? make_path_optimizer(settings.optimizer) : nullptr, std::move(collision)) {}
+
+TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings,
+                               std::unique_ptr<PathShapeOptimizer> optimizer,
+                               std::shared_ptr<const CollisionModel> collision)
     : model_(model),
       geometry_(model_, std::move(obstacles), std::move(collision)),
       settings_(checked(settings)),
@@ -87,7 +83,9 @@ TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacl
       evaluator_(model_, geometry_, settings_.grid, settings_.grid * settings_.check_factor),
       coarse_evaluator_(model_, geometry_, optimiser_grid(settings_.grid), settings_.grid * settings_.check_factor),
       starts_(model_, geometry_),
-      optimizer_(settings_.optimize_path ? make_path_optimizer(settings_.optimizer) : nullptr) {}
+      optimizer_(settings_.optimize_path ? std::move(optimizer) : nullptr) {
+  if (settings_.optimize_path && !optimizer_) throw std::invalid_argument("path optimisation needs a path optimiser");
+}
 
 TransferResult TransferSolver::solve(const JointVec& qa, const JointVec& qb) {
   const auto started = std::chrono::steady_clock::now();

@@ -35,6 +35,10 @@ class TransferSolver {
   // the robot cell's whole-arm check to every geometric check (path_geometry.hpp).
   TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings,
                  std::shared_ptr<const CollisionModel> collision = nullptr);
+  // The same search with another path-shape optimiser than settings.optimizer's: the Ipopt
+  // reference (ipopt_optimizer.hpp) that the tests and benchmarks compare the default with.
+  TransferSolver(const RobotModel& model, std::vector<PlaneObstacle> obstacles, TransferSettings settings,
+                 std::unique_ptr<PathShapeOptimizer> optimizer, std::shared_ptr<const CollisionModel> collision = nullptr);
   TransferSolver(const TransferSolver&) = delete;
   TransferSolver& operator=(const TransferSolver&) = delete;
 

@@ -25,13 +25,7 @@ TransferStatus transfer_status_from_string(const std::string& s) {
 
 const char* to_string(PathOptimizer o) {
   switch (o) {
-    case PathOptimizer::pattern: return "pattern";
-    case PathOptimizer::ipopt: return "ipopt";
     case PathOptimizer::slsqp: return "slsqp";
-    case PathOptimizer::cobyla: return "cobyla";
-    case PathOptimizer::pattern_slsqp: return "pattern+slsqp";
-    case PathOptimizer::mma: return "mma";
-    case PathOptimizer::ccsaq: return "ccsaq";
   }
   return "unknown";
 }
@@ -43,7 +37,9 @@ PathOptimizer path_optimizer_from_string(const std::string& s) {
     if (s == to_string(kPathOptimizers[i])) return kPathOptimizers[i];
     names += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + to_string(kPathOptimizers[i]);
   }
-  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected " + names + ")");
+  // An older job file may name an optimiser that was measured and dropped: say why it is refused.
+  throw std::invalid_argument("unknown path optimizer '" + s + "' (expected " + names +
+                              "; the optimisers measured against it are not offered, docs/path_optimisers.md)");
 }
 
 }  // namespace robotour

@@ -20,18 +20,17 @@ struct PlaneObstacle {
   double clearance = 0.0;       // metres, >= 0
 };
 
-// The outer optimiser over the 2·dof Hermite end slopes (docs/path_optimisers.md). `slsqp` (NLopt's
-// SQP with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled
-// constraints) is the default: with 4 starts (the fourth is the fold start, start_slopes.hpp) it
-// meets the quality targets on the bench sets at less CPU than the 3-start pattern search it
-// replaced (bench/log/transfer_solver.md, "exact gradient of T*(u), SLSQP default", "the worst pairs"
-// and "four starts, each run further"). `pattern` is the derivative-free pattern search (pattern_search.hpp), `ipopt` the
-// interior-point reference; `cobyla`, `mma`, `ccsaq` (NLopt) and `pattern_slsqp` were measured.
-enum class PathOptimizer { pattern, ipopt, slsqp, cobyla, pattern_slsqp, mma, ccsaq };
+// The outer optimiser over the 2·dof Hermite end slopes (docs/path_optimisers.md): NLopt's SQP
+// with the exact gradient of T*, toppra_sensitivity.hpp, and the geometry as sampled constraints.
+// With 4 starts (the fourth is the fold start, start_slopes.hpp) it meets the quality targets on
+// the bench sets (bench/RESULTS.md, "Transfer solver: quality and CPU per pair"). It is the one
+// value of `transfer.optimizer`, which stays a key (and a part of every cache key) so that job
+// files naming it keep reading and their caches keep hitting. The other optimisers measured
+// against it were slower and no better (bench/log/transfer_solver.md); the Ipopt reference that
+// the tests and benchmarks compare it with is a library class (ipopt_optimizer.hpp), not a mode.
+enum class PathOptimizer { slsqp };
 // Every value, as the messages list them: the one list that names parse and the CLI offer.
-inline constexpr PathOptimizer kPathOptimizers[] = {PathOptimizer::pattern, PathOptimizer::ipopt,  PathOptimizer::slsqp,
-                                                    PathOptimizer::mma,     PathOptimizer::ccsaq,  PathOptimizer::cobyla,
-                                                    PathOptimizer::pattern_slsqp};
+inline constexpr PathOptimizer kPathOptimizers[] = {PathOptimizer::slsqp};
 const char* to_string(PathOptimizer o);
 // Throws std::invalid_argument for an unknown name.
 PathOptimizer path_optimizer_from_string(const std::string& s);
@@ -46,7 +45,7 @@ struct TransferSettings {
   // worst pair of task25 at 1.03 % above the best known where 1e-7 reaches 0.68 % (with four
   // starts; bench/log/transfer_solver.md, "Transfer solver: four starts, each run further").
   double tolerance = 1e-7;
-  int max_iterations = 200;    // per optimiser start (pattern search: polls' worth of evaluations)
+  int max_iterations = 200;    // per optimiser start
   PathOptimizer optimizer = PathOptimizer::slsqp;
   // Relative, on T: where each start's run on the coarse grid stops. It only has to show the
   // start's basin; the polish reaches `tolerance` from the promising ones. On the 3-joint bench

@@ -26,9 +26,9 @@ def test_default_settings_match_the_cli_bit_for_bit():
 
 def test_settings_are_the_clis_options():
     robot = robotour.Robot("puma560")
-    t = robotour.transfer(robot, QA, QB, grid=30, optimizer="pattern")
+    t = robotour.transfer(robot, QA, QB, grid=30, optimizer="slsqp")
     j = cli_json("transfer", "--robot", "puma560", "--qa", joined(QA), "--qb", joined(QB), "--grid", 30,
-                 "--optimizer", "pattern", "--json")
+                 "--optimizer", "slsqp", "--json")
     assert (t.time, list(t.slopes), t.grid) == (j["time"], j["slopes"], 30)
 
 
