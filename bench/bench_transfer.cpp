@@ -32,6 +32,7 @@
 #include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 #include "tests/paper8_fixture.hpp"
+#include "tests/toppra_reference.hpp"
 
 using namespace robotour;
 
@@ -256,8 +257,7 @@ void BM_ToppraFixedPathReference(benchmark::State& state) {
   const FixedPath f;
   const int n = static_cast<int>(state.range(0));
   PathGrid grid;
-  Toppra toppra;
-  toppra.set_elimination(Elimination::fourier_motzkin);
+  Toppra toppra = ToppraReference::fourier_motzkin();
   for (auto _ : state) {
     grid.compute_reference(f.model, f.path, n);
     benchmark::DoNotOptimize(toppra.solve(f.model, grid).time);
@@ -313,8 +313,7 @@ void BM_ToppraOnlyFourierMotzkin(benchmark::State& state) {
   const FixedPath f;
   PathGrid grid;
   grid.compute(f.model, f.path, static_cast<int>(state.range(0)));
-  Toppra toppra;
-  toppra.set_elimination(Elimination::fourier_motzkin);
+  Toppra toppra = ToppraReference::fourier_motzkin();
   for (auto _ : state) benchmark::DoNotOptimize(toppra.solve(f.model, grid).time);
 }
 BENCHMARK(BM_ToppraOnlyFourierMotzkin)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);

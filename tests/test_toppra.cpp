@@ -17,6 +17,7 @@
 #include "solvers/robot/presets.hpp"
 #include "solvers/toppra/toppra.hpp"
 #include "solvers/transfer/transfer_nlp.hpp"
+#include "tests/toppra_reference.hpp"
 
 using namespace robotour;
 
@@ -537,8 +538,7 @@ TEST(Toppra, EnvelopeEliminationMatchesFourierMotzkin) {
     models.push_back(m);
   }
   PathGrid grid;
-  Toppra envelope, pairs;
-  pairs.set_elimination(Elimination::fourier_motzkin);
+  Toppra envelope, pairs = ToppraReference::fourier_motzkin();
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   int solved = 0, failed = 0, near_stall = 0;
   for (const RobotModel& model : models)

@@ -7,8 +7,9 @@
 // a stage of the backward pass (controllable sets K_k) is the projection of a polygon onto x. It
 // is computed exactly by eliminating y: a few Newton steps on the convex, piecewise-linear gap
 // between the lower and upper envelopes of the rows (project_envelope), which lands on the same
-// crossing as Fourier–Motzkin elimination over every pair of a lower and an upper bound on y (kept
-// as fallback and reference); no LP solver. The greedy forward pass then takes the
+// crossing as Fourier–Motzkin elimination over every pair of a lower and an upper bound on y (the
+// fallback where the walk cannot decide; tests/toppra_reference.hpp applies it at every stage as
+// the reference the walk is tested and benchmarked against); no LP solver. The greedy forward pass then takes the
 // largest x_k+1 ∈ K_k+1 reachable from x_k. That greedy profile is the optimum whenever it is the
 // pointwise maximum of all feasible profiles, which the forward pass certifies node by node; on
 // the two-sided scheme a row can couple x_k and x_k+1 like a bound on their sum (where |m_j| is
@@ -61,10 +62,6 @@ double profile_time(std::span<const double> x);
 // fallback when the primal–dual method does not converge).
 enum class PolishMethod { primal_dual, barrier };
 
-// How a stage of the backward pass eliminates y: Newton on the envelope gap (default), or every
-// pair of rows by Fourier–Motzkin (the original; reference in tests and benchmarks).
-enum class Elimination { envelope, fourier_motzkin };
-
 class Toppra {
  public:
   static constexpr int kViscousPasses = 2;
@@ -86,7 +83,6 @@ class Toppra {
   static constexpr std::int8_t kFromHi = -1, kFromLo = -2;
 
   void set_polish_method(PolishMethod method) { polish_method_ = method; }
-  void set_elimination(Elimination elimination) { elimination_ = elimination; }
 
   // Solves on the grid's N intervals with the model's torque and velocity bounds. Reuses buffers.
   // exact = false skips the polish: the greedy profile is then feasible but, where it is not
@@ -161,7 +157,10 @@ class Toppra {
   std::vector<PdNode> pd_nodes_;
   std::vector<double> node_rhs_, node_diag_, node_off_, node_step_;  // primal–dual, by node
   PolishMethod polish_method_ = PolishMethod::primal_dual;
-  Elimination elimination_ = Elimination::envelope;
+  // The reference elimination (every stage by pairs), set by the tests' and benchmarks'
+  // ToppraReference (tests/toppra_reference.hpp) only.
+  friend struct ToppraReference;
+  bool every_stage_by_pairs_ = false;
 };
 
 }  // namespace robotour

@@ -141,7 +141,7 @@ ToppraResult Toppra::solve_pass(const RobotModel& model, const PathGrid& grid, b
     // piecewise-linear gap F(x) = max lower line − min upper line (project_envelope); every pair of
     // a lower and an upper row (Fourier–Motzkin, eliminate_pairs) only where that cannot decide.
     EnvelopeCrossings crossings;
-    if (!b.empty && (elimination_ == Elimination::fourier_motzkin ||
+    if (!b.empty && (every_stage_by_pairs_ ||
                      !project_envelope(ur, uq, nu, lr, lq, nl, b.xl, b.xu, b.empty, crossings))) {
       eliminate_pairs(lower, lower_row, nl, upper, upper_row, nu, b);
     } else {
