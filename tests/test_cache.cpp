@@ -148,6 +148,13 @@ TEST(CacheKey, DeterministicAndHexRoundTrip) {
   EXPECT_EQ(std::hash<CacheKey>{}(k), CacheKeyHash{}(k));
 }
 
+// The key of a default transfer, pinned: a change to it makes every existing cache miss, so it
+// may change only with the results (kTransferSolverVersion). The settings enter by the field
+// table, enums by name, so a setting that keeps its default and its name keeps the key.
+TEST(CacheKey, DefaultSettingsKeepTheirKey) {
+  EXPECT_EQ(KeyInputs{}.key().to_hex(), "e8227aabb427cb5d27fe246d950c14a9");
+}
+
 TEST(CacheKey, NegativeZeroIsNormalised) {
   KeyInputs a, b;
   a.qa = Vec3(0.0, 0.2, -0.3);
