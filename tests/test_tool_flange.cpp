@@ -130,7 +130,6 @@ TEST(ToolFlange, TheCertifiedCheckCatchesAFlangeCrossingMidPath) {
   std::string why;
   EXPECT_GT(geometry.certified_violation(path, 500, &why), 1e-3);
   EXPECT_NE(why.find("(tip or flange) crosses obstacle plane 1"), std::string::npos) << why;
-  EXPECT_GT(geometry.sampled_violation(path, 20), 1e-3);  // the optimisers' cheap rejection test too
   RobotModel tip_only = m;
   tip_only.guarded_points.clear();
   // The tool tip alone stays clear of it, so only the flange check rejects the path.

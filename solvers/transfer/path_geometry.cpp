@@ -139,24 +139,6 @@ double PathGeometry::collision_row(const JointVec& q, JointVec* gradient, Distan
   return p.required + kCollisionRowMargin - d.distance;
 }
 
-double PathGeometry::sampled_violation(const HermitePath& path, int intervals, double floor) const {
-  JointVec lowest, highest;
-  path.joint_range(lowest, highest);
-  double worst = std::max((model_.lower - lowest).maxCoeff(), (highest - model_.upper).maxCoeff());
-  for (const PlaneObstacle& o : obstacles_)
-    for (int k = 0; k <= intervals; ++k) {
-      const double s = static_cast<double>(k) / intervals;
-      worst = std::max(worst, plane_value(o, path.position(s), s));
-    }
-  // A margin needs measuring exactly only where its violation would raise the answer above both
-  // the floor and what is found already: each sample asks for margins below −max(floor, worst).
-  if (collision_)
-    for (int k = 0; k <= intervals; ++k)
-      worst = std::max(worst, -collision_->margin_at(path.position(static_cast<double>(k) / intervals), nullptr,
-                                                     -std::max(floor, worst)));
-  return worst;
-}
-
 double PathGeometry::certified_violation(const HermitePath& path, int intervals, std::string* why) const {
   JointVec lowest, highest;
   path.joint_range(lowest, highest);

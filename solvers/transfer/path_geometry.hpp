@@ -8,7 +8,6 @@
 // (drilling points do), so the clearance is zero there and c in the middle of the path. A model
 // with guarded points (RobotModel::guarded_points: the flange behind a tool) has the same
 // condition for each of them too; the guarded points are numbered 0 (the tip), 1, 2, ...
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -76,12 +75,6 @@ class PathGeometry {
   // band that narrows to the ends of a path), and the cell's clearance.
   // Exact where it is above kTolerance (the only use: whether the stop is clear).
   double stop_violation(const JointVec& q) const;
-  // Exact joint-range check and the planes at `intervals` + 1 uniform samples: every sampled
-  // violation is a true one, so this is the cheap rejection test of the optimisers. The value is
-  // exact where it is above `floor`; at or below it, it is some value ≤ `floor` (the cell's
-  // distances are then only bounded, which saves most of their queries).
-  double sampled_violation(const HermitePath& path, int intervals,
-                           double floor = -std::numeric_limits<double>::infinity()) const;
   // The certified check of a candidate path: the exact joint range, and every plane bounded by
   // PlaneCertificate (plane_certificate.hpp) down to intervals of 1/`intervals`, below which a
   // golden-section search decides. Returns the largest violation found (the first one on a plane,
