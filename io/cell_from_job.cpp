@@ -33,16 +33,32 @@ LinkShape tool_link_shape(const RobotModel& model, const Vec3& tool_offset, doub
   return tool;
 }
 
-Cell cell_from_job(const JobConfig& job, const RobotModel& model) {
+CellRobot cell_robot(const RobotConfig& robot) {
+  CellRobot out;
+  if (robot.is_urdf()) out.urdf = urdf_chain_spec(robot);
+  out.tool_offset = robot.tool_offset;
+  out.tool_radius_m = robot.tool_radius_m;
+  out.source = robot.model;
+  return out;
+}
+
+Cell make_cell(std::vector<PlaneObstacle> planes, std::vector<CellObstacle> solids, const CollisionSettings& settings,
+               const CellRobot& robot, const RobotModel& model, const std::string& where) {
   Cell cell;
-  cell.planes = job.obstacles;
-  cell.settings = job.collision;
+  cell.planes = std::move(planes);
+  cell.settings = settings;
   if (!cell.settings.enabled) return cell;
-  for (const JobSolid& solid : job.solids) cell.obstacles.push_back(solid.obstacle);
-  if (job.robot.is_urdf()) cell.links = load_urdf_link_shapes(urdf_chain_spec(job.robot));
-  if (job.robot.tool_radius_m > 0) cell.links.push_back(tool_link_shape(model, job.robot.tool_offset, job.robot.tool_radius_m));
-  check_collision_geometry(cell, model, job.job_file, job.robot.model);
+  cell.obstacles = std::move(solids);
+  if (robot.urdf) cell.links = load_urdf_link_shapes(*robot.urdf);
+  if (robot.tool_radius_m > 0) cell.links.push_back(tool_link_shape(model, robot.tool_offset, robot.tool_radius_m));
+  check_collision_geometry(cell, model, where, robot.source);
   return cell;
+}
+
+Cell cell_from_job(const JobConfig& job, const RobotModel& model) {
+  std::vector<CellObstacle> solids;
+  for (const JobSolid& solid : job.solids) solids.push_back(solid.obstacle);
+  return make_cell(job.obstacles, std::move(solids), job.collision, cell_robot(job.robot), model, job.job_file);
 }
 
 void check_collision_geometry(const Cell& cell, const RobotModel& model, const std::string& job_file,
@@ -78,17 +94,20 @@ void check_collision_geometry(const Cell& cell, const RobotModel& model, const s
       }
 }
 
-CellModel cell_model_from_job(const JobConfig& job, const RobotModel& model) {
-  Cell cell = cell_from_job(job, model);
+CellModel cell_model_of(const Cell& cell, const RobotModel& model, const std::string& where) {
   CellModel out{cell.planes, nullptr};
   if (!cell.checks_collision()) return out;
   try {
     const AllowedPairs allowed = allowed_collision_pairs(model, cell, kAllowedPairSamples, kAllowedPairSeed);
     out.collision = std::make_shared<const CollisionModel>(model, cell, allowed);
   } catch (const std::invalid_argument& e) {
-    throw InputError(job.job_file, "collision", e.what());
+    throw InputError(where, "collision", e.what());
   }
   return out;
+}
+
+CellModel cell_model_from_job(const JobConfig& job, const RobotModel& model) {
+  return cell_model_of(cell_from_job(job, model), model, job.job_file);
 }
 
 }  // namespace robotour

@@ -179,6 +179,67 @@ Vec3 unit_task_normal(const Vec3& normal) {
   return (normal / normal.cwiseAbs().maxCoeff()).normalized();  // scaled first: no overflow for huge entries
 }
 
+std::string finite_problem(double value, const std::string& text) {
+  if (!std::isfinite(value)) return "expected a finite number, found " + text;
+  return {};
+}
+
+std::string positive_problem(double value, const std::string& text) {
+  if (!(value > 0)) return "expected a number > 0, found " + text;
+  return {};
+}
+
+std::string edge_length_problem(double value, const std::string& text) {
+  if (!(value > 0)) return "expected an edge length > 0 m, found " + text;
+  return {};
+}
+
+std::string stl_file_problem(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) return "STL file not found: " + path;
+  return {};
+}
+
+std::string clearance_problem(double clearance, const std::string& text) {
+  if (!(clearance >= 0)) return "expected a number >= 0, found " + text;
+  if (clearance > kMaxClearance)
+    return "expected a clearance <= " + exact_text(kMaxClearance) + " m (a larger one is a unit mistake), found " + text;
+  return {};
+}
+
+std::string detour_samples_problem(long long samples, const std::string& text) {
+  return integer_range_problem(samples, 0, kMaxDetourSamples, text);
+}
+
+std::string allow_pair_problem(const std::string& first, const std::string& second,
+                               const std::vector<std::pair<std::string, std::string>>& earlier) {
+  if (first == second) return "expected two different links, found '" + first + "' twice";
+  for (const auto& [x, y] : earlier)
+    if ((x == first && y == second) || (x == second && y == first))
+      return "the pair [" + first + ", " + second + "] is listed twice";
+  return {};
+}
+
+std::string tool_radius_problem(double radius, const Vec3& tool_offset, const std::string& text) {
+  if (std::string p = positive_problem(radius, text); !p.empty()) return p;
+  if (tool_offset == Vec3::Zero())
+    return "the tool's collision cylinder runs from the flange to the tool tip: give the tool a length_m or offset_m > 0";
+  return {};
+}
+
+std::shared_ptr<const TriangleMesh> read_solid_mesh(const std::string& file, double scale, const std::string& where,
+                                                    const std::string& key) {
+  std::shared_ptr<const TriangleMesh> mesh = read_stl(file, scale);
+  if (!mesh->closed)
+    spdlog::warn("{}: {}: the mesh {} is open (not every edge is shared by exactly two triangles): distances to "
+                 "its surface are checked, but an arm part wholly inside it would not be found",
+                 where, key, file);
+  return mesh;
+}
+
+std::string solid_name(const std::string& entry, const std::string& kind, const std::string& mesh_file) {
+  return entry + " " + kind + (mesh_file.empty() ? std::string() : " " + std::filesystem::path(mesh_file).filename().string());
+}
+
 std::string ga_number_problem(double value, double min, bool min_inclusive, double max, const char* above_max,
                               const std::string& text) {
   if (min_inclusive ? !(value >= min) : !(value > min))
@@ -272,13 +333,13 @@ class Reader {
     const auto [end, ec] = std::from_chars(first, s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || end != s.data() + s.size())
       fail(key, n, "expected a number, found '" + s + "'");
-    if (!std::isfinite(v)) fail(key, n, "expected a finite number, found '" + s + "'");
+    check(finite_problem(v, "'" + s + "'"), key, n);
     return v;
   }
 
   double positive(const YAML::Node& n, const std::string& key) const {
     const double v = number(n, key);
-    if (!(v > 0)) fail(key, n, "expected a number > 0, found " + n.Scalar());
+    check(positive_problem(v, n.Scalar()), key, n);
     return v;
   }
 
@@ -298,13 +359,6 @@ class Reader {
       fail(key, n, "expected an integer, found '" + s + "'");
     if (v < min) fail(key, n, "expected an integer >= " + std::to_string(min) + ", found " + s);
     return v;
-  }
-
-  // Upper bounds keep a typo (grid: 1e9) from becoming an out-of-memory crash or a week-long run.
-  int small_integer(const YAML::Node& n, const std::string& key, int min, int max = 1000000000) const {
-    const long long v = any_integer(n, key);
-    check(integer_range_problem(v, min, max, n.Scalar()), key, n);
-    return static_cast<int>(v);
   }
 
   // An integer of any size a long long holds: its range is the caller's rule.
@@ -379,13 +433,6 @@ bool has_urdf_extension(const std::string& model) {
   return ext == ".urdf";
 }
 
-// A collision clearance above this is a unit mistake (millimetres written as metres): no cell keeps
-// the arm a metre away from everything.
-constexpr double kMaxClearance = 1.0;  // m
-// Each sample costs collision checks on every pair no single path clears; more than this would be
-// a typo, not a search.
-constexpr int kMaxDetourSamples = 1000;
-
 // A tool longer than this is a unit mistake (millimetres written as metres), not a drill or a gun.
 constexpr double kMaxToolLength = 5.0;  // m
 
@@ -406,10 +453,9 @@ void parse_tool(const Reader& r, const YAML::Node& n, RobotConfig& robot) {
            "expected a tool of at most " + exact_text(kMaxToolLength) + " m, found " + exact_text(robot.tool_offset.norm()) +
                " m");
   if (n["radius_m"]) {
-    robot.tool_radius_m = r.positive(n["radius_m"], "robot.tool.radius_m");
-    if (robot.tool_offset == Vec3::Zero())
-      r.fail("robot.tool.radius_m", n["radius_m"],
-             "the tool's collision cylinder runs from the flange to the tool tip: give the tool a length_m or offset_m > 0");
+    robot.tool_radius_m = r.number(n["radius_m"], "robot.tool.radius_m");
+    r.check(tool_radius_problem(robot.tool_radius_m, robot.tool_offset, n["radius_m"].Scalar()), "robot.tool.radius_m",
+            n["radius_m"]);
   }
 }
 
@@ -659,8 +705,7 @@ JobSolid parse_solid(const Reader& r, const YAML::Node& n, const std::string& ki
     if (!n["size"]) r.fail(key + ".size", n, "missing required key: the edge lengths [sx, sy, sz] (m)");
     const Vec3 size = r.vec3(n["size"], key + ".size");
     for (int a = 0; a < 3; ++a)
-      if (!(size[a] > 0))
-        r.fail(key + ".size[" + std::to_string(a) + "]", n["size"][a], "expected an edge length > 0 m, found " + n["size"][a].Scalar());
+      r.check(edge_length_problem(size[a], n["size"][a].Scalar()), key + ".size[" + std::to_string(a) + "]", n["size"][a]);
     solid.obstacle.shape = Box{size};
   } else if (kind == "cylinder") {
     r.check_map(n, key, {"radius", "length", "pose"});
@@ -673,19 +718,13 @@ JobSolid parse_solid(const Reader& r, const YAML::Node& n, const std::string& ki
     r.check_map(n, key, {"file", "pose", "scale"});
     if (!n["file"]) r.fail(key + ".file", n, "missing required key: the STL file (relative to the job file)");
     const fs::path file = resolve(job_dir, r.text(n["file"], key + ".file"));
-    if (!fs::is_regular_file(file)) r.fail(key + ".file", n["file"], "STL file not found: " + file.string());
+    r.check(stl_file_problem(file.string()), key + ".file", n["file"]);
     if (n["scale"]) solid.mesh_scale = r.positive(n["scale"], key + ".scale");
     solid.mesh_file = file.string();
-    const std::shared_ptr<const TriangleMesh> mesh = read_stl(solid.mesh_file, solid.mesh_scale);
-    if (!mesh->closed)
-      spdlog::warn("{}: {}: the mesh {} is open (not every edge is shared by exactly two triangles): distances to "
-                   "its surface are checked, but an arm part wholly inside it would not be found",
-                   r.file(), key, solid.mesh_file);
-    solid.obstacle.shape = mesh;
+    solid.obstacle.shape = read_solid_mesh(solid.mesh_file, solid.mesh_scale, r.file(), key);
   }
   parse_pose(r, n["pose"], key + ".pose", solid);
-  solid.obstacle.name = key.substr(0, key.rfind('.')) + " " + kind +
-                        (solid.mesh_file.empty() ? std::string() : " " + fs::path(solid.mesh_file).filename().string());
+  solid.obstacle.name = solid_name(key.substr(0, key.rfind('.')), kind, solid.mesh_file);
   return solid;
 }
 
@@ -712,13 +751,14 @@ void parse_obstacles(const Reader& r, const YAML::Node& n, const fs::path& job_d
 void parse_collision(const Reader& r, const YAML::Node& n, CollisionSettings& c) {
   r.check_map(n, "collision", {"self", "clearance_m", "allow", "detour_samples"});
   if (n["self"]) c.self = r.boolean(n["self"], "collision.self");
-  if (n["detour_samples"])
-    c.detour_samples = r.small_integer(n["detour_samples"], "collision.detour_samples", 0, kMaxDetourSamples);
-  if (n["clearance_m"]) {
-    c.clearance = r.nonnegative(n["clearance_m"], "collision.clearance_m");
-    if (c.clearance > kMaxClearance)
-      r.fail("collision.clearance_m", n["clearance_m"], "expected a clearance <= " + exact_text(kMaxClearance) +
-                                                            " m (a larger one is a unit mistake), found " + n["clearance_m"].Scalar());
+  if (const YAML::Node v = n["detour_samples"]) {
+    const long long samples = r.any_integer(v, "collision.detour_samples");
+    r.check(detour_samples_problem(samples, v.Scalar()), "collision.detour_samples", v);
+    c.detour_samples = static_cast<int>(samples);
+  }
+  if (const YAML::Node v = n["clearance_m"]) {
+    c.clearance = r.number(v, "collision.clearance_m");
+    r.check(clearance_problem(c.clearance, v.Scalar()), "collision.clearance_m", v);
   }
   if (n["allow"]) {
     const YAML::Node a = n["allow"];
@@ -728,10 +768,7 @@ void parse_collision(const Reader& r, const YAML::Node& n, CollisionSettings& c)
       if (!a[k].IsSequence() || a[k].size() != 2)
         r.fail(key, a[k], "expected a pair [link_a, link_b] of link names, found " + Reader::found(a[k]));
       const std::string first = r.text(a[k][0], key + "[0]"), second = r.text(a[k][1], key + "[1]");
-      if (first == second) r.fail(key, a[k], "expected two different links, found '" + first + "' twice");
-      for (const auto& [x, y] : c.allow)
-        if ((x == first && y == second) || (x == second && y == first))
-          r.fail(key, a[k], "the pair [" + first + ", " + second + "] is listed twice");
+      r.check(allow_pair_problem(first, second, c.allow), key, a[k]);
       c.allow.emplace_back(first, second);
     }
   }

@@ -11,9 +11,11 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "solvers/collision/cell.hpp"
@@ -232,6 +234,33 @@ MatrixMode matrix_mode_from_string(const std::string& name);
 // already-unit one bit for bit, so a described job reads back identical.
 std::string plane_normal_problem(const Vec3& normal);
 Vec3 unit_plane_normal(const Vec3& normal);
+// The robot cell's values: a solid obstacle's (obstacles: box, cylinder, sphere, mesh), the
+// collision section's and the tool cylinder's (robot.tool.radius_m). The job file and the library's
+// robot cell (Obstacles::cell) both check them by these.
+std::string finite_problem(double value, const std::string& text);    // any number of a pose (xyz, rpy)
+std::string positive_problem(double value, const std::string& text);  // a radius, length or mesh scale
+std::string edge_length_problem(double value, const std::string& text);  // box size[i]
+std::string stl_file_problem(const std::string& path);                    // mesh file (absolute path): a file
+// A collision clearance above this is a unit mistake (millimetres written as metres): no cell keeps
+// the arm a metre away from everything.
+inline constexpr double kMaxClearance = 1.0;  // m
+std::string clearance_problem(double clearance, const std::string& text);  // collision.clearance_m
+// Each detour sample costs collision checks on every pair no single path clears; more than this
+// would be a typo, not a search.
+inline constexpr int kMaxDetourSamples = 1000;
+std::string detour_samples_problem(long long samples, const std::string& text);  // collision.detour_samples
+// One pair of collision.allow, after the pairs `earlier` of the same list.
+std::string allow_pair_problem(const std::string& first, const std::string& second,
+                               const std::vector<std::pair<std::string, std::string>>& earlier);
+// robot.tool.radius_m: > 0, on a tool of nonzero offset (the cylinder runs from the flange to the tip).
+std::string tool_radius_problem(double radius, const Vec3& tool_offset, const std::string& text);
+// A mesh obstacle's shape: the STL file read at `scale` (io/stl_reader.hpp), with a warning naming
+// `where` and `key` when the mesh is open.
+std::shared_ptr<const TriangleMesh> read_solid_mesh(const std::string& file, double scale, const std::string& where,
+                                                    const std::string& key);
+// What messages and the report call a solid: "obstacles[2] box", "obstacles[0] mesh panel.stl"
+// (`entry` the list entry, `kind` box, cylinder, sphere or mesh, `mesh_file` empty for the others).
+std::string solid_name(const std::string& entry, const std::string& kind, const std::string& mesh_file);
 // task.normal: a direction, not zero; made unit as unit_task_normal does (a unit one bit for bit).
 std::string task_normal_problem(const Vec3& normal);
 Vec3 unit_task_normal(const Vec3& normal);
