@@ -6,6 +6,7 @@
 
 #include "api/reporting_errors.hpp"
 #include "engine/run_record.hpp"
+#include "io/cell_from_job.hpp"
 #include "io/transfer_cache.hpp"
 #include "robotour/robotour.hpp"
 #include "solvers/collision/cell_model.hpp"
@@ -37,7 +38,8 @@ struct Cache::Impl {
   std::optional<TransferCache> cache;
 };
 
-// The engine's settings: the command line's defaults with what `s` sets.
+// The engine's settings: the command line's defaults with what `s` sets, each within the bounds of
+// its field table entry (a job file's transfer: keys), else an InputError naming it.
 robotour::TransferSettings engine_settings(const TransferSettings& s);
 
 // The cell as the solvers take it, for `model`: an InputError (exit 2) when a job's collision model

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <type_traits>
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
@@ -16,7 +15,6 @@
 #include "engine/tour_planner.hpp"
 #include "io/input_error.hpp"
 #include "io/points_csv.hpp"
-#include "solvers/transfer/transfer_fields.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/pose_ik.hpp"
@@ -134,24 +132,6 @@ void tool_axes(const PlanSettings& settings, JobPlan& plan) {
   }
 }
 
-// The transfer settings as a job's transfer: keys: each within its field table's bounds.
-robotour::TransferSettings job_transfer_settings(const TransferSettings& s) {
-  // The grid too goes by its table entry below, not by solve_transfer's own check of it.
-  TransferSettings grid_unchecked = s;
-  grid_unchecked.grid.reset();
-  robotour::TransferSettings out = engine_settings(grid_unchecked);
-  if (s.grid) out.grid = *s.grid;
-  for_each_setting_field([&](const auto& field) {
-    using T = typename std::decay_t<decltype(field)>::type;
-    const T value = out.*field.member;
-    if constexpr (std::is_same_v<T, int>)
-      check_argument(transfer_setting_problem(field, value, argument_text(static_cast<long long>(value))), field.name);
-    else if constexpr (std::is_same_v<T, double>)
-      check_argument(transfer_setting_problem(field, value, argument_text(value)), field.name);
-  });
-  return out;
-}
-
 // What both forms share: the robot, the cell, the tour's and the solvers' settings.
 JobPlan job_plan(const Robot& robot, const Obstacles& obstacles, const PlanSettings& settings) {
   JobPlan plan;
@@ -159,7 +139,7 @@ JobPlan job_plan(const Robot& robot, const Obstacles& obstacles, const PlanSetti
   plan.name = "plan_tour";
   plan.model = robot.impl().model;
   plan.cell = cell_for(plan.model, obstacles);
-  plan.transfer = job_transfer_settings(settings.transfer);
+  plan.transfer = engine_settings(settings.transfer);  // a job's transfer: keys' bounds
   check_argument(refine_grid_problem(settings.refine_grid, plan.transfer.grid, "grid",
                                      argument_text(static_cast<long long>(settings.refine_grid))),
                  "refine_grid");

@@ -4,21 +4,21 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "api/api_internal.hpp"
+#include "api/plan_settings.hpp"
 #include "engine/commands.hpp"
 #include "io/input_error.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour::api {
 
 robotour::TransferSettings engine_settings(const TransferSettings& s) {
   robotour::TransferSettings out;  // the command line's defaults
-  if (s.grid) {
-    if (*s.grid < 2) throw InputError("argument", "grid", "must be an integer >= 2");
-    out.grid = *s.grid;
-  }
+  if (s.grid) out.grid = *s.grid;
   if (s.optimize_path) out.optimize_path = *s.optimize_path;
   if (s.starts) out.starts = *s.starts;
   if (s.check_factor) out.check_factor = *s.check_factor;
@@ -33,6 +33,16 @@ robotour::TransferSettings engine_settings(const TransferSettings& s) {
   }
   if (s.start_tolerance) out.start_tolerance = *s.start_tolerance;
   if (s.same_basin_distance) out.same_basin_distance = *s.same_basin_distance;
+  // Each value within its field table's bounds, as a job file's transfer: keys (io/job_file.hpp,
+  // transfer_setting_problem): one rule for solve_transfer, solve_matrix and plan_tour.
+  for_each_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    const T value = out.*field.member;
+    if constexpr (std::is_same_v<T, int>)
+      check_argument(transfer_setting_problem(field, value, argument_text(static_cast<long long>(value))), field.name);
+    else if constexpr (std::is_same_v<T, double>)
+      check_argument(transfer_setting_problem(field, value, argument_text(value)), field.name);
+  });
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "engine/cli.hpp"
@@ -17,9 +18,11 @@
 #include "engine/transfer_from_job.hpp"
 #include "io/collocation_json.hpp"
 #include "io/input_error.hpp"
+#include "io/job_file.hpp"
 #include "io/transfer_json.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
 #include "solvers/transfer/transfer_refiner.hpp"
+#include "solvers/transfer/transfer_fields.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour {
@@ -81,8 +84,14 @@ int run_transfer(const TransferOptions& opts) {
     qa = parse_configuration(opts.qa, "--qa", model);
     qb = parse_configuration(opts.qb, "--qb", model);
   }
-  if (opts.grid != 0) {
-    if (opts.grid < 2) throw InputError("command line", "--grid", "must be an integer >= 2");
+  if (opts.grid != 0) {  // 0: the job's grid; any other by the job file's rule for transfer.grid
+    for_each_setting_field([&](const auto& field) {
+      if constexpr (std::is_same_v<typename std::decay_t<decltype(field)>::type, int>)
+        if (field.member == &TransferSettings::grid) {
+          const std::string problem = transfer_setting_problem(field, opts.grid, std::to_string(opts.grid));
+          if (!problem.empty()) throw InputError("command line", "--grid", problem);
+        }
+    });
     settings.grid = opts.grid;
   }
   if (opts.straight_only) settings.optimize_path = false;

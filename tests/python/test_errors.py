@@ -1,4 +1,6 @@
 """Bad input: robotour.Error with the command line's message and exit code."""
+import re
+
 import numpy as np
 import pytest
 
@@ -53,8 +55,29 @@ def test_bad_settings():
     code, line = cli_error_line("transfer", "--robot", "elbow3", "--qa", "0,0,0", "--qb", "1,1,1", "--grid", "1")
     with pytest.raises(robotour.Error) as e:
         robotour.transfer(robot, np.zeros(3), np.ones(3), grid=1)
-    assert e.value.code == code and line.endswith("must be an integer >= 2") and str(e.value).endswith(
-        "must be an integer >= 2")
+    assert e.value.code == code and line.endswith("--grid: expected an integer >= 2, found 1") and str(e.value).endswith(
+        "grid: expected an integer >= 2, found 1")
+
+
+def test_one_rule_for_transfer_settings(tmp_path):
+    # transfer, solve_matrix and plan_tour refuse a transfer setting as the job file's transfer:
+    # section does: by its field table's bounds, in the job file's words.
+    robot = robotour.Robot("elbow3")
+    job = tmp_path / "bad.yaml"
+    points = [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]]
+    for kwargs, key in ((dict(grid=10001), "grid"), (dict(starts=0), "starts"), (dict(check_factor=1001), "check_factor"),
+                        (dict(tolerance=0), "tolerance")):
+        (name, value), = kwargs.items()
+        job.write_text(f"name: bad\nrobot: {{model: elbow3}}\ntask: {{points: {points}}}\ntransfer: {{{name}: {value}}}\n")
+        code, line = cli_error_line("validate", str(job))
+        words = re.split(rf"transfer\.{name} \(line \d+\): ", line)[1]
+        calls = (lambda: robotour.transfer(robot, np.zeros(3), np.ones(3), **kwargs),
+                 lambda: robotour.solve_matrix(robot, np.zeros((2, 3)), **kwargs),
+                 lambda: robotour.plan_tour(robot, points, **kwargs))
+        for call in calls:
+            with pytest.raises(robotour.Error) as e:
+                call()
+            assert e.value.code == code == 2 and str(e.value) == f"robotour: error: argument: {key}: {words}", kwargs
 
 
 def test_bad_plane():
