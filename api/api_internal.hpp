@@ -18,6 +18,7 @@ namespace robotour::api {
 
 struct Robot::Impl {
   RobotModel model;
+  CellRobot cell;  // its URDF chain and tool: the link shapes of a robot cell (Obstacles::cell)
 };
 
 struct Obstacles::Impl {

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "api/api_internal.hpp"
+#include "api/plan_settings.hpp"
 #include "engine/job_plan.hpp"
 #include "io/input_error.hpp"
 #include "io/urdf_loader.hpp"
@@ -15,9 +16,11 @@ namespace robotour::api {
 
 namespace {
 
-std::shared_ptr<const Robot::Impl> shared(RobotModel model) {
+std::shared_ptr<const Robot::Impl> shared(RobotModel model, CellRobot cell = {}) {
   auto impl = std::make_shared<Robot::Impl>();
   impl->model = std::move(model);
+  impl->cell = std::move(cell);
+  if (impl->cell.source.empty()) impl->cell.source = impl->model.name;
   return impl;
 }
 
@@ -45,8 +48,10 @@ Robot::Robot(const std::string& preset)
       })) {}
 
 Robot Robot::from_urdf(const std::string& path, const std::string& base_link, const std::string& tip_link,
-                       const Eigen::Vector3d& tool_offset, const std::vector<std::string>& joints) {
+                       const Eigen::Vector3d& tool_offset, const std::vector<std::string>& joints, double tool_radius) {
   return reporting_errors([&] {
+    check_argument(tool_radius == 0.0 ? std::string() : tool_radius_problem(tool_radius, tool_offset, argument_text(tool_radius)),
+                   "tool_radius");
     UrdfChainSpec spec;
     spec.file = path;
     spec.base_link = base_link;
@@ -63,12 +68,20 @@ Robot Robot::from_urdf(const std::string& path, const std::string& base_link, co
     } catch (const ModelError& e) {
       throw InputError(path, "robot", e.what());
     }
-    return Robot(shared(std::move(model)));
+    CellRobot cell;
+    cell.urdf = spec;
+    cell.tool_offset = tool_offset;
+    cell.tool_radius_m = tool_radius;
+    cell.source = path;
+    return Robot(shared(std::move(model), std::move(cell)));
   });
 }
 
 Robot Robot::from_job(const std::string& job_path) {
-  return reporting_errors([&] { return Robot(shared(build_robot(parse_job_file(job_path)))); });
+  return reporting_errors([&] {
+    const JobConfig job = parse_job_file(job_path);
+    return Robot(shared(build_robot(job), cell_robot(job.robot)));
+  });
 }
 
 std::vector<std::string> Robot::presets() { return preset_names(); }

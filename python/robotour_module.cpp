@@ -55,14 +55,12 @@ api::TransferSettings transfer_settings(const py::kwargs& kwargs) {
   return s;
 }
 
-// obstacles=: None, an Obstacles, or a list of Plane / (point, normal[, clearance]).
-api::Obstacles obstacles_of(const py::object& obstacles) {
-  if (obstacles.is_none()) return api::Obstacles();
-  if (py::isinstance<api::Obstacles>(obstacles)) return py::cast<api::Obstacles>(obstacles);
-  std::vector<api::Plane> planes;
-  for (const py::handle item : obstacles) {
+// A list of Plane / (point, normal[, clearance]).
+std::vector<api::Plane> planes_of(const py::object& planes) {
+  std::vector<api::Plane> out;
+  for (const py::handle item : planes) {
     if (py::isinstance<api::Plane>(item)) {
-      planes.push_back(py::cast<api::Plane>(item));
+      out.push_back(py::cast<api::Plane>(item));
       continue;
     }
     const py::tuple t = py::tuple(py::reinterpret_borrow<py::object>(item));
@@ -70,9 +68,38 @@ api::Obstacles obstacles_of(const py::object& obstacles) {
     p.point = t[0].cast<Eigen::Vector3d>();
     p.normal = t[1].cast<Eigen::Vector3d>();
     if (t.size() > 2) p.clearance = t[2].cast<double>();
-    planes.push_back(p);
+    out.push_back(p);
   }
-  return api::Obstacles(planes);
+  return out;
+}
+
+// obstacles=: None, an Obstacles, or a list of planes (planes_of).
+api::Obstacles obstacles_of(const py::object& obstacles) {
+  if (obstacles.is_none()) return api::Obstacles();
+  if (py::isinstance<api::Obstacles>(obstacles)) return py::cast<api::Obstacles>(obstacles);
+  return api::Obstacles(planes_of(obstacles));
+}
+
+// collision=: None (off unless a solid turns it on), True (on, the job file's defaults), or a
+// dict of a job file's collision: keys.
+std::optional<api::CollisionSettings> collision_of(const py::object& collision) {
+  if (collision.is_none()) return std::nullopt;
+  if (py::isinstance<py::bool_>(collision)) {
+    if (py::cast<bool>(collision)) return api::CollisionSettings{};
+    return std::nullopt;
+  }
+  api::CollisionSettings c;
+  for (const auto& [key, value] : py::cast<py::dict>(collision)) {
+    const std::string k = py::cast<std::string>(key);
+    if (k == "self") c.self = py::cast<bool>(value);
+    else if (k == "clearance_m") c.clearance_m = py::cast<double>(value);
+    else if (k == "detour_samples") c.detour_samples = py::cast<int>(value);
+    else if (k == "allow") c.allow = py::cast<std::vector<std::pair<std::string, std::string>>>(value);
+    else
+      throw api::Error(api::kBadInput, "robotour: error: argument: collision." + k +
+                                           ": unknown key '" + k + "' (expected one of: self, clearance_m, allow, detour_samples)");
+  }
+  return c;
 }
 
 Eigen::Vector3d tool_offset_of(const py::object& tool) {
@@ -198,13 +225,14 @@ PYBIND11_MODULE(robotour, m) {
       .def_static(
           "from_urdf",
           [](const std::string& path, const std::string& base_link, const std::string& tip_link, const py::object& tool,
-             const std::vector<std::string>& joints) {
-            return api::Robot::from_urdf(path, base_link, tip_link, tool_offset_of(tool), joints);
+             const std::vector<std::string>& joints, double tool_radius) {
+            return api::Robot::from_urdf(path, base_link, tip_link, tool_offset_of(tool), joints, tool_radius);
           },
           py::arg("path"), py::arg("base_link") = "", py::arg("tip_link") = "", py::arg("tool") = py::none(),
-          py::arg("joints") = std::vector<std::string>{},
+          py::arg("joints") = std::vector<std::string>{}, py::arg("tool_radius") = 0.0,
           "tool: a length along the flange z axis (m) or an offset [x, y, z] in the flange frame; joints: the moving "
-          "joints, base to tip (default: the first three revolute ones)")
+          "joints, base to tip (default: the first three revolute ones); tool_radius: > 0 makes the tool a collision "
+          "cylinder in a robot cell (robot.tool.radius_m)")
       .def_static("from_job", &api::Robot::from_job, py::arg("job_path"))
       .def_static("presets", &api::Robot::presets)
       .def_property_readonly("name", &api::Robot::name)
@@ -240,9 +268,56 @@ PYBIND11_MODULE(robotour, m) {
       .def_readonly("normal", &api::Plane::normal)
       .def_readonly("clearance", &api::Plane::clearance);
 
-  py::class_<api::Obstacles>(m, "Obstacles", "Planes, or a job's whole robot cell")
+  const auto zero = Eigen::Vector3d::Zero().eval();
+  py::class_<api::Box>(m, "Box", "A solid box obstacle: edge lengths size (m), centred on its pose xyz, rpy")
+      .def(py::init([](const Eigen::Vector3d& size, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+             return api::Box{size, xyz, rpy};
+           }),
+           py::arg("size"), py::arg("xyz") = zero, py::arg("rpy") = zero)
+      .def_readonly("size", &api::Box::size)
+      .def_readonly("xyz", &api::Box::xyz)
+      .def_readonly("rpy", &api::Box::rpy);
+  py::class_<api::Cylinder>(m, "Cylinder", "A solid cylinder obstacle: radius, length along its local z (m), centred")
+      .def(py::init([](double radius, double length, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+             return api::Cylinder{radius, length, xyz, rpy};
+           }),
+           py::arg("radius"), py::arg("length"), py::arg("xyz") = zero, py::arg("rpy") = zero)
+      .def_readonly("radius", &api::Cylinder::radius)
+      .def_readonly("length", &api::Cylinder::length)
+      .def_readonly("xyz", &api::Cylinder::xyz)
+      .def_readonly("rpy", &api::Cylinder::rpy);
+  py::class_<api::Sphere>(m, "Sphere", "A solid sphere obstacle: radius (m) about its pose xyz")
+      .def(py::init([](double radius, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+             return api::Sphere{radius, xyz, rpy};
+           }),
+           py::arg("radius"), py::arg("xyz") = zero, py::arg("rpy") = zero)
+      .def_readonly("radius", &api::Sphere::radius)
+      .def_readonly("xyz", &api::Sphere::xyz)
+      .def_readonly("rpy", &api::Sphere::rpy);
+  py::class_<api::Mesh>(m, "Mesh", "A solid STL mesh obstacle: the file, its vertices scaled by scale, at pose xyz, rpy")
+      .def(py::init([](const std::string& file, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, double scale) {
+             return api::Mesh{file, scale, xyz, rpy};
+           }),
+           py::arg("file"), py::arg("xyz") = zero, py::arg("rpy") = zero, py::arg("scale") = 1.0)
+      .def_readonly("file", &api::Mesh::file)
+      .def_readonly("scale", &api::Mesh::scale)
+      .def_readonly("xyz", &api::Mesh::xyz)
+      .def_readonly("rpy", &api::Mesh::rpy);
+
+  py::class_<api::Obstacles>(m, "Obstacles", "Planes, a job's whole robot cell, or a robot cell from values")
       .def(py::init([](const std::vector<api::Plane>& planes) { return api::Obstacles(planes); }), py::arg("planes"))
       .def_static("from_job", &api::Obstacles::from_job, py::arg("job_path"))
+      .def_static(
+          "cell",
+          [](const api::Robot& robot, const py::object& planes, const std::vector<api::Solid>& solids,
+             const py::object& collision) {
+            return api::Obstacles::cell(robot, planes_of(planes), solids, collision_of(collision));
+          },
+          py::arg("robot"), py::arg("planes") = py::list(), py::arg("solids") = std::vector<api::Solid>{},
+          py::arg("collision") = py::none(),
+          "A robot cell from values, as a job file's obstacles: and collision: sections: planes (Plane or (point, "
+          "normal[, clearance])), solids (Box, Cylinder, Sphere, Mesh) and collision (None: on when a solid is given; "
+          "True: on with the defaults; a dict of self, clearance_m, allow, detour_samples), for this robot only")
       .def_property_readonly("planes", &api::Obstacles::planes)
       .def_property_readonly("checks_collision", &api::Obstacles::checks_collision);
 

@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
+#include <variant>
 #include <vector>
 
 namespace robotour::api {
@@ -42,9 +44,11 @@ class Robot {
   explicit Robot(const std::string& preset);  // elbow3, puma560, puma560_6dof
   // joints: the moving joints, base to tip (empty: the first three revolute ones, docs/robots.md);
   // tool_offset: the tool tip in the flange frame (zero: no tool); the flange then stays guarded.
+  // tool_radius: > 0 makes the tool a collision cylinder of this radius in a robot cell
+  // (robot.tool.radius_m; Obstacles::cell), 0: the tool has no shape.
   static Robot from_urdf(const std::string& path, const std::string& base_link = "", const std::string& tip_link = "",
                          const Eigen::Vector3d& tool_offset = Eigen::Vector3d::Zero(),
-                         const std::vector<std::string>& joints = {});
+                         const std::vector<std::string>& joints = {}, double tool_radius = 0.0);
   static Robot from_job(const std::string& job_path);
   static std::vector<std::string> presets();
 
@@ -82,13 +86,50 @@ struct Plane {
   double clearance = 0.0;
 };
 
-// What a transfer must avoid: planes, or a job's whole cell (planes, solids, self-collision).
+// The solid obstacles of a robot cell, as a job file's obstacles: list gives them (docs/formats.md):
+// each keeps the whole arm and the tool out, collision.clearance_m away. Their pose: xyz (m) and
+// rpy (rad, URDF's roll-pitch-yaw) from the solid's own frame to the world.
+struct Box {
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // edge lengths, m, centred on the solid's origin
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+struct Cylinder {
+  double radius = 0.0, length = 0.0;  // m, the length along the local z axis, centred
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+struct Sphere {
+  double radius = 0.0;  // m
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+struct Mesh {
+  std::string file;    // an STL file (ASCII or binary); relative: to the current directory
+  double scale = 1.0;  // applied to the file's vertices (0.001: a file in millimetres)
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+using Solid = std::variant<Box, Cylinder, Sphere, Mesh>;
+
+// A job file's collision: section; unset: its defaults (docs/collision.md).
+struct CollisionSettings {
+  std::optional<bool> self;            // non-adjacent links of the arm must not touch
+  std::optional<double> clearance_m;   // m: least distance between the arm (links, tool) and any solid
+  std::vector<std::pair<std::string, std::string>> allow;  // further link pairs that may touch
+  std::optional<int> detour_samples;   // stops tried for a pair no single path clears (0: no detours)
+};
+
+// What a transfer must avoid: planes, or a whole robot cell (planes, solids, self-collision).
 class Obstacles {
  public:
   Obstacles();  // none
   explicit Obstacles(const std::vector<Plane>& planes);
   // The job's cell, built for the job's robot (pass Robot::from_job of the same file).
   static Obstacles from_job(const std::string& job_path);
+  // A robot cell from values, as a job file's obstacles: and collision: sections give it, for
+  // `robot` (its URDF's <collision> elements and its tool cylinder are the arm's shapes; the cell
+  // then takes this robot only). Collision checking is on when `collision` is given or any solid
+  // is; each value is checked by the job file's rule, in its words, naming the argument
+  // (solids[1].radius, collision.clearance_m, ...).
+  static Obstacles cell(const Robot& robot, const std::vector<Plane>& planes, const std::vector<Solid>& solids,
+                        const std::optional<CollisionSettings>& collision = std::nullopt);
   std::vector<Plane> planes() const;
   bool checks_collision() const;  // solid obstacles or self-collision
 
