@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "api/api_internal.hpp"
 #include "engine/commands.hpp"
 #include "engine/outputs.hpp"
+#include "engine/tour_export.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour::api {
@@ -138,6 +140,23 @@ Trajectory Plan::sample(const Tour& tour, double rate_hz) const {
     Trajectory out = trajectory_of(samples, run.model.dof());
     out.segment = std::move(segment);
     return out;
+  });
+}
+
+std::string Plan::export_tour(const std::string& format, const std::string& path, const std::string& tour,
+                              std::optional<double> rate_hz) const {
+  return reporting_errors([&] {
+    const RunRecord& run = record(*this);
+    ExportRequest request;
+    try {
+      request.format = export_format_from_string(format);  // the job file's output.export words
+    } catch (const std::invalid_argument& e) {
+      throw InputError("argument", "format", e.what());
+    }
+    request.tour = tour;
+    request.rate_hz = rate_hz;
+    request.out = path;
+    return export_run_tour(run, request, "argument");
   });
 }
 

@@ -136,7 +136,7 @@ void tool_axes(const PlanSettings& settings, JobPlan& plan) {
 JobPlan job_plan(const Robot& robot, const Obstacles& obstacles, const PlanSettings& settings) {
   JobPlan plan;
   plan.job_file = "argument";  // where the engine's messages say a bad value came from
-  plan.name = "plan_tour";
+  plan.name = settings.name;
   plan.model = robot.impl().model;
   plan.cell = cell_for(plan.model, obstacles);
   plan.transfer = engine_settings(settings.transfer);  // a job's transfer: keys' bounds

@@ -7,6 +7,7 @@
 
 #include "engine/commands.hpp"
 #include "engine/outputs.hpp"
+#include "engine/run_record.hpp"
 #include "engine/tour_motion.hpp"
 #include "io/cell_h5.hpp"
 #include "io/hdf5_util.hpp"
@@ -114,24 +115,27 @@ ExportFormat export_format_from_string(const std::string& name) {
   throw std::invalid_argument("expected ros2, urscript or csv, found '" + name + "'");
 }
 
-std::string export_tour(const std::string& outdir, const ExportRequest& request) {
-  const std::string results = (fs::path(outdir) / "results.h5").string();
-  LoadedTour t = load_tour(results, request.tour);
+namespace {
+
+// Samples `t` at the request's rate and writes it: the one writer of both forms. `where` and the
+// keys name the source and the options in messages; `out` empty: the default name in outdir/export.
+std::string write_export(LoadedTour t, const ExportRequest& request, const std::string& where, const std::string& format_key,
+                         const std::string& rate_key, const std::string& outdir) {
   if (request.format == ExportFormat::urscript && t.model.dof() != kUrJoints)
-    throw InputError(results, "--format urscript",
+    throw InputError(where, format_key,
                      fmt::format("URScript drives six-joint UR arms; robot {} has {} joints", t.model.name, t.model.dof()));
   const double rate =
       request.rate_hz.value_or(request.format == ExportFormat::urscript ? kUrScriptRate : t.run_rate);
   if (!(rate > 0) || rate > kMaxRate)
-    throw InputError(results, "--rate", fmt::format("expected a rate in (0, {:g}] Hz, found {:g}", kMaxRate, rate));
+    throw InputError(where, rate_key, fmt::format("expected a rate in (0, {:g}] Hz, found {:g}", kMaxRate, rate));
   t.meta.rate_hz = rate;
   try {
     for_each_tour_sample(t.model, t.legs, t.settings, rate,
                          [&](int leg, const TrajectorySample& s) { t.meta.samples.push_back({leg, s}); });
   } catch (const std::invalid_argument& e) {
-    throw InfeasibleError(fmt::format("tour {} of {} cannot be exported: {}", request.tour, results, e.what()));
+    throw InfeasibleError(fmt::format("tour {} of {} cannot be exported: {}", request.tour, where, e.what()));
   } catch (const std::logic_error& e) {
-    throw InputError(results, "/tours/" + request.tour + "/transfers", e.what());
+    throw InputError(where, "/tours/" + request.tour + "/transfers", e.what());
   }
   fs::path out = request.out;
   if (out.empty()) {
@@ -144,6 +148,40 @@ std::string export_tour(const std::string& outdir, const ExportRequest& request)
     case ExportFormat::csv: write_csv_export(out.string(), t.meta); break;
   }
   return out.string();
+}
+
+}  // namespace
+
+std::string export_tour(const std::string& outdir, const ExportRequest& request) {
+  const std::string results = (fs::path(outdir) / "results.h5").string();
+  return write_export(load_tour(results, request.tour), request, results, "--format urscript", "--rate", outdir);
+}
+
+std::string export_run_tour(const RunRecord& run, const ExportRequest& request, const std::string& where) {
+  if (request.out.empty()) throw InputError(where, "path", "expected the path of the file to write");
+  const MethodTour* tour = request.tour == "min_time"       ? &run.tours.min_time
+                           : request.tour == "min_distance" ? &run.tours.min_distance
+                           : request.tour == "min_angle"    ? &run.tours.min_angle
+                                                            : nullptr;
+  if (!tour) throw InputError(where, "tour", "no tour " + request.tour + " (min_time, min_distance or min_angle)");
+  // What load_tour reads back from the results.h5 of this run (engine/outputs.cpp writes it).
+  LoadedTour t;
+  t.model = run.model;
+  t.settings.grid = run.transfer.grid;
+  t.settings.check_factor = run.transfer.check_factor;
+  t.run_rate = run.trajectory_rate;
+  t.legs = tour_legs(run, *tour);
+  for (std::size_t i = 0; i < t.legs.size(); ++i) {
+    const int a = tour->configs[i], b = tour->configs[(i + 1) % tour->configs.size()];
+    const Configuration &ca = run.configs[static_cast<std::size_t>(a)], &cb = run.configs[static_cast<std::size_t>(b)];
+    t.meta.transfer_times.push_back(t.legs[i].result.time);
+    t.meta.transfer_labels.push_back(fmt::format("P{} ({}) -> P{} ({})", ca.point + 1, ca.branch, cb.point + 1, cb.branch));
+  }
+  t.meta.job = run.job;
+  t.meta.robot = t.model.name;
+  t.meta.tour = request.tour;
+  for (const JointModel& j : t.model.joints) t.meta.joint_names.push_back(j.name);
+  return write_export(std::move(t), request, where, "format", "rate", "");
 }
 
 }  // namespace robotour

@@ -22,6 +22,13 @@ struct ExportRequest {
 // The UR e-Series controller's servo rate (CB3: 125 Hz, `--rate 125`).
 inline constexpr double kUrScriptRate = 500;
 
+struct RunRecord;
+
+// The same export of a run held in memory (the library's Plan), through the same sampling and
+// writers: the file equals what `robotour export` writes from that run's results.h5. Its
+// messages name `where` ("argument") and the arguments format and rate; request.out is required.
+std::string export_run_tour(const RunRecord& run, const ExportRequest& request, const std::string& where);
+
 // Writes the export and returns the path written. Throws InputError (a missing or earlier results.h5,
 // an unknown tour, a robot of the wrong joint count for the format) and InfeasibleError (a
 // baseline tour that uses an infeasible transfer).

@@ -154,6 +154,7 @@ api::PlanSettings plan_settings(py::kwargs kwargs) {
     if (v.is_none()) return std::nullopt;
     return v;
   };
+  if (auto v = take("name")) s.name = v->cast<std::string>();
   if (auto v = take("closed")) s.closed = v->cast<bool>();
   if (auto v = take("start")) s.start = v->cast<int>();
   if (auto v = take("start_home")) s.start_home = v->cast<bool>();
@@ -495,6 +496,17 @@ PYBIND11_MODULE(robotour, m) {
           },
           py::arg("tour") = "min_time", py::arg("rate") = 500.0,
           "A tour's (or a method name's) verified trajectory, its transfers back to back")
+      .def(
+          "export",
+          [](const api::Plan& p, const std::string& format, const py::object& path, const std::string& tour,
+             std::optional<double> rate) {
+            const std::string file = py::str(path).cast<std::string>();  // a str or a pathlib.Path
+            py::gil_scoped_release release;
+            return p.export_tour(format, file, tour, rate);
+          },
+          py::arg("format"), py::arg("path"), py::arg("tour") = "min_time", py::arg("rate") = py::none(),
+          "Writes a tour for a robot controller as a job's output.export does: format ros2, urscript or csv, at rate "
+          "Hz (None: 500, urscript the UR controller's rate); returns the path")
       .def("__repr__", [](const api::Plan& p) {
         return "<robotour.Plan " + std::to_string(p.points.size()) + " points, min_time " +
                py::repr(py::float_(p.min_time.time)).cast<std::string>() + " s>";

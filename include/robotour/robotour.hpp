@@ -270,6 +270,7 @@ TsplibProblem read_tsplib(const std::string& path);
 // plan_tour(Robot::from_job(job), the job's points, its obstacles, these settings) plans the
 // tours `robotour run job` reports, bit for bit.
 struct PlanSettings {
+  std::string name = "plan_tour";  // the job's name (a job file's name): what export_tour's file headers print
   TransferSettings transfer;
   int refine_grid = 0;        // transfer.refine_grid: re-time the tours on this sharp grid; 0: off
   bool closed = true;         // task.tour: back to the first point (true) or open
@@ -344,6 +345,13 @@ class Plan {
   // `segment` the transfer of each sample): the trajectory.csv of `robotour run` for min_time.
   // Error (3) for a tour with an infeasible transfer, (2) for one the plan cannot time.
   Trajectory sample(const Tour& tour, double rate_hz) const;
+  // One of the plan's tours (min_time, min_distance or min_angle) written to `path` for a robot
+  // controller, as a job's output.export writes it (docs/exports.md): format ros2 (a
+  // JointTrajectory as YAML), urscript (a servoj program, six-joint UR arms) or csv
+  // (trajectory.csv's columns), sampled at rate_hz (unset: 500 Hz, urscript the UR controller's
+  // rate). The file equals what `robotour run` writes for the same job; returns `path`.
+  std::string export_tour(const std::string& format, const std::string& path, const std::string& tour = "min_time",
+                          std::optional<double> rate_hz = std::nullopt) const;
 
   struct Impl;
   std::shared_ptr<const Impl> impl;  // the engine's record of the plan (what the methods read)

@@ -223,3 +223,31 @@ def test_plan_tour_refuses_points_a_job_file_refuses():
     with pytest.raises(robotour.Error) as e:
         robotour.plan_tour(robotour.Robot("elbow3"), np.hstack([THREE, [[1.0, 0, 0]] * 3]), normals=[[1.0, 0, 0]] * 3)
     assert e.value.code == 2 and "not both" in str(e.value), str(e.value)
+
+
+def test_plan_exports_equal_what_robotour_run_writes(tmp_path):
+    """Plan.export writes output.export's files byte for byte: the same job run by `robotour run`
+    with output.export and planned by plan_tour under the job's name."""
+    job = tmp_path / "paper8.yaml"
+    job.write_text(open(JOB).read().replace("points: points/paper8.csv", f"points: {SOURCE}/jobs/points/paper8.csv")
+                   .replace("  trajectory_rate: 500", "  trajectory_rate: 500\n  export: [ros2, csv]\n  export_rate: 250"))
+    cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
+    points = np.loadtxt(f"{SOURCE}/jobs/points/paper8.csv", delimiter=",", skiprows=1)
+    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), points, obstacles=robotour.Obstacles.from_job(str(job)),
+                              name="paper8", ik="front_up", grid=50, optimize_path=True, starts=4, seed=1, threads=2)
+    for fmt, theirs in (("ros2", "min_time.ros2.yaml"), ("csv", "min_time_250hz.csv")):
+        ours = plan.export(fmt, tmp_path / theirs, rate=250)
+        assert ours == str(tmp_path / theirs)
+        with open(ours, "rb") as a, open(tmp_path / "out" / "export" / theirs, "rb") as b:
+            assert a.read() == b.read(), fmt
+    # At the run's own rate the csv export is trajectory.csv, byte for byte (docs/exports.md).
+    with open(plan.export("csv", tmp_path / "t.csv"), "rb") as a, open(tmp_path / "out" / "trajectory.csv", "rb") as b:
+        assert a.read() == b.read()
+    for args, argument, words in ((("urscript", tmp_path / "x.script"), "format",
+                                   "URScript drives six-joint UR arms; robot elbow3 has 3 joints"),
+                                  (("gcode", tmp_path / "x.g"), "format", "expected ros2, urscript or csv, found 'gcode'"),
+                                  (("csv", tmp_path / "x.csv", "min_speed"), "tour",
+                                   "no tour min_speed (min_time, min_distance or min_angle)")):
+        with pytest.raises(robotour.Error) as e:
+            plan.export(*args)
+        assert e.value.code == 2 and str(e.value) == f"robotour: error: argument: {argument}: {words}"
