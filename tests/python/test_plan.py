@@ -77,7 +77,8 @@ def test_six_axis_tours_match_robotour_run(tmp_path, normals):
     with open(f"{SOURCE}/jobs/puma560_6dof.yaml") as f:
         text = f.read()
     edits = [("points/puma560_6dof.csv", str(tmp_path / "holes.csv")), ("step_deg: 60", "step_deg: 120"),
-             ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", "")]
+             ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", ""),
+             ("  trajectory_rate: 500\n", "  trajectory_rate: 500\n  export: [urscript]\n")]
     keywords = {"tool_rotation": [0.0, 120.0, 240.0]}
     if normals == "plane":  # and the rotations as the job's step, not as its angles
         edits.append(("  ik: front_up\n", "  ik: front_up\n  standoff_m: 0.01\n"))
@@ -90,8 +91,12 @@ def test_six_axis_tours_match_robotour_run(tmp_path, normals):
     plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), columns,
                               obstacles=robotour.Obstacles.from_job(str(job)), ik="front_up", grid=50,
                               optimize_path=True, starts=9, tolerance=1e-6, start_tolerance=1e-3,
-                              same_basin_distance=0.03, seed=1, threads=2, **keywords)
+                              same_basin_distance=0.03, seed=1, threads=2, name="puma560_6dof", **keywords)
     cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
+    # A six-joint arm's URScript export (a servoj program at 500 Hz), byte for byte the run's.
+    with open(plan.export("urscript", tmp_path / "tour.script"), "rb") as a:
+        with open(tmp_path / "out" / "export" / "min_time.script", "rb") as b:
+            assert a.read() == b.read()
     with open(tmp_path / "out" / "summary.json") as f:
         summary = json.load(f)
     assert len(plan.configurations) == summary["configs"]
