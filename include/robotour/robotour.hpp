@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
+#include <variant>
 #include <vector>
 
 namespace robotour::api {
@@ -42,9 +44,11 @@ class Robot {
   explicit Robot(const std::string& preset);  // elbow3, puma560, puma560_6dof
   // joints: the moving joints, base to tip (empty: the first three revolute ones, docs/robots.md);
   // tool_offset: the tool tip in the flange frame (zero: no tool); the flange then stays guarded.
+  // tool_radius: > 0 makes the tool a collision cylinder of this radius in a robot cell
+  // (robot.tool.radius_m; Obstacles::cell), 0: the tool has no shape.
   static Robot from_urdf(const std::string& path, const std::string& base_link = "", const std::string& tip_link = "",
                          const Eigen::Vector3d& tool_offset = Eigen::Vector3d::Zero(),
-                         const std::vector<std::string>& joints = {});
+                         const std::vector<std::string>& joints = {}, double tool_radius = 0.0);
   static Robot from_job(const std::string& job_path);
   static std::vector<std::string> presets();
 
@@ -82,13 +86,50 @@ struct Plane {
   double clearance = 0.0;
 };
 
-// What a transfer must avoid: planes, or a job's whole cell (planes, solids, self-collision).
+// The solid obstacles of a robot cell, as a job file's obstacles: list gives them (docs/formats.md):
+// each keeps the whole arm and the tool out, collision.clearance_m away. Their pose: xyz (m) and
+// rpy (rad, URDF's roll-pitch-yaw) from the solid's own frame to the world.
+struct Box {
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // edge lengths, m, centred on the solid's origin
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+struct Cylinder {
+  double radius = 0.0, length = 0.0;  // m, the length along the local z axis, centred
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+struct Sphere {
+  double radius = 0.0;  // m
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+struct Mesh {
+  std::string file;    // an STL file (ASCII or binary); relative: to the current directory
+  double scale = 1.0;  // applied to the file's vertices (0.001: a file in millimetres)
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+};
+using Solid = std::variant<Box, Cylinder, Sphere, Mesh>;
+
+// A job file's collision: section; unset: its defaults (docs/collision.md).
+struct CollisionSettings {
+  std::optional<bool> self;            // non-adjacent links of the arm must not touch
+  std::optional<double> clearance_m;   // m: least distance between the arm (links, tool) and any solid
+  std::vector<std::pair<std::string, std::string>> allow;  // further link pairs that may touch
+  std::optional<int> detour_samples;   // stops tried for a pair no single path clears (0: no detours)
+};
+
+// What a transfer must avoid: planes, or a whole robot cell (planes, solids, self-collision).
 class Obstacles {
  public:
   Obstacles();  // none
   explicit Obstacles(const std::vector<Plane>& planes);
   // The job's cell, built for the job's robot (pass Robot::from_job of the same file).
   static Obstacles from_job(const std::string& job_path);
+  // A robot cell from values, as a job file's obstacles: and collision: sections give it, for
+  // `robot` (its URDF's <collision> elements and its tool cylinder are the arm's shapes; the cell
+  // then takes this robot only). Collision checking is on when `collision` is given or any solid
+  // is; each value is checked by the job file's rule, in its words, naming the argument
+  // (solids[1].radius, collision.clearance_m, ...).
+  static Obstacles cell(const Robot& robot, const std::vector<Plane>& planes, const std::vector<Solid>& solids,
+                        const std::optional<CollisionSettings>& collision = std::nullopt);
   std::vector<Plane> planes() const;
   bool checks_collision() const;  // solid obstacles or self-collision
 
@@ -229,6 +270,7 @@ TsplibProblem read_tsplib(const std::string& path);
 // plan_tour(Robot::from_job(job), the job's points, its obstacles, these settings) plans the
 // tours `robotour run job` reports, bit for bit.
 struct PlanSettings {
+  std::string name = "plan_tour";  // the job's name (a job file's name): what export_tour's file headers print
   TransferSettings transfer;
   int refine_grid = 0;        // transfer.refine_grid: re-time the tours on this sharp grid; 0: off
   bool closed = true;         // task.tour: back to the first point (true) or open
@@ -303,6 +345,13 @@ class Plan {
   // `segment` the transfer of each sample): the trajectory.csv of `robotour run` for min_time.
   // Error (3) for a tour with an infeasible transfer, (2) for one the plan cannot time.
   Trajectory sample(const Tour& tour, double rate_hz) const;
+  // One of the plan's tours (min_time, min_distance or min_angle) written to `path` for a robot
+  // controller, as a job's output.export writes it (docs/exports.md): format ros2 (a
+  // JointTrajectory as YAML), urscript (a servoj program, six-joint UR arms) or csv
+  // (trajectory.csv's columns), sampled at rate_hz (unset: 500 Hz, urscript the UR controller's
+  // rate). The file equals what `robotour run` writes for the same job; returns `path`.
+  std::string export_tour(const std::string& format, const std::string& path, const std::string& tour = "min_time",
+                          std::optional<double> rate_hz = std::nullopt) const;
 
   struct Impl;
   std::shared_ptr<const Impl> impl;  // the engine's record of the plan (what the methods read)

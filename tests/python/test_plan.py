@@ -77,7 +77,8 @@ def test_six_axis_tours_match_robotour_run(tmp_path, normals):
     with open(f"{SOURCE}/jobs/puma560_6dof.yaml") as f:
         text = f.read()
     edits = [("points/puma560_6dof.csv", str(tmp_path / "holes.csv")), ("step_deg: 60", "step_deg: 120"),
-             ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", "")]
+             ("matrix: sparse", "matrix: dense"), ("  candidates: 8\n", ""),
+             ("  trajectory_rate: 500\n", "  trajectory_rate: 500\n  export: [urscript]\n")]
     keywords = {"tool_rotation": [0.0, 120.0, 240.0]}
     if normals == "plane":  # and the rotations as the job's step, not as its angles
         edits.append(("  ik: front_up\n", "  ik: front_up\n  standoff_m: 0.01\n"))
@@ -90,8 +91,12 @@ def test_six_axis_tours_match_robotour_run(tmp_path, normals):
     plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), columns,
                               obstacles=robotour.Obstacles.from_job(str(job)), ik="front_up", grid=50,
                               optimize_path=True, starts=9, tolerance=1e-6, start_tolerance=1e-3,
-                              same_basin_distance=0.03, seed=1, threads=2, **keywords)
+                              same_basin_distance=0.03, seed=1, threads=2, name="puma560_6dof", **keywords)
     cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
+    # A six-joint arm's URScript export (a servoj program at 500 Hz), byte for byte the run's.
+    with open(plan.export("urscript", tmp_path / "tour.script"), "rb") as a:
+        with open(tmp_path / "out" / "export" / "min_time.script", "rb") as b:
+            assert a.read() == b.read()
     with open(tmp_path / "out" / "summary.json") as f:
         summary = json.load(f)
     assert len(plan.configurations) == summary["configs"]
@@ -223,3 +228,31 @@ def test_plan_tour_refuses_points_a_job_file_refuses():
     with pytest.raises(robotour.Error) as e:
         robotour.plan_tour(robotour.Robot("elbow3"), np.hstack([THREE, [[1.0, 0, 0]] * 3]), normals=[[1.0, 0, 0]] * 3)
     assert e.value.code == 2 and "not both" in str(e.value), str(e.value)
+
+
+def test_plan_exports_equal_what_robotour_run_writes(tmp_path):
+    """Plan.export writes output.export's files byte for byte: the same job run by `robotour run`
+    with output.export and planned by plan_tour under the job's name."""
+    job = tmp_path / "paper8.yaml"
+    job.write_text(open(JOB).read().replace("points: points/paper8.csv", f"points: {SOURCE}/jobs/points/paper8.csv")
+                   .replace("  trajectory_rate: 500", "  trajectory_rate: 500\n  export: [ros2, csv]\n  export_rate: 250"))
+    cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
+    points = np.loadtxt(f"{SOURCE}/jobs/points/paper8.csv", delimiter=",", skiprows=1)
+    plan = robotour.plan_tour(robotour.Robot.from_job(str(job)), points, obstacles=robotour.Obstacles.from_job(str(job)),
+                              name="paper8", ik="front_up", grid=50, optimize_path=True, starts=4, seed=1, threads=2)
+    for fmt, theirs in (("ros2", "min_time.ros2.yaml"), ("csv", "min_time_250hz.csv")):
+        ours = plan.export(fmt, tmp_path / theirs, rate=250)
+        assert ours == str(tmp_path / theirs)
+        with open(ours, "rb") as a, open(tmp_path / "out" / "export" / theirs, "rb") as b:
+            assert a.read() == b.read(), fmt
+    # At the run's own rate the csv export is trajectory.csv, byte for byte (docs/exports.md).
+    with open(plan.export("csv", tmp_path / "t.csv"), "rb") as a, open(tmp_path / "out" / "trajectory.csv", "rb") as b:
+        assert a.read() == b.read()
+    for args, argument, words in ((("urscript", tmp_path / "x.script"), "format",
+                                   "URScript drives six-joint UR arms; robot elbow3 has 3 joints"),
+                                  (("gcode", tmp_path / "x.g"), "format", "expected ros2, urscript or csv, found 'gcode'"),
+                                  (("csv", tmp_path / "x.csv", "min_speed"), "tour",
+                                   "no tour min_speed (min_time, min_distance or min_angle)")):
+        with pytest.raises(robotour.Error) as e:
+            plan.export(*args)
+        assert e.value.code == 2 and str(e.value) == f"robotour: error: argument: {argument}: {words}"
