@@ -817,7 +817,9 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, i
     refine_grid = static_cast<int>(value);
   }
   if (const YAML::Node v = n["refine_knots"]) {
-    refine_knots = r.small_integer(v, "transfer.refine_knots", 0, kMaxInteriorKnots);
+    const long long value = r.any_integer(v, "transfer.refine_knots");
+    r.check(integer_range_problem(value, 0, kMaxInteriorKnots, v.Scalar()), "transfer.refine_knots", v);
+    refine_knots = static_cast<int>(value);
     if (refine_knots != 0 && refine_grid == 0)
       r.fail("transfer.refine_knots", v, "expected 0: the richer path is part of tour refinement (transfer.refine_grid)");
     if (refine_knots != 0 && refine_grid % (refine_knots + 1) != 0)

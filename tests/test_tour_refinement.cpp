@@ -66,6 +66,41 @@ class TourRefinement : public ::testing::Test {
                                      (dir / out).string() + " --progress never " + extra);
   }
   json summary(const std::string& out) { return json::parse(slurp(dir / out / "summary.json")); }
+
+  // What the trajectory of run `out` reached, as fractions of the bounds.
+  struct TrajectoryPeaks {
+    std::size_t rows = 0;
+    double tau = 0, qd = 0;
+  };
+  // trajectory.csv of run `out`: τ recomputed from the samples, every bound within 1 + 1e-9, the
+  // min_time tour's time at the end; the csv export written with the run (same rate) is the
+  // trajectory itself, and so is a later `robotour export` of results.h5.
+  TrajectoryPeaks expect_verified_trajectory_and_exports(const std::string& out, const json& s) {
+    const RobotModel model = make_elbow3();
+    const test_support::CsvRows csv = test_support::read_csv_rows(dir / out / "trajectory.csv");
+    TrajectoryPeaks peaks;
+    double last_t = 0;
+    peaks.rows = csv.rows.size();
+    for (const std::vector<double>& v : csv.rows) {
+      EXPECT_EQ(v.size(), 17u);
+      if (v.size() != 17u) return peaks;
+      const Vec3 q(v[2], v[3], v[4]), qd(v[5], v[6], v[7]), qdd(v[8], v[9], v[10]), tau(v[11], v[12], v[13]);
+      EXPECT_LT((inverse_dynamics<double>(model, q, qd, qdd) - tau).norm(), 1e-6);
+      for (int j = 0; j < 3; ++j) {
+        peaks.tau = std::max(peaks.tau, std::abs(tau[j]) / model.torque_limits[j]);
+        peaks.qd = std::max(peaks.qd, std::abs(qd[j]) / model.velocity_limits[j]);
+      }
+      last_t = v[0];
+    }
+    EXPECT_LE(peaks.tau, 1 + 1e-9);
+    EXPECT_LE(peaks.qd, 1 + 1e-9);
+    EXPECT_NEAR(last_t, s["methods"]["min_time"]["total_time"].get<double>(), 1e-6);
+    EXPECT_EQ(slurp(dir / out / "export" / "min_time_500hz.csv"), slurp(dir / out / "trajectory.csv"));
+    const CliRun e = run_robotour("export " + (dir / out).string() + " --format csv --out " + (dir / "again.csv").string());
+    EXPECT_EQ(e.exit_code, 0) << e.output;
+    EXPECT_EQ(slurp(dir / "again.csv"), slurp(dir / out / "trajectory.csv"));
+    return peaks;
+  }
   test_support::TempDir scratch{"robotour-refine"};
   const fs::path dir = scratch.path;
 };
@@ -123,33 +158,9 @@ TEST_F(TourRefinement, NeverSlowerThanTheMatrixAndEveryTransferRefinedOnItsOwnGr
   }
   EXPECT_EQ(file.open_group("refinement").int_attribute("grid"), kRefineGrid);
 
-  // trajectory.csv: τ recomputed from the samples, every bound within 1 + 1e-9, the tour's time.
-  const RobotModel model = make_elbow3();
-  const test_support::CsvRows csv = test_support::read_csv_rows(dir / "out" / "trajectory.csv");
-  double last_t = 0, max_tau = 0, max_qd = 0;
-  const std::size_t rows = csv.rows.size();
-  for (const std::vector<double>& v : csv.rows) {
-    ASSERT_EQ(v.size(), 17u);
-    const Vec3 q(v[2], v[3], v[4]), qd(v[5], v[6], v[7]), qdd(v[8], v[9], v[10]), tau(v[11], v[12], v[13]);
-    EXPECT_LT((inverse_dynamics<double>(model, q, qd, qdd) - tau).norm(), 1e-6);
-    for (int j = 0; j < 3; ++j) {
-      max_tau = std::max(max_tau, std::abs(tau[j]) / model.torque_limits[j]);
-      max_qd = std::max(max_qd, std::abs(qd[j]) / model.velocity_limits[j]);
-    }
-    last_t = v[0];
-  }
-  ASSERT_GT(rows, 100u);
-  EXPECT_LE(max_tau, 1 + 1e-9);
-  EXPECT_LE(max_qd, 1 + 1e-9);
-  EXPECT_GT(max_tau, 0.99);  // time-optimal: some joint rides its torque bound
-  EXPECT_NEAR(last_t, s["methods"]["min_time"]["total_time"].get<double>(), 1e-6);
-
-  // The export written with the run (same rate) is the trajectory itself, and so is a later one.
-  EXPECT_EQ(slurp(dir / "out" / "export" / "min_time_500hz.csv"), slurp(dir / "out" / "trajectory.csv"));
-  const CliRun e =
-      run_robotour("export " + (dir / "out").string() + " --format csv --out " + (dir / "again.csv").string());
-  ASSERT_EQ(e.exit_code, 0) << e.output;
-  EXPECT_EQ(slurp(dir / "again.csv"), slurp(dir / "out" / "trajectory.csv"));
+  const TrajectoryPeaks peaks = expect_verified_trajectory_and_exports("out", s);
+  EXPECT_GT(peaks.rows, 100u);
+  EXPECT_GT(peaks.tau, 0.99);  // time-optimal: some joint rides its torque bound
 }
 
 TEST_F(TourRefinement, SameResultForOneAndTwoThreads) {
@@ -275,25 +286,7 @@ TEST_F(TourRefinement, RicherPathToursAreVerifiedExportedAndCached) {
   h5::File file = h5::File::open_read((dir / "out" / "results.h5").string());
   const auto slopes = file.open_group("tours").open_group("min_time").open_group("transfers").read_double("slopes");
   EXPECT_EQ(slopes.shape.back(), 9u) << "no tour transfer kept the richer path: the test proves nothing";
-  const RobotModel model = make_elbow3();
-  const test_support::CsvRows csv = test_support::read_csv_rows(dir / "out" / "trajectory.csv");
-  double max_tau = 0, max_qd = 0, last_t = 0;
-  for (const std::vector<double>& v : csv.rows) {
-    const Vec3 qd(v[5], v[6], v[7]), tau(v[11], v[12], v[13]);
-    for (int j = 0; j < 3; ++j) {
-      max_tau = std::max(max_tau, std::abs(tau[j]) / model.torque_limits[j]);
-      max_qd = std::max(max_qd, std::abs(qd[j]) / model.velocity_limits[j]);
-    }
-    last_t = v[0];
-  }
-  EXPECT_LE(max_tau, 1 + 1e-9);
-  EXPECT_LE(max_qd, 1 + 1e-9);
-  EXPECT_NEAR(last_t, s["methods"]["min_time"]["total_time"].get<double>(), 1e-6);
-  EXPECT_EQ(slurp(dir / "out" / "export" / "min_time_500hz.csv"), slurp(dir / "out" / "trajectory.csv"));
-  const CliRun e =
-      run_robotour("export " + (dir / "out").string() + " --format csv --out " + (dir / "again.csv").string());
-  ASSERT_EQ(e.exit_code, 0) << e.output;
-  EXPECT_EQ(slurp(dir / "again.csv"), slurp(dir / "out" / "trajectory.csv"));
+  expect_verified_trajectory_and_exports("out", s);
 
   ASSERT_EQ(run("run", "again", cache).exit_code, 0);
   const json b = summary("again");

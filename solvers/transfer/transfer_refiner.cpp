@@ -29,7 +29,7 @@ TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObsta
       rich_(interior_knots_ > 0 && !geometry_.has_collision()),
       verifier_(model_, geometry_, refine_grid, settings.check_factor),
       evaluator_(model_, geometry_, refine_grid, refine_grid * settings.check_factor),
-      optimizer_(nlopt::LD_SLSQP) {
+      optimizer_() {
   if (refine_grid <= settings.grid) throw std::invalid_argument("the refined grid must be finer than transfer.grid");
 }
 
