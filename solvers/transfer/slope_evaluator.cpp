@@ -64,10 +64,15 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   // collocation reference on the bench sets (bench/log/transfer_solver.md, "The richer path family").
   const bool forward = u.size() != 2 * model_.dof();
   for (int i = 0; i < u.size(); ++i) {
-    Slopes up = u, down = u;
+    Slopes up = u;
     up[i] += h;
+    if (forward) {
+      grad[i] = (time(up) - r.time) / h;
+      continue;
+    }
+    Slopes down = u;
     down[i] -= h;
-    grad[i] = forward ? (time(up) - r.time) / h : (time(up) - time(down)) / (2.0 * h);
+    grad[i] = (time(up) - time(down)) / (2.0 * h);
   }
   return r.time;
 }
