@@ -11,6 +11,7 @@
 #include "solvers/collision/collision_model.hpp"
 #include "solvers/collision/continuous_check.hpp"
 #include "solvers/collision/segment_distance.hpp"
+#include "tests/cell_ur5_geometry.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
@@ -454,6 +455,56 @@ TEST(Collision, APenetrationReadsAsANegativeDistance) {
     }
   }
   EXPECT_GT(contacts, 20) << "the test should see contacts";
+}
+
+TEST(Collision, NoPointOfALinkMovesFurtherThanItsDisplacementBound) {
+  // The bound from two placements (CollisionData::displacement_since), checked against the
+  // motion of points sampled on every link shape, from forward kinematics alone; and it must be
+  // tighter than the joint-path bound Σ reach·|Δq| it replaces for small steps.
+  RobotModel six_axis = make_puma560_6dof();
+  six_axis.tip = Vec3(0.0, 0.0, 0.15);  // a tool, so that the long links have a length
+  for (const RobotModel& m : {make_elbow3(), six_axis}) {
+    const Cell cell = long_links_cell(m);
+    const CollisionModel model(m, cell, AllowedPairs{});
+    CollisionData data(model);
+    std::mt19937_64 rng(11);
+    double by_poses = 0.0, by_joints = 0.0;
+    for (int trial = 0; trial < 200; ++trial) {
+      const double size = trial % 2 == 0 ? 0.05 : 1.5;
+      JointVec q0(m.dof()), q1(m.dof());
+      for (int j = 0; j < m.dof(); ++j) {
+        q0[j] = std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
+        q1[j] = q0[j] + std::uniform_real_distribution<double>(-size, size)(rng);
+      }
+      RobotData at0, at1;
+      forward_kinematics(m, at0, q0);
+      forward_kinematics(m, at1, q1);
+      data.set_configuration(q0);
+      std::vector<Vec3> centre;
+      std::vector<Mat3> rotation;
+      for (int l = 0; l < model.link_count(); ++l) {
+        centre.push_back(data.link_centre(l));
+        rotation.push_back(data.link_rotation(l));
+      }
+      data.set_configuration(q1);
+      for (int l = 0; l < model.link_count(); ++l) {
+        const LinkShape& link = cell.links[static_cast<std::size_t>(l)];
+        const double bound = data.displacement_since(l, centre[l], rotation[l]);
+        double moved = 0.0;
+        for (const Vec3& x : cell_ur5::surface_samples(link.shape)) {
+          const Vec3 on_body = link.pose.apply(x);
+          const Vec3 w0 = at0.world_rotation[link.body] * on_body + at0.world_origin[link.body];
+          const Vec3 w1 = at1.world_rotation[link.body] * on_body + at1.world_origin[link.body];
+          moved = std::max(moved, (w1 - w0).norm());
+        }
+        EXPECT_LE(moved, bound + 1e-12) << link.link << " in trial " << trial;
+        if (size > 0.1) continue;
+        by_poses += bound;
+        for (int k = 0; k <= link.body; ++k) by_joints += model.reach(l, k) * std::abs(q1[k] - q0[k]);
+      }
+    }
+    EXPECT_LT(by_poses, 0.8 * by_joints) << "the placements should bound small steps more tightly";
+  }
 }
 
 TEST(Collision, RememberedDistancesBoundFromBelowAndLeaveTheClosestPairUnchanged) {

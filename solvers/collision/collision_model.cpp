@@ -291,6 +291,7 @@ CollisionData::CollisionData(const CollisionModel& model)
   origin_.assign(static_cast<std::size_t>(model_.model().dof()), Vec3::Zero());
   axis_.assign(origin_.size(), Vec3::UnitZ());
   link_centre_.resize(g.links.size());
+  link_rotation_.assign(g.links.size(), Mat3::Identity());
   link_axis_a_.resize(g.links.size());
   link_axis_b_.resize(g.links.size());
   for (std::size_t l = 0; l < g.links.size(); ++l) {
@@ -337,6 +338,7 @@ void CollisionData::set_configuration(const JointVec& q) {
     objects_->links[l].setTransform(frame * g.link_pose[l]);
     const Pose frame_pose{data.world_rotation[body], data.world_origin[body]};
     link_centre_[l] = frame_pose.apply(model_.link_sphere(static_cast<int>(l)).centre);
+    link_rotation_[l] = data.world_rotation[body];
     link_axis_a_[l] = frame_pose.apply(model_.link_capsule(static_cast<int>(l)).a);
     link_axis_b_[l] = frame_pose.apply(model_.link_capsule(static_cast<int>(l)).b);
   }
@@ -407,22 +409,44 @@ PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) 
   return d;
 }
 
+double CollisionData::displacement_since(int l, const Vec3& centre, const Mat3& rotation) const {
+  const std::size_t i = static_cast<std::size_t>(l);
+  // A point x of the link, within r of its sphere's centre c in the body frame, moves by
+  // (R₁ − R₀)(x − c) + (c₁ − c₀): at most |c₁ − c₀| + ‖R₁ − R₀‖₂·r. For two rotations ‖R₁ − R₀‖₂
+  // is the Frobenius norm over √2 (its singular values are 2 sin(θ/2) twice and 0);
+  // kRotationRounding covers products of rotations that are orthogonal only to rounding.
+  constexpr double kRotationRounding = 1e-12;
+  const double turn = (link_rotation_[i] - rotation).norm() / std::sqrt(2.0) + kRotationRounding;
+  return (link_centre_[i] - centre).norm() + turn * model_.link_sphere(l).radius;
+}
+
+double CollisionData::link_displacement(int l, const DistanceMemory& memory) const {
+  const std::size_t i = static_cast<std::size_t>(l);
+  const double by_poses = displacement_since(l, memory.centre[i], memory.rotation[i]);
+  // And along the straight joint-space line between the two configurations, no point moves more
+  // than Σ_k reach(l, k)·|Δq_k| (the reach holds for every configuration): the smaller bound holds.
+  double by_joints = 0.0;
+  for (int k = 0; k <= model_.cell().links[i].body; ++k) by_joints += model_.reach(l, k) * std::abs(q_[k] - memory.q[k]);
+  return std::min(by_poses, by_joints);
+}
+
 int CollisionData::closest_pair(bool signed_depth, PairDistance& out, double enough, DistanceMemory* memory) const {
   const std::vector<CollisionPair>& pairs = model_.pairs();
   const bool remembered = memory && memory->signed_depth == signed_depth && memory->lower.size() == pairs.size();
   if (remembered) {
-    // No point of link l has moved more than Σ_k reach(l, k)·|Δq_k| since the memory's
-    // configuration (along the straight joint-space line between them; the reach holds for every
-    // configuration), so no distance has fallen by more than its links' motions.
-    link_motion_.assign(static_cast<std::size_t>(model_.link_count()), 0.0);
+    // No distance has fallen by more than its links' points have moved since the memory's
+    // configuration (the other side of an obstacle pair stands still), so each link's largest
+    // displacement is what a remembered distance loses.
+    link_motion_.resize(static_cast<std::size_t>(model_.link_count()));
     for (int l = 0; l < model_.link_count(); ++l)
-      for (int k = 0; k <= model_.cell().links[static_cast<std::size_t>(l)].body; ++k)
-        link_motion_[static_cast<std::size_t>(l)] += model_.reach(l, k) * std::abs(q_[k] - memory->q[k]);
+      link_motion_[static_cast<std::size_t>(l)] = link_displacement(l, *memory);
   }
   if (memory) {
     memory->q = q_;
     memory->signed_depth = signed_depth;
     memory->lower.resize(pairs.size());
+    memory->centre = link_centre_;
+    memory->rotation = link_rotation_;
   }
   order_.clear();
   for (std::size_t p = 0; p < pairs.size(); ++p) {

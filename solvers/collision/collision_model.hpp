@@ -52,6 +52,10 @@ struct DistanceMemory {
   JointVec q;
   std::vector<double> lower;  // per CollisionModel::pairs() entry, m; empty: nothing learnt yet
   bool signed_depth = false;  // what the distances measured (a contact reads 0 unless signed)
+  // Where each link was (its bounding sphere's world centre and its body's rotation): the two
+  // placements bound how far any of its points has moved, whatever the path in between.
+  std::vector<Vec3> centre;
+  std::vector<Mat3> rotation;
 };
 
 class CollisionModel {
@@ -135,8 +139,13 @@ class CollisionData {
   // The distance of pair p at the configuration last set. `signed_depth`: a penetration is
   // measured (slower); otherwise any contact reads as a distance ≤ 0.
   PairDistance distance(const CollisionPair& p, bool signed_depth) const;
-  // The world centre of link l's bounding sphere at the configuration last set.
+  // The world centre of link l's bounding sphere and its body's rotation at the configuration
+  // last set.
   const Vec3& link_centre(int l) const { return link_centre_[static_cast<std::size_t>(l)]; }
+  const Mat3& link_rotation(int l) const { return link_rotation_[static_cast<std::size_t>(l)]; }
+  // An upper bound on how far any point of link l has moved since it was placed with its sphere's
+  // centre at `centre` and its body at `rotation`, whatever the path in between.
+  double displacement_since(int l, const Vec3& centre, const Mat3& rotation) const;
   // A lower bound on that distance from the shapes' bounding spheres and capsules: no FCL query,
   // a few dozen flops.
   double distance_lower_bound(const CollisionPair& p) const;
@@ -158,12 +167,16 @@ class CollisionData {
   double seconds() const { return seconds_; }
 
  private:
+  // An upper bound on how far any point of link l has moved since the memory's configuration.
+  double link_displacement(int l, const DistanceMemory& memory) const;
+
   struct Objects;
   const CollisionModel& model_;
   std::unique_ptr<Objects> objects_;
   JointVec q_;  // the configuration last set
   std::vector<Vec3> origin_, axis_;
   std::vector<Vec3> link_centre_;  // world centres of the links' bounding spheres
+  std::vector<Mat3> link_rotation_;  // world rotations of the links' bodies
   std::vector<Vec3> link_axis_a_, link_axis_b_;  // world ends of the links' capsule segments
   mutable std::vector<std::pair<double, int>> order_;  // closest_pair's scratch
   mutable std::vector<double> link_motion_;              // closest_pair's scratch: per link, m

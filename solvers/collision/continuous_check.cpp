@@ -19,6 +19,10 @@ constexpr double kSphereGapEnough = 0.02;
 // A pair is renewed at a stop of the sweep when its certificate would end within this fraction
 // of its last step: pairs of similar step share a stop instead of each asking for its own.
 constexpr double kRenewAhead = 0.5;
+// At a renewal, a pair's last exact distance less its links' displacement since stands in for a
+// new query while it keeps at least this share of the gap measured then: the motion bounds that
+// set the step are loose, so the links have most often moved far less than the gap.
+constexpr double kRememberedShare = 0.2;
 
 // max |q'_k(s)| over [s0, s1] for each joint: q' is quadratic, so the ends and its vertex.
 JointVec joint_speed_bound(const HermitePath& path, double s0, double s1) {
@@ -148,6 +152,14 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
   // the pairs share forward kinematics without a gap in any pair's coverage).
   const std::size_t n = model_.pairs().size();
   std::vector<double> safe(n, 0.0), last_step(n, 1.0);
+  // Each pair's last exact distance in this sweep and where its links were then: at a later stop
+  // that distance less the links' displacement since is a lower bound without a query.
+  struct Measured {
+    double distance = -1.0;  // < 0: not measured yet
+    Vec3 centre[2];
+    Mat3 rotation[2];
+  };
+  std::vector<Measured> measured(n);
   double s = 0.0;
   while (s < 1.0) {
     data_.set_configuration(path.position(s));
@@ -160,8 +172,30 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
       // The bounding spheres' distance bounds the true one from below: where it leaves room
       // enough, it sets the step without an FCL query (shorter steps, far cheaper ones).
       const double sphere_gap = data_.distance_lower_bound(cp) - cp.required - kDistanceAccuracy;
-      const double gap =
-          sphere_gap >= kSphereGapEnough ? sphere_gap : data_.distance(cp, false).distance - cp.required - kDistanceAccuracy;
+      double gap = sphere_gap;
+      if (sphere_gap < kSphereGapEnough) {
+        Measured& m = measured[p];
+        double remembered = -1.0;
+        if (m.distance >= 0.0) {
+          double moved = data_.displacement_since(cp.link, m.centre[0], m.rotation[0]);
+          if (cp.self) moved += data_.displacement_since(cp.other, m.centre[1], m.rotation[1]);
+          remembered = m.distance - moved - cp.required - kDistanceAccuracy;
+        }
+        // A failure is only ever declared on a measured distance.
+        if (m.distance >= 0.0 && remembered >= kMinimumGap &&
+            remembered >= kRememberedShare * (m.distance - cp.required - kDistanceAccuracy)) {
+          gap = std::max(sphere_gap, remembered);
+        } else {
+          m.distance = data_.distance(cp, false).distance;
+          m.centre[0] = data_.link_centre(cp.link);
+          m.rotation[0] = data_.link_rotation(cp.link);
+          if (cp.self) {
+            m.centre[1] = data_.link_centre(cp.other);
+            m.rotation[1] = data_.link_rotation(cp.other);
+          }
+          gap = m.distance - cp.required - kDistanceAccuracy;
+        }
+      }
       if (gap < kMinimumGap) {
         out = {false, s, gap + kDistanceAccuracy, static_cast<int>(p), data_.queries() - before};
         return out;  // the first failure decides; which pair fails first does not matter
