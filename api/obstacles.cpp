@@ -1,7 +1,6 @@
 // The public Obstacles: planes, a job's whole robot cell, or a robot cell from values.
 #include <fmt/format.h>
 
-#include <cmath>
 #include <filesystem>
 #include <type_traits>
 
@@ -18,25 +17,26 @@ Obstacles::Obstacles() : impl_(std::make_shared<Impl>()) {}
 
 namespace {
 
-// The planes as the cell keeps them; a bad one is an InputError naming its entry.
+void check_finite(const Eigen::Vector3d& v, const std::string& argument) {
+  for (int a = 0; a < 3; ++a)
+    check_argument(finite_problem(v[a], argument_text(v[a])), fmt::format("{}[{}]", argument, a));
+}
+
+// The planes as the cell keeps them, each value by the job file's rule for its obstacles: entry
+// (io/job_file.cpp, parse_plane), the entry and field named as there.
 std::vector<PlaneObstacle> plane_obstacles(const std::vector<Plane>& planes, const std::string& argument) {
   std::vector<PlaneObstacle> out;
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const Plane& p = planes[k];
     const std::string where = fmt::format("{}[{}]", argument, k);
-    if (!p.point.allFinite() || !p.normal.allFinite())
-      throw InputError("argument", where, "expected a finite point and a finite normal");
-    check_argument(plane_normal_problem(p.normal), where + ".normal");  // as a job file's plane
-    if (!(p.clearance >= 0.0) || !std::isfinite(p.clearance))
-      throw InputError("argument", where, "expected a finite clearance >= 0 (metres)");
+    check_finite(p.point, where + ".point");
+    check_finite(p.normal, where + ".normal");
+    check_argument(plane_normal_problem(p.normal), where + ".normal");
+    check_argument(finite_problem(p.clearance, argument_text(p.clearance)), where + ".clearance");
+    check_argument(nonnegative_problem(p.clearance, argument_text(p.clearance)), where + ".clearance");
     out.push_back({p.point, unit_plane_normal(p.normal), p.clearance});
   }
   return out;
-}
-
-void check_finite(const Eigen::Vector3d& v, const std::string& argument) {
-  for (int a = 0; a < 3; ++a)
-    check_argument(finite_problem(v[a], argument_text(v[a])), fmt::format("{}[{}]", argument, a));
 }
 
 // One solid as the job file's parse_solid makes it, its values checked by the same rules.

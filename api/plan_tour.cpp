@@ -144,6 +144,10 @@ JobPlan job_plan(const Robot& robot, const Obstacles& obstacles, const PlanSetti
                                      argument_text(static_cast<long long>(settings.refine_grid))),
                  "refine_grid");
   plan.refine_grid = settings.refine_grid;
+  check_argument(refine_knots_problem(settings.refine_knots, settings.refine_grid, plan.cell.checks_collision(),
+                                      "refine_grid", argument_text(static_cast<long long>(settings.refine_knots))),
+                 "refine_knots");
+  plan.refine_knots = settings.refine_knots;
   plan.tour.closed = settings.closed;
   plan.ga = ga_settings(settings);
   plan.matrix_mode = matrix_mode(settings.matrix);

@@ -11,6 +11,7 @@
 #include "engine/commands.hpp"
 #include "io/input_error.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
+#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
@@ -77,13 +78,19 @@ Transfer transfer_of(const RobotModel& model, const robotour::TransferSettings& 
 }
 
 Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
-                        const Obstacles& obstacles, const TransferSettings& settings) {
+                        const Obstacles& obstacles, const TransferSettings& settings, const RefineSettings& refine) {
   return reporting_errors([&] {
     const RobotModel& model = robot.impl().model;
     check_configuration(model, qa, "qa");
     check_configuration(model, qb, "qb");
     const CellModel& cell = cell_for(model, obstacles);
     const robotour::TransferSettings engine = engine_settings(settings);
+    // The job file's rules for transfer.refine_grid and transfer.refine_knots (io/job_file.hpp).
+    check_argument(refine_grid_problem(refine.grid, engine.grid, "grid", argument_text(static_cast<long long>(refine.grid))),
+                   "refine_grid");
+    check_argument(refine_knots_problem(refine.knots, refine.grid, cell.checks_collision(), "refine_grid",
+                                        argument_text(static_cast<long long>(refine.knots))),
+                   "refine_knots");
     // The solver checks the remaining ranges (starts, tolerances) and throws invalid_argument.
     std::optional<TransferSolver> solver;
     try {
@@ -91,7 +98,17 @@ Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eig
     } catch (const std::invalid_argument& e) {
       throw InputError("argument", "settings", e.what());
     }
-    return transfer_of(model, engine, qa, qb, solver->solve(qa, qb));
+    const TransferResult r = solver->solve(qa, qb);
+    Transfer out = transfer_of(model, engine, qa, qb, r);
+    if (refine.grid != 0) {  // as `robotour transfer --refine-grid --refine-knots` (engine/cmd_transfer.cpp)
+      const RefinedTransfer refined =
+          TransferRefiner(model, cell.planes, engine, refine.grid, cell.collision, refine.knots).refine(qa, qb, r);
+      Transfer t = transfer_of(model, settings_of(refined, engine), qa, qb, refined.result);
+      t.interior_knots = refined.interior_knots;
+      t.kept = refined.refined;
+      out.refined = std::make_shared<const Transfer>(std::move(t));
+    }
+    return out;
   });
 }
 

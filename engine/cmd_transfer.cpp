@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <type_traits>
@@ -40,7 +41,7 @@ struct TransferOptions {
   std::string method = "hermite";  // hermite, or collocation: the free-path reference as well
   int knots = 0;                   // 0: CollocationSettings' intervals
   int refine_grid = 0;             // > grid: the chosen path re-timed on this grid as well (0: the job's)
-  int refine_knots = -1;           // the richer path's interior knots (-1: the job's, else 0)
+  std::optional<int> refine_knots;  // the richer path's interior knots (unset: the job's, else 0)
 };
 
 // The free-path reference of the pair, warm-started from the Hermite result `r`.
@@ -111,16 +112,13 @@ int run_transfer(const TransferOptions& opts) {
                      "the refine grid (" + std::to_string(refine_grid) +
                          (opts.refine_grid != 0 ? "" : ", the job's transfer.refine_grid") +
                          ") must be above the transfer grid (" + std::to_string(settings.grid) + ")");
-  if (opts.refine_knots >= 0) refine_knots = opts.refine_knots;
-  if (refine_knots < 0 || refine_knots > kMaxInteriorKnots)
-    throw InputError("command line", "--refine-knots", "must be 0.." + std::to_string(kMaxInteriorKnots));
-  if (refine_knots != 0 && (refine_grid == 0 || refine_grid % (refine_knots + 1) != 0))
-    throw InputError("command line", "--refine-knots",
-                     "needs a refine grid that is a multiple of the interior knots + 1 (" +
-                         std::to_string(refine_knots + 1) + ")");
-  if (refine_knots != 0 && cell.checks_collision())
-    throw InputError("command line", "--refine-knots",
-                     "the richer path is for jobs without a collision section (the cell's check certifies cubics)");
+  if (opts.refine_knots) refine_knots = *opts.refine_knots;
+  // The job file's rule for transfer.refine_knots (io/job_file.hpp), as the library's solve_transfer.
+  const bool jobs_grid = opts.refine_grid == 0 && refine_grid != 0;
+  const std::string knots_problem =
+      refine_knots_problem(refine_knots, refine_grid, cell.checks_collision(),
+                           jobs_grid ? "the job's transfer.refine_grid" : "--refine-grid", std::to_string(refine_knots));
+  if (!knots_problem.empty()) throw InputError("command line", "--refine-knots", knots_problem);
   const bool refine = refine_grid != 0;
   const RefinedTransfer refined =
       refine ? TransferRefiner(model, cell.planes, settings, refine_grid, cell.collision, refine_knots).refine(qa, qb, r)

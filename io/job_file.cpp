@@ -88,7 +88,7 @@ std::string ik_branch_problem(const std::string& name, const std::vector<std::st
 }
 
 std::string plane_tolerance_problem(double tolerance, const std::string& text) {
-  if (!(tolerance >= 0)) return "expected a number >= 0, found " + text;
+  if (std::string p = nonnegative_problem(tolerance, text); !p.empty()) return p;
   if (!(tolerance <= kMaxPlaneTolerance))
     return "expected a distance <= " + exact_text(kMaxPlaneTolerance) +
            " m (a larger one would move task points visibly; fix the points instead), found " + text;
@@ -96,7 +96,7 @@ std::string plane_tolerance_problem(double tolerance, const std::string& text) {
 }
 
 std::string standoff_problem(double standoff, const std::string& text) {
-  if (!(standoff >= 0)) return "expected a number >= 0, found " + text;
+  if (std::string p = nonnegative_problem(standoff, text); !p.empty()) return p;
   if (!(standoff <= kMaxStandoff))
     return "expected a standoff <= " + exact_text(kMaxStandoff) + " m (a larger one is a unit mistake), found " + text;
   return {};
@@ -134,6 +134,20 @@ std::string refine_grid_problem(long long refine_grid, int grid, const std::stri
   if (!range.empty()) return range;
   if (refine_grid != 0 && refine_grid <= grid)
     return "expected 0 (off) or a grid finer than " + grid_key + " (" + std::to_string(grid) + "), found " + text;
+  return {};
+}
+
+std::string refine_knots_problem(long long knots, int refine_grid, bool collision, const std::string& refine_grid_key,
+                                 const std::string& text) {
+  const std::string range = integer_range_problem(knots, 0, kMaxInteriorKnots, text);
+  if (!range.empty() || knots == 0) return range;
+  if (refine_grid == 0) return "expected 0: the richer path is part of tour refinement (" + refine_grid_key + ")";
+  if (refine_grid % (knots + 1) != 0)
+    return "expected a knot count whose pieces are whole stretches of " + refine_grid_key + " (" +
+           std::to_string(refine_grid) + " is not a multiple of " + std::to_string(knots + 1) + "), found " + text;
+  if (collision)
+    return "expected 0 in a robot cell (a collision section or solid obstacles): the cell's continuous check certifies "
+           "the cubic path only";
   return {};
 }
 
@@ -189,6 +203,11 @@ std::string positive_problem(double value, const std::string& text) {
   return {};
 }
 
+std::string nonnegative_problem(double value, const std::string& text) {
+  if (!(value >= 0)) return "expected a number >= 0, found " + text;
+  return {};
+}
+
 std::string edge_length_problem(double value, const std::string& text) {
   if (!(value > 0)) return "expected an edge length > 0 m, found " + text;
   return {};
@@ -200,7 +219,7 @@ std::string stl_file_problem(const std::string& path) {
 }
 
 std::string clearance_problem(double clearance, const std::string& text) {
-  if (!(clearance >= 0)) return "expected a number >= 0, found " + text;
+  if (std::string p = nonnegative_problem(clearance, text); !p.empty()) return p;
   if (clearance > kMaxClearance)
     return "expected a clearance <= " + exact_text(kMaxClearance) + " m (a larger one is a unit mistake), found " + text;
   return {};
@@ -345,7 +364,7 @@ class Reader {
 
   double nonnegative(const YAML::Node& n, const std::string& key) const {
     const double v = number(n, key);
-    if (v < 0) fail(key, n, "expected a number >= 0, found " + n.Scalar());
+    check(nonnegative_problem(v, n.Scalar()), key, n);
     return v;
   }
 
@@ -406,8 +425,7 @@ class Reader {
   JointVec nonnegative_joint_values(const YAML::Node& n, const std::string& key) const {
     const JointVec v = joint_values(n, key);
     for (std::size_t k = 0; k < n.size(); ++k)
-      if (v[static_cast<int>(k)] < 0)
-        fail(key + "[" + std::to_string(k) + "]", n[k], "expected a number >= 0, found " + n[k].Scalar());
+      check(nonnegative_problem(v[static_cast<int>(k)], n[k].Scalar()), key + "[" + std::to_string(k) + "]", n[k]);
     return v;
   }
 
@@ -776,8 +794,7 @@ void parse_collision(const Reader& r, const YAML::Node& n, CollisionSettings& c)
 
 // Every key and bound comes from the TransferSettings field table, so a new setting is a job key.
 // Besides the table's keys: refine_grid (JobConfig::refine_grid), 0 or above the grid, and
-// refine_knots (JobConfig::refine_knots), 0..kMaxInteriorKnots, only with refinement on, with a
-// refine grid it divides into equal pieces and without a collision section.
+// refine_knots (JobConfig::refine_knots) by refine_knots_problem.
 void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, int& refine_grid, int& refine_knots,
                     bool collision) {
   std::vector<std::string> keys;
@@ -818,18 +835,9 @@ void parse_transfer(const Reader& r, const YAML::Node& n, TransferSettings& t, i
   }
   if (const YAML::Node v = n["refine_knots"]) {
     const long long value = r.any_integer(v, "transfer.refine_knots");
-    r.check(integer_range_problem(value, 0, kMaxInteriorKnots, v.Scalar()), "transfer.refine_knots", v);
+    r.check(refine_knots_problem(value, refine_grid, collision, "transfer.refine_grid", v.Scalar()),
+            "transfer.refine_knots", v);
     refine_knots = static_cast<int>(value);
-    if (refine_knots != 0 && refine_grid == 0)
-      r.fail("transfer.refine_knots", v, "expected 0: the richer path is part of tour refinement (transfer.refine_grid)");
-    if (refine_knots != 0 && refine_grid % (refine_knots + 1) != 0)
-      r.fail("transfer.refine_knots", v,
-             "expected a knot count whose pieces are whole stretches of transfer.refine_grid (" +
-                 std::to_string(refine_grid) + " is not a multiple of " + std::to_string(refine_knots + 1) + "), found " +
-                 v.Scalar());
-    if (refine_knots != 0 && collision)
-      r.fail("transfer.refine_knots", v,
-             "expected 0 in a job with a collision section: the cell's continuous check certifies the cubic path only");
   }
 }
 

@@ -227,6 +227,11 @@ std::string tool_range_problem(double min_deg, double max_deg);
 std::string tool_step_count_problem(const ToolRotation& rotation);
 // transfer.refine_grid, against the transfer grid `grid` (named `grid_key` in the message).
 std::string refine_grid_problem(long long refine_grid, int grid, const std::string& grid_key, const std::string& text);
+// transfer.refine_knots: 0..kMaxInteriorKnots; above 0 only with the refine grid `refine_grid`
+// (named `refine_grid_key`) on and a multiple of the knots + 1 (the knots are nodes of the fine
+// grid), and outside a robot cell (`collision`: the cell's check certifies cubics only).
+std::string refine_knots_problem(long long knots, int refine_grid, bool collision, const std::string& refine_grid_key,
+                                 const std::string& text);
 // sequence.candidates alone, then against the points of a job in `matrix` mode (the message
 // points to `matrix_key` for the dense alternative).
 std::string candidates_problem(long long candidates, const std::string& text);
@@ -244,6 +249,9 @@ Vec3 unit_plane_normal(const Vec3& normal);
 // robot cell (Obstacles::cell) both check them by these.
 std::string finite_problem(double value, const std::string& text);    // any number of a pose (xyz, rpy)
 std::string positive_problem(double value, const std::string& text);  // a radius, length or mesh scale
+// Any number that may be zero but not below: a plane's clearance, friction, the payload, and the
+// first rule of plane_tolerance_problem, standoff_problem and clearance_problem.
+std::string nonnegative_problem(double value, const std::string& text);
 std::string edge_length_problem(double value, const std::string& text);  // box size[i]
 std::string stl_file_problem(const std::string& path);                    // mesh file (absolute path): a file
 // A collision clearance above this is a unit mistake (millimetres written as metres): no cell keeps

@@ -144,16 +144,27 @@ api::SequenceOptions sequence_options(std::optional<std::vector<int>> clusters, 
   return o;
 }
 
+// A keyword taken out of `kwargs` (the rest are transfer settings); None: unset.
+std::optional<py::object> take(py::kwargs& kwargs, const char* key) {
+  if (!kwargs.contains(key)) return std::nullopt;
+  py::object v = kwargs[key];
+  PyDict_DelItemString(kwargs.ptr(), key);
+  if (v.is_none()) return std::nullopt;
+  return v;
+}
+
+// transfer's refine_grid= and refine_knots= (RefineSettings).
+api::RefineSettings refine_settings(py::kwargs& kwargs) {
+  api::RefineSettings r;
+  if (auto v = take(kwargs, "refine_grid")) r.grid = v->cast<int>();
+  if (auto v = take(kwargs, "refine_knots")) r.knots = v->cast<int>();
+  return r;
+}
+
 // plan_tour's keywords: the tour's settings by name (PlanSettings), the rest transfer settings.
 api::PlanSettings plan_settings(py::kwargs kwargs) {
   api::PlanSettings s;
-  const auto take = [&](const char* key) -> std::optional<py::object> {
-    if (!kwargs.contains(key)) return std::nullopt;
-    py::object v = kwargs[key];
-    PyDict_DelItemString(kwargs.ptr(), key);
-    if (v.is_none()) return std::nullopt;
-    return v;
-  };
+  const auto take = [&](const char* key) { return ::take(kwargs, key); };
   if (auto v = take("name")) s.name = v->cast<std::string>();
   if (auto v = take("closed")) s.closed = v->cast<bool>();
   if (auto v = take("start")) s.start = v->cast<int>();
@@ -187,6 +198,7 @@ api::PlanSettings plan_settings(py::kwargs kwargs) {
   if (auto v = take("matrix")) s.matrix = v->cast<std::string>();
   if (auto v = take("candidates")) s.candidates = v->cast<int>();
   if (auto v = take("refine_grid")) s.refine_grid = v->cast<int>();
+  if (auto v = take("refine_knots")) s.refine_knots = v->cast<int>();
   if (auto v = take("seed")) s.seed = v->cast<std::uint64_t>();
   if (auto v = take("time_limit")) s.time_limit = v->cast<double>();
   if (auto v = take("generations")) s.generations = v->cast<int>();
@@ -349,6 +361,14 @@ PYBIND11_MODULE(robotour, m) {
       .def_readonly("max_velocity_ratio", &api::Transfer::max_velocity_ratio)
       .def_readonly("grid", &api::Transfer::grid)
       .def_readonly("check_factor", &api::Transfer::check_factor)
+      .def_readonly("interior_knots", &api::Transfer::interior_knots,
+                    "0: the cubic (slopes: its end slopes); k > 0: the B-spline with k interior knots")
+      .def_property_readonly(
+          "refined",
+          [](const api::Transfer& t) { return t.refined ? std::optional<api::Transfer>(*t.refined) : std::nullopt; },
+          "With refine_grid=: the transfer re-timed as tour refinement does (None without)")
+      .def_readonly("kept", &api::Transfer::kept,
+                    "A refined transfer: the sharp grid (or the richer path) verified faster and was kept")
       .def_readonly("qa", &api::Transfer::qa)
       .def_readonly("qb", &api::Transfer::qb)
       .def_property_readonly("feasible", &api::Transfer::feasible)
@@ -365,14 +385,16 @@ PYBIND11_MODULE(robotour, m) {
   m.def(
       "transfer",
       [](const api::Robot& robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, const py::object& obstacles,
-         const py::kwargs& settings) {
+         py::kwargs settings) {
         const api::Obstacles o = obstacles_of(obstacles);
+        const api::RefineSettings r = refine_settings(settings);
         const api::TransferSettings s = transfer_settings(settings);
         py::gil_scoped_release release;
-        return api::solve_transfer(robot, qa, qb, o, s);
+        return api::solve_transfer(robot, qa, qb, o, s, r);
       },
       py::arg("robot"), py::arg("qa"), py::arg("qb"), py::arg("obstacles") = py::none(),
-      "The minimum-time transfer qa → qb; settings (grid=, straight_only=, optimizer=, ...) default to the CLI's");
+      "The minimum-time transfer qa → qb; settings (grid=, straight_only=, optimizer=, ...) default to the CLI's; "
+      "refine_grid= (and refine_knots=) also re-time it as tour refinement does (.refined)");
 
   m.def(
       "solve_matrix",

@@ -162,9 +162,10 @@ TEST(PlanTour, BadSettingsAreBadInput) {
   EXPECT_EQ(error_code([&] { plan.tour("fastest"); }), api::kBadInput);
 }
 
-// jobs/paper8.yaml with its points file made absolute and `task_keys` added under task: (the job
-// then lives in the temporary folder): the summary.json of `robotour run` on it.
-nlohmann::json run_paper8_with(const std::string& name, const std::string& task_keys) {
+// jobs/paper8.yaml with its points file made absolute, `task_keys` added under task: and
+// `transfer_keys` under transfer: (the job then lives in the temporary folder): the summary.json
+// of `robotour run` on it.
+nlohmann::json run_paper8_with(const std::string& name, const std::string& task_keys, const std::string& transfer_keys = "") {
   std::ifstream in(kJob);
   std::stringstream text;
   text << in.rdbuf();
@@ -173,6 +174,10 @@ nlohmann::json run_paper8_with(const std::string& name, const std::string& task_
   const std::size_t at = job.find(points);
   EXPECT_NE(at, std::string::npos) << "jobs/paper8.yaml changed";
   job.replace(at, points.size(), "points: " + std::string(ROBOTOUR_SOURCE_DIR) + "/jobs/points/paper8.csv\n" + task_keys);
+  const std::string starts = "  starts: 4\n";
+  const std::size_t transfer_at = job.find(starts);
+  EXPECT_NE(transfer_at, std::string::npos) << "jobs/paper8.yaml changed";
+  job.insert(transfer_at + starts.size(), transfer_keys);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("robotour_test_api_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -190,6 +195,23 @@ void expect_same_plan(const api::Plan& plan, const nlohmann::json& summary) {
   expect_same_tour(plan.min_time, summary["methods"]["min_time"]);
   expect_same_tour(plan.min_distance, summary["methods"]["min_distance"]);
   expect_same_tour(plan.min_angle, summary["methods"]["min_angle"]);
+}
+
+// transfer.refine_grid and refine_knots: the tours re-timed on the sharp grid with the richer
+// path tried, as `robotour run` re-times them; faster than the cubic alone on the same grid, so
+// the knots reached the refinement.
+TEST(PlanTour, RefinedToursWithTheRicherPathAreThoseOfRobotourRun) {
+  api::PlanSettings settings = paper8_settings();
+  settings.refine_grid = 200;
+  settings.refine_knots = 1;
+  const api::Robot robot = api::Robot::from_job(kJob);
+  const api::Obstacles obstacles = api::Obstacles::from_job(kJob);
+  const api::Plan plan = api::plan_tour(robot, paper8_points(), obstacles, settings);
+  const nlohmann::json summary = run_paper8_with("refine_knots", "", "  refine_grid: 200\n  refine_knots: 1\n");
+  expect_same_plan(plan, summary);
+  EXPECT_EQ(plan.min_time.time, summary["refinement"]["refined_tour_time"].get<double>());
+  settings.refine_knots = 0;
+  EXPECT_LT(plan.min_time.time, api::plan_tour(robot, paper8_points(), obstacles, settings).min_time.time);
 }
 
 // task.standoff_m with the normals of the plane the points lie on: the tool tip visits each hole
@@ -250,6 +272,12 @@ TEST(PlanTour, RefusesEveryBadValueWithItsArgumentName) {
        "expected 0 (off) or a grid finer than grid (50), found 40"},
       {"refine grid too fine", [](auto& s) { s.refine_grid = 20000; }, "refine_grid", "expected an integer <= 10000, found 20000"},
       {"negative refine grid", [](auto& s) { s.refine_grid = -1; }, "refine_grid", "expected an integer >= 0, found -1"},
+      {"refine knots without the refine grid", [](auto& s) { s.refine_knots = 1; }, "refine_knots",
+       "expected 0: the richer path is part of tour refinement (refine_grid)"},
+      {"refine knots the refine grid cannot hold", [](auto& s) { s.refine_grid = 200; s.refine_knots = 2; }, "refine_knots",
+       "expected a knot count whose pieces are whole stretches of refine_grid (200 is not a multiple of 3), found 2"},
+      {"too many refine knots", [](auto& s) { s.refine_grid = 200; s.refine_knots = 4; }, "refine_knots",
+       "expected an integer <= 3, found 4"},
       {"no candidates", [](auto& s) { s.candidates = 0; }, "candidates", "expected an integer >= 1, found 0"},
       {"too many candidates", [](auto& s) { s.candidates = 1001; }, "candidates", "expected an integer <= 1000, found 1001"},
       {"as many candidates as points", [](auto& s) { s.matrix = "sparse"; s.candidates = 3; }, "candidates",
@@ -306,6 +334,10 @@ TEST(PlanTour, RefusesEveryBadValueWithItsArgumentName) {
   const std::string flat = error_message([&] { const api::Obstacles planes(flat_plane); });
   EXPECT_NE(flat.find("argument: obstacles[0].normal: expected a nonzero normal, found a zero vector"), std::string::npos)
       << flat;
+  const std::vector<api::Plane> below = {api::Plane{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX(), -0.1}};
+  const std::string clearance = error_message([&] { const api::Obstacles planes(below); });
+  EXPECT_NE(clearance.find("argument: obstacles[0].clearance: expected a number >= 0, found -0.1"), std::string::npos)
+      << clearance;
   const std::vector<api::Plane> wall = {api::Plane{Eigen::Vector3d(0.95, 0, 0), Eigen::Vector3d::UnitX(), 0.0}};
   const std::string beyond = error_message([&] { api::plan_tour(robot, three, api::Obstacles(wall)); });
   EXPECT_NE(beyond.find("argument: points: 3 task points lie beyond an obstacle plane by more than plane_tolerance = "

@@ -153,6 +153,16 @@ struct TransferSettings {
   std::optional<double> same_basin_distance;
 };
 
+// Tour refinement's re-timing of one transfer, as `robotour transfer --refine-grid G --refine-knots K`
+// (docs/tour_refinement.md): the solved path re-timed on a sharper grid and, with knots > 0, the
+// richer path family tried from it (docs/path_optimisers.md, "The richer path family"). Each value
+// goes by the job file's rule for transfer.refine_grid and transfer.refine_knots, in its words.
+struct RefineSettings {
+  int grid = 0;   // 0 (off) or a grid finer than the transfer grid
+  int knots = 0;  // the richer path's interior knots, 0..3 (0: the cubic only); > 0 needs `grid`, a
+                  // multiple of knots + 1, and no robot cell (its check certifies cubics only)
+};
+
 // A trajectory sampled in time: one row per sample, one column per joint (tip: x, y, z).
 struct Trajectory {
   Eigen::VectorXd t;
@@ -175,7 +185,16 @@ class Transfer {
   double solve_seconds = 0, path_length = 0, angular_travel = 0;
   double alpha = 1, max_torque_ratio = 0, max_velocity_ratio = 0;  // certification figures
   int grid = 0, check_factor = 0;                                   // the settings used
+  // The path's interior knots: 0 the cubic (slopes: its 2·dof end slopes), k > 0 the cubic
+  // B-spline with k interior knots (slopes: its (2 + k)·dof parameters).
+  int interior_knots = 0;
   Eigen::VectorXd qa, qb;
+  // With RefineSettings::grid: this transfer re-timed as tour refinement re-times it (its time,
+  // slopes, grid and interior_knots; sampleable), the CLI's `refined` object; null without.
+  std::shared_ptr<const Transfer> refined;
+  // A refined transfer: the sharp grid (or the richer path) verified faster and was kept; false:
+  // it is the transfer as solved, on its own grid.
+  bool kept = false;
 
   bool feasible() const { return status != "infeasible"; }
   // The verified trajectory at t = 0, 1/rate, ... and exactly `time`; Error (2) for an
@@ -187,7 +206,8 @@ class Transfer {
 };
 
 Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
-                        const Obstacles& obstacles = Obstacles(), const TransferSettings& settings = {});
+                        const Obstacles& obstacles = Obstacles(), const TransferSettings& settings = {},
+                        const RefineSettings& refine = {});
 
 // The content-addressed transfer cache of docs/cache.md (shared with `robotour matrix/run`).
 class Cache {
@@ -273,6 +293,7 @@ struct PlanSettings {
   std::string name = "plan_tour";  // the job's name (a job file's name): what export_tour's file headers print
   TransferSettings transfer;
   int refine_grid = 0;        // transfer.refine_grid: re-time the tours on this sharp grid; 0: off
+  int refine_knots = 0;       // transfer.refine_knots: the refinement also tries the richer path (RefineSettings::knots)
   bool closed = true;         // task.tour: back to the first point (true) or open
   int start = -1;             // task.start: the first point (0-based); −1: free
   bool start_home = false;    // task.start: home (q = 0 joins as the last point; points only)

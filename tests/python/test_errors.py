@@ -1,11 +1,12 @@
 """Bad input: robotour.Error with the command line's message and exit code."""
+import math
 import re
 
 import numpy as np
 import pytest
 
 import robotour
-from conftest import cli, cli_error_line
+from conftest import SOURCE, cli, cli_error_line
 
 
 def expect_cli_error(call, *cli_args):
@@ -80,10 +81,38 @@ def test_one_rule_for_transfer_settings(tmp_path):
             assert e.value.code == code == 2 and str(e.value) == f"robotour: error: argument: {key}: {words}", kwargs
 
 
-def test_bad_plane():
+# A bad obstacle plane as values, the field its error names; the same plane in a job file's
+# obstacles: list (None: a job file cannot write the value, YAML's .nan is no number there).
+BAD_PLANES = [
+    (([0, 0, 0], [0, 0, 0]), "normal", "{point: [0, 0, 0], normal: [0, 0, 0]}"),
+    (([1, 0, 0], [1, 0, 0], -0.1), "clearance", "{point: [1, 0, 0], normal: [1, 0, 0], clearance: -0.1}"),
+    (([1, 0, 0], [1, 0, 0], -2), "clearance", "{point: [1, 0, 0], normal: [1, 0, 0], clearance: -2}"),
+    (([1, 0, 0], [1, 0, 0], math.inf), "clearance", None),
+    (([1, math.nan, 0], [1, 0, 0]), "point[1]", None),
+    (([1, 0, 0], [1, 0, -math.inf]), "normal[2]", None),
+]
+
+
+@pytest.mark.parametrize("plane, field, job_plane", BAD_PLANES, ids=[c[1] + "=" + str(c[0]) for c in BAD_PLANES])
+def test_a_bad_plane_is_refused_in_the_job_files_words(tmp_path, plane, field, job_plane):
+    # Obstacles(planes) names obstacles[k], Obstacles.cell planes[k]; both by the job file's rule.
     with pytest.raises(robotour.Error) as e:
-        robotour.transfer(robotour.Robot("elbow3"), np.zeros(3), np.ones(3), obstacles=[([0, 0, 0], [0, 0, 0])])
-    assert e.value.code == 2 and "obstacles[0]" in str(e.value)
+        robotour.transfer(robotour.Robot("elbow3"), np.zeros(3), np.ones(3), obstacles=[plane])
+    assert e.value.code == 2 and f"argument: obstacles[0].{field}: " in str(e.value), str(e.value)
+    ours = str(e.value).split(f"argument: obstacles[0].{field}: ", 1)[1]
+    robot = robotour.Robot.from_urdf(f"{SOURCE}/jobs/robots/ur5.urdf")
+    with pytest.raises(robotour.Error) as e:
+        robotour.Obstacles.cell(robot, planes=[([1, 0, 0], [1, 0, 0]), plane])
+    assert (e.value.code, str(e.value)) == (2, f"robotour: error: argument: planes[1].{field}: {ours}")
+    if job_plane is None:
+        assert ours.startswith("expected a finite number, found "), ours
+        return
+    job = tmp_path / "bad.yaml"
+    job.write_text("name: bad\nrobot: {model: elbow3}\ntask: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]]}\n"
+                   f"obstacles:\n  - plane: {job_plane}\n")
+    code, line = cli_error_line("validate", str(job))
+    assert code == 2
+    assert re.split(rf"obstacles\[0\]\.plane\.{re.escape(field)} \(line \d+\): ", line)[1] == ours, line
 
 
 def test_an_infeasible_transfer_cannot_be_sampled(tmp_path):

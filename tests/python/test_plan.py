@@ -189,6 +189,9 @@ SAME_RULE = [
     (dict(tool_rotation={"min_deg": 90, "max_deg": 10}), "tool_rotation_max_deg",
      "task: {points: P, tool_rotation: {min_deg: 90, max_deg: 10}}", "task.tool_rotation.max_deg"),
     (dict(refine_grid=20000), "refine_grid", "task: {points: P}\ntransfer: {refine_grid: 20000}", "transfer.refine_grid"),
+    (dict(refine_grid=200, refine_knots=4), "refine_knots", "task: {points: P}\ntransfer: {refine_grid: 200, refine_knots: 4}",
+     "transfer.refine_knots"),
+    (dict(refine_knots=-1), "refine_knots", "task: {points: P}\ntransfer: {refine_knots: -1}", "transfer.refine_knots"),
     (dict(grid=10001), "grid", "task: {points: P}\ntransfer: {grid: 10001}", "transfer.grid"),
     (dict(start_tolerance=2.5), "start_tolerance", "task: {points: P}\ntransfer: {start_tolerance: 2.5}",
      "transfer.start_tolerance"),
@@ -214,6 +217,50 @@ def test_plan_tour_refuses_what_a_job_file_refuses_in_its_words(tmp_path, keywor
     code, line = cli_error_line("validate", job)
     assert code == 2
     assert re.split(rf"{re.escape(key)} \(line \d+\): ", line)[1] == theirs, line
+
+
+@pytest.mark.parametrize("refine_grid, knots", [(0, 1), (200, 2)])
+def test_refine_knots_against_the_refine_grid_are_refused_in_the_job_files_words(tmp_path, refine_grid, knots):
+    # The words name the refine grid's key: refine_grid here, transfer.refine_grid in a job file.
+    with pytest.raises(robotour.Error) as e:
+        robotour.plan_tour(robotour.Robot("elbow3"), THREE, refine_grid=refine_grid, refine_knots=knots)
+    assert e.value.code == 2 and "argument: refine_knots: " in str(e.value), str(e.value)
+    ours = str(e.value).split("argument: refine_knots: ", 1)[1]
+    job = tmp_path / "job.yaml"
+    job.write_text(f"name: t\nrobot: {{model: elbow3}}\ntask: {{points: {THREE}}}\n"
+                   f"transfer: {{refine_grid: {refine_grid}, refine_knots: {knots}}}\n")
+    code, line = cli_error_line("validate", job)
+    assert code == 2
+    theirs = re.split(r"transfer\.refine_knots \(line \d+\): ", line)[1]
+    assert theirs.replace("transfer.refine_grid", "refine_grid") == ours and "transfer.refine_grid" in theirs
+
+
+def test_refined_tours_with_the_richer_path_match_robotour_run(tmp_path):
+    """transfer.refine_knots: the tours re-timed on the sharp grid with the richer path tried,
+    plan_tour as `robotour run`, tour for tour and trajectory.csv row for row."""
+    points = np.loadtxt(f"{SOURCE}/jobs/points/paper8.csv", delimiter=",", skiprows=1)
+    with open(JOB) as f:
+        text = f.read()
+    job = tmp_path / "job.yaml"
+    job.write_text(text.replace("points: points/paper8.csv", f"points: {SOURCE}/jobs/points/paper8.csv")
+                   .replace("  starts: 4\n", "  starts: 4\n  refine_grid: 200\n  refine_knots: 1\n"))
+    cli("run", job, "--threads", 2, "--out", tmp_path / "out", "--cache", "none")
+    with open(tmp_path / "out" / "summary.json") as f:
+        summary = json.load(f)
+    plan = robotour.plan_tour(robotour.Robot.from_job(JOB), points, obstacles=robotour.Obstacles.from_job(JOB),
+                              ik="front_up", grid=50, optimize_path=True, starts=4, seed=1, threads=2,
+                              refine_grid=200, refine_knots=1)
+    for tour in (plan.min_time, plan.min_distance, plan.min_angle):
+        theirs = summary["methods"][tour.method]
+        assert (tour.order, tour.transfer_times, tour.time) == (theirs["order"], theirs["transfer_times"],
+                                                                theirs["total_time"])
+    assert plan.min_time.time == summary["refinement"]["refined_tour_time"]
+    with open(tmp_path / "out" / "trajectory.csv") as f:
+        assert csv_rows(plan.sample("min_time", 500.0)) == f.read().splitlines()[1:]
+    # The cubic alone on the same sharp grid is slower: the knots reached the refinement.
+    cubic = robotour.plan_tour(robotour.Robot.from_job(JOB), points, obstacles=robotour.Obstacles.from_job(JOB),
+                               ik="front_up", grid=50, optimize_path=True, starts=4, seed=1, threads=2, refine_grid=200)
+    assert plan.min_time.time < cubic.min_time.time
 
 
 def test_plan_tour_refuses_points_a_job_file_refuses():

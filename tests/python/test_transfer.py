@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import robotour
-from conftest import cli_json, joined
+from conftest import cli_error_line, cli_json, joined
 
 QA = np.array([0.3, 0.6, -1.0])
 QB = np.array([-0.5, 1.1, -0.4])
@@ -117,3 +117,42 @@ def test_a_jobs_robot_and_obstacles_match_the_job_form(source):
     for plane in (robotour.Plane([1.0, 0.0, 0.0], [1.0, 0.0, 0.0]), ([1.0, 0.0, 0.0], [1.0, 0.0, 0.0], 0.0)):
         u = robotour.transfer(robotour.Robot("elbow3"), np.array(j["qa"]), np.array(j["qb"]), obstacles=[plane])
         assert (u.time, list(u.slopes)) == (j["time"], j["slopes"])
+
+
+# The refined object's fields, as `robotour transfer --json` prints them under "refined".
+REFINED_FIELDS = ("time", "straight_time", "status", "alpha", "max_torque_ratio", "max_velocity_ratio",
+                  "path_length", "angular_travel", "iterations", "evaluations", "grid", "interior_knots")
+
+
+@pytest.mark.parametrize("knots", [0, 1, 2])
+def test_refinement_matches_the_cli_bit_for_bit(knots):
+    # refine_grid= re-times the transfer as tour refinement does; refine_knots= also tries the
+    # richer path family (transfer.refine_knots): `robotour transfer --refine-grid --refine-knots`.
+    refine_grid = 210  # a multiple of 2 and 3: every knot count divides it into whole stretches
+    t = robotour.transfer(robotour.Robot("elbow3"), QA, QB, refine_grid=refine_grid, refine_knots=knots)
+    j = cli_json("transfer", "--robot", "elbow3", "--qa", joined(QA), "--qb", joined(QB), "--refine-grid", refine_grid,
+                 "--refine-knots", knots, "--json")
+    r, theirs = t.refined, j["refined"]
+    assert t.time == j["time"] and list(t.slopes) == j["slopes"] and t.interior_knots == 0
+    for field in REFINED_FIELDS:
+        assert getattr(r, field) == theirs[field], field
+    assert list(r.slopes) == theirs["slopes"] and r.kept == theirs["refined"]
+    assert r.time <= t.time
+    if knots > 0:  # the pair's richer path verifies faster: the B-spline's (2 + k)·dof parameters
+        assert (r.interior_knots, len(r.slopes)) == (knots, (2 + knots) * 3)
+    # The refined trajectory runs to the refined time.
+    assert r.sample(500.0).t[-1] == r.time
+    assert robotour.transfer(robotour.Robot("elbow3"), QA, QB).refined is None
+
+
+@pytest.mark.parametrize("grid, knots", [(0, 1), (200, 2), (200, 4)])
+def test_refine_knots_are_refused_by_the_clis_rule(grid, knots):
+    # The CLI names its options (--refine-grid), transfer its keywords; the words are one rule's.
+    with pytest.raises(robotour.Error) as e:
+        robotour.transfer(robotour.Robot("elbow3"), QA, QB, refine_grid=grid, refine_knots=knots)
+    assert e.value.code == 2 and str(e.value).startswith("robotour: error: argument: refine_knots: "), str(e.value)
+    ours = str(e.value).split("argument: refine_knots: ", 1)[1]
+    code, line = cli_error_line("transfer", "--robot", "elbow3", "--qa", joined(QA), "--qb", joined(QB),
+                                "--refine-grid", grid, "--refine-knots", knots)
+    assert code == 2
+    assert line.split("--refine-knots: ", 1)[1].replace("--refine-grid", "refine_grid") == ours
