@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "api/reporting_errors.hpp"
+#include "engine/job_plan.hpp"
 #include "engine/run_record.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/transfer_cache.hpp"
@@ -62,5 +63,27 @@ Trajectory trajectory_of(const std::vector<TrajectorySample>& samples, int dof);
 
 // The public plan of a planner's record; `seconds`: the call's wall time.
 Plan plan_of(RunRecord run, double seconds);
+
+// A job's robot (Robot::from_job) from its parsed file: the model with the job's bounds, friction,
+// payload and tool, and the URDF chain and tool a robot cell takes the arm's shapes from.
+Robot robot_of_job(const JobConfig& job);
+
+// Where a tour plan's values come from: plan_tour's arguments (each error names one), or a job
+// file (run_job, api/pipeline.cpp), whose reader has checked every single value by the same rules
+// (io/job_file.hpp, "One rule per value"). What only the whole plan shows (a point beyond an
+// obstacle plane, a point without a surface normal, an arm tours cannot be planned for) is then
+// said in the job file's words at its keys, and the points CSV's normals are taken as the unit
+// vectors its reader made them.
+struct PlanSource {
+  std::string job_file;  // empty: plan_tour's arguments
+  bool job() const { return !job_file.empty(); }
+};
+
+// The engine's plan of a tour over task points, the one way from values to what TourPlanner runs
+// (engine/tour_planner.hpp) for plan_tour and run_job alike: every value checked, the points put
+// onto the planes they lie on and moved out by the standoff, the tool axes, the IK branches, the
+// tour's, the solvers' and the GA's settings. The output settings are the caller's.
+JobPlan points_plan(const Robot& robot, const std::vector<Eigen::Vector3d>& points, const Obstacles& obstacles,
+                    const PlanSettings& settings, const PlanSource& source = {});
 
 }  // namespace robotour::api

@@ -58,7 +58,7 @@ MatrixResult solve_matrix(const Robot& robot, const std::vector<Eigen::VectorXd>
     const MatrixStats& st = outcome.stats;
     if (outcome.interrupted) {
       clear_interrupt();
-      // The command line's words (engine/pipeline.cpp), for the same situation.
+      // The command line's words (api/pipeline.cpp), for the same situation.
       throw InterruptedError(fmt::format("interrupted: {} of {} transfers available ({} solved now, {} from cache); {}",
                                          st.total - st.missing, st.total, st.solved, st.from_cache,
                                          run.cache ? "they are cached. Rerun the same call to resume."

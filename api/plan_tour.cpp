@@ -1,5 +1,6 @@
-// plan_tour: value types turned into the engine's job plan, then the planning stages of
-// `robotour run` (engine/tour_planner.hpp), so both give the same tours.
+// plan_tour: value types turned into the engine's job plan (points_plan, which run_job builds a
+// job's plan by too, api/pipeline.cpp), then the planning stages of `robotour run`
+// (engine/tour_planner.hpp), so both give the same tours.
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
@@ -24,7 +25,8 @@ namespace robotour::api {
 namespace {
 
 // The task points as a job's: finite, at least two, distinct, put onto the planes they lie on.
-void place_points(const std::vector<Eigen::Vector3d>& points, const PlanSettings& settings, JobPlan& plan) {
+void place_points(const std::vector<Eigen::Vector3d>& points, const PlanSettings& settings, const PlanSource& source,
+                  JobPlan& plan) {
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!points[i].allFinite()) throw InputError("argument", fmt::format("points[{}]", i), "expected a finite point (m)");
   check_argument(point_count_problem(points.size()), "points");
@@ -33,9 +35,14 @@ void place_points(const std::vector<Eigen::Vector3d>& points, const PlanSettings
                  "plane_tolerance");
   plan.plane_tolerance = settings.plane_tolerance;
   PointsOnPlanes placed = place_points_on_planes(points, plan.cell.planes, plan.plane_tolerance);
-  if (!placed.beyond.empty())
+  if (!placed.beyond.empty()) {
+    if (source.job())
+      throw InputError(source.job_file, "task.points",
+                       points_beyond_problem(points, plan.cell.planes, placed.beyond, plan.plane_tolerance,
+                                             "task.plane_tolerance"));
     throw InputError("argument", "points",
                      points_beyond_problem(points, plan.cell.planes, placed.beyond, plan.plane_tolerance, "plane_tolerance"));
+  }
   plan.points = std::move(placed.points);
   plan.moved_onto_planes = std::move(placed.moved);
 }
@@ -56,7 +63,7 @@ IkSelection ik_selection(const std::vector<std::string>& ik) {
 
 // The surface normals a task gives (normals, normal) made unit as a job's are (a points CSV's
 // nx, ny, nz; task.normal).
-TaskNormals task_normals(const PlanSettings& settings, std::size_t points) {
+TaskNormals task_normals(const PlanSettings& settings, std::size_t points, const PlanSource& source) {
   TaskNormals out;
   if (!settings.normals.empty()) {
     if (settings.normals.size() != points)
@@ -67,7 +74,9 @@ TaskNormals task_normals(const PlanSettings& settings, std::size_t points) {
       const std::string key = fmt::format("normals[{}]", i);
       if (!n.allFinite()) throw InputError("argument", key, "expected a finite surface normal");
       check_argument(surface_normal_problem(n, fmt::format("{}, {}, {}", n.x(), n.y(), n.z())), key);
-      out.per_point.push_back(unit_surface_normal(n));
+      // A job's normals are unit already (its points reader made them so); unit_surface_normal
+      // again could move their last bits.
+      out.per_point.push_back(source.job() ? n : unit_surface_normal(n));
     }
   }
   if (settings.normal) {
@@ -118,12 +127,18 @@ std::vector<double> tool_angles(const PlanSettings& settings) {
 }
 
 // The tool axes and the standoff, through the job's engine code (engine/job_plan.hpp).
-void tool_axes(const PlanSettings& settings, JobPlan& plan) {
+void tool_axes(const PlanSettings& settings, const PlanSource& source, JobPlan& plan) {
   check_argument(standoff_problem(settings.standoff_m, argument_text(settings.standoff_m)), "standoff_m");
-  const TaskNormals normals = task_normals(settings, plan.points.size());
+  const TaskNormals normals = task_normals(settings, plan.points.size(), source);
   const std::vector<double> angles = tool_angles(settings);
   if (const std::optional<std::size_t> i = place_tool_axes(plan, normals, plan.cell.planes, settings.standoff_m, angles)) {
     const Vec3& p = plan.points[*i];
+    if (source.job())
+      throw InputError(source.job_file, "task.normal",
+                       fmt::format("P{} ({:.6f}, {:.6f}, {:.6f}) has no surface normal for the tool axis of a six-axis "
+                                   "arm: give the points CSV nx,ny,nz columns, set task.normal, or put the point on an "
+                                   "obstacle plane",
+                                   *i + 1, p.x(), p.y(), p.z()));
     throw InputError("argument", "normals",
                      fmt::format("points[{}] ({:.6f}, {:.6f}, {:.6f}) has no surface normal {}: give normals (one per "
                                  "point) or normal, or put the point on an obstacle plane",
@@ -133,9 +148,9 @@ void tool_axes(const PlanSettings& settings, JobPlan& plan) {
 }
 
 // What both forms share: the robot, the cell, the tour's and the solvers' settings.
-JobPlan job_plan(const Robot& robot, const Obstacles& obstacles, const PlanSettings& settings) {
+JobPlan job_plan(const Robot& robot, const Obstacles& obstacles, const PlanSettings& settings, const PlanSource& source = {}) {
   JobPlan plan;
-  plan.job_file = "argument";  // where the engine's messages say a bad value came from
+  plan.job_file = source.job() ? source.job_file : "argument";  // where the engine's messages say a bad value came from
   plan.name = settings.name;
   plan.model = robot.impl().model;
   plan.cell = cell_for(plan.model, obstacles);
@@ -189,7 +204,7 @@ Plan run_planner(TourPlanner& planner, const PlanSettings& settings, Cache* cach
   if (stop != MatrixStop::complete) {
     clear_interrupt();
     const MatrixStats& st = planner.matrix().stats;
-    // The command line's words (engine/pipeline.cpp), for the same situations.
+    // The command line's words (api/pipeline.cpp), for the same situations.
     if (stop == MatrixStop::interrupted_choosing)
       throw InterruptedError("interrupted while choosing the candidate transfers; nothing was solved yet");
     throw InterruptedError(fmt::format("interrupted: {} of {} transfers available ({} solved now, {} from cache); {}",
@@ -208,24 +223,36 @@ Plan run_planner(TourPlanner& planner, const PlanSettings& settings, Cache* cach
 
 }  // namespace
 
+JobPlan points_plan(const Robot& robot, const std::vector<Eigen::Vector3d>& points, const Obstacles& obstacles,
+                    const PlanSettings& settings, const PlanSource& source) {
+  JobPlan plan = job_plan(robot, obstacles, settings, source);
+  place_points(points, settings, source, plan);
+  check_tour(settings, plan);
+  plan.ik = ik_selection(settings.ik);
+  tool_axes(settings, source, plan);
+  if (plan.model.dof() < kPoseDof && plan.model.dof() != kPositioningDof) {
+    if (source.job())
+      throw InputError(source.job_file, "robot.model",
+                       fmt::format("robot '{}' has {} moving joints; jobs plan for arms of {} joints (the tool point) or "
+                                   "of {} or more (the tool pose: point and approach axis)",
+                                   plan.model.name, plan.model.dof(), kPositioningDof, kPoseDof));
+    throw InputError("argument", "robot",
+                     fmt::format("robot '{}' has {} moving joints; tours over points plan for arms of {} joints (the "
+                                 "tool point) or of {} or more (the tool pose); give configurations instead",
+                                 plan.model.name, plan.model.dof(), kPositioningDof, kPoseDof));
+  }
+  if (settings.start_home) {
+    if (settings.start >= 0) throw InputError("argument", "start_home", "a tour starts at home or at `start`, not both");
+    plan.start_home = true;
+  }
+  return plan;
+}
+
 Plan plan_tour(const Robot& robot, const std::vector<Eigen::Vector3d>& points, const Obstacles& obstacles,
                const PlanSettings& settings, Cache* cache) {
   return reporting_errors([&] {
     const auto t_start = std::chrono::steady_clock::now();
-    JobPlan plan = job_plan(robot, obstacles, settings);
-    place_points(points, settings, plan);
-    check_tour(settings, plan);
-    plan.ik = ik_selection(settings.ik);
-    tool_axes(settings, plan);
-    if (plan.model.dof() < kPoseDof && plan.model.dof() != kPositioningDof)
-      throw InputError("argument", "robot",
-                       fmt::format("robot '{}' has {} moving joints; tours over points plan for arms of {} joints (the "
-                                   "tool point) or of {} or more (the tool pose); give configurations instead",
-                                   plan.model.name, plan.model.dof(), kPositioningDof, kPoseDof));
-    if (settings.start_home) {
-      if (settings.start >= 0) throw InputError("argument", "start_home", "a tour starts at home or at `start`, not both");
-      plan.start_home = true;
-    }
+    const JobPlan plan = points_plan(robot, points, obstacles, settings);
     TourPlanner planner(plan);
     return run_planner(planner, settings, cache, t_start);
   });

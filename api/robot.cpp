@@ -77,11 +77,10 @@ Robot Robot::from_urdf(const std::string& path, const std::string& base_link, co
   });
 }
 
+Robot robot_of_job(const JobConfig& job) { return Robot(shared(build_robot(job), cell_robot(job.robot))); }
+
 Robot Robot::from_job(const std::string& job_path) {
-  return reporting_errors([&] {
-    const JobConfig job = parse_job_file(job_path);
-    return Robot(shared(build_robot(job), cell_robot(job.robot)));
-  });
+  return reporting_errors([&] { return robot_of_job(parse_job_file(job_path)); });
 }
 
 std::vector<std::string> Robot::presets() { return preset_names(); }

@@ -1,4 +1,4 @@
-// run_job: a whole job, as `robotour run|matrix|sequence JOB` (engine/pipeline.cpp).
+// run_job: a whole job, as `robotour run|matrix|sequence JOB` (api/pipeline.cpp).
 #include <filesystem>
 #include <fstream>
 #include <sstream>

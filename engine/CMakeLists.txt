@@ -21,6 +21,7 @@ if(ROBOTOUR_MPI)
   target_compile_definitions(robotour_engine PUBLIC ROBOTOUR_WITH_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()
 
+# The commands' job pipeline (run_job) is the library API's (api/CMakeLists.txt): its objects come first.
 add_executable(robotour main.cpp)
-target_link_libraries(robotour PRIVATE robotour_engine)
+target_link_libraries(robotour PRIVATE robotour_api_objects robotour_engine)
 set_target_properties(robotour PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

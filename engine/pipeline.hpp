@@ -1,9 +1,10 @@
 #pragma once
-// The batch pipeline: job file → plan → tours → sampled trajectory → outputs. The planning
-// stages (configurations, dense or sparse matrix, sequencing) are TourPlanner's
-// (engine/tour_planner.hpp), the same the library's plan_tour runs; run_job() reads the job,
-// prints between the stages, stops after the one its subcommand (run / matrix / sequence /
-// validate) asks for, writes the outputs and returns the exit code.
+// The batch pipeline: job file → plan → tours → sampled trajectory → outputs. run_job() lives in
+// api/pipeline.cpp, a layer over the library API: it reads the job into the API's values and
+// builds the plan from them as plan_tour does (api::points_plan), runs the planning stages
+// (configurations, dense or sparse matrix, sequencing: TourPlanner, engine/tour_planner.hpp),
+// prints between them, stops after the one its subcommand (run / matrix / sequence / validate)
+// asks for, writes the outputs and returns the exit code.
 #include <string>
 #include <vector>
 

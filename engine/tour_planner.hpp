@@ -3,7 +3,7 @@
 // choice with its memory guard; the transfer matrix (every pair, or the chosen candidates); the
 // tours (GA and baselines, the transfers a tour needs outside the candidates solved on demand,
 // tour refinement). The library's plan_tour (api/plan_tour.cpp) runs the stages one after the
-// other; run_job (engine/pipeline.cpp) prints between them, stops after the stage its command
+// other; run_job (api/pipeline.cpp) prints between them, stops after the stage its command
 // asks for and writes the outputs. Both get the same numbers because both go through here.
 #include <string>
 #include <vector>

@@ -71,11 +71,12 @@ class Robot {
   Eigen::VectorXd gravity_torques(const Eigen::VectorXd& q) const;
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;
 
+  // The library's own: Impl is complete in api/api_internal.hpp only.
   struct Impl;
+  explicit Robot(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
   const Impl& impl() const { return *impl_; }
 
  private:
-  explicit Robot(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
   std::shared_ptr<const Impl> impl_;
 };
 
@@ -133,7 +134,9 @@ class Obstacles {
   std::vector<Plane> planes() const;
   bool checks_collision() const;  // solid obstacles or self-collision
 
+  // The library's own: Impl is complete in api/api_internal.hpp only.
   struct Impl;
+  explicit Obstacles(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
   const Impl& impl() const { return *impl_; }
 
  private:

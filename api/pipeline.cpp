@@ -1,3 +1,7 @@
+// The batch pipeline, a layer over the library API: the job file read into the API's values (a
+// Robot, the task points, Obstacles, PlanSettings), the engine's plan built from them by
+// plan_tour's own points_plan (api/plan_tour.cpp), then TourPlanner's stages with the console
+// lines between them and the outputs after them.
 #include "engine/pipeline.hpp"
 
 #include <fmt/format.h>
@@ -11,14 +15,19 @@
 #include <filesystem>
 #include <iostream>
 
+#include "api/api_internal.hpp"
 #include "engine/commands.hpp"
 #include "engine/cli.hpp"
 #include "engine/outputs.hpp"
 #include "engine/signals.hpp"
 #include "engine/tour_gap_json.hpp"
 #include "engine/tour_planner.hpp"
+#include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
+#include "io/job_file.hpp"
+#include "io/trajectory_export.hpp"
 #include "io/transfer_cache.hpp"
+#include "solvers/robot/pose_ik.hpp"
 
 namespace robotour {
 
@@ -120,9 +129,91 @@ void print_tours(const JobPlan& plan, const SequencingOutcome& tours) {
 
 }  // namespace
 
+namespace {
+
+// A job file's task:, transfer: and sequence: keys as plan_tour's settings, every one given (the
+// job file's defaults filled in), so that the plan built from them is the job's.
+api::PlanSettings plan_settings_of(const JobConfig& job, const RunOverrides& overrides) {
+  api::PlanSettings s;
+  s.name = job.name;
+  const TransferSettings& t = job.transfer;
+  s.transfer.grid = t.grid;
+  s.transfer.optimize_path = t.optimize_path;
+  s.transfer.starts = t.starts;
+  s.transfer.check_factor = t.check_factor;
+  s.transfer.tolerance = t.tolerance;
+  s.transfer.max_iterations = t.max_iterations;
+  s.transfer.optimizer = to_string(t.optimizer);
+  s.transfer.start_tolerance = t.start_tolerance;
+  s.transfer.same_basin_distance = t.same_basin_distance;
+  s.refine_grid = job.refine_grid;
+  s.refine_knots = job.refine_knots;
+  const TaskConfig& task = job.task;
+  s.closed = task.tour == TourKind::closed;
+  if (task.start.kind == TourStart::Kind::point) s.start = task.start.point;
+  s.start_home = task.start.kind == TourStart::Kind::home;
+  s.ik = task.ik.all ? std::vector<std::string>{"all"} : task.ik.branches;
+  s.normals.assign(task.normals.begin(), task.normals.end());
+  if (task.normal) s.normal = *task.normal;
+  if (!task.tool_rotation.angles_deg.empty()) {
+    s.tool_rotation_deg = task.tool_rotation.angles_deg;
+  } else {
+    s.tool_rotation_step_deg = task.tool_rotation.step_deg;
+    s.tool_rotation_min_deg = task.tool_rotation.min_deg;
+    s.tool_rotation_max_deg = task.tool_rotation.max_deg;
+  }
+  s.standoff_m = task.standoff_m;
+  s.plane_tolerance = task.plane_tolerance;
+  const SequenceConfig& q = job.sequence;
+  s.matrix = to_string(q.matrix);
+  s.candidates = q.candidates;
+  const GaSettings& ga = q.ga;  // its fields of scope job (solvers/tour/ga/ga_fields.hpp), the ones a job sets
+  s.seed = ga.seed;
+  s.time_limit = ga.time_limit;
+  s.generations = ga.generations;
+  s.stall_generations = ga.stall_generations;
+  s.islands = ga.islands;
+  s.population = ga.population;
+  s.migration_interval = ga.migration_interval;
+  s.migrants = ga.migrants;
+  s.target_gap = ga.target_gap;
+  s.threads = overrides.threads.value_or(0);
+  s.handle_signals = true;  // Ctrl-C ends the GA at its next epoch (then exit 4)
+  return s;
+}
+
+// The job's plan: its values through the API's points_plan, then the job's outputs and cache.
+JobPlan plan_of_job(const std::string& job_file, const RunOverrides& overrides) {
+  JobConfig job = parse_job_file(job_file);
+  if (overrides.out_dir) job.output.dir = *overrides.out_dir;
+  if (overrides.cache) job.output.cache = *overrides.cache == "none" ? std::string() : *overrides.cache;
+  if (overrides.seed) job.sequence.ga.seed = *overrides.seed;
+  const api::Robot robot = api::robot_of_job(job);
+  auto cell = std::make_shared<api::Obstacles::Impl>();
+  cell->cell = cell_model_from_job(job, robot.impl().model);
+  const api::Obstacles obstacles(std::move(cell));
+  JobPlan plan = api::points_plan(robot, job.task.points, obstacles, plan_settings_of(job, overrides),
+                                  api::PlanSource{job.job_file});
+  plan.out_dir = job.output.dir;
+  plan.cache_path = job.output.cache;
+  plan.trajectory_rate = job.output.trajectory_rate;
+  for (const std::string& format : job.output.exports) {
+    if (format == "urscript" && plan.model.dof() != kUrJoints)
+      throw InputError(job.job_file, "output.export",
+                       fmt::format("urscript drives six-joint UR arms; robot {} has {} joints", plan.model.name,
+                                   plan.model.dof()));
+    plan.exports.push_back(export_format_from_string(format));
+  }
+  plan.export_rate = job.output.export_rate;
+  plan.effective_config = describe_job(job);
+  return plan;
+}
+
+}  // namespace
+
 int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides, JobOutcome* outcome) {
   const auto t_start = std::chrono::steady_clock::now();
-  const JobPlan plan = load_job_plan(job_file, overrides);
+  const JobPlan plan = plan_of_job(job_file, overrides);
   if (outcome) outcome->out_dir = plan.out_dir;
   InterruptGuard guard;  // from here on, SIGINT/SIGTERM end the run with exit 4, never half-written
   const int threads = plan.threads > 0 ? plan.threads : tbb::info::default_concurrency();
