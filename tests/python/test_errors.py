@@ -149,3 +149,32 @@ def test_a_jobs_cell_takes_the_jobs_robot(source):
     q = np.array([0.1, -1.2, 1.4, -1.8, -1.57, 0.3])
     t = robotour.transfer(robotour.Robot.from_job(job), q, q, obstacles=cell)
     assert (t.status, t.time) == ("degenerate", 0.0)
+
+
+# What only a whole job shows, said in the job file's words at its keys (the pipeline builds the
+# job's plan by plan_tour's code, api/pipeline.cpp): robotour run and robotour.run alike.
+WHOLE_JOB = [
+    ("robot: {model: elbow3}\ntask: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]]}\n"
+     "obstacles:\n  - plane: {point: [0.9, 0, 0], normal: [1, 0, 0]}\n",
+     "task.points: 2 task points lie beyond an obstacle plane by more than task.plane_tolerance"),
+    ("robot: {model: puma560_6dof}\ntask: {points: [[0.5, 0.1, 0.2], [0.5, -0.1, 0.2]]}\n",
+     "task.normal: P1 (0.500000, 0.100000, 0.200000) has no surface normal for the tool axis of a six-axis arm: "
+     "give the points CSV nx,ny,nz columns, set task.normal, or put the point on an obstacle plane"),
+    ("robot: {model: elbow3}\ntask: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]], standoff_m: 0.01}\n",
+     "task.normal: P1 (1.000000, -0.550000, 0.200000) has no surface normal"),
+    ("robot: {model: ROBOTS/ur5.urdf, joints: [shoulder_pan, shoulder_lift, elbow, wrist_1]}\n"
+     "task: {points: [[0.4, 0.1, 0.2], [0.4, -0.1, 0.2]]}\n",
+     "robot.model: robot 'ur5' has 4 moving joints; jobs plan for arms of 3 joints (the tool point) or of 6 or more "
+     "(the tool pose: point and approach axis)"),
+]
+
+
+@pytest.mark.parametrize("body, words", WHOLE_JOB, ids=["beyond", "six_axis_normal", "standoff_normal", "four_joints"])
+def test_what_only_a_whole_job_shows_names_its_keys(tmp_path, source, body, words):
+    job = tmp_path / "whole.yaml"
+    job.write_text("name: whole\n" + body.replace("ROBOTS", f"{source}/jobs/robots"))
+    run = cli("run", job, "--out", tmp_path / "out", check=False)
+    with pytest.raises(robotour.Error) as e:
+        robotour.run(str(job), out=str(tmp_path / "out"))
+    assert (e.value.code, str(e.value)) == (run.returncode, run.stderr.strip())  # the whole message, every line
+    assert e.value.code == 2 and str(e.value).startswith(f"robotour: error: {job}: {words}"), str(e.value)
