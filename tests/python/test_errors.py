@@ -1,11 +1,12 @@
 """Bad input: robotour.Error with the command line's message and exit code."""
+import math
 import re
 
 import numpy as np
 import pytest
 
 import robotour
-from conftest import cli, cli_error_line
+from conftest import SOURCE, cli, cli_error_line
 
 
 def expect_cli_error(call, *cli_args):
@@ -80,10 +81,38 @@ def test_one_rule_for_transfer_settings(tmp_path):
             assert e.value.code == code == 2 and str(e.value) == f"robotour: error: argument: {key}: {words}", kwargs
 
 
-def test_bad_plane():
+# A bad obstacle plane as values, the field its error names; the same plane in a job file's
+# obstacles: list (None: a job file cannot write the value, YAML's .nan is no number there).
+BAD_PLANES = [
+    (([0, 0, 0], [0, 0, 0]), "normal", "{point: [0, 0, 0], normal: [0, 0, 0]}"),
+    (([1, 0, 0], [1, 0, 0], -0.1), "clearance", "{point: [1, 0, 0], normal: [1, 0, 0], clearance: -0.1}"),
+    (([1, 0, 0], [1, 0, 0], -2), "clearance", "{point: [1, 0, 0], normal: [1, 0, 0], clearance: -2}"),
+    (([1, 0, 0], [1, 0, 0], math.inf), "clearance", None),
+    (([1, math.nan, 0], [1, 0, 0]), "point[1]", None),
+    (([1, 0, 0], [1, 0, -math.inf]), "normal[2]", None),
+]
+
+
+@pytest.mark.parametrize("plane, field, job_plane", BAD_PLANES, ids=[c[1] + "=" + str(c[0]) for c in BAD_PLANES])
+def test_a_bad_plane_is_refused_in_the_job_files_words(tmp_path, plane, field, job_plane):
+    # Obstacles(planes) names obstacles[k], Obstacles.cell planes[k]; both by the job file's rule.
     with pytest.raises(robotour.Error) as e:
-        robotour.transfer(robotour.Robot("elbow3"), np.zeros(3), np.ones(3), obstacles=[([0, 0, 0], [0, 0, 0])])
-    assert e.value.code == 2 and "obstacles[0]" in str(e.value)
+        robotour.transfer(robotour.Robot("elbow3"), np.zeros(3), np.ones(3), obstacles=[plane])
+    assert e.value.code == 2 and f"argument: obstacles[0].{field}: " in str(e.value), str(e.value)
+    ours = str(e.value).split(f"argument: obstacles[0].{field}: ", 1)[1]
+    robot = robotour.Robot.from_urdf(f"{SOURCE}/jobs/robots/ur5.urdf")
+    with pytest.raises(robotour.Error) as e:
+        robotour.Obstacles.cell(robot, planes=[([1, 0, 0], [1, 0, 0]), plane])
+    assert (e.value.code, str(e.value)) == (2, f"robotour: error: argument: planes[1].{field}: {ours}")
+    if job_plane is None:
+        assert ours.startswith("expected a finite number, found "), ours
+        return
+    job = tmp_path / "bad.yaml"
+    job.write_text("name: bad\nrobot: {model: elbow3}\ntask: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]]}\n"
+                   f"obstacles:\n  - plane: {job_plane}\n")
+    code, line = cli_error_line("validate", str(job))
+    assert code == 2
+    assert re.split(rf"obstacles\[0\]\.plane\.{re.escape(field)} \(line \d+\): ", line)[1] == ours, line
 
 
 def test_an_infeasible_transfer_cannot_be_sampled(tmp_path):
@@ -120,3 +149,32 @@ def test_a_jobs_cell_takes_the_jobs_robot(source):
     q = np.array([0.1, -1.2, 1.4, -1.8, -1.57, 0.3])
     t = robotour.transfer(robotour.Robot.from_job(job), q, q, obstacles=cell)
     assert (t.status, t.time) == ("degenerate", 0.0)
+
+
+# What only a whole job shows, said in the job file's words at its keys (the pipeline builds the
+# job's plan by plan_tour's code, api/pipeline.cpp): robotour run and robotour.run alike.
+WHOLE_JOB = [
+    ("robot: {model: elbow3}\ntask: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]]}\n"
+     "obstacles:\n  - plane: {point: [0.9, 0, 0], normal: [1, 0, 0]}\n",
+     "task.points: 2 task points lie beyond an obstacle plane by more than task.plane_tolerance"),
+    ("robot: {model: puma560_6dof}\ntask: {points: [[0.5, 0.1, 0.2], [0.5, -0.1, 0.2]]}\n",
+     "task.normal: P1 (0.500000, 0.100000, 0.200000) has no surface normal for the tool axis of a six-axis arm: "
+     "give the points CSV nx,ny,nz columns, set task.normal, or put the point on an obstacle plane"),
+    ("robot: {model: elbow3}\ntask: {points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15]], standoff_m: 0.01}\n",
+     "task.normal: P1 (1.000000, -0.550000, 0.200000) has no surface normal"),
+    ("robot: {model: ROBOTS/ur5.urdf, joints: [shoulder_pan, shoulder_lift, elbow, wrist_1]}\n"
+     "task: {points: [[0.4, 0.1, 0.2], [0.4, -0.1, 0.2]]}\n",
+     "robot.model: robot 'ur5' has 4 moving joints; jobs plan for arms of 3 joints (the tool point) or of 6 or more "
+     "(the tool pose: point and approach axis)"),
+]
+
+
+@pytest.mark.parametrize("body, words", WHOLE_JOB, ids=["beyond", "six_axis_normal", "standoff_normal", "four_joints"])
+def test_what_only_a_whole_job_shows_names_its_keys(tmp_path, source, body, words):
+    job = tmp_path / "whole.yaml"
+    job.write_text("name: whole\n" + body.replace("ROBOTS", f"{source}/jobs/robots"))
+    run = cli("run", job, "--out", tmp_path / "out", check=False)
+    with pytest.raises(robotour.Error) as e:
+        robotour.run(str(job), out=str(tmp_path / "out"))
+    assert (e.value.code, str(e.value)) == (run.returncode, run.stderr.strip())  # the whole message, every line
+    assert e.value.code == 2 and str(e.value).startswith(f"robotour: error: {job}: {words}"), str(e.value)
