@@ -162,3 +162,61 @@ TEST(ToppraSensitivity, FusedAndReferenceGridsGiveTheSameGradient) {
     EXPECT_LE((g_fused - g_reference).norm(), 1e-9 * g_fused.norm()) << model.name;
   }
 }
+
+// The richer path family (the cubic B-spline with k = 1..3 interior knots): the same pass gives
+// the (2 + k)·dof parameter derivatives, the offsets' lanes included, equal to central differences
+// of the greedy time where the branch structure holds; on the presets (joint 0 about gravity: its
+// lanes folded into one kernel sample), Coulomb friction and the tilted gravity.
+TEST(ToppraSensitivity, RicherFamilyGradientMatchesCentralDifferences) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  constexpr double kStep = 1e-6;
+  int compared = 0, kinked = 0, offsets_compared = 0;
+  for (const RobotModel& model : models()) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const int dof = model.dof();
+      const int knots = 1 + trial % kMaxInteriorKnots;
+      JointVec qa = JointVec::Zero(dof), qb = JointVec::Zero(dof);
+      qa.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+      qb.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+      for (int j = 3; j < dof; ++j) {
+        qa[j] = uni(rng);
+        qb[j] = uni(rng);
+      }
+      Slopes u = HermitePath::with_interior_knots(HermitePath::straight_slopes(qa, qb), knots);
+      for (int i = 2 * dof; i < u.size(); ++i) u[i] = 0.3 * uni(rng);  // offsets off the cubic
+      const int n = (knots + 1) * (trial % 2 ? 12 : 40);  // the knots on nodes, or not:
+      const int m = n + (trial == 5 ? 1 : 0);             // the node values are C2 either way
+      Toppra toppra;
+      const Greedy g = greedy(model, qa, qb, u, m, toppra);
+      if (!g.ok) continue;
+      ToppraSensitivity sensitivity;
+      double time = 0.0;
+      Slopes grad{};
+      ASSERT_TRUE(sensitivity.gradient(model, grid_of(model, qa, qb, u, m), toppra, time, grad, nullptr, knots))
+          << model.name << " trial " << trial;
+      EXPECT_NEAR(time / g.time, 1.0, 1e-12);
+      ASSERT_EQ(grad.size(), (2 + knots) * dof);
+      double scale = 1.0;
+      for (double v : u) scale = std::max(scale, std::abs(v));
+      const double h = kStep * scale;
+      for (int i = 0; i < grad.size(); ++i) {
+        Slopes up = u, down = u;
+        up[i] += h;
+        down[i] -= h;
+        Toppra t_up, t_down;
+        const Greedy gu = greedy(model, qa, qb, up, m, t_up), gd = greedy(model, qa, qb, down, m, t_down);
+        if (!gu.ok || !gd.ok || !same_structure(g, gu) || !same_structure(g, gd)) {
+          ++kinked;
+          continue;
+        }
+        const double fd = (gu.time - gd.time) / (2.0 * h);
+        EXPECT_NEAR(grad[i], fd, 1e-7 * (g.time + std::abs(fd))) << model.name << " trial " << trial << " lane " << i;
+        ++compared;
+        if (i >= 2 * dof) ++offsets_compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 100) << kinked << " differences straddled a kink";
+  EXPECT_GE(offsets_compared, 40);
+}

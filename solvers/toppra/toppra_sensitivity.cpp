@@ -23,9 +23,7 @@ using Kind = Toppra::BoundSource::Kind;
 // 4·dof of central ones (which were ~1e-10): the gradient costs 1.4× less (bench/log/transfer_solver.md,
 // "coarse starts, fine polish, forward-difference dynamics").
 constexpr double kDynamicsStep = 1e-7;
-struct Basis {
-  double h, dh, ddh;
-};
+using detail::Basis;
 
 // The Hermite basis functions of the end slopes at s, with their first two derivatives.
 std::array<Basis, 2> basis_at(double s) {
@@ -42,7 +40,41 @@ bool turns_about_gravity(const RobotModel& model) {
   return axis.cross(model.gravity).norm() <= kParallelTolerance * model.gravity.norm();
 }
 
+// The weights of the B-spline with k interior knots at s, for each of its 2 + k parameter blocks:
+// a one-joint path with that block's parameter 1 and everything else 0 (q(s) is linear in qa, qb
+// and u, the same for every joint).
+template <int kBlocks>
+std::array<Basis, kBlocks> spline_basis_at(double s) {
+  std::array<Basis, kBlocks> out;
+  const JointVec zero = joint_values({0.0});
+  for (int i = 0; i < kBlocks; ++i) {
+    Slopes u = Slopes::Zero(kBlocks);
+    u[i] = 1.0;
+    JointVec q, dq, ddq;
+    HermitePath(zero, zero, u).evaluate(s, q, dq, ddq);
+    out[static_cast<std::size_t>(i)] = Basis{q[0], dq[0], ddq[0]};
+  }
+  return out;
+}
+
 }  // namespace
+
+template <int kDof, int kBlocks>
+void detail::SensitivityPass<kDof, kBlocks>::basis_for(int n) {
+  if (basis_intervals_ == n) return;
+  basis_intervals_ = n;
+  step_.resize(static_cast<std::size_t>(n) + 1);
+  ratio_.resize(step_.size());
+  const double ds = 1.0 / n;
+  for (int k = 0; k <= n; ++k) {
+    if constexpr (kBlocks == 2) {
+      step_[k] = basis_at(k * ds);
+      ratio_[k] = basis_at(static_cast<double>(k) / n);
+    } else {
+      step_[k] = ratio_[k] = spline_basis_at<kBlocks>(k * ds);
+    }
+  }
+}
 
 // T depends on x_1..x_N−1 only. x_k+1 is the recorded end of K_k+1 or a row of stage k; an end of
 // K_k is the velocity bound (no dynamics), a pure row of stage k (and the ends of K_k+1 in its y
@@ -50,8 +82,8 @@ bool turns_about_gravity(const RobotModel& model) {
 // from k to k + 1, so one ascending sweep sees every mark before it is read. The dynamics
 // derivatives are needed at the nodes of marked stages only: on a path that cruises at the
 // velocity bound the interior nodes need none, and the kernel runs on the rest alone.
-template <int kDof>
-void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
+template <int kDof, int kBlocks>
+void detail::SensitivityPass<kDof, kBlocks>::mark_needed(const Toppra& toppra) {
   const auto steps = toppra.step_sources();
   const auto his = toppra.hi_sources();
   const auto los = toppra.lo_sources();
@@ -85,9 +117,10 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
     if (stage_[k]) node_[k] = node_[k + 1] = 1;
 }
 
-// The slope derivatives of m, c, g at the needed nodes are forward differences of the fused kernel
-// along each basis direction: lane i moves joint j = i mod dof by ε·h(s) in q, ε·h'(s) in q' and
-// ε·h''(s) in q'', h = h10 for ra (i < dof) and h11 for rb. The kernel runs on a copy of the model
+// The parameter derivatives of m, c, g at the needed nodes are forward differences of the fused
+// kernel along each basis direction: lane i moves joint j = i mod dof by ε·h(s) in q, ε·h'(s) in q'
+// and ε·h''(s) in q'', h the weight of block i / dof (the cubic: h10 for ra, h11 for rb; the
+// B-spline: its weights, basis_for). The kernel runs on a copy of the model
 // without Coulomb friction: its sign(q') term is constant along u (zero derivative) but would
 // jump between the samples where q'_j crosses 0. Without Coulomb friction the model is smooth
 // already, and the grid's own m, c, g (the same kernel, lane by lane, on the same samples) are the
@@ -95,32 +128,33 @@ void detail::SensitivityPass<kDof>::mark_needed(const Toppra& toppra) {
 //
 // When joint 0 turns about the direction of gravity, m, c and g do not depend on q_0 (turning the
 // whole arm about a vertical axis changes neither its inertia nor its potential energy), so ra_0
-// and rb_0 act through q'_0 and q''_0 alone, on which m and c depend linearly and quadratically:
-// one sample moved by ε in both gives M e_0 (the change of m) and M e_0 + 2Γ(q', e_0) (of c), and
-// both lanes follow from them. That is 2·dof − 1 samples per node.
-template <int kDof>
-void detail::SensitivityPass<kDof>::sample_dynamics(const RobotModel& model, const FusedPathDynamics& smooth,
+// and rb_0 (and every block's joint-0 lane) act through q'_0 and q''_0 alone, on which m and c
+// depend linearly and quadratically: one sample moved by ε in both gives M e_0 (the change of m)
+// and M e_0 + 2Γ(q', e_0) (of c), and every joint-0 lane follows from them. That is
+// blocks·(dof − 1) + 1 samples per node (2·dof − 1 for the cubic).
+template <int kDof, int kBlocks>
+void detail::SensitivityPass<kDof, kBlocks>::sample_dynamics(const RobotModel& model, const FusedPathDynamics& smooth,
                                                     const PathGrid& grid) {
   const int n = grid.intervals();
   base_from_grid_ = grid.fused() && !model.coulomb.any();
   yaw_free_ = turns_about_gravity(model);
   // The kernel's samples per node: the node itself when the grid's values cannot be used (on the
-  // smooth model), then slope lanes 0..2·dof−1 in order, without lane dof (rb_0) when it is folded
-  // into lane 0. Lane i > dof is then sample i − 1 after the unmoved one.
+  // smooth model), then the lanes in order, without the joint-0 lanes of blocks 1.. when they are
+  // folded into lane 0. Lane b·dof + j (j > 0) is then sample b·dof + j − b after the unmoved ones.
   const int unmoved = base_from_grid_ ? 0 : 1;  // samples before the first moved one
   const int folded = yaw_free_ ? 1 : 0;
-  per_node_ = unmoved + kSlopes - folded;
+  per_node_ = unmoved + kSlopes - folded * (kBlocks - 1);
+  basis_for(n);
   slot_.assign(n + 1, -1);
   int needed = 0;
   for (int k = 0; k <= n; ++k)
     if (node_[k]) slot_[k] = needed++;
   buffer_.resize(kDof, std::max(1, needed * per_node_));
   using T = PathTermsBuffer;
-  const double ds = 1.0 / n;
   const double e = kDynamicsStep;
   for (int k = 0; k <= n; ++k) {
     if (slot_[k] < 0) continue;
-    const std::array<Basis, 2> b = basis_at(k * ds);
+    const NodeBasis& b = step_[k];
     for (int j = 0; j < kDof; ++j) {
       const double q = grid.q(j)[k], dq = grid.dq(j)[k], ddq = grid.ddq(j)[k];  // the path at node k
       double* rq = buffer_.row(T::kQ, j) + slot_[k] * per_node_;
@@ -129,7 +163,7 @@ void detail::SensitivityPass<kDof>::sample_dynamics(const RobotModel& model, con
       std::fill(rq, rq + per_node_, q);
       std::fill(rdq, rdq + per_node_, dq);
       std::fill(rddq, rddq + per_node_, ddq);
-      for (int side = 0; side < 2; ++side) {  // ra_j, then rb_j
+      for (int side = 0; side < kBlocks; ++side) {  // ra_j, rb_j, then the offsets d_i,j
         if (yaw_free_ && j == 0) {  // the folded lane: q'_0 and q''_0 by ε, q_0 as it is
           if (side == 0) {
             rdq[unmoved] += e;
@@ -137,7 +171,7 @@ void detail::SensitivityPass<kDof>::sample_dynamics(const RobotModel& model, con
           }
           continue;
         }
-        const int point = unmoved + side * kDof + j - (side == 1 ? folded : 0);
+        const int point = unmoved + side * kDof + j - side * folded;
         rq[point] += e * b[side].h;
         rdq[point] += e * b[side].dh;
         rddq[point] += e * b[side].ddh;
@@ -147,9 +181,9 @@ void detail::SensitivityPass<kDof>::sample_dynamics(const RobotModel& model, con
   if (needed > 0) buffer_.evaluate(smooth);
 }
 
-// d(m, c, g at node k, joint j)/du as three 2·dof vectors, from the samples (sample_dynamics).
-template <int kDof>
-void detail::SensitivityPass<kDof>::node_derivatives(const PathGrid& grid, int k, int j, Lanes& dm, Lanes& dc,
+// d(m, c, g at node k, joint j)/du as three lane vectors, from the samples (sample_dynamics).
+template <int kDof, int kBlocks>
+void detail::SensitivityPass<kDof, kBlocks>::node_derivatives(const PathGrid& grid, int k, int j, Lanes& dm, Lanes& dc,
                                                      Lanes& dg) const {
   using T = PathTermsBuffer;
   const int unmoved = base_from_grid_ ? 0 : 1;
@@ -167,16 +201,17 @@ void detail::SensitivityPass<kDof>::node_derivatives(const PathGrid& grid, int k
     dc[i] = (oc[unmoved + i] - c0) * inv;
     dg[i] = (og[unmoved + i] - g0) * inv;
   }
-  for (int i = kDof; i < kSlopes; ++i) {  // rb lanes (rb_0 replaced below when folded)
-    dm[i] = (om[unmoved + i - folded] - m0) * inv;
-    dc[i] = (oc[unmoved + i - folded] - c0) * inv;
-    dg[i] = (og[unmoved + i - folded] - g0) * inv;
+  for (int i = kDof; i < kSlopes; ++i) {  // the later blocks' lanes (joint 0's replaced below when folded)
+    const int at = unmoved + i - (i / kDof) * folded;
+    dm[i] = (om[at] - m0) * inv;
+    dc[i] = (oc[at] - c0) * inv;
+    dg[i] = (og[at] - g0) * inv;
   }
   if (!yaw_free_) return;
   const double mass_column = dm[0];       // (M e_0)_j
   const double coriolis = dc[0] - dm[0];  // 2Γ(q', e_0)_j
-  const std::array<Basis, 2> b = basis_at(static_cast<double>(k) / grid.intervals());
-  for (int side = 0; side < 2; ++side) {
+  const NodeBasis& b = ratio_[k];
+  for (int side = 0; side < kBlocks; ++side) {
     dm[side * kDof] = b[side].dh * mass_column;
     dc[side * kDof] = b[side].dh * coriolis + b[side].ddh * mass_column;
     dg[side * kDof] = 0.0;
@@ -184,8 +219,8 @@ void detail::SensitivityPass<kDof>::node_derivatives(const PathGrid& grid, int k
 }
 
 // The rows of stage k as lines in y (line_of), and the adjoint of such a line sent to its row.
-template <int kDof>
-void detail::SensitivityPass<kDof>::row_adjoint(int k, int index, double ap, double aq, double ar) {
+template <int kDof, int kBlocks>
+void detail::SensitivityPass<kDof, kBlocks>::row_adjoint(int k, int index, double ap, double aq, double ar) {
   const int j = index / Toppra::kRowsPerJoint, which = index % Toppra::kRowsPerJoint;
   const double sign = which % 2 == 0 ? 1.0 : -1.0;  // rows 1 and 3 are the lower bounds: −p, −q
   const double h = half_step_inverse_;
@@ -198,8 +233,8 @@ void detail::SensitivityPass<kDof>::row_adjoint(int k, int index, double ap, dou
   adj_g_[at] -= sign * ar;
 }
 
-template <int kDof>
-void detail::SensitivityPass<kDof>::line_adjoint(int k, int index, double a_r, double a_q, double& bound_adjoint) {
+template <int kDof, int kBlocks>
+void detail::SensitivityPass<kDof, kBlocks>::line_adjoint(int k, int index, double a_r, double a_q, double& bound_adjoint) {
   if (index == kRows) {  // the end of K_k+1: (bound, 0)
     bound_adjoint += a_r;
     return;
@@ -215,8 +250,8 @@ void detail::SensitivityPass<kDof>::line_adjoint(int k, int index, double a_r, d
 // feeds only K_k−1's ends and the step into k), collecting dT/dm, dT/dc, dT/dg at the nodes and
 // dT/dx_vel; the gradient is their product with the slope derivatives of the node terms. This
 // replaces 2·dof-wide tangents through every operation of the passes.
-template <int kDof>
-bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const FusedPathDynamics& smooth,
+template <int kDof, int kBlocks>
+bool detail::SensitivityPass<kDof, kBlocks>::gradient(const RobotModel& model, const FusedPathDynamics& smooth,
                                              const PathGrid& grid, const Toppra& toppra, double& time, Slopes& grad) {
   constexpr int kPerJoint = Toppra::kRowsPerJoint;
   if (model.viscous.any()) return false;
@@ -384,12 +419,11 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Fuse
       }
     }
     const int j = x_vel_joint_[k];
-    if (adj_x_vel_[k] != 0.0 && j >= 0) {  // x_vel = q̇_b² / q'_j², q'_j linear in ra_j, rb_j
+    if (adj_x_vel_[k] != 0.0 && j >= 0) {  // x_vel = q̇_b² / q'_j², q'_j linear in joint j's lanes
       const double d = grid.dq(j)[k];
       const double dx = -2.0 * x_vel_[k] / d * adj_x_vel_[k];
-      const std::array<Basis, 2> b = basis_at(k * ds);
-      g[j] += dx * b[0].dh;
-      g[kDof + j] += dx * b[1].dh;
+      const NodeBasis& b = step_[k];
+      for (int side = 0; side < kBlocks; ++side) g[side * kDof + j] += dx * b[side].dh;
     }
   }
   grad.resize(kSlopes);
@@ -399,37 +433,44 @@ bool detail::SensitivityPass<kDof>::gradient(const RobotModel& model, const Fuse
   return true;
 }
 
-template class detail::SensitivityPass<3>;
-template class detail::SensitivityPass<4>;
-template class detail::SensitivityPass<5>;
-template class detail::SensitivityPass<6>;
-template class detail::SensitivityPass<7>;
-static_assert(kMinDof == 3 && kMaxDof == 7, "one SensitivityPass per joint count");
+static_assert(kMinDof == 3 && kMaxDof == 7 && kMaxInteriorKnots == 3, "one SensitivityPass per joint count and family");
 
 namespace {
 template <int kDof>
-bool run_pass(auto& pass, const RobotModel& model, const FusedPathDynamics& smooth, const PathGrid& grid,
-              const Toppra& toppra, double& time, Slopes& grad) {
-  if (!std::holds_alternative<detail::SensitivityPass<kDof>>(pass)) pass.template emplace<detail::SensitivityPass<kDof>>();
-  return std::get<detail::SensitivityPass<kDof>>(pass).gradient(model, smooth, grid, toppra, time, grad);
+std::unique_ptr<detail::SensitivityPassBase> make_pass_for(int blocks) {
+  switch (blocks) {
+    case 2: return std::make_unique<detail::SensitivityPass<kDof, 2>>();
+    case 3: return std::make_unique<detail::SensitivityPass<kDof, 3>>();
+    case 4: return std::make_unique<detail::SensitivityPass<kDof, 4>>();
+    case 5: return std::make_unique<detail::SensitivityPass<kDof, 5>>();
+    default: throw std::logic_error("ToppraSensitivity: unsupported interior knots " + std::to_string(blocks - 2));
+  }
+}
+std::unique_ptr<detail::SensitivityPassBase> make_pass(int dof, int blocks) {
+  switch (dof) {
+    case 3: return make_pass_for<3>(blocks);
+    case 4: return make_pass_for<4>(blocks);
+    case 5: return make_pass_for<5>(blocks);
+    case 6: return make_pass_for<6>(blocks);
+    case 7: return make_pass_for<7>(blocks);
+    default: throw std::logic_error("ToppraSensitivity: unsupported joint count " + std::to_string(dof));
+  }
 }
 }  // namespace
 
 bool ToppraSensitivity::gradient(const RobotModel& model, const PathGrid& grid, const Toppra& toppra, double& time,
-                                 Slopes& grad, const FusedPathDynamics* kept) {
+                                 Slopes& grad, const FusedPathDynamics* kept, int interior_knots) {
   if (!kept) {
     const FusedPathDynamics built(model, false);
-    return gradient(model, grid, toppra, time, grad, &built);
+    return gradient(model, grid, toppra, time, grad, &built, interior_knots);
   }
-  const FusedPathDynamics& smooth = *kept;
-  switch (model.dof()) {
-    case 3: return run_pass<3>(pass_, model, smooth, grid, toppra, time, grad);
-    case 4: return run_pass<4>(pass_, model, smooth, grid, toppra, time, grad);
-    case 5: return run_pass<5>(pass_, model, smooth, grid, toppra, time, grad);
-    case 6: return run_pass<6>(pass_, model, smooth, grid, toppra, time, grad);
-    case 7: return run_pass<7>(pass_, model, smooth, grid, toppra, time, grad);
-    default: throw std::logic_error("ToppraSensitivity: unsupported joint count " + std::to_string(model.dof()));
+  const int blocks = 2 + interior_knots;
+  if (!pass_ || pass_dof_ != model.dof() || pass_blocks_ != blocks) {
+    pass_ = make_pass(model.dof(), blocks);
+    pass_dof_ = model.dof();
+    pass_blocks_ = blocks;
   }
+  return pass_->gradient(model, *kept, grid, toppra, time, grad);
 }
 
 }  // namespace robotour

@@ -49,9 +49,10 @@ double SlopeEvaluator::time_and_gradient(const Slopes& u, Slopes& grad) {
   const ToppraResult r = solve_at(u);
   if (!r.ok()) return kInf;
   double t = 0.0;
-  // The exact pass differentiates through the cubic's end slopes; the richer family's parameters
-  // take the central differences below.
-  if (u.size() == 2 * model_.dof() && sensitivity_.gradient(model_, path_grid_, toppra_, t, grad, &smooth_kernel_)) {
+  // The exact pass differentiates through every parameter of either family; a model with viscous
+  // friction takes the differences below.
+  const int knots = HermitePath::interior_knots_of(static_cast<int>(u.size()), model_.dof());
+  if (sensitivity_.gradient(model_, path_grid_, toppra_, t, grad, &smooth_kernel_, knots)) {
     ++gradients_;
     return r.time;
   }

@@ -26,9 +26,10 @@ class SlopeEvaluator {
   // T*(u) on the coarse grid, ignoring geometry; +inf when the path has no feasible time law.
   double time(const Slopes& u);
   // T*(u) and dT*/du (ToppraSensitivity: exact along the greedy pass's active branches, one-sided
-  // at a kink). Where that does not apply (viscous friction) the gradient is taken by central
-  // differences of time(), and for the richer path family's parameters (hermite_path.hpp) by
-  // forward differences. grad is left unspecified when the time is +inf.
+  // at a kink), for the cubic's end slopes and for the richer path family's parameters
+  // (hermite_path.hpp) alike. Where that does not apply (viscous friction) the gradient is taken
+  // by central differences of time(), for the richer family by forward differences. grad is left
+  // unspecified when the time is +inf.
   double time_and_gradient(const Slopes& u, Slopes& grad);
   // Whether the path passes the verification's geometry check.
   bool certified(const Slopes& u) const;
