@@ -27,8 +27,9 @@
 // it, and prints the gap of the default (and of the refined) time to it, and its forward checks.
 // --refine-knots K1,K2,... (with --refine) also refines with the richer path of each K interior
 // knots (TransferRefiner's B-spline; K = 0 is the sharp grid alone) on the smallest multiple of
-// K + 1 at or above G, and prints each one's gain, CPU per pair and, with --collocation, its gap
-// to the reference.
+// K + 1 at or above G, and prints each one's gain, CPU per pair, its time above the best known (the
+// best cubic on the matrix grid, so a negative gap is the refinement's gain over the family and the
+// grid) and, with --collocation, its gap to the reference.
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -270,20 +271,23 @@ struct RichRefinement {
 };
 
 // The refinement with the richer path of each of `knots` interior knots: gain over the matrix
-// time and CPU per pair.
+// time, the refined time above the best known cubic on the matrix grid (`best`: the best-known
+// table after this run's results), and CPU per pair.
 std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const TransferSettings& settings, int grid,
-                                                   const std::vector<int>& knots, const std::vector<TransferResult>& r) {
+                                                   const std::vector<int>& knots, const std::vector<TransferResult>& r,
+                                                   const BestKnown& best) {
   std::vector<RichRefinement> out;
   for (const int k : knots) {
     RichRefinement rich{k, (grid + k) / (k + 1) * (k + 1), {}};
     std::vector<double> cpu;
     rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k);
-    std::vector<double> gain, ms;
+    std::vector<double> gain, ms, above_best;
     int richer = 0;
     double total_ms = 0.0;
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (!std::isfinite(r[i].time) || !(r[i].time > 0.0)) continue;
       gain.push_back(100.0 * (1.0 - rich.refined[i].result.time / r[i].time));
+      above_best.push_back(100.0 * (rich.refined[i].result.time / best.at(key(s, i)) - 1.0));
       ms.push_back(1e3 * cpu[i]);
       total_ms += ms.back();
       if (rich.refined[i].interior_knots > 0) ++richer;
@@ -292,6 +296,9 @@ std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const Trans
                 "on %d of %zu; CPU ms/pair median %.2f mean %.2f\n",
                 s.name.c_str(), k, rich.grid, percentile(gain, 0.5), percentile(gain, 1.0), richer, gain.size(),
                 percentile(ms, 0.5), total_ms / static_cast<double>(std::max<std::size_t>(1, ms.size())));
+    std::printf("  refine %s with %d interior knots: above the best known (the cubic on the matrix grid) median %.3f %% "
+                "p95 %.3f %% worst %.3f %%\n",
+                s.name.c_str(), k, percentile(above_best, 0.5), percentile(above_best, 0.95), percentile(above_best, 1.0));
     out.push_back(std::move(rich));
   }
   return out;
@@ -464,7 +471,7 @@ int main(int argc, char** argv) {
     std::vector<RefinedTransfer> refined;
     if (refine_grid > 0) print_refinement(s, tested, refine_grid, r, refined);
     const std::vector<RichRefinement> rich =
-        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r) : std::vector<RichRefinement>{};
+        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best) : std::vector<RichRefinement>{};
     if (collocation_pairs > 0) print_collocation(s, tested, collocation_pairs, r, refined, rich);
     std::fflush(stdout);
   }

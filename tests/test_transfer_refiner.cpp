@@ -221,6 +221,59 @@ TEST(RicherPathRefinementCli, JsonNamesTheKnotsAndIsSymmetric) {
   EXPECT_NE(odd.output.find("--refine-knots"), std::string::npos) << odd.output;
 }
 
+// Six joints: the same refinement for the six-axis PUMA (the richer path's 6·(2 + k) parameters
+// with the exact gradient): never above the matrix time nor the cubic's sharp-grid time, the same
+// bits both ways, faster than the cubic somewhere, and its trajectory within every bound at 20 kHz
+// with the full inverse dynamics.
+TEST(RicherPathRefinement, SixJointsNeverWorseSymmetricAndVerified) {
+  const RobotModel model = make_puma560_6dof();
+  const TransferSettings settings;
+  constexpr int kSixAxisKnots = 2, kSixAxisGrid = 201;  // a multiple of kSixAxisKnots + 1
+  TransferSolver solver(model, {}, settings);
+  TransferRefiner sharp(model, {}, settings, kSixAxisGrid);
+  TransferRefiner rich(model, {}, settings, kSixAxisGrid, nullptr, kSixAxisKnots);
+  // Inside the arm's joint limits with a margin, away from the folded elbow (as
+  // bench/run_six_joint_transfers.sh draws them).
+  const JointVec lo = joint_values({-2.4, 0.2, -2.6, -1.5, -1.4, -3.0}), hi = joint_values({2.4, 1.6, -0.8, 2.5, 1.4, 3.0});
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto draw = [&] {
+    JointVec q(6);
+    for (int j = 0; j < 6; ++j) q[j] = lo[j] + unit(rng) * (hi[j] - lo[j]);
+    return q;
+  };
+  double best_gain = 0.0;
+  int checked = 0;
+  for (int pair = 0; pair < 3; ++pair) {
+    const JointVec qa = draw(), qb = draw();
+    const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
+    ASSERT_TRUE(is_feasible(ab.status)) << "pair " << pair;
+    const RefinedTransfer cubic = sharp.refine(qa, qb, ab);
+    const RefinedTransfer rab = rich.refine(qa, qb, ab), rba = rich.refine(qb, qa, ba);
+    EXPECT_LE(rab.result.time, ab.time) << "pair " << pair;
+    EXPECT_LE(rab.result.time, cubic.result.time) << "pair " << pair;
+    EXPECT_LE(rba.result.time, ba.time) << "pair " << pair;
+    EXPECT_EQ(rab.result.time, rba.result.time) << "pair " << pair;  // the same bits both ways
+    if (rab.interior_knots == 0) continue;
+    EXPECT_EQ(rab.result.slopes.size(), (2 + kSixAxisKnots) * 6);
+    best_gain = std::max(best_gain, 1.0 - rab.result.time / cubic.result.time);
+    ++checked;
+    const auto samples = sample_transfer(model, qa, qb, rab.result, settings_of(rab, settings), 20000.0);
+    EXPECT_EQ(samples.back().t, rab.result.time);
+    EXPECT_LT((samples.back().q - qb).norm(), 1e-12);
+    double worst_tau = 0.0, worst_vel = 0.0;
+    for (const TrajectorySample& s : samples) {
+      const JointVec tau = inverse_dynamics<double>(model, s.q, s.qd, s.qdd);
+      worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(model.torque_limits).maxCoeff());
+      worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(model.velocity_limits).maxCoeff());
+    }
+    EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << "pair " << pair;
+    EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << "pair " << pair;
+  }
+  EXPECT_GT(checked, 0) << "no six-joint pair kept the richer path";
+  EXPECT_GT(best_gain, 1e-3) << "the richer path never beat the six-joint cubic by 0.1 %";
+}
+
 TEST(RicherPathRefinement, KnotsMustBeGridNodesAndInRange) {
   const Pairs p;
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, 2), std::invalid_argument);  // 200 % 3
