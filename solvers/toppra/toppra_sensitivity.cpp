@@ -17,7 +17,7 @@ namespace {
 using Source = Toppra::BoundSource;
 using Kind = Toppra::BoundSource::Kind;
 // Forward-difference step of the path dynamics along a basis direction (radians per unit slope;
-// the basis functions are at most 4/27 in q). RNEA is analytic, and m, c are linear in q'' and at
+// the cubic's basis functions are at most 4/27 in q, the B-spline's weights at most 1). RNEA is analytic, and m, c are linear in q'' and at
 // most quadratic in q', so the truncation error (~ε·curvature) and the rounding (~1e-16/ε) are
 // both ~1e-9 relative. Forward differences take 1 + 2·dof kernel points per node instead of the
 // 4·dof of central ones (which were ~1e-10): the gradient costs 1.4× less (bench/log/transfer_solver.md,
@@ -140,7 +140,8 @@ void detail::SensitivityPass<kDof, kBlocks>::sample_dynamics(const RobotModel& m
   yaw_free_ = turns_about_gravity(model);
   // The kernel's samples per node: the node itself when the grid's values cannot be used (on the
   // smooth model), then the lanes in order, without the joint-0 lanes of blocks 1.. when they are
-  // folded into lane 0. Lane b·dof + j (j > 0) is then sample b·dof + j − b after the unmoved ones.
+  // folded into lane 0. Folded, lane b·dof + j (j > 0) is then sample b·dof + j − b after the
+  // unmoved ones; unfolded, sample b·dof + j.
   const int unmoved = base_from_grid_ ? 0 : 1;  // samples before the first moved one
   const int folded = yaw_free_ ? 1 : 0;
   per_node_ = unmoved + kSlopes - folded * (kBlocks - 1);
