@@ -3,10 +3,12 @@
 // paper's two baselines (minimum task-space distance, minimum joint-space angular travel), all
 // three timed on the same verified transfer matrix.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/transfer_matrix.hpp"
+#include "solvers/robot/acceleration_bound.hpp"
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/tour_gap.hpp"
 
@@ -27,6 +29,10 @@ struct TourOptions {
   // Joint speed limits (rad/s): the sparse clustered sequencer prices a pair it does not hold
   // from them (sparse_sequencing.hpp); empty: 1 rad/s per joint.
   Eigen::VectorXd velocity_limits;
+  // The arm's certified acceleration bounds (solvers/robot/acceleration_bound.hpp): the sparse
+  // sequencers' lower bound prices a pair it does not hold by the torque-aware transfer bound;
+  // null: by the velocity-limit time alone. Never read by a GA, so tours do not depend on it.
+  std::shared_ptr<const AccelerationMap> acceleration;
 };
 
 struct SequencingOutcome {

@@ -324,26 +324,66 @@ TourProblem time_problem(const TransferMatrix& m, const std::vector<Configuratio
 // velocity-limit time below is a lower bound of every verified transfer.
 constexpr double kVelocityBoundMargin = 1e-6;
 
+// The lower bound of an unsolved pair's time in the bound problems (docs/lower_bounds.md):
+// max_j |Δq_j| / q̇_max,j and, with the arm's certified accelerations, the torque-aware
+// rest-to-rest bound under speeds raised by the margin; both divided by (1 + margin).
+struct TransferTimeBound {
+  SpeedBound speed;
+  std::shared_ptr<const AccelerationMap> acceleration;  // null: the velocity-limit time alone
+  std::vector<JointVec> q;
+  JointVec speed_limits;  // q̇_max · (1 + margin)
+  double factor = 0.0;    // 1 / (1 + margin), or 0 without velocity limits
+  double operator()(int a, int b) const {
+    double t = factor * speed(a, b);
+    if (acceleration) t = std::max(t, factor * rest_to_rest_transfer_bound(*acceleration, q[u(a)], q[u(b)], speed_limits));
+    return t;
+  }
+  // No pair's bound exceeds it: the bang-coast-bang time is at most d/v + v/A, A at least the
+  // smallest cell bound.
+  double largest(double widest) const {
+    double extra = 0.0;
+    if (acceleration)
+      for (int j = 0; j < speed_limits.size(); ++j)
+        extra = std::max(extra, speed_limits[j] / acceleration->least()[j]);
+    return factor * (widest + extra);
+  }
+};
+
+TransferTimeBound transfer_time_bound(const std::vector<Configuration>& configs, const TourOptions& tour,
+                                      const SpeedBound& speed) {
+  TransferTimeBound t;
+  t.speed = speed;
+  const bool have_limits = !configs.empty() && tour.velocity_limits.size() == configs.front().q.size();
+  t.factor = have_limits ? 1.0 / (1.0 + kVelocityBoundMargin) : 0.0;
+  // A map that proved no bound (an arm whose grid's boxes all stayed unresolved) adds nothing.
+  if (have_limits && tour.acceleration && tour.acceleration->dof() == configs.front().q.size() &&
+      tour.acceleration->least().allFinite()) {
+    t.acceleration = tour.acceleration;
+    t.speed_limits = JointVec(tour.velocity_limits * (1.0 + kVelocityBoundMargin));
+    for (const Configuration& c : configs) t.q.push_back(c.q);
+  }
+  return t;
+}
+
 // The bound problem of min_time (docs/lower_bounds.md): the held pairs at their exact times and
-// every other pair at max_j |Δq_j| / q̇_max,j / (1 + margin), a lower bound of any rest-to-rest
-// motion that respects the velocity limits (joint j must travel |Δq_j| at no more than q̇_max,j).
-// Without the joints' velocity limits only 0 is known to be below a time.
+// every other pair at the transfer-time bound above, a lower bound of any rest-to-rest motion
+// that respects the velocity and torque limits. Without the joints' velocity limits only 0 is
+// known to be below a time.
 // `held_only`: the pairs not held are forbidden instead, the problem of the candidate bound
 // (tours over the held pairs only).
 TourProblem bound_problem(const TransferMatrix& m, const std::vector<Configuration>& configs, const TourOptions& tour,
                           const SpeedBound& bound, bool held_only = false) {
-  const bool have_limits = !configs.empty() && tour.velocity_limits.size() == configs.front().q.size();
-  const double factor = have_limits ? 1.0 / (1.0 + kVelocityBoundMargin) : 0.0;
+  const TransferTimeBound time_bound = transfer_time_bound(configs, tour, bound);
   HeldPairs h = held_pairs(m, configs, bound);
   TourProblem p;
   p.cluster = cluster_ids(configs);
   p.closed = tour.closed;
   p.start_cluster = tour.start_point;
   std::function<double(int, int)> unlisted;  // empty: +inf
-  if (!held_only) unlisted = [bound, factor](int a, int b) { return factor * bound(a, b); };
+  if (!held_only) unlisted = time_bound;
   p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(m.size, std::move(h.pairs), std::move(unlisted),
                                                                    std::move(h.neighbours),
-                                                                   std::max(h.largest, factor * h.widest), true));
+                                                                   std::max(h.largest, time_bound.largest(h.widest)), true));
   return p;
 }
 

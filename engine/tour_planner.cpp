@@ -125,6 +125,9 @@ void TourPlanner::sequence(const std::string& job_file) {
                        fmt::format("the tours need {} transfers outside the candidate set that the cache does not hold; "
                                    "`sequence` never solves: use `robotour run {}`", run_.stats.missing, job_file));
   };
+  // The sparse sequencers' lower bound prices the pairs they do not hold from the arm's certified
+  // accelerations; a dense matrix holds every pair and does not need them.
+  if (matrix_plan_.sparse && !tour_.acceleration) tour_.acceleration = std::make_shared<const AccelerationMap>(plan_.model);
   run_.tours = sequence_tours(run_.points, run_.configs, run_.matrix, tour_, plan_.ga, plan_.threads, on_demand);
   if (interrupt_requested())
     throw InterruptedError("interrupted during sequencing; no output was written. The transfer matrix is " +
