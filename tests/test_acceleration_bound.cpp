@@ -87,7 +87,8 @@ TEST(AccelerationMap, NoAdmissibleStateInABoxPassesItsBound) {
         lo[j] = c - half;
         hi[j] = c + half;
       }
-      const JointVec bound = map.over(lo, hi);
+      const AccelerationRange range = map.over(lo, hi);
+      const JointVec bound = range.upper.cwiseMax(-range.lower);
       for (int k = 0; k < kStatesPerBox; ++k) {
         JointVec q(m.dof()), qd(m.dof()), tau(m.dof());
         for (int j = 0; j < m.dof(); ++j) {
@@ -97,7 +98,8 @@ TEST(AccelerationMap, NoAdmissibleStateInABoxPassesItsBound) {
         }
         const JointVec qdd = forward_dynamics(m, q, qd, tau);
         for (int j = 0; j < m.dof(); ++j) {
-          EXPECT_LE(std::abs(qdd[j]), bound[j]) << arm.name << " joint " << j;
+          EXPECT_LE(qdd[j], range.upper[j]) << arm.name << " joint " << j;
+          EXPECT_GE(qdd[j], range.lower[j]) << arm.name << " joint " << j;
           if (std::isfinite(bound[j])) slack = std::max(slack, std::abs(qdd[j]) / bound[j]);
         }
       }
@@ -114,6 +116,13 @@ TEST(RestToRestTime, ClosedForms) {
   EXPECT_DOUBLE_EQ(rest_to_rest_time(3.0, 2.0, 8.0), 3.0 / 2.0 + 2.0 / 8.0);
   EXPECT_NEAR(rest_to_rest_time(0.5, 2.0, 8.0 * (1 + 1e-12)), rest_to_rest_time(0.5 * (1 + 1e-9), 2.0, 8.0), 1e-8);
   EXPECT_DOUBLE_EQ(rest_to_rest_time(3.0, 2.0, std::numeric_limits<double>::infinity()), 1.5);
+  // Towards the goal at most 2, against it 8 rad/s²: V = 1.6 at t = 0.8, braking 0.2 s, 0.8 rad.
+  EXPECT_NEAR(rest_to_rest_time(0.8, 5.0, 2.0, 8.0), 1.0, 1e-15);
+  EXPECT_NEAR(rest_to_rest_time(0.8, 5.0, 8.0, 2.0), 1.0, 1e-15);
+  // The same with a speed limit of 1: ramps 0.5 s and 0.125 s (0.3125 rad), the rest at 1 rad/s.
+  EXPECT_NEAR(rest_to_rest_time(1.0, 1.0, 2.0, 8.0), 0.625 + 0.6875, 1e-15);
+  for (double d : {0.01, 0.3, 3.0})
+    EXPECT_DOUBLE_EQ(rest_to_rest_time(d, 2.0, 8.0, 8.0), rest_to_rest_time(d, 2.0, 8.0)) << d;
 }
 
 // The engine's estimate of a pair it has not solved (engine/sparse_sequencing.cpp).

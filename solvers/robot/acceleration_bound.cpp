@@ -110,7 +110,8 @@ struct Box {
 
 struct BoxValue {
   bool resolved = false;
-  JointVec y;  // |q̈_j| ≤ y_j over the box (valid when resolved)
+  JointVec y;             // |q̈_j| ≤ y_j over the box (valid when resolved)
+  AccelerationRange range;  // lower_j ≤ q̈_j ≤ upper_j over the box, within ±y
 };
 
 class Evaluator {
@@ -194,6 +195,21 @@ class Evaluator {
     }
     out.resolved = y.allFinite();
     out.y = y;
+    // Signs: q̈ = R u + E q̈ for the true M (M⁻¹ = R + E M⁻¹), u = τ − h − f over the box and
+    // |q̈| ≤ y, so q̈_i ∈ (R [u])_i ± (|E| y)_i. Gravity then takes the margin it leaves on one
+    // side and adds it on the other, where y counts it on both.
+    const JointVec spread = (e_abs * y) * kSumRounding;
+    out.range.lower.resize(n_);
+    out.range.upper.resize(n_);
+    for (int r = 0; r < n_; ++r) {
+      Interval ru(0.0);
+      for (int j = 0; j < n_; ++j) {
+        const Interval uj = Interval(-torque_[j], torque_[j]) - h[j] - Interval(-friction_[j], friction_[j]);
+        ru += Interval(inv(r, j)) * uj;
+      }
+      out.range.lower[r] = std::max(-y[r], interval::down(ru.lo - spread[r]));
+      out.range.upper[r] = std::min(y[r], interval::up(ru.hi + spread[r]));
+    }
     return out;
   }
 
@@ -294,11 +310,20 @@ AccelerationBound certified_acceleration_bound(const RobotModel& model, const Ac
 
 namespace {
 
+AccelerationRange unbounded(int n) {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {JointVec::Constant(n, -inf), JointVec::Constant(n, inf)};
+}
+
+AccelerationRange merged(const AccelerationRange& a, const AccelerationRange& b) {
+  return {a.lower.cwiseMin(b.lower), a.upper.cwiseMax(b.upper)};
+}
+
 // An unresolved box is bisected along its widest angle, `depth` times at most.
-JointVec bound_box(const Evaluator& eval, const Box& box, int depth) {
+AccelerationRange bound_box(const Evaluator& eval, const Box& box, int depth) {
   const BoxValue v = eval.evaluate(box);
-  if (v.resolved) return v.y;
-  if (depth == 0) return JointVec::Constant(eval.dof(), std::numeric_limits<double>::infinity());
+  if (v.resolved) return v.range;
+  if (depth == 0) return unbounded(eval.dof());
   int axis = 1;
   for (int j = 2; j < eval.dof(); ++j)
     if (box.hi[j] - box.lo[j] > box.hi[axis] - box.lo[axis]) axis = j;
@@ -306,7 +331,7 @@ JointVec bound_box(const Evaluator& eval, const Box& box, int depth) {
   Box left = box, right = box;
   left.hi[axis] = cut;
   right.lo[axis] = cut;
-  return bound_box(eval, left, depth - 1).cwiseMax(bound_box(eval, right, depth - 1));
+  return merged(bound_box(eval, left, depth - 1), bound_box(eval, right, depth - 1));
 }
 
 int positive_mod(long i, int m) { return static_cast<int>(((i % m) + m) % m); }
@@ -314,6 +339,9 @@ int positive_mod(long i, int m) { return static_cast<int>(((i % m) + m) % m); }
 // Angles are placed in cells after widening by this much, so that rounding in the division by
 // the cell width cannot leave out the cell an angle on a cell edge belongs to.
 constexpr double kCellEdgeSlack = 1e-9;
+// A box is read on the finest level where it spans at most this many cells + 1 per joint: finer
+// levels fit the box more closely, and each query reads up to (this + 1)^(n−1) cells.
+constexpr double kCellsPerJointQueried = 3.0;
 
 }  // namespace
 
@@ -322,7 +350,7 @@ AccelerationMap::AccelerationMap(const RobotModel& model, const AccelerationMapS
   if (n - 1 > settings.max_grid_joints) {
     const AccelerationBound b = certified_acceleration_bound(model, settings.bound);
     cells_ = {1};
-    levels_ = {{b.limit}};
+    levels_ = {{AccelerationRange{-b.limit, b.limit}}};
     unresolved_ = b.certified ? 0 : 1;
     return;
   }
@@ -332,7 +360,7 @@ AccelerationMap::AccelerationMap(const RobotModel& model, const AccelerationMapS
   const double width = 2.0 * std::numbers::pi / g;
   std::size_t total = 1;
   for (int k = 0; k < dims_; ++k) total *= static_cast<std::size_t>(g);
-  std::vector<JointVec> finest(total);
+  std::vector<AccelerationRange> finest(total);
   for (std::size_t flat = 0; flat < total; ++flat) {
     Box box{JointVec::Zero(n), JointVec::Zero(n)};
     std::size_t rest = flat;
@@ -343,7 +371,7 @@ AccelerationMap::AccelerationMap(const RobotModel& model, const AccelerationMapS
       box.hi[k + 1] = -std::numbers::pi + (i + 1.0) * width;
     }
     finest[flat] = bound_box(eval, box, settings.split_depth);
-    if (!finest[flat].allFinite()) ++unresolved_;
+    if (!finest[flat].upper.allFinite()) ++unresolved_;
   }
   cells_.push_back(g);
   levels_.push_back(std::move(finest));
@@ -352,8 +380,9 @@ AccelerationMap::AccelerationMap(const RobotModel& model, const AccelerationMapS
     const int child = cells_.back(), parent = child / 2;
     std::size_t count = 1;
     for (int k = 0; k < dims_; ++k) count *= static_cast<std::size_t>(parent);
-    std::vector<JointVec> up(count, JointVec::Zero(n));
-    const std::vector<JointVec>& below = levels_.back();
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<AccelerationRange> up(count, AccelerationRange{JointVec::Constant(n, inf), JointVec::Constant(n, -inf)});
+    const std::vector<AccelerationRange>& below = levels_.back();
     for (std::size_t flat = 0; flat < below.size(); ++flat) {
       std::size_t rest = flat, target = 0, stride = 1;
       for (int k = 0; k < dims_; ++k) {
@@ -361,7 +390,7 @@ AccelerationMap::AccelerationMap(const RobotModel& model, const AccelerationMapS
         rest /= static_cast<std::size_t>(child);
         stride *= static_cast<std::size_t>(parent);
       }
-      up[target] = up[target].cwiseMax(below[flat]);
+      up[target] = merged(up[target], below[flat]);
     }
     cells_.push_back(parent);
     levels_.push_back(std::move(up));
@@ -369,18 +398,30 @@ AccelerationMap::AccelerationMap(const RobotModel& model, const AccelerationMapS
 }
 
 JointVec AccelerationMap::least() const {
-  JointVec out = levels_.front().front();
-  for (const JointVec& cell : levels_.front()) out = out.cwiseMin(cell);
+  JointVec out = JointVec::Constant(dof_, std::numeric_limits<double>::infinity());
+  for (const AccelerationRange& cell : levels_.front())
+    for (int j = 0; j < dof_; ++j) {
+      const double lo = cell.lower[j], hi = cell.upper[j];
+      out[j] = std::min(out[j], lo < 0.0 && hi > 0.0 ? std::min(-lo, hi) : std::max(std::abs(lo), std::abs(hi)));
+    }
   return out;
 }
 
-JointVec AccelerationMap::over(const JointVec& lo, const JointVec& hi) const {
+bool AccelerationMap::spans_all(const JointVec& half_width) const {
+  if (dims_ == 0) return true;
+  for (int k = 0; k < dims_; ++k)
+    if (!(2.0 * half_width[k + 1] >= 2.0 * std::numbers::pi)) return false;
+  return true;
+}
+
+AccelerationRange AccelerationMap::over(const JointVec& lo, const JointVec& hi) const {
   if (dims_ == 0) return levels_.front().front();
-  // The finest level whose cells are at least as wide as the box: at most two cells per joint.
+  // The finest level whose cells are at least a third as wide as the box: at most four cells per
+  // joint.
   double widest = 0.0;
   for (int k = 0; k < dims_; ++k) widest = std::max(widest, hi[k + 1] - lo[k + 1] + 2.0 * kCellEdgeSlack);
   std::size_t level = 0;
-  while (level + 1 < cells_.size() && 2.0 * std::numbers::pi / cells_[level] < widest) ++level;
+  while (level + 1 < cells_.size() && kCellsPerJointQueried * 2.0 * std::numbers::pi / cells_[level] < widest) ++level;
   const int g = cells_[level];
   const double width = 2.0 * std::numbers::pi / g;
   std::array<long, kMaxDof> first{}, count{};
@@ -389,7 +430,8 @@ JointVec AccelerationMap::over(const JointVec& lo, const JointVec& hi) const {
     const long last = static_cast<long>(std::floor((hi[k + 1] + kCellEdgeSlack + std::numbers::pi) / width));
     count[k] = std::min<long>(last - first[k] + 1, g);
   }
-  JointVec out = JointVec::Zero(dof_);
+  const double inf = std::numeric_limits<double>::infinity();
+  AccelerationRange out{JointVec::Constant(dof_, inf), JointVec::Constant(dof_, -inf)};
   std::array<long, kMaxDof> step{};
   for (;;) {
     std::size_t flat = 0, stride = 1;
@@ -397,7 +439,7 @@ JointVec AccelerationMap::over(const JointVec& lo, const JointVec& hi) const {
       flat += static_cast<std::size_t>(positive_mod(first[k] + step[k], g)) * stride;
       stride *= static_cast<std::size_t>(g);
     }
-    out = out.cwiseMax(levels_[level][flat]);
+    out = merged(out, levels_[level][flat]);
     int k = 0;
     while (k < dims_ && ++step[k] == count[k]) step[k++] = 0;
     if (k == dims_) break;
@@ -407,18 +449,32 @@ JointVec AccelerationMap::over(const JointVec& lo, const JointVec& hi) const {
 
 namespace {
 
-double joints_time(const JointVec& qa, const JointVec& qb, const JointVec& speed, const JointVec& acceleration) {
+// Where a range does not reach past 0 (the joint could not start or stop that way within the
+// box), this stands in for its side: a larger value is still an upper bound of the acceleration,
+// and a constant keeps the time falling as the box grows.
+constexpr double kAccelerationFloor = 1e-6;  // rad/s²
+
+// Joint j moving by Δ accelerates towards qb_j and brakes against it: for Δ ≥ 0 by at most
+// upper_j and −lower_j.
+double joints_time(const JointVec& qa, const JointVec& qb, const JointVec& speed, const AccelerationRange& range) {
   double t = 0.0;
-  for (int j = 0; j < qa.size(); ++j)
-    t = std::max(t, rest_to_rest_time(std::abs(qb[j] - qa[j]), speed[j], acceleration[j]));
+  for (int j = 0; j < qa.size(); ++j) {
+    const double delta = qb[j] - qa[j];
+    const double accelerate = std::max(kAccelerationFloor, delta >= 0.0 ? range.upper[j] : -range.lower[j]);
+    const double brake = std::max(kAccelerationFloor, delta >= 0.0 ? -range.lower[j] : range.upper[j]);
+    t = std::max(t, rest_to_rest_time(std::abs(delta), speed[j], accelerate, brake));
+  }
   return t;
 }
 
-// Bisection steps between the velocity-limit time (a bound) and the time under the box of that
-// time (not one): the returned time is within 2⁻⁶ of that bracket below the fixed point.
-constexpr int kBisections = 6;
+// The search between the velocity-limit time (a bound) and the time under the box of that time
+// (not one): G falls slowly, so a first try near the top of the bracket mostly holds and ends
+// the search in two evaluations of G (the complete graph of a 10⁴-point bound evaluates 5·10⁷
+// pairs); otherwise bisection, this many steps at most.
+constexpr double kFirstTry = 0.95;
+constexpr int kBisections = 5;
 // The bracket is left once it is this narrow relative to its lower end.
-constexpr double kBracketTolerance = 1e-4;
+constexpr double kBracketTolerance = 1e-3;
 
 }  // namespace
 
@@ -443,6 +499,11 @@ double rest_to_rest_transfer_bound(const AccelerationMap& map, const JointVec& q
   };
   double lo = velocity_time, hi = g(velocity_time);
   if (!(hi > lo)) return lo;
+  // A box that already spans every cell reads the same range for any larger T: G is constant
+  // from there, and G(T_v) is the fixed point.
+  if (map.spans_all(0.5 * speed * velocity_time * (1.0 + kCellEdgeSlack))) return hi;
+  if (const double t = lo + kFirstTry * (hi - lo); t <= g(t)) return t;
+  hi = lo + kFirstTry * (hi - lo);
   for (int k = 0; k < kBisections && hi - lo > kBracketTolerance * lo; ++k) {
     const double t = 0.5 * (lo + hi);
     if (t <= g(t))
@@ -451,6 +512,15 @@ double rest_to_rest_transfer_bound(const AccelerationMap& map, const JointVec& q
       hi = t;
   }
   return lo;
+}
+
+double rest_to_rest_time(double distance, double speed, double accelerate, double brake) {
+  // The velocity of any such motion lies under min(a⁺ t, a⁻ (T − t), v), whose area grows with
+  // T; this is the T where it reaches the distance. s = 1/a⁺ + 1/a⁻: without the speed limit the
+  // peak V satisfies d = V² s / 2 and T = V s.
+  const double s = 1.0 / accelerate + 1.0 / brake;
+  if (2.0 * distance <= speed * speed * s) return std::sqrt(2.0 * distance * s);
+  return distance / speed + 0.5 * speed * s;
 }
 
 double rest_to_rest_time(double distance, double speed, double acceleration) {

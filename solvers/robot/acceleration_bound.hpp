@@ -27,6 +27,11 @@ struct AccelerationBoundSettings {
   double torque_margin = 1e-3;
 };
 
+// lower_j ≤ q̈_j ≤ upper_j.
+struct AccelerationRange {
+  JointVec lower, upper;
+};
+
 struct AccelerationBound {
   JointVec limit;          // |q̈_j| ≤ limit_j, rad/s²; +inf where no box budget proved one
   bool certified = false;  // every joint's limit is finite
@@ -43,8 +48,8 @@ AccelerationBound certified_acceleration_bound(const RobotModel& model, const Ac
 // single cell, the bound of certified_acceleration_bound.
 struct AccelerationMapSettings {
   AccelerationBoundSettings bound;
-  int cells_per_joint = 64;  // a power of two: 0.098 rad cells
-  int max_grid_joints = 2;   // 64² cells; beyond, the grid's size grows as 64^(n−1)
+  int cells_per_joint = 256;  // a power of two: 0.025 rad cells
+  int max_grid_joints = 2;    // 256² cells; beyond, the grid's size grows as 256^(n−1)
   int split_depth = 4;       // an unresolved cell is bisected up to this many times
 };
 
@@ -52,20 +57,24 @@ class AccelerationMap {
  public:
   AccelerationMap() = default;
   AccelerationMap(const RobotModel& model, const AccelerationMapSettings& settings = {});
-  // |q̈_j| ≤ result_j at every configuration whose angles q_k, k ≥ 1, lie in [lo_k, hi_k] (any
-  // joint 0 angle; lo_0, hi_0 unread); +inf where no bound was proven.
-  JointVec over(const JointVec& lo, const JointVec& hi) const;
+  // The range of q̈ at every state whose angles q_k, k ≥ 1, lie in [lo_k, hi_k] (any joint 0
+  // angle; lo_0, hi_0 unread), any |q̇| ≤ v and |τ| ≤ τ_b; ±inf where no bound was proven.
+  AccelerationRange over(const JointVec& lo, const JointVec& hi) const;
+  // True when a box of these half-widths (per joint, around any centre) covers every cell, so
+  // that `over` reads the whole map.
+  bool spans_all(const JointVec& half_width) const;
   int dof() const { return dof_; }
   bool empty() const { return dof_ == 0; }
   int unresolved_cells() const { return unresolved_; }
-  // The smallest bound of any cell, per joint: no box's bound is below it.
+  // Per joint, the smallest acceleration (towards or against a move) any cell allows: it sizes
+  // the largest bound a pair can have.
   JointVec least() const;
 
  private:
   int dof_ = 0;
   int dims_ = 0;  // angle dimensions of the grid (joints 1..dims_)
   std::vector<int> cells_;  // cells per dimension at each level (level 0 the finest)
-  std::vector<std::vector<JointVec>> levels_;
+  std::vector<std::vector<AccelerationRange>> levels_;
   int unresolved_ = 0;
 };
 
@@ -77,6 +86,11 @@ class AccelerationMap {
 // includes any margin.
 double rest_to_rest_transfer_bound(const AccelerationMap& map, const JointVec& qa, const JointVec& qb,
                                    const JointVec& speed);
+
+// The least time of a motion over `distance` ≥ 0 from rest to rest with |q̇| ≤ speed, an
+// acceleration towards the goal of at most `accelerate` and against it of at most `brake`
+// (both > 0): √(2·d·s) with s = 1/accelerate + 1/brake if 2·d ≤ v²·s, else d/v + v·s/2.
+double rest_to_rest_time(double distance, double speed, double accelerate, double brake);
 
 // The least time of a motion over `distance` ≥ 0 from rest to rest with |q̇| ≤ speed and
 // |q̈| ≤ acceleration: 2·√(d/A) when d ≤ v²/A (bang-bang), else d/v + v/A (bang-coast-bang).
