@@ -381,9 +381,15 @@ TourProblem bound_problem(const TransferMatrix& m, const std::vector<Configurati
   p.start_cluster = tour.start_point;
   std::function<double(int, int)> unlisted;  // empty: +inf
   if (!held_only) unlisted = time_bound;
-  p.sparse = std::make_shared<const SparseCosts>(make_sparse_costs(m.size, std::move(h.pairs), std::move(unlisted),
-                                                                   std::move(h.neighbours),
-                                                                   std::max(h.largest, time_bound.largest(h.widest)), true));
+  SparseCosts costs = make_sparse_costs(m.size, std::move(h.pairs), std::move(unlisted), std::move(h.neighbours),
+                                        std::max(h.largest, time_bound.largest(h.widest)), true);
+  // The velocity-limit part alone is the cheap floor of the torque-aware price.
+  if (!held_only && time_bound.acceleration) {
+    const SpeedBound speed = time_bound.speed;
+    const double factor = time_bound.factor;
+    costs.unlisted_floor = [speed, factor](int a, int b) { return factor * speed(a, b); };
+  }
+  p.sparse = std::make_shared<const SparseCosts>(std::move(costs));
   return p;
 }
 

@@ -77,15 +77,44 @@ TEST(LowerBound, HeldKarpBoundOfARegularPolygonIsItsPerimeter) {
   const int n = 40;
   std::vector<double> x, y;
   for (int i = 0; i < n; ++i) x.push_back(std::cos(2 * std::numbers::pi * i / n)), y.push_back(std::sin(2 * std::numbers::pi * i / n));
-  BoundGraph g{n, [&](int a, int b) { return std::hypot(x[a] - x[b], y[a] - y[b]); }, {}};
+  BoundGraph g{n, [&](int a, int b) { return std::hypot(x[a] - x[b], y[a] - y[b]); }, {}, {}};
   const double perimeter = n * std::hypot(x[1] - x[0], y[1] - y[0]);
   const OneTreeBound b = held_karp_bound(g);
   EXPECT_LE(b.value, perimeter);
   EXPECT_GT(b.value, perimeter * (1 - 1e-6));
 }
 
+// A floor (a cheaper value ≤ every cost) only lets Prim skip cost evaluations: the same bound to
+// the bit, on the complete and on the candidate ascent, with fewer evaluations.
+TEST(LowerBound, AFloorSkipsCostsAndChangesNoBit) {
+  for (int n : {120, 600}) {
+    std::mt19937_64 rng(static_cast<unsigned>(n));
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<double> x, y;
+    for (int i = 0; i < n; ++i) x.push_back(unit(rng)), y.push_back(unit(rng));
+    long evaluations = 0;
+    // The cost is the distance plus a term the floor leaves out, as the torque-aware price
+    // over the velocity-limit time.
+    const auto cost = [&](int a, int b) {
+      ++evaluations;
+      const double d = std::hypot(x[a] - x[b], y[a] - y[b]);
+      return d + 0.3 * std::sqrt(d);
+    };
+    const BoundGraph plain{n, cost, {}, {}};
+    const OneTreeBound without = held_karp_bound(plain);
+    const long plain_evaluations = evaluations;
+    evaluations = 0;
+    const BoundGraph floored{n, cost, {}, [&](int a, int b) { return std::hypot(x[a] - x[b], y[a] - y[b]); }};
+    const OneTreeBound with = held_karp_bound(floored);
+    EXPECT_EQ(with.value, without.value) << n;
+    EXPECT_EQ(with.iterations, without.iterations) << n;
+    EXPECT_LT(evaluations, plain_evaluations) << n;
+    std::printf("n = %d: %ld cost evaluations with the floor, %ld without\n", n, evaluations, plain_evaluations);
+  }
+}
+
 TEST(LowerBound, DisconnectedGraphHasNoTourAndAnInfiniteBound) {
-  BoundGraph g{6, [](int a, int b) { return (a < 3) == (b < 3) ? 1.0 : std::numeric_limits<double>::infinity(); }, {}};
+  BoundGraph g{6, [](int a, int b) { return (a < 3) == (b < 3) ? 1.0 : std::numeric_limits<double>::infinity(); }, {}, {}};
   EXPECT_EQ(held_karp_bound(g).value, std::numeric_limits<double>::infinity());
 }
 

@@ -77,7 +77,8 @@ OneTree complete_one_tree(const BoundGraph& g, const std::vector<double>& pi, st
     std::size_t pick = 0;
     for (std::size_t r = 0; r < rest.size(); ++r) {
       const int v = rest[r];
-      const double c = g.cost(last, v);
+      const bool skip = g.floor && !(g.floor(last, v) + pi[u(last)] + pi[u(v)] < key[u(v)]);
+      const double c = skip ? kInf : g.cost(last, v);
       if (c < kInf && c + pi[u(last)] + pi[u(v)] < key[u(v)]) key[u(v)] = c + pi[u(last)] + pi[u(v)], parent[u(v)] = last;
       if (key[u(v)] < key[u(rest[pick])]) pick = r;
     }
@@ -101,6 +102,7 @@ OneTree complete_one_tree(const BoundGraph& g, const std::vector<double>& pi, st
     int to = -1;
     for (int v = 0; v < n; ++v) {
       if (v == l || v == skip) continue;
+      if (g.floor && !(g.floor(l, v) + pi[u(l)] + pi[u(v)] < best)) continue;
       const double c = g.cost(l, v);
       if (c < kInf && c + pi[u(l)] + pi[u(v)] < best) best = c + pi[u(l)] + pi[u(v)], to = v;
     }

@@ -30,6 +30,10 @@ struct BoundGraph {
   std::function<double(int, int)> cost;
   // Optional: per node, the edges the sparse ascent uses (either direction; any order).
   std::vector<std::vector<int>> candidates;
+  // Optional: a cheaper value ≤ cost(a, b). Prim on the complete graph skips cost(a, b) where
+  // this value already fails to improve a key (rounding is monotone, so the cost would fail
+  // too): the same trees, bit for bit, with fewer cost evaluations.
+  std::function<double(int, int)> floor;
 };
 
 struct AscentSettings {

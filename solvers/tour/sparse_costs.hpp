@@ -20,6 +20,9 @@ struct SparseCosts {
   std::vector<int> column;                // successors, increasing within a row
   std::vector<double> cost;               // their costs (+inf: forbidden)
   std::function<double(int, int)> unlisted;  // cost of any other pair; empty: +inf
+  // Optional: a cheaper value ≤ unlisted(a, b), so that a search may skip a pair it could not use
+  // at that value without computing its cost (the complete-graph 1-trees of the lower bound).
+  std::function<double(int, int)> unlisted_floor;
   std::vector<std::vector<int>> neighbours;  // per node: likely partners (either direction), any order
   double largest = 0.0;  // the largest finite |cost| any pair can have (sizes the GA's penalties)
   bool symmetric = false;  // the builder's promise that unlisted(a, b) == unlisted(b, a)
@@ -29,6 +32,15 @@ struct SparseCosts {
     const auto last = column.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(a) + 1]);
     const auto it = std::lower_bound(first, last, b);
     if (it != last && *it == b) return cost[static_cast<std::size_t>(it - column.begin())];
+    return unlisted ? unlisted(a, b) : std::numeric_limits<double>::infinity();
+  }
+  // ≤ at(a, b): the listed cost, else unlisted_floor (or the cost itself without one).
+  double floor_at(int a, int b) const {
+    const auto first = column.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(a)]);
+    const auto last = column.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(a) + 1]);
+    const auto it = std::lower_bound(first, last, b);
+    if (it != last && *it == b) return cost[static_cast<std::size_t>(it - column.begin())];
+    if (unlisted_floor) return unlisted_floor(a, b);
     return unlisted ? unlisted(a, b) : std::numeric_limits<double>::infinity();
   }
   std::size_t listed() const { return column.size(); }

@@ -25,6 +25,7 @@ std::size_t u(int i) { return static_cast<std::size_t>(i); }
 struct CityGraph {
   int n = 0;
   std::function<double(int, int)> cost;       // city a → city b
+  std::function<double(int, int)> floor;      // optional, ≤ cost (BoundGraph::floor)
   std::vector<std::vector<int>> candidates;   // optional, either direction
   bool symmetric = true;
   double largest = 0.0;                       // largest finite |cost|
@@ -33,7 +34,7 @@ struct CityGraph {
 TourBound one_tree(const CityGraph& c, const AscentSettings& settings, const std::string& label) {
   TourBound b;
   if (c.symmetric) {
-    const OneTreeBound r = held_karp_bound({c.n, c.cost, c.candidates}, settings);
+    const OneTreeBound r = held_karp_bound({c.n, c.cost, c.candidates, c.floor}, settings);
     b.value = r.value;
     b.iterations = r.iterations;
     b.nodes = c.n;
@@ -158,7 +159,7 @@ TourBound node_multiplier_bound(const TourProblem& closed, const AscentSettings&
   const double first_step = kMultiplierFirstStep * plain / mc;
   double step = first_step;
   int failures = 0;
-  BoundGraph g{mc, [&d, mc](int x, int y) { return d[u(x) * u(mc) + u(y)]; }, {}};
+  BoundGraph g{mc, [&d, mc](int x, int y) { return d[u(x) * u(mc) + u(y)]; }, {}, {}};
   for (int round = 0; round < rounds && step >= kMultiplierLastStep * first_step; ++round) {
     double scale = 0.0;  // the largest |term| of an edge's cost, for the rounding margin
     for (int A = 0; A < mc; ++A)
@@ -271,6 +272,8 @@ TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& set
     std::vector<int> node_of(u(mc));
     for (int v = 0; v < closed.n_nodes(); ++v) node_of[u(closed.cluster_of(v))] = v;
     city.cost = [&closed, node_of](int a, int b) { return closed.at(node_of[u(a)], node_of[u(b)]); };
+    if (closed.sparse && closed.sparse->unlisted_floor)
+      city.floor = [&closed, node_of](int a, int b) { return closed.sparse->floor_at(node_of[u(a)], node_of[u(b)]); };
     if (closed.sparse) {
       city.candidates.resize(u(mc));
       for (int v = 0; v < closed.n_nodes(); ++v)
