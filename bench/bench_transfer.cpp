@@ -280,20 +280,20 @@ BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrose
 
 // The uncertified path (docs/transfer.md), whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
 // (mode 0, exact = false) against the exact polish (exact = true) by the primal–dual method
-// (mode 1, the default) and by the original barrier method alone (mode 2), grid precomputed.
+// (mode 1, the solver's) and by the barrier method alone (mode 2, tests/toppra_reference.hpp), grid
+// precomputed.
 void BM_ToppraPolishPath(benchmark::State& state) {
   const RobotModel model = make_elbow3();
   const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), slope_values({1.99, 1.73, -1.49, 2.0, -1.06, -0.41}));
   PathGrid grid;
   grid.compute(model, path, static_cast<int>(state.range(0)));
   const bool exact = state.range(1) != 0;
-  Toppra toppra;
-  if (state.range(1) == 2) toppra.set_polish_method(PolishMethod::barrier);
+  Toppra toppra = state.range(1) == 2 ? ToppraReference::barrier_polish() : Toppra();
   for (auto _ : state) benchmark::DoNotOptimize(toppra.solve(model, grid, exact).time);
   const ToppraResult r = toppra.solve(model, grid, exact);
   state.counters["T"] = r.ok() ? r.time : -1.0;
   state.counters["polished"] = r.polished ? 1.0 : 0.0;
-  state.SetLabel(!exact ? "greedy" : state.range(1) == 1 ? "exact primal-dual" : "exact barrier (original)");
+  state.SetLabel(!exact ? "greedy" : state.range(1) == 1 ? "exact primal-dual" : "exact barrier alone (reference)");
 }
 BENCHMARK(BM_ToppraPolishPath)
     ->ArgsProduct({{50, 100, 200}, {0, 1, 2}})

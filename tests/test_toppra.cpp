@@ -459,9 +459,10 @@ TEST(Toppra, FusedGridGivesTheReferenceTime) {
   EXPECT_GE(solved, 200);
 }
 
-// The uncertified path (docs/transfer.md), whose greedy profile is not certified optimal: the primal–dual polish (the
-// default) gives the same time as the original barrier polish (1e-9) and as Ipopt on the whole
-// velocity profile (1e-6), and it beats the greedy profile.
+// The uncertified path (docs/transfer.md), whose greedy profile is not certified optimal: the
+// solver's polish (primal–dual) gives the same time as the barrier polish alone (the reference of
+// tests/toppra_reference.hpp; 1e-9) and as Ipopt on the whole velocity profile (1e-6), and it beats
+// the greedy profile.
 TEST(Toppra, PrimalDualPolishMatchesBarrierAndIpopt) {
   const RobotModel model = make_elbow3();
   const HermitePath path(Vec3(0.1, -0.4, 0.9), Vec3(0.9, 0.3, -0.2), slope_values({1.99, 1.73, -1.49, 2.0, -1.06, -0.41}));
@@ -472,8 +473,8 @@ TEST(Toppra, PrimalDualPolishMatchesBarrierAndIpopt) {
     const ToppraResult greedy = toppra.solve(model, grid, false);
     const ToppraResult pd = toppra.solve(model, grid, true);
     const std::vector<double> pd_x(toppra.x().begin(), toppra.x().end());
-    toppra.set_polish_method(PolishMethod::barrier);
-    const ToppraResult barrier = toppra.solve(model, grid, true);
+    Toppra reference = ToppraReference::barrier_polish();
+    const ToppraResult barrier = reference.solve(model, grid, true);
     ASSERT_TRUE(greedy.ok() && pd.ok() && barrier.ok()) << "N = " << n;
     EXPECT_TRUE(pd.polished && barrier.polished) << "N = " << n;
     EXPECT_LT(pd.time, greedy.time) << "N = " << n;
@@ -481,7 +482,7 @@ TEST(Toppra, PrimalDualPolishMatchesBarrierAndIpopt) {
       EXPECT_LT(pd.time, greedy.time * (1.0 - 1e-5));  // 3e-5 on this path
     }
     EXPECT_NEAR(pd.time / barrier.time, 1.0, 1e-9) << "N = " << n;
-    for (int k = 0; k <= n; ++k) EXPECT_NEAR(pd_x[k], toppra.x()[k], 1e-6 * (1.0 + toppra.x()[k])) << "node " << k;
+    for (int k = 0; k <= n; ++k) EXPECT_NEAR(pd_x[k], reference.x()[k], 1e-6 * (1.0 + reference.x()[k])) << "node " << k;
     if (n == 50) {
       const DiscreteProblem prob = discrete_problem(model, grid);
       std::vector<double> start = pd_x;
@@ -503,8 +504,8 @@ TEST(Toppra, PrimalDualPolishMatchesBarrierOnRandomPaths) {
   rough.coulomb = Vec3(1.0, 2.0, 0.5);
   models.push_back(rough);
   PathGrid grid;
-  Toppra pd, barrier;
-  barrier.set_polish_method(PolishMethod::barrier);
+  Toppra pd;
+  Toppra barrier = ToppraReference::barrier_polish();
   int polished = 0;
   for (const RobotModel& model : models)
     for (int trial = 0; trial < 150; ++trial) {

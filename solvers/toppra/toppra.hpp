@@ -15,7 +15,8 @@
 // the two-sided scheme a row can couple x_k and x_k+1 like a bound on their sum (where |m_j| is
 // small against c_j), the greedy choice is then slightly slow, and an exact interior-point polish
 // (primal–dual, log-barrier as fallback; tridiagonal, O(N) per step) from the greedy profile finds
-// the true optimum.
+// the true optimum (tests/toppra_reference.hpp polishes by the barrier method alone, the
+// reference the primal–dual method is tested and benchmarked against).
 //
 // Viscous friction adds v·ṡ = v·√x, which is not linear in x. The solver first solves without it,
 // then re-solves (kViscousPasses times) with √x replaced by a bound that keeps every constraint
@@ -57,11 +58,6 @@ struct ToppraResult {
 // T = Σ 2Δs / (√x_k + √x_k+1) for a profile on a uniform grid of x.size() − 1 intervals.
 double profile_time(std::span<const double> x);
 
-// How the exact polish minimises T: primal–dual interior point (default, tens of microseconds),
-// or the primal log-barrier method alone (the slower original, kept as the reference and as the
-// fallback when the primal–dual method does not converge).
-enum class PolishMethod { primal_dual, barrier };
-
 class Toppra {
  public:
   static constexpr int kViscousPasses = 2;
@@ -81,8 +77,6 @@ class Toppra {
   // Where x_k+1 of the greedy forward pass comes from: a stage-k row (0..rows_per_stage()−1), or
   // kFromHi / kFromLo (the ends of K_k+1).
   static constexpr std::int8_t kFromHi = -1, kFromLo = -2;
-
-  void set_polish_method(PolishMethod method) { polish_method_ = method; }
 
   // Solves on the grid's N intervals with the model's torque and velocity bounds. Reuses buffers.
   // exact = false skips the polish: the greedy profile is then feasible but, where it is not
@@ -156,11 +150,11 @@ class Toppra {
   std::vector<PdRow> pd_rows_;
   std::vector<PdNode> pd_nodes_;
   std::vector<double> node_rhs_, node_diag_, node_off_, node_step_;  // primal–dual, by node
-  PolishMethod polish_method_ = PolishMethod::primal_dual;
-  // The reference elimination (every stage by pairs), set by the tests' and benchmarks'
-  // ToppraReference (tests/toppra_reference.hpp) only.
+  // The references, set by the tests' and benchmarks' ToppraReference (tests/toppra_reference.hpp)
+  // only: the elimination of every stage by pairs, and the polish by the barrier method alone.
   friend struct ToppraReference;
   bool every_stage_by_pairs_ = false;
+  bool polish_by_barrier_only_ = false;
 };
 
 }  // namespace robotour

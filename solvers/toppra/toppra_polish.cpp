@@ -38,7 +38,7 @@ bool Toppra::polish(int n) {
   if (!started) return false;
   std::copy(trial_.begin(), trial_.begin() + n + 1, start_.begin());
   std::copy(start_.begin(), start_.begin() + n + 1, x);
-  bool done = polish_method_ == PolishMethod::primal_dual && polish_primal_dual(n, greedy_time);
+  bool done = !polish_by_barrier_only_ && polish_primal_dual(n, greedy_time);
   if (!done) {
     std::copy(start_.begin(), start_.begin() + n + 1, x);
     polish_barrier(n, greedy_time);
