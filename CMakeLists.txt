@@ -70,7 +70,7 @@ find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-# Cluster runs under mpirun / srun (engine/cluster.hpp, docs/mpi.md): on when an MPI is found.
+# Cluster runs under mpirun / srun (engine/pipeline/cluster.hpp, docs/mpi.md): on when an MPI is found.
 find_package(MPI COMPONENTS C QUIET)
 option(ROBOTOUR_MPI "Run under mpirun/srun across ranks (needs MPI, e.g. Debian's libopenmpi-dev)" ${MPI_C_FOUND})
 if(ROBOTOUR_MPI AND NOT MPI_C_FOUND)
@@ -97,7 +97,7 @@ add_subdirectory(api)
 
 # The Python module `robotour` (python/, docs/python.md): on when pybind11 and the Python
 # headers are found (Debian: pybind11-dev, python3-dev).
-# Debian's interpreter, as the report scripts use (engine/outputs.cpp), not one first on PATH.
+# Debian's interpreter, as the report scripts use (engine/output/outputs.cpp), not one first on PATH.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()

@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "api/reporting_errors.hpp"
-#include "engine/job_plan.hpp"
-#include "engine/run_record.hpp"
+#include "engine/pipeline/job_plan.hpp"
+#include "engine/output/run_record.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/transfer_cache.hpp"
 #include "robotour/robotour.hpp"
@@ -80,7 +80,7 @@ struct PlanSource {
 };
 
 // The engine's plan of a tour over task points, the one way from values to what TourPlanner runs
-// (engine/tour_planner.hpp) for plan_tour and run_job alike: every value checked, the points put
+// (engine/pipeline/tour_planner.hpp) for plan_tour and run_job alike: every value checked, the points put
 // onto the planes they lie on and moved out by the standoff, the tool axes, the IK branches, the
 // tour's, the solvers' and the GA's settings. The output settings are the caller's.
 JobPlan points_plan(const Robot& robot, const std::vector<Eigen::Vector3d>& points, const Obstacles& obstacles,

@@ -1,4 +1,4 @@
-// solve_matrix and Cache: the n² fan-out of the engine's scheduler (engine/scheduler.hpp), the
+// solve_matrix and Cache: the n² fan-out of the engine's scheduler (engine/pipeline/scheduler.hpp), the
 // same batches, cache and interrupt handling as `robotour matrix`.
 #include <fmt/format.h>
 #include <tbb/global_control.h>
@@ -8,9 +8,9 @@
 
 #include "api/api_internal.hpp"
 #include "api/signal_scope.hpp"
-#include "engine/commands.hpp"
-#include "engine/scheduler.hpp"
-#include "engine/signals.hpp"
+#include "engine/cli/commands.hpp"
+#include "engine/pipeline/scheduler.hpp"
+#include "engine/pipeline/signals.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour::api {

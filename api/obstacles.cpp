@@ -6,7 +6,7 @@
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
-#include "engine/job_plan.hpp"
+#include "engine/pipeline/job_plan.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"

@@ -2,7 +2,7 @@
 // Robot, the task points, Obstacles, PlanSettings), the engine's plan built from them by
 // plan_tour's own points_plan (api/plan_tour.cpp), then TourPlanner's stages with the console
 // lines between them and the outputs after them.
-#include "engine/pipeline.hpp"
+#include "engine/pipeline/pipeline.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -16,12 +16,12 @@
 #include <iostream>
 
 #include "api/api_internal.hpp"
-#include "engine/commands.hpp"
-#include "engine/cli.hpp"
-#include "engine/outputs.hpp"
-#include "engine/signals.hpp"
-#include "engine/tour_gap_json.hpp"
-#include "engine/tour_planner.hpp"
+#include "engine/cli/commands.hpp"
+#include "engine/cli/cli.hpp"
+#include "engine/output/outputs.hpp"
+#include "engine/pipeline/signals.hpp"
+#include "engine/output/tour_gap_json.hpp"
+#include "engine/pipeline/tour_planner.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"

@@ -1,5 +1,5 @@
 // Plan: the planner's record read as value types — the tours, the matrix and a tour's trajectory,
-// sampled as `robotour run` samples trajectory.csv (engine/tour_motion.hpp).
+// sampled as `robotour run` samples trajectory.csv (engine/output/tour_motion.hpp).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "api/api_internal.hpp"
-#include "engine/commands.hpp"
-#include "engine/outputs.hpp"
-#include "engine/tour_export.hpp"
+#include "engine/cli/commands.hpp"
+#include "engine/output/outputs.hpp"
+#include "engine/output/tour_export.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour::api {

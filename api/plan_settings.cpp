@@ -4,7 +4,7 @@
 
 #include <type_traits>
 
-#include "engine/signals.hpp"
+#include "engine/pipeline/signals.hpp"
 #include "io/input_error.hpp"
 #include "solvers/tour/ga/ga_fields.hpp"
 

@@ -1,6 +1,6 @@
 // plan_tour: value types turned into the engine's job plan (points_plan, which run_job builds a
 // job's plan by too, api/pipeline.cpp), then the planning stages of `robotour run`
-// (engine/tour_planner.hpp), so both give the same tours.
+// (engine/pipeline/tour_planner.hpp), so both give the same tours.
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
@@ -11,9 +11,9 @@
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
 #include "api/signal_scope.hpp"
-#include "engine/commands.hpp"
-#include "engine/signals.hpp"
-#include "engine/tour_planner.hpp"
+#include "engine/cli/commands.hpp"
+#include "engine/pipeline/signals.hpp"
+#include "engine/pipeline/tour_planner.hpp"
 #include "io/input_error.hpp"
 #include "io/points_csv.hpp"
 #include "solvers/robot/ik.hpp"
@@ -126,7 +126,7 @@ std::vector<double> tool_angles(const PlanSettings& settings) {
   return rotation.angles();
 }
 
-// The tool axes and the standoff, through the job's engine code (engine/job_plan.hpp).
+// The tool axes and the standoff, through the job's engine code (engine/pipeline/job_plan.hpp).
 void tool_axes(const PlanSettings& settings, const PlanSource& source, JobPlan& plan) {
   check_argument(standoff_problem(settings.standoff_m, argument_text(settings.standoff_m)), "standoff_m");
   const TaskNormals normals = task_normals(settings, plan.points.size(), source);

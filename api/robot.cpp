@@ -3,7 +3,7 @@
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
-#include "engine/job_plan.hpp"
+#include "engine/pipeline/job_plan.hpp"
 #include "io/input_error.hpp"
 #include "io/urdf_loader.hpp"
 #include "solvers/robot/dynamics.hpp"
@@ -58,7 +58,7 @@ Robot Robot::from_urdf(const std::string& path, const std::string& base_link, co
     spec.tip_link = tip_link;
     spec.joints = joints;
     RobotModel model = load_urdf_model(spec);
-    // A tool as a job's robot.tool gives it (engine/job_plan.cpp): the flange stays guarded.
+    // A tool as a job's robot.tool gives it (engine/pipeline/job_plan.cpp): the flange stays guarded.
     if (tool_offset != Eigen::Vector3d::Zero()) {
       model.guarded_points.push_back(model.tip);
       model.tip += tool_offset;

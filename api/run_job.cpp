@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "api/api_internal.hpp"
-#include "engine/commands.hpp"
-#include "engine/log_level.hpp"
-#include "engine/pipeline.hpp"
+#include "engine/cli/commands.hpp"
+#include "engine/cli/log_level.hpp"
+#include "engine/pipeline/pipeline.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour::api {

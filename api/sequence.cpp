@@ -10,9 +10,9 @@
 
 #include "api/api_internal.hpp"
 #include "api/signal_scope.hpp"
-#include "engine/cluster.hpp"
-#include "engine/commands.hpp"
-#include "engine/signals.hpp"
+#include "engine/pipeline/cluster.hpp"
+#include "engine/cli/commands.hpp"
+#include "engine/pipeline/signals.hpp"
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"
 #include "solvers/tour/ga/ga.hpp"
@@ -31,7 +31,7 @@ SequenceResult solve(TourProblem problem, const SequenceOptions& options) {
     throw InputError("argument", "cost", e.what());
   }
   if (options.threads < 0) throw InputError("argument", "threads", "expected 0 (all cores) or a positive count");
-  GaSettings settings;  // the command line's defaults (engine/cmd_tsp.cpp)
+  GaSettings settings;  // the command line's defaults (engine/cli/cmd_tsp.cpp)
   settings.seed = options.seed;
   if (options.time_limit) {
     if (!(*options.time_limit >= 0)) throw InputError("argument", "time_limit", "expected a non-negative number of seconds");

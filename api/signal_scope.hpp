@@ -3,7 +3,7 @@
 // caller with handlers of its own (a Python interpreter) gets them back afterwards.
 #include <optional>
 
-#include "engine/signals.hpp"
+#include "engine/pipeline/signals.hpp"
 
 namespace robotour::api {
 

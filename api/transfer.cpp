@@ -8,7 +8,7 @@
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
-#include "engine/commands.hpp"
+#include "engine/cli/commands.hpp"
 #include "io/input_error.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
 #include "solvers/transfer/transfer_refiner.hpp"
@@ -100,7 +100,7 @@ Transfer solve_transfer(const Robot& robot, const Eigen::VectorXd& qa, const Eig
     }
     const TransferResult r = solver->solve(qa, qb);
     Transfer out = transfer_of(model, engine, qa, qb, r);
-    if (refine.grid != 0) {  // as `robotour transfer --refine-grid --refine-knots` (engine/cmd_transfer.cpp)
+    if (refine.grid != 0) {  // as `robotour transfer --refine-grid --refine-knots` (engine/cli/cmd_transfer.cpp)
       const RefinedTransfer refined =
           TransferRefiner(model, cell.planes, engine, refine.grid, cell.collision, refine.knots).refine(qa, qb, r);
       Transfer t = transfer_of(model, settings_of(refined, engine), qa, qb, refined.result);

@@ -31,8 +31,8 @@
 #include "solvers/toppra/toppra_sensitivity.hpp"
 #include "solvers/transfer/ipopt_optimizer.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
-#include "tests/paper8_fixture.hpp"
-#include "tests/toppra_reference.hpp"
+#include "tests/support/paper8_fixture.hpp"
+#include "tests/support/toppra_reference.hpp"
 
 using namespace robotour;
 
@@ -280,7 +280,7 @@ BENCHMARK(BM_PathGrid)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrose
 
 // The uncertified path (docs/transfer.md), whose greedy profile is not certified (a row couples x_k and x_k+1): greedy
 // (mode 0, exact = false) against the exact polish (exact = true) by the primal–dual method
-// (mode 1, the solver's) and by the barrier method alone (mode 2, tests/toppra_reference.hpp), grid
+// (mode 1, the solver's) and by the barrier method alone (mode 2, tests/support/toppra_reference.hpp), grid
 // precomputed.
 void BM_ToppraPolishPath(benchmark::State& state) {
   const RobotModel model = make_elbow3();

@@ -48,8 +48,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/job_plan.hpp"
-#include "engine/pipeline.hpp"
+#include "engine/pipeline/job_plan.hpp"
+#include "engine/pipeline/pipeline.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
@@ -179,7 +179,7 @@ struct Solved {
   std::vector<double> cpu_seconds;  // per pair (solver construction included with --solver-per-pair)
 };
 
-// As the engine does (engine/pair_batch.cpp), one solver per thread is reused for all its pairs,
+// As the engine does (engine/pipeline/pair_batch.cpp), one solver per thread is reused for all its pairs,
 // so a pair's CPU time excludes building the solver's workspaces (their first page faults cost
 // ~10 % of a pair); --solver-per-pair builds one per pair, as the oldest figures of the log were
 // measured. `reference`: the Ipopt reference (ipopt_optimizer.hpp) instead of the default optimiser.

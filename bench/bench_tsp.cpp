@@ -21,7 +21,7 @@
 #include "io/tsplib.hpp"
 #include "solvers/tour/baseline_tours.hpp"
 #include "solvers/tour/ga/ga.hpp"
-#include "tests/tsplib_optima.hpp"
+#include "tests/support/tsplib_optima.hpp"
 
 using namespace robotour;
 

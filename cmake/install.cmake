@@ -1,6 +1,6 @@
 # `cmake --install BUILD --prefix PREFIX`: the robotour executable, librobotour with its header,
 # the CMake package (find_package(robotour) → robotour::robotour), the report scripts under
-# share/robotour/scripts (found by the installed binaries, engine/outputs.cpp) and, when built,
+# share/robotour/scripts (found by the installed binaries, engine/output/outputs.cpp) and, when built,
 # the Python module under lib/robotour/python (docs/python.md).
 include(CMakePackageConfigHelpers)
 set(ROBOTOUR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/robotour)

@@ -1,10 +1,11 @@
 # The batch engine: pipeline stages, TBB scheduler, progress, signals, and the robotour CLI.
-file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-# With MPI, engine/mpi/ implements engine/cluster.hpp; without, cluster_single.cpp (one rank).
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
+list(REMOVE_ITEM ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+# With MPI, engine/mpi/ implements engine/pipeline/cluster.hpp; without, cluster_single.cpp (one rank).
 if(ROBOTOUR_MPI)
   file(GLOB ENGINE_MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
-  list(REMOVE_ITEM ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cluster_single.cpp)
+  list(REMOVE_ITEM ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/cluster_single.cpp)
   list(APPEND ENGINE_SOURCES ${ENGINE_MPI_SOURCES})
 endif()
 add_library(robotour_engine STATIC ${ENGINE_SOURCES})
@@ -12,7 +13,7 @@ target_include_directories(robotour_engine PUBLIC ${PROJECT_SOURCE_DIR} ${PROJEC
 target_link_libraries(robotour_engine PUBLIC robotour_io robotour_solvers spdlog::spdlog CLI11::CLI11 TBB::tbb)
 target_compile_definitions(robotour_engine PUBLIC ROBOTOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # outputs.cpp finds report.py in an installed tree through these (CMakeLists.txt, install layout).
-set_source_files_properties(outputs.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(output/outputs.cpp PROPERTIES COMPILE_DEFINITIONS
   "ROBOTOUR_SCRIPTS_FROM_BIN=\"${ROBOTOUR_SCRIPTS_FROM_BIN}\";ROBOTOUR_SCRIPTS_FROM_LIB=\"${ROBOTOUR_SCRIPTS_FROM_LIB}\"")
 target_link_libraries(robotour_engine PRIVATE ${CMAKE_DL_LIBS})
 if(ROBOTOUR_MPI)
@@ -22,6 +23,6 @@ if(ROBOTOUR_MPI)
 endif()
 
 # The commands' job pipeline (run_job) is the library API's (api/CMakeLists.txt): its objects come first.
-add_executable(robotour main.cpp)
+add_executable(robotour cli/main.cpp)
 target_link_libraries(robotour PRIVATE robotour_api_objects robotour_engine)
 set_target_properties(robotour PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -403,7 +403,7 @@ class Reader {
   }
 
   // One number per joint: kMinDof..kMaxDof of them (the robot's count is checked against the
-  // model once it is loaded, engine/job_plan.cpp).
+  // model once it is loaded, engine/pipeline/job_plan.cpp).
   JointVec joint_values(const YAML::Node& n, const std::string& key) const {
     if (!n.IsSequence() || n.size() < static_cast<std::size_t>(kMinDof) || n.size() > static_cast<std::size_t>(kMaxDof))
       fail(key, n, "expected a list of one number per joint (" + std::to_string(kMinDof) + " to " +

@@ -57,7 +57,7 @@ struct RobotConfig {
   // robot.tool: the tool tip's offset from the flange (the model's own tip), in the flange frame
   // (the last joint's frame, whose z axis is the tool's approach axis), m. {length_m: L} is
   // (0, 0, L). Nonzero: the model's tip becomes the tool tip and the obstacle planes keep the
-  // flange out too (engine/job_plan.cpp). The payload sits at the tool tip.
+  // flange out too (engine/pipeline/job_plan.cpp). The payload sits at the tool tip.
   Vec3 tool_offset = Vec3::Zero();
   bool tool_as_length = false;  // written as {length_m: ...} (for describe_job)
   // robot.tool.radius_m: > 0 makes the tool a collision cylinder of this radius from the flange to
@@ -117,7 +117,7 @@ inline constexpr double kMaxPlaneTolerance = 1e-3;  // m
 struct TaskConfig {
   std::vector<Vec3> points;  // metres, world frame; at least 2, pairwise ≥ 1e-9 m apart
   // A point within this distance of an obstacle plane (either side) counts as on it and is
-  // projected onto it before IK; one beyond a plane by more is an input error (engine/job_plan).
+  // projected onto it before IK; one beyond a plane by more is an input error (engine/pipeline/job_plan).
   double plane_tolerance = kDefaultPlaneTolerance;
   std::string points_file;   // absolute path of the CSV, empty when inline
   TourKind tour = TourKind::closed;
@@ -125,12 +125,12 @@ struct TaskConfig {
   IkSelection ik;
   // The tool axis at each point: the surface normal, pointing out of the surface (the tool
   // approaches along −n). From the points CSV's nx,ny,nz columns (unit, one per point, empty
-  // otherwise), else task.normal, else the obstacle plane the point lies on (engine/job_plan.cpp).
+  // otherwise), else task.normal, else the obstacle plane the point lies on (engine/pipeline/job_plan.cpp).
   std::vector<Vec3> normals;
   std::optional<Vec3> normal;  // task.normal, unit
   ToolRotation tool_rotation;
   // task.standoff_m: the tour visits each point with the tool tip this far out along its surface
-  // normal (engine/job_plan.cpp), m, >= 0.
+  // normal (engine/pipeline/job_plan.cpp), m, >= 0.
   double standoff_m = 0.0;
 };
 // Larger standoffs are a unit mistake (millimetres written as metres), not a tool clearance.

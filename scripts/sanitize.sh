@@ -34,7 +34,7 @@ build_and_test() {  # name sanitizers test-pattern "targets" [ctest args]
     extra=(-DTBB_DIR="$dir/tbb-tsan/lib/cmake/TBB")
   fi
   # No -Werror here: the instrumentation makes GCC 12 report false -Wmaybe-uninitialized (seen
-  # under TSan in engine/cmd_run.cpp); warnings are the Release build's job (scripts/test.sh).
+  # under TSan in engine/cli/cmd_run.cpp); warnings are the Release build's job (scripts/test.sh).
   cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DROBOTOUR_WERROR=OFF \
         -DROBOTOUR_SANITIZE="$sanitizers" -DROBOTOUR_BUILD_BENCH=OFF "${extra[@]}" >/dev/null
   local targets=()
@@ -64,7 +64,7 @@ case "$which" in
   asan|all) build_and_test asan address,undefined "${ROBOTOUR_ASAN_TESTS:-}" "${ROBOTOUR_ASAN_TARGETS:-}" "$@" ;;&
   tsan|all) build_and_test tsan thread \
               "${ROBOTOUR_TSAN_TESTS:-^(TransferCache|TransferMatrixSparse|Ga|GaParts|EngineE2E|SparseE2E|InspectCommand)\.|^script_resume|^tsan_}" \
-              "${ROBOTOUR_TSAN_TARGETS:-robotour test_cache test_ga test_engine_e2e test_sparse_candidates test_sparse_e2e tsan_tbb_probe}" "$@" ;;&
+              "${ROBOTOUR_TSAN_TARGETS:-robotour test_transfer_cache test_ga test_engine_e2e test_transfer_candidates test_sparse_e2e tsan_tbb_probe}" "$@" ;;&
   asan|tsan|all) ;;
   *) echo "usage: $0 [asan|tsan|all] [ctest args]" >&2; exit 2 ;;
 esac

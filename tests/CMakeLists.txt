@@ -1,9 +1,8 @@
 # One GoogleTest executable per tests/test_*.cpp; ctest discovers the cases.
 include(GoogleTest)
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# tests/test_api_*.cpp use the library API as a consumer does: librobotour and its one header only.
-file(GLOB API_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_api_*.cpp)
-list(REMOVE_ITEM TEST_SOURCES ${API_TEST_SOURCES})
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/test_*.cpp)
+# tests/api/test_api_*.cpp use the library API as a consumer does: librobotour and its one header only.
+file(GLOB API_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/test_*.cpp)
 foreach(src ${API_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -22,9 +21,9 @@ foreach(src ${TEST_SOURCES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
 # Scripted end-to-end tests (shell) registered here as plain ctest cases.
-file(GLOB SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/script_*.sh)
+file(GLOB SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/script_*.sh)
 if(NOT ROBOTOUR_MPI)  # cluster runs under mpirun need the MPI build
-  list(REMOVE_ITEM SCRIPT_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/script_mpi.sh)
+  list(REMOVE_ITEM SCRIPT_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/script_mpi.sh)
 endif()
 foreach(script ${SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)

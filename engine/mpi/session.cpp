@@ -6,12 +6,12 @@
 #include <exception>
 #include <iostream>
 
-#include "engine/cli.hpp"
-#include "engine/cluster.hpp"
+#include "engine/cli/cli.hpp"
+#include "engine/pipeline/cluster.hpp"
 #include "engine/mpi/mpi_comm.hpp"
 #include "engine/mpi/protocol.hpp"
 #include "engine/mpi/stages.hpp"
-#include "engine/signals.hpp"
+#include "engine/pipeline/signals.hpp"
 
 namespace robotour {
 

@@ -31,7 +31,7 @@
      ESTIMATES, not from ABB: the efforts (torque bounds) 50, 90, 45, 10, 10, 5 N m. ABB publishes
      no joint torques (ROS-Industrial's efforts are 0); these are at least 2.1 times the largest
      static gravity torque with the rated 3 kg payload at the flange over the working range
-     (tests/test_urdf_arms.cpp; axes 1 and 6 carry no gravity load and get values of the same
+     (tests/unit/test_urdf_arms.cpp; axes 1 and 6 carry no gravity load and get values of the same
      order).
      Collision geometry (the <collision> elements): where each figure comes from is in
      docs/robots.md, "Collision geometry of the bundled arms". -->

@@ -21,7 +21,7 @@ namespace {
 constexpr double kGjkTolerance = 1e-7;
 // FCL's own GJK (GST_INDEP) rather than libccd's: libccd's distance between two boxes is off by
 // up to 5 % at some offsets (an over-estimate, which a certificate cannot accept), while the
-// independent solver is exact on the same cases (tests/test_collision.cpp checks closed forms).
+// independent solver is exact on the same cases (tests/unit/test_collision.cpp checks closed forms).
 constexpr fcl::GJKSolverType kSolver = fcl::GST_INDEP;
 // Contacts a penetration query collects; the deepest gives the depth and the direction out.
 constexpr std::size_t kMaxContacts = 8;

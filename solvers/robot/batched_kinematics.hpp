@@ -9,7 +9,7 @@
 // point g of the last link is at o_last + V_last·(B_lastᵀ g). One constant 3×3 product and a
 // rotation about z per joint, and the sines and cosines lane-parallel, instead of two general
 // 3×3 products and a libm sincos per joint and configuration. The results agree with
-// forward_kinematics() to rounding (tests/test_batched_kinematics.cpp: 1e-13 m and rad).
+// forward_kinematics() to rounding (tests/unit/test_batched_kinematics.cpp: 1e-13 m and rad).
 #include <array>
 #include <vector>
 

@@ -6,7 +6,7 @@
 // Each joint frame is re-expressed in a constant basis whose z is the joint axis, so a joint
 // rotation is Rz(q) after a fixed matrix, ω += q̇·e_z and τ_i is a z component: fewer operations
 // than the general axis of the reference RNEA. The results agree with path_dynamics() to rounding
-// (tests/test_dynamics.cpp checks 1e-12 relative on both presets with payload and friction).
+// (tests/unit/test_dynamics.cpp checks 1e-12 relative on both presets with payload and friction).
 // The kernel is instantiated for every joint count kMinDof..kMaxDof (the chain loops unroll at
 // compile time, as they did for the fixed 3-joint chain) and picked by the model's dof().
 #include <array>

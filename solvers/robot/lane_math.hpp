@@ -48,7 +48,7 @@ using Mask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
 }
 
 // sin and cos of every lane, within ~2 ulp of the correctly rounded values (compared with libm
-// in tests/test_dynamics.cpp). Cody–Waite reduction by π/2 in three parts (the first two with 33
+// in tests/unit/test_dynamics.cpp). Cody–Waite reduction by π/2 in three parts (the first two with 33
 // significant bits, so n·C1 and n·C2 are exact for |n| < 2^20), Taylor polynomials on
 // |r| ≤ π/4 whose truncation error is below 1e-17, and the quadrant picked by lane masks.
 // Lanes beyond kReducible (or not finite) fall back to libm.

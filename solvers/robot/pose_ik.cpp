@@ -30,7 +30,7 @@ constexpr int kPolishIterations = 20;    // closed-form roots only need rounding
 constexpr double kClosedFormTol = 1e-10;  // a polished closed-form root is kept when this close
 // Multi-start: starts from a fixed low-discrepancy sequence over the joint torus; stop after
 // kMinStarts once kStallFactor times as many starts as were needed for the last new root found
-// nothing new (the hardest basins of tests/test_pose_ik.cpp's arms are found well within that),
+// nothing new (the hardest basins of tests/unit/test_pose_ik.cpp's arms are found well within that),
 // and never run more than kMaxStarts.
 constexpr int kMinStarts = 64, kStallFactor = 4, kMaxStarts = 1024;
 

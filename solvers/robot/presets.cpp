@@ -67,7 +67,7 @@ const std::array<DhLink, 6> kPuma560 = {{
 //    axis (link 2's x, y; the shoulder axis is its z);
 //  - δ on link 3's two moments perpendicular to the elbow axis (link 3's x, z; the elbow axis is
 //    its −y) ≡ δ on link 2's x, y, so it is taken from there. δ = 0.004 makes link 3 physical.
-// The torques stay exactly Corke's: tests/test_kdl.cpp checks them against KDL fed the raw table.
+// The torques stay exactly Corke's: tests/unit/test_kdl.cpp checks them against KDL fed the raw table.
 std::array<DhLink, 6> puma560_rigid_bodies() {
   std::array<DhLink, 6> links = kPuma560;
   const double waist = links[0].inertia.y(), delta = 0.004;

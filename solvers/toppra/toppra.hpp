@@ -8,14 +8,14 @@
 // is computed exactly by eliminating y: a few Newton steps on the convex, piecewise-linear gap
 // between the lower and upper envelopes of the rows (project_envelope), which lands on the same
 // crossing as Fourier–Motzkin elimination over every pair of a lower and an upper bound on y (the
-// fallback where the walk cannot decide; tests/toppra_reference.hpp applies it at every stage as
+// fallback where the walk cannot decide; tests/support/toppra_reference.hpp applies it at every stage as
 // the reference the walk is tested and benchmarked against); no LP solver. The greedy forward pass then takes the
 // largest x_k+1 ∈ K_k+1 reachable from x_k. That greedy profile is the optimum whenever it is the
 // pointwise maximum of all feasible profiles, which the forward pass certifies node by node; on
 // the two-sided scheme a row can couple x_k and x_k+1 like a bound on their sum (where |m_j| is
 // small against c_j), the greedy choice is then slightly slow, and an exact interior-point polish
 // (primal–dual, log-barrier as fallback; tridiagonal, O(N) per step) from the greedy profile finds
-// the true optimum (tests/toppra_reference.hpp polishes by the barrier method alone, the
+// the true optimum (tests/support/toppra_reference.hpp polishes by the barrier method alone, the
 // reference the primal–dual method is tested and benchmarked against).
 //
 // Viscous friction adds v·ṡ = v·√x, which is not linear in x. The solver first solves without it,
@@ -150,7 +150,7 @@ class Toppra {
   std::vector<PdRow> pd_rows_;
   std::vector<PdNode> pd_nodes_;
   std::vector<double> node_rhs_, node_diag_, node_off_, node_step_;  // primal–dual, by node
-  // The references, set by the tests' and benchmarks' ToppraReference (tests/toppra_reference.hpp)
+  // The references, set by the tests' and benchmarks' ToppraReference (tests/support/toppra_reference.hpp)
   // only: the elimination of every stage by pairs, and the polish by the barrier method alone.
   friend struct ToppraReference;
   bool every_stage_by_pairs_ = false;

@@ -1,7 +1,7 @@
 // Fourier–Motzkin elimination of one backward-pass stage (Toppra::eliminate_pairs, toppra.hpp):
 // every pair of a row bounding y from below and one bounding it from above gives a bound on x.
 // The exact projection in O(rows²) per stage: the fallback where the envelope walk cannot decide
-// (an unbounded end) and, at every stage, the reference it is tested against (tests/toppra_reference.hpp).
+// (an unbounded end) and, at every stage, the reference it is tested against (tests/support/toppra_reference.hpp).
 #include <cmath>
 
 #include "solvers/toppra/toppra.hpp"

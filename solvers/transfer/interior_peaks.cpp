@@ -11,7 +11,7 @@ namespace {
 
 // A node parabola's vertex is probed when its height reaches this fraction of the bound below it.
 // The parabola's height is exact to O(Δs³·f'''): within 9e-9 of the true peak on the 1,797
-// probes of tests/test_sampler.cpp's three arms (default grid), so no peak above the bound hides
+// probes of tests/unit/test_trajectory_sampler.cpp's three arms (default grid), so no peak above the bound hides
 // below this screen, which is still close enough to the bound that a verification probes only
 // the few maxima that ride it.
 constexpr double kPeakScreen = 1e-4;

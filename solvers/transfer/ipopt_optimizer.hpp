@@ -3,7 +3,7 @@
 // T*(u)) with the path geometry as sampled constraint rows (transfer_nlp.hpp). Not a job mode:
 // it costs hundreds of ms per pair under MUMPS's process-wide lock (bench/log/transfer_solver.md,
 // "pattern: derivative-free path-shape optimiser vs Ipopt"). It stays as an independent second
-// method: the tests check the default against it (test_transfer.cpp, DefaultCloseToIpopt) and
+// method: the tests check the default against it (test_transfer_solver.cpp, DefaultCloseToIpopt) and
 // bench_transfer_quality --ipopt adds its optima to the best-known table the gaps are taken to.
 #include <coin/IpIpoptApplication.hpp>
 

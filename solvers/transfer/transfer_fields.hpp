@@ -2,7 +2,7 @@
 // The field tables of TransferResult and TransferSettings: the one place that lists their members
 // by name, unit and meaning. Everything that stores, hashes, prints or sends them iterates these
 // tables instead of naming the members again: the transfer cache (io/transfer_columns.*,
-// io/transfer_cache.cpp), results.h5 (engine/outputs.cpp), the cache key (io/cache_key.cpp), the
+// io/transfer_cache.cpp), results.h5 (engine/output/outputs.cpp), the cache key (io/cache_key.cpp), the
 // job file's transfer section (io/job_file.cpp) and the JSON of `robotour transfer` / `inspect`
 // (io/transfer_json.*).
 //

@@ -21,7 +21,7 @@ def plan():
 
 
 def csv_rows(s):
-    """A sampled tour as trajectory.csv writes it (engine/outputs.cpp: %.9f for t, %.12g for the rest)."""
+    """A sampled tour as trajectory.csv writes it (engine/output/outputs.cpp: %.9f for t, %.12g for the rest)."""
     return [f"{t:.9f},{seg}," + ",".join("%.12g" % v for v in np.concatenate([q, qd, qdd, tau, tip]))
             for t, seg, q, qd, qdd, tau, tip in zip(s.t, s.segment, s.q, s.qd, s.qdd, s.tau, s.tip)]
 

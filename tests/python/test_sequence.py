@@ -11,7 +11,7 @@ from conftest import cli_error_line, cli_json
 
 
 def optimum(source, name):
-    # tests/data/tsplib/OPTIMA.tsv: name, type, dimension, optimal_length (tests/tsplib_optima.hpp)
+    # tests/data/tsplib/OPTIMA.tsv: name, type, dimension, optimal_length (tests/support/tsplib_optima.hpp)
     with open(f"{source}/tests/data/tsplib/OPTIMA.tsv") as f:
         for line in f.read().splitlines()[1:]:
             row = line.split()
