@@ -1,4 +1,7 @@
-# The batch engine: pipeline stages, TBB scheduler, progress, signals, and the robotour CLI.
+# The batch engine (docs/architecture.md): cli/ (the robotour command line) on top of pipeline/
+# (the stages of a run, the scheduler, the cluster interface, signals, progress) and output/ (what
+# a run writes); mpi/ implements pipeline/cluster.hpp across ranks. tests/scripts/script_layering.sh
+# checks that pipeline/, output/ and mpi/ include nothing of cli/.
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
 list(REMOVE_ITEM ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)

@@ -1,4 +1,5 @@
-# One GoogleTest executable per tests/test_*.cpp; ctest discovers the cases.
+# One GoogleTest executable per tests/{unit,end_to_end,api}/test_*.cpp, named after its file (the
+# executables share build/tests/); ctest discovers the cases.
 include(GoogleTest)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/test_*.cpp)
 # tests/api/test_api_*.cpp use the library API as a consumer does: librobotour and its one header only.

@@ -1,8 +1,9 @@
 #pragma once
-// The robotour command line (CLI11): subcommands and the exit codes of docs/cli.md.
-namespace robotour {
+// The robotour command line (CLI11): subcommands and the exit codes of docs/cli.md
+// (engine/pipeline/run_outcome.hpp).
+#include "engine/pipeline/run_outcome.hpp"
 
-enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2, kExitInfeasible = 3, kExitInterrupted = 4 };
+namespace robotour {
 
 int run_cli(int argc, char** argv);
 

@@ -2,25 +2,16 @@
 // Each subcommand lives in its own engine/cli/cmd_<name>.cpp and registers itself with
 // add_<name>_command(app, action): it declares its options on a CLI11 subcommand and, when that
 // subcommand is parsed, stores the function to run in `action`. run_cli() then runs it and maps
-// exceptions to exit codes (InputError → 2, InfeasibleError → 3, anything else → 1).
+// exceptions to exit codes (InputError → 2, InfeasibleError → 3, anything else → 1; the errors
+// and codes of engine/pipeline/run_outcome.hpp).
 #include <CLI/CLI.hpp>
 #include <functional>
-#include <stdexcept>
+
+#include "engine/pipeline/run_outcome.hpp"
 
 namespace robotour {
 
 using CommandAction = std::function<int()>;
-
-// A task that cannot be done with the given robot (exit code 3), e.g. a point whose gravity
-// load exceeds a torque bound, or a matrix with no feasible tour.
-struct InfeasibleError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// Work stopped by SIGINT/SIGTERM (exit code 4); finished work is kept and a rerun resumes.
-struct InterruptedError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 void add_run_commands(CLI::App& app, CommandAction& action);  // run, matrix, sequence, validate
 void add_transfer_command(CLI::App& app, CommandAction& action);

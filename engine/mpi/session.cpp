@@ -6,7 +6,7 @@
 #include <exception>
 #include <iostream>
 
-#include "engine/cli/cli.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/cluster.hpp"
 #include "engine/mpi/mpi_comm.hpp"
 #include "engine/mpi/protocol.hpp"

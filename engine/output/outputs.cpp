@@ -22,7 +22,7 @@
 #include "io/cell_h5.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/transfer_columns.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/output/run_stats_fields.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "engine/output/tour_gap_json.hpp"

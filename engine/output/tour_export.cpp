@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/output/outputs.hpp"
 #include "engine/output/run_record.hpp"
 #include "engine/output/tour_motion.hpp"

@@ -6,7 +6,7 @@
 #include <memory>
 #include <set>
 
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/tool_orientation.hpp"
 #include "io/input_error.hpp"
 #include "solvers/collision/continuous_check.hpp"

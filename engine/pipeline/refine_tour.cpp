@@ -14,7 +14,7 @@
 #include <utility>
 
 #include "engine/pipeline/cluster.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/job_plan.hpp"
 #include "engine/output/run_record.hpp"
 #include "engine/pipeline/signals.hpp"

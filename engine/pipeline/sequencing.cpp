@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/pipeline/cluster.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/sparse_sequencing.hpp"
 #include "solvers/tour/baseline_tours.hpp"
 #include "solvers/tour/cluster_decoder.hpp"

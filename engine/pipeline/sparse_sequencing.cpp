@@ -10,7 +10,7 @@
 #include <limits>
 #include <memory>
 
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "solvers/tour/cluster_decoder.hpp"
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/nearest_points.hpp"

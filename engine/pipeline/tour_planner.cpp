@@ -5,7 +5,7 @@
 
 #include <chrono>
 
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/configurations.hpp"
 #include "engine/pipeline/refine_tour.hpp"
 #include "engine/pipeline/signals.hpp"

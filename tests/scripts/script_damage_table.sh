@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every row of the damage table in docs/damage.md is backed by a test that exists: each row names
 # at least one, and every name in its tests column is a GoogleTest case (Suite.Name, or Suite.*
-# and Suite.Prefix… for several) defined in tests/test_*.cpp, a scripted test tests/NAME.sh, or a
+# and Suite.Prefix… for several) defined in tests/*/test_*.cpp, a scripted test tests/scripts/NAME.sh, or a
 # fuzz harness tests/fuzz/NAME.cpp. A renamed or deleted test then fails here, not silently in the docs.
 # Invoked by ctest as: bash script_damage_table.sh <robotour-binary> <source-dir>
 set -euo pipefail

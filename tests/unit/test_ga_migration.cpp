@@ -6,7 +6,7 @@
 namespace robotour {
 namespace {
 
-TEST(IslandAssignment, ContiguousBlocksPartitionTheIslands) {
+TEST(GaMigration, ContiguousBlocksPartitionTheIslands) {
   for (int n = 1; n <= 9; ++n)
     for (int processes = 1; processes <= 5; ++processes) {
       std::vector<int> seen;
@@ -24,7 +24,7 @@ TEST(IslandAssignment, ContiguousBlocksPartitionTheIslands) {
     }
 }
 
-TEST(LocalIslandExchange, RingPassesEachIslandsEmigrantsToTheNext) {
+TEST(GaMigration, LocalExchangeRingPassesEachIslandsEmigrantsToTheNext) {
   LocalIslandExchange ex;
   ASSERT_EQ(ex.owned_islands(3), (std::vector<int>{0, 1, 2}));
   const std::vector<std::vector<Genome>> out = {{{{0, 1}, 1.0}}, {{{1, 0}, 2.0}}, {{{0, 1}, 3.0}}};
