@@ -16,8 +16,7 @@
 #include <iostream>
 
 #include "api/api_internal.hpp"
-#include "engine/cli/commands.hpp"
-#include "engine/cli/cli.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/output/outputs.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "engine/output/tour_gap_json.hpp"
