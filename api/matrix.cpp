@@ -8,7 +8,7 @@
 
 #include "api/api_internal.hpp"
 #include "api/signal_scope.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/scheduler.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "io/input_error.hpp"

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "api/api_internal.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/output/outputs.hpp"
 #include "engine/output/tour_export.hpp"
 #include "io/input_error.hpp"

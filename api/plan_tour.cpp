@@ -11,7 +11,7 @@
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
 #include "api/signal_scope.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "engine/pipeline/tour_planner.hpp"
 #include "io/input_error.hpp"

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "api/api_internal.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/cli/log_level.hpp"
 #include "engine/pipeline/pipeline.hpp"
 #include "io/input_error.hpp"

@@ -11,7 +11,7 @@
 #include "api/api_internal.hpp"
 #include "api/signal_scope.hpp"
 #include "engine/pipeline/cluster.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"

@@ -8,7 +8,7 @@
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "io/input_error.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
 #include "solvers/transfer/transfer_refiner.hpp"
