@@ -193,18 +193,7 @@ JobPlan plan_of_job(const std::string& job_file, const RunOverrides& overrides) 
   const api::Obstacles obstacles(std::move(cell));
   JobPlan plan = api::points_plan(robot, job.task.points, obstacles, plan_settings_of(job, overrides),
                                   api::PlanSource{job.job_file});
-  plan.out_dir = job.output.dir;
-  plan.cache_path = job.output.cache;
-  plan.trajectory_rate = job.output.trajectory_rate;
-  for (const std::string& format : job.output.exports) {
-    if (format == "urscript" && plan.model.dof() != kUrJoints)
-      throw InputError(job.job_file, "output.export",
-                       fmt::format("urscript drives six-joint UR arms; robot {} has {} joints", plan.model.name,
-                                   plan.model.dof()));
-    plan.exports.push_back(export_format_from_string(format));
-  }
-  plan.export_rate = job.output.export_rate;
-  plan.effective_config = describe_job(job);
+  set_job_outputs(job, plan);
   return plan;
 }
 

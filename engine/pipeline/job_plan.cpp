@@ -141,6 +141,12 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
   plan.ga.stop = &interrupt_flag();  // Ctrl-C ends the GA at its next epoch (then exit 4)
   plan.matrix_mode = s.matrix;
   plan.candidates = s.candidates;
+  plan.threads = overrides.threads.value_or(0);
+  set_job_outputs(job, plan);
+  return plan;
+}
+
+void set_job_outputs(const JobConfig& job, JobPlan& plan) {
   plan.out_dir = job.output.dir;
   plan.cache_path = job.output.cache;
   plan.trajectory_rate = job.output.trajectory_rate;
@@ -152,9 +158,7 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
     plan.exports.push_back(export_format_from_string(format));
   }
   plan.export_rate = job.output.export_rate;
-  plan.threads = overrides.threads.value_or(0);
   plan.effective_config = describe_job(job);
-  return plan;
 }
 
 }  // namespace robotour

@@ -84,4 +84,9 @@ JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides
 // The robot a job describes: preset or URDF, then the job's bounds, friction and payload.
 RobotModel build_robot(const JobConfig& job);
 
+// The job's `output` section into a plan whose model is set: the folder, the cache, the
+// trajectory and export rates, the export formats (urscript only for a six-joint arm, an
+// InputError at output.export otherwise), and the effective configuration it echoes.
+void set_job_outputs(const JobConfig& job, JobPlan& plan);
+
 }  // namespace robotour
