@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
@@ -52,6 +53,32 @@ bool same_structure(const Greedy& a, const Greedy& b) {
   return a.steps == b.steps;
 }
 
+// A random task-like pair: the arm's three joints in the region of the task jobs, the wrist anywhere.
+void random_pair(std::mt19937& rng, std::uniform_real_distribution<double>& uni, JointVec& qa, JointVec& qb) {
+  qa.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+  qb.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
+  for (int j = 3; j < qa.size(); ++j) {  // the wrist
+    qa[j] = uni(rng);
+    qb[j] = uni(rng);
+  }
+}
+
+// Compares lane i of the exact gradient with the central difference of the greedy time over ±h.
+// Returns false, comparing nothing, when a branch switches inside the step: T* is not
+// differentiable there.
+bool agrees_with_central_difference(const RobotModel& model, const JointVec& qa, const JointVec& qb, const Slopes& u,
+                                    int n, const Greedy& g, double h, int i, double gradient, const std::string& what) {
+  Slopes up = u, down = u;
+  up[i] += h;
+  down[i] -= h;
+  Toppra t_up, t_down;
+  const Greedy gu = greedy(model, qa, qb, up, n, t_up), gd = greedy(model, qa, qb, down, n, t_down);
+  if (!gu.ok || !gd.ok || !same_structure(g, gu) || !same_structure(g, gd)) return false;
+  const double fd = (gu.time - gd.time) / (2.0 * h);
+  EXPECT_NEAR(gradient, fd, 1e-7 * (g.time + std::abs(fd))) << what << " lane " << i;
+  return true;
+}
+
 std::vector<RobotModel> models() {
   RobotModel coulomb = make_elbow3();
   coulomb.coulomb = Vec3(0.5, 0.3, 0.2);  // piecewise constant along a path: its derivative is 0
@@ -78,12 +105,7 @@ TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences
       if (trial > 0 || dof != 3) {
         qa = JointVec::Zero(dof);
         qb = JointVec::Zero(dof);
-        qa.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
-        qb.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
-        for (int j = 3; j < dof; ++j) {  // the wrist
-          qa[j] = uni(rng);
-          qb[j] = uni(rng);
-        }
+        random_pair(rng, uni, qa, qb);
         u = HermitePath::straight_slopes(qa, qb);
         for (double& v : u) v *= 1.0 + 0.8 * uni(rng);
         u[trial % (2 * dof)] += 1.5 * uni(rng);
@@ -102,19 +124,10 @@ TEST(ToppraSensitivity, ValueIsTheGreedyTimeAndGradientMatchesCentralDifferences
       const double h = kStep * std::max(scale, 1.0);
       ASSERT_EQ(grad.size(), 2 * dof);
       for (int i = 0; i < 2 * dof; ++i) {
-        Slopes up = u, down = u;
-        up[i] += h;
-        down[i] -= h;
-        Toppra t_up, t_down;
-        const Greedy gu = greedy(model, qa, qb, up, n, t_up), gd = greedy(model, qa, qb, down, n, t_down);
-        if (!gu.ok || !gd.ok || !same_structure(g, gu) || !same_structure(g, gd)) {
-          ++kinked;  // a branch switches inside the step: T* is not differentiable there
-          continue;
-        }
-        const double fd = (gu.time - gd.time) / (2.0 * h);
-        EXPECT_NEAR(grad[i], fd, 1e-7 * (g.time + std::abs(fd)))
-            << "trial " << trial << " slope " << i;
-        ++compared;
+        if (agrees_with_central_difference(model, qa, qb, u, n, g, h, i, grad[i], "trial " + std::to_string(trial)))
+          ++compared;
+        else
+          ++kinked;
       }
     }
   }
@@ -177,12 +190,7 @@ TEST(ToppraSensitivity, RicherFamilyGradientMatchesCentralDifferences) {
       const int dof = model.dof();
       const int knots = 1 + trial % kMaxInteriorKnots;
       JointVec qa = JointVec::Zero(dof), qb = JointVec::Zero(dof);
-      qa.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
-      qb.head(3) = Vec3(uni(rng) * 1.5, 0.4 + 0.5 * uni(rng), -1.2 + 0.6 * uni(rng));
-      for (int j = 3; j < dof; ++j) {
-        qa[j] = uni(rng);
-        qb[j] = uni(rng);
-      }
+      random_pair(rng, uni, qa, qb);
       Slopes u = HermitePath::with_interior_knots(HermitePath::straight_slopes(qa, qb), knots);
       for (int i = 2 * dof; i < u.size(); ++i) u[i] = 0.3 * uni(rng);  // offsets off the cubic
       const int n = (knots + 1) * (trial % 2 ? 12 : 40);  // the knots on nodes, or not:
@@ -201,17 +209,11 @@ TEST(ToppraSensitivity, RicherFamilyGradientMatchesCentralDifferences) {
       for (double v : u) scale = std::max(scale, std::abs(v));
       const double h = kStep * scale;
       for (int i = 0; i < grad.size(); ++i) {
-        Slopes up = u, down = u;
-        up[i] += h;
-        down[i] -= h;
-        Toppra t_up, t_down;
-        const Greedy gu = greedy(model, qa, qb, up, m, t_up), gd = greedy(model, qa, qb, down, m, t_down);
-        if (!gu.ok || !gd.ok || !same_structure(g, gu) || !same_structure(g, gd)) {
+        if (!agrees_with_central_difference(model, qa, qb, u, m, g, h, i, grad[i],
+                                            model.name + " trial " + std::to_string(trial))) {
           ++kinked;
           continue;
         }
-        const double fd = (gu.time - gd.time) / (2.0 * h);
-        EXPECT_NEAR(grad[i], fd, 1e-7 * (g.time + std::abs(fd))) << model.name << " trial " << trial << " lane " << i;
         ++compared;
         if (i >= 2 * dof) ++offsets_compared;
       }

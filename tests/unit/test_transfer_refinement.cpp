@@ -132,6 +132,18 @@ constexpr int kKnots = 1;  // the richer family of the tests: one interior knot
 // Never above the matrix time nor the sharp grid's time of the cubic; the same bits both ways
 // without friction; the kept path's geometry certified against the work plane; and the richer
 // path measurably faster than the cubic on at least one pair of the set.
+namespace {
+// The richer family's properties on one pair, both ways: never above the matrix time nor the
+// sharp-grid cubic's, and the same time to the bit from either end (no friction).
+void expect_never_worse_and_symmetric(const TransferResult& ab, const TransferResult& ba, const RefinedTransfer& cubic,
+                                      const RefinedTransfer& rab, const RefinedTransfer& rba, std::size_t pair) {
+  EXPECT_LE(rab.result.time, ab.time) << "pair " << pair;
+  EXPECT_LE(rab.result.time, cubic.result.time) << "pair " << pair;
+  EXPECT_LE(rba.result.time, ba.time) << "pair " << pair;
+  EXPECT_EQ(rab.result.time, rba.result.time) << "pair " << pair;
+}
+}  // namespace
+
 TEST(RicherPathRefinement, NeverWorseSymmetricCertifiedAndSometimesFaster) {
   const Pairs p;
   TransferSolver solver(p.model, p.planes, p.settings);
@@ -144,10 +156,7 @@ TEST(RicherPathRefinement, NeverWorseSymmetricCertifiedAndSometimesFaster) {
     const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
     const RefinedTransfer cubic = sharp.refine(qa, qb, ab);
     const RefinedTransfer rab = rich.refine(qa, qb, ab), rba = rich.refine(qb, qa, ba);
-    EXPECT_LE(rab.result.time, ab.time) << "pair " << a;
-    EXPECT_LE(rab.result.time, cubic.result.time) << "pair " << a;
-    EXPECT_LE(rba.result.time, ba.time) << "pair " << a;
-    EXPECT_EQ(rab.result.time, rba.result.time) << "pair " << a;  // the same bits both ways
+    expect_never_worse_and_symmetric(ab, ba, cubic, rab, rba, a);
     EXPECT_EQ(rab.interior_knots, rba.interior_knots);
     if (rab.interior_knots == 0) {
       EXPECT_TRUE(same_bits(rab.result.slopes, cubic.result.slopes));
@@ -250,10 +259,7 @@ TEST(RicherPathRefinement, SixJointsNeverWorseSymmetricAndVerified) {
     ASSERT_TRUE(is_feasible(ab.status)) << "pair " << pair;
     const RefinedTransfer cubic = sharp.refine(qa, qb, ab);
     const RefinedTransfer rab = rich.refine(qa, qb, ab), rba = rich.refine(qb, qa, ba);
-    EXPECT_LE(rab.result.time, ab.time) << "pair " << pair;
-    EXPECT_LE(rab.result.time, cubic.result.time) << "pair " << pair;
-    EXPECT_LE(rba.result.time, ba.time) << "pair " << pair;
-    EXPECT_EQ(rab.result.time, rba.result.time) << "pair " << pair;  // the same bits both ways
+    expect_never_worse_and_symmetric(ab, ba, cubic, rab, rba, pair);
     if (rab.interior_knots == 0) continue;
     EXPECT_EQ(rab.result.slopes.size(), (2 + kSixAxisKnots) * 6);
     best_gain = std::max(best_gain, 1.0 - rab.result.time / cubic.result.time);
