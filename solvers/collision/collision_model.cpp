@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -304,22 +305,27 @@ CollisionData::CollisionData(const CollisionModel& model)
 CollisionData::~CollisionData() = default;
 
 namespace {
-// Adds the lifetime of this object to a running total of seconds.
+// Adds the lifetime of this object to a running total of seconds, unless an enclosing Stopwatch
+// on the same total is running (`depth` counts them): a closest-pair search and the queries it
+// makes are counted once.
 class Stopwatch {
  public:
-  explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~Stopwatch() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  Stopwatch(double& total, int& depth) : total_(total), depth_(depth), start_(std::chrono::steady_clock::now()) { ++depth_; }
+  ~Stopwatch() {
+    if (--depth_ == 0) total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
   Stopwatch(const Stopwatch&) = delete;
   Stopwatch& operator=(const Stopwatch&) = delete;
 
  private:
   double& total_;
+  int& depth_;
   std::chrono::steady_clock::time_point start_;
 };
 }  // namespace
 
 void CollisionData::set_configuration(const JointVec& q) {
-  const Stopwatch watch(seconds_);
+  const Stopwatch watch(seconds_, timing_);
   const RobotModel& m = model_.model();
   q_ = q;
   RobotData data;
@@ -361,7 +367,7 @@ double CollisionData::distance_lower_bound(const CollisionPair& p) const {
 }
 
 PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) const {
-  const Stopwatch watch(seconds_);
+  const Stopwatch watch(seconds_, timing_);
   ++queries_;
   const fcl::CollisionObjectd& a = objects_->links[p.link];
   const fcl::CollisionObjectd& b = p.self ? objects_->links[p.other] : objects_->obstacles[p.other];
@@ -431,6 +437,7 @@ double CollisionData::link_displacement(int l, const DistanceMemory& memory) con
 }
 
 int CollisionData::closest_pair(bool signed_depth, PairDistance& out, double enough, DistanceMemory* memory) const {
+  const Stopwatch watch(seconds_, timing_);
   const std::vector<CollisionPair>& pairs = model_.pairs();
   const bool remembered = memory && memory->signed_depth == signed_depth && memory->lower.size() == pairs.size();
   if (remembered) {
@@ -460,11 +467,17 @@ int CollisionData::closest_pair(bool signed_depth, PairDistance& out, double eno
     if (memory) memory->lower[p] = bound;
     order_.emplace_back(bound - cp.required, static_cast<int>(p));
   }
-  std::sort(order_.begin(), order_.end());
+  // The pairs in the order of their bounds, taken from a heap: a search measures a handful of the
+  // hundreds of pairs, so ordering only those it reaches is cheaper than sorting them all, and
+  // the (bound, index) keys are distinct, so the order is the sorted one.
+  const auto later = std::greater<std::pair<double, int>>();
+  std::make_heap(order_.begin(), order_.end(), later);
   double best = std::numeric_limits<double>::infinity();
   int closest = -1;
-  for (const auto& [bound, p] : order_) {
+  for (auto unvisited = order_.end(); unvisited != order_.begin(); --unvisited) {
+    const auto [bound, p] = order_.front();
     if (bound >= best || bound >= enough) break;  // no pair after this one can be closer, or close enough
+    std::pop_heap(order_.begin(), unvisited, later);
     const PairDistance d = distance(pairs[static_cast<std::size_t>(p)], signed_depth);
     // A measured distance is exact to GJK's tolerance; a contact's depth is FCL's estimate, so
     // a contact keeps the bound it had.

@@ -163,7 +163,8 @@ class CollisionData {
 
   const CollisionModel& model() const { return model_; }
   long queries() const { return queries_; }
-  // Wall time spent placing links and in FCL's distance queries, for the cost figures (bench/).
+  // Wall time spent placing links and in the distance searches (the bounds, their order and FCL's
+  // queries), for the cost figures (bench/).
   double seconds() const { return seconds_; }
 
  private:
@@ -182,6 +183,7 @@ class CollisionData {
   mutable std::vector<double> link_motion_;              // closest_pair's scratch: per link, m
   mutable long queries_ = 0;
   mutable double seconds_ = 0.0;
+  mutable int timing_ = 0;  // the Stopwatches running on seconds_
 };
 
 // The link pairs MoveIt's setup assistant would allow: adjacent bodies (and links on one body),
