@@ -14,22 +14,25 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
       inputs_(2 + interior_knots),
       batched_(model) {
   // The weights of the parameters at every sample; the cubic's from the Hermite basis itself.
+  auto weights_at = [interior_knots](double s) {
+    if (interior_knots != 0) return path_weights(interior_knots, s);
+    const HermiteBasis b = hermite_basis(s);
+    return PathWeights{b.h00, b.h01, {b.h10, b.h11}};
+  };
   weights_.resize(static_cast<std::size_t>(samples_));
-  for (int i = 0; i < samples_; ++i) {
-    if (interior_knots == 0) {
-      const HermiteBasis b = hermite_basis(sample(i));
-      weights_[static_cast<std::size_t>(i)] = PathWeights{b.h00, b.h01, {b.h10, b.h11}};
-    } else {
-      weights_[static_cast<std::size_t>(i)] = path_weights(interior_knots, sample(i));
-    }
+  for (int i = 0; i < samples_; ++i) weights_[static_cast<std::size_t>(i)] = weights_at(sample(i));
+  const int collision_samples = collision_rows_ ? kCollisionRowSamples : 0;
+  for (int i = 0; i < collision_samples; ++i) {
+    collision_s_.push_back(static_cast<double>(i + 1) / (collision_samples + 1));
+    collision_weights_.push_back(weights_at(collision_s_.back()));
   }
   batched_.resize(kinematics_, samples_);
-  row_memory_.resize(static_cast<std::size_t>(samples_));
+  row_memory_.resize(collision_s_.size());
   sample_q_.assign(model_.dof(), std::vector<double>(kinematics_.padded, 0.0));
   // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
   const int n_obs = static_cast<int>(geometry_.obstacles().size()) * geometry_.guarded_count();
   const int dof = model_.dof();
-  const int collision_row_count = collision_rows_ ? samples_ : 0;
+  const int collision_row_count = static_cast<int>(collision_s_.size());
   const int rows = samples_ * dof + n_obs * (samples_ + 2) + collision_row_count;
   lower_.assign(rows, -kNoBound);
   upper_.assign(rows, kNoBound);
@@ -120,12 +123,11 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   if (!geometry_.obstacles().empty()) evaluate_planes(u, g, values, row, v);
   if (!collision_rows_) return;
   JointVec w;
-  for (int i = 0; i < samples_; ++i) {
-    const double value = geometry_.collision_row(path.position(sample(i)), values ? &w : nullptr,
-                                                 &row_memory_[static_cast<std::size_t>(i)]);
+  for (std::size_t i = 0; i < collision_s_.size(); ++i) {
+    const double value = geometry_.collision_row(path.position(collision_s_[i]), values ? &w : nullptr, &row_memory_[i]);
     if (g) g[row++] = value;
     if (!values) continue;
-    for (const double weight : weights_[static_cast<std::size_t>(i)].w)
+    for (const double weight : collision_weights_[i].w)
       for (int j = 0; j < dof; ++j) values[v++] = w[j] * weight;
   }
 }

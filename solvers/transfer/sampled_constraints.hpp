@@ -5,8 +5,9 @@
 // flange behind a tool), and, when an end point lies on the plane, the
 // end-slope conditions d/ds[n·tip] ≤ −4c at s = 0 and ≥ 4c at s = 1 (without them a path can dip
 // through the plane between s = 0 and the first sample), and, in a robot cell, the clearance of the
-// closest link pair at each sample (PathGeometry::collision_row). The plane function itself is
-// PathGeometry's; the verification still certifies every candidate on its fine grid.
+// closest link pair at kCollisionRowSamples points of their own (PathGeometry::collision_row). The
+// plane function itself is PathGeometry's; the verification still certifies every candidate on its
+// fine grid.
 #include <vector>
 
 #include "solvers/path/hermite_path.hpp"
@@ -19,6 +20,12 @@ class SampledConstraints {
  public:
   // A bound at least this large is no bound (Ipopt treats |bound| ≥ 1e19 as none).
   static constexpr double kNoBound = 1e20;
+  // The cell's collision rows sit at this many evenly spaced points s = i / (kCollisionRowSamples
+  // + 1), fewer than the joint and plane rows: each is a closest-pair search (several FCL queries)
+  // at every iterate, and the certified sweep still checks the whole path. On the example cell,
+  // 7 rows instead of 20 take about 40 % less time per transfer, with the same median certified
+  // time and a slightly lower sum (bench/RESULTS.md, "Robot cell").
+  static constexpr int kCollisionRowSamples = 7;
 
   // `collision_rows`: carry the cell's collision rows (when the geometry has a cell).
   // `interior_knots`: the path family of u (hermite_path.hpp): 0 for the cubic's 2·dof end slopes,
@@ -57,6 +64,8 @@ class SampledConstraints {
   bool collision_rows_;
   int inputs_;  // joint vectors in u: 2 + interior knots
   std::vector<PathWeights> weights_;  // of u at each sample
+  std::vector<double> collision_s_;   // where the collision rows sit
+  std::vector<PathWeights> collision_weights_;  // of u there
   JointVec qa_, qb_;
   // nᵀ d x / d q at qa and qb, per (obstacle, guarded point) block: the end-slope rows.
   std::vector<JointVec> end_gradient_a_, end_gradient_b_;
@@ -71,7 +80,7 @@ class SampledConstraints {
   // then for the Jacobian at the accepted one, the same point, whose kinematics are reused.
   mutable Slopes kinematics_u_;
   mutable bool kinematics_valid_ = false;
-  // Per sample, what its collision row learnt at the last iterate: the SQP's next iterate is a
+  // Per collision row, what it learnt at the last iterate: the SQP's next iterate is a
   // small step away, so most pairs are bounded from it without a query.
   mutable std::vector<DistanceMemory> row_memory_;
 };
