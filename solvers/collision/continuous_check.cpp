@@ -121,9 +121,28 @@ ClearanceCheck ContinuousCheck::check(const HermitePath& path) {
   return v.check;
 }
 
+void ContinuousCheck::start_pair() {
+  remembered_ = {};
+  last_failure_.s = -1.0;
+}
+
 ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
   ClearanceCheck out;
   const long before = data_.queries();
+  // Where the last path between the same two configurations failed, first (a failure there is
+  // as real as the quick look's).
+  if (last_failure_.s >= 0.0 && last_failure_.start == path.start() && last_failure_.end == path.end()) {
+    int pair = -1;
+    const double margin = margin_at(path.position(last_failure_.s), &pair, kMinimumGap + kDistanceAccuracy,
+                                    &last_failure_.memory);
+    if (margin - kDistanceAccuracy < kMinimumGap) return {false, last_failure_.s, margin, pair, data_.queries() - before};
+  }
+  const auto failed = [&](const ClearanceCheck& c) {
+    last_failure_.start = path.start();
+    last_failure_.end = path.end();
+    last_failure_.s = c.s;
+    return c;
+  };
   // A cheap look first: most paths that collide do so at one of a few evenly spaced samples,
   // and a violation seen there is a real one.
   for (int k = 1; k < kQuickSamples; ++k) {
@@ -134,8 +153,7 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
     const double margin = margin_at(path.position(s), &pair, kMinimumGap + kDistanceAccuracy,
                                     &quick_memory_[static_cast<std::size_t>(k)]);
     if (margin - kDistanceAccuracy < kMinimumGap) {
-      out = {false, s, margin, pair, data_.queries() - before};
-      return out;
+      return failed({false, s, margin, pair, data_.queries() - before});
     }
   }
   std::array<JointVec, kPieces> speed, acceleration;
@@ -197,8 +215,8 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
         }
       }
       if (gap < kMinimumGap) {
-        out = {false, s, gap + kDistanceAccuracy, static_cast<int>(p), data_.queries() - before};
-        return out;  // the first failure decides; which pair fails first does not matter
+        // The first failure decides; which pair fails first does not matter.
+        return failed({false, s, gap + kDistanceAccuracy, static_cast<int>(p), data_.queries() - before});
       }
       // The step over the pieces it covers: grown until its own stretch's speeds set it.
       int last = first;

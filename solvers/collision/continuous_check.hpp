@@ -10,7 +10,9 @@
 // certified (it may be clear, but the steps would shrink without end).
 //
 // The verdicts of the last few paths are remembered: the transfer solver's verification checks
-// again the very path an optimiser's run has just certified.
+// again the very path an optimiser's run has just certified. And a path between the same two
+// configurations as the last one that failed is first checked where that one failed: the
+// optimiser's next candidates are small changes of it, and most often fail at the same place.
 #include <array>
 #include <limits>
 #include <string>
@@ -37,6 +39,10 @@ class ContinuousCheck {
 
   explicit ContinuousCheck(const CollisionModel& model) : model_(model), data_(model) {}
   ClearanceCheck check(const HermitePath& path);
+  // A new pair of end configurations: forgets the remembered verdicts and where the last path
+  // failed, so that what a check reports (where a failing path fails) never depends on which
+  // pairs this object checked before — on which thread solved what.
+  void start_pair();
   // Paths whose verdict is remembered (the optimiser's certified pick, then its verification).
   static constexpr int kRemembered = 4;
   // The least (distance − required) over every pair at one configuration, and that pair. A caller
@@ -72,6 +78,13 @@ class ContinuousCheck {
   // certifies is most often a small change of it.
   std::array<DistanceMemory, kQuickSamples> quick_memory_;
   int next_remembered_ = 0;
+  // Where the last path that failed its check failed, with its end configurations, and what the
+  // closest-pair search learnt there.
+  struct Failure {
+    JointVec start, end;
+    double s = -1.0;  // < 0: none yet
+    DistanceMemory memory;
+  } last_failure_;
 };
 
 }  // namespace robotour

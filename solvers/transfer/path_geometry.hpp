@@ -46,6 +46,10 @@ class PathGeometry {
   // Only with has_collision(). `memory`: what the same row learnt at its last configuration
   // (CollisionData::closest_pair), which spares the queries of the pairs still far.
   double collision_row(const JointVec& q, JointVec* gradient, DistanceMemory* memory = nullptr) const;
+  // A new pair of end configurations for the collision check (ContinuousCheck::start_pair).
+  void start_pair() {
+    if (collision_) collision_->start_pair();
+  }
   // Seconds this object has spent in collision queries (0 without a cell), for the cost figures.
   double collision_seconds() const { return collision_ ? collision_->data().seconds() : 0.0; }
   long collision_queries() const { return collision_ ? collision_->data().queries() : 0; }

@@ -89,6 +89,7 @@ TransferSolver::TransferSolver(const RobotModel& model, std::vector<PlaneObstacl
 
 TransferResult TransferSolver::solve(const JointVec& qa, const JointVec& qb) {
   const auto started = std::chrono::steady_clock::now();
+  geometry_.start_pair();
   TransferResult out = verifier_.symmetric() && !is_canonical_direction(qa, qb) ? mirror_result(solve_canonical(qb, qa))
                                                                                  : solve_canonical(qa, qb);
   out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -224,6 +225,7 @@ double TransferSolver::compete(const JointVec& qa, const JointVec& qb, const Opt
 
 TransferResult TransferSolver::evaluate_path(const JointVec& qa, const JointVec& qb, const Slopes& slopes) {
   const auto started = std::chrono::steady_clock::now();
+  geometry_.start_pair();
   evaluator_.set_pair(qa, qb);
   TransferResult out;
   if (!degenerate(qa, qb, out) && !endpoints_infeasible(qa, qb, out)) {
@@ -240,6 +242,7 @@ TransferResult TransferSolver::evaluate_path(const JointVec& qa, const JointVec&
 }
 
 VerifiedProfile TransferSolver::verify(const JointVec& qa, const JointVec& qb, const Slopes& slopes) {
+  geometry_.start_pair();
   return verifier_.verify(HermitePath(qa, qb, slopes));
 }
 

@@ -184,6 +184,46 @@ TEST(Collision, TheContinuousCheckAgreesWithDenseClosedFormSampling) {
   std::printf("certified %d, rejected %d of 60 paths\n", certified, rejected);
 }
 
+// Paths between the same two configurations, checked one after another (the check first looks
+// where the last failing one failed) and each on a fresh check: the same verdict on every path, and
+// after start_pair the same report of a failure too, whatever the paths checked before.
+TEST(Collision, TheCheckReportsAsAFreshOneWhateverItCheckedBefore) {
+  const RobotModel m = make_elbow3();
+  Cell cell = sphere_arm_cell(m, 0.04);
+  cell.settings.clearance = 0.01;
+  RobotData fk;
+  forward_kinematics(m, fk, JointVec::Zero(m.dof()));
+  cell.obstacles.push_back(box_obstacle(fk.tip + Vec3(0.05, 0.0, 0.0), Vec3(0.1, 0.3, 0.3)));
+  const CollisionModel model(m, cell, AllowedPairs{});
+  ContinuousCheck warm(model);
+  const JointVec qa = joint_values({-0.3, 0.1, 0.2}), qb = joint_values({0.3, -0.1, 0.1});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  int failures = 0, reported_elsewhere = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Slopes slopes(6);
+    for (int i = 0; i < 6; ++i) slopes[i] = u(rng);
+    const HermitePath path(qa, qb, slopes);
+    ContinuousCheck fresh(model);
+    const ClearanceCheck expected = fresh.check(path);
+    const ClearanceCheck seen = warm.check(path);
+    EXPECT_EQ(seen.clear, expected.clear) << "trial " << trial;
+    if (expected.clear) continue;
+    ++failures;
+    reported_elsewhere += seen.s != expected.s;
+    // A different path first, then a new pair: the report is the fresh one's to the bit.
+    warm.check(HermitePath(qa, qb, -slopes));
+    warm.start_pair();
+    const ClearanceCheck again = warm.check(path);
+    EXPECT_EQ(again.s, expected.s) << "trial " << trial;
+    EXPECT_EQ(again.margin, expected.margin) << "trial " << trial;
+    EXPECT_EQ(again.pair, expected.pair) << "trial " << trial;
+  }
+  EXPECT_GT(failures, 5);
+  // The look at the last failure's place is taken (and so start_pair has something to undo).
+  EXPECT_GT(reported_elsewhere, 0);
+}
+
 // A 2 mm plate the tool tip crosses between two of 10 samples: a sampled check misses it, the
 // continuous check does not.
 TEST(Collision, TheContinuousCheckFindsAThinPlateBetweenSamples) {
