@@ -5,7 +5,7 @@
 //                          [--best-known FILE] [--update] [--threads N] [--starts S] [--tolerance T]
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
-//                          [--refine G] [--refine-knots K1,K2,...] [--collocation M]
+//                          [--refine G] [--refine-knots K1,K2,...] [--collocation M] [--reference FILE]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -24,7 +24,11 @@
 // path on a G-interval grid (TransferRefiner) and prints the grid's share before and after: how far
 // the matrix time and the refined time lie above the same path timed at N = 400. --collocation M
 // solves the free-path reference (docs/collocation.md) on M pairs of each set, spread evenly over
-// it, and prints the gap of the default (and of the refined) time to it, and its forward checks.
+// it, and prints the gap of the default (and of the refined) time to it, and its forward checks;
+// --reference FILE keeps the references between runs (the pairs found there are not solved again,
+// the new ones are written back), so that refinement variants compare on the same references:
+// one line per pair, "set a b T passed solve_seconds end_error end_velocity_error velocity_ratio
+// plane" (bench/data/collocation_reference.tsv: task25's 100 and random200's 200 of RESULTS.md).
 // --refine-knots K1,K2,... (with --refine) also refines with the richer path of each K interior
 // knots (TransferRefiner's B-spline; K = 0 is the sharp grid alone) on the smallest multiple of
 // K + 1 at or above G, and prints each one's gain, CPU per pair, its time above the best known (the
@@ -304,26 +308,77 @@ std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const Trans
   return out;
 }
 
-// The free-path reference on `count` pairs spread evenly over the set, warm-started from r.
+// Collocation references kept from earlier runs (--reference FILE), "set a b" → the figures the
+// comparison prints. A reference depends only on the pair and on its warm start, the default
+// result, which is deterministic, so a stored one stands for a new solve; the file is only valid
+// for the default search it was made with (the bench's --starts and the like included).
+struct StoredReference {
+  double time = 0.0, seconds = 0.0, end_error = 0.0, end_velocity_error = 0.0, velocity_ratio = 0.0, plane = 0.0;
+  bool passed = false;
+};
+using References = std::map<std::string, StoredReference>;
+
+References read_references(const std::string& file) {
+  References out;
+  std::ifstream in(file);
+  std::string set;
+  int a, b, passed;
+  StoredReference c;
+  while (in >> set >> a >> b >> c.time >> passed >> c.seconds >> c.end_error >> c.end_velocity_error >> c.velocity_ratio >>
+         c.plane) {
+    c.passed = passed != 0;
+    out[set + " " + std::to_string(a) + " " + std::to_string(b)] = c;
+  }
+  return out;
+}
+
+void write_references(const std::string& file, const References& references) {
+  std::ofstream out(file);
+  out.precision(17);
+  for (const auto& [k, c] : references)
+    out << k << " " << c.time << " " << (c.passed ? 1 : 0) << " " << c.seconds << " " << c.end_error << " "
+        << c.end_velocity_error << " " << c.velocity_ratio << " " << c.plane << "\n";
+}
+
+// The free-path reference on `count` pairs spread evenly over the set, warm-started from r; pairs
+// found in `stored` are not solved again, and the new ones are added to it.
 void print_collocation(const PairSet& s, const TransferSettings& settings, int count, const std::vector<TransferResult>& r,
-                       const std::vector<RefinedTransfer>& refined, const std::vector<RichRefinement>& rich) {
+                       const std::vector<RefinedTransfer>& refined, const std::vector<RichRefinement>& rich,
+                       References& stored) {
   std::vector<std::size_t> picked;
   for (int k = 0; k < count && static_cast<std::size_t>(k) < r.size(); ++k)
     picked.push_back(static_cast<std::size_t>(k) * r.size() / static_cast<std::size_t>(std::min<std::size_t>(count, r.size())));
-  std::vector<CollocationResult> c(picked.size());
+  std::vector<StoredReference> c(picked.size());
+  std::vector<char> known(picked.size(), 0);
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const auto it = stored.find(key(s, picked[k]));
+    if (it != stored.end()) {
+      c[k] = it->second;
+      known[k] = 1;
+    }
+  }
   const CollocationSettings cs;
   tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(
       [&] { return std::make_unique<TransferSolver>(s.model, s.obstacles, settings); });
   const PathGeometry geometry(s.model, s.obstacles);
   tbb::parallel_for(std::size_t{0}, picked.size(), [&](std::size_t k) {
     const std::size_t i = picked[k];
-    if (!std::isfinite(r[i].time) || !(r[i].time > 0.0)) return;
+    if (known[k] || !std::isfinite(r[i].time) || !(r[i].time > 0.0)) return;
     const JointVec &qa = s.configs[s.pairs[i].first], &qb = s.configs[s.pairs[i].second];
     const HermitePath path(qa, qb, r[i].slopes);
-    c[k] = solve_collocation(s.model, geometry,
-                             warm_start_from_profile(s.model, path, per_thread.local()->verify(qa, qb, r[i].slopes), cs.intervals),
-                             cs);
+    const CollocationResult solved = solve_collocation(
+        s.model, geometry, warm_start_from_profile(s.model, path, per_thread.local()->verify(qa, qb, r[i].slopes), cs.intervals),
+        cs);
+    c[k] = {solved.time,
+            solved.solve_seconds,
+            solved.check.end_position_error,
+            solved.check.end_velocity_error,
+            solved.check.max_velocity_ratio,
+            solved.check.plane_violation,
+            solved.check.passed};
   });
+  for (std::size_t k = 0; k < picked.size(); ++k)
+    if (!known[k] && c[k].time > 0.0) stored[key(s, picked[k])] = c[k];
   std::vector<double> gap, gap_refined, seconds, end_error, velocity;
   std::vector<std::vector<double>> gap_rich(rich.size());
   int passed = 0, solved = 0;
@@ -331,13 +386,13 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
     const std::size_t i = picked[k];
     if (!(c[k].time > 0.0)) continue;
     ++solved;
-    seconds.push_back(c[k].solve_seconds);
-    end_error.push_back(c[k].check.end_position_error);
-    velocity.push_back(c[k].check.max_velocity_ratio);
-    if (!c[k].check.passed) {
+    seconds.push_back(c[k].seconds);
+    end_error.push_back(c[k].end_error);
+    velocity.push_back(c[k].velocity_ratio);
+    if (!c[k].passed) {
       std::printf("  collocation %s %d-%d: forward check failed (end %.2e rad, %.2e rad/s, |qd|/qd_b %.6f, plane %.2e m)\n",
-                  s.name.c_str(), s.pairs[i].first, s.pairs[i].second, c[k].check.end_position_error,
-                  c[k].check.end_velocity_error, c[k].check.max_velocity_ratio, c[k].check.plane_violation);
+                  s.name.c_str(), s.pairs[i].first, s.pairs[i].second, c[k].end_error, c[k].end_velocity_error,
+                  c[k].velocity_ratio, c[k].plane);
       continue;
     }
     ++passed;
@@ -363,7 +418,7 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sets = "paper8,task25,random200,tilted20", best_file;
+  std::string sets = "paper8,task25,random200,tilted20", best_file, reference_file;
   bool heavy = false, ipopt = false, update = false, free_space = false;  // --free: drop the obstacles
   bool solver_per_pair = false;
   int threads = 2;
@@ -392,6 +447,7 @@ int main(int argc, char** argv) {
     else if (a == "--worst") worst = std::stoi(next());
     else if (a == "--refine") refine_grid = std::stoi(next());
     else if (a == "--collocation") collocation_pairs = std::stoi(next());
+    else if (a == "--reference") reference_file = next();
     else if (a == "--refine-knots") {
       std::stringstream list(next());
       for (std::string item; std::getline(list, item, ',');) refine_knots.push_back(std::stoi(item));
@@ -403,6 +459,7 @@ int main(int argc, char** argv) {
   }
   tbb::global_control threads_limit(tbb::global_control::max_allowed_parallelism, threads);
   BestKnown best = best_file.empty() ? BestKnown{} : read_best(best_file);
+  References references = reference_file.empty() ? References{} : read_references(reference_file);
   std::printf("| set | pairs | median gap | p95 gap | worst gap | median ms/pair | median CPU ms/pair | median evaluations |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::stringstream names(sets);
@@ -472,7 +529,10 @@ int main(int argc, char** argv) {
     if (refine_grid > 0) print_refinement(s, tested, refine_grid, r, refined);
     const std::vector<RichRefinement> rich =
         refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best) : std::vector<RichRefinement>{};
-    if (collocation_pairs > 0) print_collocation(s, tested, collocation_pairs, r, refined, rich);
+    if (collocation_pairs > 0) {
+      print_collocation(s, tested, collocation_pairs, r, refined, rich, references);
+      if (!reference_file.empty()) write_references(reference_file, references);
+    }
     std::fflush(stdout);
   }
   if (update && !best_file.empty()) {
