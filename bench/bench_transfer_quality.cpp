@@ -5,7 +5,8 @@
 //                          [--best-known FILE] [--update] [--threads N] [--starts S] [--tolerance T]
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
-//                          [--refine G] [--refine-knots K1,K2,...] [--collocation M] [--reference FILE]
+//                          [--refine G] [--refine-knots K1,K2,...] [--refine-restarts R]
+//                          [--collocation M] [--reference FILE]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -33,7 +34,8 @@
 // knots (TransferRefiner's B-spline; K = 0 is the sharp grid alone) on the smallest multiple of
 // K + 1 at or above G, and prints each one's gain, CPU per pair, its time above the best known (the
 // best cubic on the matrix grid, so a negative gap is the refinement's gain over the family and the
-// grid) and, with --collocation, its gap to the reference.
+// grid) and, with --collocation, its gap to the reference; --refine-restarts R restarts the richer
+// path's SLSQP up to R times from its own result (TransferRefiner's `restarts`).
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -229,14 +231,14 @@ void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult
 }
 
 // The chosen paths re-timed on `grid` intervals (TransferRefiner, with the richer path of `knots`
-// interior knots when knots > 0), one refiner per thread.
+// interior knots and its SLSQP `restarts` when knots > 0), one refiner per thread.
 std::vector<RefinedTransfer> refine_all(const PairSet& s, const TransferSettings& settings, int grid,
                                         const std::vector<TransferResult>& r, std::vector<double>* cpu_seconds,
-                                        int knots = 0) {
+                                        int knots = 0, int restarts = 0) {
   std::vector<RefinedTransfer> out(r.size());
   if (cpu_seconds) cpu_seconds->assign(r.size(), 0.0);
   tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> per_thread(
-      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots); });
+      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots, restarts); });
   tbb::parallel_for(std::size_t{0}, r.size(), [&](std::size_t i) {
     TransferRefiner& refiner = *per_thread.local();
     const double started = thread_cpu_seconds();
@@ -279,12 +281,12 @@ struct RichRefinement {
 // table after this run's results), and CPU per pair.
 std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const TransferSettings& settings, int grid,
                                                    const std::vector<int>& knots, const std::vector<TransferResult>& r,
-                                                   const BestKnown& best) {
+                                                   const BestKnown& best, int restarts) {
   std::vector<RichRefinement> out;
   for (const int k : knots) {
     RichRefinement rich{k, (grid + k) / (k + 1) * (k + 1), {}};
     std::vector<double> cpu;
-    rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k);
+    rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k, restarts);
     std::vector<double> gain, ms, above_best;
     int richer = 0;
     double total_ms = 0.0;
@@ -423,7 +425,7 @@ int main(int argc, char** argv) {
   bool solver_per_pair = false;
   int threads = 2;
   int worst = 0;
-  int refine_grid = 0, collocation_pairs = 0;
+  int refine_grid = 0, collocation_pairs = 0, refine_restarts = 0;
   std::vector<int> refine_knots;  // --refine-knots
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
@@ -448,6 +450,7 @@ int main(int argc, char** argv) {
     else if (a == "--refine") refine_grid = std::stoi(next());
     else if (a == "--collocation") collocation_pairs = std::stoi(next());
     else if (a == "--reference") reference_file = next();
+    else if (a == "--refine-restarts") refine_restarts = std::stoi(next());
     else if (a == "--refine-knots") {
       std::stringstream list(next());
       for (std::string item; std::getline(list, item, ',');) refine_knots.push_back(std::stoi(item));
@@ -528,7 +531,8 @@ int main(int argc, char** argv) {
     std::vector<RefinedTransfer> refined;
     if (refine_grid > 0) print_refinement(s, tested, refine_grid, r, refined);
     const std::vector<RichRefinement> rich =
-        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best) : std::vector<RichRefinement>{};
+        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best, refine_restarts)
+                        : std::vector<RichRefinement>{};
     if (collocation_pairs > 0) {
       print_collocation(s, tested, collocation_pairs, r, refined, rich, references);
       if (!reference_file.empty()) write_references(reference_file, references);

@@ -20,17 +20,19 @@ int checked_knots(int interior_knots, int refine_grid) {
 
 TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles,
                                  const TransferSettings& settings, int refine_grid,
-                                 std::shared_ptr<const CollisionModel> collision, int interior_knots)
+                                 std::shared_ptr<const CollisionModel> collision, int interior_knots, int restarts)
     : model_(model),
       geometry_(model_, std::move(obstacles), std::move(collision)),
       settings_(settings),
       refine_grid_(refine_grid),
       interior_knots_(checked_knots(interior_knots, refine_grid)),
+      restarts_(restarts),
       rich_(interior_knots_ > 0 && !geometry_.has_collision()),
       verifier_(model_, geometry_, refine_grid, settings.check_factor),
       evaluator_(model_, geometry_, refine_grid, refine_grid * settings.check_factor),
       optimizer_() {
   if (refine_grid <= settings.grid) throw std::invalid_argument("the refined grid must be finer than transfer.grid");
+  if (restarts < 0) throw std::invalid_argument("the refined path's restarts must not be negative");
 }
 
 RefinedTransfer TransferRefiner::refine(const JointVec& qa, const JointVec& qb, const TransferResult& r) {
@@ -75,7 +77,6 @@ RefinedTransfer TransferRefiner::refine(const JointVec& qa, const JointVec& qb, 
 
 VerifiedProfile TransferRefiner::rich_path(const JointVec& qa, const JointVec& qb, const Slopes& slopes,
                                            double incumbent, Slopes& u) {
-  VerifiedProfile none;
   evaluator_.set_pair(qa, qb);
   const Slopes start = HermitePath::with_interior_knots(slopes, interior_knots_);
   OptimizerLimits limits;
@@ -84,13 +85,23 @@ VerifiedProfile TransferRefiner::rich_path(const JointVec& qa, const JointVec& q
   limits.half_width = Slopes::Constant(start.size(), StartSlopes::box_half_widths(qa, qb)[0]);
   limits.max_iterations = settings_.max_iterations;
   limits.tolerance = settings_.tolerance;
-  const OptimizerRun run = optimizer_.run(evaluator_, start, limits);
-  if (!run.found) return none;
-  // The run's point passed the certified check on the fine check grid (SlopeEvaluator::certified).
-  VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified, incumbent);
-  if (!v.feasible || !(v.time < incumbent)) return none;
-  u = run.slopes;
-  return v;
+  VerifiedProfile best;  // not feasible until a run's point verifies faster than the incumbent
+  Slopes from = start;
+  double last_value = 0.0;
+  for (int attempt = 0; attempt <= restarts_; ++attempt) {
+    const OptimizerRun run = optimizer_.run(evaluator_, from, limits);
+    if (!run.found || (attempt > 0 && !(run.value < last_value))) break;
+    // The run's point passed the certified check on the fine check grid (SlopeEvaluator::certified).
+    const double bound = best.feasible ? best.time : incumbent;
+    const VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified, bound);
+    if (v.feasible && v.time < bound) {
+      best = v;
+      u = run.slopes;
+    }
+    last_value = run.value;
+    from = run.slopes;
+  }
+  return best;
 }
 
 TransferSettings settings_of(const RefinedTransfer& t, const TransferSettings& settings) {

@@ -14,7 +14,10 @@
 // offsets), optimised by SLSQP over its (2 + k)·dof parameters on the fine grid with the sampled
 // geometry rows (forward differences of T*: the exact gradient pass is the cubic's), its best
 // point certified on the fine check grid and verified on the fine grid like any candidate. It
-// replaces the sharp-grid result only when it verifies strictly faster. Not in a robot cell: the
+// replaces the sharp-grid result only when it verifies strictly faster. `restarts` > 0 runs SLSQP
+// again from its own result, up to that many times while its objective still falls (a fresh
+// quasi-Newton model gets past where the first one stalled); each run's point is verified and the
+// fastest verified one kept, so a restart never makes the result slower. Not in a robot cell: the
 // cell's continuous collision check certifies cubics only, so there the richer path is not tried.
 //
 // Properties, tested: the refined time is never above the time of the result it refines (when
@@ -52,8 +55,11 @@ class TransferRefiner {
   // refiner only re-times a path whose geometry the solve certified against every plane and, in a
   // robot cell, every collision pair, and its geometry object carries the same obstacles so that
   // nothing it holds describes fewer. With a cell, interior_knots is not used (see above).
+  // `restarts` ≥ 0: the richer path's SLSQP restarts (see above); throws std::invalid_argument
+  // when negative.
   TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles, const TransferSettings& settings,
-                  int refine_grid, std::shared_ptr<const CollisionModel> collision = nullptr, int interior_knots = 0);
+                  int refine_grid, std::shared_ptr<const CollisionModel> collision = nullptr, int interior_knots = 0,
+                  int restarts = 0);
   TransferRefiner(const TransferRefiner&) = delete;
   TransferRefiner& operator=(const TransferRefiner&) = delete;
 
@@ -74,6 +80,7 @@ class TransferRefiner {
   TransferSettings settings_;
   int refine_grid_;
   int interior_knots_;
+  int restarts_;
   bool rich_;  // interior_knots_ > 0 and no cell
   Verifier verifier_;
   SlopeEvaluator evaluator_;  // T* of the richer family on the fine grid

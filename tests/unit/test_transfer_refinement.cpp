@@ -280,6 +280,30 @@ TEST(RicherPathRefinement, SixJointsNeverWorseSymmetricAndVerified) {
   EXPECT_GT(best_gain, 1e-3) << "the richer path never beat the six-joint cubic by 0.1 %";
 }
 
+// Restarting the richer path's SLSQP from its own result: never above one run's time (each run's
+// point is verified and the fastest kept), never above the matrix time nor the cubic's, the same
+// bits both ways, and faster than one run on at least one pair (the restart is what it is for).
+TEST(RicherPathRefinement, RestartsNeverWorseSymmetricAndSometimesFaster) {
+  const Pairs p;
+  constexpr int kRestarts = 2;
+  TransferSolver solver(p.model, p.planes, p.settings);
+  TransferRefiner sharp(p.model, p.planes, p.settings, kRefineGrid);
+  TransferRefiner once(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots);
+  TransferRefiner restarted(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots, kRestarts);
+  double best_gain = 0.0;
+  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
+    const JointVec &qa = p.q[a], &qb = p.q[a + 1];
+    const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
+    const RefinedTransfer one = once.refine(qa, qb, ab);
+    const RefinedTransfer rab = restarted.refine(qa, qb, ab), rba = restarted.refine(qb, qa, ba);
+    expect_never_worse_and_symmetric(ab, ba, sharp.refine(qa, qb, ab), rab, rba, a);
+    EXPECT_LE(rab.result.time, one.result.time) << "pair " << a;
+    best_gain = std::max(best_gain, 1.0 - rab.result.time / one.result.time);
+  }
+  EXPECT_GT(best_gain, 1e-4) << "restarting never beat one run by 0.01 %";
+  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots, -1), std::invalid_argument);
+}
+
 TEST(RicherPathRefinement, KnotsMustBeGridNodesAndInRange) {
   const Pairs p;
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, 2), std::invalid_argument);  // 200 % 3
