@@ -2,13 +2,19 @@
 # Reproduces the source paper's Table 1 (computation time of the 10/25/50/100-point tasks) with
 # robotour and writes the comparison into its own section of bench/RESULTS.md.
 #
-#   bench/run_paper_table.sh [--robotour BIN] [--out DIR] [--results FILE] [--all-branches] [SIZE ...]
+#   bench/run_paper_table.sh [--robotour BIN] [--out DIR] [--results FILE] [--all-branches]
+#                            [--refine GRID KNOTS] [SIZE ...]
 #
 #   SIZE            any of 10 25 50 100 (default: all four), e.g. `bench/run_paper_table.sh 10` in CI
 #   --robotour BIN  the robotour binary (default: $ROBOTOUR, else build/robotour in the repository)
 #   --out DIR       where the runs' output directories go (default: out/paper_table)
 #   --results FILE  the markdown file to update (default: bench/RESULTS.md)
 #   --all-branches  run the jobs/task<N>_all.yaml variants (ik: all, generalised TSP) instead
+#   --refine GRID KNOTS
+#                   run each job with tour refinement (transfer.refine_grid GRID, refine_knots
+#                   KNOTS): a copy of the job under DIR named task<N>_refined, its points by
+#                   absolute path; its row's min_time is the refined tour (the matrix tour is
+#                   summary.json's refinement.matrix_tour_time), and its times include refinement
 #
 # Each job runs as `robotour run jobs/task<N>.yaml --threads 2 --cache none --progress never`, so
 # every transfer is solved from scratch (nothing comes from a cache). Per row the section records
@@ -21,6 +27,8 @@ robotour="${ROBOTOUR:-$root/build/robotour}"
 outroot="$root/out/paper_table"
 results="$root/bench/RESULTS.md"
 suffix=""
+refine_grid=""
+refine_knots=""
 sizes=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -28,7 +36,8 @@ while [ $# -gt 0 ]; do
     --out) outroot="$2"; shift 2 ;;
     --results) results="$2"; shift 2 ;;
     --all-branches) suffix="_all"; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    --refine) refine_grid="$2"; refine_knots="$3"; shift 3 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     10|25|50|100) sizes+=("$1"); shift ;;
     *) echo "run_paper_table: unknown argument '$1' (sizes are 10 25 50 100)" >&2; exit 2 ;;
   esac
@@ -42,6 +51,27 @@ runs=()
 for n in "${sizes[@]}"; do
   job="$root/jobs/task${n}${suffix}.yaml"
   out="$outroot/task${n}${suffix}"
+  if [ -n "$refine_grid" ]; then
+    # The job as it is, with refinement on: a copy whose name and points path stand on their own.
+    copy="$outroot/task${n}${suffix}_refined.yaml"
+    "$py" - "$job" "$copy" "$refine_grid" "$refine_knots" <<'PYTHON'
+import os
+import sys
+
+import yaml
+
+source, copy, grid, knots = sys.argv[1:]
+with open(source, encoding="utf-8") as f:
+    job = yaml.safe_load(f)
+job["name"] = job["name"] + "_refined"
+job["task"]["points"] = os.path.join(os.path.dirname(os.path.abspath(source)), job["task"]["points"])
+job.setdefault("transfer", {}).update({"refine_grid": int(grid), "refine_knots": int(knots)})
+with open(copy, "w", encoding="utf-8") as f:
+    yaml.safe_dump(job, f, sort_keys=False)
+PYTHON
+    job="$copy"
+    out="$outroot/task${n}${suffix}_refined"
+  fi
   rm -rf "$out"
   echo "run_paper_table: robotour run $(basename "$job") --threads 2 --cache none" >&2
   start=$(date +%s.%N)
@@ -61,7 +91,7 @@ machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 machine="$machine, load average $(cut -d' ' -f1-3 /proc/loadavg) at the end"
 version="$("$robotour" --version 2>/dev/null | head -1 || echo 'robotour ?')"
 machine="$machine; $version, source at commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')"
-command="bench/run_paper_table.sh ${suffix:+--all-branches }${sizes[*]}"
+command="bench/run_paper_table.sh ${suffix:+--all-branches }${refine_grid:+--refine $refine_grid $refine_knots }${sizes[*]}"
 "$py" - "$results" "$machine" "$command" "${runs[@]}" <<'PYTHON'
 """Merges the new rows into the paper-table section of RESULTS.md (creating file or section)."""
 import datetime
@@ -138,6 +168,8 @@ lines = [BEGIN, "## Source paper Table 1 vs robotour (report helper)", "",
          "scratch); Process wall includes start-up and writing the outputs. Speed-up = paper time /",
          "robotour total. Gains are min_time's motion-time improvement over each baseline tour, the",
          "paper's \"productivity\" (it reports 8–56 % on these tasks). Points: jobs/points/task<N>.csv.",
+         "Rows task<N>_refined ran the same job with tour refinement (`--refine GRID KNOTS`): their",
+         "tours are timed with the refined transfers, and their Total includes the refinement.",
          "", f"- Machine (last run): {machine}", f"- Last command: `{command}`", "",
          "| " + " | ".join(HEADER) + " |", "|" + "|".join("---" for _ in HEADER) + "|"]
 lines += ["| " + " | ".join(rows[job]) + " |" for job in sorted(rows, key=sort_key)]
