@@ -49,14 +49,22 @@ struct Pairs {
   std::vector<JointVec> q = plane_configurations(model, 8);
 };
 
+// Each pair (q[a], q[a + 1]) of the set, solved both ways: f(a, qa, qb, ab, ba).
+template <class F>
+void for_each_pair_both_ways(const Pairs& p, TransferSolver& solver, F&& f) {
+  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
+    const JointVec &qa = p.q[a], &qb = p.q[a + 1];
+    f(a, qa, qb, solver.solve(qa, qb), solver.solve(qb, qa));
+  }
+}
+
 TEST(TransferRefinement, NeverAboveMatrixTimeAndSymmetric) {
   const Pairs p;
   TransferSolver solver(p.model, p.planes, p.settings);
   TransferRefiner refiner(p.model, p.planes, p.settings, kRefineGrid);
   int sharper = 0;
-  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
-    const JointVec &qa = p.q[a], &qb = p.q[a + 1];
-    const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
+  for_each_pair_both_ways(p, solver, [&](std::size_t a, const JointVec& qa, const JointVec& qb, const TransferResult& ab,
+                                         const TransferResult& ba) {
     const RefinedTransfer rab = refiner.refine(qa, qb, ab), rba = refiner.refine(qb, qa, ba);
     EXPECT_LE(rab.result.time, ab.time);
     EXPECT_LE(rba.result.time, ba.time);
@@ -72,7 +80,7 @@ TEST(TransferRefinement, NeverAboveMatrixTimeAndSymmetric) {
       EXPECT_EQ(rab.grid, p.settings.grid);
       EXPECT_EQ(rab.result.time, ab.time);
     }
-  }
+  });
   EXPECT_GT(sharper, 0) << "the finer grid never verified faster: the refinement does nothing";
 }
 
@@ -151,9 +159,8 @@ TEST(RicherPathRefinement, NeverWorseSymmetricCertifiedAndSometimesFaster) {
   TransferRefiner rich(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots);
   const PathGeometry geometry(p.model, p.planes);
   double best_gain = 0.0;
-  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
-    const JointVec &qa = p.q[a], &qb = p.q[a + 1];
-    const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
+  for_each_pair_both_ways(p, solver, [&](std::size_t a, const JointVec& qa, const JointVec& qb, const TransferResult& ab,
+                                         const TransferResult& ba) {
     const RefinedTransfer cubic = sharp.refine(qa, qb, ab);
     const RefinedTransfer rab = rich.refine(qa, qb, ab), rba = rich.refine(qb, qa, ba);
     expect_never_worse_and_symmetric(ab, ba, cubic, rab, rba, a);
@@ -161,7 +168,7 @@ TEST(RicherPathRefinement, NeverWorseSymmetricCertifiedAndSometimesFaster) {
     if (rab.interior_knots == 0) {
       EXPECT_TRUE(same_bits(rab.result.slopes, cubic.result.slopes));
       EXPECT_EQ(rab.result.time, cubic.result.time);
-      continue;
+      return;
     }
     EXPECT_EQ(rab.interior_knots, kKnots);
     EXPECT_EQ(rab.grid, kRefineGrid);
@@ -172,7 +179,7 @@ TEST(RicherPathRefinement, NeverWorseSymmetricCertifiedAndSometimesFaster) {
     EXPECT_LE(rab.result.max_torque_ratio, 1.0 + kSampledBoundSlack);
     EXPECT_LE(rab.result.max_velocity_ratio, 1.0 + kSampledBoundSlack);
     best_gain = std::max(best_gain, 1.0 - rab.result.time / cubic.result.time);
-  }
+  });
   // "Measurably": well above the verification's rounding and the grid's share on these pairs.
   EXPECT_GT(best_gain, 1e-3) << "the richer path never beat the cubic by 0.1 %";
 }
@@ -291,15 +298,14 @@ TEST(RicherPathRefinement, RestartsNeverWorseSymmetricAndSometimesFaster) {
   TransferRefiner once(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots);
   TransferRefiner restarted(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots, kRestarts);
   double best_gain = 0.0;
-  for (std::size_t a = 0; a + 1 < p.q.size(); a += 2) {
-    const JointVec &qa = p.q[a], &qb = p.q[a + 1];
-    const TransferResult ab = solver.solve(qa, qb), ba = solver.solve(qb, qa);
+  for_each_pair_both_ways(p, solver, [&](std::size_t a, const JointVec& qa, const JointVec& qb, const TransferResult& ab,
+                                         const TransferResult& ba) {
     const RefinedTransfer one = once.refine(qa, qb, ab);
     const RefinedTransfer rab = restarted.refine(qa, qb, ab), rba = restarted.refine(qb, qa, ba);
     expect_never_worse_and_symmetric(ab, ba, sharp.refine(qa, qb, ab), rab, rba, a);
     EXPECT_LE(rab.result.time, one.result.time) << "pair " << a;
     best_gain = std::max(best_gain, 1.0 - rab.result.time / one.result.time);
-  }
+  });
   EXPECT_GT(best_gain, 1e-4) << "restarting never beat one run by 0.01 %";
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots, -1), std::invalid_argument);
 }
