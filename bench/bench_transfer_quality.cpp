@@ -6,7 +6,7 @@
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
 //                          [--refine G] [--refine-knots K1,K2,...] [--refine-restarts R]
-//                          [--collocation M] [--reference FILE]
+//                          [--collocation M] [--collocation-intervals K] [--reference FILE]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -30,6 +30,8 @@
 // the new ones are written back), so that refinement variants compare on the same references:
 // one line per pair, "set a b T passed solve_seconds end_error end_velocity_error velocity_ratio
 // plane" (bench/data/collocation_reference.tsv: task25's 100 and random200's 200 of RESULTS.md).
+// --collocation-intervals K sets the reference's knot intervals (CollocationSettings; not with
+// --reference, whose references are at the default).
 // --refine-knots K1,K2,... (with --refine) also refines with the richer path of each K interior
 // knots (TransferRefiner's B-spline; K = 0 is the sharp grid alone) on the smallest multiple of
 // K + 1 at or above G, and prints each one's gain, CPU per pair, its time above the best known (the
@@ -344,9 +346,9 @@ void write_references(const std::string& file, const References& references) {
 
 // The free-path reference on `count` pairs spread evenly over the set, warm-started from r; pairs
 // found in `stored` are not solved again, and the new ones are added to it.
-void print_collocation(const PairSet& s, const TransferSettings& settings, int count, const std::vector<TransferResult>& r,
-                       const std::vector<RefinedTransfer>& refined, const std::vector<RichRefinement>& rich,
-                       References& stored) {
+void print_collocation(const PairSet& s, const TransferSettings& settings, const CollocationSettings& cs, int count,
+                       const std::vector<TransferResult>& r, const std::vector<RefinedTransfer>& refined,
+                       const std::vector<RichRefinement>& rich, References& stored) {
   std::vector<std::size_t> picked;
   for (int k = 0; k < count && static_cast<std::size_t>(k) < r.size(); ++k)
     picked.push_back(static_cast<std::size_t>(k) * r.size() / static_cast<std::size_t>(std::min<std::size_t>(count, r.size())));
@@ -359,7 +361,6 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
       known[k] = 1;
     }
   }
-  const CollocationSettings cs;
   tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(
       [&] { return std::make_unique<TransferSolver>(s.model, s.obstacles, settings); });
   const PathGeometry geometry(s.model, s.obstacles);
@@ -429,6 +430,7 @@ int main(int argc, char** argv) {
   std::vector<int> refine_knots;  // --refine-knots
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
+  CollocationSettings collocation;  // --collocation-intervals
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
@@ -451,6 +453,7 @@ int main(int argc, char** argv) {
     else if (a == "--collocation") collocation_pairs = std::stoi(next());
     else if (a == "--reference") reference_file = next();
     else if (a == "--refine-restarts") refine_restarts = std::stoi(next());
+    else if (a == "--collocation-intervals") collocation.intervals = std::stoi(next());
     else if (a == "--refine-knots") {
       std::stringstream list(next());
       for (std::string item; std::getline(list, item, ',');) refine_knots.push_back(std::stoi(item));
@@ -459,6 +462,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
     }
+  }
+  if (!reference_file.empty() && collocation.intervals != CollocationSettings{}.intervals) {
+    std::fprintf(stderr, "--reference holds references at the default collocation intervals only\n");
+    return 2;
   }
   tbb::global_control threads_limit(tbb::global_control::max_allowed_parallelism, threads);
   BestKnown best = best_file.empty() ? BestKnown{} : read_best(best_file);
@@ -534,7 +541,7 @@ int main(int argc, char** argv) {
         refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best, refine_restarts)
                         : std::vector<RichRefinement>{};
     if (collocation_pairs > 0) {
-      print_collocation(s, tested, collocation_pairs, r, refined, rich, references);
+      print_collocation(s, tested, collocation, collocation_pairs, r, refined, rich, references);
       if (!reference_file.empty()) write_references(reference_file, references);
     }
     std::fflush(stdout);
