@@ -6,7 +6,7 @@
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
 //                          [--refine G] [--refine-knots K1,K2,...] [--refine-restarts R]
-//                          [--collocation M] [--collocation-intervals K] [--reference FILE]
+//                          [--collocation M] [--collocation-intervals K] [--reference FILE] [--switches]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -31,7 +31,9 @@
 // one line per pair, "set a b T passed solve_seconds end_error end_velocity_error velocity_ratio
 // plane" (bench/data/collocation_reference.tsv: task25's 100 and random200's 200 of RESULTS.md).
 // --collocation-intervals K sets the reference's knot intervals (CollocationSettings; not with
-// --reference, whose references are at the default).
+// --reference, whose references are at the default). --switches prints, per reference solved in
+// this run, its torque switches between intervals: how many, how many move one joint alone, and
+// the median sine of the angle between the jump in q̈ and q̇.
 // --refine-knots K1,K2,... (with --refine) also refines with the richer path of each K interior
 // knots (TransferRefiner's B-spline; K = 0 is the sharp grid alone) on the smallest multiple of
 // K + 1 at or above G, and prints each one's gain, CPU per pair, its time above the best known (the
@@ -58,6 +60,7 @@
 
 #include "engine/pipeline/job_plan.hpp"
 #include "engine/pipeline/pipeline.hpp"
+#include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
@@ -345,10 +348,15 @@ void write_references(const std::string& file, const References& references) {
 }
 
 // The free-path reference on `count` pairs spread evenly over the set, warm-started from r; pairs
-// found in `stored` are not solved again, and the new ones are added to it.
+// found in `stored` are not solved again, and the new ones are added to it. `switches`: print each
+// newly solved reference's torque switches.
+// A torque step of more than this share of the joint's bound between two intervals is a switch
+// (bang-bang torques step by up to twice the bound; a smooth arc by a few per cent per interval).
+constexpr double kSwitchShare = 0.5;
+
 void print_collocation(const PairSet& s, const TransferSettings& settings, const CollocationSettings& cs, int count,
                        const std::vector<TransferResult>& r, const std::vector<RefinedTransfer>& refined,
-                       const std::vector<RichRefinement>& rich, References& stored) {
+                       const std::vector<RichRefinement>& rich, References& stored, bool switches) {
   std::vector<std::size_t> picked;
   for (int k = 0; k < count && static_cast<std::size_t>(k) < r.size(); ++k)
     picked.push_back(static_cast<std::size_t>(k) * r.size() / static_cast<std::size_t>(std::min<std::size_t>(count, r.size())));
@@ -372,6 +380,28 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, const
     const CollocationResult solved = solve_collocation(
         s.model, geometry, warm_start_from_profile(s.model, path, per_thread.local()->verify(qa, qb, r[i].slopes), cs.intervals),
         cs);
+    if (switches && solved.check.passed) {
+      // The torque switches between the reference's intervals (a joint's torque changing by more
+      // than half its bound) and the angle of the jump in q̈ they cause to q̇: along a C2 path q̈
+      // can only jump along q̇ (docs/path_optimisers.md, "Why it levels off above the reference").
+      const ArmTrajectory& t = solved.trajectory;
+      int events = 0, single = 0;
+      std::vector<double> sines;
+      for (int m = 1; m < t.intervals(); ++m) {
+        const JointVec d = t.tau[m] - t.tau[m - 1];
+        int joints = 0;
+        for (int j = 0; j < s.model.dof(); ++j)
+          if (std::abs(d[j]) > kSwitchShare * s.model.torque_limits[j]) ++joints;
+        if (joints == 0) continue;
+        ++events;
+        if (joints == 1) ++single;
+        const JointVec dqdd = mass_matrix(s.model, t.q[m]).ldlt().solve(d);
+        const JointVec v = t.qd[m].normalized();
+        sines.push_back((dqdd - dqdd.dot(v) * v).norm() / dqdd.norm());
+      }
+      std::printf("  switches %s %d-%d: %d events, %d single-joint, median sin(dqdd, qd) %.3f\n", s.name.c_str(),
+                  s.pairs[i].first, s.pairs[i].second, events, single, percentile(sines, 0.5));
+    }
     c[k] = {solved.time,
             solved.solve_seconds,
             solved.check.end_position_error,
@@ -423,7 +453,7 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, const
 int main(int argc, char** argv) {
   std::string sets = "paper8,task25,random200,tilted20", best_file, reference_file;
   bool heavy = false, ipopt = false, update = false, free_space = false;  // --free: drop the obstacles
-  bool solver_per_pair = false;
+  bool solver_per_pair = false, switches = false;
   int threads = 2;
   int worst = 0;
   int refine_grid = 0, collocation_pairs = 0, refine_restarts = 0;
@@ -454,6 +484,7 @@ int main(int argc, char** argv) {
     else if (a == "--reference") reference_file = next();
     else if (a == "--refine-restarts") refine_restarts = std::stoi(next());
     else if (a == "--collocation-intervals") collocation.intervals = std::stoi(next());
+    else if (a == "--switches") switches = true;
     else if (a == "--refine-knots") {
       std::stringstream list(next());
       for (std::string item; std::getline(list, item, ',');) refine_knots.push_back(std::stoi(item));
@@ -541,7 +572,7 @@ int main(int argc, char** argv) {
         refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best, refine_restarts)
                         : std::vector<RichRefinement>{};
     if (collocation_pairs > 0) {
-      print_collocation(s, tested, collocation, collocation_pairs, r, refined, rich, references);
+      print_collocation(s, tested, collocation, collocation_pairs, r, refined, rich, references, switches);
       if (!reference_file.empty()) write_references(reference_file, references);
     }
     std::fflush(stdout);
