@@ -5,7 +5,8 @@
 //                          [--best-known FILE] [--update] [--threads N] [--starts S] [--tolerance T]
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
-//                          [--refine G] [--refine-knots K1,K2,...] [--collocation M]
+//                          [--refine G] [--refine-knots K1,K2,...] [--refine-restarts R]
+//                          [--collocation M] [--collocation-intervals K] [--reference FILE] [--switches]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
 // x = 1 m), 200 random plane-to-plane pairs on that plane (seeded), and 20 seeded points on a plane
@@ -24,12 +25,21 @@
 // path on a G-interval grid (TransferRefiner) and prints the grid's share before and after: how far
 // the matrix time and the refined time lie above the same path timed at N = 400. --collocation M
 // solves the free-path reference (docs/collocation.md) on M pairs of each set, spread evenly over
-// it, and prints the gap of the default (and of the refined) time to it, and its forward checks.
+// it, and prints the gap of the default (and of the refined) time to it, and its forward checks;
+// --reference FILE keeps the references between runs (the pairs found there are not solved again,
+// the new ones are written back), so that refinement variants compare on the same references:
+// one line per pair, "set a b T passed solve_seconds end_error end_velocity_error velocity_ratio
+// plane" (bench/data/collocation_reference.tsv: task25's 100 and random200's 200 of RESULTS.md).
+// --collocation-intervals K sets the reference's knot intervals (CollocationSettings; not with
+// --reference, whose references are at the default). --switches prints, per reference solved in
+// this run, its torque switches between intervals: how many, how many move one joint alone, and
+// the median sine of the angle between the jump in q̈ and q̇.
 // --refine-knots K1,K2,... (with --refine) also refines with the richer path of each K interior
 // knots (TransferRefiner's B-spline; K = 0 is the sharp grid alone) on the smallest multiple of
 // K + 1 at or above G, and prints each one's gain, CPU per pair, its time above the best known (the
 // best cubic on the matrix grid, so a negative gap is the refinement's gain over the family and the
-// grid) and, with --collocation, its gap to the reference.
+// grid) and, with --collocation, its gap to the reference; --refine-restarts R restarts the richer
+// path's SLSQP up to R times from its own result (TransferRefiner's `restarts`).
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -50,6 +60,7 @@
 
 #include "engine/pipeline/job_plan.hpp"
 #include "engine/pipeline/pipeline.hpp"
+#include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
@@ -225,14 +236,14 @@ void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult
 }
 
 // The chosen paths re-timed on `grid` intervals (TransferRefiner, with the richer path of `knots`
-// interior knots when knots > 0), one refiner per thread.
+// interior knots and its SLSQP `restarts` when knots > 0), one refiner per thread.
 std::vector<RefinedTransfer> refine_all(const PairSet& s, const TransferSettings& settings, int grid,
                                         const std::vector<TransferResult>& r, std::vector<double>* cpu_seconds,
-                                        int knots = 0) {
+                                        int knots = 0, int restarts = 0) {
   std::vector<RefinedTransfer> out(r.size());
   if (cpu_seconds) cpu_seconds->assign(r.size(), 0.0);
   tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> per_thread(
-      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots); });
+      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots, restarts); });
   tbb::parallel_for(std::size_t{0}, r.size(), [&](std::size_t i) {
     TransferRefiner& refiner = *per_thread.local();
     const double started = thread_cpu_seconds();
@@ -275,12 +286,12 @@ struct RichRefinement {
 // table after this run's results), and CPU per pair.
 std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const TransferSettings& settings, int grid,
                                                    const std::vector<int>& knots, const std::vector<TransferResult>& r,
-                                                   const BestKnown& best) {
+                                                   const BestKnown& best, int restarts) {
   std::vector<RichRefinement> out;
   for (const int k : knots) {
     RichRefinement rich{k, (grid + k) / (k + 1) * (k + 1), {}};
     std::vector<double> cpu;
-    rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k);
+    rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k, restarts);
     std::vector<double> gain, ms, above_best;
     int richer = 0;
     double total_ms = 0.0;
@@ -304,26 +315,103 @@ std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const Trans
   return out;
 }
 
-// The free-path reference on `count` pairs spread evenly over the set, warm-started from r.
-void print_collocation(const PairSet& s, const TransferSettings& settings, int count, const std::vector<TransferResult>& r,
-                       const std::vector<RefinedTransfer>& refined, const std::vector<RichRefinement>& rich) {
+// Collocation references kept from earlier runs (--reference FILE), "set a b" → the figures the
+// comparison prints. A reference depends only on the pair and on its warm start, the default
+// result, which is deterministic, so a stored one stands for a new solve; the file is only valid
+// for the default search it was made with (the bench's --starts and the like included).
+struct StoredReference {
+  double time = 0.0, seconds = 0.0, end_error = 0.0, end_velocity_error = 0.0, velocity_ratio = 0.0, plane = 0.0;
+  bool passed = false;
+};
+using References = std::map<std::string, StoredReference>;
+
+References read_references(const std::string& file) {
+  References out;
+  std::ifstream in(file);
+  std::string set;
+  int a, b, passed;
+  StoredReference c;
+  while (in >> set >> a >> b >> c.time >> passed >> c.seconds >> c.end_error >> c.end_velocity_error >> c.velocity_ratio >>
+         c.plane) {
+    c.passed = passed != 0;
+    out[set + " " + std::to_string(a) + " " + std::to_string(b)] = c;
+  }
+  return out;
+}
+
+void write_references(const std::string& file, const References& references) {
+  std::ofstream out(file);
+  out.precision(17);
+  for (const auto& [k, c] : references)
+    out << k << " " << c.time << " " << (c.passed ? 1 : 0) << " " << c.seconds << " " << c.end_error << " "
+        << c.end_velocity_error << " " << c.velocity_ratio << " " << c.plane << "\n";
+}
+
+// The free-path reference on `count` pairs spread evenly over the set, warm-started from r; pairs
+// found in `stored` are not solved again, and the new ones are added to it. `switches`: print each
+// newly solved reference's torque switches.
+// A torque step of more than this share of the joint's bound between two intervals is a switch
+// (bang-bang torques step by up to twice the bound; a smooth arc by a few per cent per interval).
+constexpr double kSwitchShare = 0.5;
+
+void print_collocation(const PairSet& s, const TransferSettings& settings, const CollocationSettings& cs, int count,
+                       const std::vector<TransferResult>& r, const std::vector<RefinedTransfer>& refined,
+                       const std::vector<RichRefinement>& rich, References& stored, bool switches) {
   std::vector<std::size_t> picked;
   for (int k = 0; k < count && static_cast<std::size_t>(k) < r.size(); ++k)
     picked.push_back(static_cast<std::size_t>(k) * r.size() / static_cast<std::size_t>(std::min<std::size_t>(count, r.size())));
-  std::vector<CollocationResult> c(picked.size());
-  const CollocationSettings cs;
+  std::vector<StoredReference> c(picked.size());
+  std::vector<char> known(picked.size(), 0);
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const auto it = stored.find(key(s, picked[k]));
+    if (it != stored.end()) {
+      c[k] = it->second;
+      known[k] = 1;
+    }
+  }
   tbb::enumerable_thread_specific<std::unique_ptr<TransferSolver>> per_thread(
       [&] { return std::make_unique<TransferSolver>(s.model, s.obstacles, settings); });
   const PathGeometry geometry(s.model, s.obstacles);
   tbb::parallel_for(std::size_t{0}, picked.size(), [&](std::size_t k) {
     const std::size_t i = picked[k];
-    if (!std::isfinite(r[i].time) || !(r[i].time > 0.0)) return;
+    if (known[k] || !std::isfinite(r[i].time) || !(r[i].time > 0.0)) return;
     const JointVec &qa = s.configs[s.pairs[i].first], &qb = s.configs[s.pairs[i].second];
     const HermitePath path(qa, qb, r[i].slopes);
-    c[k] = solve_collocation(s.model, geometry,
-                             warm_start_from_profile(s.model, path, per_thread.local()->verify(qa, qb, r[i].slopes), cs.intervals),
-                             cs);
+    const CollocationResult solved = solve_collocation(
+        s.model, geometry, warm_start_from_profile(s.model, path, per_thread.local()->verify(qa, qb, r[i].slopes), cs.intervals),
+        cs);
+    if (switches && solved.check.passed) {
+      // The torque switches between the reference's intervals (a joint's torque changing by more
+      // than half its bound) and the angle of the jump in q̈ they cause to q̇: along a C2 path q̈
+      // can only jump along q̇ (docs/path_optimisers.md, "Why it levels off above the reference").
+      const ArmTrajectory& t = solved.trajectory;
+      int events = 0, single = 0;
+      std::vector<double> sines;
+      for (int m = 1; m < t.intervals(); ++m) {
+        const JointVec d = t.tau[m] - t.tau[m - 1];
+        int joints = 0;
+        for (int j = 0; j < s.model.dof(); ++j)
+          if (std::abs(d[j]) > kSwitchShare * s.model.torque_limits[j]) ++joints;
+        if (joints == 0) continue;
+        ++events;
+        if (joints == 1) ++single;
+        const JointVec dqdd = mass_matrix(s.model, t.q[m]).ldlt().solve(d);
+        const JointVec v = t.qd[m].normalized();
+        sines.push_back((dqdd - dqdd.dot(v) * v).norm() / dqdd.norm());
+      }
+      std::printf("  switches %s %d-%d: %d events, %d single-joint, median sin(dqdd, qd) %.3f\n", s.name.c_str(),
+                  s.pairs[i].first, s.pairs[i].second, events, single, percentile(sines, 0.5));
+    }
+    c[k] = {solved.time,
+            solved.solve_seconds,
+            solved.check.end_position_error,
+            solved.check.end_velocity_error,
+            solved.check.max_velocity_ratio,
+            solved.check.plane_violation,
+            solved.check.passed};
   });
+  for (std::size_t k = 0; k < picked.size(); ++k)
+    if (!known[k] && c[k].time > 0.0) stored[key(s, picked[k])] = c[k];
   std::vector<double> gap, gap_refined, seconds, end_error, velocity;
   std::vector<std::vector<double>> gap_rich(rich.size());
   int passed = 0, solved = 0;
@@ -331,13 +419,13 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
     const std::size_t i = picked[k];
     if (!(c[k].time > 0.0)) continue;
     ++solved;
-    seconds.push_back(c[k].solve_seconds);
-    end_error.push_back(c[k].check.end_position_error);
-    velocity.push_back(c[k].check.max_velocity_ratio);
-    if (!c[k].check.passed) {
+    seconds.push_back(c[k].seconds);
+    end_error.push_back(c[k].end_error);
+    velocity.push_back(c[k].velocity_ratio);
+    if (!c[k].passed) {
       std::printf("  collocation %s %d-%d: forward check failed (end %.2e rad, %.2e rad/s, |qd|/qd_b %.6f, plane %.2e m)\n",
-                  s.name.c_str(), s.pairs[i].first, s.pairs[i].second, c[k].check.end_position_error,
-                  c[k].check.end_velocity_error, c[k].check.max_velocity_ratio, c[k].check.plane_violation);
+                  s.name.c_str(), s.pairs[i].first, s.pairs[i].second, c[k].end_error, c[k].end_velocity_error,
+                  c[k].velocity_ratio, c[k].plane);
       continue;
     }
     ++passed;
@@ -363,15 +451,16 @@ void print_collocation(const PairSet& s, const TransferSettings& settings, int c
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sets = "paper8,task25,random200,tilted20", best_file;
+  std::string sets = "paper8,task25,random200,tilted20", best_file, reference_file;
   bool heavy = false, ipopt = false, update = false, free_space = false;  // --free: drop the obstacles
-  bool solver_per_pair = false;
+  bool solver_per_pair = false, switches = false;
   int threads = 2;
   int worst = 0;
-  int refine_grid = 0, collocation_pairs = 0;
+  int refine_grid = 0, collocation_pairs = 0, refine_restarts = 0;
   std::vector<int> refine_knots;  // --refine-knots
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
+  CollocationSettings collocation;  // --collocation-intervals
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
@@ -392,6 +481,10 @@ int main(int argc, char** argv) {
     else if (a == "--worst") worst = std::stoi(next());
     else if (a == "--refine") refine_grid = std::stoi(next());
     else if (a == "--collocation") collocation_pairs = std::stoi(next());
+    else if (a == "--reference") reference_file = next();
+    else if (a == "--refine-restarts") refine_restarts = std::stoi(next());
+    else if (a == "--collocation-intervals") collocation.intervals = std::stoi(next());
+    else if (a == "--switches") switches = true;
     else if (a == "--refine-knots") {
       std::stringstream list(next());
       for (std::string item; std::getline(list, item, ',');) refine_knots.push_back(std::stoi(item));
@@ -401,8 +494,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!reference_file.empty() && collocation.intervals != CollocationSettings{}.intervals) {
+    std::fprintf(stderr, "--reference holds references at the default collocation intervals only\n");
+    return 2;
+  }
   tbb::global_control threads_limit(tbb::global_control::max_allowed_parallelism, threads);
   BestKnown best = best_file.empty() ? BestKnown{} : read_best(best_file);
+  References references = reference_file.empty() ? References{} : read_references(reference_file);
   std::printf("| set | pairs | median gap | p95 gap | worst gap | median ms/pair | median CPU ms/pair | median evaluations |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::stringstream names(sets);
@@ -471,8 +569,12 @@ int main(int argc, char** argv) {
     std::vector<RefinedTransfer> refined;
     if (refine_grid > 0) print_refinement(s, tested, refine_grid, r, refined);
     const std::vector<RichRefinement> rich =
-        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best) : std::vector<RichRefinement>{};
-    if (collocation_pairs > 0) print_collocation(s, tested, collocation_pairs, r, refined, rich);
+        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best, refine_restarts)
+                        : std::vector<RichRefinement>{};
+    if (collocation_pairs > 0) {
+      print_collocation(s, tested, collocation, collocation_pairs, r, refined, rich, references, switches);
+      if (!reference_file.empty()) write_references(reference_file, references);
+    }
     std::fflush(stdout);
   }
   if (update && !best_file.empty()) {
