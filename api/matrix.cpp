@@ -1,16 +1,15 @@
 // solve_matrix and Cache: the n² fan-out of the engine's scheduler (engine/pipeline/scheduler.hpp), the
 // same batches, cache and interrupt handling as `robotour matrix`.
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
 #include <limits>
-#include <optional>
 
 #include "api/api_internal.hpp"
-#include "api/signal_scope.hpp"
+#include "api/run_scope.hpp"
 #include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/scheduler.hpp"
 #include "engine/pipeline/signals.hpp"
+#include "engine/pipeline/tour_planner.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour::api {
@@ -42,9 +41,6 @@ MatrixResult solve_matrix(const Robot& robot, const std::vector<Eigen::VectorXd>
       configs.push_back({point, "", configurations[static_cast<std::size_t>(i)]});
     }
     if (options.threads < 0) throw InputError("argument", "threads", "expected 0 (all cores) or a positive count");
-    std::optional<tbb::global_control> pool;
-    if (options.threads > 0)
-      pool.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(options.threads));
     const robotour::TransferSettings engine = engine_settings(settings);
     MatrixRunOptions run;
     run.cache = options.cache && options.cache->impl().cache ? &*options.cache->impl().cache : nullptr;
@@ -52,17 +48,13 @@ MatrixResult solve_matrix(const Robot& robot, const std::vector<Eigen::VectorXd>
     run.threads = options.threads;
     MatrixOutcome outcome;
     {
-      SignalScope signals(options.handle_signals);
+      const RunScope scope(options.threads, options.handle_signals);
       outcome = solve_transfer_matrix(model, cell_for(model, obstacles), engine, configs, run);
     }
     const MatrixStats& st = outcome.stats;
     if (outcome.interrupted) {
       clear_interrupt();
-      // The command line's words (api/pipeline.cpp), for the same situation.
-      throw InterruptedError(fmt::format("interrupted: {} of {} transfers available ({} solved now, {} from cache); {}",
-                                         st.total - st.missing, st.total, st.solved, st.from_cache,
-                                         run.cache ? "they are cached. Rerun the same call to resume."
-                                                   : "no cache was given, so nothing was kept."));
+      throw InterruptedError(matrix_interruption(MatrixStop::interrupted_solving, st, run.cache != nullptr, Caller::call));
     }
     MatrixResult out;
     out.time = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::infinity());

@@ -5,8 +5,8 @@
 #include <type_traits>
 
 #include "api/api_internal.hpp"
+#include "api/pipeline.hpp"
 #include "api/plan_settings.hpp"
-#include "engine/pipeline/job_plan.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
@@ -141,7 +141,7 @@ Obstacles Obstacles::from_job(const std::string& job_path) {
   Obstacles out;
   out.impl_ = reporting_errors([&] {
     auto impl = std::make_shared<Impl>();
-    impl->cell = load_job_plan(job_path, {}).cell;
+    impl->cell = load_job_plan(job_path).cell;  // the whole job checked, as `robotour validate` checks it
     return std::shared_ptr<const Impl>(std::move(impl));
   });
   return out;

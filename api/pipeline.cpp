@@ -2,13 +2,11 @@
 // Robot, the task points, Obstacles, PlanSettings), the engine's plan built from them by
 // plan_tour's own points_plan (api/plan_tour.cpp), then TourPlanner's stages with the console
 // lines between them and the outputs after them.
-#include "engine/pipeline/pipeline.hpp"
+#include "api/pipeline.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
-#include <tbb/global_control.h>
-#include <tbb/info.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,10 +14,10 @@
 #include <iostream>
 
 #include "api/api_internal.hpp"
-#include "engine/pipeline/run_outcome.hpp"
+#include "api/run_scope.hpp"
 #include "engine/output/outputs.hpp"
-#include "engine/pipeline/signals.hpp"
 #include "engine/output/tour_gap_json.hpp"
+#include "engine/pipeline/signals.hpp"
 #include "engine/pipeline/tour_planner.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
@@ -44,9 +42,6 @@ void print_tour_line(const JobPlan& plan, const MethodTour& t) {
                            t.angular_travel, order);
 }
 
-}  // namespace
-
-namespace {
 
 // Task points plus the home start, if any (the home configuration's point index is the last).
 std::size_t points_with_home(const JobPlan& plan) { return plan.points.size() + (plan.start_home ? 1 : 0); }
@@ -126,9 +121,6 @@ void print_tours(const JobPlan& plan, const SequencingOutcome& tours) {
                            tours.ga.stop_reason, tour_gap_text(tours.gap, " s"));
 }
 
-}  // namespace
-
-namespace {
 
 // A job file's task:, transfer: and sequence: keys as plan_tour's settings, every one given (the
 // job file's defaults filled in), so that the plan built from them is the job's.
@@ -181,8 +173,10 @@ api::PlanSettings plan_settings_of(const JobConfig& job, const RunOverrides& ove
   return s;
 }
 
+}  // namespace
+
 // The job's plan: its values through the API's points_plan, then the job's outputs and cache.
-JobPlan plan_of_job(const std::string& job_file, const RunOverrides& overrides) {
+JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides) {
   JobConfig job = parse_job_file(job_file);
   if (overrides.out_dir) job.output.dir = *overrides.out_dir;
   if (overrides.cache) job.output.cache = *overrides.cache == "none" ? std::string() : *overrides.cache;
@@ -197,18 +191,15 @@ JobPlan plan_of_job(const std::string& job_file, const RunOverrides& overrides) 
   return plan;
 }
 
-}  // namespace
-
-int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides, JobOutcome* outcome) {
+int run_job(const std::string& job_file, Stage stage, const RunOverrides& overrides, Caller caller, JobOutcome* outcome) {
   const auto t_start = std::chrono::steady_clock::now();
-  const JobPlan plan = plan_of_job(job_file, overrides);
+  const JobPlan plan = load_job_plan(job_file, overrides);
   if (outcome) outcome->out_dir = plan.out_dir;
-  InterruptGuard guard;  // from here on, SIGINT/SIGTERM end the run with exit 4, never half-written
-  const int threads = plan.threads > 0 ? plan.threads : tbb::info::default_concurrency();
-  tbb::global_control pool_size(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  // From here on, SIGINT/SIGTERM end the run with exit 4, never half-written.
+  const api::RunScope scope(plan.threads, true);
 
   // 1. Configurations and the dense/sparse choice (the memory guard: before any transfer).
-  TourPlanner planner(plan);
+  TourPlanner planner(plan, caller);
   if (stage == Stage::validate) {
     print_validation(job_file, plan, planner.configurations(), planner.matrix_plan(), planner.dropped_for_collision());
     return kExitOk;
@@ -219,19 +210,10 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   if (stage != Stage::matrix) check_output_dir(plan.out_dir);
   std::optional<TransferCache> cache = open_cache(job_file, plan, stage);
   const MatrixStop stop = planner.solve_matrix(cache ? &*cache : nullptr, overrides.progress, stage != Stage::sequence);
-  if (stop == MatrixStop::interrupted_choosing) {
-    std::cerr << "robotour: interrupted while choosing the candidate transfers; nothing was solved yet. Rerun the "
-                 "same command.\n";
-    clear_interrupt();
-    return kExitInterrupted;
-  }
   const MatrixOutcome& matrix = planner.matrix();
   const MatrixStats& st = matrix.stats;
-  if (stop == MatrixStop::interrupted_solving) {
-    std::cerr << fmt::format("robotour: interrupted: {} of {} transfers available ({} solved now, {} from cache); {}\n",
-                             st.total - st.missing, st.total, st.solved, st.from_cache,
-                             cache ? "they are cached. Rerun the same command to resume."
-                                   : "the cache is disabled, so nothing was kept.");
+  if (stop != MatrixStop::complete) {
+    std::cerr << "robotour: " << matrix_interruption(stop, st, cache.has_value(), caller) << "\n";
     clear_interrupt();
     return kExitInterrupted;
   }
@@ -257,7 +239,7 @@ int run_job(const std::string& job_file, Stage stage, const RunOverrides& overri
   run.export_rate = plan.export_rate;
   run.timing.total_s = seconds_since(t_start);
   print_tours(plan, run.tours);
-  write_outputs(plan.out_dir, run, true);
+  write_outputs(plan.out_dir, run, true, caller);
   std::cout << "results: " << plan.out_dir << " (summary.json, trajectory.csv, results.h5, report.md)\n";
   return kExitOk;
 }

@@ -2,7 +2,6 @@
 // job's plan by too, api/pipeline.cpp), then the planning stages of `robotour run`
 // (engine/pipeline/tour_planner.hpp), so both give the same tours.
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +9,7 @@
 
 #include "api/api_internal.hpp"
 #include "api/plan_settings.hpp"
-#include "api/signal_scope.hpp"
+#include "api/run_scope.hpp"
 #include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "engine/pipeline/tour_planner.hpp"
@@ -191,26 +190,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The matrix and sequencing stages with the caller's cache, threads and signals.
+// The matrix and sequencing stages with the caller's cache, inside the caller's RunScope (its
+// threads and signals, set up before the planner as run_job sets them up).
 Plan run_planner(TourPlanner& planner, const PlanSettings& settings, Cache* cache,
                  std::chrono::steady_clock::time_point t_start) {
-  std::optional<tbb::global_control> pool;
-  if (settings.threads > 0)
-    pool.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(settings.threads));
   TransferCache* store = cache && cache->impl().cache ? &*cache->impl().cache : nullptr;
-  SignalScope signals(settings.handle_signals);
   const MatrixStop stop =
       planner.solve_matrix(store, settings.progress ? ProgressMode::always : ProgressMode::never, true);
   if (stop != MatrixStop::complete) {
     clear_interrupt();
-    const MatrixStats& st = planner.matrix().stats;
-    // The command line's words (api/pipeline.cpp), for the same situations.
-    if (stop == MatrixStop::interrupted_choosing)
-      throw InterruptedError("interrupted while choosing the candidate transfers; nothing was solved yet");
-    throw InterruptedError(fmt::format("interrupted: {} of {} transfers available ({} solved now, {} from cache); {}",
-                                       st.total - st.missing, st.total, st.solved, st.from_cache,
-                                       store ? "they are cached. Rerun the same call to resume."
-                                             : "no cache was given, so nothing was kept."));
+    throw InterruptedError(matrix_interruption(stop, planner.matrix().stats, store != nullptr, Caller::call));
   }
   try {
     planner.sequence("argument");  // names no job: only the `sequence` stage (never run here) misses pairs
@@ -253,7 +242,8 @@ Plan plan_tour(const Robot& robot, const std::vector<Eigen::Vector3d>& points, c
   return reporting_errors([&] {
     const auto t_start = std::chrono::steady_clock::now();
     const JobPlan plan = points_plan(robot, points, obstacles, settings);
-    TourPlanner planner(plan);
+    const RunScope scope(plan.threads, settings.handle_signals);
+    TourPlanner planner(plan, Caller::call);
     return run_planner(planner, settings, cache, t_start);
   });
 }
@@ -286,7 +276,8 @@ Plan plan_tour(const Robot& robot, const std::vector<Eigen::VectorXd>& configura
       if (std::isnan(plan.points[static_cast<std::size_t>(k)].x()))
         throw InputError("argument", "clusters", fmt::format("no configuration has cluster {}; ids must run 0..{}", k, points - 1));
     check_tour(settings, plan);
-    TourPlanner planner(plan, std::move(configs));
+    const RunScope scope(plan.threads, settings.handle_signals);
+    TourPlanner planner(plan, std::move(configs), Caller::call);
     return run_planner(planner, settings, cache, t_start);
   });
 }

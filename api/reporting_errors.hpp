@@ -1,9 +1,9 @@
 #pragma once
 // Every API function runs its body through reporting_errors(): any exception leaves as Error
-// with the command line's message and exit code (engine/cli/error_report.hpp).
+// with the command line's message and exit code (engine/pipeline/error_report.hpp).
 #include <exception>
 
-#include "engine/cli/error_report.hpp"
+#include "engine/pipeline/error_report.hpp"
 #include "robotour/robotour.hpp"
 
 namespace robotour::api {

@@ -1,12 +1,14 @@
 // run_job: a whole job, as `robotour run|matrix|sequence JOB` (api/pipeline.cpp).
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "api/api_internal.hpp"
+#include "api/pipeline.hpp"
+#include "engine/pipeline/log_level.hpp"
 #include "engine/pipeline/run_outcome.hpp"
-#include "engine/cli/log_level.hpp"
-#include "engine/pipeline/pipeline.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour::api {
@@ -29,9 +31,10 @@ RunSummary run_job(const std::string& job_path, const RunOptions& options) {
     overrides.seed = options.seed;
     overrides.progress = options.progress ? ProgressMode::always : ProgressMode::never;
     JobOutcome outcome;
-    const int code = robotour::run_job(job_path, stage, overrides, &outcome);
+    const int code = robotour::run_job(job_path, stage, overrides, Caller::call, &outcome);
     // The engine printed why (an interrupted run says what it kept); the caller gets the code.
-    if (code == kInterrupted) throw Error(code, "robotour: interrupted; rerun the same call to resume");
+    if (code == kInterrupted)
+      throw Error(code, fmt::format("robotour: interrupted; rerun {} to resume", rerun_what(Caller::call)));
     if (code != kOk) throw Error(code, "robotour: the job ended with exit code " + std::to_string(code));
     RunSummary summary;
     summary.out_dir = std::filesystem::absolute(outcome.out_dir).lexically_normal().string();

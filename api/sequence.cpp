@@ -1,6 +1,5 @@
 // sequence and read_tsplib: the sequencer on any cost matrix, as `robotour tsp` runs it.
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +8,7 @@
 #include <stdexcept>
 
 #include "api/api_internal.hpp"
-#include "api/signal_scope.hpp"
+#include "api/run_scope.hpp"
 #include "engine/pipeline/cluster.hpp"
 #include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/signals.hpp"
@@ -44,12 +43,9 @@ SequenceResult solve(TourProblem problem, const SequenceOptions& options) {
     settings.on_epoch = [](int generation, double seconds, double best) {
       std::fprintf(stderr, "sequence: generation %d  %.1f s  best %.17g\n", generation, seconds, best);
     };
-  std::optional<tbb::global_control> pool;
-  if (options.threads > 0)
-    pool.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(options.threads));
   GaResult r;
   {
-    SignalScope signals(options.handle_signals);
+    const RunScope scope(options.threads, options.handle_signals);
     r = solve_tour_on_cluster(problem, settings, {}, options.threads);
   }
   if (options.handle_signals && interrupt_requested()) {

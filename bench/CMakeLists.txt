@@ -7,6 +7,7 @@ target_link_libraries(bench_api PRIVATE robotour::robotour benchmark::benchmark)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE robotour_engine benchmark::benchmark)
+  # A job file becomes a plan through the library API's job pipeline (api/pipeline.hpp): its objects first.
+  target_link_libraries(${name} PRIVATE robotour_api_objects robotour_engine benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/tsplib")
 endforeach()

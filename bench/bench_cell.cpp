@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "api/pipeline.hpp"
 #include "engine/pipeline/configurations.hpp"
-#include "engine/pipeline/job_plan.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 using namespace robotour;

@@ -48,8 +48,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/pipeline/job_plan.hpp"
-#include "engine/pipeline/pipeline.hpp"
+#include "api/pipeline.hpp"
+#include "engine/pipeline/configurations.hpp"
 #include "solvers/robot/ik.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "engine/cli/commands.hpp"
-#include "engine/cli/error_report.hpp"
+#include "engine/pipeline/error_report.hpp"
 #include "robotour/version.hpp"
 
 namespace robotour {

@@ -1,9 +1,9 @@
 // `robotour run | matrix | sequence | validate JOB.yaml`: the batch pipeline subcommands.
 #include <memory>
 
+#include "api/pipeline.hpp"
 #include "engine/cli/commands.hpp"
-#include "engine/cli/log_level.hpp"
-#include "engine/pipeline/pipeline.hpp"
+#include "engine/pipeline/log_level.hpp"
 
 namespace robotour {
 
@@ -40,7 +40,7 @@ void add_pipeline_command(CLI::App& app, CommandAction& action, const std::strin
       if (!opts->cache.empty()) o.cache = opts->cache;
       if (opts->seed_given) o.seed = opts->seed;
       o.progress = parse_progress_mode(opts->progress);
-      return run_job(opts->job, stage, o);
+      return run_job(opts->job, stage, o, Caller::command);
     };
   });
 }

@@ -2,7 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "engine/pipeline/pipeline.hpp"
+#include "api/pipeline.hpp"
+#include "engine/pipeline/configurations.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour {
@@ -41,7 +42,7 @@ const Configuration& pick(const JobPlan& plan, const std::vector<Configuration>&
 }  // namespace
 
 JobTransfer resolve_job_transfer(const std::string& job_file, const std::string& from, const std::string& to) {
-  const JobPlan plan = load_job_plan(job_file, RunOverrides{});
+  const JobPlan plan = load_job_plan(job_file);  // the job's plan as `robotour run` makes it
   const std::vector<Configuration> configs = compute_configurations(plan);
   const Configuration& a = pick(plan, configs, from, "--from");
   const Configuration& b = pick(plan, configs, to, "--to");

@@ -476,7 +476,7 @@ bool render_report(const std::string& dir) {
   return true;
 }
 
-void write_outputs(const std::string& dir, const RunRecord& run, bool with_report) {
+void write_outputs(const std::string& dir, const RunRecord& run, bool with_report, Caller caller) {
   check_output_dir(dir);
   const fs::path out = output_path(dir);
   const std::string tag = std::to_string(getpid());
@@ -495,8 +495,10 @@ void write_outputs(const std::string& dir, const RunRecord& run, bool with_repor
       export_tour(staging.string(), request);
     }
     if (with_report) render_report(staging.string());
-    if (interrupt_requested()) throw InterruptedError("interrupted while writing the outputs; " + out.string() +
-                                                      " is unchanged. Rerun the same command (the matrix is cached).");
+    if (interrupt_requested())
+      throw InterruptedError(fmt::format("interrupted while writing the outputs; {} is unchanged. Rerun {} (the matrix "
+                                         "is cached).",
+                                         out.string(), rerun_what(caller)));
     for (const auto& e : fs::directory_iterator(staging)) fsync_path(e.path());
     fsync_path(staging);
     // Swap atomically: at every instant `out` is either the old complete output or the new one.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/output/run_record.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 
 namespace robotour {
 
@@ -24,8 +25,9 @@ inline constexpr const char* kOutputMarker = ".robotour-output";
 // Creates the parent of `dir` if needed and checks it is writable; throws InputError otherwise.
 void check_output_dir(const std::string& dir);
 
-// Writes everything; `render_report` runs scripts/report.py on the staged directory.
-void write_outputs(const std::string& dir, const RunRecord& run, bool render_report);
+// Writes everything; `render_report` runs scripts/report.py on the staged directory. `caller`:
+// whom an interrupt while writing tells to rerun.
+void write_outputs(const std::string& dir, const RunRecord& run, bool render_report, Caller caller);
 
 // A tour's transfers in order, from the run's matrix; the refined ones (with their grid) where
 // the run refined its tours.

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 
-#include "engine/pipeline/signals.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"
@@ -93,57 +92,6 @@ std::optional<std::size_t> place_tool_axes(JobPlan& plan, const TaskNormals& nor
     plan.tool_angles_deg = tool_angles_deg;
   }
   return std::nullopt;
-}
-
-JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides) {
-  JobConfig job = parse_job_file(job_file);
-  if (overrides.out_dir) job.output.dir = *overrides.out_dir;
-  if (overrides.cache) job.output.cache = *overrides.cache == "none" ? std::string() : *overrides.cache;
-  if (overrides.seed) job.sequence.ga.seed = *overrides.seed;
-
-  JobPlan plan;
-  plan.job_file = job.job_file;
-  plan.name = job.name;
-  plan.model = build_robot(job);
-  plan.plane_tolerance = job.task.plane_tolerance;
-  PointsOnPlanes placed = place_points_on_planes(job.task.points, job.obstacles, plan.plane_tolerance);
-  if (!placed.beyond.empty())
-    throw InputError(job.job_file, "task.points",
-                     points_beyond_problem(job.task.points, job.obstacles, placed.beyond, job.task.plane_tolerance,
-                                           "task.plane_tolerance"));
-  plan.points = std::move(placed.points);
-  plan.moved_onto_planes = std::move(placed.moved);
-  plan.ik = job.task.ik;
-  if (const std::optional<std::size_t> i = place_tool_axes(plan, {job.task.normals, job.task.normal}, job.obstacles,
-                                                           job.task.standoff_m, job.task.tool_rotation.angles())) {
-    const Vec3& p = plan.points[*i];
-    throw InputError(job.job_file, "task.normal",
-                     fmt::format("P{} ({:.6f}, {:.6f}, {:.6f}) has no surface normal for the tool axis of a six-axis "
-                                 "arm: give the points CSV nx,ny,nz columns, set task.normal, or put the point on an "
-                                 "obstacle plane",
-                                 *i + 1, p.x(), p.y(), p.z()));
-  }
-  if (plan.model.dof() < kPoseDof && plan.model.dof() != kPositioningDof) {
-    throw InputError(job.job_file, "robot.model",
-                     fmt::format("robot '{}' has {} moving joints; jobs plan for arms of {} joints (the tool point) or "
-                                 "of {} or more (the tool pose: point and approach axis)",
-                                 plan.model.name, plan.model.dof(), kPositioningDof, kPoseDof));
-  }
-  plan.tour.closed = job.task.tour == TourKind::closed;
-  if (job.task.start.kind == TourStart::Kind::point) plan.tour.start_point = job.task.start.point;
-  plan.start_home = job.task.start.kind == TourStart::Kind::home;
-  plan.cell = cell_model_from_job(job, plan.model);
-  plan.transfer = job.transfer;
-  plan.refine_grid = job.refine_grid;
-  plan.refine_knots = job.refine_knots;
-  const SequenceConfig& s = job.sequence;
-  plan.ga = s.ga;  // the whole record: a setting added to GaSettings cannot be left behind here
-  plan.ga.stop = &interrupt_flag();  // Ctrl-C ends the GA at its next epoch (then exit 4)
-  plan.matrix_mode = s.matrix;
-  plan.candidates = s.candidates;
-  plan.threads = overrides.threads.value_or(0);
-  set_job_outputs(job, plan);
-  return plan;
 }
 
 void set_job_outputs(const JobConfig& job, JobPlan& plan) {

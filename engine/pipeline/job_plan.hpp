@@ -1,18 +1,19 @@
 #pragma once
 // A job file turned into everything the pipeline needs: the robot model (preset or URDF, with the
 // job's overrides), the task points, solver and GA settings, and the resolved output locations.
+// A job file becomes one through the library API (load_job_plan, api/pipeline.hpp); the parts
+// here are the engine's, which that path and plan_tour share.
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "engine/pipeline/points_on_planes.hpp"
-#include "engine/pipeline/progress.hpp"
-#include "engine/pipeline/sequencing.hpp"
 #include "engine/output/tour_export.hpp"
+#include "engine/pipeline/points_on_planes.hpp"
+#include "engine/pipeline/sequencing.hpp"
 #include "io/job_file.hpp"
 #include "solvers/collision/cell.hpp"
-#include "solvers/robot/pose_ik.hpp"
 #include "solvers/collision/cell_model.hpp"
+#include "solvers/robot/pose_ik.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {
@@ -65,21 +66,6 @@ struct TaskNormals {
 std::optional<std::size_t> place_tool_axes(JobPlan& plan, const TaskNormals& normals,
                                            const std::vector<PlaneObstacle>& planes, double standoff_m,
                                            const std::vector<double>& tool_angles_deg);
-
-// Command-line options that override the job file (docs/formats.md).
-struct RunOverrides {
-  std::optional<int> threads;
-  std::optional<std::string> out_dir;
-  std::optional<std::string> cache;     // a path, or "none"
-  std::optional<std::uint64_t> seed;
-  ProgressMode progress = ProgressMode::automatic;
-};
-
-// Parses and checks the job file, builds the robot model and applies the overrides.
-// Throws InputError (bad file) or ModelError (bad robot). A task point beyond an obstacle plane
-// by more than task.plane_tolerance is an InputError (exit 2) that names every such point, the
-// plane and the distance: no transfer can start or end there, so neither validate nor run goes on.
-JobPlan load_job_plan(const std::string& job_file, const RunOverrides& overrides);
 
 // The robot a job describes: preset or URDF, then the job's bounds, friction and payload.
 RobotModel build_robot(const JobConfig& job);

@@ -208,8 +208,8 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
       const GaResult ga = solve_tour_on_cluster(problem, job.plan.ga, seeds, job.plan.threads);
       ++summary.rounds;
       if (interrupt_requested())
-        throw InterruptedError(
-            "interrupted during the tour refinement; no output was written. Rerun the same command.");
+        throw InterruptedError(fmt::format(
+            "interrupted during the tour refinement; no output was written. Rerun {}.", rerun_what(job.caller)));
       if (!(ga.best.cost < seeds.front().cost)) {
         summary.converged = true;
         break;

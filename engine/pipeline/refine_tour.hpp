@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/sequencing.hpp"
 #include "engine/pipeline/transfer_matrix.hpp"
 #include "solvers/transfer/transfer_refiner.hpp"
@@ -65,6 +66,7 @@ struct RefineJob {
   const JobPlan& plan;
   const TourOptions& tour;  // as sequenced (the home start included)
   TransferCache* cache;     // refined records are looked up here and, unless read-only, stored
+  Caller caller;            // whom an interrupted refinement's message tells to rerun
 };
 
 // Refines run.tours in place (all three re-timed; min_time re-sequenced on a dense matrix), fills

@@ -5,7 +5,6 @@
 
 #include <chrono>
 
-#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/configurations.hpp"
 #include "engine/pipeline/refine_tour.hpp"
 #include "engine/pipeline/signals.hpp"
@@ -45,7 +44,17 @@ void add_home_start(const JobPlan& plan, std::vector<Vec3>& points, std::vector<
 
 }  // namespace
 
-TourPlanner::TourPlanner(const JobPlan& plan) : plan_(plan), tour_(plan.tour) {
+std::string matrix_interruption(MatrixStop stop, const MatrixStats& st, bool cached, Caller caller) {
+  if (stop == MatrixStop::interrupted_choosing)
+    return fmt::format("interrupted while choosing the candidate transfers; nothing was solved yet. Rerun {}.",
+                       rerun_what(caller));
+  return fmt::format("interrupted: {} of {} transfers available ({} solved now, {} from cache); {}", st.total - st.missing,
+                     st.total, st.solved, st.from_cache,
+                     cached ? fmt::format("they are cached. Rerun {} to resume.", rerun_what(caller))
+                            : std::string("the cache is disabled, so nothing was kept."));
+}
+
+TourPlanner::TourPlanner(const JobPlan& plan, Caller caller) : plan_(plan), caller_(caller), tour_(plan.tour) {
   const auto t_ik = std::chrono::steady_clock::now();
   run_.configs = compute_configurations(plan, &run_.dropped_for_collision);
   run_.points = plan.points;
@@ -55,7 +64,8 @@ TourPlanner::TourPlanner(const JobPlan& plan) : plan_(plan), tour_(plan.tour) {
   plan_matrix_and_record();
 }
 
-TourPlanner::TourPlanner(const JobPlan& plan, std::vector<Configuration> configs) : plan_(plan), tour_(plan.tour) {
+TourPlanner::TourPlanner(const JobPlan& plan, std::vector<Configuration> configs, Caller caller)
+    : plan_(plan), caller_(caller), tour_(plan.tour) {
   run_.configs = std::move(configs);
   run_.points = plan.points;
   tour_.velocity_limits = plan.model.velocity_limits;
@@ -118,8 +128,8 @@ void TourPlanner::sequence(const std::string& job_file) {
     on_demand_s += seconds_since(t0);
     if (!complete)
       throw InterruptedError("interrupted while solving the transfers a tour needs outside the candidate set; " +
-                             std::string(cache_ ? "the finished ones are cached: rerun the same command to resume."
-                                                : "the cache is disabled (--cache none), so nothing was kept."));
+                             (cache_ ? fmt::format("the finished ones are cached: rerun {} to resume.", rerun_what(caller_))
+                                     : std::string("the cache is disabled, so nothing was kept.")));
     if (run_.stats.missing > 0)
       throw InputError(plan_.cache_path, "",
                        fmt::format("the tours need {} transfers outside the candidate set that the cache does not hold; "
@@ -131,8 +141,9 @@ void TourPlanner::sequence(const std::string& job_file) {
   run_.tours = sequence_tours(run_.points, run_.configs, run_.matrix, tour_, plan_.ga, plan_.threads, on_demand);
   if (interrupt_requested())
     throw InterruptedError("interrupted during sequencing; no output was written. The transfer matrix is " +
-                           std::string(cache_ ? "cached: rerun the same command to resume." : "not cached (--cache none)."));
-  if (plan_.refine_grid > 0) refine_run_tours({plan_, tour_, cache_}, run_);
+                           (cache_ ? fmt::format("cached: rerun {} to resume.", rerun_what(caller_))
+                                   : std::string("not cached (the cache is disabled).")));
+  if (plan_.refine_grid > 0) refine_run_tours({plan_, tour_, cache_, caller_}, run_);
   run_.timing.sequence_s = run_.tours.seconds - on_demand_s;
   run_.timing.on_demand_s = on_demand_s;
 }

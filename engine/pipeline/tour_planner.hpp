@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/output/run_record.hpp"
 #include "engine/pipeline/candidate_set.hpp"
 #include "engine/pipeline/job_plan.hpp"
 #include "engine/pipeline/matrix_plan.hpp"
-#include "engine/output/run_record.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/scheduler.hpp"
 
 namespace robotour {
@@ -23,14 +24,20 @@ class TransferCache;
 // or while solving (the finished batches are cached).
 enum class MatrixStop { complete, interrupted_choosing, interrupted_solving };
 
+// What an interrupted matrix stage (`stop` not complete) tells `caller`: how far it got, whether
+// the finished transfers are in a cache (`cached`), and what to rerun. The command line prints it,
+// the library throws it (InterruptedError), so both say the same but for what to rerun.
+std::string matrix_interruption(MatrixStop stop, const MatrixStats& stats, bool cached, Caller caller);
+
 class TourPlanner {
  public:
   // The configurations of every point (and the home start) and the matrix plan: InputError
   // (exit 2) beyond the memory guard, before any transfer is solved. `plan` must outlive this.
-  explicit TourPlanner(const JobPlan& plan);
+  // `caller`: whom an interrupted stage's message tells to rerun.
+  TourPlanner(const JobPlan& plan, Caller caller);
   // The same over given configurations (Configuration::point: their task point in plan.points),
   // without IK or its filters, and without the home start.
-  TourPlanner(const JobPlan& plan, std::vector<Configuration> configs);
+  TourPlanner(const JobPlan& plan, std::vector<Configuration> configs, Caller caller);
 
   const std::vector<Configuration>& configurations() const { return run_.configs; }
   int dropped_for_collision() const { return run_.dropped_for_collision; }
@@ -57,6 +64,7 @@ class TourPlanner {
   void plan_matrix_and_record();  // after the configurations: the matrix plan, the record's fields
 
   const JobPlan& plan_;
+  Caller caller_;
   TourOptions tour_;  // as sequenced: the home start included, the plan's joint speed limits
   MatrixPlan matrix_plan_;
   CandidateSet candidates_;

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/pipeline/job_plan.hpp"
+#include "api/pipeline.hpp"
 #include "solvers/collision/collision_model.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "tests/support/cell_ur5_geometry.hpp"

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <string>
 
-#include "engine/pipeline/job_plan.hpp"
+#include "api/pipeline.hpp"
 #include "engine/pipeline/points_on_planes.hpp"
 #include "io/input_error.hpp"
 #include "io/job_file.hpp"

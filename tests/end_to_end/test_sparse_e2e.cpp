@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
-#include "engine/pipeline/job_plan.hpp"
+#include "api/pipeline.hpp"
 #include "io/cache_key.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/transfer_cache.hpp"

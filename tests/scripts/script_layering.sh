@@ -19,7 +19,10 @@ rules=(
   'solvers|api/|the library API is built on the solvers, not the reverse'
   'io|engine/|file formats describe data; the engine uses them'
   'io|api/|the library API is built on io, not the reverse'
-  'engine|api/|the library API is built on the engine, not the reverse'
+  'engine/pipeline|api/|the library API is built on the engine, not the reverse'
+  'engine/output|api/|the library API is built on the engine, not the reverse'
+  'engine/mpi|api/|the library API is built on the engine, not the reverse'
+  'api|engine/cli/|the command line is a front end on the library API, not the reverse'
   'engine/pipeline|engine/cli/|the stages run for the command line, the library and the cluster ranks alike'
   'engine/output|engine/cli/|the writers serve the command line and the library alike'
   'engine/mpi|engine/cli/|the cluster ranks never parse the command line (engine/pipeline/cluster.hpp)'
@@ -47,13 +50,16 @@ check() {
 
 # The check can fail: a planted tree with one broken rule per layer is refused, line by line.
 planted="$work/planted"
-for folder in solvers io engine/pipeline engine/output engine/mpi engine/cli; do mkdir -p "$planted/$folder"; done
+for folder in solvers io engine/pipeline engine/output engine/mpi engine/cli api; do mkdir -p "$planted/$folder"; done
 echo '#include "io/job_file.hpp"' >"$planted/solvers/a.cpp"
-echo '  #  include "engine/pipeline/pipeline.hpp"' >"$planted/io/b.hpp"
+echo '  #  include "engine/pipeline/tour_planner.hpp"' >"$planted/io/b.hpp"
 echo '#include "engine/cli/commands.hpp"' >"$planted/engine/pipeline/c.cpp"
 echo '#include "engine/mpi/wire.hpp"' >"$planted/engine/output/d.cpp"
+echo '#include "api/pipeline.hpp"' >"$planted/engine/mpi/e.cpp"
+echo '#include "engine/cli/cli.hpp"' >"$planted/api/f.cpp"
 expect_exit 1 "$work/planted.log" check "$planted"
-for hit in 'solvers/a.cpp:1:' 'io/b.hpp:1:' 'engine/pipeline/c.cpp:1:' 'engine/output/d.cpp:1:'; do
+for hit in 'solvers/a.cpp:1:' 'io/b.hpp:1:' 'engine/pipeline/c.cpp:1:' 'engine/output/d.cpp:1:' 'engine/mpi/e.cpp:1:' \
+           'api/f.cpp:1:'; do
   grep -qF "$hit" "$work/planted.log" || { cat "$work/planted.log" >&2; fail "planted include $hit not reported"; }
 done
 

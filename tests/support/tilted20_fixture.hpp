@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/pipeline/job_plan.hpp"
-#include "engine/pipeline/pipeline.hpp"
+#include "api/pipeline.hpp"
+#include "engine/pipeline/configurations.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour::test_support {

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "api/pipeline.hpp"
 #include "engine/pipeline/configurations.hpp"
-#include "engine/pipeline/job_plan.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "tests/support/cell_ur5_geometry.hpp"
 

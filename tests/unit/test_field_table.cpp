@@ -249,7 +249,7 @@ TEST(FieldTable, ResultsH5MatrixHoldsEveryFieldOfEveryPair) {
         run.matrix.at(a, b) = distinct_result(10 * a + b + 1);
         run.matrix.solved[run.matrix.index(a, b)] = 1;
       }
-  write_outputs((dir.path / "out").string(), run, false);
+  write_outputs((dir.path / "out").string(), run, false, Caller::command);
 
   const h5::File f = h5::File::open_read((dir.path / "out" / "results.h5").string());
   const h5::Group mat = f.open_group("matrix");
@@ -289,7 +289,7 @@ TEST(FieldTable, UnsolvedMatrixCellsAreMarkedMissing) {
   RunRecord run = two_point_run();
   run.matrix.at(0, 1) = distinct_result(2);  // status fallback
   run.matrix.solved[run.matrix.index(0, 1)] = 1;
-  write_outputs((dir.path / "out").string(), run, false);
+  write_outputs((dir.path / "out").string(), run, false, Caller::command);
   const h5::File f = h5::File::open_read((dir.path / "out" / "results.h5").string());
   const auto status = f.open_group("matrix").read_string("status").data;
   EXPECT_EQ(status, (std::vector<std::string>{"degenerate", "fallback", "missing", "degenerate"}));
@@ -305,7 +305,7 @@ TEST(FieldTable, TimingsAndPairCountsAreWrittenToBothFilesAlike) {
   for_each_timing_field([&](const auto& f) { (run.*f.part).*f.member = next_time += 1.0; });
   std::size_t next_count = 3;
   for_each_pair_count_field([&](const auto& f) { (run.*f.part).*f.member = next_count += 7; });
-  write_outputs((dir.path / "out").string(), run, false);
+  write_outputs((dir.path / "out").string(), run, false, Caller::command);
 
   std::ifstream json_file(dir.path / "out" / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(json_file);

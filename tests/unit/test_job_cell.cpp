@@ -12,7 +12,7 @@
 #include <tuple>
 #include <sstream>
 
-#include "engine/pipeline/job_plan.hpp"
+#include "api/pipeline.hpp"
 #include "io/cache_key.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"

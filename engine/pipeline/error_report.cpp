@@ -1,11 +1,10 @@
-#include "engine/cli/error_report.hpp"
+#include "engine/pipeline/error_report.hpp"
 
 #include <new>
 #include <stdexcept>
 #include <system_error>
 
-#include "engine/cli/cli.hpp"
-#include "engine/cli/commands.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "io/input_error.hpp"
 #include "solvers/robot/robot_model.hpp"
 

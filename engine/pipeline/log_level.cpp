@@ -1,4 +1,4 @@
-#include "engine/cli/log_level.hpp"
+#include "engine/pipeline/log_level.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The engine's log level (spdlog): `--log-level` of the pipeline commands, and the library API's
-// set_log_level.
+// set_log_level (here, below both).
 #include <string>
 
 namespace robotour {
