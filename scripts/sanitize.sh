@@ -64,7 +64,7 @@ case "$which" in
   asan|all) build_and_test asan address,undefined "${ROBOTOUR_ASAN_TESTS:-}" "${ROBOTOUR_ASAN_TARGETS:-}" "$@" ;;&
   tsan|all) build_and_test tsan thread \
               "${ROBOTOUR_TSAN_TESTS:-^(TransferCache|TransferMatrixSparse|Ga|GaParts|EngineE2E|SparseE2E|InspectCommand)\.|^script_resume|^tsan_}" \
-              "${ROBOTOUR_TSAN_TARGETS:-robotour test_transfer_cache test_ga test_engine_e2e test_transfer_candidates test_sparse_e2e tsan_tbb_probe}" "$@" ;;&
+              "${ROBOTOUR_TSAN_TARGETS:-robotour test_transfer_cache test_inspect_command test_ga test_engine_e2e test_transfer_matrix_sparse test_sparse_e2e tsan_tbb_probe}" "$@" ;;&
   asan|tsan|all) ;;
   *) echo "usage: $0 [asan|tsan|all] [ctest args]" >&2; exit 2 ;;
 esac

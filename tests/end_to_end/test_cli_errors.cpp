@@ -1,6 +1,6 @@
 // Bad input through the CLI: every case must end with its documented exit code (docs/cli.md) and a
 // message that names the file and the key or line, and must never crash, hang or change a cache
-// file it was given.
+// file it was given. Caches that are HDF5 but not usable are test_cli_cache_errors.cpp's.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,16 +8,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/bad_input.hpp"
 #include "tests/support/cli_run.hpp"
 
 using namespace std::string_literals;
 namespace fs = std::filesystem;
 using namespace robotour;
+using test_support::kBadInputTimeoutSeconds;
+using test_support::kGood;
+using test_support::kPoints;
+using test_support::read_file;
 
 namespace {
-
-// Bad input must be refused at once; a case still running after this long has hung.
-constexpr int kBadInputTimeoutSeconds = 120;
 
 struct Case {
   std::string name;
@@ -31,17 +33,9 @@ struct Case {
 // part of the ctest names that gtest_discover_tests registers: names that change from build to build.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
-const std::string kPoints = "task:\n  points: [[1.0, -0.55, 0.20], [1.0, -0.05, 0.15], [1.0, 0.50, 0.25]]\n";
-const std::string kGood = "name: bad\nrobot:\n  model: elbow3\n" + kPoints;
-
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
   return s;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
 std::vector<Case> cases() {
@@ -141,56 +135,5 @@ TEST_P(CliErrors, ExitCodeAndMessage) {
 
 INSTANTIATE_TEST_SUITE_P(BadInput, CliErrors, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
-
-}  // namespace
-
-#include "io/hdf5_util.hpp"
-#include "io/transfer_cache.hpp"
-
-namespace {
-
-int run_status(const std::string& args, std::string& out) {
-  const test_support::CliRun r = test_support::run_robotour(args, kBadInputTimeoutSeconds);
-  out += r.output;
-  return r.exit_code;
-}
-
-// Caches that are HDF5 but not usable: another schema, and a real cache cut short.
-TEST(CliCacheErrors, OtherSchemaAndTruncatedCacheAreRefusedAndLeftAlone) {
-  const fs::path dir = fs::temp_directory_path() / ("robotour-cache-err-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "job.yaml") << kGood;
-  {
-    robotour::h5::File f = robotour::h5::File::create((dir / "other.h5").string());
-    f.set_attribute("schema", "somebody.else/7");
-    f.close();
-  }
-  {
-    robotour::TransferCache cache = robotour::TransferCache::open((dir / "full.h5").string());
-    std::vector<std::pair<robotour::CacheKey, robotour::TransferResult>> batch;
-    for (int i = 0; i < 200; ++i) {
-      robotour::TransferResult r;
-      r.time = 0.5 + i;
-      r.status = robotour::TransferStatus::optimal;
-      batch.push_back({{static_cast<std::uint64_t>(i), 7}, r});
-    }
-    cache.append_batch(batch);
-    cache.compact();
-  }
-  const std::string full = read_file(dir / "full.h5");
-  std::ofstream(dir / "truncated.h5", std::ios::binary) << full.substr(0, full.size() / 2);
-  for (const char* name : {"other.h5", "truncated.h5"}) {
-    const std::string before = read_file(dir / name);
-    std::string out;
-    const int rc = run_status("run " + (dir / "job.yaml").string() + " --cache " + (dir / name).string() + " --out " +
-                                  (dir / "out").string() + " --progress never",
-                              out);
-    EXPECT_EQ(rc, 2) << name << ": " << out;
-    EXPECT_NE(out.find(name), std::string::npos) << out;
-    EXPECT_EQ(read_file(dir / name), before) << name << " was modified";
-  }
-  fs::remove_all(dir);
-}
 
 }  // namespace

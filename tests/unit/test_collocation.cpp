@@ -1,30 +1,21 @@
 // The free-path minimum-time reference (solvers/transfer/collocation/, docs/collocation.md)
-// against closed forms, against the Hermite solver, and its forward check.
+// against closed forms, against the Hermite solver, and its forward check; forward dynamics itself
+// is test_forward_dynamics.cpp's.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tests/support/cli_run.hpp"
-
 #include "solvers/robot/dynamics.hpp"
-#include "solvers/robot/forward_dynamics.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
 #include "solvers/transfer/collocation/forward_check.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
+#include "tests/support/cli_run.hpp"
 
 namespace robotour {
 namespace {
-
-TEST(ForwardDynamics, InvertsInverseDynamics) {
-  RobotModel m = make_elbow3();
-  m.viscous = joint_values({0.5, 0.3, 0.2});
-  const JointVec q = joint_values({0.2, -0.3, 1.1}), qd = joint_values({0.7, -0.4, 1.3}), qdd = joint_values({2.0, -1.0, 0.5});
-  const JointVec tau = inverse_dynamics<double>(m, q, qd, qdd);
-  EXPECT_LT((forward_dynamics(m, q, qd, tau) - qdd).cwiseAbs().maxCoeff(), 1e-10);
-}
 
 // A one-joint arm. RobotModel has at least three joints, so the arm has three coaxial joints about
 // the vertical at the origin, each link's mass on the axis (gravity has no torque): M is constant,

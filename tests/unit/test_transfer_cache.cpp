@@ -1,4 +1,7 @@
-// Tests of the HDF5 helpers, cache keys, the crash-safe transfer cache and `robotour inspect`.
+// The crash-safe transfer cache (io/transfer_cache.hpp, docs/cache.md): every field round trips,
+// the first record wins, segments and their compaction, two writers and concurrent finds,
+// read-only opening, damaged and foreign files refused, and a writer killed at random instants. The keys are test_cache_key.cpp's, the HDF5 helpers test_hdf5_util.cpp's and
+// `robotour inspect` test_inspect_command.cpp's.
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
@@ -6,34 +9,26 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <random>
-#include <set>
 #include <string>
 #include <thread>
-#include <type_traits>
 
-#include "engine/cli/cli.hpp"
-#include "engine/cli/commands.hpp"
 #include "io/cache_key.hpp"
 #include "io/file_seal.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
-#include "solvers/robot/presets.hpp"
-#include "solvers/transfer/transfer_fields.hpp"
+#include "tests/support/synthetic_cache.hpp"
 #include "tests/support/transfer_result_testing.hpp"
 
 namespace fs = std::filesystem;
 using namespace robotour;
-
-// The joint count of the 3-joint arms (elbow3, puma560) used here.
-constexpr int kArmDof = 3;
+using robotour::test_support::synthetic_batch;
+using robotour::test_support::synthetic_result;
 
 namespace {
 
@@ -51,297 +46,7 @@ struct TempDir {
 
 }  // namespace
 
-TEST(Hdf5Util, DatasetsAndAttributesRoundTrip) {
-  TempDir dir;
-  const std::string file = (dir.path / "t.h5").string();
-  {
-    h5::File f = h5::File::create(file);
-    f.set_attribute("schema", "test/1");
-    f.set_attribute("seed", 42);
-    f.set_attribute("rate", 500.0);
-    f.set_attribute("big_seed", std::uint64_t{18446744073709551615ull});
-    f.set_attribute("limits", std::vector<double>{140, 140, 50});
-    {
-      h5::Group g = f.create_group("matrix");
-      g.write("time", std::vector<double>{1, 2, 3, 4, 5, 6}, {2, 3}).set_attribute("unit", "s");
-      g.write("slopes", std::vector<double>(2 * 2 * 6, 0.5), {2, 2, 6});
-      g.write("iterations", std::vector<std::int32_t>{-1, 7});
-      g.write("from_cache", std::vector<std::int8_t>{0, 1, 1, 0}, {2, 2});
-      g.write("keys", std::vector<std::uint64_t>{0xFFFFFFFFFFFFFFFFull, 3});
-      g.write("status", std::vector<std::string>{"optimal", "", "fallback", "ü"}, {2, 2});
-      g.write("empty", std::vector<double>{});
-      EXPECT_THROW(f.close(), h5::Error);  // g is still open
-    }
-    f.close();
-  }
-  const h5::File f = h5::File::open_read(file);
-  EXPECT_EQ(f.string_attribute("schema"), "test/1");
-  EXPECT_EQ(f.int_attribute("seed"), 42);
-  EXPECT_EQ(f.double_attribute("rate"), 500.0);
-  EXPECT_EQ(f.uint64_attribute("big_seed"), 18446744073709551615ull);
-  EXPECT_EQ(f.uint64_attribute("seed"), 42u);
-  EXPECT_EQ(f.double_array_attribute("limits"), (std::vector<double>{140, 140, 50}));
-  EXPECT_FALSE(f.has_attribute("missing"));
-  EXPECT_THROW(f.string_attribute("missing"), h5::Error);
-  EXPECT_THROW(f.string_attribute("seed"), h5::Error);
-  const h5::Group g = f.open_group("matrix");
-  EXPECT_TRUE(g.has("time"));
-  EXPECT_FALSE(g.has("nothing"));
-  const auto time = g.read_double("time");
-  EXPECT_EQ(time.shape, (h5::Shape{2, 3}));
-  EXPECT_EQ(time.data, (std::vector<double>{1, 2, 3, 4, 5, 6}));
-  EXPECT_EQ(g.open_dataset("time").string_attribute("unit"), "s");
-  EXPECT_EQ(g.read_double("slopes").shape, (h5::Shape{2, 2, 6}));
-  EXPECT_EQ(g.read_int("iterations").data, (std::vector<std::int32_t>{-1, 7}));
-  EXPECT_EQ(g.read_int8("from_cache").data, (std::vector<std::int8_t>{0, 1, 1, 0}));
-  EXPECT_EQ(g.read_uint64("keys").data[0], 0xFFFFFFFFFFFFFFFFull);
-  const auto status = g.read_string("status");
-  EXPECT_EQ(status.shape, (h5::Shape{2, 2}));
-  EXPECT_EQ(status.data, (std::vector<std::string>{"optimal", "", "fallback", "ü"}));
-  EXPECT_TRUE(g.read_double("empty").data.empty());
-  EXPECT_THROW(g.read_string("time"), h5::Error);
-  EXPECT_THROW(g.read_double("status"), h5::Error);
-  EXPECT_THROW(g.read_double("nothing"), h5::Error);
-  EXPECT_EQ(g.children().size(), 7u);
-}
-
-TEST(Hdf5Util, ShapeMismatchAndBadFilesThrow) {
-  TempDir dir;
-  h5::File f = h5::File::create((dir.path / "s.h5").string());
-  EXPECT_THROW(f.write("x", std::vector<double>{1, 2, 3}, {2, 2}), h5::Error);
-  const std::string text = (dir.path / "text.h5").string();
-  std::ofstream(text) << "not hdf5\n";
-  EXPECT_FALSE(h5::File::is_hdf5(text));
-  EXPECT_FALSE(h5::File::is_hdf5((dir.path / "missing.h5").string()));
-  EXPECT_THROW(h5::File::open_read(text), h5::Error);
-  EXPECT_THROW(h5::File::open_read((dir.path / "missing.h5").string()), h5::Error);
-}
-
-// ---- cache keys ------------------------------------------------------------------------------
-
 namespace {
-
-struct KeyInputs {
-  std::string robot = make_elbow3().fingerprint();
-  std::vector<PlaneObstacle> obstacles{PlaneObstacle{Vec3(1, 0, 0), Vec3::UnitX(), 0.0}};
-  TransferSettings settings;
-  Vec3 qa{0.1, 0.2, -0.3};
-  Vec3 qb{-0.4, 0.5, 0.6};
-  CacheKey key() const { return transfer_cache_key(robot, obstacles, settings, qa, qb); }
-};
-
-}  // namespace
-
-TEST(CacheKey, DeterministicAndHexRoundTrip) {
-  const KeyInputs in;
-  const CacheKey k = in.key();
-  EXPECT_EQ(k, in.key());
-  EXPECT_EQ(k.to_hex().size(), 32u);
-  EXPECT_EQ(CacheKey::from_hex(k.to_hex()), k);
-  EXPECT_EQ(CacheKey::from_hex(std::string(32, 'F')), (CacheKey{~0ull, ~0ull}));
-  EXPECT_FALSE(CacheKey::from_hex("123"));
-  EXPECT_FALSE(CacheKey::from_hex(std::string(31, '0') + "g"));
-  // The context form used by the engine gives the same key as the one-shot form.
-  const CacheContext ctx = make_cache_context("elbow3", in.robot, in.obstacles, in.settings);
-  EXPECT_EQ(transfer_cache_key(ctx, in.qa, in.qb), k);
-  EXPECT_NE(ctx.description.find("elbow3"), std::string::npos);
-  EXPECT_EQ(std::hash<CacheKey>{}(k), CacheKeyHash{}(k));
-}
-
-// The key of a default transfer, pinned: a change to it makes every existing cache miss, so it
-// may change only with the results (kTransferSolverVersion). The settings enter by the field
-// table, enums by name, so a setting that keeps its default and its name keeps the key.
-TEST(CacheKey, DefaultSettingsKeepTheirKey) {
-  EXPECT_EQ(KeyInputs{}.key().to_hex(), "e8227aabb427cb5d27fe246d950c14a9");
-}
-
-TEST(CacheKey, NegativeZeroIsNormalised) {
-  KeyInputs a, b;
-  a.qa = Vec3(0.0, 0.2, -0.3);
-  b.qa = Vec3(-0.0, 0.2, -0.3);
-  EXPECT_EQ(a.key(), b.key());
-}
-
-TEST(CacheKey, EveryInputChangesTheKey) {
-  const CacheKey base = KeyInputs{}.key();
-  std::vector<KeyInputs> variants(14);
-  variants[0].robot += " ";
-  variants[1].obstacles.clear();
-  variants[2].obstacles[0].clearance = 0.01;
-  variants[3].obstacles[0].point.y() = 1e-12;
-  variants[4].obstacles[0].normal = Vec3(0, 1, 0);
-  variants[5].settings.grid = 51;
-  variants[6].settings.optimize_path = false;
-  variants[7].settings.starts = 5;
-  variants[8].settings.check_factor = 11;
-  variants[9].settings.tolerance = 1e-8;
-  variants[10].settings.max_iterations = 99;
-  variants[11].qa.x() = std::nextafter(0.1, 1.0);  // exact doubles, not rounded text
-  variants[12].qb.z() = 0.6000000001;
-  std::swap(variants[13].qa, variants[13].qb);  // direction matters (friction makes T asymmetric)
-  std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.hi, base.lo}};
-  for (const KeyInputs& v : variants) {
-    const CacheKey k = v.key();
-    EXPECT_NE(k, base);
-    seen.insert({k.hi, k.lo});
-  }
-  EXPECT_EQ(seen.size(), variants.size() + 1);
-}
-
-// Every TransferSettings field, by the same table make_cache_context hashes (a setting missing
-// from the table fails the static_assert in transfer_fields.hpp): changed alone, each one gives a
-// key of its own.
-TEST(CacheKey, EveryTransferSettingChangesTheKey) {
-  const KeyInputs base;
-  std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.key().hi, base.key().lo}};
-  std::size_t changed = 0;
-  for_each_setting_field([&](const auto& field) {
-    using T = typename std::decay_t<decltype(field)>::type;
-    KeyInputs v;
-    T& x = v.settings.*field.member;
-    if constexpr (std::is_same_v<T, bool>) {
-      x = !x;
-    } else if constexpr (std::is_enum_v<T>) {
-      // The neighbouring value; for transfer.optimizer, which offers one value, a value outside
-      // the enum, named "unknown": the name, not the number, enters the key.
-      const T next = static_cast<T>(static_cast<int>(x) + 1);
-      x = std::string(to_string(next)) != "unknown" ? next : static_cast<T>(static_cast<int>(x) - 1);
-    } else if constexpr (std::is_same_v<T, double>) {
-      x = std::nextafter(x, 2 * x);  // the smallest change: keys hash exact bits
-    } else {
-      x += 1;
-    }
-    const CacheKey k = v.key();
-    EXPECT_NE(k, base.key()) << field.name;
-    EXPECT_TRUE(seen.insert({k.hi, k.lo}).second) << field.name << " collides with another setting";
-    EXPECT_NE(make_cache_context("r", base.robot, base.obstacles, v.settings).description,
-              make_cache_context("r", base.robot, base.obstacles, base.settings).description)
-        << field.name << " is missing from the context description";
-    ++changed;
-  });
-  EXPECT_EQ(changed, aggregate_arity<TransferSettings>());
-}
-
-// Every robot parameter that can change a transfer time, component by component, through the
-// robot fingerprint. The arity checks make a new RobotModel / JointModel / LinkInertia member a
-// compile error here until it is perturbed below (or listed as not affecting the time).
-TEST(CacheKey, EveryRobotParameterChangesTheKey) {
-  // name and JointModel::name are labels; payload records a mass already lumped into joint 3's
-  // link (LinkInertia), which is perturbed. None of them changes a transfer time.
-  static_assert(aggregate_arity<RobotModel>() == 12, "perturb the new RobotModel member below");
-  static_assert(aggregate_arity<JointModel>() == 5, "perturb the new JointModel member below");
-  static_assert(aggregate_arity<LinkInertia>() == 3, "perturb the new LinkInertia member below");
-  const RobotModel model = make_elbow3();
-  const KeyInputs in;
-  auto key_of = [&](const RobotModel& m) {
-    return transfer_cache_key(m.fingerprint(), in.obstacles, in.settings, in.qa, in.qb);
-  };
-  const CacheKey base = key_of(model);
-  std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.hi, base.lo}};
-  std::size_t perturbations = 0;
-  auto expect_changes = [&](const std::string& what, auto&& perturb) {
-    RobotModel m = model;
-    perturb(m);
-    const CacheKey k = key_of(m);
-    EXPECT_TRUE(seen.insert({k.hi, k.lo}).second) << what << " does not change the cache key";
-    ++perturbations;
-  };
-  auto bump = [](double& v) { v = v == 0.0 ? 1e-7 : v * (1.0 + 1e-12); };
-  for (int j = 0; j < kArmDof; ++j) {
-    const std::string joint = "joint " + std::to_string(j + 1) + " ";
-    for (int c = 0; c < 9; ++c) {
-      expect_changes(joint + "rotation " + std::to_string(c), [&](RobotModel& m) { bump(m.joints[j].rotation(c / 3, c % 3)); });
-      expect_changes(joint + "inertia " + std::to_string(c), [&](RobotModel& m) { bump(m.joints[j].link.inertia(c / 3, c % 3)); });
-    }
-    for (int c = 0; c < 3; ++c) {
-      expect_changes(joint + "origin", [&](RobotModel& m) { bump(m.joints[j].origin[c]); });
-      expect_changes(joint + "axis", [&](RobotModel& m) { bump(m.joints[j].axis[c]); });
-      expect_changes(joint + "com", [&](RobotModel& m) { bump(m.joints[j].link.com[c]); });
-    }
-    expect_changes(joint + "mass", [&](RobotModel& m) { bump(m.joints[j].link.mass); });
-  }
-  for (Vec3 RobotModel::*v : {&RobotModel::tip, &RobotModel::gravity})
-    for (int c = 0; c < 3; ++c) expect_changes("a tip or gravity component", [&](RobotModel& m) { bump((m.*v)[c]); });
-  for (JointVec RobotModel::*v : {&RobotModel::torque_limits, &RobotModel::velocity_limits, &RobotModel::lower,
-                                  &RobotModel::upper, &RobotModel::viscous, &RobotModel::coulomb})
-    for (int c = 0; c < kArmDof; ++c) expect_changes("a bound, friction, tip or gravity component", [&](RobotModel& m) { bump((m.*v)[c]); });
-  EXPECT_EQ(perturbations, 3u * (9 + 9 + 3 + 3 + 3 + 1) + 8u * 3);
-  // A tool (robot.tool): the flange becomes a guarded point; each of its components, and the
-  // point itself, change the key.
-  RobotModel tooled = model;
-  tooled.guarded_points.push_back(model.tip);
-  tooled.tip += Vec3(0, 0, 0.15);
-  const CacheKey with_tool = key_of(tooled);
-  EXPECT_NE(with_tool, base);
-  RobotModel tip_only = tooled;
-  tip_only.guarded_points.clear();
-  EXPECT_NE(key_of(tip_only), with_tool) << "the guarded flange does not change the key";
-  for (int c = 0; c < 3; ++c) {
-    RobotModel m = tooled;
-    bump(m.guarded_points[0][c]);
-    EXPECT_NE(key_of(m), with_tool) << "guarded point component " << c << " does not change the key";
-  }
-  // The payload as a whole (what a job's robot.payload does).
-  RobotModel loaded = model;
-  loaded.add_payload(2.0);
-  EXPECT_NE(key_of(loaded), base);
-}
-
-// Every obstacle parameter, component by component, and the number and order of the planes.
-TEST(CacheKey, EveryObstacleParameterChangesTheKey) {
-  KeyInputs base;
-  base.obstacles.push_back(PlaneObstacle{Vec3(0, 0, -0.5), Vec3(0, 0, -1), 0.02});
-  std::set<std::pair<std::uint64_t, std::uint64_t>> seen{{base.key().hi, base.key().lo}};
-  auto expect_changes = [&](const std::string& what, auto&& perturb) {
-    KeyInputs v = base;
-    perturb(v.obstacles);
-    const CacheKey k = v.key();
-    EXPECT_TRUE(seen.insert({k.hi, k.lo}).second) << what;
-  };
-  for (std::size_t o = 0; o < base.obstacles.size(); ++o) {
-    for (int c = 0; c < 3; ++c) {
-      expect_changes("point", [&](auto& obs) { obs[o].point[c] += 1e-9; });
-      expect_changes("normal", [&](auto& obs) { obs[o].normal[c] += 1e-9; });
-    }
-    expect_changes("clearance", [&](auto& obs) { obs[o].clearance += 1e-9; });
-  }
-  expect_changes("order", [](auto& obs) { std::swap(obs[0], obs[1]); });
-  expect_changes("count", [](auto& obs) { obs.pop_back(); });
-}
-
-// ---- the cache -------------------------------------------------------------------------------
-
-namespace {
-
-// A result whose every field is a function of (batch, index), so a record can be checked intact.
-TransferResult synthetic_result(std::uint64_t batch, std::uint64_t index) {
-  TransferResult r;
-  const double b = static_cast<double>(batch), i = static_cast<double>(index);
-  r.time = 1.0 + b + i * 1e-3;
-  r.straight_time = r.time * 1.05;
-  r.slopes.resize(6);  // a 3-joint arm
-  for (int k = 0; k < 6; ++k) r.slopes[k] = b - i + 0.1 * k;
-  r.status = static_cast<TransferStatus>((batch + index) % 5);
-  if (r.status == TransferStatus::infeasible) r.time = std::numeric_limits<double>::infinity();
-  r.iterations = static_cast<int>(index * 3);
-  r.evaluations = static_cast<int>(batch * 7 + index);
-  r.solve_seconds = 1e-4 * i;
-  r.path_length = 0.5 + i;
-  r.angular_travel = 2.0 + b;
-  r.alpha = 1.0 + 1e-3 * i;
-  r.max_torque_ratio = 0.99;
-  r.max_velocity_ratio = 0.5;
-  r.message = r.status == TransferStatus::optimal
-                  ? ""
-                  : "batch " + std::to_string(batch) + " item " + std::to_string(index);
-  return r;
-}
-
-std::vector<std::pair<CacheKey, TransferResult>> synthetic_batch(std::uint64_t batch, std::uint64_t size) {
-  std::vector<std::pair<CacheKey, TransferResult>> out;
-  for (std::uint64_t i = 0; i < size; ++i) out.emplace_back(CacheKey{batch, i}, synthetic_result(batch, i));
-  return out;
-}
 
 // Field by field through the field table; names the first field that differs.
 void expect_same(const TransferResult& a, const TransferResult& b) {
@@ -708,74 +413,4 @@ TEST(TransferCache, SurvivesKillNineAtRandomInstants) {
   }
   const TransferCache final_cache = TransferCache::open(file);
   EXPECT_GT(final_cache.size(), 0u);
-}
-
-// ---- robotour inspect ------------------------------------------------------------------------
-
-namespace {
-
-// Runs `robotour inspect <args>` in-process; returns the exit code and what it printed.
-int run_inspect(const std::vector<std::string>& args, std::string& out) {
-  CLI::App app;
-  CommandAction action;
-  add_inspect_command(app, action);
-  std::vector<std::string> argv_storage{"robotour", "inspect"};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_storage) argv.push_back(a.data());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  ::testing::internal::CaptureStdout();
-  int rc = -1;
-  try {
-    rc = action();
-  } catch (const InputError&) {
-    rc = kExitBadInput;  // what run_cli maps it to
-  }
-  out = ::testing::internal::GetCapturedStdout();
-  return rc;
-}
-
-}  // namespace
-
-TEST(InspectCommand, SummarisesEntriesStatusesFailuresAndTimes) {
-  TempDir dir;
-  const std::string file = (dir.path / "c.h5").string();
-  const CacheContext ctx = make_cache_context("elbow3", "fp", {}, TransferSettings{});
-  {
-    TransferCache cache = TransferCache::open(file);
-    cache.append_batch(synthetic_batch(0, 25), ctx);  // statuses cycle through all five
-    cache.compact();
-    cache.append_batch(synthetic_batch(1, 5));
-  }
-  std::string text;
-  ASSERT_EQ(run_inspect({file}, text), kExitOk);
-  EXPECT_NE(text.find("entries    30 (main file 25, segments 5 in 1 files)"), std::string::npos) << text;
-  EXPECT_NE(text.find(ctx.description), std::string::npos) << text;
-  EXPECT_NE(text.find("failures   12"), std::string::npos) << text;   // 6 fallback + 6 infeasible
-  EXPECT_NE(text.find("batch 0 item 2"), std::string::npos) << text;  // a failure message
-
-  std::string json_text;
-  ASSERT_EQ(run_inspect({file, "--json"}, json_text), kExitOk);
-  const nlohmann::json j = nlohmann::json::parse(json_text);
-  EXPECT_EQ(j["entries"], 30);
-  EXPECT_EQ(j["main_entries"], 25);
-  EXPECT_EQ(j["segments"], 1);
-  EXPECT_EQ(j["schema"], kCacheSchema);
-  EXPECT_EQ(j["status"]["optimal"], 6);
-  EXPECT_EQ(j["status"]["infeasible"], 6);
-  EXPECT_EQ(j["failures_total"], 12);
-  EXPECT_EQ(j["failures"].size(), 12u);
-  EXPECT_EQ(j["fingerprints"].size(), 2u);      // ctx and the context-less batch
-  EXPECT_EQ(j["time_s"]["count"], 30 - 6 - 6);  // infeasible (inf) and degenerate are not timed
-  EXPECT_DOUBLE_EQ(j["time_s"]["min"].get<double>(), 1.0);
-  EXPECT_GT(j["gain_vs_straight"]["mean"].get<double>(), 0.04);
-}
-
-TEST(InspectCommand, BadFilesExitTwoAndAreNotCreated) {
-  TempDir dir;
-  std::string out;
-  EXPECT_EQ(run_inspect({(dir.path / "none.h5").string()}, out), kExitBadInput);
-  EXPECT_FALSE(fs::exists(dir.path / "none.h5"));
-  std::ofstream(dir.path / "text.h5") << "hello\n";
-  EXPECT_EQ(run_inspect({(dir.path / "text.h5").string()}, out), kExitBadInput);
 }
