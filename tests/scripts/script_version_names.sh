@@ -16,7 +16,7 @@ trap 'rm -rf "$work"' EXIT
 
 source "$src/tests/scripts/expect_lib.sh"
 
-roots=(.ci CMakeLists.txt README.md bench docs engine io jobs scripts solvers tests)
+roots=(.ci CMakeLists.txt README.md api bench cmake docs engine examples include io jobs python scripts solvers tests)
 # Excluded, each for its reason:
 excluded=(
   bench/log/          # the chronological log: history by design

@@ -210,7 +210,8 @@ TEST(JobFile, EveryBundledJobParses) {
   EXPECT_TRUE(all.task.ik.allows("back_down"));
 }
 
-TEST(JobFile, DefaultsMatchDesign) {
+// The defaults of a job file, as jobs/example_annotated.yaml and docs/formats.md give them.
+TEST(JobFile, DefaultsAreTheDocumentedOnes) {
   const JobConfig d = default_job();
   EXPECT_EQ(d.task.tour, TourKind::closed);
   EXPECT_FALSE(d.task.ik.all);
