@@ -16,16 +16,17 @@ namespace {
 
 // The fields of every record that travels, listed once: `Fields<T>::each(record, f)` calls f on
 // each member, and the same list serves writing (const record) and reading (mutable record).
-// A new member must be added to its list; these sizes make the build fail until it is (then
-// update the size). TransferResult and GaSettings follow their field tables (transfer_fields.hpp,
+// A new member must be added to its list; these member counts (aggregate_arity, which a member
+// hidden in padding cannot slip past, unlike a size) make the build fail until it is (then update
+// the count). TransferResult and GaSettings follow their field tables (transfer_fields.hpp,
 // ga_fields.hpp), whose own static_asserts (aggregate_arity) catch a missing member.
 // TransferSettings travels as raw bytes, which carries new plain fields along.
 // TourProblem::sparse does not travel (its unlisted-pair function points into the sender's
 // memory): put() refuses a sparse problem, and solve_tour_on_cluster keeps those on rank 0.
-static_assert(sizeof(TourProblem) == 72, "TourProblem changed: update Fields<TourProblem>");
-static_assert(sizeof(Tour) == 56, "Tour changed: update Fields<Tour>");
-static_assert(sizeof(Genome) == 32, "Genome changed: update Fields<Genome>");
-static_assert(sizeof(PlaneObstacle) == 56, "PlaneObstacle changed: update Fields<PlaneObstacle>");
+static_assert(aggregate_arity<TourProblem>() == 5, "TourProblem changed: update Fields<TourProblem>");
+static_assert(aggregate_arity<Tour>() == 3, "Tour changed: update Fields<Tour>");
+static_assert(aggregate_arity<Genome>() == 2, "Genome changed: update Fields<Genome>");
+static_assert(aggregate_arity<PlaneObstacle>() == 3, "PlaneObstacle changed: update Fields<PlaneObstacle>");
 static_assert(std::is_trivially_copyable_v<TransferSettings>);
 static_assert(std::is_trivially_copyable_v<CollisionPair>);
 static_assert(std::variant_size_v<Shape> == 4, "Shape changed: update write/read(Shape)");
