@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "api/reporting_errors.hpp"
-#include "engine/pipeline/job_plan.hpp"
 #include "engine/output/run_record.hpp"
+#include "engine/pipeline/job_plan.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/transfer_cache.hpp"
 #include "robotour/robotour.hpp"

@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "api/api_internal.hpp"
-#include "engine/pipeline/run_outcome.hpp"
 #include "engine/output/outputs.hpp"
 #include "engine/output/tour_export.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "io/input_error.hpp"
 
 namespace robotour::api {

@@ -11,8 +11,8 @@
 #include "engine/pipeline/run_outcome.hpp"
 #include "io/input_error.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
-#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
+#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour::api {

@@ -12,10 +12,10 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
+#include "io/urdf_loader.hpp"
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/fused_path_dynamics.hpp"
 #include "solvers/robot/ik.hpp"
-#include "io/urdf_loader.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/pose_ik.hpp"
 #include "solvers/robot/presets.hpp"

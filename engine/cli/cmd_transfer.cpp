@@ -6,8 +6,8 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -22,8 +22,8 @@
 #include "io/job_file.hpp"
 #include "io/transfer_json.hpp"
 #include "solvers/transfer/collocation/collocation_solver.hpp"
-#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_fields.hpp"
+#include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 
 namespace robotour {

@@ -19,11 +19,11 @@
 #include <string>
 
 #include "engine/cli/cli.hpp"
-#include "engine/pipeline/cluster.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/output/tour_gap_json.hpp"
+#include "engine/pipeline/cluster.hpp"
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"
-#include "engine/output/tour_gap_json.hpp"
 #include "solvers/tour/ga/ga.hpp"
 #include "solvers/tour/ga/ga_symmetric_tsp.hpp"
 #include "solvers/tour/one_tree_bound.hpp"

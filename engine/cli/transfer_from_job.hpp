@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "solvers/robot/robot_model.hpp"
 #include "solvers/collision/cell_model.hpp"
+#include "solvers/robot/robot_model.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {

@@ -9,10 +9,10 @@
 #include <deque>
 #include <optional>
 
-#include "engine/pipeline/cluster.hpp"
 #include "engine/mpi/mpi_comm.hpp"
 #include "engine/mpi/protocol.hpp"
 #include "engine/mpi/stages.hpp"
+#include "engine/pipeline/cluster.hpp"
 #include "engine/pipeline/pair_batch.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "io/cache_key.hpp"

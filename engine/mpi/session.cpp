@@ -6,11 +6,11 @@
 #include <exception>
 #include <iostream>
 
-#include "engine/pipeline/run_outcome.hpp"
-#include "engine/pipeline/cluster.hpp"
 #include "engine/mpi/mpi_comm.hpp"
 #include "engine/mpi/protocol.hpp"
 #include "engine/mpi/stages.hpp"
+#include "engine/pipeline/cluster.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/signals.hpp"
 
 namespace robotour {

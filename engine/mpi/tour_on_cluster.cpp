@@ -4,10 +4,10 @@
 
 #include <optional>
 
-#include "engine/pipeline/cluster.hpp"
 #include "engine/mpi/mpi_island_exchange.hpp"
 #include "engine/mpi/protocol.hpp"
 #include "engine/mpi/stages.hpp"
+#include "engine/pipeline/cluster.hpp"
 #include "engine/pipeline/signals.hpp"
 
 namespace robotour {

@@ -10,8 +10,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "solvers/tour/ga/ga.hpp"
 #include "solvers/collision/cell_model.hpp"
+#include "solvers/tour/ga/ga.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour::wire {

@@ -2,31 +2,31 @@
 
 #include <fmt/format.h>
 
-#include <spdlog/spdlog.h>
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
-#include <system_error>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <vector>
 #include <nlohmann/json.hpp>
+#include <system_error>
+#include <vector>
 
-#include "io/file_bytes.hpp"
-#include "io/cell_h5.hpp"
-#include "io/hdf5_util.hpp"
-#include "io/transfer_columns.hpp"
-#include "engine/pipeline/run_outcome.hpp"
 #include "engine/output/run_stats_fields.hpp"
-#include "engine/pipeline/signals.hpp"
 #include "engine/output/tour_gap_json.hpp"
+#include "engine/pipeline/run_outcome.hpp"
+#include "engine/pipeline/signals.hpp"
+#include "io/cell_h5.hpp"
+#include "io/file_bytes.hpp"
+#include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"
+#include "io/transfer_columns.hpp"
 #include "robotour/version.hpp"
 
 namespace robotour {

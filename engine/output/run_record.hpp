@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/pipeline/refine_tour.hpp"
-#include "engine/pipeline/sequencing.hpp"
 #include "engine/output/tour_export.hpp"
 #include "engine/output/tour_motion.hpp"
+#include "engine/pipeline/refine_tour.hpp"
+#include "engine/pipeline/sequencing.hpp"
 #include "engine/pipeline/transfer_matrix.hpp"
 #include "solvers/collision/cell_model.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "engine/pipeline/run_outcome.hpp"
 #include "engine/output/outputs.hpp"
 #include "engine/output/run_record.hpp"
 #include "engine/output/tour_motion.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "io/cell_h5.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/input_error.hpp"

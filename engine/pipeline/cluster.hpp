@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "engine/pipeline/progress.hpp"
-#include "solvers/tour/ga/ga.hpp"
 #include "solvers/collision/cell_model.hpp"
+#include "solvers/tour/ga/ga.hpp"
 #include "solvers/transfer/transfer_types.hpp"
 
 namespace robotour {

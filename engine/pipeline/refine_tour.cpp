@@ -13,10 +13,10 @@
 #include <set>
 #include <utility>
 
-#include "engine/pipeline/cluster.hpp"
-#include "engine/pipeline/run_outcome.hpp"
-#include "engine/pipeline/job_plan.hpp"
 #include "engine/output/run_record.hpp"
+#include "engine/pipeline/cluster.hpp"
+#include "engine/pipeline/job_plan.hpp"
+#include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/signals.hpp"
 #include "io/cache_key.hpp"
 #include "io/transfer_cache.hpp"

@@ -1,8 +1,8 @@
 #include "engine/pipeline/scheduler.hpp"
 
-#include <spdlog/spdlog.h>
 #include <chrono>
 #include <optional>
+#include <spdlog/spdlog.h>
 
 #include "engine/pipeline/cluster.hpp"
 #include "engine/pipeline/pair_batch.hpp"

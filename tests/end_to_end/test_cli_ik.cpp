@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/shipped_arms.hpp"
 #include "solvers/robot/pose_ik.hpp"
 #include "solvers/robot/presets.hpp"
 #include "tests/support/cli_run.hpp"
+#include "tests/support/shipped_arms.hpp"
 
 using namespace robotour;
 using robotour::test_support::run_robotour;

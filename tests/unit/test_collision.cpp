@@ -11,12 +11,12 @@
 #include "solvers/collision/collision_model.hpp"
 #include "solvers/collision/continuous_check.hpp"
 #include "solvers/collision/segment_distance.hpp"
-#include "tests/support/cell_ur5_geometry.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/transfer/trajectory_sampler.hpp"
 #include "solvers/transfer/transfer_refiner.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
+#include "tests/support/cell_ur5_geometry.hpp"
 
 using namespace robotour;
 

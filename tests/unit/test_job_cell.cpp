@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
 #include "api/pipeline.hpp"
 #include "io/cache_key.hpp"

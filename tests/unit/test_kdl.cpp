@@ -9,9 +9,9 @@
 #include <numbers>
 #include <random>
 
-#include "tests/support/shipped_arms.hpp"
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/presets.hpp"
+#include "tests/support/shipped_arms.hpp"
 
 using namespace robotour;
 

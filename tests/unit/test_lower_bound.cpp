@@ -14,10 +14,10 @@
 
 #include "io/tsplib.hpp"
 #include "solvers/robot/presets.hpp"
-#include "solvers/transfer/transfer_solver.hpp"
 #include "solvers/tour/held_karp.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
 #include "solvers/tour/tour_lower_bound.hpp"
+#include "solvers/transfer/transfer_solver.hpp"
 #include "tests/support/paper8_fixture.hpp"
 #include "tests/support/random_tour_problems.hpp"
 #include "tests/support/tsplib_optima.hpp"

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <random>
 
-#include "tests/support/shipped_arms.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/pose_ik.hpp"
 #include "solvers/robot/presets.hpp"
+#include "tests/support/shipped_arms.hpp"
 
 using namespace robotour;
 

@@ -11,9 +11,9 @@
 #include <random>
 #include <vector>
 
-#include "solvers/robot/dynamics.hpp"
 #include "solvers/path/hermite_path.hpp"
 #include "solvers/path/path_grid.hpp"
+#include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/toppra/toppra.hpp"
 #include "solvers/transfer/transfer_nlp.hpp"

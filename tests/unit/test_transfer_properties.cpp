@@ -10,9 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sys/wait.h>
 #include <memory>
 #include <string>
+#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 

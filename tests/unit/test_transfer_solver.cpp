@@ -14,10 +14,10 @@
 #include <thread>
 #include <vector>
 
-#include "solvers/robot/dynamics.hpp"
 #include "solvers/path/hermite_path.hpp"
-#include "solvers/robot/kinematics.hpp"
 #include "solvers/path/path_grid.hpp"
+#include "solvers/robot/dynamics.hpp"
+#include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/presets.hpp"
 #include "solvers/toppra/toppra.hpp"
 #include "solvers/transfer/ipopt_optimizer.hpp"

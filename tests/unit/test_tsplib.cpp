@@ -11,8 +11,8 @@
 #include "io/input_error.hpp"
 #include "io/tsplib.hpp"
 #include "solvers/tour/held_karp.hpp"
-#include "tests/support/tsplib_optima.hpp"
 #include "tests/support/tsplib_error_line.hpp"
+#include "tests/support/tsplib_optima.hpp"
 
 using namespace robotour;
 

@@ -8,10 +8,10 @@
 #include <numbers>
 #include <random>
 
-#include "tests/support/shipped_arms.hpp"
 #include "solvers/robot/dynamics.hpp"
 #include "solvers/robot/kinematics.hpp"
 #include "solvers/robot/pose_ik.hpp"
+#include "tests/support/shipped_arms.hpp"
 
 using namespace robotour;
 using robotour::shipped::load_irb120;
