@@ -14,9 +14,9 @@ endforeach()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  # A job file becomes a plan through the library API's job pipeline (api/pipeline.hpp), as in the
-  # robotour executable: the API's objects come first.
-  target_link_libraries(${name} PRIVATE robotour_api_objects robotour_engine GTest::gtest_main orocos-kdl)
+  # As the robotour executable: the command line, the library API's objects (a job file becomes a
+  # plan through its job pipeline, api/pipeline.hpp) and the engine.
+  target_link_libraries(${name} PRIVATE robotour_cli robotour_api_objects robotour_engine GTest::gtest_main orocos-kdl)
   target_compile_definitions(${name} PRIVATE
     ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/tsplib"
     ROBOTOUR_BINARY="$<TARGET_FILE:robotour>")
