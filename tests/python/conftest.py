@@ -34,12 +34,13 @@ def cli_error_line(*args):
 def interrupted_run(script, cache, n, seconds):
     """Runs `script` (Python source that sends itself SIGINT after `seconds`) in a subprocess with
     the arguments cache, n and seconds; returns its last stdout line, after the engine's log lines,
-    which must say that the finished transfers are cached."""
+    which must say that the finished transfers are cached and that the call (not a command, as the
+    command line's message says) resumes."""
     run = subprocess.run([sys.executable, "-c", script, cache, str(n), str(seconds)], capture_output=True,
                          text=True, timeout=600, env=os.environ)
     assert run.returncode == 0, run.stderr
     last = run.stdout.strip().splitlines()[-1]
-    assert last.startswith("interrupted ") and "they are cached" in last, run.stdout
+    assert last.startswith("interrupted ") and "they are cached. Rerun the same call to resume." in last, run.stdout
     return last
 
 
