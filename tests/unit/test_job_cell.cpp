@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
-#include "engine/pipeline/job_plan.hpp"
+#include "api/pipeline.hpp"
 #include "io/cache_key.hpp"
 #include "io/cell_from_job.hpp"
 #include "io/input_error.hpp"
