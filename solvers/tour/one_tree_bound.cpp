@@ -216,8 +216,11 @@ double penalty_sum(const std::vector<double>& pi) { return std::accumulate(pi.be
 
 }  // namespace
 
-OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s, OneTreeWitness* witness) {
+OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s, OneTreeWitness* witness,
+                             const std::vector<double>* start) {
   if (g.n < 0 || !g.cost) throw std::invalid_argument("held_karp_bound: need n ≥ 0 and a cost function");
+  if (start && start->size() != u(std::max(g.n, 0)))
+    throw std::invalid_argument("held_karp_bound: the start penalties need one value per node");
   OneTreeBound out;
   const int n = g.n;
   if (n < 3) return out;
@@ -233,10 +236,10 @@ OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s, OneTr
   if (!complete) edges = edge_set(g, g.candidates.empty() ? nearest_by_cost(g, s.candidates) : g.candidates, mst_parent);
   const auto one_tree = [&](const std::vector<double>& p) { return complete ? complete_one_tree(g, p) : sparse_one_tree(edges, p); };
 
-  OneTree tree = complete ? first : one_tree(pi);
-  double best_w = tree.weight;
+  if (start) pi = *start;
+  OneTree tree = complete && !start ? first : one_tree(pi);
+  double best_w = tree.weight - 2.0 * penalty_sum(pi);
   std::vector<double> best_pi = pi;
-  OneTree best_tree = tree;
   std::vector<int> v(u(n)), last_v(u(n));
   const auto subgradient = [&](const OneTree& t) {
     long norm = 0;
@@ -267,7 +270,6 @@ OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s, OneTr
       if (w > best_w) {
         best_w = w;
         best_pi = pi;
-        best_tree = tree;
         if (initial_phase) step *= 2;
         if (p == period && (period *= 2) > initial_period) period = initial_period;
       } else if (initial_phase && p > period / 2) {
@@ -277,21 +279,38 @@ OneTreeBound held_karp_bound(const BoundGraph& g, const AscentSettings& s, OneTr
       }
     }
   }
-  // The value is a complete-graph 1-tree in every case; π = 0 always counts.
-  OneTree final_tree = complete ? best_tree : complete_one_tree(g, best_pi);
+  // The value is a complete-graph 1-tree in every case; π = 0 always counts. Its spanning tree is
+  // kept for the witness (Prim is deterministic: the tree of the complete ascent is the same).
+  std::vector<int> final_parent;
+  OneTree final_tree = complete_one_tree(g, best_pi, &final_parent);
   double value = final_tree.weight - 2.0 * penalty_sum(best_pi);
+  const auto tree_edges = [n](const OneTree& t, const std::vector<int>& parent) {
+    std::vector<std::pair<int, int>> e;
+    for (int v = 1; v < n; ++v) e.emplace_back(v, parent[u(v)]);
+    e.emplace_back(t.leaf, t.other);
+    return e;
+  };
+  if (witness && std::isfinite(value)) {
+    witness->ascent_penalties = best_pi;
+    witness->ascent_edges = tree_edges(final_tree, final_parent);
+  }
+  // The start counts as π = 0 does: the ascent's best on candidate edges may be worse on the
+  // complete graph than where it began.
+  if (start && !complete) {
+    std::vector<int> start_parent;
+    const OneTree start_tree = complete_one_tree(g, *start, &start_parent);
+    const double w = start_tree.weight - 2.0 * penalty_sum(*start);
+    if (w > value) value = w, final_tree = start_tree, final_parent = std::move(start_parent), best_pi = *start;
+  }
   double magnitude = final_tree.magnitude + 2.0 * std::accumulate(best_pi.begin(), best_pi.end(), 0.0, [](double a, double b) {
                        return a + std::abs(b);
                      });
   const bool unpenalised = !(value >= first.weight);
-  if (unpenalised) value = first.weight, magnitude = first.magnitude, final_tree = first;
+  if (unpenalised) value = first.weight, magnitude = first.magnitude, final_tree = first, final_parent = mst_parent;
   if (witness && std::isfinite(value)) {
     witness->penalties = unpenalised ? std::vector<double>(u(n), 0.0) : best_pi;
-    std::vector<int> parent;
-    const OneTree t = complete_one_tree(g, witness->penalties, &parent);  // the same tree: Prim is deterministic
-    witness->edges.clear();
-    for (int v = 1; v < n; ++v) witness->edges.emplace_back(v, parent[u(v)]);
-    witness->edges.emplace_back(t.leaf, t.other);
+    witness->edges = tree_edges(final_tree, final_parent);
+    if (witness->ascent_edges.empty()) witness->ascent_penalties = witness->penalties, witness->ascent_edges = witness->edges;
   }
   out.is_tour = std::all_of(final_tree.degree.begin(), final_tree.degree.end(), [](int d) { return d == 2; });
   out.value = value - kRoundingMargin * magnitude;

@@ -27,19 +27,23 @@ struct SparseCosts {
   double largest = 0.0;  // the largest finite |cost| any pair can have (sizes the GA's penalties)
   bool symmetric = false;  // the builder's promise that unlisted(a, b) == unlisted(b, a)
 
-  double at(int a, int b) const {
+  // The index of a → b in column / cost, or npos when the pair is not listed.
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  std::size_t slot(int a, int b) const {
     const auto first = column.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(a)]);
     const auto last = column.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(a) + 1]);
     const auto it = std::lower_bound(first, last, b);
-    if (it != last && *it == b) return cost[static_cast<std::size_t>(it - column.begin())];
+    return it != last && *it == b ? static_cast<std::size_t>(it - column.begin()) : npos;
+  }
+  double at(int a, int b) const {
+    const std::size_t s = slot(a, b);
+    if (s != npos) return cost[s];
     return unlisted ? unlisted(a, b) : std::numeric_limits<double>::infinity();
   }
   // ≤ at(a, b): the listed cost, else unlisted_floor (or the cost itself without one).
   double floor_at(int a, int b) const {
-    const auto first = column.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(a)]);
-    const auto last = column.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(a) + 1]);
-    const auto it = std::lower_bound(first, last, b);
-    if (it != last && *it == b) return cost[static_cast<std::size_t>(it - column.begin())];
+    const std::size_t s = slot(a, b);
+    if (s != npos) return cost[s];
     if (unlisted_floor) return unlisted_floor(a, b);
     return unlisted ? unlisted(a, b) : std::numeric_limits<double>::infinity();
   }
