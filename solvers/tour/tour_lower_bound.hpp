@@ -16,8 +16,11 @@
 // The bound is only as valid as the costs: the problem must hold, for every pair, its cost or a
 // value below it (the engine's bound problem: exact transfer times where solved, the velocity-
 // limit bound elsewhere).
+#include <functional>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "solvers/tour/one_tree_bound.hpp"
 #include "solvers/tour/tour_problem.hpp"
@@ -48,5 +51,37 @@ inline constexpr int kNoonBeanMaxNodes = 4000;
 // the 1-tree bound (tests). Throws std::invalid_argument for an invalid problem.
 TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& settings = {},
                            int exact_max_clusters = kExactBoundClusters);
+
+// Exact costs on request for pairs a sparse problem prices by an estimate (its `unlisted`
+// function): for each (a, b) asked for, a value with estimate ≤ value ≤ the true cost of a → b
+// and of b → a (the problem is symmetric), or NaN where none is known (the estimate stays).
+using ExactCosts = std::function<std::vector<double>(const std::vector<std::pair<int, int>>& pairs)>;
+
+// The priced bound's rounds: each is a 1-tree bound, then the exact costs of the estimated pairs
+// that could enter its 1-tree. The second round's tree takes nearly no estimated pair any more;
+// a round after it that raises the bound by less than this fraction ends the rounds (on the
+// 1,000-point plane job rounds 3 to 28 raised it by 0.027 % together, each a full ascent:
+// bench/log/tsp.md, "Pricing the 1-tree's estimated pairs").
+inline constexpr double kPricedBoundLeastGain = 1e-4;
+// A cap on the rounds in case the gain stays above that.
+inline constexpr int kPricedBoundRounds = 10;
+
+struct PricedBound {
+  TourBound bound;          // the largest of the rounds' bounds
+  int rounds = 0;           // 1-tree bounds computed
+  std::size_t priced = 0;   // pairs whose exact cost was asked for
+  bool settled = false;     // the last round's 1-tree took no estimated pair
+  std::vector<double> values;  // each round's bound
+};
+
+// The Held–Karp bound of a sparse problem (closed, symmetric, one node per cluster, no fixed
+// start) whose unlisted pairs are lower estimates, with the estimates that could enter its
+// 1-tree replaced by exact costs round after round (docs/lower_bounds.md, "Pricing the 1-tree's
+// estimated pairs"): every round's graph is still ≤ the true costs, so each round's value is a
+// bound, and the largest counts. Each round starts the ascent from the last one's penalties; the
+// first is tour_lower_bound's bound to the bit. Any other problem, or an empty `exact`, gets
+// tour_lower_bound.
+PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exact, int max_rounds = kPricedBoundRounds,
+                               const AscentSettings& settings = {}, int exact_max_clusters = kExactBoundClusters);
 
 }  // namespace robotour

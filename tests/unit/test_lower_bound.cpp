@@ -31,6 +31,8 @@ constexpr double kNoSlack = 0.0;
 
 double gap_of(double optimum, double bound) { return (optimum - bound) / bound; }
 
+std::size_t u(int i) { return static_cast<std::size_t>(i); }
+
 }  // namespace
 
 TEST(LowerBound, NeverAboveTheOptimumOnSmallProblemsOfEveryKind) {
@@ -311,4 +313,147 @@ TEST(LowerBound, NodeMultipliersForbidEnteringAndLeavingByDifferentNodes) {
               before.value, before.method.c_str(), after.value, after.method.c_str());
   EXPECT_LE(after.value, optimum);
   EXPECT_GT(after.value, 2.0 * before.value);
+}
+
+namespace {
+
+// A sparse copy of a symmetric dense problem: each node's `listed` nearest partners at their
+// cost (both ways), every other pair at `estimate` × its cost, floored by `floor` × its cost.
+TourProblem with_estimates(const TourProblem& dense, int listed, double estimate, double floor) {
+  const int n = dense.n_nodes();
+  std::vector<ListedCost> pairs;
+  for (int a = 0; a < n; ++a) {
+    std::vector<std::pair<double, int>> row;
+    for (int b = 0; b < n; ++b)
+      if (b != a) row.emplace_back(dense.cost(a, b), b);
+    std::sort(row.begin(), row.end());
+    for (int k = 0; k < listed && k < n - 1; ++k) {
+      pairs.emplace_back(a, row[k].second, row[k].first);
+      pairs.emplace_back(row[k].second, a, row[k].first);
+    }
+  }
+  const Eigen::MatrixXd cost = dense.cost;
+  SparseCosts costs = make_sparse_costs(n, pairs, [cost, estimate](int a, int b) { return estimate * cost(a, b); }, {},
+                                        cost.maxCoeff(), true);
+  costs.unlisted_floor = [cost, floor](int a, int b) { return floor * cost(a, b); };
+  TourProblem p;
+  p.sparse = std::make_shared<const SparseCosts>(std::move(costs));
+  return p;
+}
+
+// The exact costs of a dense problem, checking that only estimated pairs are asked for.
+ExactCosts exact_from(const TourProblem& dense, const TourProblem& sparse, std::size_t* asked) {
+  return [&dense, &sparse, asked](const std::vector<std::pair<int, int>>& pairs) {
+    std::vector<double> out;
+    for (const auto& [a, b] : pairs) {
+      EXPECT_EQ(sparse.sparse->slot(a, b), SparseCosts::npos) << a << " " << b;
+      out.push_back(dense.cost(a, b));
+    }
+    *asked += pairs.size();
+    return out;
+  };
+}
+
+}  // namespace
+
+// The priced bound (tour_lower_bound.hpp, docs/lower_bounds.md "Pricing the 1-tree's estimated
+// pairs"): on small random instances whose unlisted pairs are priced far below their cost, never
+// above the DP optimum, its first round tour_lower_bound's bound to the bit, never below it, and
+// far tighter once the pairs are priced.
+TEST(LowerBound, PricedBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
+  std::mt19937 rng(41);
+  int tighter = 0;
+  double ratio_plain = 0.0, ratio_priced = 0.0;
+  const int trials = 60;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 7 + trial % 6;  // 7..12 points in the unit square
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<double> x(u(n)), y(u(n));
+    for (int i = 0; i < n; ++i) x[u(i)] = unit(rng), y[u(i)] = unit(rng);
+    TourProblem dense;
+    dense.cost = Eigen::MatrixXd::Zero(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) dense.cost(a, b) = std::hypot(x[u(a)] - x[u(b)], y[u(a)] - y[u(b)]);
+    const TourProblem sparse = with_estimates(dense, 2, 0.3, 0.2);
+    const double optimum = held_karp(dense).cost;
+    std::size_t asked = 0;
+    const PricedBound priced = priced_lower_bound(sparse, exact_from(dense, sparse, &asked), kPricedBoundRounds, {}, 0);
+    const TourBound plain = tour_lower_bound(sparse, {}, 0);
+    ASSERT_LE(priced.bound.value, optimum) << "trial " << trial;
+    ASSERT_FALSE(priced.values.empty());
+    EXPECT_EQ(priced.values.front(), plain.value) << "trial " << trial;
+    EXPECT_GE(priced.bound.value, plain.value) << "trial " << trial;
+    EXPECT_EQ(priced.priced, asked);
+    ratio_plain += plain.value / optimum;
+    ratio_priced += priced.bound.value / optimum;
+    if (priced.bound.value > plain.value) ++tighter;
+  }
+  std::printf("mean bound / optimum over %d instances, unlisted pairs at 0.3 × their cost: %.4f, priced %.4f "
+              "(tighter on %d)\n",
+              trials, ratio_plain / trials, ratio_priced / trials, tighter);
+  EXPECT_GT(tighter, trials / 2);
+  EXPECT_GT(ratio_priced / trials, 0.9);
+}
+
+// On the bundled TSPLIB instances with five listed partners per city and every other pair at
+// half its length: the priced bound stays below the proven optimum and comes within 1 % of the
+// dense matrix's own bound, where the estimates alone are far below it. a280 also with the ascent
+// on candidate edges (the path of problems above 400 nodes).
+TEST(LowerBound, PricedBoundOnTsplibStaysBelowTheOptimumAndReachesTheDenseBound) {
+  const auto optima = test_support::read_tsplib_optima(ROBOTOUR_TSPLIB_DIR);
+  int checked = 0;
+  for (const auto& o : optima) {
+    if (o.type != "TSP") continue;
+    const TsplibInstance inst = read_tsplib_instance(o.path);
+    const TourProblem sparse = with_estimates(inst.problem, 5, 0.5, 0.4);
+    AscentSettings settings;
+    if (o.name == "a280") settings.complete_ascent_max_nodes = 100;
+    const TourBound dense = tour_lower_bound(inst.problem, settings, 0);
+    const TourBound plain = tour_lower_bound(sparse, settings, 0);
+    std::size_t asked = 0;
+    const PricedBound priced = priced_lower_bound(sparse, exact_from(inst.problem, sparse, &asked), kPricedBoundRounds,
+                                                  settings, 0);
+    std::printf("%-9s optimum %7.0f  dense bound %10.3f  estimates %10.3f  priced %10.3f (%d rounds, %zu pairs, %s)\n",
+                o.name.c_str(), o.optimum, dense.value, plain.value, priced.bound.value, priced.rounds, priced.priced,
+                priced.settled ? "settled" : "not settled");
+    EXPECT_LE(priced.bound.value, o.optimum) << o.name;
+    EXPECT_LT(plain.value, 0.97 * dense.value) << o.name;
+    EXPECT_GT(priced.bound.value, 0.99 * dense.value) << o.name;
+    EXPECT_EQ(priced.bound.method, "1-tree, pairs priced") << o.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
+// A pair whose exact cost is unknown (NaN) keeps its estimate: with none known the bound is the
+// estimates' own, after one round. Start penalties of the wrong size are refused.
+TEST(LowerBound, PricedBoundKeepsEstimatesWithoutExactCosts) {
+  const auto optima = test_support::read_tsplib_optima(ROBOTOUR_TSPLIB_DIR);
+  const TsplibInstance inst = read_tsplib_instance(optima.front().path);
+  const TourProblem sparse = with_estimates(inst.problem, 5, 0.5, 0.4);
+  const ExactCosts unknown = [](const std::vector<std::pair<int, int>>& pairs) {
+    return std::vector<double>(pairs.size(), std::numeric_limits<double>::quiet_NaN());
+  };
+  const PricedBound priced = priced_lower_bound(sparse, unknown, kPricedBoundRounds, {}, 0);
+  EXPECT_EQ(priced.bound.value, tour_lower_bound(sparse, {}, 0).value);
+  EXPECT_EQ(priced.rounds, 1);
+  EXPECT_GT(priced.priced, 0u);
+  const std::vector<double> wrong(3, 0.0);
+  EXPECT_THROW(held_karp_bound({10, [](int, int) { return 1.0; }, {}, {}}, {}, nullptr, &wrong), std::invalid_argument);
+}
+
+// Any start penalties give a bound: random ones on small instances never pass the DP optimum.
+TEST(LowerBound, AnyStartPenaltiesGiveABound) {
+  std::mt19937 rng(43);
+  for (int trial = 0; trial < 40; ++trial) {
+    TourProblem p = test_support::random_tour_problem(rng, 6 + trial % 5, 1, true, 0.0);
+    const int n = p.n_nodes();
+    const double optimum = held_karp(p).cost;
+    std::normal_distribution<double> noise(0.0, 0.3 * p.cost.maxCoeff());
+    std::vector<double> start(u(n));
+    for (double& s : start) s = noise(rng);
+    const BoundGraph g{n, [&p](int a, int b) { return p.cost(a, b); }, {}, {}};
+    const OneTreeBound b = held_karp_bound(g, {}, nullptr, &start);
+    ASSERT_LE(b.value, optimum) << "trial " << trial;
+  }
 }
