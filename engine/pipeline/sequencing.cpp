@@ -1,5 +1,6 @@
 #include "engine/pipeline/sequencing.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -73,15 +74,20 @@ TourProblem time_tour_problem(const TransferMatrix& matrix, const std::vector<Co
   return config_problem(time_matrix(matrix, configs), configs, tour);
 }
 
-BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga) {
+BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga, const ExactCosts& exact) {
   const auto start = std::chrono::steady_clock::now();
   BoundedGa b;
-  b.bound = tour_lower_bound(bound_problem);
+  const PricedBound priced = priced_lower_bound(bound_problem, exact);
+  b.bound = priced.bound;
+  for (std::size_t r = 0; r < priced.values.size(); ++r) spdlog::debug("lower bound, round {}: {:.6g} s", r + 1, priced.values[r]);
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   b.ga = ga;
   b.ga.lower_bound = b.bound.value;
-  spdlog::info("lower bound of min_time: {:.6g} s ({}, {} iterations, {:.1f} s)", b.bound.value, b.bound.method,
-               b.bound.iterations, b.seconds);
+  spdlog::info("lower bound of min_time: {:.6g} s ({}, {} iterations, {:.1f} s{})", b.bound.value, b.bound.method,
+               b.bound.iterations, b.seconds,
+               priced.priced > 0 ? fmt::format("; {} rounds, {} pairs priced exactly{}", priced.rounds, priced.priced,
+                                               priced.settled ? ", the last 1-tree on exact pairs only" : "")
+                                 : std::string());
   return b;
 }
 

@@ -10,6 +10,7 @@
 #include "engine/pipeline/transfer_matrix.hpp"
 #include "solvers/robot/acceleration_bound.hpp"
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/tour_lower_bound.hpp"
 #include "solvers/tour/tour_gap.hpp"
 
 namespace robotour {
@@ -33,6 +34,12 @@ struct TourOptions {
   // sequencers' lower bound prices a pair it does not hold by the torque-aware transfer bound;
   // null: by the velocity-limit time alone. Never read by a GA, so tours do not depend on it.
   std::shared_ptr<const AccelerationMap> acceleration;
+  // Exact transfer times for the sparse sequencers' lower bound: for each pair, its verified time
+  // (solved or cached like a pair solved on demand, never put into the matrix the GA reads), or
+  // NaN where none is known. The bound replaces the estimates of the pairs its 1-tree takes by
+  // them (docs/lower_bounds.md, "Pricing the 1-tree's estimated pairs"); empty: estimates only.
+  // Never read by a GA, so tours do not depend on it.
+  std::function<std::vector<double>(const std::vector<ConfigPair>& pairs)> exact_times;
 };
 
 struct SequencingOutcome {
@@ -51,7 +58,8 @@ struct BoundedGa {
   double seconds = 0;
   GaSettings ga;
 };
-BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga);
+// `exact`: exact costs of the estimated pairs for the priced bound (tour_lower_bound.hpp).
+BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga, const ExactCosts& exact = {});
 
 // Adds `pairs` to a sparse matrix and solves them exactly (verified, cached) before returning;
 // throws InterruptedError when interrupted. The sparse sequencer calls it for every transfer a

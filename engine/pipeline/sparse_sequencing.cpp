@@ -167,7 +167,7 @@ SequencingOutcome sequence_sparse_plain(const std::vector<Vec3>& points, const s
 
   // The minimum-time tour, seeded with both baselines; then on-demand rounds (see kOnDemandRounds).
   std::vector<std::vector<int>> seeds{distance_order, angle_order};
-  const BoundedGa bounded = bound_min_time(min_time_bound_problem(matrix, configs, tour), ga);
+  const BoundedGa bounded = bound_min_time(min_time_bound_problem(matrix, configs, tour), ga, tour.exact_times);
   // The pairs the last rerun's tour needs are solved too (a 10,000-point run whose third rerun
   // found two new ones ended with exit 3 before), so the reported tour is timed on exact ones.
   for (int round = 0;; ++round) {

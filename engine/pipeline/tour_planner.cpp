@@ -4,6 +4,7 @@
 #include <tbb/info.h>
 
 #include <chrono>
+#include <limits>
 
 #include "engine/pipeline/run_outcome.hpp"
 #include "engine/pipeline/configurations.hpp"
@@ -128,6 +129,27 @@ void TourPlanner::sequence(const std::string& job_file) {
   // The sparse sequencers' lower bound prices the pairs they do not hold from the arm's certified
   // accelerations; a dense matrix holds every pair and does not need them.
   if (matrix_plan_.sparse && !tour_.acceleration) tour_.acceleration = std::make_shared<const AccelerationMap>(plan_.model);
+  // The pairs the bound's 1-trees take outside the matrix: solved (or looked up, for `sequence`)
+  // like on-demand pairs and cached, but kept out of the matrix, so the GA's problem is the same.
+  if (matrix_plan_.sparse)
+    tour_.exact_times = [this](const std::vector<ConfigPair>& pairs) {
+      TransferMatrix priced = TransferMatrix::sparse(static_cast<int>(run_.configs.size()), pairs);
+      MatrixRunOptions more = options_;
+      more.label = "lower-bound transfers";
+      MatrixStats stats;
+      if (!fill_transfer_matrix(plan_.model, plan_.cell, plan_.transfer, run_.configs, more, priced, stats))
+        throw InterruptedError("interrupted while solving the transfers of the lower bound; " +
+                               std::string(cache_ ? "the finished ones are cached: rerun the same command to resume."
+                                                  : "the cache is disabled (--cache none), so nothing was kept."));
+      std::vector<double> times;
+      times.reserve(pairs.size());
+      for (const auto& [a, b] : pairs) {
+        const std::size_t s = priced.index(a, b);
+        const bool known = priced.solved[s] && is_feasible(priced.results[s].status);
+        times.push_back(known ? priced.results[s].time : std::numeric_limits<double>::quiet_NaN());
+      }
+      return times;
+    };
   run_.tours = sequence_tours(run_.points, run_.configs, run_.matrix, tour_, plan_.ga, plan_.threads, on_demand);
   if (interrupt_requested())
     throw InterruptedError("interrupted during sequencing; no output was written. The transfer matrix is " +
