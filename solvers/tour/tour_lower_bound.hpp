@@ -58,12 +58,12 @@ TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& set
 using ExactCosts = std::function<std::vector<double>(const std::vector<std::pair<int, int>>& pairs)>;
 
 // The priced bound's rounds: each is a 1-tree bound, then the exact costs of the estimated pairs
-// that could enter its 1-tree. The second round's tree takes nearly no estimated pair any more;
-// a round after it that raises the bound by less than this fraction ends the rounds (on the
-// 1,000-point plane job rounds 3 to 28 raised it by 0.027 % together, each a full ascent:
-// bench/log/tsp.md, "Pricing the 1-tree's estimated pairs").
+// that could enter its 1-tree. From the third round on, a round that raises the bound by less
+// than this fraction ends them (it would take many such rounds to matter).
 inline constexpr double kPricedBoundLeastGain = 1e-4;
-// A cap on the rounds in case the gain stays above that.
+// A cap on the rounds, each a full ascent. On the 1,000-point plane job the tenth round still
+// raised the bound by 0.07 % (gap 0.63 %; bench/log/tsp.md, "Pricing the 1-tree's estimated
+// pairs"): more rounds would tighten it further at a few seconds and a few hundred pairs each.
 inline constexpr int kPricedBoundRounds = 10;
 
 struct PricedBound {
