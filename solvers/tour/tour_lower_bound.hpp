@@ -34,7 +34,8 @@ struct TourBound {
   double value = -std::numeric_limits<double>::infinity();
   // "exact" (DP optimum), "1-tree", "1-tree, 2n transform", "cluster 1-tree",
   // "cluster 1-tree, 2n transform", "cluster 1-tree, node multipliers", "Noon-Bean 1-tree, 2n
-  // transform", or "none" (the cluster graph would cost too much).
+  // transform", "1-tree, pairs priced" (priced_lower_bound), or "none" (the cluster graph would
+  // cost too much).
   std::string method = "none";
   int iterations = 0;  // subgradient iterations
   int nodes = 0;       // nodes of the graph the 1-trees were built on
