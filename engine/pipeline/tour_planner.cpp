@@ -55,6 +55,12 @@ std::string matrix_interruption(MatrixStop stop, const MatrixStats& st, bool cac
                             : std::string("the cache is disabled, so nothing was kept."));
 }
 
+InterruptedError TourPlanner::interrupted_solving(const std::string& what) const {
+  return InterruptedError("interrupted while solving " + what + "; " +
+                          (cache_ ? fmt::format("the finished ones are cached: rerun {} to resume.", rerun_what(caller_))
+                                  : std::string("the cache is disabled, so nothing was kept.")));
+}
+
 TourPlanner::TourPlanner(const JobPlan& plan, Caller caller) : plan_(plan), caller_(caller), tour_(plan.tour) {
   const auto t_ik = std::chrono::steady_clock::now();
   run_.configs = compute_configurations(plan, &run_.dropped_for_collision);
@@ -128,9 +134,7 @@ void TourPlanner::sequence(const std::string& job_file) {
     const bool complete = fill_transfer_matrix(plan_.model, plan_.cell, plan_.transfer, run_.configs, more, m, run_.stats);
     on_demand_s += seconds_since(t0);
     if (!complete)
-      throw InterruptedError("interrupted while solving the transfers a tour needs outside the candidate set; " +
-                             (cache_ ? fmt::format("the finished ones are cached: rerun {} to resume.", rerun_what(caller_))
-                                     : std::string("the cache is disabled, so nothing was kept.")));
+      throw interrupted_solving("the transfers a tour needs outside the candidate set");
     if (run_.stats.missing > 0)
       throw InputError(plan_.cache_path, "",
                        fmt::format("the tours need {} transfers outside the candidate set that the cache does not hold; "
@@ -148,9 +152,7 @@ void TourPlanner::sequence(const std::string& job_file) {
       more.label = "lower-bound transfers";
       MatrixStats stats;
       if (!fill_transfer_matrix(plan_.model, plan_.cell, plan_.transfer, run_.configs, more, priced, stats))
-        throw InterruptedError("interrupted while solving the transfers of the lower bound; " +
-                               std::string(cache_ ? "the finished ones are cached: rerun the same command to resume."
-                                                  : "the cache is disabled (--cache none), so nothing was kept."));
+        throw interrupted_solving("the transfers of the lower bound");
       std::vector<double> times;
       times.reserve(pairs.size());
       for (const auto& [a, b] : pairs) {

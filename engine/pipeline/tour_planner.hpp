@@ -62,6 +62,8 @@ class TourPlanner {
 
  private:
   void plan_matrix_and_record();  // after the configurations: the matrix plan, the record's fields
+  // Interrupted while solving transfers outside the matrix (`what`): what was kept and how to resume.
+  InterruptedError interrupted_solving(const std::string& what) const;
 
   const JobPlan& plan_;
   Caller caller_;
