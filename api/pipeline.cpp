@@ -168,6 +168,7 @@ api::PlanSettings plan_settings_of(const JobConfig& job, const RunOverrides& ove
   s.migration_interval = ga.migration_interval;
   s.migrants = ga.migrants;
   s.target_gap = ga.target_gap;
+  s.bound_rounds = ga.bound_rounds;
   s.threads = overrides.threads.value_or(0);
   s.handle_signals = true;  // Ctrl-C ends the GA at its next epoch (then exit 4)
   return s;

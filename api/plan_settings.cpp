@@ -28,6 +28,7 @@ GaSettings ga_settings(const PlanSettings& s) {
   if (s.migration_interval) ga.migration_interval = *s.migration_interval;
   if (s.migrants) ga.migrants = *s.migrants;
   if (s.target_gap) ga.target_gap = *s.target_gap;
+  if (s.bound_rounds) ga.bound_rounds = *s.bound_rounds;
   // The job file's rules (io/job_file.cpp, parse_sequence), from the same table.
   for_each_ga_setting_field([&](const auto& field) {
     using T = typename std::decay_t<decltype(field)>::type;

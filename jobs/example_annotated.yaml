@@ -127,6 +127,9 @@ sequence:                          # the island-model genetic algorithm
   target_gap: 0                    # ... or once min_time is within this fraction of its lower
                                    # bound (0.005 = 0.5 %; checked at migration epochs, so the
                                    # same for any thread count); 0 = no target (docs/lower_bounds.md)
+  bound_rounds: 10                 # sparse jobs: rounds of the lower bound that solve exactly the
+                                   # pairs its 1-tree could take (a few per point each); 0 = the
+                                   # estimates alone, no extra transfer (docs/lower_bounds.md)
 
 output:
   # dir: out/example_annotated     # default out/<name>, relative to the current directory

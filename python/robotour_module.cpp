@@ -208,6 +208,7 @@ api::PlanSettings plan_settings(py::kwargs kwargs) {
   if (auto v = take("migration_interval")) s.migration_interval = v->cast<int>();
   if (auto v = take("migrants")) s.migrants = v->cast<int>();
   if (auto v = take("target_gap")) s.target_gap = v->cast<double>();
+  if (auto v = take("bound_rounds")) s.bound_rounds = v->cast<int>();
   if (auto v = take("threads")) s.threads = v->cast<int>();
   if (auto v = take("progress")) s.progress = v->cast<bool>();
   s.transfer = transfer_settings(kwargs);

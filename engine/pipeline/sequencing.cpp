@@ -77,7 +77,7 @@ TourProblem time_tour_problem(const TransferMatrix& matrix, const std::vector<Co
 BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga, const ExactCosts& exact) {
   const auto start = std::chrono::steady_clock::now();
   BoundedGa b;
-  const PricedBound priced = priced_lower_bound(bound_problem, exact);
+  const PricedBound priced = priced_lower_bound(bound_problem, exact, ga.bound_rounds);
   b.bound = priced.bound;
   for (std::size_t r = 0; r < priced.values.size(); ++r) spdlog::debug("lower bound, round {}: {:.6g} s", r + 1, priced.values[r]);
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -323,6 +323,7 @@ struct PlanSettings {
   std::optional<double> time_limit;  // s
   std::optional<int> generations, stall_generations, islands, population, migration_interval, migrants;
   std::optional<double> target_gap;  // stop within this fraction of the lower bound
+  std::optional<int> bound_rounds;   // rounds of a sparse job's lower bound that solve pairs exactly
   int threads = 0;                   // 0: all cores
   bool progress = false;             // the progress lines on stderr
   bool handle_signals = false;       // as MatrixOptions::handle_signals

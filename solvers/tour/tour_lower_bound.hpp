@@ -62,10 +62,6 @@ using ExactCosts = std::function<std::vector<double>(const std::vector<std::pair
 // that could enter its 1-tree. From the third round on, a round that raises the bound by less
 // than this fraction ends them (it would take many such rounds to matter).
 inline constexpr double kPricedBoundLeastGain = 1e-4;
-// A cap on the rounds, each a full ascent. On the 1,000-point plane job the tenth round still
-// raised the bound by 0.07 % (gap 0.63 %; bench/log/tsp.md, "Pricing the 1-tree's estimated
-// pairs"): more rounds would tighten it further at a few seconds and a few hundred pairs each.
-inline constexpr int kPricedBoundRounds = 10;
 
 struct PricedBound {
   TourBound bound;          // the largest of the rounds' bounds
@@ -81,8 +77,9 @@ struct PricedBound {
 // estimated pairs"): every round's graph is still ≤ the true costs, so each round's value is a
 // bound, and the largest counts. Each round starts the ascent from the last one's penalties; the
 // first is tour_lower_bound's bound to the bit. Any other problem, or an empty `exact`, gets
-// tour_lower_bound.
-PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exact, int max_rounds = kPricedBoundRounds,
+// tour_lower_bound. `max_rounds`: at most this many rounds (a job's sequence.bound_rounds,
+// GaSettings::bound_rounds); 0 or 1 prices nothing.
+PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exact, int max_rounds,
                                const AscentSettings& settings = {}, int exact_max_clusters = kExactBoundClusters);
 
 }  // namespace robotour

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <utility>
 
@@ -160,6 +161,41 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
   const CliRun check = run_command("/usr/bin/python3 " + std::string(ROBOTOUR_SOURCE_DIR) + "/scripts/check_report.py " +
                              (dir / "s").string());
   EXPECT_EQ(check.exit_code, 0) << check.output;
+}
+
+// sequence.bound_rounds: the default rounds solve exactly the pairs the bound's 1-tree could take
+// (a higher bound); 0 keeps the estimates. Neither changes a tour, and a bad value is refused.
+TEST_F(SparseE2E, BoundRoundsPriceTheBoundAndNeverTheTours) {
+  const fs::path priced_job = write_job("priced", 14, "sparse", 4);
+  const fs::path plain_job = write_job("estimates", 14, "sparse", 4);
+  auto with_sequence_key = [](const fs::path& job, const std::string& key) {
+    std::ifstream in(job);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string end = "time_limit: 600}";
+    text.replace(text.find(end), end.size(), "time_limit: 600, " + key + "}");
+    std::ofstream(job) << text;
+  };
+  with_sequence_key(plain_job, "bound_rounds: 0");
+  auto run = [&](const fs::path& job, const std::string& out) {
+    const CliRun r = run_robotour("run " + job.string() + " --out " + (dir / out).string() + " --cache " +
+                                  (dir / (out + ".h5")).string() + " --progress never --threads 2");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return summary(out);
+  };
+  const json priced = run(priced_job, "p"), plain = run(plain_job, "e");
+  EXPECT_EQ(plain["gap"]["bound_method"], "1-tree");
+  EXPECT_EQ(priced["gap"]["bound_method"], "1-tree, pairs priced");
+  EXPECT_GT(priced["gap"]["lower_bound"].get<double>(), plain["gap"]["lower_bound"].get<double>());
+  for (const char* method : {"min_time", "min_distance", "min_angle"}) {
+    EXPECT_EQ(priced["methods"][method]["order"], plain["methods"][method]["order"]) << method;
+    EXPECT_EQ(priced["methods"][method]["total_time"].get<double>(), plain["methods"][method]["total_time"].get<double>())
+        << method;
+  }
+  const fs::path bad_job = write_job("bad_rounds", 14, "sparse", 4);
+  with_sequence_key(bad_job, "bound_rounds: -1");
+  const CliRun bad = run_robotour("validate " + bad_job.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("sequence.bound_rounds"), std::string::npos) << bad.output;
 }
 
 // Several IK configurations per point (ik: all), closed and open: sequenced on the sparse graph

@@ -199,6 +199,7 @@ SAME_RULE = [
     (dict(candidates=0), "candidates", "task: {points: P}\nsequence: {candidates: 0}", "sequence.candidates"),
     (dict(islands=0), "islands", "task: {points: P}\nsequence: {islands: 0}", "sequence.islands"),
     (dict(target_gap=5.0), "target_gap", "task: {points: P}\nsequence: {target_gap: 5}", "sequence.target_gap"),
+    (dict(bound_rounds=-1), "bound_rounds", "task: {points: P}\nsequence: {bound_rounds: -1}", "sequence.bound_rounds"),
     (dict(migrants=50, population=40), "migrants", "task: {points: P}\nsequence: {migrants: 50, population: 40}",
      "sequence.migrants"),
 ]

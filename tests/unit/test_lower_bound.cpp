@@ -14,6 +14,7 @@
 
 #include "io/tsplib.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/tour/ga/ga_settings.hpp"
 #include "solvers/tour/held_karp.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
 #include "solvers/tour/tour_lower_bound.hpp"
@@ -28,6 +29,8 @@ namespace {
 
 // Relative slack of "bound ≤ optimum": the bound subtracts its own rounding margin, so none.
 constexpr double kNoSlack = 0.0;
+// The priced bound's rounds as a job gets them by default.
+const int kBoundRounds = GaSettings{}.bound_rounds;
 
 double gap_of(double optimum, double bound) { return (optimum - bound) / bound; }
 
@@ -377,7 +380,7 @@ TEST(LowerBound, PricedBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
     const TourProblem sparse = with_estimates(dense, 2, 0.3, 0.2);
     const double optimum = held_karp(dense).cost;
     std::size_t asked = 0;
-    const PricedBound priced = priced_lower_bound(sparse, exact_from(dense, sparse, &asked), kPricedBoundRounds, {}, 0);
+    const PricedBound priced = priced_lower_bound(sparse, exact_from(dense, sparse, &asked), kBoundRounds, {}, 0);
     const TourBound plain = tour_lower_bound(sparse, {}, 0);
     ASSERT_LE(priced.bound.value, optimum) << "trial " << trial;
     ASSERT_FALSE(priced.values.empty());
@@ -411,7 +414,7 @@ TEST(LowerBound, PricedBoundOnTsplibStaysBelowTheOptimumAndReachesTheDenseBound)
     const TourBound dense = tour_lower_bound(inst.problem, settings, 0);
     const TourBound plain = tour_lower_bound(sparse, settings, 0);
     std::size_t asked = 0;
-    const PricedBound priced = priced_lower_bound(sparse, exact_from(inst.problem, sparse, &asked), kPricedBoundRounds,
+    const PricedBound priced = priced_lower_bound(sparse, exact_from(inst.problem, sparse, &asked), kBoundRounds,
                                                   settings, 0);
     std::printf("%-9s optimum %7.0f  dense bound %10.3f  estimates %10.3f  priced %10.3f (%d rounds, %zu pairs, %s)\n",
                 o.name.c_str(), o.optimum, dense.value, plain.value, priced.bound.value, priced.rounds, priced.priced,
@@ -434,7 +437,7 @@ TEST(LowerBound, PricedBoundKeepsEstimatesWithoutExactCosts) {
   const ExactCosts unknown = [](const std::vector<std::pair<int, int>>& pairs) {
     return std::vector<double>(pairs.size(), std::numeric_limits<double>::quiet_NaN());
   };
-  const PricedBound priced = priced_lower_bound(sparse, unknown, kPricedBoundRounds, {}, 0);
+  const PricedBound priced = priced_lower_bound(sparse, unknown, kBoundRounds, {}, 0);
   EXPECT_EQ(priced.bound.value, tour_lower_bound(sparse, {}, 0).value);
   EXPECT_EQ(priced.rounds, 1);
   EXPECT_GT(priced.priced, 0u);

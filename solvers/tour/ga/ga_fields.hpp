@@ -79,6 +79,9 @@ inline constexpr auto kGaSettingFields = std::make_tuple(
     GaSettingField<double>{"target_gap", "stop once the best tour is within this fraction of lower_bound (0: off)",
                            &GaSettings::target_gap, GaSettingScope::job, 0.0, 1.0, true,
                            "a fraction in [0, 1] (0.005 = 0.5 %; 0 = no target)"},
+    GaSettingField<int>{"bound_rounds",
+                        "rounds of a sparse job's lower bound that solve the pairs its 1-tree could take (0: estimates only)",
+                        &GaSettings::bound_rounds, GaSettingScope::job, 0, 1000},
     GaSettingField<double>{"lower_bound", "a bound below every tour's cost, for target_gap (from the engine)",
                            &GaSettings::lower_bound, GaSettingScope::code});
 

@@ -33,6 +33,12 @@ struct GaSettings {
   // the same generation for any thread or rank count. `lower_bound` ≤ every tour's cost (in the
   // reported units; tour_lower_bound.hpp); the rule is off unless it is positive and finite.
   double target_gap = 0.0;
+  // Rounds of a sparse job's min_time lower bound that solve exactly the estimated pairs its
+  // 1-tree could take (priced_lower_bound, tour_lower_bound.hpp): each round is a full ascent and
+  // up to a few transfers per point; 0 keeps the estimates, a far looser bound on plane jobs that
+  // costs no transfer. On the 1,000-point plane job the tenth round still raised the bound by
+  // 0.07 % (gap 0.63 %; bench/log/tsp.md, "Pricing the 1-tree's estimated pairs").
+  int bound_rounds = 10;
   double lower_bound = -std::numeric_limits<double>::infinity();
   // Set by the caller (e.g. on SIGINT) to stop at the next epoch boundary: stop_reason "interrupted".
   const std::atomic<bool>* stop = nullptr;
