@@ -1,13 +1,16 @@
 // The robot cell's cost (bench/RESULTS.md, "Robot cell"): transfers of a cell job solved with
 // the whole-arm check and, on the same pairs, with the planes alone; the collision share of the
 // CPU from CollisionData's own clock. Not a Google Benchmark: one pass over a fixed pair set.
-//   bench_cell JOB.yaml [PAIRS [STRIDE]]   (default jobs/cell_ur5/cell_ur5.yaml, 40 pairs, stride 1)
+//   bench_cell JOB.yaml [PAIRS [STRIDE [TIMES.tsv]]]   (default jobs/cell_ur5/cell_ur5.yaml, 40 pairs, stride 1)
 // STRIDE s pairs hole i with hole i + s: longer moves, more of them blocked (what detours are for).
+// TIMES.tsv receives each pair's certified time (inf: infeasible), to compare two builds pair by
+// pair (bench/compare_pair_times.py).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
     if (first[configs[c].point] < 0) first[configs[c].point] = c;
   for (std::size_t i = 0; i + stride < first.size() && static_cast<int>(pairs.size()) < wanted; ++i)
     pairs.emplace_back(first[i], first[i + stride]);
+  std::FILE* times = argc > 4 ? std::fopen(argv[4], "w") : nullptr;
   TransferSolver cell(plan.model, plan.cell.planes, plan.transfer, plan.cell.collision);
   TransferSolver planes(plan.model, plan.cell.planes, plan.transfer);
   std::vector<double> with_ms, without_ms;
@@ -56,6 +60,7 @@ int main(int argc, char** argv) {
     with_ms.push_back(1e3 * s);
     with_total += s;
     collision_total += cell.collision_seconds() - before;
+    if (times) fmt::print(times, "{}\t{}\t{:.17g}\n", a, b, r.time);
     if (r.has_detour()) {
       ++detours;
       detour_seconds += s;
@@ -74,9 +79,13 @@ int main(int argc, char** argv) {
              with_total, 100.0 * collision_total / std::max(with_total, 1e-12));
   fmt::print("  FCL distance queries {} ({:.0f} per pair)\n", cell.collision_queries(),
              static_cast<double>(cell.collision_queries()) / std::max<std::size_t>(pairs.size(), 1));
+  const CheckCounts checks = cell.collision_checks();
+  fmt::print("  certified checks {} ({} failed): {} queries on the paths that passed, {} on those that failed\n",
+             checks.paths, checks.failed, checks.queries_passed, checks.queries_failed);
   fmt::print("  planes only     median {:.2f} ms per pair\n", median(without_ms));
   fmt::print("  infeasible with the cell: {}; slower than without it: {}; sum of the certified times {:.6f} s\n",
              infeasible, slower, certified_sum);
   fmt::print("  detours: {} ({:.1f} s of the solve time)\n", detours, detour_seconds);
+  if (times) std::fclose(times);
   return 0;
 }

@@ -1,7 +1,5 @@
 #include "solvers/collision/collision_model.hpp"
 
-#include <fcl/fcl.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -11,19 +9,14 @@
 #include <random>
 #include <stdexcept>
 
+#include "solvers/collision/clearance_proxy.hpp"
+#include "solvers/collision/fcl_geometry.hpp"
 #include "solvers/collision/segment_distance.hpp"
 #include "solvers/robot/kinematics.hpp"
 
 namespace robotour {
 
 namespace {
-// FCL's GJK stops when the distance changes by less than this (m): far below any clearance, and
-// the certification subtracts it from every distance it relies on (continuous_check.cpp).
-constexpr double kGjkTolerance = 1e-7;
-// FCL's own GJK (GST_INDEP) rather than libccd's: libccd's distance between two boxes is off by
-// up to 5 % at some offsets (an over-estimate, which a certificate cannot accept), while the
-// independent solver is exact on the same cases (tests/unit/test_collision.cpp checks closed forms).
-constexpr fcl::GJKSolverType kSolver = fcl::GST_INDEP;
 // Contacts a penetration query collects; the deepest gives the depth and the direction out.
 constexpr std::size_t kMaxContacts = 8;
 
@@ -201,12 +194,6 @@ bool AllowedPairs::allows(int a, int b) const {
   return std::binary_search(pairs.begin(), pairs.end(), key);
 }
 
-struct CollisionModel::Geometry {
-  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> links, obstacles;
-  std::vector<fcl::Transform3d> link_pose;  // link → its body's joint frame (world for the base)
-  std::vector<fcl::Transform3d> obstacle_pose;
-};
-
 CollisionModel::CollisionModel(const RobotModel& model, const Cell& cell, const AllowedPairs& allowed)
     : model_(model), cell_(cell), geometry_(std::make_unique<Geometry>()) {
   build();
@@ -272,6 +259,11 @@ void CollisionModel::build() {
 }
 
 CollisionModel::~CollisionModel() = default;
+
+const ClearanceProxy& CollisionModel::clearance_proxy() const {
+  std::call_once(proxy_built_, [this] { proxy_ = std::make_unique<const ClearanceProxy>(*this); });
+  return *proxy_;
+}
 
 std::string CollisionModel::describe(const CollisionPair& p) const {
   const std::string& a = cell_.links[p.link].link;
@@ -490,6 +482,11 @@ int CollisionData::closest_pair(bool signed_depth, PairDistance& out, double eno
     }
   }
   return closest;
+}
+
+double CollisionData::approximate_margin(JointVec* gradient) const {
+  const Stopwatch watch(seconds_, timing_);
+  return model_.clearance_proxy().margin(*this, gradient);
 }
 
 JointVec CollisionData::distance_gradient(const CollisionPair& p, const PairDistance& d) const {

@@ -7,6 +7,7 @@
 // Pinocchio makes between GeometryModel and GeometryData). FCL stays inside the .cpp.
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,8 @@ struct DistanceMemory {
   std::vector<Mat3> rotation;
 };
 
+class ClearanceProxy;
+
 class CollisionModel {
  public:
   // Throws std::invalid_argument for a link on a body the model does not have, or a shape with a
@@ -107,8 +110,12 @@ class CollisionModel {
   // bounding spheres leave out most link–part pairs without a query.
   static constexpr int kMeshPartTriangles = 128;
 
-  struct Geometry;  // the FCL side (collision_model.cpp)
+  struct Geometry;  // the FCL side (fcl_geometry.hpp)
   const Geometry& geometry() const { return *geometry_; }
+  // The optimisers' cheap model of this cell (clearance_proxy.hpp), shared by every thread. It is
+  // built on first use: its distance field costs FCL queries at some 10⁵ nodes, which a model
+  // that only certifies (or only samples the allowed pairs) never pays.
+  const ClearanceProxy& clearance_proxy() const;
 
  private:
   // The geometries and motion bounds; the pairs are set by the constructors.
@@ -122,6 +129,8 @@ class CollisionModel {
   std::vector<BoundingCapsule> link_capsule_, part_capsule_;
   std::vector<int> part_obstacle_;
   std::unique_ptr<Geometry> geometry_;
+  mutable std::once_flag proxy_built_;
+  mutable std::unique_ptr<const ClearanceProxy> proxy_;
 };
 
 class CollisionData {
@@ -160,6 +169,9 @@ class CollisionData {
                    DistanceMemory* memory = nullptr) const;
   // d(distance)/dq of pair p from its witness points (zero when they coincide).
   JointVec distance_gradient(const CollisionPair& p, const PairDistance& d) const;
+  // The least (distance − required) over every pair at the configuration last set, as the
+  // model's ClearanceProxy approximates it (no FCL query), and its gradient in q (when given).
+  double approximate_margin(JointVec* gradient) const;
 
   const CollisionModel& model() const { return model_; }
   long queries() const { return queries_; }

@@ -115,6 +115,9 @@ ClearanceCheck ContinuousCheck::check(const HermitePath& path) {
   Verdict& v = remembered_[static_cast<std::size_t>(next_remembered_)];
   next_remembered_ = (next_remembered_ + 1) % kRemembered;
   v.check = certify(path);
+  ++counts_.paths;
+  (v.check.clear ? counts_.queries_passed : counts_.queries_failed) += v.check.queries;
+  if (!v.check.clear) ++counts_.failed;
   v.start = path.start();
   v.end = path.end();
   v.slopes = path.slopes();
@@ -124,6 +127,7 @@ ClearanceCheck ContinuousCheck::check(const HermitePath& path) {
 void ContinuousCheck::start_pair() {
   remembered_ = {};
   last_failure_.s = -1.0;
+  passed_.start.resize(0);
 }
 
 ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
@@ -172,12 +176,27 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
   std::vector<double> safe(n, 0.0), last_step(n, 1.0);
   // Each pair's last exact distance in this sweep and where its links were then: at a later stop
   // that distance less the links' displacement since is a lower bound without a query.
-  struct Measured {
-    double distance = -1.0;  // < 0: not measured yet
-    Vec3 centre[2];
-    Mat3 rotation[2];
+  std::vector<Measurement> measured(n);
+  // The last sweep that passed between the same two configurations: an optimiser's starts
+  // converge to nearby paths, whose links pass close to where that sweep measured them. Its
+  // distance at the nearest stop, less the links' displacement between the two placements, bounds
+  // the distance here whatever the paths in between (the obstacles stand still).
+  const bool warm = same_ends(passed_, path);
+  SweepRecord& record = recording_;
+  record.start = path.start();
+  record.end = path.end();
+  record.by_pair.resize(n);
+  for (auto& list : record.by_pair) list.clear();
+  const auto bound_from = [&](const CollisionPair& cp, const Measurement& m) {
+    double moved = data_.displacement_since(cp.link, m.centre[0], m.rotation[0]);
+    if (cp.self) moved += data_.displacement_since(cp.other, m.centre[1], m.rotation[1]);
+    return m.distance - moved - cp.required - kDistanceAccuracy;
   };
-  std::vector<Measured> measured(n);
+  // Whether a remembered distance may stand in for a query: it proves the gap, and keeps at
+  // least kRememberedShare of the gap measured then (else a query's longer step is worth it).
+  const auto stands_in = [](double remembered, const Measurement& m, const CollisionPair& cp) {
+    return remembered >= kMinimumGap && remembered >= kRememberedShare * (m.distance - cp.required - kDistanceAccuracy);
+  };
   double s = 0.0;
   while (s < 1.0) {
     data_.set_configuration(path.position(s));
@@ -192,26 +211,29 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
       const double sphere_gap = data_.distance_lower_bound(cp) - cp.required - kDistanceAccuracy;
       double gap = sphere_gap;
       if (sphere_gap < kSphereGapEnough) {
-        Measured& m = measured[p];
-        double remembered = -1.0;
-        if (m.distance >= 0.0) {
-          double moved = data_.displacement_since(cp.link, m.centre[0], m.rotation[0]);
-          if (cp.self) moved += data_.displacement_since(cp.other, m.centre[1], m.rotation[1]);
-          remembered = m.distance - moved - cp.required - kDistanceAccuracy;
-        }
+        Measurement& m = measured[p];
+        const double remembered = m.distance >= 0.0 ? bound_from(cp, m) : -1.0;
         // A failure is only ever declared on a measured distance.
-        if (m.distance >= 0.0 && remembered >= kMinimumGap &&
-            remembered >= kRememberedShare * (m.distance - cp.required - kDistanceAccuracy)) {
+        if (m.distance >= 0.0 && stands_in(remembered, m, cp)) {
           gap = std::max(sphere_gap, remembered);
         } else {
-          m.distance = data_.distance(cp, false).distance;
-          m.centre[0] = data_.link_centre(cp.link);
-          m.rotation[0] = data_.link_rotation(cp.link);
-          if (cp.self) {
-            m.centre[1] = data_.link_centre(cp.other);
-            m.rotation[1] = data_.link_rotation(cp.other);
+          const Measurement* earlier = warm ? nearest_measurement(passed_.by_pair[p], s) : nullptr;
+          const double from_earlier = earlier ? bound_from(cp, *earlier) : -1.0;
+          if (earlier && stands_in(from_earlier, *earlier, cp)) {
+            m = *earlier;
+            gap = std::max(sphere_gap, from_earlier);
+          } else {
+            m.distance = data_.distance(cp, false).distance;
+            m.centre[0] = data_.link_centre(cp.link);
+            m.rotation[0] = data_.link_rotation(cp.link);
+            if (cp.self) {
+              m.centre[1] = data_.link_centre(cp.other);
+              m.rotation[1] = data_.link_rotation(cp.other);
+            }
+            gap = m.distance - cp.required - kDistanceAccuracy;
           }
-          gap = m.distance - cp.required - kDistanceAccuracy;
+          m.s = s;
+          record.by_pair[p].push_back(m);
         }
       }
       if (gap < kMinimumGap) {
@@ -239,7 +261,22 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
     s = *std::min_element(safe.begin(), safe.end());
   }
   out.queries = data_.queries() - before;
+  std::swap(passed_, recording_);
   return out;
+}
+
+bool ContinuousCheck::same_ends(const SweepRecord& record, const HermitePath& path) {
+  return record.start.size() > 0 && record.start == path.start() && record.end == path.end();
+}
+
+const ContinuousCheck::Measurement* ContinuousCheck::nearest_measurement(const std::vector<Measurement>& list,
+                                                                         double s) {
+  if (list.empty()) return nullptr;
+  const auto after = std::lower_bound(list.begin(), list.end(), s,
+                                      [](const Measurement& m, double at) { return m.s < at; });
+  if (after == list.begin()) return &*after;
+  if (after == list.end()) return &list.back();
+  return (after->s - s) < (s - std::prev(after)->s) ? &*after : &*std::prev(after);
 }
 
 }  // namespace robotour

@@ -16,6 +16,7 @@
 #include <array>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "solvers/collision/collision_model.hpp"
 #include "solvers/path/hermite_path.hpp"
@@ -28,6 +29,14 @@ struct ClearanceCheck {
   double margin = 0.0;     // its distance minus the required one there, m (≤ kMinimumGap)
   int pair = -1;           // index into CollisionModel::pairs()
   long queries = 0;        // FCL distance queries made
+};
+
+// What the certified checks of one ContinuousCheck have cost, for the cost figures (bench/): the
+// paths certified (a remembered verdict is not counted again), those that failed, and the FCL
+// queries spent on each kind.
+struct CheckCounts {
+  long paths = 0, failed = 0;
+  long queries_passed = 0, queries_failed = 0;
 };
 
 class ContinuousCheck {
@@ -51,6 +60,8 @@ class ContinuousCheck {
   double margin_at(const JointVec& q, int* pair = nullptr,
                    double enough = std::numeric_limits<double>::infinity(), DistanceMemory* memory = nullptr);
   CollisionData& data() { return data_; }
+  const CollisionData& data() const { return data_; }
+  const CheckCounts& counts() const { return counts_; }
 
  private:
   // The joint motion a step may rely on: bounds on every |dq_k/ds| and |d²q_k/ds²| over the
@@ -62,6 +73,22 @@ class ContinuousCheck {
   double step_for(const CollisionPair& p, double gap, const StepMotion& motion) const;
 
   ClearanceCheck certify(const HermitePath& path);  // the quick look, then the sweep
+
+  // A pair's exact distance at one stop of a sweep, and where its links were then.
+  struct Measurement {
+    double s = 0.0;
+    double distance = -1.0;  // < 0: not measured yet
+    Vec3 centre[2];
+    Mat3 rotation[2];
+  };
+  // Every pair's measurements of one sweep, in the order of s, and the path's end configurations.
+  struct SweepRecord {
+    JointVec start, end;
+    std::vector<std::vector<Measurement>> by_pair;
+  };
+  static bool same_ends(const SweepRecord& record, const HermitePath& path);
+  // The measurement nearest to s (null when there is none).
+  static const Measurement* nearest_measurement(const std::vector<Measurement>& list, double s);
 
   struct Verdict {
     JointVec start, end;
@@ -78,6 +105,7 @@ class ContinuousCheck {
   // certifies is most often a small change of it.
   std::array<DistanceMemory, kQuickSamples> quick_memory_;
   int next_remembered_ = 0;
+  CheckCounts counts_;
   // Where the last path that failed its check failed, with its end configurations, and what the
   // closest-pair search learnt there.
   struct Failure {
@@ -85,6 +113,8 @@ class ContinuousCheck {
     double s = -1.0;  // < 0: none yet
     DistanceMemory memory;
   } last_failure_;
+  // The last sweep that passed (its ends empty when none since start_pair), and the one running.
+  SweepRecord passed_, recording_;
 };
 
 }  // namespace robotour

@@ -125,18 +125,23 @@ double PathGeometry::stop_violation(const JointVec& q) const {
   return worst;
 }
 
-double PathGeometry::collision_row(const JointVec& q, JointVec* gradient, DistanceMemory* memory) const {
+double PathGeometry::collision_row(const JointVec& q, JointVec* gradient) const {
+  CollisionData& data = collision_->data();
+  data.set_configuration(q);
+  JointVec margin_gradient;
+  const double margin = data.approximate_margin(gradient ? &margin_gradient : nullptr);
+  if (gradient) *gradient = -margin_gradient;
+  if (!std::isfinite(margin)) return -1.0;  // nothing to keep apart
+  return kCollisionRowMargin - margin;
+}
+
+JointVec PathGeometry::clearance_gradient(const JointVec& q) const {
   CollisionData& data = collision_->data();
   data.set_configuration(q);
   PairDistance d;
-  const int closest = data.closest_pair(true, d, std::numeric_limits<double>::infinity(), memory);
-  if (closest < 0) {
-    if (gradient) *gradient = JointVec::Zero(model_.dof());
-    return -1.0;  // nothing to keep apart
-  }
-  const CollisionPair& p = collision_model_->pairs()[static_cast<std::size_t>(closest)];
-  if (gradient) *gradient = -data.distance_gradient(p, d);
-  return p.required + kCollisionRowMargin - d.distance;
+  const int closest = data.closest_pair(true, d);
+  if (closest < 0) return JointVec::Zero(model_.dof());
+  return data.distance_gradient(collision_model_->pairs()[static_cast<std::size_t>(closest)], d);
 }
 
 double PathGeometry::certified_violation(const HermitePath& path, int intervals, std::string* why) const {

@@ -41,11 +41,15 @@ class PathGeometry {
   // m: the optimisers' collision rows ask for this much more than the clearance, so that an
   // optimum resting on its rows keeps room for the continuous check between the samples.
   static constexpr double kCollisionRowMargin = 2e-3;
-  // The optimisers' collision row at configuration q: (required + kCollisionRowMargin − signed
-  // distance) of the closest pair, ≤ 0 when clear, and its gradient in q from the witness points.
-  // Only with has_collision(). `memory`: what the same row learnt at its last configuration
-  // (CollisionData::closest_pair), which spares the queries of the pairs still far.
-  double collision_row(const JointVec& q, JointVec* gradient, DistanceMemory* memory = nullptr) const;
+  // The optimisers' collision row at configuration q: (required + kCollisionRowMargin − distance)
+  // of the closest pair, ≤ 0 when clear, and its gradient in q, as the cell's ClearanceProxy
+  // approximates them (clearance_proxy.hpp: spheres on the links against a distance field of the
+  // obstacles, no FCL query). Only with has_collision(). The certified check measures the real
+  // shapes.
+  double collision_row(const JointVec& q, JointVec* gradient) const;
+  // d(distance)/dq of the closest pair at q, measured exactly (FCL): the way out of the closest
+  // contact. Only with has_collision().
+  JointVec clearance_gradient(const JointVec& q) const;
   // A new pair of end configurations for the collision check (ContinuousCheck::start_pair).
   void start_pair() {
     if (collision_) collision_->start_pair();
@@ -53,6 +57,7 @@ class PathGeometry {
   // Seconds this object has spent in collision queries (0 without a cell), for the cost figures.
   double collision_seconds() const { return collision_ ? collision_->data().seconds() : 0.0; }
   long collision_queries() const { return collision_ ? collision_->data().queries() : 0; }
+  CheckCounts collision_checks() const { return collision_ ? collision_->counts() : CheckCounts{}; }
 
   // The points the planes keep out: the tip and the model's guarded points.
   int guarded_count() const { return 1 + static_cast<int>(model_.guarded_points.size()); }

@@ -27,7 +27,6 @@ SampledConstraints::SampledConstraints(const RobotModel& model, const PathGeomet
     collision_weights_.push_back(weights_at(collision_s_.back()));
   }
   batched_.resize(kinematics_, samples_);
-  row_memory_.resize(collision_s_.size());
   sample_q_.assign(model_.dof(), std::vector<double>(kinematics_.padded, 0.0));
   // One block of plane rows per obstacle and guarded point (the tip, then e.g. the flange).
   const int n_obs = static_cast<int>(geometry_.obstacles().size()) * geometry_.guarded_count();
@@ -124,7 +123,7 @@ void SampledConstraints::evaluate(const Slopes& u, double* g, double* values) co
   if (!collision_rows_) return;
   JointVec w;
   for (std::size_t i = 0; i < collision_s_.size(); ++i) {
-    const double value = geometry_.collision_row(path.position(collision_s_[i]), values ? &w : nullptr, &row_memory_[i]);
+    const double value = geometry_.collision_row(path.position(collision_s_[i]), values ? &w : nullptr);
     if (g) g[row++] = value;
     if (!values) continue;
     for (const double weight : collision_weights_[i].w)

@@ -80,9 +80,6 @@ class SampledConstraints {
   // then for the Jacobian at the accepted one, the same point, whose kinematics are reused.
   mutable Slopes kinematics_u_;
   mutable bool kinematics_valid_ = false;
-  // Per collision row, what it learnt at the last iterate: the SQP's next iterate is a
-  // small step away, so most pairs are bounded from it without a query.
-  mutable std::vector<DistanceMemory> row_memory_;
 };
 
 }  // namespace robotour

@@ -276,11 +276,9 @@ void TransferSolver::try_detour(const JointVec& qa, const JointVec& qb, Transfer
     return geometry_.certified_violation(HermitePath(a, b, HermitePath::straight_slopes(a, b)), check_intervals,
                                          nullptr) <= PathGeometry::kTolerance;
   };
-  // The way out of the closest contact at both ends: minus the gradients of their collision rows.
-  JointVec at_a, at_b;
-  geometry_.collision_row(qa, &at_a);
-  geometry_.collision_row(qb, &at_b);
-  const JointVec escape = -(at_a.normalized() + at_b.normalized());
+  // The way out of the closest contact at both ends.
+  const JointVec escape =
+      geometry_.clearance_gradient(qa).normalized() + geometry_.clearance_gradient(qb).normalized();
   const std::vector<DetourCandidate> candidates =
       detour_candidates(model_, qa, qb, cell->cell().settings.detour_samples, escape, is_clear);
   TransferResult best;

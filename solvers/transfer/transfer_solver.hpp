@@ -58,6 +58,7 @@ class TransferSolver {
   // Seconds spent in the robot cell's collision queries so far (0 without a cell).
   double collision_seconds() const { return geometry_.collision_seconds(); }
   long collision_queries() const { return geometry_.collision_queries(); }  // FCL distance queries
+  CheckCounts collision_checks() const { return geometry_.collision_checks(); }  // the certified checks
 
  private:
   TransferResult solve_canonical(const JointVec& qa, const JointVec& qb);
