@@ -13,6 +13,9 @@
 // again the very path an optimiser's run has just certified. And a path between the same two
 // configurations as the last one that failed is first checked where that one failed: the
 // optimiser's next candidates are small changes of it, and most often fail at the same place.
+// And the sweep of a path between the same two configurations as the last path that passed
+// renews a pair from that sweep's nearest measurement, less how far the links have moved between
+// the two placements, before it asks FCL.
 #include <array>
 #include <limits>
 #include <string>

@@ -21,11 +21,12 @@ class SampledConstraints {
   // A bound at least this large is no bound (Ipopt treats |bound| ≥ 1e19 as none).
   static constexpr double kNoBound = 1e20;
   // The cell's collision rows sit at this many evenly spaced points s = i / (kCollisionRowSamples
-  // + 1), fewer than the joint and plane rows: each is a closest-pair search (several FCL queries)
-  // at every iterate, and the certified sweep still checks the whole path. On the example cell,
-  // 7 rows instead of 20 take about 40 % less time per transfer, with the same median certified
-  // time and a slightly lower sum (bench/RESULTS.md, "Robot cell").
-  static constexpr int kCollisionRowSamples = 7;
+  // + 1). Each is a look-up of the cell's ClearanceProxy (no FCL query), so they can be as dense
+  // as the joint and plane rows: on the example cell 20 rows instead of 7 give certified times
+  // 0.2 % and 0.6 % lower (geometric means over the two pair sets) for about 10 % more FCL queries
+  // in the certified checks; 40 rows gained no more and left one pair infeasible
+  // (bench/RESULTS.md, "Robot cell").
+  static constexpr int kCollisionRowSamples = 20;
 
   // `collision_rows`: carry the cell's collision rows (when the geometry has a cell).
   // `interior_knots`: the path family of u (hermite_path.hpp): 0 for the cubic's 2·dof end slopes,
