@@ -71,7 +71,7 @@ struct OneTreeWitness {
   std::vector<std::pair<int, int>> edges;
   // The complete-graph 1-tree at the ascent's best penalties, where π = 0 or the start gave the
   // value instead (else the same as above): where the ascent was heading, e.g. which estimated
-  // pairs hold it back (tour_lower_bound.cpp, the priced bound).
+  // pairs hold it back (priced_lower_bound.cpp).
   std::vector<double> ascent_penalties;
   std::vector<std::pair<int, int>> ascent_edges;
 };
@@ -79,7 +79,7 @@ struct OneTreeWitness {
 // Throws std::invalid_argument for n < 0, a missing cost function or a start of the wrong size.
 // `witness` (optional) receives the 1-tree of the value when that is finite. `start` (optional):
 // the ascent's first penalties instead of π = 0, e.g. those of a bound on a graph that differs
-// in a few costs (tour_lower_bound.cpp, the priced bound); any π gives a bound.
+// in a few costs (priced_lower_bound.cpp); any π gives a bound.
 OneTreeBound held_karp_bound(const BoundGraph& graph, const AscentSettings& settings = {},
                              OneTreeWitness* witness = nullptr, const std::vector<double>* start = nullptr);
 

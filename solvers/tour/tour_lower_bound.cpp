@@ -1,5 +1,6 @@
 // The lower bound of a sequencing problem: reduction to a closed tour, the cluster-level graph, the
 // 2n-node transform of asymmetric costs, and the 1-tree bound (or the DP optimum when it is cheap).
+// Its rounds with priced pairs, priced_lower_bound, are priced_lower_bound.cpp.
 #include "solvers/tour/tour_lower_bound.hpp"
 
 #include <algorithm>
@@ -12,16 +13,15 @@
 
 #include "solvers/tour/ga/ga_reduction.hpp"
 #include "solvers/tour/held_karp.hpp"
+#include "solvers/tour/lower_bound_internal.hpp"
 
 namespace robotour {
 
 namespace {
 
+using lower_bound_detail::exact_bound_is_cheap;
+using lower_bound_detail::u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The DP optimum is the bound when it costs fewer transitions than this (~0.1 s).
-constexpr double kExactBoundWork = 2e7;
-
-std::size_t u(int i) { return static_cast<std::size_t>(i); }
 
 // A (possibly asymmetric) tour problem over cities 0..n-1 with one node each.
 struct CityGraph {
@@ -258,7 +258,7 @@ TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& set
     bound.method = "exact";
     return bound;
   }
-  if (m <= 3 || (m <= std::min(exact_max_clusters, kHeldKarpMaxClusters) && held_karp_work(problem) <= kExactBoundWork)) {
+  if (exact_bound_is_cheap(problem, exact_max_clusters)) {
     bound.value = held_karp(problem).cost;
     bound.method = "exact";
     return bound;
@@ -320,136 +320,6 @@ TourBound tour_lower_bound(const TourProblem& problem, const AscentSettings& set
   }
   if (std::isfinite(bound.value)) bound.value += reduction.offset;
   return bound;
-}
-
-PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exact, int max_rounds,
-                               const AscentSettings& settings, int exact_max_clusters) {
-  problem.validate();
-  PricedBound out;
-  const int m = problem.n_clusters();
-  const bool dp = m <= 3 || (m <= std::min(exact_max_clusters, kHeldKarpMaxClusters) && held_karp_work(problem) <= kExactBoundWork);
-  if (!exact || max_rounds <= 0 || dp || !problem.sparse || !problem.sparse->unlisted || !problem.closed ||
-      problem.start_cluster >= 0 || !problem.one_node_per_cluster() || !problem.symmetric()) {
-    out.bound = tour_lower_bound(problem, settings, exact_max_clusters);
-    out.rounds = 1;
-    return out;
-  }
-  const SparseCosts& base = *problem.sparse;
-  const int n = problem.n_nodes();
-  std::vector<int> node_of(u(m));
-  for (int v = 0; v < n; ++v) node_of[u(problem.cluster_of(v))] = v;
-  std::vector<ListedCost> listed;
-  listed.reserve(base.listed());
-  for (int a = 0; a < n; ++a)
-    for (std::size_t s = base.row_start[u(a)]; s < base.row_start[u(a) + 1]; ++s) listed.emplace_back(a, base.column[s], base.cost[s]);
-  std::vector<std::vector<int>> neighbours = base.neighbours;
-  neighbours.resize(u(n));
-  std::vector<double> penalties;  // the last round's, the next ascent's start
-  out.bound.method = "1-tree";
-  out.bound.nodes = m;
-  for (int round = 0; round < max_rounds; ++round) {
-    SparseCosts costs = make_sparse_costs(n, listed, base.unlisted, neighbours, base.largest, true);
-    costs.unlisted_floor = base.unlisted_floor;
-    BoundGraph g;
-    g.n = m;
-    g.cost = [&costs, &node_of](int a, int b) { return costs.at(node_of[u(a)], node_of[u(b)]); };
-    if (costs.unlisted_floor)
-      g.floor = [&costs, &node_of](int a, int b) { return costs.floor_at(node_of[u(a)], node_of[u(b)]); };
-    g.candidates.resize(u(m));
-    for (int v = 0; v < n; ++v)
-      for (int w : neighbours[u(v)]) g.candidates[u(problem.cluster_of(v))].push_back(problem.cluster_of(w));
-    OneTreeWitness tree;
-    const OneTreeBound hk = held_karp_bound(g, settings, &tree, penalties.empty() ? nullptr : &penalties);
-    ++out.rounds;
-    out.bound.iterations += hk.iterations;
-    const double previous = out.bound.value;
-    out.bound.value = std::max(out.bound.value, hk.value);
-    out.values.push_back(hk.value);
-    if (!std::isfinite(hk.value)) break;  // no tour at all: nothing to price
-    // Priced where the ascent was heading: the value may have come from π = 0 or the start,
-    // whose trees the estimated pairs do not hold back.
-    penalties = tree.ascent_penalties;
-    std::vector<std::pair<int, int>> ask;
-    for (const auto& [x, y] : tree.ascent_edges) {
-      const int a = node_of[u(x)], b = node_of[u(y)];
-      if (costs.slot(a, b) == SparseCosts::npos) ask.emplace_back(std::min(a, b), std::max(a, b));
-    }
-    if (ask.empty()) {
-      out.settled = true;
-      break;
-    }
-    if (round >= 2 && out.bound.value - previous < kPricedBoundLeastGain * std::abs(out.bound.value)) break;
-    if (round + 1 == max_rounds) break;  // no round left to use their costs
-    // Every estimated pair whose penalised estimate is below the largest penalised edge on the
-    // path between its ends in the minimum spanning forest of the listed pairs alone: once they
-    // are priced, no estimated pair can enter the minimum spanning tree at these penalties (a
-    // pair at or above that edge closes a cycle it does not shorten), so the next round's tree
-    // starts from exact pairs only.
-    {
-      std::vector<std::tuple<double, int, int>> listed_edges;
-      for (int a = 0; a < n; ++a)
-        for (std::size_t k = costs.row_start[u(a)]; k < costs.row_start[u(a) + 1]; ++k) {
-          const int b = costs.column[k];
-          const int x = problem.cluster_of(a), y = problem.cluster_of(b);
-          if (x < y && costs.cost[k] < kInf) listed_edges.emplace_back(costs.cost[k] + penalties[u(x)] + penalties[u(y)], x, y);
-        }
-      std::sort(listed_edges.begin(), listed_edges.end());
-      std::vector<int> root(u(m));
-      for (int x = 0; x < m; ++x) root[u(x)] = x;
-      const auto find = [&root](int x) {
-        while (root[u(x)] != x) x = root[u(x)] = root[u(root[u(x)])];
-        return x;
-      };
-      std::vector<std::vector<std::pair<int, double>>> adjacent(u(m));
-      for (const auto& [c, x, y] : listed_edges) {
-        const int rx = find(x), ry = find(y);
-        if (rx == ry) continue;
-        root[u(rx)] = ry;
-        adjacent[u(x)].emplace_back(y, c);
-        adjacent[u(y)].emplace_back(x, c);
-      }
-      std::vector<double> path(u(m));
-      std::vector<int> stack, from(u(m));
-      for (int x = 0; x < m; ++x) {
-        path[u(x)] = -kInf;
-        from[u(x)] = -1;
-        stack.assign(1, x);
-        while (!stack.empty()) {
-          const int v = stack.back();
-          stack.pop_back();
-          for (const auto& [w, c] : adjacent[u(v)]) {
-            if (w == from[u(v)]) continue;
-            from[u(w)] = v;
-            path[u(w)] = std::max(path[u(v)], c);
-            stack.push_back(w);
-            if (w < x) continue;
-            const double limit = path[u(w)] - penalties[u(x)] - penalties[u(w)];
-            if (g.floor && !(g.floor(x, w) < limit)) continue;
-            const int a = node_of[u(x)], b = node_of[u(w)];
-            if (costs.slot(a, b) == SparseCosts::npos && g.cost(x, w) < limit) ask.emplace_back(std::min(a, b), std::max(a, b));
-          }
-        }
-      }
-    }
-    std::sort(ask.begin(), ask.end());
-    ask.erase(std::unique(ask.begin(), ask.end()), ask.end());
-    const std::vector<double> price = exact(ask);
-    if (price.size() != ask.size()) throw std::invalid_argument("priced_lower_bound: one exact cost per pair asked for");
-    out.priced += ask.size();
-    bool changed = false;
-    for (std::size_t k = 0; k < ask.size(); ++k) {
-      if (std::isnan(price[k])) continue;
-      const auto [a, b] = ask[k];
-      listed.emplace_back(a, b, price[k]);
-      listed.emplace_back(b, a, price[k]);
-      neighbours[u(a)].push_back(b);
-      neighbours[u(b)].push_back(a);
-      changed = true;
-    }
-    if (!changed) break;  // the same graph again: the same bound
-  }
-  if (out.priced > 0) out.bound.method = "1-tree, pairs priced";
-  return out;
 }
 
 }  // namespace robotour
