@@ -25,6 +25,7 @@
 #include "io/trajectory_export.hpp"
 #include "io/transfer_cache.hpp"
 #include "solvers/robot/pose_ik.hpp"
+#include "solvers/tour/ga/ga_fields.hpp"
 
 namespace robotour {
 
@@ -158,17 +159,12 @@ api::PlanSettings plan_settings_of(const JobConfig& job, const RunOverrides& ove
   const SequenceConfig& q = job.sequence;
   s.matrix = to_string(q.matrix);
   s.candidates = q.candidates;
-  const GaSettings& ga = q.ga;  // its fields of scope job (solvers/tour/ga/ga_fields.hpp), the ones a job sets
-  s.seed = ga.seed;
-  s.time_limit = ga.time_limit;
-  s.generations = ga.generations;
-  s.stall_generations = ga.stall_generations;
-  s.islands = ga.islands;
-  s.population = ga.population;
-  s.migration_interval = ga.migration_interval;
-  s.migrants = ga.migrants;
-  s.target_gap = ga.target_gap;
-  s.bound_rounds = ga.bound_rounds;
+  // The GA's fields of scope job (solvers/tour/ga/ga_fields.hpp), the ones a job sets; every
+  // value type converts to GaValue exactly (int: long long), so the job's settings reach the GA
+  // bit for bit.
+  for_each_ga_setting_field([&](const auto& field) {
+    if (field.scope == GaSettingScope::job) s.ga[field.name] = q.ga.*field.member;
+  });
   s.threads = overrides.threads.value_or(0);
   s.handle_signals = true;  // Ctrl-C ends the GA at its next epoch (then exit 4)
   return s;

@@ -161,6 +161,29 @@ api::RefineSettings refine_settings(py::kwargs& kwargs) {
   return r;
 }
 
+// A GA keyword's value as PlanSettings::ga holds it: a Python int exactly (beyond both integer
+// types: as a number, which the key's bounds then refuse in the job file's words), or a float.
+api::GaValue ga_value(const py::object& v, const std::string& key) {
+  // Any integer type (numpy's too, through __index__), but not a bool.
+  const bool integer = !PyBool_Check(v.ptr()) && PyIndex_Check(v.ptr());
+  if (integer) {
+    const py::int_ n = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
+    if (!n) throw py::error_already_set();
+    int overflow = 0;
+    const long long i = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
+    if (overflow == 0) return i;
+    if (overflow > 0) {
+      const unsigned long long u = PyLong_AsUnsignedLongLong(n.ptr());
+      if (!PyErr_Occurred()) return static_cast<std::uint64_t>(u);
+      PyErr_Clear();
+    }
+    return n.cast<double>();
+  }
+  if (PyFloat_Check(v.ptr())) return v.cast<double>();
+  throw api::Error(api::kBadInput, "robotour: error: argument: " + key + ": expected a number, found " +
+                                       py::repr(v).cast<std::string>());
+}
+
 // plan_tour's keywords: the tour's settings by name (PlanSettings), the rest transfer settings.
 api::PlanSettings plan_settings(py::kwargs kwargs) {
   api::PlanSettings s;
@@ -199,16 +222,8 @@ api::PlanSettings plan_settings(py::kwargs kwargs) {
   if (auto v = take("candidates")) s.candidates = v->cast<int>();
   if (auto v = take("refine_grid")) s.refine_grid = v->cast<int>();
   if (auto v = take("refine_knots")) s.refine_knots = v->cast<int>();
-  if (auto v = take("seed")) s.seed = v->cast<std::uint64_t>();
-  if (auto v = take("time_limit")) s.time_limit = v->cast<double>();
-  if (auto v = take("generations")) s.generations = v->cast<int>();
-  if (auto v = take("stall_generations")) s.stall_generations = v->cast<int>();
-  if (auto v = take("islands")) s.islands = v->cast<int>();
-  if (auto v = take("population")) s.population = v->cast<int>();
-  if (auto v = take("migration_interval")) s.migration_interval = v->cast<int>();
-  if (auto v = take("migrants")) s.migrants = v->cast<int>();
-  if (auto v = take("target_gap")) s.target_gap = v->cast<double>();
-  if (auto v = take("bound_rounds")) s.bound_rounds = v->cast<int>();
+  for (const std::string& key : api::PlanSettings::ga_keys())
+    if (auto v = take(key.c_str())) s.ga[key] = ga_value(*v, key);
   if (auto v = take("threads")) s.threads = v->cast<int>();
   if (auto v = take("progress")) s.progress = v->cast<bool>();
   s.transfer = transfer_settings(kwargs);

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -288,6 +289,9 @@ TsplibProblem read_tsplib(const std::string& path);
 
 // ---- Tours: plan_tour ----
 
+// A GA setting's value: an integer (counts, the seed, which takes [0, 2^64)) or a number.
+using GaValue = std::variant<long long, std::uint64_t, double>;
+
 // What a tour plan needs besides the robot, the points and the obstacles: a job file's task:,
 // sequence: and transfer: keys (docs/formats.md). Every default is the job file's, so
 // plan_tour(Robot::from_job(job), the job's points, its obstacles, these settings) plans the
@@ -318,12 +322,12 @@ struct PlanSettings {
   double plane_tolerance = 1e-5;  // task.plane_tolerance (its default), m: a point this near a plane is put on it
   std::string matrix = "auto";    // sequence.matrix: auto, dense or sparse
   std::optional<int> candidates;  // sequence.candidates: K successors per configuration (sparse)
-  // The GA (sequence.*); unset: the job file's defaults.
-  std::uint64_t seed = 1;
-  std::optional<double> time_limit;  // s
-  std::optional<int> generations, stall_generations, islands, population, migration_interval, migrants;
-  std::optional<double> target_gap;  // stop within this fraction of the lower bound
-  std::optional<int> bound_rounds;   // rounds of a sparse job's lower bound that solve pairs exactly
+  // The GA's settings by their job-file keys (sequence.<key>, docs/formats.md; ga_keys() lists
+  // them), e.g. ga["generations"] = 500, ga["time_limit"] = 5.0, ga["seed"] = 7; unset: the job
+  // file's defaults. Each value goes by the job file's rule for its key, in its words, and a key
+  // ga_keys() does not list is an Error (2).
+  std::map<std::string, GaValue> ga;
+  static std::vector<std::string> ga_keys();  // in the job file's order
   int threads = 0;                   // 0: all cores
   bool progress = false;             // the progress lines on stderr
   bool handle_signals = false;       // as MatrixOptions::handle_signals

@@ -46,7 +46,7 @@ api::PlanSettings paper8_settings() {
   s.transfer.optimize_path = true;
   s.transfer.starts = 4;
   s.ik = {"front_up"};
-  s.seed = 1;
+  s.ga["seed"] = 1;
   s.threads = kThreads;
   return s;
 }
@@ -151,7 +151,7 @@ TEST(PlanTour, BadSettingsAreBadInput) {
   bad_start.start = static_cast<int>(points.size());
   EXPECT_EQ(error_code([&] { api::plan_tour(robot, points, api::Obstacles(), bad_start); }), api::kBadInput);
   api::PlanSettings bad_ga;
-  bad_ga.islands = 0;
+  bad_ga.ga["islands"] = 0;
   EXPECT_EQ(error_code([&] { api::plan_tour(robot, points, api::Obstacles(), bad_ga); }), api::kBadInput);
   EXPECT_EQ(error_code([&] { api::plan_tour(robot, std::vector<Eigen::Vector3d>{points.front()}); }), api::kBadInput);
   const std::vector<Eigen::VectorXd> two = {Eigen::Vector3d(0.3, 0.6, -1.0), Eigen::Vector3d(-0.5, 1.1, -0.4)};
@@ -303,9 +303,9 @@ TEST(PlanTour, RefusesEveryBadValueWithItsArgumentName) {
        "expected one surface normal per point (3), got 1"},
       {"start beyond the points", [](auto& s) { s.start = 3; }, "start", "expected a 0-based point index in [0, 2], found 3"},
       {"start below -1", [](auto& s) { s.start = -2; }, "start", "expected a 0-based point index in [0, 2], found -2"},
-      {"no islands", [](auto& s) { s.islands = 0; }, "islands", "expected an integer >= 1, found 0"},
-      {"a target gap", [](auto& s) { s.target_gap = 5.0; }, "target_gap", "found 5"},
-      {"migrants", [](auto& s) { s.migrants = 50; s.population = 40; }, "migrants",
+      {"no islands", [](auto& s) { s.ga["islands"] = 0; }, "islands", "expected an integer >= 1, found 0"},
+      {"a target gap", [](auto& s) { s.ga["target_gap"] = 5.0; }, "target_gap", "found 5"},
+      {"migrants", [](auto& s) { s.ga["migrants"] = 50; s.ga["population"] = 40; }, "migrants",
        "expected migrants < population, found migrants 50 with population 40"},
       {"a tool rotation step", [](auto& s) { s.tool_rotation_step_deg = 400.0; }, "tool_rotation_step_deg",
        "expected a step <= 360 degrees, found 400"},

@@ -205,6 +205,30 @@ SAME_RULE = [
 ]
 
 
+def job_ga_keys():
+    """The GA keys of a job file's sequence: section as `robotour validate` echoes them (it writes
+    every key of the GA's field table), without matrix and candidates, which are not the GA's."""
+    echo = cli("validate", JOB).stdout
+    section = echo.split("\nsequence:\n", 1)[1]
+    keys = []
+    for line in section.splitlines():
+        if not line.startswith("  "):
+            break
+        keys.append(line.split(":", 1)[0].strip())
+    return [k for k in keys if k not in ("matrix", "candidates")]
+
+
+def test_every_ga_key_of_a_job_file_is_a_plan_tour_keyword():
+    # -1 is below every GA key's range (the seed's too): the error names the key only if the
+    # keyword reached the key's rule, an unknown keyword is refused in other words.
+    keys = job_ga_keys()
+    assert "generations" in keys and "seed" in keys, keys
+    for key in keys:
+        with pytest.raises(robotour.Error) as e:
+            robotour.plan_tour(robotour.Robot("elbow3"), THREE, **{key: -1})
+        assert e.value.code == 2 and f"argument: {key}: expected " in str(e.value), (key, str(e.value))
+
+
 @pytest.mark.parametrize("keywords, argument, job_keys, key", SAME_RULE, ids=[c[1] + "=" + str(list(c[0].values())[0])
                                                                              for c in SAME_RULE])
 def test_plan_tour_refuses_what_a_job_file_refuses_in_its_words(tmp_path, keywords, argument, job_keys, key):

@@ -1,7 +1,8 @@
 // The TransferResult field table (solvers/transfer/transfer_fields.hpp) and everything built on it:
 // a result with every field set to a distinct value survives the cache, results.h5 and JSON
 // unchanged, and the table cannot silently miss a member of the struct. Likewise the GaSettings
-// table (solvers/tour/ga/ga_fields.hpp) names every member, and the run's timings and pair counts
+// table (solvers/tour/ga/ga_fields.hpp) names every member, each of its job keys is a key of the
+// library's PlanSettings::ga and reaches the plan of a job, and the run's timings and pair counts
 // (engine/output/run_stats_fields.hpp) reach summary.json and results.h5 under the same names.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -16,10 +17,16 @@
 #include <string>
 #include <tuple>
 #include <type_traits>
+#include <vector>
 
+#include <fmt/format.h>
+
+#include "api/pipeline.hpp"
+#include "api/plan_settings.hpp"
 #include "engine/output/outputs.hpp"
 #include "engine/output/run_stats_fields.hpp"
 #include "io/hdf5_util.hpp"
+#include "io/input_error.hpp"
 #include "io/transfer_cache.hpp"
 #include "io/transfer_columns.hpp"
 #include "io/transfer_json.hpp"
@@ -126,6 +133,77 @@ TEST(FieldTable, GaSettingDefaultsAreAcceptedJobValues) {
     }
   });
   EXPECT_LT(d.migrants, d.population);  // the job file's cross-field rule
+}
+
+namespace {
+
+// A value of a job-scope GA field other than its default that the job file accepts: one above it
+// (every such field's maximum lies further up; the tests below fail loudly if one does not).
+template <class Field>
+typename Field::type other_than_default(const Field& field) {
+  using T = typename Field::type;
+  return static_cast<T>(GaSettings{}.*field.member + 1);
+}
+
+}  // namespace
+
+// Every job-scope row of the table is a key of the library's PlanSettings::ga (in the table's
+// order), reaches its own GaSettings member and is refused out of its range in the job file's
+// way, naming the key: a row the library could not set fails here.
+TEST(FieldTable, EveryJobGaSettingIsAPlanSettingsKey) {
+  std::vector<std::string> job_names;
+  for_each_ga_setting_field([&](const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::type;
+    if (field.scope != GaSettingScope::job) return;
+    job_names.emplace_back(field.name);
+    api::PlanSettings s;
+    const T v = other_than_default(field);
+    s.ga[field.name] = v;
+    const GaSettings got = api::ga_settings(s);
+    EXPECT_EQ(got.*field.member, v) << field.name;
+    GaSettings expected;
+    expected.*field.member = v;
+    bool others_default = true;
+    for_each_ga_setting_field([&](const auto& other) {
+      if (!(got.*other.member == expected.*other.member)) others_default = false;
+    });
+    EXPECT_TRUE(others_default) << field.name << " changed another setting";
+    // Below every field's minimum (the seed's: 0).
+    if constexpr (std::is_same_v<T, std::uint64_t>)
+      s.ga[field.name] = -1LL;
+    else
+      s.ga[field.name] = field.min - 1;
+    try {
+      api::ga_settings(s);
+      ADD_FAILURE() << field.name << " = its minimum - 1 was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where, field.name);
+    }
+  });
+  EXPECT_EQ(api::PlanSettings::ga_keys(), job_names);
+  api::PlanSettings unknown;
+  unknown.ga["generation"] = 5;
+  EXPECT_THROW(api::ga_settings(unknown), InputError);
+}
+
+// A job file's every GA key reaches the plan the job pipeline builds from it (api/pipeline.cpp,
+// through PlanSettings::ga) with its value.
+TEST(FieldTable, EveryJobGaKeyReachesTheJobsPlan) {
+  TempDir dir;
+  std::string sequence;
+  for_each_ga_setting_field([&](const auto& field) {
+    if (field.scope == GaSettingScope::job) sequence += fmt::format("  {}: {}\n", field.name, other_than_default(field));
+  });
+  const fs::path job = dir.path / "job.yaml";
+  std::ofstream(job) << "name: t\nrobot: {model: elbow3}\n"
+                     << "task: {points: [[1.0, 0.0, 0.5], [1.0, 0.2, 0.5], [1.0, -0.2, 0.4]]}\n"
+                     << "sequence:\n" << sequence;
+  const JobPlan plan = load_job_plan(job.string());
+  for_each_ga_setting_field([&](const auto& field) {
+    if (field.scope == GaSettingScope::job) {
+      EXPECT_EQ(plan.ga.*field.member, other_than_default(field)) << field.name;
+    }
+  });
 }
 
 TEST(FieldTable, DistinctResultsReallyDifferInEveryField) {

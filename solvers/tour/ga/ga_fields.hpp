@@ -2,7 +2,8 @@
 // The field table of GaSettings (ga_settings.hpp): the one place that lists its members by name,
 // meaning and, for those a job file sets, the accepted range. Everything that reads, prints or
 // sends the GA settings iterates this table instead of naming the members again: the job file's
-// `sequence:` section and its echo by `validate` (io/job_file.cpp) and the MPI wire
+// `sequence:` section and its echo by `validate` (io/job_file.cpp), the library's PlanSettings::ga
+// and so plan_tour's Python keywords (api/plan_settings.cpp, api/pipeline.cpp) and the MPI wire
 // (engine/mpi/wire.cpp). The job file holds a whole GaSettings (SequenceConfig::ga), so the
 // defaults are GaSettings' member initialisers and nothing else.
 //
@@ -16,8 +17,8 @@
 // hidden in padding cannot slip past).
 //
 // Adding a setting: its default in ga_settings.hpp, an entry here (scope job makes it the key
-// `sequence.<name>`, echoed by `validate`, and needs a line in jobs/example_annotated.yaml and
-// docs/formats.md). The order of the job keys is the order of the echo and of the "expected one
+// `sequence.<name>`, echoed by `validate`, a key of PlanSettings::ga and a Python keyword of
+// plan_tour, and needs a line in jobs/example_annotated.yaml and docs/formats.md). The order of the job keys is the order of the echo and of the "expected one
 // of" list of an unknown key; the order of all entries is the order on the wire.
 #include <cstdint>
 #include <limits>
