@@ -70,7 +70,16 @@ bool refines(const TransferResult& cached, const TransferResult& base, int knots
          cached.via_slopes == base.via_slopes && cached.time <= base.time;
 }
 
-// Re-times transfers with one TransferRefiner per thread, the cache in front of them.
+// What a transfer is refined with: the sharp grid alone, or (on a job with refine_knots > 0) the
+// richer path as well. The tours' own transfers take the richer path; the neighbours only the
+// sharp grid: they are there for the re-sequencing GA to weigh, at ~0.2 ms each instead of the
+// richer path's ~4.5 ms, and three quarters of the refined transfers are neighbours
+// (bench/RESULTS.md, "Tour refinement in the engine"). A neighbour that a new tour takes up is
+// refined with the richer path then.
+enum class Refinement { sharp_grid, richer_path };
+
+// Re-times transfers with TransferRefiners per thread (one for the sharp grid, one for the richer
+// path), the cache in front of them.
 class PairRefiner {
  public:
   PairRefiner(const RefineJob& job, const RunRecord& run, RefinedTransfers& refined, RefinementSummary& summary)
@@ -78,21 +87,33 @@ class PairRefiner {
         refined_(refined),
         summary_(summary),
         settings_(job.plan.transfer),
-        refiners_([&plan = job.plan] {
+        sharp_refiners_([&plan = job.plan] {
+          return std::make_unique<TransferRefiner>(plan.model, plan.cell.planes, plan.transfer, plan.refine_grid,
+                                                   plan.cell.collision, 0);
+        }),
+        rich_refiners_([&plan = job.plan] {
           return std::make_unique<TransferRefiner>(plan.model, plan.cell.planes, plan.transfer, plan.refine_grid,
                                                    plan.cell.collision, plan.refine_knots);
         }),
         grid_(job.plan.refine_grid),
-        knots_(job.plan.cell.checks_collision() ? 0 : job.plan.refine_knots),
-        context_(make_refined_cache_context(make_cell_cache_context(job.plan.model.name, job.plan.model.fingerprint(),
-                                                                    job.plan.cell, job.plan.transfer),
-                                            job.plan.refine_grid, job.plan.refine_knots)),
-        cache_(job.cache) {}
+        knots_(job.plan.cell.checks_collision() ? 0 : job.plan.refine_knots) {
+    const CacheContext matrix = make_cell_cache_context(job.plan.model.name, job.plan.model.fingerprint(), job.plan.cell,
+                                                        job.plan.transfer);
+    // A sharp-grid record is the same record a job without the richer path stores, so it shares
+    // that job's key; the richer path's records (the cubic kept where no richer path verified
+    // faster) have their own. Without the richer path every record is under the job's key.
+    rich_context_ = make_refined_cache_context(matrix, job.plan.refine_grid, job.plan.refine_knots);
+    sharp_context_ = knots_ > 0 ? make_refined_cache_context(matrix, job.plan.refine_grid, 0) : rich_context_;
+    cache_ = job.cache;
+  }
 
-  // Refines every transfer of `pairs` not refined yet; new records go to the cache as one batch.
-  // The cache is asked in the pairs' order, the misses are refined in parallel (each on its own,
-  // so the results do not depend on the threads) and kept in the pairs' order.
-  void refine(const std::vector<ConfigPair>& pairs) {
+  // Refines every transfer of `pairs` not refined yet as `how` asks (a transfer refined on the
+  // sharp grid alone is refined again when the richer path is asked for); new records go to the
+  // cache as one batch. The cache is asked in the pairs' order, the misses are refined in parallel
+  // (each on its own, so the results do not depend on the threads) and kept in the pairs' order.
+  void refine(const std::vector<ConfigPair>& pairs, Refinement how) {
+    const bool rich = how == Refinement::richer_path && knots_ > 0;
+    const CacheContext& context = rich ? rich_context_ : sharp_context_;
     struct Miss {
       std::size_t slot;
       ConfigPair pair;
@@ -103,27 +124,25 @@ class PairRefiner {
     for (const auto& [a, b] : pairs) {
       const std::size_t slot = run_.matrix.index(a, b);
       // A pair the matrix does not hold or did not solve has no path to re-time (its tour is +inf).
-      if (slot == TransferMatrix::npos || !run_.matrix.solved[slot] || refined_.find(slot) || queued.count(slot)) continue;
+      if (slot == TransferMatrix::npos || !run_.matrix.solved[slot] || queued.count(slot)) continue;
+      if (refined_.find(slot) && (!rich || rich_slots_.count(slot))) continue;
       const TransferResult& base = run_.matrix.results[slot];
-      const CacheKey key = transfer_cache_key(context_, run_.configs[a].q, run_.configs[b].q);
+      const CacheKey key = transfer_cache_key(context, run_.configs[a].q, run_.configs[b].q);
       const std::optional<TransferResult> hit = cache_ ? cache_->find(key) : std::nullopt;
-      if (hit && refines(*hit, base, knots_)) {
+      if (hit && refines(*hit, base, rich ? knots_ : 0)) {
         const bool faster = hit->time < base.time;  // the refiner keeps only a strictly faster law
         const int knots = HermitePath::interior_knots_of(static_cast<int>(hit->slopes.size()),
                                                          static_cast<int>(base.slopes.size()) / 2);
-        RefinedTransfer t{*hit, faster ? grid_ : settings_.grid, faster, knots};
-        ++summary_.from_cache;
-        ++summary_.transfers;
-        if (t.refined) ++summary_.faster;
-        refined_.by_slot.emplace(slot, std::move(t));
+        keep(slot, RefinedTransfer{*hit, faster ? grid_ : settings_.grid, faster, knots}, rich, true);
         continue;
       }
       queued.insert(slot);
       misses.push_back({slot, {a, b}, key});
     }
     std::vector<RefinedTransfer> done(misses.size());
+    auto& refiners = rich ? rich_refiners_ : sharp_refiners_;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, misses.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      TransferRefiner& refiner = *refiners_.local();
+      TransferRefiner& refiner = *refiners.local();
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
         const auto [a, b] = misses[i].pair;
         done[i] = refiner.refine(run_.configs[a].q, run_.configs[b].q, run_.matrix.results[misses[i].slot]);
@@ -132,11 +151,14 @@ class PairRefiner {
     std::vector<std::pair<CacheKey, TransferResult>> records;
     for (std::size_t i = 0; i < misses.size(); ++i) {
       records.emplace_back(misses[i].key, done[i].result);
-      ++summary_.transfers;
-      if (done[i].refined) ++summary_.faster;
-      refined_.by_slot.emplace(misses[i].slot, std::move(done[i]));
+      keep(misses[i].slot, std::move(done[i]), rich, false);
     }
-    if (cache_ && !cache_->read_only() && !records.empty()) cache_->append_batch(records, context_);
+    if (cache_ && !cache_->read_only() && !records.empty()) cache_->append_batch(records, context);
+    // Counted per distinct transfer, by its latest record.
+    summary_.transfers = refined_.by_slot.size();
+    summary_.faster = static_cast<std::size_t>(std::count_if(refined_.by_slot.begin(), refined_.by_slot.end(),
+                                                             [](const auto& e) { return e.second.refined; }));
+    summary_.from_cache = cached_slots_.size();
   }
 
   // The time the tours use for a → b: the refined one where there is one.
@@ -146,15 +168,24 @@ class PairRefiner {
   }
 
  private:
+  void keep(std::size_t slot, RefinedTransfer t, bool rich, bool from_cache) {
+    refined_.by_slot.insert_or_assign(slot, std::move(t));
+    if (rich) rich_slots_.insert(slot);
+    if (from_cache) cached_slots_.insert(slot);
+    else cached_slots_.erase(slot);
+  }
+
   const RunRecord& run_;
   RefinedTransfers& refined_;
   RefinementSummary& summary_;
   TransferSettings settings_;
-  tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> refiners_;
+  tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> sharp_refiners_, rich_refiners_;
   int grid_;   // transfer.refine_grid
   int knots_;  // the richer path's interior knots the refiners try (0 in a robot cell)
-  CacheContext context_;
-  TransferCache* cache_;
+  CacheContext sharp_context_, rich_context_;
+  TransferCache* cache_ = nullptr;
+  std::set<std::size_t> rich_slots_;    // refined with the richer path (when knots_ > 0)
+  std::set<std::size_t> cached_slots_;  // whose latest record came from the cache
 };
 
 // The tour timed on the refined transfers (lengths and angular travel are the paths', unchanged).
@@ -187,7 +218,7 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
   for (int i = 0; i < 3; ++i) summary.matrix_time[i] = tours[i]->total_time;
   PairRefiner refiner(job, run, run.refined, summary);
   for (MethodTour* t : tours) {
-    refiner.refine(tour_pairs(t->configs, run.closed));
+    refiner.refine(tour_pairs(t->configs, run.closed), Refinement::richer_path);
     *t = retimed(*t, run, refiner);
   }
 
@@ -196,7 +227,7 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
   summary.resequenced = !run.matrix.is_sparse();
   if (summary.resequenced) {
     TourProblem problem = time_tour_problem(run.matrix, run.configs, job.tour);
-    refiner.refine(neighbour_pairs(run, run.tours.min_time.configs));
+    refiner.refine(neighbour_pairs(run, run.tours.min_time.configs), Refinement::sharp_grid);
     for (int round = 0; round < kRefineRounds; ++round) {
       for (const auto& [slot, t] : run.refined.by_slot) {
         const auto [a, b] = run.matrix.pair_of(slot);
@@ -215,8 +246,8 @@ void refine_run_tours(const RefineJob& job, RunRecord& run) {
         break;
       }
       ++summary.tour_changes;
-      refiner.refine(tour_pairs(ga.best.nodes, run.closed));
-      refiner.refine(neighbour_pairs(run, ga.best.nodes));
+      refiner.refine(tour_pairs(ga.best.nodes, run.closed), Refinement::richer_path);
+      refiner.refine(neighbour_pairs(run, ga.best.nodes), Refinement::sharp_grid);
       run.tours.min_time =
           retimed(evaluate_tour("min_time", ga.best.order, ga.best.nodes, run.matrix, run.closed), run, refiner);
     }

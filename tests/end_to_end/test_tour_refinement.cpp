@@ -293,10 +293,17 @@ TEST_F(TourRefinement, RicherPathToursAreVerifiedExportedAndCached) {
   EXPECT_EQ(s["methods"].dump(), b["methods"].dump());
   EXPECT_EQ(slurp(dir / "out" / "trajectory.csv"), slurp(dir / "again" / "trajectory.csv"));
 
-  // The sharp grid alone under the same cache: its own key, nothing of it cached yet.
+  // The sharp grid alone under the same cache: the richer job refined its neighbours on the sharp
+  // grid alone and stored them under the sharp grid's key, so they are found; the tours'
+  // transfers took the richer path, whose records have their own key, and are redone.
   write_job(kRefineGrid);
   ASSERT_EQ(run("run", "cubic", cache).exit_code, 0);
-  EXPECT_EQ(summary("cubic")["refinement"]["from_cache"], 0);
+  const json c = summary("cubic");
+  EXPECT_GT(c["refinement"]["from_cache"].get<int>(), 0);
+  EXPECT_LT(c["refinement"]["from_cache"].get<int>(), c["refinement"]["transfers"].get<int>());
+  // Those records are the sharp grid's own: the same tours as without a cache, to the bit.
+  ASSERT_EQ(run("run", "cubic_fresh", "--cache none").exit_code, 0);
+  EXPECT_EQ(c["methods"].dump(), summary("cubic_fresh")["methods"].dump());
 }
 
 TEST_F(TourRefinement, RefineKnotsIsCheckedAndEchoed) {
