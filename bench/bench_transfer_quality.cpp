@@ -6,6 +6,7 @@
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
 //                          [--refine G] [--refine-knots K1,K2,...] [--refine-restarts R]
+//                          [--refine-continuation] [--refine-tolerance T]
 //                          [--collocation M] [--collocation-intervals K] [--reference FILE] [--switches]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
@@ -39,7 +40,10 @@
 // K + 1 at or above G, and prints each one's gain, CPU per pair, its time above the best known (the
 // best cubic on the matrix grid, so a negative gap is the refinement's gain over the family and the
 // grid) and, with --collocation, its gap to the reference; --refine-restarts R restarts the richer
-// path's SLSQP up to R times from its own result (TransferRefiner's `restarts`).
+// path's SLSQP up to R times from its own result (TransferRefiner's `restarts`),
+// --refine-continuation runs the nested families up to K first (TransferRefiner's `continuation`:
+// 1, 3, 7 for K = 7) and --refine-tolerance T sets the richer path's SLSQP tolerance (default:
+// the search's).
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -235,15 +239,25 @@ void improve(BestKnown& best, const PairSet& s, const std::vector<TransferResult
   }
 }
 
+// How the richer path runs (TransferRefiner's arguments of the same names).
+struct RichOptions {
+  int restarts = 0;
+  bool continuation = false;
+  double tolerance = 0.0;  // 0: the search's
+};
+
 // The chosen paths re-timed on `grid` intervals (TransferRefiner, with the richer path of `knots`
-// interior knots and its SLSQP `restarts` when knots > 0), one refiner per thread.
+// interior knots run as `rich` says when knots > 0), one refiner per thread.
 std::vector<RefinedTransfer> refine_all(const PairSet& s, const TransferSettings& settings, int grid,
                                         const std::vector<TransferResult>& r, std::vector<double>* cpu_seconds,
-                                        int knots = 0, int restarts = 0) {
+                                        int knots = 0, const RichOptions& rich = {}) {
   std::vector<RefinedTransfer> out(r.size());
   if (cpu_seconds) cpu_seconds->assign(r.size(), 0.0);
   tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> per_thread(
-      [&] { return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots, restarts); });
+      [&] {
+        return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots, rich.restarts,
+                                                 rich.continuation, rich.tolerance);
+      });
   tbb::parallel_for(std::size_t{0}, r.size(), [&](std::size_t i) {
     TransferRefiner& refiner = *per_thread.local();
     const double started = thread_cpu_seconds();
@@ -286,12 +300,12 @@ struct RichRefinement {
 // table after this run's results), and CPU per pair.
 std::vector<RichRefinement> print_rich_refinements(const PairSet& s, const TransferSettings& settings, int grid,
                                                    const std::vector<int>& knots, const std::vector<TransferResult>& r,
-                                                   const BestKnown& best, int restarts) {
+                                                   const BestKnown& best, const RichOptions& options) {
   std::vector<RichRefinement> out;
   for (const int k : knots) {
     RichRefinement rich{k, (grid + k) / (k + 1) * (k + 1), {}};
     std::vector<double> cpu;
-    rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k, restarts);
+    rich.refined = refine_all(s, settings, rich.grid, r, &cpu, k, options);
     std::vector<double> gain, ms, above_best;
     int richer = 0;
     double total_ms = 0.0;
@@ -456,7 +470,8 @@ int main(int argc, char** argv) {
   bool solver_per_pair = false, switches = false;
   int threads = 2;
   int worst = 0;
-  int refine_grid = 0, collocation_pairs = 0, refine_restarts = 0;
+  int refine_grid = 0, collocation_pairs = 0;
+  RichOptions rich_options;  // --refine-restarts, --refine-continuation, --refine-tolerance
   std::vector<int> refine_knots;  // --refine-knots
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
@@ -482,7 +497,9 @@ int main(int argc, char** argv) {
     else if (a == "--refine") refine_grid = std::stoi(next());
     else if (a == "--collocation") collocation_pairs = std::stoi(next());
     else if (a == "--reference") reference_file = next();
-    else if (a == "--refine-restarts") refine_restarts = std::stoi(next());
+    else if (a == "--refine-restarts") rich_options.restarts = std::stoi(next());
+    else if (a == "--refine-continuation") rich_options.continuation = true;
+    else if (a == "--refine-tolerance") rich_options.tolerance = std::stod(next());
     else if (a == "--collocation-intervals") collocation.intervals = std::stoi(next());
     else if (a == "--switches") switches = true;
     else if (a == "--refine-knots") {
@@ -569,7 +586,7 @@ int main(int argc, char** argv) {
     std::vector<RefinedTransfer> refined;
     if (refine_grid > 0) print_refinement(s, tested, refine_grid, r, refined);
     const std::vector<RichRefinement> rich =
-        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best, refine_restarts)
+        refine_grid > 0 ? print_rich_refinements(s, tested, refine_grid, refine_knots, r, best, rich_options)
                         : std::vector<RichRefinement>{};
     if (collocation_pairs > 0) {
       print_collocation(s, tested, collocation, collocation_pairs, r, refined, rich, references, switches);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/QR>
+
 #include "solvers/robot/kinematics.hpp"
 
 namespace robotour {
@@ -60,8 +62,10 @@ HermitePath::HermitePath(const JointVec& qa, const JointVec& qb, const Slopes& s
 int HermitePath::interior_knots_of(int parameters, int dof) {
   if (dof <= 0 || parameters % dof != 0) return -1;
   const int k = parameters / dof - 2;
-  return k >= 0 && k <= kMaxInteriorKnots ? k : -1;
+  return k >= 0 && k <= max_interior_knots(dof) ? k : -1;
 }
+
+int HermitePath::max_interior_knots(int dof) { return dof > 0 ? kMaxSlopes / dof - 2 : 0; }
 
 namespace {
 
@@ -166,10 +170,37 @@ Slopes HermitePath::reversed_parameters(const Slopes& u, int dof) {
 }
 
 Slopes HermitePath::with_interior_knots(const Slopes& slopes, int k) {
-  if (k < 0 || k > kMaxInteriorKnots) throw std::invalid_argument("with_interior_knots: k out of range");
   const int n = static_cast<int>(slopes.size()) / 2;
+  if (k < 0 || k > max_interior_knots(n)) throw std::invalid_argument("with_interior_knots: k out of range");
   Slopes u = Slopes::Zero((2 + k) * n);
   u.head(2 * n) = slopes.head(2 * n);
+  return u;
+}
+
+namespace {
+// Fit samples per piece of the finer spline in with_knots: more than its four polynomial
+// coefficients, so the least-squares system has full rank and an exact fit is recovered.
+constexpr int kFitSamplesPerPiece = 6;
+}  // namespace
+
+Slopes HermitePath::with_knots(const HermitePath& path, int k) {
+  const int dof = path.dof();
+  if (k < path.interior_knots() || k > max_interior_knots(dof)) throw std::invalid_argument("with_knots: k out of range");
+  const int blocks = 2 + k;
+  const int samples = kFitSamplesPerPiece * (k + 1) + 1;
+  // q(s) − a(s)·qa − b(s)·qb = Σ_i w_i(s)·u_i at every sample, the same weights for every joint.
+  Eigen::MatrixXd weights(samples, blocks), rhs(samples, dof);
+  for (int m = 0; m < samples; ++m) {
+    const double s = static_cast<double>(m) / (samples - 1);
+    const PathWeights w = path_weights(k, s);
+    const JointVec q = path.position(s);
+    for (int c = 0; c < blocks; ++c) weights(m, c) = w.w[static_cast<std::size_t>(c)];
+    for (int j = 0; j < dof; ++j) rhs(m, j) = q[j] - w.a * path.start()[j] - w.b * path.end()[j];
+  }
+  const Eigen::MatrixXd x = weights.colPivHouseholderQr().solve(rhs);
+  Slopes u(blocks * dof);
+  for (int c = 0; c < blocks; ++c)
+    for (int j = 0; j < dof; ++j) u[c * dof + j] = x(c, j);
   return u;
 }
 

@@ -5,7 +5,7 @@
 //
 // u = (ra, rb), 2·dof values, is the cubic Hermite path with end slopes ra and rb: the path of the
 // matrix search. The refinement's richer family (docs/path_optimisers.md, "The richer path
-// family") appends k = 1..kMaxInteriorKnots joint vectors d_1..d_k: the path is then the clamped
+// family") appends k = 1..max_interior_knots(dof) joint vectors d_1..d_k: the path is then the clamped
 // cubic B-spline on the uniform knots i/(k+1) whose end slopes are ra and rb and whose k free
 // control points are those of the cubic (ra, rb) (knot insertion reproduces the cubic exactly)
 // plus d_1..d_k. It is C2: q, its first and its second derivative are continuous at the knots,
@@ -24,7 +24,7 @@ namespace robotour {
 class HermitePath {
  public:
   HermitePath() = default;
-  // `slopes`: 2·dof values (the cubic) or (2 + k)·dof with 1 ≤ k ≤ kMaxInteriorKnots (the
+  // `slopes`: 2·dof values (the cubic) or (2 + k)·dof with 1 ≤ k ≤ max_interior_knots(dof) (the
   // B-spline with k interior knots). Throws std::invalid_argument for any other length.
   HermitePath(const JointVec& qa, const JointVec& qb, const Slopes& slopes);
 
@@ -41,6 +41,16 @@ class HermitePath {
   // The interior knots k of a parameter vector of `parameters` values for `dof` joints (−1: not a
   // valid length).
   static int interior_knots_of(int parameters, int dof);
+  // The most interior knots a parameter vector for `dof` joints holds: Slopes' capacity
+  // (kMaxSlopes) less the two end slopes, so at least kMaxInteriorKnots (six and seven joints,
+  // the job key's bound for any arm) and 9 for three joints, whose gap to the free-path reference
+  // needs about 7 (bench/RESULTS.md, "Free-path reference and sharp grid").
+  static int max_interior_knots(int dof);
+  // The parameters of `path` as the B-spline with k interior knots, k ≥ path.interior_knots(): the
+  // least-squares fit of the positions, which is the same path to rounding when path's knots are
+  // among the new ones (uniform knots nest when k + 1 is a multiple of path's k + 1; the cubic
+  // nests in any). The richer path's continuation starts each finer family from it.
+  static Slopes with_knots(const HermitePath& path, int k);
 
   const JointVec& start() const { return qa_; }
   const JointVec& end() const { return qb_; }

@@ -434,17 +434,18 @@ bool detail::SensitivityPass<kDof, kBlocks>::gradient(const RobotModel& model, c
   return true;
 }
 
-static_assert(kMinDof == 3 && kMaxDof == 7 && kMaxInteriorKnots == 3, "one SensitivityPass per joint count and family");
+static_assert(kMinDof == 3 && kMaxDof == 7, "one SensitivityPass per joint count");
 
 namespace {
-template <int kDof>
+// One pass per parameter count a path of kDof joints can have: the cubic's 2 blocks up to what
+// Slopes holds (HermitePath::max_interior_knots).
+template <int kDof, int kBlocks = 2>
 std::unique_ptr<detail::SensitivityPassBase> make_pass_for(int blocks) {
-  switch (blocks) {
-    case 2: return std::make_unique<detail::SensitivityPass<kDof, 2>>();
-    case 3: return std::make_unique<detail::SensitivityPass<kDof, 3>>();
-    case 4: return std::make_unique<detail::SensitivityPass<kDof, 4>>();
-    case 5: return std::make_unique<detail::SensitivityPass<kDof, 5>>();
-    default: throw std::logic_error("ToppraSensitivity: unsupported interior knots " + std::to_string(blocks - 2));
+  if (blocks == kBlocks) return std::make_unique<detail::SensitivityPass<kDof, kBlocks>>();
+  if constexpr (kBlocks * kDof + kDof <= kMaxSlopes) {
+    return make_pass_for<kDof, kBlocks + 1>(blocks);
+  } else {
+    throw std::logic_error("ToppraSensitivity: unsupported interior knots " + std::to_string(blocks - 2));
   }
 }
 std::unique_ptr<detail::SensitivityPassBase> make_pass(int dof, int blocks) {

@@ -9,30 +9,43 @@
 namespace robotour {
 
 namespace {
-int checked_knots(int interior_knots, int refine_grid) {
-  if (interior_knots < 0 || interior_knots > kMaxInteriorKnots)
-    throw std::invalid_argument("the refined path's interior knots must be 0.." + std::to_string(kMaxInteriorKnots));
+int checked_knots(int interior_knots, int refine_grid, int dof) {
+  const int most = HermitePath::max_interior_knots(dof);
+  if (interior_knots < 0 || interior_knots > most)
+    throw std::invalid_argument("the refined path's interior knots must be 0.." + std::to_string(most));
   if (refine_grid % (interior_knots + 1) != 0)
     throw std::invalid_argument("the refined grid must be a multiple of the refined path's interior knots + 1");
   return interior_knots;
+}
+
+// The families the richer path runs: k alone, or the nested uniform chain that ends at k (k + 1
+// halved while it stays even: 7 → 3 → 1), coarsest first.
+std::vector<int> families(int k, bool continuation) {
+  std::vector<int> out = {k};
+  while (continuation && (out.front() + 1) % 2 == 0 && out.front() > 1) out.insert(out.begin(), (out.front() + 1) / 2 - 1);
+  return out;
 }
 }  // namespace
 
 TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles,
                                  const TransferSettings& settings, int refine_grid,
-                                 std::shared_ptr<const CollisionModel> collision, int interior_knots, int restarts)
+                                 std::shared_ptr<const CollisionModel> collision, int interior_knots, int restarts,
+                                 bool continuation, double tolerance)
     : model_(model),
       geometry_(model_, std::move(obstacles), std::move(collision)),
       settings_(settings),
       refine_grid_(refine_grid),
-      interior_knots_(checked_knots(interior_knots, refine_grid)),
+      interior_knots_(checked_knots(interior_knots, refine_grid, model.dof())),
       restarts_(restarts),
+      families_(families(interior_knots_, continuation)),
+      tolerance_(tolerance > 0.0 ? tolerance : settings.tolerance),
       rich_(interior_knots_ > 0 && !geometry_.has_collision()),
       verifier_(model_, geometry_, refine_grid, settings.check_factor),
       evaluator_(model_, geometry_, refine_grid, refine_grid * settings.check_factor),
       optimizer_() {
   if (refine_grid <= settings.grid) throw std::invalid_argument("the refined grid must be finer than transfer.grid");
   if (restarts < 0) throw std::invalid_argument("the refined path's restarts must not be negative");
+  if (tolerance < 0.0) throw std::invalid_argument("the refined path's tolerance must not be negative");
 }
 
 RefinedTransfer TransferRefiner::refine(const JointVec& qa, const JointVec& qb, const TransferResult& r) {
@@ -71,35 +84,37 @@ RefinedTransfer TransferRefiner::refine(const JointVec& qa, const JointVec& qb, 
   out.result.angular_travel = path.angular_travel();
   out.grid = refine_grid_;
   out.refined = true;
-  out.interior_knots = interior_knots_;
+  out.interior_knots = HermitePath::interior_knots_of(static_cast<int>(u.size()), dof);
   return out;
 }
 
 VerifiedProfile TransferRefiner::rich_path(const JointVec& qa, const JointVec& qb, const Slopes& slopes,
                                            double incumbent, Slopes& u) {
   evaluator_.set_pair(qa, qb);
-  const Slopes start = HermitePath::with_interior_knots(slopes, interior_knots_);
   OptimizerLimits limits;
-  // The end slopes keep the solve's box; the offsets get the same half-width (the scale of the
-  // move), which also scales them for the optimiser.
-  limits.half_width = Slopes::Constant(start.size(), StartSlopes::box_half_widths(qa, qb)[0]);
   limits.max_iterations = settings_.max_iterations;
-  limits.tolerance = settings_.tolerance;
+  limits.tolerance = tolerance_;
   VerifiedProfile best;  // not feasible until a run's point verifies faster than the incumbent
-  Slopes from = start;
-  double last_value = 0.0;
-  for (int attempt = 0; attempt <= restarts_; ++attempt) {
-    const OptimizerRun run = optimizer_.run(evaluator_, from, limits);
-    if (!run.found || (attempt > 0 && !(run.value < last_value))) break;
-    // The run's point passed the certified check on the fine check grid (SlopeEvaluator::certified).
-    const double bound = best.feasible ? best.time : incumbent;
-    const VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified, bound);
-    if (v.feasible && v.time < bound) {
-      best = v;
-      u = run.slopes;
+  Slopes from = HermitePath::with_interior_knots(slopes, families_.front());
+  for (std::size_t family = 0; family < families_.size(); ++family) {
+    if (family > 0) from = HermitePath::with_knots(HermitePath(qa, qb, from), families_[family]);
+    // The end slopes keep the solve's box; the offsets get the same half-width (the scale of the
+    // move), which also scales them for the optimiser.
+    limits.half_width = Slopes::Constant(from.size(), StartSlopes::box_half_widths(qa, qb)[0]);
+    double last_value = 0.0;
+    for (int attempt = 0; attempt <= restarts_; ++attempt) {
+      const OptimizerRun run = optimizer_.run(evaluator_, from, limits);
+      if (!run.found || (attempt > 0 && !(run.value < last_value))) break;
+      // The run's point passed the certified check on the fine check grid (SlopeEvaluator::certified).
+      const double bound = best.feasible ? best.time : incumbent;
+      const VerifiedProfile v = verifier_.verify(HermitePath(qa, qb, run.slopes), Verifier::Geometry::certified, bound);
+      if (v.feasible && v.time < bound) {
+        best = v;
+        u = run.slopes;
+      }
+      last_value = run.value;
+      from = run.slopes;
     }
-    last_value = run.value;
-    from = run.slopes;
   }
   return best;
 }

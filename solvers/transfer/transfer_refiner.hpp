@@ -17,7 +17,14 @@
 // replaces the sharp-grid result only when it verifies strictly faster. `restarts` > 0 runs SLSQP
 // again from its own result, up to that many times while its objective still falls (a fresh
 // quasi-Newton model gets past where the first one stalled); each run's point is verified and the
-// fastest verified one kept, so a restart never makes the result slower. Not in a robot cell: the
+// fastest verified one kept, so a restart never makes the result slower. `continuation` runs the
+// nested uniform families up to k (k = 7: 1, 3, 7 knots; the chain halves k + 1 while it is
+// even), each started from the previous one's last point re-expressed exactly with the finer knots
+// (HermitePath::with_knots), each with its restarts, the fastest verified point of any of them
+// kept: from the cubic SLSQP stops far above what seven knots can do, and the coarser families
+// lead it there (bench/RESULTS.md, "Free-path reference and sharp grid"). The result may then be
+// a coarser family's path (its interior knots say which). `tolerance` > 0 replaces
+// transfer.tolerance for the richer path's SLSQP. Not in a robot cell: the
 // cell's continuous collision check certifies cubics only, so there the richer path is not tried.
 //
 // Properties, tested: the refined time is never above the time of the result it refines (when
@@ -50,16 +57,17 @@ struct RefinedTransfer {
 class TransferRefiner {
  public:
   // `refine_grid` > settings.grid, and a multiple of interior_knots + 1 (the knots are nodes of
-  // the fine grid); 0 ≤ interior_knots ≤ kMaxInteriorKnots. Throws std::invalid_argument
+  // the fine grid, and so are those of the continuation's coarser families); 0 ≤ interior_knots ≤
+  // HermitePath::max_interior_knots(dof). Throws std::invalid_argument
   // otherwise. `collision` is the solver's (TransferSolver's argument of the same name): the
   // refiner only re-times a path whose geometry the solve certified against every plane and, in a
   // robot cell, every collision pair, and its geometry object carries the same obstacles so that
   // nothing it holds describes fewer. With a cell, interior_knots is not used (see above).
   // `restarts` ≥ 0: the richer path's SLSQP restarts (see above); throws std::invalid_argument
-  // when negative.
+  // when negative, as for a negative `tolerance`.
   TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles, const TransferSettings& settings,
                   int refine_grid, std::shared_ptr<const CollisionModel> collision = nullptr, int interior_knots = 0,
-                  int restarts = 0);
+                  int restarts = 0, bool continuation = false, double tolerance = 0.0);
   TransferRefiner(const TransferRefiner&) = delete;
   TransferRefiner& operator=(const TransferRefiner&) = delete;
 
@@ -81,6 +89,8 @@ class TransferRefiner {
   int refine_grid_;
   int interior_knots_;
   int restarts_;
+  std::vector<int> families_;  // the richer path's interior knots, in the order they run
+  double tolerance_;           // the richer path's SLSQP tolerance
   bool rich_;  // interior_knots_ > 0 and no cell
   Verifier verifier_;
   SlopeEvaluator evaluator_;  // T* of the richer family on the fine grid

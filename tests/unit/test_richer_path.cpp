@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <initializer_list>
 #include <stdexcept>
+#include <utility>
 
 #include "solvers/path/hermite_path.hpp"
 
@@ -121,4 +122,42 @@ TEST(RicherPath, AngularTravelAndRangeAreExact) {
   EXPECT_LT((hi - shi).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_NEAR(p.angular_travel(), travel, 1e-8);
   EXPECT_THROW(HermitePath(kQa, kQb, Slopes::Zero(7)), std::invalid_argument);
+}
+
+// Slopes holds up to kMaxSlopes values: 9 interior knots for three joints, the job key's
+// kMaxInteriorKnots for seven; a longer parameter vector is not a path.
+TEST(RicherPath, MaxInteriorKnotsIsWhatSlopesHolds) {
+  EXPECT_EQ(HermitePath::max_interior_knots(3), kMaxSlopes / 3 - 2);
+  EXPECT_GE(HermitePath::max_interior_knots(kMaxDof), kMaxInteriorKnots);
+  const int most = HermitePath::max_interior_knots(3);
+  EXPECT_EQ(HermitePath::interior_knots_of((2 + most) * 3, 3), most);
+  EXPECT_EQ(HermitePath::interior_knots_of((3 + most) * 3, 3), -1);
+  EXPECT_THROW(HermitePath::with_interior_knots(kSlopes, most + 1), std::invalid_argument);
+  EXPECT_EQ(HermitePath(kQa, kQb, HermitePath::with_interior_knots(kSlopes, most)).slopes().size(), (2 + most) * 3);
+}
+
+// with_knots re-expresses a spline with nested finer knots (3 → 7, 1 → 3 → 7) and the cubic with
+// any: the same positions, slopes and curvatures, to rounding; the same path therefore times the
+// same, which the refiner's continuation relies on.
+TEST(RicherPath, WithKnotsIsTheSamePath) {
+  const HermitePath coarse(kQa, kQb, spline_parameters(3, {0.4, -0.3, 0.2, -0.5, 0.6, 0.1, 0.3, 0.2, -0.4}));
+  const HermitePath one(kQa, kQb, spline_parameters(1, {0.4, -0.3, 0.2}));
+  const HermitePath cubic(kQa, kQb, kSlopes);
+  const HermitePath three_of_one(kQa, kQb, HermitePath::with_knots(one, 3));
+  for (const auto& [path, k] : {std::pair{&coarse, 7}, std::pair{&cubic, 5}, std::pair{&one, 3}, std::pair{&three_of_one, 7}}) {
+    const HermitePath finer(kQa, kQb, HermitePath::with_knots(*path, k));
+    ASSERT_EQ(finer.interior_knots(), k);
+    for (double s = 0.0; s <= 1.0; s += 1.0 / 96) {
+      EXPECT_LT((finer.position(s) - path->position(s)).norm(), 1e-12) << "k " << k << " s " << s;
+      EXPECT_LT((finer.first_derivative(s) - path->first_derivative(s)).norm(), 1e-11);
+      EXPECT_LT((finer.second_derivative(s) - path->second_derivative(s)).norm(), 1e-10);
+    }
+  }
+  // Knots that do not nest (3 into 5) cannot carry the same path: the fit differs in curvature.
+  const HermitePath unnested(kQa, kQb, HermitePath::with_knots(coarse, 5));
+  double worst = 0.0;
+  for (double s = 0.0; s <= 1.0; s += 1.0 / 96)
+    worst = std::max(worst, (unnested.second_derivative(s) - coarse.second_derivative(s)).norm());
+  EXPECT_GT(worst, 1e-3);
+  EXPECT_THROW(HermitePath::with_knots(coarse, 2), std::invalid_argument);
 }

@@ -202,10 +202,54 @@ TEST(RicherPathRefinement, RestartsNeverWorseSymmetricAndSometimesFaster) {
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots, -1), std::invalid_argument);
 }
 
+// The continuation (1, 3, 7 knots, each family started from the last): its first family is the
+// one-knot refiner's own run, so it is never above that to the bit, nor above the matrix time;
+// the same bits both ways; measurably faster than one knot somewhere; and the trajectory rebuilt
+// from its parameters on its grid respects every bound at 20 kHz.
+TEST(RicherPathRefinement, ContinuationNeverAboveItsFirstFamilySymmetricAndVerified) {
+  const Pairs p;
+  constexpr int kFinest = 7;
+  TransferSolver solver(p.model, p.planes, p.settings);
+  TransferRefiner sharp(p.model, p.planes, p.settings, kRefineGrid);
+  TransferRefiner one(p.model, p.planes, p.settings, kRefineGrid, nullptr, kKnots);
+  TransferRefiner chain(p.model, p.planes, p.settings, kRefineGrid, nullptr, kFinest, 0, true);
+  double best_gain = 0.0;
+  int finest_kept = 0;
+  for_each_pair_both_ways(p, solver, [&](std::size_t a, const JointVec& qa, const JointVec& qb, const TransferResult& ab,
+                                         const TransferResult& ba) {
+    const RefinedTransfer first = one.refine(qa, qb, ab);
+    const RefinedTransfer rab = chain.refine(qa, qb, ab), rba = chain.refine(qb, qa, ba);
+    expect_never_worse_and_symmetric(ab, ba, sharp.refine(qa, qb, ab), rab, rba, a);
+    EXPECT_LE(rab.result.time, first.result.time) << "pair " << a;
+    EXPECT_EQ(rab.interior_knots, rba.interior_knots);
+    EXPECT_EQ(rab.result.slopes.size(), (2 + rab.interior_knots) * p.model.dof());
+    best_gain = std::max(best_gain, 1.0 - rab.result.time / first.result.time);
+    if (rab.interior_knots != kFinest) return;
+    ++finest_kept;
+    const auto samples = sample_transfer(p.model, qa, qb, rab.result, settings_of(rab, p.settings), 20000.0);
+    EXPECT_EQ(samples.back().t, rab.result.time);
+    EXPECT_LT((samples.back().q - qb).norm(), 1e-12);
+    double worst_tau = 0.0, worst_vel = 0.0;
+    for (const TrajectorySample& s : samples) {
+      const JointVec tau = inverse_dynamics<double>(p.model, s.q, s.qd, s.qdd);
+      worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(p.model.torque_limits).maxCoeff());
+      worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(p.model.velocity_limits).maxCoeff());
+    }
+    EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << "pair " << a;
+    EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << "pair " << a;
+  });
+  EXPECT_GT(finest_kept, 0) << "no pair kept the seven-knot path: the trajectory check proves nothing";
+  EXPECT_GT(best_gain, 1e-3) << "the continuation never beat one knot by 0.1 %";
+  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, kRefineGrid, nullptr, kFinest, 0, true, -1.0),
+               std::invalid_argument);
+}
+
 TEST(RicherPathRefinement, KnotsMustBeGridNodesAndInRange) {
   const Pairs p;
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, 2), std::invalid_argument);  // 200 % 3
-  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, kMaxInteriorKnots + 1), std::invalid_argument);
+  // Past what Slopes holds for three joints, on a grid the knots would divide.
+  const int beyond = HermitePath::max_interior_knots(p.model.dof()) + 1;
+  EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 20 * (beyond + 1), nullptr, beyond), std::invalid_argument);
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, -1), std::invalid_argument);
   EXPECT_NO_THROW(TransferRefiner(p.model, p.planes, p.settings, 201, nullptr, 2));
 }
