@@ -176,19 +176,23 @@ TEST(ToppraSensitivity, FusedAndReferenceGridsGiveTheSameGradient) {
   }
 }
 
-// The richer path family (the cubic B-spline with k = 1..3 interior knots): the same pass gives
-// the (2 + k)·dof parameter derivatives, the offsets' lanes included, equal to central differences
-// of the greedy time where the branch structure holds; on the presets (joint 0 about gravity: its
-// lanes folded into one kernel sample), Coulomb friction and the tilted gravity.
+// The richer path family (the cubic B-spline with k = 1..3 interior knots, and for three joints
+// 7 and 9, the continuation's finest): the same pass gives the (2 + k)·dof parameter derivatives,
+// the offsets' lanes included, equal to central differences of the greedy time where the branch
+// structure holds; on the presets (joint 0 about gravity: its lanes folded into one kernel
+// sample), Coulomb friction and the tilted gravity.
 TEST(ToppraSensitivity, RicherFamilyGradientMatchesCentralDifferences) {
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   constexpr double kStep = 1e-6;
-  int compared = 0, kinked = 0, offsets_compared = 0;
+  // Trials 6 and 7, on three-joint models only: the families past the job key's kMaxInteriorKnots.
+  constexpr int kTrials = 6, kThreeJointTrials = 8;
+  int compared = 0, kinked = 0, offsets_compared = 0, many_knots_compared = 0;
   for (const RobotModel& model : models()) {
-    for (int trial = 0; trial < 6; ++trial) {
+    for (int trial = 0; trial < (model.dof() == 3 ? kThreeJointTrials : kTrials); ++trial) {
       const int dof = model.dof();
-      const int knots = 1 + trial % kMaxInteriorKnots;
+      const int knots = trial < kTrials ? 1 + trial % kMaxInteriorKnots
+                                        : (trial == kTrials ? 7 : HermitePath::max_interior_knots(dof));
       JointVec qa = JointVec::Zero(dof), qb = JointVec::Zero(dof);
       random_pair(rng, uni, qa, qb);
       Slopes u = HermitePath::with_interior_knots(HermitePath::straight_slopes(qa, qb), knots);
@@ -216,9 +220,11 @@ TEST(ToppraSensitivity, RicherFamilyGradientMatchesCentralDifferences) {
         }
         ++compared;
         if (i >= 2 * dof) ++offsets_compared;
+        if (knots > kMaxInteriorKnots) ++many_knots_compared;
       }
     }
   }
   EXPECT_GE(compared, 100) << kinked << " differences straddled a kink";
   EXPECT_GE(offsets_compared, 40);
+  EXPECT_GE(many_knots_compared, 20);
 }
