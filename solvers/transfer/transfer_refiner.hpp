@@ -31,7 +31,8 @@
 // neither the fine grid nor the richer path verifies faster, the result is kept as it is, with its
 // own grid); without friction T(a→b) = T(b→a) for refined times too, to the bit (the verifier and
 // the richer optimisation both work in the canonical direction); the refined trajectory passes the
-// same verification (sample_transfer with the refined grid and the refined path's parameters).
+// same verification (sample_transfer with the refined grid and the refined path's parameters);
+// with `continuation`, the refined time is never above that of its first family run alone.
 #include <memory>
 #include <vector>
 
