@@ -23,6 +23,7 @@ ClearanceProxy::ClearanceProxy(const CollisionModel& model) : model_(model), fie
       const double at = count == 1 ? 0.5 * span : span * i / (count - 1);
       spheres_.push_back({l, first + at * axis, c.radius});
     }
+    link_bound_.push_back({l, 0.5 * (c.a + c.b), 0.5 * span + c.radius});
   }
   first_sphere_.push_back(static_cast<int>(spheres_.size()));
   obstacle_required_.assign(static_cast<std::size_t>(links), -1.0);
@@ -53,14 +54,22 @@ void ClearanceProxy::add_point_gradient(const CollisionData& data, int link, con
 }
 
 double ClearanceProxy::margin(const CollisionData& data, JointVec* gradient) const {
-  std::vector<Vec3> centre(spheres_.size());
+  std::vector<Vec3> centre(spheres_.size()), link_centre(link_bound_.size());
   for (std::size_t s = 0; s < spheres_.size(); ++s) centre[s] = world_centre(data, spheres_[s]);
+  for (std::size_t l = 0; l < link_bound_.size(); ++l) link_centre[l] = world_centre(data, link_bound_[l]);
   double best = std::numeric_limits<double>::infinity();
   int best_sphere = -1, best_other = -1;  // best_other < 0: against the obstacles
   Vec3 best_direction = Vec3::Zero();
   for (int l = 0; l < model_.link_count(); ++l) {
     const double required = obstacle_required_[static_cast<std::size_t>(l)];
     if (required < 0.0) continue;
+    // The interpolated field changes by at most √3 per metre (each of its partial derivatives is
+    // a difference of nodes over their spacing, at most 1 for a distance), so no sphere of the
+    // link reads less than this: the link is passed over without changing the result.
+    const LinkSphere& whole = link_bound_[static_cast<std::size_t>(l)];
+    const double reach = whole.radius - spheres_[static_cast<std::size_t>(first_sphere_[l])].radius;
+    const double spheres_radius = spheres_[static_cast<std::size_t>(first_sphere_[l])].radius;
+    if (field_.distance(link_centre[l]) - std::sqrt(3.0) * reach - spheres_radius - required >= best) continue;
     for (int s = first_sphere_[l]; s < first_sphere_[l + 1]; ++s) {
       Vec3 g;
       const double m = field_.distance(centre[s], gradient ? &g : nullptr) - spheres_[s].radius - required;
@@ -72,7 +81,8 @@ double ClearanceProxy::margin(const CollisionData& data, JointVec* gradient) con
       }
     }
   }
-  for (const auto& [a, b] : self_pairs_)
+  for (const auto& [a, b] : self_pairs_) {
+    if ((link_centre[a] - link_centre[b]).norm() - link_bound_[a].radius - link_bound_[b].radius >= best) continue;
     for (int s = first_sphere_[a]; s < first_sphere_[a + 1]; ++s)
       for (int t = first_sphere_[b]; t < first_sphere_[b + 1]; ++t) {
         const Vec3 apart = centre[s] - centre[t];
@@ -84,6 +94,7 @@ double ClearanceProxy::margin(const CollisionData& data, JointVec* gradient) con
           best_direction = apart.norm() > 0.0 ? Vec3(apart.normalized()) : Vec3::Zero();
         }
       }
+  }
   if (gradient) {
     *gradient = JointVec::Zero(model_.model().dof());
     if (best_sphere >= 0) {

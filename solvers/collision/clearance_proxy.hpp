@@ -45,6 +45,9 @@ class ClearanceProxy {
   const CollisionModel& model_;
   ObstacleField field_;
   std::vector<LinkSphere> spheres_;
+  // Per link: one sphere holding all of its spheres (body frame), so that a link, or a pair of
+  // links, that cannot come closer than the best margin found so far is passed over whole.
+  std::vector<LinkSphere> link_bound_;
   std::vector<int> first_sphere_;  // link l's spheres: [first_sphere_[l], first_sphere_[l + 1])
   std::vector<double> obstacle_required_;  // per link: its required distance to the obstacles (< 0: none)
   std::vector<std::pair<int, int>> self_pairs_;  // link pairs that must keep apart (required 0)
