@@ -28,8 +28,9 @@ template <class S> using JointVecT = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMax
 using JointVec = JointVecT<double>;
 using JointMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
 // The path parameters u of a transfer: the 2·dof Hermite end slopes (ra_1..n, rb_1..n), followed,
-// for the richer path family of the refinement (hermite_path.hpp), by up to
-// kMaxInteriorKnots joint vectors, the offsets of the cubic B-spline's free control points.
+// for the richer path family of the refinement (hermite_path.hpp), by the offsets of the cubic
+// B-spline's free control points: joint vectors, as many as the kMaxSlopes entries hold
+// (HermitePath::max_interior_knots: kMaxInteriorKnots for six or seven joints, more for fewer).
 inline constexpr int kMaxInteriorKnots = 3;
 inline constexpr int kMaxSlopes = (2 + kMaxInteriorKnots) * kMaxDof;
 using Slopes = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSlopes, 1>;
