@@ -479,7 +479,7 @@ SequencingOutcome sequence_sparse_clustered(const std::vector<Vec3>& points, con
   // the matrix is solved before the next round (and after the last), so the reported tour is
   // timed on exact transfers only.
   std::vector<Tour> seeds{distance_tour, by_angle.best};
-  const BoundedGa bounded = bound_min_time(bound_problem(matrix, configs, tour, bound), ga);
+  const BoundedGa bounded = bound_min_time(bound_problem(matrix, configs, tour, bound), ga, tour.exact_times);
   for (int round = 0;; ++round) {
     out.ga = solve_tour(time_problem(matrix, configs, tour, bound), with_progress(bounded.ga, "min_time GA"), seeds);
     const std::vector<ConfigPair> need = missing_tour_pairs(matrix, out.ga.best.nodes, tour.closed);

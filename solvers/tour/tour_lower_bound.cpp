@@ -12,6 +12,7 @@
 
 #include "solvers/tour/ga/ga_reduction.hpp"
 #include "solvers/tour/held_karp.hpp"
+#include "solvers/tour/priced_cluster_bound.hpp"
 
 namespace robotour {
 
@@ -329,11 +330,12 @@ PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exa
   const int m = problem.n_clusters();
   const bool dp = m <= 3 || (m <= std::min(exact_max_clusters, kHeldKarpMaxClusters) && held_karp_work(problem) <= kExactBoundWork);
   if (!exact || max_rounds <= 0 || dp || !problem.sparse || !problem.sparse->unlisted || !problem.closed ||
-      problem.start_cluster >= 0 || !problem.one_node_per_cluster() || !problem.symmetric()) {
+      problem.start_cluster >= 0 || !problem.symmetric()) {
     out.bound = tour_lower_bound(problem, settings, exact_max_clusters);
     out.rounds = 1;
     return out;
   }
+  if (!problem.one_node_per_cluster()) return priced_cluster_bound(problem, exact, max_rounds, settings, exact_max_clusters);
   const SparseCosts& base = *problem.sparse;
   const int n = problem.n_nodes();
   std::vector<int> node_of(u(m));

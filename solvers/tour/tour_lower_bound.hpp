@@ -34,8 +34,8 @@ struct TourBound {
   double value = -std::numeric_limits<double>::infinity();
   // "exact" (DP optimum), "1-tree", "1-tree, 2n transform", "cluster 1-tree",
   // "cluster 1-tree, 2n transform", "cluster 1-tree, node multipliers", "Noon-Bean 1-tree, 2n
-  // transform", "1-tree, pairs priced" (priced_lower_bound), or "none" (the cluster graph would
-  // cost too much).
+  // transform", "1-tree, pairs priced" or "cluster 1-tree, pairs priced" (priced_lower_bound), or
+  // "none" (the cluster graph would cost too much).
   std::string method = "none";
   int iterations = 0;  // subgradient iterations
   int nodes = 0;       // nodes of the graph the 1-trees were built on
@@ -71,13 +71,14 @@ struct PricedBound {
   std::vector<double> values;  // each round's bound
 };
 
-// The Held–Karp bound of a sparse problem (closed, symmetric, one node per cluster, no fixed
-// start) whose unlisted pairs are lower estimates, with the estimates that could enter its
+// The Held–Karp bound of a sparse problem (closed, symmetric, no fixed start) whose unlisted
+// pairs are lower estimates, with the estimates that could enter its
 // 1-tree replaced by exact costs round after round (docs/lower_bounds.md, "Pricing the 1-tree's
 // estimated pairs"): every round's graph is still ≤ the true costs, so each round's value is a
 // bound, and the largest counts. Each round starts the ascent from the last one's penalties; the
-// first is tour_lower_bound's bound to the bit. Any other problem, or an empty `exact`, gets
-// tour_lower_bound. `max_rounds`: at most this many rounds (a job's sequence.bound_rounds,
+// first is tour_lower_bound's bound to the bit. A clustered problem prices the node pairs behind
+// its cluster graph instead (priced_cluster_bound.hpp). Any other problem, or an empty `exact`,
+// gets tour_lower_bound. `max_rounds`: at most this many rounds (a job's sequence.bound_rounds,
 // GaSettings::bound_rounds); 0 or 1 prices nothing.
 PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exact, int max_rounds,
                                const AscentSettings& settings = {}, int exact_max_clusters = kExactBoundClusters);

@@ -398,6 +398,43 @@ TEST(LowerBound, PricedBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
   EXPECT_GT(ratio_priced / trials, 0.9);
 }
 
+// The priced bound of clustered problems (priced_cluster_bound.hpp): on small random clustered
+// instances whose unlisted node pairs are priced far below their cost, never above the DP
+// optimum, its first round tour_lower_bound's bound to the bit, never below it, tighter on most
+// once the node pairs behind the cluster graph are priced, and only estimated pairs asked for.
+TEST(LowerBound, PricedClusterBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
+  std::mt19937 rng(47);
+  int tighter = 0;
+  double ratio_plain = 0.0, ratio_priced = 0.0;
+  const int trials = 40;
+  for (int trial = 0; trial < trials; ++trial) {
+    TourProblem dense = test_support::random_tour_problem(rng, 6 + trial % 4, 3, true, 0.0);
+    if (dense.one_node_per_cluster()) continue;
+    TourProblem sparse = with_estimates(dense, 2, 0.3, 0.2);
+    sparse.cluster = dense.cluster;
+    const double optimum = held_karp(dense).cost;
+    std::size_t asked = 0;
+    const PricedBound priced = priced_lower_bound(sparse, exact_from(dense, sparse, &asked), kBoundRounds, {}, 0);
+    const TourBound plain = tour_lower_bound(sparse, {}, 0);
+    ASSERT_LE(priced.bound.value, optimum) << "trial " << trial;
+    ASSERT_FALSE(priced.values.empty());
+    EXPECT_EQ(priced.values.front(), plain.value) << "trial " << trial;
+    EXPECT_GE(priced.bound.value, plain.value) << "trial " << trial;
+    EXPECT_EQ(priced.priced, asked);
+    ratio_plain += plain.value / optimum;
+    ratio_priced += priced.bound.value / optimum;
+    if (priced.bound.value > plain.value) {
+      ++tighter;
+      EXPECT_EQ(priced.bound.method, "cluster 1-tree, pairs priced") << "trial " << trial;
+    }
+  }
+  std::printf("clustered: mean bound / optimum over %d instances, unlisted pairs at 0.3 × their cost: %.4f, priced "
+              "%.4f (tighter on %d)\n",
+              trials, ratio_plain / trials, ratio_priced / trials, tighter);
+  EXPECT_GT(tighter, trials / 2);
+  EXPECT_GT(ratio_priced / trials, 0.8);
+}
+
 // On the bundled TSPLIB instances with five listed partners per city and every other pair at
 // half its length: the priced bound stays below the proven optimum and comes within 1 % of the
 // dense matrix's own bound, where the estimates alone are far below it. a280 also with the ascent
