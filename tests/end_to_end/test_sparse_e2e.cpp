@@ -266,6 +266,37 @@ TEST_F(SparseE2E, FrictionSequencesOnTheSparseGraphAndMatchesDense) {
   EXPECT_GT(asymmetric, 0);
 }
 
+// A closed clustered sparse job (13 points, ik: all, more clusters than the exact DP takes): the
+// default bound rounds solve exactly the node pairs behind the cluster graph's 1-tree (a higher
+// bound, `cluster 1-tree, pairs priced`), 0 keeps the estimates; the tours are the same either way.
+TEST_F(SparseE2E, ClusteredBoundRoundsPriceTheBoundAndNeverTheTours) {
+  const fs::path priced_job = write_job("cpriced", 13, "sparse", 4, "{grid: 30, starts: 2}", true, "all", "closed");
+  const fs::path plain_job = write_job("cestimates", 13, "sparse", 4, "{grid: 30, starts: 2}", true, "all", "closed");
+  {
+    std::ifstream in(plain_job);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string end = "time_limit: 600}";
+    text.replace(text.find(end), end.size(), "time_limit: 600, bound_rounds: 0}");
+    std::ofstream(plain_job) << text;
+  }
+  const std::string cache = (dir / "clustered.h5").string();
+  for (const auto& [job, out] : {std::pair{priced_job, "cp"}, std::pair{plain_job, "ce"}}) {
+    const CliRun r = run_robotour("run " + job.string() + " --out " + (dir / out).string() + " --cache " + cache +
+                                  " --progress never --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const json priced = summary("cp"), plain = summary("ce");
+  EXPECT_EQ(priced["gap"]["bound_method"], "cluster 1-tree, pairs priced");
+  EXPECT_EQ(plain["gap"]["bound_method"].get<std::string>().find("pairs priced"), std::string::npos);
+  EXPECT_GT(priced["gap"]["lower_bound"].get<double>(), plain["gap"]["lower_bound"].get<double>());
+  EXPECT_LE(priced["gap"]["lower_bound"].get<double>(), priced["methods"]["min_time"]["total_time"].get<double>());
+  for (const char* method : {"min_time", "min_distance", "min_angle"}) {
+    EXPECT_EQ(priced["methods"][method]["order"], plain["methods"][method]["order"]) << method;
+    EXPECT_EQ(priced["methods"][method]["total_time"].get<double>(), plain["methods"][method]["total_time"].get<double>())
+        << method;
+  }
+}
+
 // More clusters than the exact DP takes (14 points, ik: all), open: the sparse run's bound is
 // the cluster 1-tree over exact held times and velocity-limit times elsewhere, the dense run's
 // over every exact time; both stay below both tours.
