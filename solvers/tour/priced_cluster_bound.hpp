@@ -10,8 +10,10 @@
 namespace robotour {
 
 // Each round prices at most this many node pairs per cluster pair, the cheapest estimates
-// first: a cluster pair of two 32-configuration points has 1,024 node pairs, and the next round
-// asks again for the ones still below the least exact cost. 32 is one configuration's row.
+// first: a cluster pair of two 32-configuration points has 1,024 node pairs, most of them above
+// the least exact cost once a few are priced, and the next round asks again for the ones still
+// below it. On the 100-point six-axis job the first round asked for 1,171 pairs with this cap
+// and the rounds for 1,966 in all (bench/log/tsp.md, "The six-axis gap: bound or GA").
 inline constexpr int kPricedPairsPerClusterPair = 32;
 
 // `problem`: sparse, closed, symmetric, clustered (some cluster with two nodes or more), no fixed
