@@ -405,7 +405,7 @@ TEST(LowerBound, PricedBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
 TEST(LowerBound, PricedClusterBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
   std::mt19937 rng(47);
   int tighter = 0;
-  double ratio_plain = 0.0, ratio_priced = 0.0;
+  double ratio_plain = 0.0, ratio_priced = 0.0, ratio_dense = 0.0;
   const int trials = 40;
   for (int trial = 0; trial < trials; ++trial) {
     TourProblem dense = test_support::random_tour_problem(rng, 6 + trial % 4, 3, true, 0.0);
@@ -423,14 +423,15 @@ TEST(LowerBound, PricedClusterBoundNeverPassesTheOptimumAndStartsFromThePlainBou
     EXPECT_EQ(priced.priced, asked);
     ratio_plain += plain.value / optimum;
     ratio_priced += priced.bound.value / optimum;
+    ratio_dense += tour_lower_bound(dense, {}, 0).value / optimum;
     if (priced.bound.value > plain.value) {
       ++tighter;
       EXPECT_EQ(priced.bound.method, "cluster 1-tree, pairs priced") << "trial " << trial;
     }
   }
   std::printf("clustered: mean bound / optimum over %d instances, unlisted pairs at 0.3 × their cost: %.4f, priced "
-              "%.4f (tighter on %d)\n",
-              trials, ratio_plain / trials, ratio_priced / trials, tighter);
+              "%.4f (tighter on %d), every pair exact %.4f\n",
+              trials, ratio_plain / trials, ratio_priced / trials, tighter, ratio_dense / trials);
   EXPECT_GT(tighter, trials / 2);
   EXPECT_GT(ratio_priced / trials, 0.8);
 }
