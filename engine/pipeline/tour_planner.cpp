@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 #include "engine/pipeline/configurations.hpp"
 #include "engine/pipeline/refine_tour.hpp"
@@ -17,6 +19,24 @@
 namespace robotour {
 
 namespace {
+
+// The arm's certified acceleration map, built once per robot in a process. It is a function of
+// the model alone (its fingerprint covers the geometry, the inertias, the limits and the
+// friction), and building it costs a three-axis arm about 1.5 s, more than sequencing a small
+// sparse job: a library caller planning job after job for one robot, and the tests, pay it once.
+// Only the last robot's map is kept, so that a process planning many robots holds one map.
+std::shared_ptr<const AccelerationMap> acceleration_map_of(const RobotModel& model) {
+  static std::mutex mutex;
+  static std::string fingerprint;
+  static std::shared_ptr<const AccelerationMap> map;
+  const std::lock_guard lock(mutex);
+  std::string key = model.fingerprint();
+  if (!map || key != fingerprint) {
+    map = std::make_shared<const AccelerationMap>(model);
+    fingerprint = std::move(key);
+  }
+  return map;
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -142,7 +162,7 @@ void TourPlanner::sequence(const std::string& job_file) {
   };
   // The sparse sequencers' lower bound prices the pairs they do not hold from the arm's certified
   // accelerations; a dense matrix holds every pair and does not need them.
-  if (matrix_plan_.sparse && !tour_.acceleration) tour_.acceleration = std::make_shared<const AccelerationMap>(plan_.model);
+  if (matrix_plan_.sparse && !tour_.acceleration) tour_.acceleration = acceleration_map_of(plan_.model);
   // The pairs the bound's 1-trees take outside the matrix: solved (or looked up, for `sequence`)
   // like on-demand pairs and cached, but kept out of the matrix, so the GA's problem is the same.
   if (matrix_plan_.sparse)

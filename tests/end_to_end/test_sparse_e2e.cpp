@@ -15,6 +15,8 @@
 #include <utility>
 
 #include "api/pipeline.hpp"
+#include "api/run_scope.hpp"
+#include "engine/pipeline/tour_planner.hpp"
 #include "io/cache_key.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/transfer_cache.hpp"
@@ -66,6 +68,21 @@ class SparseE2E : public ::testing::Test {
     std::ifstream(dir / out / "summary.json") >> j;
     return j;
   }
+  // The tours and the gap of `job` as `robotour run --threads 2` plans them (the same TourPlanner
+  // stages), planned in this process without the trajectory, the outputs and the report: most of
+  // a small run's time is report.py, and the bound-rounds tests compare only tours and bounds.
+  static SequencingOutcome plan_in_process(const fs::path& job) {
+    RunOverrides overrides;
+    overrides.threads = 2;
+    overrides.cache = "none";
+    overrides.progress = ProgressMode::never;
+    const JobPlan plan = load_job_plan(job.string(), overrides);
+    const api::RunScope scope(plan.threads, false);
+    TourPlanner planner(plan, Caller::call);
+    EXPECT_EQ(planner.solve_matrix(nullptr, ProgressMode::never, true), MatrixStop::complete);
+    planner.sequence(job.string());
+    return planner.take_record().tours;
+  }
   // results.h5 of run `out`: the sparse layout, read back; every leg of every tour is held,
   // solved, feasible, has the summary's time and is in the cache under its content address.
   void expect_legs_verified(const std::string& out, const fs::path& job, const std::string& cache, int configs, bool closed) {
@@ -105,6 +122,23 @@ class SparseE2E : public ::testing::Test {
         ASSERT_TRUE(hit.has_value()) << method << ": leg " << a << "→" << b << " not cached";
         EXPECT_EQ(hit->time, time[slot]);
       }
+    }
+  }
+  // Adds `key` (a flow-map entry such as "bound_rounds: 0") to the job's sequence: map.
+  static void with_sequence_key(const fs::path& job, const std::string& key) {
+    std::ifstream in(job);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const std::string end = "time_limit: 600}";
+    text.replace(text.find(end), end.size(), "time_limit: 600, " + key + "}");
+    std::ofstream(job) << text;
+  }
+  static void expect_same_tours(const SequencingOutcome& a, const SequencingOutcome& b) {
+    for (const auto& [x, y] : {std::pair{&a.min_time, &b.min_time}, std::pair{&a.min_distance, &b.min_distance},
+                               std::pair{&a.min_angle, &b.min_angle}}) {
+      EXPECT_EQ(x->order, y->order) << x->method;
+      EXPECT_EQ(x->configs, y->configs) << x->method;
+      EXPECT_EQ(x->total_time, y->total_time) << x->method;
     }
   }
   // Two runs of the same job, sparse and dense, bound the same min_time problem: each run's lower
@@ -168,29 +202,12 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
 TEST_F(SparseE2E, BoundRoundsPriceTheBoundAndNeverTheTours) {
   const fs::path priced_job = write_job("priced", 14, "sparse", 4);
   const fs::path plain_job = write_job("estimates", 14, "sparse", 4);
-  auto with_sequence_key = [](const fs::path& job, const std::string& key) {
-    std::ifstream in(job);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string end = "time_limit: 600}";
-    text.replace(text.find(end), end.size(), "time_limit: 600, " + key + "}");
-    std::ofstream(job) << text;
-  };
   with_sequence_key(plain_job, "bound_rounds: 0");
-  auto run = [&](const fs::path& job, const std::string& out) {
-    const CliRun r = run_robotour("run " + job.string() + " --out " + (dir / out).string() + " --cache " +
-                                  (dir / (out + ".h5")).string() + " --progress never --threads 2");
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return summary(out);
-  };
-  const json priced = run(priced_job, "p"), plain = run(plain_job, "e");
-  EXPECT_EQ(plain["gap"]["bound_method"], "1-tree");
-  EXPECT_EQ(priced["gap"]["bound_method"], "1-tree, pairs priced");
-  EXPECT_GT(priced["gap"]["lower_bound"].get<double>(), plain["gap"]["lower_bound"].get<double>());
-  for (const char* method : {"min_time", "min_distance", "min_angle"}) {
-    EXPECT_EQ(priced["methods"][method]["order"], plain["methods"][method]["order"]) << method;
-    EXPECT_EQ(priced["methods"][method]["total_time"].get<double>(), plain["methods"][method]["total_time"].get<double>())
-        << method;
-  }
+  const SequencingOutcome priced = plan_in_process(priced_job), plain = plan_in_process(plain_job);
+  EXPECT_EQ(plain.gap.bound_method, "1-tree");
+  EXPECT_EQ(priced.gap.bound_method, "1-tree, pairs priced");
+  EXPECT_GT(priced.gap.lower_bound, plain.gap.lower_bound);
+  expect_same_tours(priced, plain);
   const fs::path bad_job = write_job("bad_rounds", 14, "sparse", 4);
   with_sequence_key(bad_job, "bound_rounds: -1");
   const CliRun bad = run_robotour("validate " + bad_job.string());
@@ -266,35 +283,21 @@ TEST_F(SparseE2E, FrictionSequencesOnTheSparseGraphAndMatchesDense) {
   EXPECT_GT(asymmetric, 0);
 }
 
-// A closed clustered sparse job (13 points, ik: all, more clusters than the exact DP takes): the
-// default bound rounds solve exactly the node pairs behind the cluster graph's 1-tree (a higher
-// bound, `cluster 1-tree, pairs priced`), 0 keeps the estimates; the tours are the same either way.
+// A closed clustered sparse job (13 points, ik: all: the fewest of this grid whose bound is not
+// the exact DP's): the default bound rounds solve exactly the node pairs behind the cluster
+// graph's 1-tree (a higher bound, `cluster 1-tree, pairs priced`), 0 keeps the estimates; the
+// tours are the same either way.
 TEST_F(SparseE2E, ClusteredBoundRoundsPriceTheBoundAndNeverTheTours) {
   const fs::path priced_job = write_job("cpriced", 13, "sparse", 4, "{grid: 30, starts: 2}", true, "all", "closed");
   const fs::path plain_job = write_job("cestimates", 13, "sparse", 4, "{grid: 30, starts: 2}", true, "all", "closed");
-  {
-    std::ifstream in(plain_job);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string end = "time_limit: 600}";
-    text.replace(text.find(end), end.size(), "time_limit: 600, bound_rounds: 0}");
-    std::ofstream(plain_job) << text;
-  }
-  const std::string cache = (dir / "clustered.h5").string();
-  for (const auto& [job, out] : {std::pair{priced_job, "cp"}, std::pair{plain_job, "ce"}}) {
-    const CliRun r = run_robotour("run " + job.string() + " --out " + (dir / out).string() + " --cache " + cache +
-                                  " --progress never --threads 2");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
-  const json priced = summary("cp"), plain = summary("ce");
-  EXPECT_EQ(priced["gap"]["bound_method"], "cluster 1-tree, pairs priced");
-  EXPECT_EQ(plain["gap"]["bound_method"].get<std::string>().find("pairs priced"), std::string::npos);
-  EXPECT_GT(priced["gap"]["lower_bound"].get<double>(), plain["gap"]["lower_bound"].get<double>());
-  EXPECT_LE(priced["gap"]["lower_bound"].get<double>(), priced["methods"]["min_time"]["total_time"].get<double>());
-  for (const char* method : {"min_time", "min_distance", "min_angle"}) {
-    EXPECT_EQ(priced["methods"][method]["order"], plain["methods"][method]["order"]) << method;
-    EXPECT_EQ(priced["methods"][method]["total_time"].get<double>(), plain["methods"][method]["total_time"].get<double>())
-        << method;
-  }
+  with_sequence_key(plain_job, "bound_rounds: 0");
+  const SequencingOutcome priced = plan_in_process(priced_job), plain = plan_in_process(plain_job);
+  EXPECT_EQ(priced.gap.bound_method, "cluster 1-tree, pairs priced");
+  EXPECT_NE(plain.gap.bound_method.find("cluster 1-tree"), std::string::npos) << plain.gap.bound_method;
+  EXPECT_EQ(plain.gap.bound_method.find("pairs priced"), std::string::npos) << plain.gap.bound_method;
+  EXPECT_GT(priced.gap.lower_bound, plain.gap.lower_bound);
+  EXPECT_LE(priced.gap.lower_bound, priced.min_time.total_time);
+  expect_same_tours(priced, plain);
 }
 
 // More clusters than the exact DP takes (14 points, ik: all), open: the sparse run's bound is
