@@ -386,6 +386,10 @@ void write_results_groups(h5::File& file, const RunRecord& run) {
   for (const auto& island : conv)
     for (std::size_t g = 0; g < gens; ++g) flat.push_back(g < island.size() ? island[g] : island.empty() ? inf : island.back());
   ga.write("convergence", flat, {conv.size(), gens});
+  // The GA's clock at its epoch boundaries: report.py draws the gap over time from them.
+  const GaResult& result = run.tours.ga;
+  ga.write("epoch_generation", std::vector<std::int32_t>(result.epoch_generations.begin(), result.epoch_generations.end()));
+  ga.write("epoch_seconds", result.epoch_seconds);
 
   // One attribute per field of the gap's field table (NaN / -inf where the JSON has null).
   h5::Group gap = file.create_group("gap");

@@ -15,8 +15,8 @@ key of its summary.json is one reference line: a scalar exactly (floats as hex, 
 counts), an array as its type, shape and the SHA-256 of its bytes (a JSON list: of its JSON text,
 whose floats round-trip); trajectory.csv is one line, the SHA-256 of the file. Left out, each for
 its reason: the wall-clock times (/timing and summary.json's `timing`, every `solve_seconds`, the
-refinement's `seconds`), the program's version and the thread count (an input that must not
-change results: the check runs with 2 threads).
+GA's `epoch_seconds`, the refinement's `seconds`), the program's version and the thread count (an
+input that must not change results: the check runs with 2 threads).
 """
 import json
 import hashlib
@@ -41,7 +41,7 @@ THREADS = 2
 
 # Wall-clock values: they differ on every run. Paths as h5py names them (no leading slash).
 SKIPPED_GROUPS = ("timing",)
-SKIPPED_DATASETS = ("solve_seconds",)
+SKIPPED_DATASETS = ("solve_seconds", "epoch_seconds")
 SKIPPED_ATTRIBUTES = {"": ("version", "threads"), "refinement": ("seconds",)}
 SKIPPED_JSON = ("/timing", "/version", "/threads", "/refinement/seconds")
 # A dataset's field-table text (its `unit` and `description` attributes) documents the format, it

@@ -133,6 +133,8 @@ TEST(Ga, SameSeedGivesTheSameTourForOneAndTwoThreads) {
     EXPECT_EQ(one.best.nodes, two.best.nodes);
     EXPECT_EQ(one.best.cost, two.best.cost);
     EXPECT_EQ(one.convergence, two.convergence);
+    EXPECT_EQ(one.epoch_generations, two.epoch_generations);
+    EXPECT_EQ(one.epoch_generations, (std::vector<int>{0, 20, 40, 60}));
     EXPECT_EQ(one.generations, 60);
     EXPECT_EQ(one.stop_reason, "generations");
   }
@@ -201,6 +203,29 @@ TEST(Ga, ReportsWhyItStopped) {
   r = solve_tour(small, GaSettings{});
   EXPECT_EQ(r.stop_reason, "exact");
   EXPECT_EQ(r.best.cost, held_karp(small).cost);
+}
+
+// The GA's clock at its epoch boundaries (the report's gap over time): one entry per boundary,
+// the last where it stopped, in increasing generations and non-decreasing seconds within the run.
+TEST(Ga, RecordsItsClockAtEveryEpochBoundary) {
+  const TourProblem p = read_tsplib(kTsplibDir + "/eil51.tsp");
+  GaSettings s = small_settings(1);
+  s.migration_interval = 4;
+  s.generations = 10;
+  s.stall_generations = 1000;
+  const GaResult r = solve_tour(p, s);
+  EXPECT_EQ(r.epoch_generations, (std::vector<int>{0, 4, 8, 10}));
+  ASSERT_EQ(r.epoch_seconds.size(), r.epoch_generations.size());
+  EXPECT_GE(r.epoch_seconds.front(), 0.0);
+  for (std::size_t i = 1; i < r.epoch_seconds.size(); ++i) EXPECT_GE(r.epoch_seconds[i], r.epoch_seconds[i - 1]);
+  EXPECT_LE(r.epoch_seconds.back(), r.seconds);
+
+  TourProblem small;  // solved exactly: one boundary, at generation 0
+  small.cost = p.cost.topLeftCorner(9, 9);
+  const GaResult exact = solve_tour(small, GaSettings{});
+  EXPECT_EQ(exact.stop_reason, "exact");
+  EXPECT_EQ(exact.epoch_generations, std::vector<int>{0});
+  EXPECT_EQ(exact.epoch_seconds, std::vector<double>{exact.seconds});
 }
 
 TEST(Ga, OpenToursAndFixedStartsOnTsplib) {

@@ -147,7 +147,13 @@ std::vector<int> evolve_islands(std::vector<std::unique_ptr<Island>>& islands, c
     return static_cast<int>(longest) - 1;
   };
   int generation = account(0);
-  if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
+  const auto record_epoch = [&] {
+    const double seconds = elapsed();
+    result.epoch_generations.push_back(generation);
+    result.epoch_seconds.push_back(seconds);
+    if (settings.on_epoch) settings.on_epoch(generation, seconds, global_best);
+  };
+  record_epoch();
   const bool gap_rule = settings.target_gap > 0.0 && settings.lower_bound > 0.0 && std::isfinite(settings.lower_bound);
   const double gap_cost = settings.lower_bound * (1.0 + settings.target_gap);
   while (true) {
@@ -189,7 +195,7 @@ std::vector<int> evolve_islands(std::vector<std::unique_ptr<Island>>& islands, c
     });
     view = meet(history_from);
     generation = account(generation + 1);
-    if (settings.on_epoch) settings.on_epoch(generation, elapsed(), global_best);
+    record_epoch();
     if (n_islands > 1 && settings.migrants > 0 && !view.votes.target_hit) {
       std::vector<std::vector<Genome>> outgoing(static_cast<std::size_t>(n_owned));
       for (int j = 0; j < n_owned; ++j) outgoing[static_cast<std::size_t>(j)] = island(j).best_genomes(settings.migrants);
@@ -244,6 +250,8 @@ GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, cons
     result.stop_reason = "exact";
     result.seconds = elapsed();
     result.convergence.assign(static_cast<std::size_t>(settings.islands), std::vector<double>{result.best.cost});
+    result.epoch_generations = {0};
+    result.epoch_seconds = {result.seconds};
     return result;
   }
 

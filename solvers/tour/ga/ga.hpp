@@ -35,6 +35,12 @@ struct GaResult {
   // [island][g]: island's best cost after g generations (g = 0: initial population). Exact for
   // tours without forbidden transfers (those count a large finite penalty here).
   std::vector<std::vector<double>> convergence;
+  // At each epoch boundary (where every island's history is gathered and the stopping rules are
+  // read): its generation and the wall-clock seconds since the GA started. With `convergence` it
+  // gives the best cost over time, the gap-over-time figure of the report; only the seconds
+  // depend on the machine.
+  std::vector<int> epoch_generations;
+  std::vector<double> epoch_seconds;
 };
 
 GaResult solve_tour(const TourProblem& problem, const GaSettings& settings, const std::vector<Tour>& seeds = {});
