@@ -19,7 +19,7 @@ import struct
 import sys
 import zlib
 
-FIGURES = ("tours.png", "transfer_times.png", "profiles.png", "convergence.png")
+FIGURES = ("tours.png", "transfer_times.png", "profiles.png", "convergence.png", "gap.png")
 METHODS = ("min_time", "min_distance", "min_angle")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MIN_PNG_BYTES = 5000  # a figure with axes, text and curves is far larger; a blank one is smaller

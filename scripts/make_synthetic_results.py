@@ -281,6 +281,10 @@ def sample_trajectory(q, legs, rate, seed):
     return np.concatenate(ts), np.concatenate(seg), qv, np.vstack(qds), qdd, tau, tip
 
 
+SYNTHETIC_EPOCH = 10  # generations between two epoch boundaries (sequence.migration_interval)
+SYNTHETIC_BOUND_FRACTION = 0.97  # the lower bound, as a fraction of the min_time tour's time
+
+
 def convergence_curves(rng, best, seeded, islands=4, generations=120):
     """Best cost per generation per island; islands start from the seeded (baseline) tours."""
     curves = np.empty((islands, generations))
@@ -356,15 +360,24 @@ def write(outdir, args):
                         "velocity_limits": VELOCITY_LIMITS, "lower": lower, "upper": upper})
         f["obstacles/planes"] = np.array([[1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]])
         seeded = min(methods[m]["total_time"] for m in ("min_distance", "min_angle"))
+        # A lower bound below the min_time tour, as a cluster 1-tree leaves one.
+        bound = SYNTHETIC_BOUND_FRACTION * mt
+        gap = {"tour_cost": mt, "lower_bound": bound, "gap": (mt - bound) / bound, "bound_method": "1-tree",
+               "bound_iterations": 100, "candidate_bound": bound, "candidate_gap": (mt - bound) / bound}
         convergence = convergence_curves(rng, mt, seeded)
         f["ga/convergence"] = convergence
+        # An epoch boundary every SYNTHETIC_EPOCH generations, at a made-up but increasing GA clock.
+        epochs = np.arange(0, convergence.shape[1], SYNTHETIC_EPOCH, dtype=np.int32)
+        f["ga/epoch_generation"] = epochs
+        f["ga/epoch_seconds"] = 0.05 + 0.02 * epochs.astype(float)
+        f.create_group("gap").attrs.update(gap)
         f.create_group("timing").attrs.update(timing)
         f.create_group("pairs").attrs.update(pairs)
 
     summary = {"schema": "robotour.summary/1", "version": "0.1.0 (synthetic fixture)", "job": job,
                "robot": "elbow3", "points": n, "configs": k, "tour": args.tour, "pairs": pairs,
                "methods": methods, "improvement": improvement, "timing": timing, "threads": 2,
-               "seed": args.seed, "generations": int(convergence.shape[1]), "stop_reason": stop_reason}
+               "seed": args.seed, "generations": int(convergence.shape[1]), "stop_reason": stop_reason, "gap": gap}
     with open(os.path.join(outdir, "summary.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f, indent=2)
 

@@ -11,6 +11,7 @@ summary.json, when present, is compared with it and a disagreement is reported a
   transfer_times.png  each transfer's time, per method
   profiles.png        joint angle, velocity and torque of the longest min_time transfer, bounds dashed
   convergence.png     GA best tour time per generation and island
+  gap.png             the best min_time tour's certified gap to the lower bound (%) over the GA's seconds
 and report.html, the 3D viewer of the robot, the cell and the tours (scripts/report_html.py).
 Schedules are written the paper's way: 1-based point numbers, a closed tour repeats its first
 point at the end (7-6-5-3-2-1-4-8-7). A tour of more than MAX_TABLE_ROWS transfers gets its
@@ -38,7 +39,9 @@ SCHEDULE_HEAD = 12  # points of a long schedule shown in report.md
 METHODS = ("min_time", "min_distance", "min_angle")
 METHOD_TITLES = {"min_time": "minimum motion time", "min_distance": "minimum distance (baseline)",
                  "min_angle": "minimum angular travel (baseline)"}
-FIGURES = ("tours.png", "transfer_times.png", "profiles.png", "convergence.png")
+FIGURES = ("tours.png", "transfer_times.png", "profiles.png", "convergence.png", "gap.png")
+# The gap levels drawn on gap.png: the ones a user weighs another hour of GA against.
+GAP_LEVELS_PERCENT = (1.0, 0.5, 0.1)
 REQUIRED = ("points", "configurations/q", "configurations/point", "configurations/branch",
             "matrix/time", "matrix/straight_time", "matrix/status", "trajectory/t",
             "trajectory/segment", "trajectory/q", "trajectory/qd", "trajectory/tau", "robot",
@@ -143,6 +146,11 @@ def load_results(outdir):
                        for k in ("torque_limits", "velocity_limits", "lower", "upper") if k in robot}
         r["planes"] = f["obstacles/planes"][()] if "obstacles/planes" in f else np.zeros((0, 7))
         r["convergence"] = np.atleast_2d(f["ga/convergence"][()])
+        # The GA's clock at its epoch boundaries (absent in files written before it was recorded).
+        r["epochs"] = None
+        if "ga/epoch_generation" in f and "ga/epoch_seconds" in f:
+            r["epochs"] = (np.asarray(f["ga/epoch_generation"][()], dtype=int),
+                           np.asarray(f["ga/epoch_seconds"][()], dtype=float))
         r["timing"] = {k: float(scalar(v)) for k, v in f["timing"].attrs.items()}
         r["pairs"] = {k: int(scalar(v)) for k, v in f["pairs"].attrs.items()}
     return r
@@ -360,7 +368,8 @@ def markdown(r):
     out += ["", "## Figures", ""]
     captions = {"tours.png": "Tours in the work plane", "transfer_times.png": "Transfer times per method",
                 "profiles.png": "Longest min_time transfer: joint angle, velocity and torque with bounds",
-                "convergence.png": "GA convergence per island"}
+                "convergence.png": "GA convergence per island",
+                "gap.png": "Certified gap of the best min_time tour over the GA's time"}
     for name in FIGURES:
         out += [f"![{captions[name]}]({name})", ""]
     return "\n".join(out)
@@ -563,6 +572,68 @@ def plot_convergence(r, plt, path):
     plt.close(fig)
 
 
+def gap_over_time(r):
+    """(x, gap %, x label) of the GA's best min_time tour against the lower bound, one point per
+    epoch boundary; None without a positive bound. x is the GA's seconds, or the generation in a
+    file that holds no GA times."""
+    g = r["gap"]
+    bound = g.get("lower_bound", float("nan")) if g is not None else float("nan")
+    if not (math.isfinite(bound) and bound > 0):
+        return None
+    curves = np.where(np.isfinite(r["convergence"]), r["convergence"], np.inf)
+    best = curves.min(axis=0)  # the best over the islands after each generation
+    if r["epochs"] is not None and len(r["epochs"][0]):
+        generations, seconds = r["epochs"]
+        generations = np.clip(generations, 0, len(best) - 1)
+        x, label = seconds, "GA time (s)"
+    else:
+        generations = np.arange(len(best))
+        x, label = generations.astype(float), "generation (this results.h5 holds no GA times)"
+    return x, 100.0 * (best[generations] - bound) / bound, label
+
+
+def plot_gap(r, plt, path):
+    fig, ax = plt.subplots(figsize=(10, 5.5))
+    series = gap_over_time(r)
+    if series is None:
+        method = r["gap"]["bound_method"] if r["gap"] is not None else "no bound in this results.h5"
+        ax.text(0.5, 0.5, f"gap unknown: no positive lower bound ({method})", transform=ax.transAxes,
+                ha="center", va="center", fontsize=13, color="0.3")
+        ax.set_xlabel("GA time (s)")
+        ax.set_ylabel("gap to the lower bound (%)")
+    else:
+        x, gap, label = series
+        finite = np.isfinite(gap)
+        # Steps: between two epoch boundaries the best tour is known to be at most the last one's.
+        ax.plot(x[finite], gap[finite], marker="o", ms=4, lw=1.4, color="tab:red", drawstyle="steps-post",
+                label="best min_time tour (at each epoch boundary)")
+        positive = gap[finite]
+        # A log axis where the gap spans a decade or more (a long run falls from percents to
+        # hundredths); never with a zero gap (the tour at the bound), which a log axis cannot show.
+        if len(positive) and positive.min() > 0 and positive.max() / positive.min() >= 10:
+            ax.set_yscale("log")
+            ax.yaxis.set_major_formatter(plt.FuncFormatter(lambda v, _: f"{v:g}"))
+        if len(x) > 2 and x[finite].min() > 0 and x[finite].max() / x[finite].min() > 100:
+            ax.set_xscale("log")
+        low, high = (positive.min(), positive.max()) if len(positive) else (0.0, 0.0)
+        for level in GAP_LEVELS_PERCENT:
+            if low * 0.5 <= level <= high * 2:
+                ax.axhline(level, color="0.5", ls=":", lw=1.0)
+                ax.text(1.0, level, f" {level:g} %", transform=ax.get_yaxis_transform(), va="center", fontsize=9,
+                        color="0.4")
+        ax.set_xlabel(label)
+        ax.set_ylabel("gap to the lower bound (%)")
+        ax.legend(loc="upper right", fontsize=9)
+    g = r["gap"]
+    final = (f"final gap {100 * g['gap']:.3f} %, bound {g['lower_bound']:.6g} s ({g['bound_method']})"
+             if g is not None and math.isfinite(g.get("gap", float("nan"))) else "gap unknown")
+    ax.set_title(f"{r['job']}: certified gap over time ({final})", fontsize=12)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def render(outdir):
     r = load_results(outdir)
     for w in compare_with_summary(outdir, r):
@@ -571,7 +642,7 @@ def render(outdir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    for name, plot in zip(FIGURES, (plot_tours, plot_transfer_times, plot_profiles, plot_convergence)):
+    for name, plot in zip(FIGURES, (plot_tours, plot_transfer_times, plot_profiles, plot_convergence, plot_gap)):
         plot(r, plt, os.path.join(outdir, name))
     write_transfer_csvs(r, outdir)
     with open(os.path.join(outdir, "report.md"), "w", encoding="utf-8") as f:
