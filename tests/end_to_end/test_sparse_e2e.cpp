@@ -2,7 +2,8 @@
 // transfers that the cache holds (results.h5's sparse layout read back and every leg looked up),
 // the min_time tour matches the dense one within 0.3 %, the run does not depend on the thread
 // count, the bad-input exits come before any work, and report.py renders a long sparse tour with
-// its per-transfer tables in CSV files (checked by scripts/check_report.py).
+// its per-transfer tables in CSV files (checked by scripts/check_report.py). The bound-rounds tests
+// plan in process (the CLI's stages without its outputs): they compare only tours and bounds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -189,6 +190,9 @@ TEST_F(SparseE2E, TourUsesOnlyCachedVerifiedTransfersAndMatchesDense) {
   const double ts = js["methods"]["min_time"]["total_time"], td = jd["methods"]["min_time"]["total_time"];
   EXPECT_LE(ts, td * 1.003) << "sparse " << ts << " s, dense " << td << " s";
   expect_bounds_below_both_tours(js, jd);
+  // The default bound rounds reach summary.json through the CLI (BoundRoundsPriceTheBoundAndNeverTheTours
+  // compares them with none, in process).
+  EXPECT_EQ(js["gap"]["bound_method"], "1-tree, pairs priced");
 
   expect_legs_verified("s", sparse_job, cache, 14, true);
   // The rendered report of the sparse run is faithful to summary.json.
