@@ -573,9 +573,9 @@ def plot_convergence(r, plt, path):
 
 
 def gap_over_time(r):
-    """(x, gap %, x label) of the GA's best min_time tour against the lower bound, one point per
-    epoch boundary; None without a positive bound. x is the GA's seconds, or the generation in a
-    file that holds no GA times."""
+    """(x, gap %, x label, what a point is) of the GA's best min_time tour against the lower bound;
+    None without a positive bound. x is the GA's seconds at each epoch boundary, or every
+    generation in a file that holds no GA times."""
     g = r["gap"]
     bound = g.get("lower_bound", float("nan")) if g is not None else float("nan")
     if not (math.isfinite(bound) and bound > 0):
@@ -585,11 +585,11 @@ def gap_over_time(r):
     if r["epochs"] is not None and len(r["epochs"][0]):
         generations, seconds = r["epochs"]
         generations = np.clip(generations, 0, len(best) - 1)
-        x, label = seconds, "GA time (s)"
+        x, label, point = seconds, "GA time (s)", "at each epoch boundary"
     else:
         generations = np.arange(len(best))
-        x, label = generations.astype(float), "generation (this results.h5 holds no GA times)"
-    return x, 100.0 * (best[generations] - bound) / bound, label
+        x, label, point = generations.astype(float), "generation (this results.h5 holds no GA times)", "per generation"
+    return x, 100.0 * (best[generations] - bound) / bound, label, point
 
 
 def plot_gap(r, plt, path):
@@ -602,11 +602,11 @@ def plot_gap(r, plt, path):
         ax.set_xlabel("GA time (s)")
         ax.set_ylabel("gap to the lower bound (%)")
     else:
-        x, gap, label = series
+        x, gap, label, point = series
         finite = np.isfinite(gap)
-        # Steps: between two epoch boundaries the best tour is known to be at most the last one's.
+        # Steps: between two recorded points the best tour is known to be at most the last one's.
         ax.plot(x[finite], gap[finite], marker="o", ms=4, lw=1.4, color="tab:red", drawstyle="steps-post",
-                label="best min_time tour (at each epoch boundary)")
+                label=f"best min_time tour ({point})")
         positive = gap[finite]
         # A log axis where the gap spans a decade or more (a long run falls from percents to
         # hundredths); never with a zero gap (the tour at the bound), which a log axis cannot show.
