@@ -1,6 +1,7 @@
 #pragma once
-// What tour_lower_bound.cpp and priced_lower_bound.cpp share: when the bound is the DP optimum
-// itself, and the index cast of their vectors. Not for other files.
+// What the lower bounds' files (tour_lower_bound.cpp, priced_lower_bound.cpp,
+// priced_cluster_bound.cpp) share: when the bound is the DP optimum itself, and the index cast of
+// their vectors. Not for other files.
 #include <algorithm>
 #include <cstddef>
 
