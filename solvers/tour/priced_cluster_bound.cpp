@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "solvers/tour/forest_path_maximum.hpp"
 #include "solvers/tour/lower_bound_internal.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
 #include "solvers/tour/sparse_costs.hpp"
@@ -88,41 +89,11 @@ std::vector<std::tuple<int, int, double>> clusters_to_price(const ClusterGraph& 
   for (int x = 0; x < m; ++x)
     for (int y = x + 1; y < m; ++y)
       if (const double l = g.at(g.listed, x, y); l < kInf) edges.emplace_back(l + pi[u(x)] + pi[u(y)], x, y);
-  std::sort(edges.begin(), edges.end());
-  std::vector<int> root(u(m));
-  for (int x = 0; x < m; ++x) root[u(x)] = x;
-  const auto find = [&root](int x) {
-    while (root[u(x)] != x) x = root[u(x)] = root[u(root[u(x)])];
-    return x;
-  };
-  std::vector<std::vector<std::pair<int, double>>> adjacent(u(m));
-  for (const auto& [c, x, y] : edges) {
-    const int rx = find(x), ry = find(y);
-    if (rx == ry) continue;
-    root[u(rx)] = ry;
-    adjacent[u(x)].emplace_back(y, c);
-    adjacent[u(y)].emplace_back(x, c);
-  }
-  std::vector<double> path(u(m));
-  std::vector<int> stack, from(u(m));
-  for (int x = 0; x < m; ++x) {
-    from[u(x)] = -1;
-    path[u(x)] = -kInf;
-    stack.assign(1, x);
-    while (!stack.empty()) {
-      const int v = stack.back();
-      stack.pop_back();
-      for (const auto& [w, c] : adjacent[u(v)]) {
-        if (w == from[u(v)]) continue;
-        from[u(w)] = v;
-        path[u(w)] = std::max(path[u(v)], c);
-        stack.push_back(w);
-        if (w < x || taken[u(x) * u(m) + u(w)]) continue;
-        const double limit = std::min(path[u(w)] - pi[u(x)] - pi[u(w)], g.at(g.listed, x, w));
-        if (g.at(g.all, x, w) < limit) out.emplace_back(x, w, limit);
-      }
-    }
-  }
+  for_each_forest_path_maximum(m, std::move(edges), [&](int x, int w, double largest) {
+    if (taken[u(x) * u(m) + u(w)]) return;
+    const double limit = std::min(largest - pi[u(x)] - pi[u(w)], g.at(g.listed, x, w));
+    if (g.at(g.all, x, w) < limit) out.emplace_back(x, w, limit);
+  });
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "solvers/tour/forest_path_maximum.hpp"
 #include "solvers/tour/lower_bound_internal.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
 #include "solvers/tour/priced_cluster_bound.hpp"
@@ -96,43 +97,12 @@ PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exa
           const int x = problem.cluster_of(a), y = problem.cluster_of(b);
           if (x < y && costs.cost[k] < kInf) listed_edges.emplace_back(costs.cost[k] + penalties[u(x)] + penalties[u(y)], x, y);
         }
-      std::sort(listed_edges.begin(), listed_edges.end());
-      std::vector<int> root(u(m));
-      for (int x = 0; x < m; ++x) root[u(x)] = x;
-      const auto find = [&root](int x) {
-        while (root[u(x)] != x) x = root[u(x)] = root[u(root[u(x)])];
-        return x;
-      };
-      std::vector<std::vector<std::pair<int, double>>> adjacent(u(m));
-      for (const auto& [c, x, y] : listed_edges) {
-        const int rx = find(x), ry = find(y);
-        if (rx == ry) continue;
-        root[u(rx)] = ry;
-        adjacent[u(x)].emplace_back(y, c);
-        adjacent[u(y)].emplace_back(x, c);
-      }
-      std::vector<double> path(u(m));
-      std::vector<int> stack, from(u(m));
-      for (int x = 0; x < m; ++x) {
-        path[u(x)] = -kInf;
-        from[u(x)] = -1;
-        stack.assign(1, x);
-        while (!stack.empty()) {
-          const int v = stack.back();
-          stack.pop_back();
-          for (const auto& [w, c] : adjacent[u(v)]) {
-            if (w == from[u(v)]) continue;
-            from[u(w)] = v;
-            path[u(w)] = std::max(path[u(v)], c);
-            stack.push_back(w);
-            if (w < x) continue;
-            const double limit = path[u(w)] - penalties[u(x)] - penalties[u(w)];
-            if (g.floor && !(g.floor(x, w) < limit)) continue;
-            const int a = node_of[u(x)], b = node_of[u(w)];
-            if (costs.slot(a, b) == SparseCosts::npos && g.cost(x, w) < limit) ask.emplace_back(std::min(a, b), std::max(a, b));
-          }
-        }
-      }
+      for_each_forest_path_maximum(m, std::move(listed_edges), [&](int x, int w, double largest) {
+        const double limit = largest - penalties[u(x)] - penalties[u(w)];
+        if (g.floor && !(g.floor(x, w) < limit)) return;
+        const int a = node_of[u(x)], b = node_of[u(w)];
+        if (costs.slot(a, b) == SparseCosts::npos && g.cost(x, w) < limit) ask.emplace_back(std::min(a, b), std::max(a, b));
+      });
     }
     std::sort(ask.begin(), ask.end());
     ask.erase(std::unique(ask.begin(), ask.end()), ask.end());

@@ -357,6 +357,24 @@ ExactCosts exact_from(const TourProblem& dense, const TourProblem& sparse, std::
   };
 }
 
+// The priced bound of `sparse` (its estimated pairs priced at their `dense` costs) and the plain
+// bound, after the checks every priced bound must pass: never above the optimum, its first round
+// the plain bound to the bit, never below it, and exactly the pairs it asked for priced.
+struct PricedAndPlain {
+  PricedBound priced;
+  double plain = 0.0;
+};
+PricedAndPlain priced_and_plain(const TourProblem& dense, const TourProblem& sparse, double optimum, int trial) {
+  std::size_t asked = 0;
+  const PricedBound priced = priced_lower_bound(sparse, exact_from(dense, sparse, &asked), kBoundRounds, {}, 0);
+  const TourBound plain = tour_lower_bound(sparse, {}, 0);
+  EXPECT_LE(priced.bound.value, optimum) << "trial " << trial;
+  EXPECT_EQ(priced.values.empty() ? -1.0 : priced.values.front(), plain.value) << "trial " << trial;
+  EXPECT_GE(priced.bound.value, plain.value) << "trial " << trial;
+  EXPECT_EQ(priced.priced, asked) << "trial " << trial;
+  return {priced, plain.value};
+}
+
 }  // namespace
 
 // The priced bound (tour_lower_bound.hpp, docs/lower_bounds.md "Pricing the 1-tree's estimated
@@ -379,17 +397,10 @@ TEST(LowerBound, PricedBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
       for (int b = 0; b < n; ++b) dense.cost(a, b) = std::hypot(x[u(a)] - x[u(b)], y[u(a)] - y[u(b)]);
     const TourProblem sparse = with_estimates(dense, 2, 0.3, 0.2);
     const double optimum = held_karp(dense).cost;
-    std::size_t asked = 0;
-    const PricedBound priced = priced_lower_bound(sparse, exact_from(dense, sparse, &asked), kBoundRounds, {}, 0);
-    const TourBound plain = tour_lower_bound(sparse, {}, 0);
-    ASSERT_LE(priced.bound.value, optimum) << "trial " << trial;
-    ASSERT_FALSE(priced.values.empty());
-    EXPECT_EQ(priced.values.front(), plain.value) << "trial " << trial;
-    EXPECT_GE(priced.bound.value, plain.value) << "trial " << trial;
-    EXPECT_EQ(priced.priced, asked);
-    ratio_plain += plain.value / optimum;
+    const auto [priced, plain] = priced_and_plain(dense, sparse, optimum, trial);
+    ratio_plain += plain / optimum;
     ratio_priced += priced.bound.value / optimum;
-    if (priced.bound.value > plain.value) ++tighter;
+    if (priced.bound.value > plain) ++tighter;
   }
   std::printf("mean bound / optimum over %d instances, unlisted pairs at 0.3 × their cost: %.4f, priced %.4f "
               "(tighter on %d)\n",
@@ -413,18 +424,11 @@ TEST(LowerBound, PricedClusterBoundNeverPassesTheOptimumAndStartsFromThePlainBou
     TourProblem sparse = with_estimates(dense, 2, 0.3, 0.2);
     sparse.cluster = dense.cluster;
     const double optimum = held_karp(dense).cost;
-    std::size_t asked = 0;
-    const PricedBound priced = priced_lower_bound(sparse, exact_from(dense, sparse, &asked), kBoundRounds, {}, 0);
-    const TourBound plain = tour_lower_bound(sparse, {}, 0);
-    ASSERT_LE(priced.bound.value, optimum) << "trial " << trial;
-    ASSERT_FALSE(priced.values.empty());
-    EXPECT_EQ(priced.values.front(), plain.value) << "trial " << trial;
-    EXPECT_GE(priced.bound.value, plain.value) << "trial " << trial;
-    EXPECT_EQ(priced.priced, asked);
-    ratio_plain += plain.value / optimum;
+    const auto [priced, plain] = priced_and_plain(dense, sparse, optimum, trial);
+    ratio_plain += plain / optimum;
     ratio_priced += priced.bound.value / optimum;
     ratio_dense += tour_lower_bound(dense, {}, 0).value / optimum;
-    if (priced.bound.value > plain.value) {
+    if (priced.bound.value > plain) {
       ++tighter;
       EXPECT_EQ(priced.bound.method, "cluster 1-tree, pairs priced") << "trial " << trial;
     }

@@ -42,6 +42,23 @@ void expect_never_worse_and_symmetric(const TransferResult& ab, const TransferRe
   EXPECT_LE(rba.result.time, ba.time) << "pair " << pair;
   EXPECT_EQ(rab.result.time, rba.result.time) << "pair " << pair;
 }
+
+// The refined transfer's trajectory, rebuilt from its parameters on its own grid and sampled at
+// 20 kHz: it ends at qb at the certified time, within every torque and velocity bound.
+void expect_sampled_within_bounds(const RobotModel& model, const JointVec& qa, const JointVec& qb,
+                                  const RefinedTransfer& refined, const TransferSettings& settings, std::size_t pair) {
+  const auto samples = sample_transfer(model, qa, qb, refined.result, settings_of(refined, settings), 20000.0);
+  EXPECT_EQ(samples.back().t, refined.result.time) << "pair " << pair;
+  EXPECT_LT((samples.back().q - qb).norm(), 1e-12) << "pair " << pair;
+  double worst_tau = 0.0, worst_vel = 0.0;
+  for (const TrajectorySample& s : samples) {
+    const JointVec tau = inverse_dynamics<double>(model, s.q, s.qd, s.qdd);
+    worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(model.torque_limits).maxCoeff());
+    worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(model.velocity_limits).maxCoeff());
+  }
+  EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << "pair " << pair;
+  EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << "pair " << pair;
+}
 }  // namespace
 
 TEST(RicherPathRefinement, NeverWorseSymmetricCertifiedAndSometimesFaster) {
@@ -89,18 +106,7 @@ TEST(RicherPathRefinement, RefinedTrajectoryPassesVerification) {
     const RefinedTransfer refined = rich.refine(p.q[a], p.q[a + 1], r);
     if (refined.interior_knots == 0) continue;
     ++checked;
-    const auto samples =
-        sample_transfer(p.model, p.q[a], p.q[a + 1], refined.result, settings_of(refined, p.settings), 20000.0);
-    EXPECT_EQ(samples.back().t, refined.result.time);
-    EXPECT_LT((samples.back().q - p.q[a + 1]).norm(), 1e-12);
-    double worst_tau = 0.0, worst_vel = 0.0;
-    for (const TrajectorySample& s : samples) {
-      const JointVec tau = inverse_dynamics<double>(p.model, s.q, s.qd, s.qdd);
-      worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(p.model.torque_limits).maxCoeff());
-      worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(p.model.velocity_limits).maxCoeff());
-    }
-    EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << "pair " << a;
-    EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << "pair " << a;
+    expect_sampled_within_bounds(p.model, p.q[a], p.q[a + 1], refined, p.settings, a);
   }
   EXPECT_GT(checked, 0) << "no pair kept the richer path";
 }
@@ -163,17 +169,7 @@ TEST(RicherPathRefinement, SixJointsNeverWorseSymmetricAndVerified) {
     EXPECT_EQ(rab.result.slopes.size(), (2 + kSixAxisKnots) * 6);
     best_gain = std::max(best_gain, 1.0 - rab.result.time / cubic.result.time);
     ++checked;
-    const auto samples = sample_transfer(model, qa, qb, rab.result, settings_of(rab, settings), 20000.0);
-    EXPECT_EQ(samples.back().t, rab.result.time);
-    EXPECT_LT((samples.back().q - qb).norm(), 1e-12);
-    double worst_tau = 0.0, worst_vel = 0.0;
-    for (const TrajectorySample& s : samples) {
-      const JointVec tau = inverse_dynamics<double>(model, s.q, s.qd, s.qdd);
-      worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(model.torque_limits).maxCoeff());
-      worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(model.velocity_limits).maxCoeff());
-    }
-    EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << "pair " << pair;
-    EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << "pair " << pair;
+    expect_sampled_within_bounds(model, qa, qb, rab, settings, pair);
   }
   EXPECT_GT(checked, 0) << "no six-joint pair kept the richer path";
   EXPECT_GT(best_gain, 1e-3) << "the richer path never beat the six-joint cubic by 0.1 %";
@@ -226,17 +222,7 @@ TEST(RicherPathRefinement, ContinuationNeverAboveItsFirstFamilySymmetricAndVerif
     best_gain = std::max(best_gain, 1.0 - rab.result.time / first.result.time);
     if (rab.interior_knots != kFinest) return;
     ++finest_kept;
-    const auto samples = sample_transfer(p.model, qa, qb, rab.result, settings_of(rab, p.settings), 20000.0);
-    EXPECT_EQ(samples.back().t, rab.result.time);
-    EXPECT_LT((samples.back().q - qb).norm(), 1e-12);
-    double worst_tau = 0.0, worst_vel = 0.0;
-    for (const TrajectorySample& s : samples) {
-      const JointVec tau = inverse_dynamics<double>(p.model, s.q, s.qd, s.qdd);
-      worst_tau = std::max(worst_tau, tau.cwiseAbs().cwiseQuotient(p.model.torque_limits).maxCoeff());
-      worst_vel = std::max(worst_vel, s.qd.cwiseAbs().cwiseQuotient(p.model.velocity_limits).maxCoeff());
-    }
-    EXPECT_LE(worst_tau, 1.0 + kSampledBoundSlack) << "pair " << a;
-    EXPECT_LE(worst_vel, 1.0 + kSampledBoundSlack) << "pair " << a;
+    expect_sampled_within_bounds(p.model, qa, qb, rab, p.settings, a);
   });
   EXPECT_GT(finest_kept, 0) << "no pair kept the seven-knot path: the trajectory check proves nothing";
   EXPECT_GT(best_gain, 1e-3) << "the continuation never beat one knot by 0.1 %";
