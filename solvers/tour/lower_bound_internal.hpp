@@ -1,11 +1,17 @@
 #pragma once
 // What the lower bounds' files (tour_lower_bound.cpp, priced_lower_bound.cpp,
-// priced_cluster_bound.cpp) share: when the bound is the DP optimum itself, and the index cast of
-// their vectors. Not for other files.
+// priced_cluster_bound.cpp) share: when the bound is the DP optimum itself, the index cast of
+// their vectors, and a pricing round. Not for other files.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "solvers/tour/held_karp.hpp"
+#include "solvers/tour/sparse_costs.hpp"
+#include "solvers/tour/tour_lower_bound.hpp"
 #include "solvers/tour/tour_problem.hpp"
 
 namespace robotour::lower_bound_detail {
@@ -21,5 +27,27 @@ inline bool exact_bound_is_cheap(const TourProblem& problem, int exact_max_clust
 }
 
 inline std::size_t u(int i) { return static_cast<std::size_t>(i); }
+
+// One pricing round of a priced bound: the exact costs of the node pairs `ask` (sorted, each
+// once), counted in `priced` and added both ways to the listed costs and the neighbour lists (a
+// pair without a path, priced NaN, stays an estimate). Returns whether any pair was added.
+inline bool add_priced_pairs(const std::vector<std::pair<int, int>>& ask, const ExactCosts& exact,
+                             std::vector<ListedCost>& listed, std::vector<std::vector<int>>& neighbours,
+                             std::size_t& priced) {
+  const std::vector<double> price = exact(ask);
+  if (price.size() != ask.size()) throw std::invalid_argument("priced_lower_bound: one exact cost per pair asked for");
+  priced += ask.size();
+  bool changed = false;
+  for (std::size_t k = 0; k < ask.size(); ++k) {
+    if (std::isnan(price[k])) continue;
+    const auto [a, b] = ask[k];
+    listed.emplace_back(a, b, price[k]);
+    listed.emplace_back(b, a, price[k]);
+    neighbours[u(a)].push_back(b);
+    neighbours[u(b)].push_back(a);
+    changed = true;
+  }
+  return changed;
+}
 
 }  // namespace robotour::lower_bound_detail

@@ -19,6 +19,7 @@ namespace robotour {
 
 namespace {
 
+using lower_bound_detail::add_priced_pairs;
 using lower_bound_detail::u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -160,20 +161,8 @@ PricedBound priced_cluster_bound(const TourProblem& problem, const ExactCosts& e
     std::sort(ask.begin(), ask.end());
     ask.erase(std::unique(ask.begin(), ask.end()), ask.end());
     if (ask.empty()) break;
-    const std::vector<double> price = exact(ask);
-    if (price.size() != ask.size()) throw std::invalid_argument("priced_lower_bound: one exact cost per pair asked for");
-    out.priced += ask.size();
-    bool changed = false;
-    for (std::size_t k = 0; k < ask.size(); ++k) {
-      if (std::isnan(price[k])) continue;
-      const auto [a, b] = ask[k];
-      listed.emplace_back(a, b, price[k]);
-      listed.emplace_back(b, a, price[k]);
-      neighbours[u(a)].push_back(b);
-      neighbours[u(b)].push_back(a);
-      changed = true;
-    }
-    if (!changed) break;  // the same graph again: the same bound
+    // No pair added: the same graph again, the same bound.
+    if (!add_priced_pairs(ask, exact, listed, neighbours, out.priced)) break;
     costs = costs_now();
   }
   if (out.priced == 0) return out;

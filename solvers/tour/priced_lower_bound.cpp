@@ -20,6 +20,7 @@ namespace robotour {
 namespace {
 
 using lower_bound_detail::exact_bound_is_cheap;
+using lower_bound_detail::add_priced_pairs;
 using lower_bound_detail::u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -106,20 +107,8 @@ PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exa
     }
     std::sort(ask.begin(), ask.end());
     ask.erase(std::unique(ask.begin(), ask.end()), ask.end());
-    const std::vector<double> price = exact(ask);
-    if (price.size() != ask.size()) throw std::invalid_argument("priced_lower_bound: one exact cost per pair asked for");
-    out.priced += ask.size();
-    bool changed = false;
-    for (std::size_t k = 0; k < ask.size(); ++k) {
-      if (std::isnan(price[k])) continue;
-      const auto [a, b] = ask[k];
-      listed.emplace_back(a, b, price[k]);
-      listed.emplace_back(b, a, price[k]);
-      neighbours[u(a)].push_back(b);
-      neighbours[u(b)].push_back(a);
-      changed = true;
-    }
-    if (!changed) break;  // the same graph again: the same bound
+    // No pair added: the same graph again, the same bound.
+    if (!add_priced_pairs(ask, exact, listed, neighbours, out.priced)) break;
   }
   if (out.priced > 0) out.bound.method = "1-tree, pairs priced";
   return out;
