@@ -46,9 +46,9 @@ struct PairDistance {
 
 // What a closest-pair search learnt at one configuration: a lower bound on every pair's distance
 // there, exact where it was measured. A later search near that configuration bounds each pair by
-// it less how far the links can have moved in between (CollisionData::closest_pair): an
-// optimiser's next iterate is a small step away, and there the remembered bounds are far tighter
-// than the shapes' spheres and capsules.
+// it less how far the links can have moved in between (CollisionData::closest_pair): the quick
+// look of the next candidate path measures a small step away, and there the remembered bounds are
+// far tighter than the shapes' spheres and capsules.
 struct DistanceMemory {
   JointVec q;
   std::vector<double> lower;  // per CollisionModel::pairs() entry, m; empty: nothing learnt yet

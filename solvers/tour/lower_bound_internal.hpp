@@ -28,6 +28,17 @@ inline bool exact_bound_is_cheap(const TourProblem& problem, int exact_max_clust
 
 inline std::size_t u(int i) { return static_cast<std::size_t>(i); }
 
+// The listed pairs of `costs` as (from, to, cost) triples, the list a priced bound's rounds add
+// their priced pairs to.
+inline std::vector<ListedCost> listed_costs(const SparseCosts& costs) {
+  std::vector<ListedCost> listed;
+  listed.reserve(costs.listed());
+  for (int a = 0; a < costs.n; ++a)
+    for (std::size_t s = costs.row_start[u(a)]; s < costs.row_start[u(a) + 1]; ++s)
+      listed.emplace_back(a, costs.column[s], costs.cost[s]);
+  return listed;
+}
+
 // One pricing round of a priced bound: the exact costs of the node pairs `ask` (sorted, each
 // once), counted in `priced` and added both ways to the listed costs and the neighbour lists (a
 // pair without a path, priced NaN, stays an estimate). Returns whether any pair was added.

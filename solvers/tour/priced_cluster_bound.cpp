@@ -20,6 +20,7 @@ namespace robotour {
 namespace {
 
 using lower_bound_detail::add_priced_pairs;
+using lower_bound_detail::listed_costs;
 using lower_bound_detail::u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -111,10 +112,7 @@ PricedBound priced_cluster_bound(const TourProblem& problem, const ExactCosts& e
   if (!std::isfinite(out.bound.value) || static_cast<double>(n) * n > kClusterGraphMaxPairs || max_rounds <= 1)
     return out;
   const std::vector<std::vector<int>> members = problem.cluster_nodes();
-  std::vector<ListedCost> listed;
-  listed.reserve(base.listed());
-  for (int a = 0; a < n; ++a)
-    for (std::size_t s = base.row_start[u(a)]; s < base.row_start[u(a) + 1]; ++s) listed.emplace_back(a, base.column[s], base.cost[s]);
+  std::vector<ListedCost> listed = listed_costs(base);
   std::vector<std::vector<int>> neighbours = base.neighbours;
   neighbours.resize(u(n));
   const auto costs_now = [&] {

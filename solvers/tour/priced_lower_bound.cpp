@@ -21,6 +21,7 @@ namespace {
 
 using lower_bound_detail::exact_bound_is_cheap;
 using lower_bound_detail::add_priced_pairs;
+using lower_bound_detail::listed_costs;
 using lower_bound_detail::u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -43,10 +44,7 @@ PricedBound priced_lower_bound(const TourProblem& problem, const ExactCosts& exa
   const int n = problem.n_nodes();
   std::vector<int> node_of(u(m));
   for (int v = 0; v < n; ++v) node_of[u(problem.cluster_of(v))] = v;
-  std::vector<ListedCost> listed;
-  listed.reserve(base.listed());
-  for (int a = 0; a < n; ++a)
-    for (std::size_t s = base.row_start[u(a)]; s < base.row_start[u(a) + 1]; ++s) listed.emplace_back(a, base.column[s], base.cost[s]);
+  std::vector<ListedCost> listed = listed_costs(base);
   std::vector<std::vector<int>> neighbours = base.neighbours;
   neighbours.resize(u(n));
   std::vector<double> penalties;  // the last round's, the next ascent's start
