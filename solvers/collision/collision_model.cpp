@@ -229,6 +229,7 @@ void CollisionModel::build() {
                                   std::to_string(dof) + "-joint model");
     geometry_->links.push_back(make_geometry(l.shape, "link " + l.link));
     geometry_->link_pose.push_back(to_fcl(l.pose));
+    geometry_->link_support.push_back(support_shape(l.shape));
     const Vec3 centre = bounding_centre(l.shape);
     link_sphere_.push_back({l.pose.apply(centre), bounding_radius(l.shape, centre)});
     link_capsule_.push_back(placed(l.pose, bounding_capsule(l.shape)));
@@ -238,6 +239,8 @@ void CollisionModel::build() {
     for (const Shape& part : mesh_parts(o.shape)) {
       geometry_->obstacles.push_back(make_geometry(part, o.name));
       geometry_->obstacle_pose.push_back(to_fcl(o.pose));
+      const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&part);
+      geometry_->part_triangles.push_back(mesh && *mesh ? bound_triangles(**mesh, o.pose) : std::vector<BoundTriangle>{});
       const Vec3 centre = bounding_centre(part);
       part_sphere_.push_back({o.pose.apply(centre), bounding_radius(part, centre)});
       part_capsule_.push_back(placed(o.pose, bounding_capsule(part)));
@@ -358,6 +361,20 @@ double CollisionData::distance_lower_bound(const CollisionPair& p) const {
                   segment_distance(a0, a1, oc.a, oc.b) - ca - oc.radius);
 }
 
+double CollisionData::mesh_distance_lower_bound(const CollisionPair& p) const {
+  if (p.self) return -std::numeric_limits<double>::infinity();
+  const CollisionModel::Geometry& g = model_.geometry();
+  const SupportShape& shape = g.link_support[static_cast<std::size_t>(p.link)];
+  const std::vector<BoundTriangle>& triangles = g.part_triangles[static_cast<std::size_t>(p.other)];
+  if (shape.kind == SupportShape::Kind::none || triangles.empty()) return -std::numeric_limits<double>::infinity();
+  const Stopwatch watch(seconds_, timing_);
+  ++triangle_bounds_;
+  // A primitive link's shape is centred on its bounding sphere's centre (bounding_centre).
+  return triangle_lower_bound(shape, link_centre_[p.link],
+                              link_rotation_[p.link] * model_.cell().links[static_cast<std::size_t>(p.link)].pose.rotation,
+                              triangles);
+}
+
 PairDistance CollisionData::distance(const CollisionPair& p, bool signed_depth) const {
   const Stopwatch watch(seconds_, timing_);
   ++queries_;
@@ -466,11 +483,26 @@ int CollisionData::closest_pair(bool signed_depth, PairDistance& out, double eno
   std::make_heap(order_.begin(), order_.end(), later);
   double best = std::numeric_limits<double>::infinity();
   int closest = -1;
+  planes_tried_.assign(pairs.size(), false);
   for (auto unvisited = order_.end(); unvisited != order_.begin(); --unvisited) {
     const auto [bound, p] = order_.front();
     if (bound >= best || bound >= enough) break;  // no pair after this one can be closer, or close enough
     std::pop_heap(order_.begin(), unvisited, later);
-    const PairDistance d = distance(pairs[static_cast<std::size_t>(p)], signed_depth);
+    const CollisionPair& cp = pairs[static_cast<std::size_t>(p)];
+    if (!planes_tried_[static_cast<std::size_t>(p)]) {
+      // The triangles' planes before a query: a pair they lift above its bound goes back into
+      // the heap at its new place, and is measured only if it comes up again.
+      planes_tried_[static_cast<std::size_t>(p)] = true;
+      const double planes = mesh_distance_lower_bound(cp) - cp.required;
+      if (planes > bound) {
+        if (memory) memory->lower[static_cast<std::size_t>(p)] = planes + cp.required;
+        *(unvisited - 1) = {planes, p};
+        std::push_heap(order_.begin(), unvisited, later);
+        ++unvisited;  // the loop's step takes it back off: the heap keeps its size
+        continue;
+      }
+    }
+    const PairDistance d = distance(cp, signed_depth);
     // A measured distance is exact to GJK's tolerance; a contact's depth is FCL's estimate, so
     // a contact keeps the bound it had.
     if (memory && d.distance > 0.0) memory->lower[static_cast<std::size_t>(p)] = d.distance - kGjkTolerance;

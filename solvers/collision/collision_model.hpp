@@ -158,6 +158,10 @@ class CollisionData {
   // A lower bound on that distance from the shapes' bounding spheres and capsules: no FCL query,
   // a few dozen flops.
   double distance_lower_bound(const CollisionPair& p) const;
+  // A lower bound on pair p's distance at the configuration last set from the planes of its mesh
+  // part's triangles (triangle_bound.hpp), without an FCL query; −inf for a pair it does not
+  // bound (two links, a primitive obstacle, a link that is a mesh).
+  double mesh_distance_lower_bound(const CollisionPair& p) const;
   // The pair of least (distance − required) at the configuration last set, found by exact queries
   // in the order of the pairs' lower bounds until no remaining pair can be closer; -1 without
   // pairs. `d` receives its distance. With `enough`, the search also stops once every remaining
@@ -175,6 +179,7 @@ class CollisionData {
 
   const CollisionModel& model() const { return model_; }
   long queries() const { return queries_; }
+  long triangle_bounds() const { return triangle_bounds_; }  // mesh_distance_lower_bound calls
   // Wall time spent placing links and in the distance searches (the bounds, their order and FCL's
   // queries), for the cost figures (bench/).
   double seconds() const { return seconds_; }
@@ -193,7 +198,9 @@ class CollisionData {
   std::vector<Vec3> link_axis_a_, link_axis_b_;  // world ends of the links' capsule segments
   mutable std::vector<std::pair<double, int>> order_;  // closest_pair's scratch
   mutable std::vector<double> link_motion_;              // closest_pair's scratch: per link, m
+  mutable std::vector<bool> planes_tried_;               // closest_pair's scratch: per pair
   mutable long queries_ = 0;
+  mutable long triangle_bounds_ = 0;
   mutable double seconds_ = 0.0;
   mutable int timing_ = 0;  // the Stopwatches running on seconds_
 };

@@ -19,6 +19,10 @@ constexpr double kSphereGapEnough = 0.02;
 // A pair is renewed at a stop of the sweep when its certificate would end within this fraction
 // of its last step: pairs of similar step share a stop instead of each asking for its own.
 constexpr double kRenewAhead = 0.5;
+// m: a pair whose triangle-plane bound (triangle_bound.hpp) leaves at least this gap steps on it
+// without an FCL query. Closer, the distance's longer step is worth a query; 0.3 mm and 1 mm
+// made the same number of queries to 2 % on the example cell (bench/log/cell.md).
+constexpr double kPlaneGapEnough = 1e-3;
 // At a renewal, a pair's last exact distance less its links' displacement since stands in for a
 // new query while it keeps at least this share of the gap measured then: the motion bounds that
 // set the step are loose, so the links have most often moved far less than the gap.
@@ -223,7 +227,12 @@ ClearanceCheck ContinuousCheck::certify(const HermitePath& path) {
             m = *earlier;
             gap = std::max(sphere_gap, from_earlier);
           } else {
-            m.distance = data_.distance(cp, false).distance;
+            // The triangles' planes first, without a query: a link face-on to a mesh part is
+            // bounded there to a fraction of a millimetre. FCL measures the pairs they leave
+            // within kPlaneGapEnough, and only a measured distance ever fails a path.
+            const double planes = data_.mesh_distance_lower_bound(cp);
+            m.distance = planes - cp.required - kDistanceAccuracy >= kPlaneGapEnough ? planes
+                                                                                     : data_.distance(cp, false).distance;
             m.centre[0] = data_.link_centre(cp.link);
             m.rotation[0] = data_.link_rotation(cp.link);
             if (cp.self) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solvers/collision/collision_model.hpp"
+#include "solvers/collision/triangle_bound.hpp"
 
 namespace robotour {
 
@@ -22,6 +23,10 @@ struct CollisionModel::Geometry {
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> links, obstacles;  // obstacles: one per part
   std::vector<fcl::Transform3d> link_pose;  // link → its body's joint frame (world for the base)
   std::vector<fcl::Transform3d> obstacle_pose;
+  // The cheap bound's side (triangle_bound.hpp): each link's primitive, each part's triangles in
+  // the world (empty for a primitive obstacle).
+  std::vector<SupportShape> link_support;
+  std::vector<std::vector<BoundTriangle>> part_triangles;
 };
 
 }  // namespace robotour

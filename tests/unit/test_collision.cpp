@@ -581,5 +581,7 @@ TEST(Collision, RememberedDistancesBoundFromBelowAndLeaveTheClosestPairUnchanged
       EXPECT_LE(memory.lower[p], data.distance(model.pairs()[p], false).distance + 1e-9)
           << model.describe(model.pairs()[p]) << " at step " << step;
   }
-  EXPECT_LT(with_memory, without * 4 / 5) << "the memory should spare a fifth of the queries or more";
+  // The plate's pairs are mostly decided by its triangles' planes (triangle_bound.hpp) before a
+  // query, with or without a memory, so the memory spares less than it did without them.
+  EXPECT_LT(with_memory, without * 19 / 20) << "the memory should spare a twentieth of the queries or more";
 }
