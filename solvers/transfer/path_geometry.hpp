@@ -39,8 +39,12 @@ class PathGeometry {
   const CollisionModel* collision_model() const { return collision_model_.get(); }
 
   // m: the optimisers' collision rows ask for this much more than the clearance, so that an
-  // optimum resting on its rows keeps room for the continuous check between the samples.
-  static constexpr double kCollisionRowMargin = 2e-3;
+  // optimum resting on its rows keeps room for the continuous check between the samples and for
+  // what the rows' spheres leave out (a cylinder's rim, 0.41 of its radius: 8 mm on the drill).
+  // On the example cell's 200 bench pairs 12 mm made the certified times no slower (geometric
+  // means 0.9935 and 1.0000) at 0.71× and 0.81× the CPU of 2 mm; 8, 16 and 20 mm did worse on one
+  // set or the other (bench/log/cell.md, "The rows' margin").
+  static constexpr double kCollisionRowMargin = 12e-3;
   // The optimisers' collision row at configuration q: (required + kCollisionRowMargin − distance)
   // of the closest pair, ≤ 0 when clear, and its gradient in q, as the cell's ClearanceProxy
   // approximates them (clearance_proxy.hpp: spheres on the links against a distance field of the
