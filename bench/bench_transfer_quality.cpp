@@ -6,7 +6,7 @@
 //                          [--start-tolerance T] [--same-basin-distance D] [--max-iterations I]
 //                          [--pairs A-B,C-D] [--solver-per-pair] [--worst K]
 //                          [--refine G] [--refine-knots K1,K2,...] [--refine-restarts R]
-//                          [--refine-continuation] [--refine-tolerance T]
+//                          [--refine-continuation] [--refine-tolerance T] [--refine-family-grids]
 //                          [--collocation M] [--collocation-intervals K] [--reference FILE] [--switches]
 //
 // Pair sets: the ordered pairs of jobs/paper8.yaml and jobs/task25.yaml (front_up, the work plane
@@ -43,7 +43,8 @@
 // path's SLSQP up to R times from its own result (TransferRefiner's `restarts`),
 // --refine-continuation runs the nested families up to K first (TransferRefiner's `continuation`:
 // 1, 3, 7 for K = 7) and --refine-tolerance T sets the richer path's SLSQP tolerance (default:
-// the search's).
+// the search's); --refine-family-grids runs the coarser families once each on their own grids,
+// the restarts and the tolerance for the last family alone (TransferRefiner's `family_grids`).
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -244,6 +245,7 @@ struct RichOptions {
   int restarts = 0;
   bool continuation = false;
   double tolerance = 0.0;  // 0: the search's
+  bool family_grids = false;
 };
 
 // The chosen paths re-timed on `grid` intervals (TransferRefiner, with the richer path of `knots`
@@ -256,7 +258,7 @@ std::vector<RefinedTransfer> refine_all(const PairSet& s, const TransferSettings
   tbb::enumerable_thread_specific<std::unique_ptr<TransferRefiner>> per_thread(
       [&] {
         return std::make_unique<TransferRefiner>(s.model, s.obstacles, settings, grid, nullptr, knots, rich.restarts,
-                                                 rich.continuation, rich.tolerance);
+                                                 rich.continuation, rich.tolerance, rich.family_grids);
       });
   tbb::parallel_for(std::size_t{0}, r.size(), [&](std::size_t i) {
     TransferRefiner& refiner = *per_thread.local();
@@ -471,7 +473,7 @@ int main(int argc, char** argv) {
   int threads = 2;
   int worst = 0;
   int refine_grid = 0, collocation_pairs = 0;
-  RichOptions rich_options;  // --refine-restarts, --refine-continuation, --refine-tolerance
+  RichOptions rich_options;  // --refine-restarts, --refine-continuation, --refine-tolerance, --refine-family-grids
   std::vector<int> refine_knots;  // --refine-knots
   std::string only;  // --pairs a-b,c-d: only these pairs of every set (to study single pairs)
   TransferSettings tested;  // the default unless overridden
@@ -500,6 +502,7 @@ int main(int argc, char** argv) {
     else if (a == "--refine-restarts") rich_options.restarts = std::stoi(next());
     else if (a == "--refine-continuation") rich_options.continuation = true;
     else if (a == "--refine-tolerance") rich_options.tolerance = std::stod(next());
+    else if (a == "--refine-family-grids") rich_options.family_grids = true;
     else if (a == "--collocation-intervals") collocation.intervals = std::stoi(next());
     else if (a == "--switches") switches = true;
     else if (a == "--refine-knots") {

@@ -25,12 +25,18 @@ std::vector<int> families(int k, bool continuation) {
   while (continuation && (out.front() + 1) % 2 == 0 && out.front() > 1) out.insert(out.begin(), (out.front() + 1) / 2 - 1);
   return out;
 }
+
+// A coarser family's grid under `family_grids`: the refine grid's intervals per knot span, kept
+// for fewer spans (k = 1 and 3 under k = 7 on 200: 50 and 100). T* of a family with few knots
+// gains little from the finer grid, and its run only has to lead the next family into its basin;
+// the last family, on the refine grid, decides the time.
+int family_grid(int refine_grid, int k, int last) { return refine_grid / (last + 1) * (k + 1); }
 }  // namespace
 
 TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles,
                                  const TransferSettings& settings, int refine_grid,
                                  std::shared_ptr<const CollisionModel> collision, int interior_knots, int restarts,
-                                 bool continuation, double tolerance)
+                                 bool continuation, double tolerance, bool family_grids)
     : model_(model),
       geometry_(model_, std::move(obstacles), std::move(collision)),
       settings_(settings),
@@ -39,6 +45,7 @@ TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObsta
       restarts_(restarts),
       families_(families(interior_knots_, continuation)),
       tolerance_(tolerance > 0.0 ? tolerance : settings.tolerance),
+      family_grids_(family_grids),
       rich_(interior_knots_ > 0 && !geometry_.has_collision()),
       verifier_(model_, geometry_, refine_grid, settings.check_factor),
       evaluator_(model_, geometry_, refine_grid, refine_grid * settings.check_factor),
@@ -46,6 +53,11 @@ TransferRefiner::TransferRefiner(const RobotModel& model, std::vector<PlaneObsta
   if (refine_grid <= settings.grid) throw std::invalid_argument("the refined grid must be finer than transfer.grid");
   if (restarts < 0) throw std::invalid_argument("the refined path's restarts must not be negative");
   if (tolerance < 0.0) throw std::invalid_argument("the refined path's tolerance must not be negative");
+  if (family_grids_ && rich_)
+    for (std::size_t family = 0; family + 1 < families_.size(); ++family)
+      family_evaluators_.push_back(std::make_unique<SlopeEvaluator>(
+          model_, geometry_, family_grid(refine_grid, families_[family], interior_knots_),
+          refine_grid * settings.check_factor));
 }
 
 RefinedTransfer TransferRefiner::refine(const JointVec& qa, const JointVec& qb, const TransferResult& r) {
@@ -101,9 +113,16 @@ VerifiedProfile TransferRefiner::rich_path(const JointVec& qa, const JointVec& q
     // The end slopes keep the solve's box; the offsets get the same half-width (the scale of the
     // move), which also scales them for the optimiser.
     limits.half_width = Slopes::Constant(from.size(), StartSlopes::box_half_widths(qa, qb)[0]);
+    // With `family_grids`, a coarser family runs once, at the solve's tolerance, on its own grid
+    // (family_grid); the last family takes the refine grid, the restarts and `tolerance`.
+    const bool last = family + 1 == families_.size();
+    const bool light = family_grids_ && !last;
+    SlopeEvaluator& evaluator = light ? *family_evaluators_[family] : evaluator_;
+    if (light) evaluator.set_pair(qa, qb);
+    limits.tolerance = light ? settings_.tolerance : tolerance_;
     double last_value = 0.0;
-    for (int attempt = 0; attempt <= restarts_; ++attempt) {
-      const OptimizerRun run = optimizer_.run(evaluator_, from, limits);
+    for (int attempt = 0; attempt <= (light ? 0 : restarts_); ++attempt) {
+      const OptimizerRun run = optimizer_.run(evaluator, from, limits);
       if (!run.found || (attempt > 0 && !(run.value < last_value))) break;
       // The run's point passed the certified check on the fine check grid (SlopeEvaluator::certified).
       const double bound = best.feasible ? best.time : incumbent;

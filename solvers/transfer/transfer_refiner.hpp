@@ -24,7 +24,13 @@
 // kept: from the cubic SLSQP stops far above what seven knots can do, and the coarser families
 // lead it there (bench/RESULTS.md, "Free-path reference and sharp grid"). The result may then be
 // a coarser family's path (its interior knots say which). `tolerance` > 0 replaces
-// transfer.tolerance for the richer path's SLSQP. Not in a robot cell: the
+// transfer.tolerance for the richer path's SLSQP. `family_grids` (with `continuation`) runs each
+// coarser family once, at transfer.tolerance, on the refine grid's intervals per knot span kept
+// for its fewer spans (k = 1 and 3 under k = 7 on 200: 50 and 100 intervals; TOPP-RA reads the
+// path at the nodes alone, so its knots need not be nodes there); only the last family takes the
+// refine grid, `restarts` and `tolerance`. Every run's point is still verified on the refine grid.
+// On the bench sets that takes 0.65× the CPU per transfer for the same gap targets
+// (bench/RESULTS.md, "Free-path reference and sharp grid"). Not in a robot cell: the
 // cell's continuous collision check certifies cubics only, so there the richer path is not tried.
 //
 // Properties, tested: the refined time is never above the time of the result it refines (when
@@ -68,7 +74,7 @@ class TransferRefiner {
   // when negative, as for a negative `tolerance`.
   TransferRefiner(const RobotModel& model, std::vector<PlaneObstacle> obstacles, const TransferSettings& settings,
                   int refine_grid, std::shared_ptr<const CollisionModel> collision = nullptr, int interior_knots = 0,
-                  int restarts = 0, bool continuation = false, double tolerance = 0.0);
+                  int restarts = 0, bool continuation = false, double tolerance = 0.0, bool family_grids = false);
   TransferRefiner(const TransferRefiner&) = delete;
   TransferRefiner& operator=(const TransferRefiner&) = delete;
 
@@ -91,10 +97,12 @@ class TransferRefiner {
   int interior_knots_;
   int restarts_;
   std::vector<int> families_;  // the richer path's interior knots, in the order they run
-  double tolerance_;           // the richer path's SLSQP tolerance
+  double tolerance_;           // the richer path's SLSQP tolerance (its last family's, with family_grids_)
+  bool family_grids_;          // the coarser families once, on their own grids (see above)
   bool rich_;  // interior_knots_ > 0 and no cell
   Verifier verifier_;
   SlopeEvaluator evaluator_;  // T* of the richer family on the fine grid
+  std::vector<std::unique_ptr<SlopeEvaluator>> family_evaluators_;  // the coarser families' grids, with family_grids_
   NloptPathOptimizer optimizer_;
 };
 

@@ -230,6 +230,32 @@ TEST(RicherPathRefinement, ContinuationNeverAboveItsFirstFamilySymmetricAndVerif
                std::invalid_argument);
 }
 
+// The continuation with its coarser families on their own grids (family_grids: one and three
+// knots on 50 and 100 intervals, seven on the refine grid): never above the matrix time nor the
+// sharp grid's, the same bits both ways, a different run from the continuation on the refine
+// grid throughout (the option takes effect), and the seven-knot trajectory within every bound.
+TEST(RicherPathRefinement, FamilyGridsNeverWorseSymmetricAndVerified) {
+  const Pairs p;
+  constexpr int kFinest = 7;
+  TransferSolver solver(p.model, p.planes, p.settings);
+  TransferRefiner sharp(p.model, p.planes, p.settings, kRefineGrid);
+  TransferRefiner chain(p.model, p.planes, p.settings, kRefineGrid, nullptr, kFinest, 0, true);
+  TransferRefiner light(p.model, p.planes, p.settings, kRefineGrid, nullptr, kFinest, 0, true, 0.0, true);
+  int differs = 0, finest_kept = 0;
+  for_each_pair_both_ways(p, solver, [&](std::size_t a, const JointVec& qa, const JointVec& qb, const TransferResult& ab,
+                                         const TransferResult& ba) {
+    const RefinedTransfer rab = light.refine(qa, qb, ab), rba = light.refine(qb, qa, ba);
+    expect_never_worse_and_symmetric(ab, ba, sharp.refine(qa, qb, ab), rab, rba, a);
+    EXPECT_EQ(rab.interior_knots, rba.interior_knots);
+    if (chain.refine(qa, qb, ab).result.time != rab.result.time) ++differs;
+    if (rab.interior_knots != kFinest) return;
+    ++finest_kept;
+    expect_sampled_within_bounds(p.model, qa, qb, rab, p.settings, a);
+  });
+  EXPECT_GT(differs, 0) << "family_grids changed no refined time: the coarser families did not run on their grids";
+  EXPECT_GT(finest_kept, 0) << "no pair kept the seven-knot path: the trajectory check proves nothing";
+}
+
 TEST(RicherPathRefinement, KnotsMustBeGridNodesAndInRange) {
   const Pairs p;
   EXPECT_THROW(TransferRefiner(p.model, p.planes, p.settings, 200, nullptr, 2), std::invalid_argument);  // 200 % 3
