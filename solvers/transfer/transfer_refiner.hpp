@@ -29,7 +29,7 @@
 // for its fewer spans (k = 1 and 3 under k = 7 on 200: 50 and 100 intervals; TOPP-RA reads the
 // path at the nodes alone, so its knots need not be nodes there); only the last family takes the
 // refine grid, `restarts` and `tolerance`. Every run's point is still verified on the refine grid.
-// On the bench sets that takes 0.65× the CPU per transfer for the same gap targets
+// On the bench sets that takes 0.66–0.73× the CPU per transfer, the gap targets still met
 // (bench/RESULTS.md, "Free-path reference and sharp grid"). Not in a robot cell: the
 // cell's continuous collision check certifies cubics only, so there the richer path is not tried.
 //
