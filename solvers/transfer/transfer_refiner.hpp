@@ -26,8 +26,8 @@
 // a coarser family's path (its interior knots say which). `tolerance` > 0 replaces
 // transfer.tolerance for the richer path's SLSQP. `family_grids` (with `continuation`) runs each
 // coarser family once, at transfer.tolerance, on the refine grid's intervals per knot span kept
-// for its fewer spans (k = 1 and 3 under k = 7 on 200: 50 and 100 intervals; TOPP-RA reads the
-// path at the nodes alone, so its knots need not be nodes there); only the last family takes the
+// for its fewer spans (k = 1 and 3 under k = 7 on 200: 50 and 100 intervals, so its knots are
+// nodes there too); only the last family takes the
 // refine grid, `restarts` and `tolerance`. Every run's point is still verified on the refine grid.
 // On the bench sets that takes 0.66–0.73× the CPU per transfer, the gap targets still met
 // (bench/RESULTS.md, "Free-path reference and sharp grid"). Not in a robot cell: the
