@@ -1,6 +1,7 @@
 #include "solvers/collision/triangle_bound.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -23,6 +24,16 @@ std::vector<BoundTriangle> bound_triangles(const TriangleMesh& mesh, const Pose&
       // b and c give the same offset to rounding (~1e-16 m), far below the accuracy the
       // certificate allows FCL's distances (ContinuousCheck::kDistanceAccuracy).
       bt.offset = bt.normal.dot(a);
+      const std::array<Vec3, 3> v{a, b, c};
+      for (int e = 0; e < 3; ++e) {
+        const Vec3& from = v[static_cast<std::size_t>(e)];
+        const Vec3& to = v[static_cast<std::size_t>((e + 1) % 3)];
+        // Counter-clockwise about the normal, edge × normal points out of the triangle.
+        const Vec3 out_of = (to - from).cross(bt.normal);
+        if (out_of.norm() == 0.0) continue;  // a repeated vertex: the edge has no line
+        bt.edge_normal[static_cast<std::size_t>(e)] = out_of.normalized();
+        bt.edge_offset[static_cast<std::size_t>(e)] = bt.edge_normal[static_cast<std::size_t>(e)].dot(from);
+      }
     }
     out.push_back(bt);
   }
@@ -83,6 +94,12 @@ double triangle_lower_bound(const SupportShape& shape, const Vec3& centre, const
       // The shape spans [s − e, s + e] along the normal; the plane lies at 0.
       const double s = t.normal.dot(centre) - t.offset;
       gap = std::max(gap, std::abs(s) - support_offset(shape, rotation, t.normal));
+      for (int e = 0; e < 3; ++e) {
+        const Vec3& m = t.edge_normal[static_cast<std::size_t>(e)];
+        if (m.squaredNorm() == 0.0) continue;
+        // The shape's nearest extent along m, less the edge's: the triangle lies at or below it.
+        gap = std::max(gap, m.dot(centre) - support_offset(shape, rotation, m) - t.edge_offset[static_cast<std::size_t>(e)]);
+      }
     }
     best = std::min(best, gap);
   }

@@ -1,8 +1,9 @@
 #pragma once
 // A cheap lower bound on the distance between a convex link shape (box, cylinder, sphere) and the
 // triangles of one mesh part, for the certified sweep (continuous_check.hpp) and the closest-pair
-// search. Per triangle it takes the greater of two gaps: the shape's gap to the triangle's plane,
-// from the shape's support function, and the gap between the shape's bounding capsule and the
+// search. Per triangle it takes the greatest of separating gaps: along the triangle's normal
+// (the shape's gap to the triangle's plane, from the shape's support function), along each
+// edge's outward normal in that plane, and between the shape's bounding capsule and the
 // triangle's bounding sphere. The part's bound is the least over its triangles.
 //
 // The plane gap is exact when the closest point of the triangle lies inside it: a link face-on
@@ -11,6 +12,7 @@
 // crease of the surface the two planes pass a little in front of it, so the bound is lower than
 // the distance, never higher: the certificate may use it wherever it leaves room enough, and
 // asks FCL where it does not (docs/collision.md, "What is guaranteed").
+#include <array>
 #include <vector>
 
 #include "solvers/collision/cell.hpp"
@@ -20,6 +22,10 @@ namespace robotour {
 struct BoundTriangle {
   Vec3 normal = Vec3::Zero();  // unit; zero for a degenerate triangle, which has no plane gap
   double offset = 0.0;         // normal · (its vertices)
+  // In the triangle's plane, each edge's outward unit normal and the edge's offset along it: a
+  // shape beyond an edge's line is at least that far from the triangle (a wall seen edge-on).
+  std::array<Vec3, 3> edge_normal{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  std::array<double, 3> edge_offset{0.0, 0.0, 0.0};
   Vec3 centre = Vec3::Zero();  // the centroid
   double radius = 0.0;         // the farthest vertex from the centroid
 };

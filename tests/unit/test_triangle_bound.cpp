@@ -136,3 +136,15 @@ TEST(TriangleBound, NeverAboveFclsDistanceOnTheExampleCell) {
   // (202 of the 320); the others face an edge of the panel, where FCL is asked.
   EXPECT_GT(tight, near / 2);
 }
+
+TEST(TriangleBound, IsExactAboveAWallSeenEdgeOn) {
+  // A wall in the plane x = 0 below z = 0 (a panel's side wall), and a drill lying along y above
+  // its top edge: the wall's plane runs through the drill, so only the edge's axis bounds it.
+  const std::vector<BoundTriangle> wall = one_triangle(Vec3(0, -1, 0), Vec3(0, 1, 0), Vec3(0, 0, -1));
+  const SupportShape s = support_shape(Cylinder{0.02, 0.1});
+  const Mat3 along_y = rotation_from_rpy(Vec3(M_PI / 2, 0, 0));
+  for (const double height : {0.03, 0.05, 0.2}) {
+    // The drill's lowest line lies `height − radius` above the edge, right over it.
+    EXPECT_NEAR(triangle_lower_bound(s, Vec3(0, 0, height), along_y, wall), height - 0.02, 1e-12);
+  }
+}
