@@ -83,11 +83,13 @@ BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga,
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   b.ga = ga;
   b.ga.lower_bound = b.bound.value;
-  spdlog::info("lower bound of min_time: {:.6g} s ({}, {} iterations, {:.1f} s{})", b.bound.value, b.bound.method,
+  spdlog::info("lower bound of min_time: {:.6g} s ({}, {} iterations, {:.1f} s{}{})", b.bound.value, b.bound.method,
                b.bound.iterations, b.seconds,
                priced.priced > 0 ? fmt::format("; {} rounds, {} pairs priced exactly{}", priced.rounds, priced.priced,
                                                priced.settled ? ", the last 1-tree on exact pairs only" : "")
-                                 : std::string());
+                                 : std::string(),
+               priced.branched_leaves > 0 ? fmt::format("; {} points' configurations split", priced.branched_leaves)
+                                          : std::string());
   return b;
 }
 

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "solvers/tour/branched_cluster_bound.hpp"
 #include "solvers/tour/forest_path_maximum.hpp"
 #include "solvers/tour/lower_bound_internal.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
@@ -163,19 +164,31 @@ PricedBound priced_cluster_bound(const TourProblem& problem, const ExactCosts& e
     if (!add_priced_pairs(ask, exact, listed, neighbours, out.priced)) break;
     costs = costs_now();
   }
-  if (out.priced == 0) return out;
-  // The full bound of the priced costs: the cluster graph tightened as tour_lower_bound does.
   TourProblem priced = problem;
-  priced.sparse = std::make_shared<const SparseCosts>(costs);
-  const TourBound full = tour_lower_bound(priced, settings, exact_max_clusters);
-  out.bound.iterations += full.iterations;
-  ++out.rounds;
-  out.values.push_back(full.value);
-  best_round = std::max(best_round, full.value);
-  if (best_round > out.bound.value) {
-    out.bound.value = best_round;
-    out.bound.method = "cluster 1-tree, pairs priced";
-    out.bound.nodes = full.nodes;
+  if (out.priced > 0) {
+    // The full bound of the priced costs: the cluster graph tightened as tour_lower_bound does.
+    priced.sparse = std::make_shared<const SparseCosts>(costs);
+    const TourBound full = tour_lower_bound(priced, settings, exact_max_clusters);
+    out.bound.iterations += full.iterations;
+    ++out.rounds;
+    out.values.push_back(full.value);
+    best_round = std::max(best_round, full.value);
+    if (best_round > out.bound.value) {
+      out.bound.value = best_round;
+      out.bound.method = "cluster 1-tree, pairs priced";
+      out.bound.nodes = full.nodes;
+    }
+  }
+  // The priced cluster graph still lets a tour enter a point by one configuration and leave it by
+  // another: split the configurations where its 1-tree does (branched_cluster_bound.hpp).
+  const BranchedBound branched = branched_cluster_bound(priced, settings);
+  out.bound.iterations += branched.iterations;
+  out.branched_leaves = branched.expanded;
+  if (branched.value > out.bound.value) {
+    out.bound.value = branched.value;
+    out.bound.method = out.priced > 0 ? "cluster 1-tree, pairs priced, configurations branched"
+                                      : "cluster 1-tree, configurations branched";
+    out.bound.nodes = m;
   }
   return out;
 }

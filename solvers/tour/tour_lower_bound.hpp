@@ -34,8 +34,9 @@ struct TourBound {
   double value = -std::numeric_limits<double>::infinity();
   // "exact" (DP optimum), "1-tree", "1-tree, 2n transform", "cluster 1-tree",
   // "cluster 1-tree, 2n transform", "cluster 1-tree, node multipliers", "Noon-Bean 1-tree, 2n
-  // transform", "1-tree, pairs priced" or "cluster 1-tree, pairs priced" (priced_lower_bound), or
-  // "none" (the cluster graph would cost too much).
+  // transform", "1-tree, pairs priced", "cluster 1-tree, pairs priced", "cluster 1-tree,
+  // configurations branched" or "cluster 1-tree, pairs priced, configurations branched"
+  // (priced_lower_bound), or "none" (the cluster graph would cost too much).
   std::string method = "none";
   int iterations = 0;  // subgradient iterations
   int nodes = 0;       // nodes of the graph the 1-trees were built on
@@ -69,6 +70,9 @@ struct PricedBound {
   std::size_t priced = 0;   // pairs whose exact cost was asked for
   bool settled = false;     // the last round's 1-tree took no estimated pair
   std::vector<double> values;  // each round's bound
+  // Clustered problems: leaves split by the configuration branching after the rounds
+  // (branched_cluster_bound.hpp), whose bound counts where it is the larger.
+  int branched_leaves = 0;
 };
 
 // The Held–Karp bound of a sparse problem (closed, symmetric, no fixed start) whose unlisted

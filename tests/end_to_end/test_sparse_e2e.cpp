@@ -296,7 +296,7 @@ TEST_F(SparseE2E, ClusteredBoundRoundsPriceTheBoundAndNeverTheTours) {
   const fs::path plain_job = write_job("cestimates", 13, "sparse", 4, "{grid: 30, starts: 2}", true, "all", "closed");
   with_sequence_key(plain_job, "bound_rounds: 0");
   const SequencingOutcome priced = plan_in_process(priced_job), plain = plan_in_process(plain_job);
-  EXPECT_EQ(priced.gap.bound_method, "cluster 1-tree, pairs priced");
+  EXPECT_EQ(priced.gap.bound_method.rfind("cluster 1-tree, pairs priced", 0), 0u) << priced.gap.bound_method;
   EXPECT_NE(plain.gap.bound_method.find("cluster 1-tree"), std::string::npos) << plain.gap.bound_method;
   EXPECT_EQ(plain.gap.bound_method.find("pairs priced"), std::string::npos) << plain.gap.bound_method;
   EXPECT_GT(priced.gap.lower_bound, plain.gap.lower_bound);

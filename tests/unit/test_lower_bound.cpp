@@ -5,6 +5,7 @@
 // certified gap", quotes them).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "io/tsplib.hpp"
 #include "solvers/robot/presets.hpp"
+#include "solvers/tour/branched_cluster_bound.hpp"
 #include "solvers/tour/ga/ga_settings.hpp"
 #include "solvers/tour/held_karp.hpp"
 #include "solvers/tour/one_tree_bound.hpp"
@@ -320,6 +322,97 @@ TEST(LowerBound, NodeMultipliersForbidEnteringAndLeavingByDifferentNodes) {
 
 namespace {
 
+// A clustered problem shaped like a robot's: `points` task points in the unit square, each with
+// `configs` configurations that sit at the point plus an offset of up to `spread` in a second
+// pair of coordinates (an arm's other joints), the cost of two configurations the distance in
+// all four coordinates. Configurations of one point are far apart in the offsets, so a tour
+// that enters a point by one and leaves by another is much cheaper on the cluster graph.
+TourProblem configuration_problem(std::mt19937& rng, int points, int configs, double spread) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::array<double, 4>> at;
+  TourProblem p;
+  for (int c = 0; c < points; ++c) {
+    const double x = unit(rng), y = unit(rng);
+    for (int k = 0; k < configs; ++k) {
+      at.push_back({x, y, spread * unit(rng), spread * unit(rng)});
+      p.cluster.push_back(c);
+    }
+  }
+  const int n = static_cast<int>(at.size());
+  p.cost = Eigen::MatrixXd::Zero(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      double d2 = 0.0;
+      for (int j = 0; j < 4; ++j) d2 += (at[u(a)][u(j)] - at[u(b)][u(j)]) * (at[u(a)][u(j)] - at[u(b)][u(j)]);
+      p.cost(a, b) = std::sqrt(d2);
+    }
+  return p;
+}
+
+}  // namespace
+
+// The configuration branching (branched_cluster_bound.hpp, docs/lower_bounds.md "Branching on the
+// configurations"): on small random clustered instances, uniform and robot-shaped, never above
+// the DP optimum, never below its own unsplit root, and on the robot-shaped ones far above the
+// cluster graph and mostly at the optimum.
+TEST(LowerBound, BranchedClusterBoundNeverPassesTheOptimumAndClosesMostOfTheClusterGap) {
+  std::mt19937 rng(53);
+  int shaped = 0, at_optimum = 0, tighter = 0;
+  double ratio_root = 0.0, ratio_branched = 0.0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const bool uniform = trial % 3 == 0;
+    TourProblem p = uniform ? test_support::random_tour_problem(rng, 5 + trial % 5, 3, true, trial % 6 == 0 ? 0.2 : 0.0)
+                            : configuration_problem(rng, 5 + trial % 5, 2 + trial % 3, 0.5);
+    if (p.one_node_per_cluster()) continue;
+    const double optimum = held_karp(p).cost;
+    const BranchedBound b = branched_cluster_bound(p);
+    ASSERT_LE(b.value, optimum) << "trial " << trial;
+    ASSERT_GE(b.value, b.root) << "trial " << trial;
+    if (uniform || !std::isfinite(optimum)) continue;
+    ++shaped;
+    ratio_root += b.root / optimum;
+    ratio_branched += b.value / optimum;
+    if (b.value > b.root) ++tighter;
+    if (b.value >= optimum * (1 - 1e-6)) ++at_optimum;
+  }
+  std::printf("robot-shaped: mean bound / optimum over %d instances: cluster graph %.4f, branched %.4f (tighter on %d, "
+              "at the optimum on %d)\n",
+              shaped, ratio_root / shaped, ratio_branched / shaped, tighter, at_optimum);
+  EXPECT_GT(tighter, shaped / 2);
+  EXPECT_GT(at_optimum, shaped / 2);
+  EXPECT_GT(ratio_branched / shaped, 0.99);
+}
+
+// The ring of in/out clusters (above): the branching forces each cluster's two edges to one node.
+TEST(LowerBound, BranchedClusterBoundForbidsEnteringAndLeavingByDifferentNodes) {
+  const int m = 5;
+  TourProblem p;
+  for (int c = 0; c < m; ++c) p.cluster.push_back(c), p.cluster.push_back(c);
+  p.cost = Eigen::MatrixXd::Constant(2 * m, 2 * m, 10.0);
+  for (int c = 0; c < m; ++c) {
+    const int out = 2 * c + 1, in_next = 2 * ((c + 1) % m);
+    p.cost(out, in_next) = p.cost(in_next, out) = 1.0;
+  }
+  const BranchedBound b = branched_cluster_bound(p);
+  std::printf("ring of in/out clusters: cluster graph %.3f, branched %.3f (%d leaves split)\n", b.root, b.value, b.expanded);
+  EXPECT_LE(b.value, 32.0);
+  EXPECT_GT(b.value, 32.0 * (1 - 1e-6));
+  EXPECT_LT(b.root, 6.0);
+}
+
+// The work limit ends the search: with none left the bound is the unsplit root's.
+TEST(LowerBound, BranchedClusterBoundStopsAtItsWorkLimit) {
+  std::mt19937 rng(59);
+  const TourProblem p = configuration_problem(rng, 9, 4, 0.5);
+  const BranchedBound none = branched_cluster_bound(p, {}, 0.0), some = branched_cluster_bound(p);
+  EXPECT_EQ(none.expanded, 0);
+  EXPECT_EQ(none.value, none.root);
+  EXPECT_GT(some.expanded, 0);
+  EXPECT_GT(some.value, none.value);
+}
+
+namespace {
+
 // A sparse copy of a symmetric dense problem: each node's `listed` nearest partners at their
 // cost (both ways), every other pair at `estimate` × its cost, floored by `floor` × its cost.
 TourProblem with_estimates(const TourProblem& dense, int listed, double estimate, double floor) {
@@ -430,7 +523,7 @@ TEST(LowerBound, PricedClusterBoundNeverPassesTheOptimumAndStartsFromThePlainBou
     ratio_dense += tour_lower_bound(dense, {}, 0).value / optimum;
     if (priced.bound.value > plain) {
       ++tighter;
-      EXPECT_EQ(priced.bound.method, "cluster 1-tree, pairs priced") << "trial " << trial;
+      EXPECT_EQ(priced.bound.method.rfind("cluster 1-tree, pairs priced", 0), 0u) << "trial " << trial << " " << priced.bound.method;
     }
   }
   std::printf("clustered: mean bound / optimum over %d instances, unlisted pairs at 0.3 × their cost: %.4f, priced "
