@@ -9,5 +9,6 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   # A job file becomes a plan through the library API's job pipeline (api/pipeline.hpp): its objects first.
   target_link_libraries(${name} PRIVATE robotour_api_objects robotour_engine benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/tsplib")
+  target_compile_definitions(${name} PRIVATE ROBOTOUR_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/tsplib"
+                                             ROBOTOUR_TSPLIB_LARGE_DIR="${PROJECT_SOURCE_DIR}/bench/data/tsplib_large")
 endforeach()

@@ -7,10 +7,16 @@
 //  BM_RobotLikeGtsp/<points>/<branches>: a generalised TSP shaped like a robot task (points on a
 //    plane, up to 4 configurations each, costs = joint-space travel), default settings, time to
 //    the stall stop, reported with the tour cost, for the engine's budget.
+//  BM_PricedBoundLarge/<instance>: the priced bound (priced_lower_bound, as a sparse job gets it)
+//    on the large TSPLIB instances of bench/data/tsplib_large, each city's 5 nearest listed and
+//    every other pair at half its length (floored at 0.4), the exact lengths on request, against
+//    the dense matrix's own bound and the proven optimum. Counters: optimum, dense, estimates,
+//    priced (the bounds), rounds, pairs (priced), dense_s and priced_s (their seconds).
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -21,6 +27,8 @@
 #include "io/tsplib.hpp"
 #include "solvers/tour/baseline_tours.hpp"
 #include "solvers/tour/ga/ga.hpp"
+#include "solvers/tour/tour_lower_bound.hpp"
+#include "tests/support/estimated_costs.hpp"
 #include "tests/support/tsplib_optima.hpp"
 
 using namespace robotour;
@@ -100,8 +108,53 @@ void BM_RobotLikeGtsp(benchmark::State& state) {
   }
 }
 
+// The listed partners and the estimates of the priced-bound test on the bundled instances
+// (LowerBound.PricedBoundOnTsplibStaysBelowTheOptimumAndReachesTheDenseBound).
+constexpr int kListedPartners = 5;
+constexpr double kEstimateFraction = 0.5, kFloorFraction = 0.4;
+
+void BM_PricedBoundLarge(benchmark::State& state, const std::string& name) {
+  double optimum = 0.0;
+  std::string file;
+  for (const auto& o : test_support::read_tsplib_optima(ROBOTOUR_TSPLIB_LARGE_DIR))
+    if (o.name == name) optimum = o.optimum, file = o.path;
+  if (file.empty()) {
+    state.SkipWithError("instance not in bench/data/tsplib_large/OPTIMA.tsv");
+    return;
+  }
+  const TsplibInstance inst = read_tsplib_instance(file);
+  const TourProblem sparse = test_support::with_estimates(inst.problem, kListedPartners, kEstimateFraction, kFloorFraction);
+  const ExactCosts exact = [&inst](const std::vector<std::pair<int, int>>& pairs) {
+    std::vector<double> out;
+    out.reserve(pairs.size());
+    for (const auto& [a, b] : pairs) out.push_back(inst.problem.cost(a, b));
+    return out;
+  };
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  for (auto _ : state) {
+    auto t = std::chrono::steady_clock::now();
+    const TourBound dense = tour_lower_bound(inst.problem);
+    state.counters["dense_s"] = seconds_since(t);
+    const TourBound estimates = tour_lower_bound(sparse);
+    t = std::chrono::steady_clock::now();
+    const PricedBound priced = priced_lower_bound(sparse, exact, GaSettings{}.bound_rounds);
+    state.counters["priced_s"] = seconds_since(t);
+    state.counters["optimum"] = optimum;
+    state.counters["dense"] = dense.value;
+    state.counters["estimates"] = estimates.value;
+    state.counters["priced"] = priced.bound.value;
+    state.counters["rounds"] = priced.rounds;
+    state.counters["pairs"] = static_cast<double>(priced.priced);
+  }
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_PricedBoundLarge, pcb1173, std::string("pcb1173"))->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PricedBoundLarge, pcb3038, std::string("pcb3038"))->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PricedBoundLarge, fnl4461, std::string("fnl4461"))->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_TsplibTimeToOptimum, eil51, std::string("eil51"))->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_TsplibTimeToOptimum, berlin52, std::string("berlin52"))->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_TsplibTimeToOptimum, st70, std::string("st70"))->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();

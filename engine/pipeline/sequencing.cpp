@@ -88,7 +88,7 @@ BoundedGa bound_min_time(const TourProblem& bound_problem, const GaSettings& ga,
                priced.priced > 0 ? fmt::format("; {} rounds, {} pairs priced exactly{}", priced.rounds, priced.priced,
                                                priced.settled ? ", the last 1-tree on exact pairs only" : "")
                                  : std::string(),
-               priced.branched_leaves > 0 ? fmt::format("; {} points' configurations split", priced.branched_leaves)
+               priced.branched_leaves > 0 ? fmt::format("; {} leaves split by configuration", priced.branched_leaves)
                                           : std::string());
   return b;
 }

@@ -133,6 +133,79 @@ class Search {
     return best;
   }
 
+  // Where every point has one configuration for both its edges but neighbours disagree: the
+  // configurations of all points chosen together along the 1-tree's spanning tree (a DP, each
+  // tree edge charged what its two configurations cost above the edge's cost). Where the best
+  // choice still pays on an edge, one end of it is split into the configurations that give
+  // that edge its cost and the rest: the first part then shows the neighbour the disagreement
+  // (the per-point check above sees it), the second raises the edge.
+  Split choose_along_tree(const Leaf& leaf, const std::vector<double>& d, double mean_edge) {
+    if (leaf.tree.size() < u(m_)) return {};
+    // The witness lists (v, parent(v)) for v = 1..m−1, then the 1-tree's extra edge.
+    std::vector<int> parent(u(m_), -1);
+    std::vector<std::vector<int>> children(u(m_));
+    for (int v = 1; v < m_; ++v) {
+      const auto [x, y] = leaf.tree[u(v - 1)];
+      if (x != v) return {};
+      parent[u(v)] = y;
+      children[u(y)].push_back(v);
+    }
+    // Post-order from the root 0.
+    std::vector<int> order{0};
+    for (std::size_t k = 0; k < order.size(); ++k)
+      for (int c : children[u(order[k])]) order.push_back(c);
+    // below[v][i]: the least charge of v's subtree with v at its allowed configuration i.
+    std::vector<std::vector<double>> below(u(m_));
+    std::vector<std::vector<int>> pick(u(m_));  // per v ≠ 0 and parent configuration j: v's best
+    const auto charge = [&](int x, int y, int A, int B) {
+      const double c = static_cast<double>(c_[u(x) * u(n_) + u(y)]);
+      return c - d[u(A) * u(m_) + u(B)];
+    };
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+      const int v = *it;
+      const std::vector<int>& xs = *leaf.allowed[u(v)];
+      below[u(v)].assign(xs.size(), 0.0);
+      for (int c : children[u(v)]) {
+        const std::vector<int>& ys = *leaf.allowed[u(c)];
+        pick[u(c)].assign(xs.size(), 0);
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          double best = kInf;
+          for (std::size_t j = 0; j < ys.size(); ++j) {
+            const double t = charge(xs[i], ys[j], v, c) + below[u(c)][j];
+            if (t < best) best = t, pick[u(c)][i] = static_cast<int>(j);
+          }
+          below[u(v)][i] += best;
+        }
+        spent_ += static_cast<double>(xs.size()) * static_cast<double>(ys.size());
+      }
+    }
+    const auto root_best = std::min_element(below[0].begin(), below[0].end());
+    if (!(*root_best > kLeastSplitGain * mean_edge) || !std::isfinite(*root_best)) return {};
+    std::vector<int> at(u(m_), 0);
+    at[0] = static_cast<int>(root_best - below[0].begin());
+    for (int v : order)
+      for (int c : children[u(v)]) at[u(c)] = pick[u(c)][u(at[u(v)])];
+    // The edge that pays most, and an end of it with configurations on both sides of the split.
+    Split best;
+    double most = kLeastSplitGain * mean_edge;
+    for (int v = 1; v < m_; ++v) {
+      const int p = parent[u(v)];
+      const double paid = charge((*leaf.allowed[u(p)])[u(at[u(p)])], (*leaf.allowed[u(v)])[u(at[u(v)])], p, v);
+      if (!(paid > most)) continue;
+      for (const auto& [A, B] : {std::pair{p, v}, std::pair{v, p}}) {
+        Split split;
+        split.cluster = A;
+        const double edge = d[u(A) * u(m_) + u(B)];
+        for (int x : *leaf.allowed[u(A)]) (least({x}, *leaf.allowed[u(B)]).first <= edge ? split.first : split.second).push_back(x);
+        if (split.first.empty() || split.second.empty()) continue;
+        most = paid;
+        best = std::move(split);
+        break;
+      }
+    }
+    return best;
+  }
+
   BranchedBound run(const std::vector<std::vector<int>>& members) {
     BranchedBound out;
     auto root = std::make_shared<Leaf>();
@@ -151,7 +224,8 @@ class Search {
     while (spent_ < work_) {
       const std::shared_ptr<Leaf> leaf = open.top();
       std::vector<double> d = graph(leaf->allowed);
-      const Split split = choose(*leaf, d, mean_edge);
+      Split split = choose(*leaf, d, mean_edge);
+      if (split.cluster < 0) split = choose_along_tree(*leaf, d, mean_edge);
       if (split.cluster < 0) {
         out.exhausted = true;
         break;

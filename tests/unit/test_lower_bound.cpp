@@ -22,6 +22,7 @@
 #include "solvers/tour/tour_lower_bound.hpp"
 #include "solvers/transfer/transfer_solver.hpp"
 #include "tests/support/paper8_fixture.hpp"
+#include "tests/support/estimated_costs.hpp"
 #include "tests/support/random_tour_problems.hpp"
 #include "tests/support/tsplib_optima.hpp"
 
@@ -413,30 +414,6 @@ TEST(LowerBound, BranchedClusterBoundStopsAtItsWorkLimit) {
 
 namespace {
 
-// A sparse copy of a symmetric dense problem: each node's `listed` nearest partners at their
-// cost (both ways), every other pair at `estimate` × its cost, floored by `floor` × its cost.
-TourProblem with_estimates(const TourProblem& dense, int listed, double estimate, double floor) {
-  const int n = dense.n_nodes();
-  std::vector<ListedCost> pairs;
-  for (int a = 0; a < n; ++a) {
-    std::vector<std::pair<double, int>> row;
-    for (int b = 0; b < n; ++b)
-      if (b != a) row.emplace_back(dense.cost(a, b), b);
-    std::sort(row.begin(), row.end());
-    for (int k = 0; k < listed && k < n - 1; ++k) {
-      pairs.emplace_back(a, row[k].second, row[k].first);
-      pairs.emplace_back(row[k].second, a, row[k].first);
-    }
-  }
-  const Eigen::MatrixXd cost = dense.cost;
-  SparseCosts costs = make_sparse_costs(n, pairs, [cost, estimate](int a, int b) { return estimate * cost(a, b); }, {},
-                                        cost.maxCoeff(), true);
-  costs.unlisted_floor = [cost, floor](int a, int b) { return floor * cost(a, b); };
-  TourProblem p;
-  p.sparse = std::make_shared<const SparseCosts>(std::move(costs));
-  return p;
-}
-
 // The exact costs of a dense problem, checking that only estimated pairs are asked for.
 ExactCosts exact_from(const TourProblem& dense, const TourProblem& sparse, std::size_t* asked) {
   return [&dense, &sparse, asked](const std::vector<std::pair<int, int>>& pairs) {
@@ -488,7 +465,7 @@ TEST(LowerBound, PricedBoundNeverPassesTheOptimumAndStartsFromThePlainBound) {
     dense.cost = Eigen::MatrixXd::Zero(n, n);
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b) dense.cost(a, b) = std::hypot(x[u(a)] - x[u(b)], y[u(a)] - y[u(b)]);
-    const TourProblem sparse = with_estimates(dense, 2, 0.3, 0.2);
+    const TourProblem sparse = test_support::with_estimates(dense, 2, 0.3, 0.2);
     const double optimum = held_karp(dense).cost;
     const auto [priced, plain] = priced_and_plain(dense, sparse, optimum, trial);
     ratio_plain += plain / optimum;
@@ -514,7 +491,7 @@ TEST(LowerBound, PricedClusterBoundNeverPassesTheOptimumAndStartsFromThePlainBou
   for (int trial = 0; trial < trials; ++trial) {
     TourProblem dense = test_support::random_tour_problem(rng, 6 + trial % 4, 3, true, 0.0);
     if (dense.one_node_per_cluster()) continue;
-    TourProblem sparse = with_estimates(dense, 2, 0.3, 0.2);
+    TourProblem sparse = test_support::with_estimates(dense, 2, 0.3, 0.2);
     sparse.cluster = dense.cluster;
     const double optimum = held_karp(dense).cost;
     const auto [priced, plain] = priced_and_plain(dense, sparse, optimum, trial);
@@ -543,7 +520,7 @@ TEST(LowerBound, PricedBoundOnTsplibStaysBelowTheOptimumAndReachesTheDenseBound)
   for (const auto& o : optima) {
     if (o.type != "TSP") continue;
     const TsplibInstance inst = read_tsplib_instance(o.path);
-    const TourProblem sparse = with_estimates(inst.problem, 5, 0.5, 0.4);
+    const TourProblem sparse = test_support::with_estimates(inst.problem, 5, 0.5, 0.4);
     AscentSettings settings;
     if (o.name == "a280") settings.complete_ascent_max_nodes = 100;
     const TourBound dense = tour_lower_bound(inst.problem, settings, 0);
@@ -568,7 +545,7 @@ TEST(LowerBound, PricedBoundOnTsplibStaysBelowTheOptimumAndReachesTheDenseBound)
 TEST(LowerBound, PricedBoundKeepsEstimatesWithoutExactCosts) {
   const auto optima = test_support::read_tsplib_optima(ROBOTOUR_TSPLIB_DIR);
   const TsplibInstance inst = read_tsplib_instance(optima.front().path);
-  const TourProblem sparse = with_estimates(inst.problem, 5, 0.5, 0.4);
+  const TourProblem sparse = test_support::with_estimates(inst.problem, 5, 0.5, 0.4);
   const ExactCosts unknown = [](const std::vector<std::pair<int, int>>& pairs) {
     return std::vector<double>(pairs.size(), std::numeric_limits<double>::quiet_NaN());
   };
