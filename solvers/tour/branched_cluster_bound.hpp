@@ -15,8 +15,8 @@
 namespace robotour {
 
 // Work of one search, in node-pair reads and 1-tree edge evaluations (about 4 s on the shared
-// 2-core machine). On the 100-point six-axis job's held pairs it is where the bound stops
-// rising by much (bench/log/tsp.md, "Branching on the configurations").
+// 2-core machine). More work gains less and less: on a 50-point six-axis sub-instance 3.7616,
+// 3.8095, 3.8385 at 10⁸, 10⁹, 4·10⁹ (bench/log/tsp.md, "Branching on the configurations").
 inline constexpr double kBranchedBoundWork = 4e9;
 // The costs are cached as floats rounded down: 120 MB at this many node pairs.
 inline constexpr double kBranchedBoundMaxPairs = 3e7;
@@ -27,8 +27,9 @@ struct BranchedBound {
   double root = -std::numeric_limits<double>::infinity();  // the unsplit cluster graph's bound
   int expanded = 0;    // leaves split
   int iterations = 0;  // 1-trees of all ascents
-  // The least open leaf had nothing left to split (its 1-tree keeps one configuration per point);
-  // if that 1-tree is a tour, the value is the optimum.
+  // The least open leaf had nothing left to split: its 1-tree is served by one configuration per
+  // point (if that 1-tree is a tour, the value is the optimum), or, rarely, an edge still pays
+  // where neither end can be split by the edge's own configurations.
   bool exhausted = false;
 };
 
