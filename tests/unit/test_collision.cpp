@@ -581,7 +581,8 @@ TEST(Collision, RememberedDistancesBoundFromBelowAndLeaveTheClosestPairUnchanged
       EXPECT_LE(memory.lower[p], data.distance(model.pairs()[p], false).distance + 1e-9)
           << model.describe(model.pairs()[p]) << " at step " << step;
   }
-  // The plate's pairs are mostly decided by its triangles' planes (triangle_bound.hpp) before a
-  // query, with or without a memory, so the memory spares less than it did without them.
-  EXPECT_LT(with_memory, without * 19 / 20) << "the memory should spare a twentieth of the queries or more";
+  // The plate's pairs are mostly decided by its triangles' planes and edges (triangle_bound.hpp)
+  // before a query, with or without a memory, so the memory spares far less than the fifth it
+  // spared without them (540 queries against 566 when this was written): it must still spare some.
+  EXPECT_LT(with_memory, without) << "the memory should spare queries";
 }
