@@ -368,7 +368,6 @@ double CollisionData::mesh_distance_lower_bound(const CollisionPair& p) const {
   const std::vector<BoundTriangle>& triangles = g.part_triangles[static_cast<std::size_t>(p.other)];
   if (shape.kind == SupportShape::Kind::none || triangles.empty()) return -std::numeric_limits<double>::infinity();
   const Stopwatch watch(seconds_, timing_);
-  ++triangle_bounds_;
   // A primitive link's shape is centred on its bounding sphere's centre (bounding_centre).
   return triangle_lower_bound(shape, link_centre_[p.link],
                               link_rotation_[p.link] * model_.cell().links[static_cast<std::size_t>(p.link)].pose.rotation,

@@ -179,7 +179,6 @@ class CollisionData {
 
   const CollisionModel& model() const { return model_; }
   long queries() const { return queries_; }
-  long triangle_bounds() const { return triangle_bounds_; }  // mesh_distance_lower_bound calls
   // Wall time spent placing links and in the distance searches (the bounds, their order and FCL's
   // queries), for the cost figures (bench/).
   double seconds() const { return seconds_; }
@@ -200,7 +199,6 @@ class CollisionData {
   mutable std::vector<double> link_motion_;              // closest_pair's scratch: per link, m
   mutable std::vector<bool> planes_tried_;               // closest_pair's scratch: per pair
   mutable long queries_ = 0;
-  mutable long triangle_bounds_ = 0;
   mutable double seconds_ = 0.0;
   mutable int timing_ = 0;  // the Stopwatches running on seconds_
 };
